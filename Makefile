@@ -1,0 +1,114 @@
+# crpfb - build with GNU make.
+#
+#   make            libcrpfb.a and libcrpfb.so under build/
+#   make demo       build and run the example (weak signal vs noise)
+#   make test       CMocka unit tests, then the Python bench, then the
+#                   firmware golden vectors when the cross tools are present
+#   make bench      speed figures (-O3 -march=native), key=value lines
+#   make clean
+#
+# Options: DOUBLE=1 (real type double), OPENMP=0 (no host threads),
+#          CC=clang, BUILD=dir, OPT='-O2'.
+
+CC      ?= cc
+BUILD   ?= build
+OPT     ?= -O3
+OPENMP  ?= 1
+DOUBLE  ?= 0
+PYTHON  ?= python3
+
+WARN    := -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
+# -ffp-contract=fast: let the compiler fuse multiply-adds in the kernel
+# (ISO C mode turns contraction off by default).
+CFLAGS_LIB := $(WARN) $(OPT) -fPIC -ffp-contract=fast -fno-math-errno -Iinclude
+DEFS    :=
+LDLIBS  := -lm
+
+ifeq ($(DOUBLE),1)
+DEFS    += -DCRPFB_DOUBLE
+endif
+ifeq ($(OPENMP),1)
+DEFS    += -DCRPFB_OPENMP
+OMPFLAG := -fopenmp
+else
+OMPFLAG :=
+endif
+
+# Stack frames in src/ stay small (firmware budget); gcc can check it.
+IS_GCC := $(shell $(CC) -v 2>&1 | grep -c '^gcc version')
+ifneq ($(IS_GCC),0)
+CFLAGS_LIB += -Wstack-usage=512
+endif
+
+CFLAGS_ALL := $(CFLAGS_LIB) $(DEFS) $(OMPFLAG) $(EXTRA_CFLAGS)
+
+LIB_SRC := $(wildcard src/*.c)
+LIB_OBJ := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
+HEADERS := $(wildcard include/crpfb/*.h) $(wildcard src/*.h)
+
+STATIC  := $(BUILD)/libcrpfb.a
+SHARED  := $(BUILD)/libcrpfb.so
+
+TEST_SRC  := $(wildcard tests/unit/test_*.c)
+TEST_BIN  := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(TEST_SRC))
+TEST_CFLAGS := -std=c99 -Wall -Wextra -Werror -O2 -g -Iinclude -Itests/unit $(DEFS) $(OMPFLAG)
+
+# Fragments for the firmware, robustness and threshold-table targets; they
+# may add targets to TEST_EXTRA (run by make test after the Python bench).
+TEST_EXTRA :=
+-include $(wildcard mk/*.mk)
+
+.PHONY: all lib test unit demo bench clean python-test
+
+all: $(STATIC) $(SHARED)
+lib: all
+
+$(BUILD)/obj/%.o: src/%.c $(HEADERS) | $(BUILD)/obj
+	$(CC) $(CFLAGS_ALL) -c $< -o $@
+
+$(BUILD)/obj $(BUILD)/tests $(BUILD)/bin:
+	mkdir -p $@
+
+$(STATIC): $(LIB_OBJ)
+	rm -f $@
+	ar rcs $@ $^
+
+$(SHARED): $(LIB_OBJ)
+	$(CC) -shared $(OMPFLAG) -o $@ $^ $(LDLIBS)
+
+# ---- unit tests (CMocka) ------------------------------------------------------
+
+$(BUILD)/tests/%: tests/unit/%.c tests/unit/test_common.h $(STATIC) | $(BUILD)/tests
+	$(CC) $(TEST_CFLAGS) $< -o $@ $(STATIC) -lcmocka $(LDLIBS)
+
+unit: $(TEST_BIN)
+	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
+
+python-test: $(SHARED)
+	@if [ -d tests/python ] && ls tests/python/test_*.py >/dev/null 2>&1; then \
+	  CRPFB_LIB=$(abspath $(SHARED)) PYTHONPATH=tools/python $(PYTHON) -m pytest -q tests/python; \
+	else echo "python bench: no tests yet"; fi
+
+test: unit python-test $(TEST_EXTRA)
+
+# ---- demo -----------------------------------------------------------------------
+
+$(BUILD)/bin/demo: tools/examples/demo.c $(STATIC) | $(BUILD)/bin
+	$(CC) $(TEST_CFLAGS) $< -o $@ $(STATIC) $(LDLIBS)
+
+demo: $(BUILD)/bin/demo
+	$(BUILD)/bin/demo
+
+# ---- benchmark (separate build at -O3 -march=native) ----------------------------------
+
+BENCH_BUILD := $(BUILD)/bench
+bench:
+	$(MAKE) --no-print-directory BUILD=$(BENCH_BUILD) OPT='-O3 -march=native' OPENMP=1 $(BENCH_BUILD)/libcrpfb.a
+	mkdir -p $(BENCH_BUILD)/bin
+	$(CC) -std=c99 -Wall -Wextra -Werror -O3 -march=native -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp \
+	  tools/bench/bench.c -o $(BENCH_BUILD)/bin/bench $(BENCH_BUILD)/libcrpfb.a $(LDLIBS)
+	$(BENCH_BUILD)/bin/bench
+
+clean:
+	rm -rf $(BUILD)
+

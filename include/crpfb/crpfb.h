@@ -1,0 +1,12 @@
+/*
+ * crpfb.h - umbrella header of crpfb, a fixed-memory track-before-detect
+ * library built on a cost-reference particle filter bank.
+ */
+#ifndef CRPFB_H
+#define CRPFB_H
+
+#include "crpfb_types.h"
+#include "crpfb_rng.h"
+#include "crpfb_detector.h"
+
+#endif /* CRPFB_H */

@@ -1,0 +1,54 @@
+/*
+ * crpfb_config.h - build-time options.
+ *
+ * Define CRPFB_CONFIG_FILE="my_config.h" to include your own settings first;
+ * anything it leaves undefined gets the default below.
+ *
+ *   CRPFB_DOUBLE        real type double instead of float
+ *   CRPFB_OPENMP        split the bank across host threads (needs -fopenmp)
+ *   CRPFB_MAX_THREADS   per-thread scratch reserved in the workspace
+ *                       (default 4 with CRPFB_OPENMP, else 1)
+ *   CRPFB_CHUNK         filters processed together by one thread (multiple of
+ *                       CRPFB_LANES; default 64)
+ *   CRPFB_LANES         lane-block width of the LFM kernel (default 16)
+ *   CRPFB_ANCHOR        samples between exact sin/cos re-anchors of the phase
+ *                       recurrence (default 64, at most 64)
+ *   CRPFB_ALIGN         required workspace alignment in bytes (default 8)
+ */
+#ifndef CRPFB_CONFIG_H
+#define CRPFB_CONFIG_H
+
+#ifdef CRPFB_CONFIG_FILE
+#include CRPFB_CONFIG_FILE
+#endif
+
+#ifndef CRPFB_MAX_THREADS
+#ifdef CRPFB_OPENMP
+#define CRPFB_MAX_THREADS 4
+#else
+#define CRPFB_MAX_THREADS 1
+#endif
+#endif
+
+#ifndef CRPFB_LANES
+#define CRPFB_LANES 16
+#endif
+
+#ifndef CRPFB_CHUNK
+#define CRPFB_CHUNK 64
+#endif
+
+#ifndef CRPFB_ANCHOR
+#define CRPFB_ANCHOR 64
+#endif
+
+#ifndef CRPFB_ALIGN
+#define CRPFB_ALIGN 8
+#endif
+
+/* Segments inside the workspace start on this boundary (relative to its base). */
+#define CRPFB_SEGMENT_ALIGN 64
+
+#include "crpfb_check.h"
+
+#endif /* CRPFB_CONFIG_H */

@@ -1,0 +1,86 @@
+/*
+ * crpfb_types.h - real type, status codes, version.
+ *
+ * Every public function returns a crpfb_status: 0 is success, every error is
+ * negative and has a name (crpfb_status_str).
+ */
+#ifndef CRPFB_TYPES_H
+#define CRPFB_TYPES_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "crpfb_config.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define CRPFB_VERSION_MAJOR 0
+#define CRPFB_VERSION_MINOR 1
+#define CRPFB_VERSION_PATCH 0
+#define CRPFB_VERSION ((CRPFB_VERSION_MAJOR << 16) | (CRPFB_VERSION_MINOR << 8) | CRPFB_VERSION_PATCH)
+
+/* One real type for the whole build: float by default, double with CRPFB_DOUBLE. */
+#ifdef CRPFB_DOUBLE
+typedef double crpfb_real;
+#else
+typedef float crpfb_real;
+#endif
+
+typedef enum crpfb_status {
+    CRPFB_OK = 0,
+
+    /* arguments */
+    CRPFB_E_NULL = -1,            /* a required pointer is NULL */
+    CRPFB_E_ARGUMENT = -2,        /* another argument is out of its documented range */
+    CRPFB_E_NOT_INIT = -3,        /* detector not initialised by crpfb_init */
+
+    /* configuration (crpfb_config_check) */
+    CRPFB_E_SAMPLE_RATE = -10,    /* sample_rate not finite or <= 0 */
+    CRPFB_E_SAMPLES_PER_SUB = -11,/* samples_per_sub == 0 */
+    CRPFB_E_SUBS_PER_BLOCK = -12, /* subs_per_block == 0 */
+    CRPFB_E_BLOCKS = -13,         /* blocks == 0 */
+    CRPFB_E_FILTERS = -14,        /* filters == 0 */
+    CRPFB_E_PARTICLES = -15,      /* particles == 0 */
+    CRPFB_E_FREQ_RANGE = -16,     /* f_min/f_max not finite or f_min >= f_max */
+    CRPFB_E_CHIRP_RANGE = -17,    /* c_min/c_max not finite, c_min > c_max, or (conditions 2, 3) 0 outside [c_min, c_max] */
+    CRPFB_E_PRIOR = -18,          /* unknown prior mode */
+    CRPFB_E_SIGMA_V = -19,        /* sigma_v not finite or < 0 */
+    CRPFB_E_Q = -20,              /* q == 0 while particles > 1 */
+    CRPFB_E_SIZE_OVERFLOW = -21,  /* a product of sizes overflows 32-bit indices */
+
+    /* memory */
+    CRPFB_E_WORKSPACE_SMALL = -30,/* workspace smaller than crpfb_workspace_size */
+    CRPFB_E_WORKSPACE_ALIGN = -31,/* workspace not aligned to CRPFB_ALIGN */
+    CRPFB_E_THREADS = -32,        /* thread count 0 or above CRPFB_MAX_THREADS */
+
+    /* input window */
+    CRPFB_E_WINDOW_LENGTH = -40,  /* window length differs from crpfb_window_length */
+    CRPFB_E_NONFINITE_INPUT = -41,/* a sample is NaN or infinite */
+    CRPFB_E_NO_RESULT = -42,      /* no window processed yet */
+
+    /* GEV and thresholds */
+    CRPFB_E_GEV_TOO_FEW = -50,    /* fewer samples than CRPFB_GEV_MIN_SAMPLES */
+    CRPFB_E_GEV_NONFINITE = -51,  /* a sample is NaN or infinite */
+    CRPFB_E_GEV_DEGENERATE = -52, /* all samples equal: no scale to fit */
+    CRPFB_E_GEV_PARAM = -53,      /* sigma <= 0 or a parameter not finite */
+    CRPFB_E_GEV_PFA = -54,        /* pfa outside (0, 1) */
+    CRPFB_E_GEV_WORK_SMALL = -55, /* work buffer smaller than crpfb_gev_fit_work_bytes */
+    CRPFB_E_GEV_NO_CONVERGENCE = -56, /* fit stopped before converging; best estimate flagged */
+    CRPFB_E_GEV_SUPPORT = -57,    /* x outside the support (pdf/nll) -- reported, not fatal */
+    CRPFB_E_NO_TABLE_ENTRY = -58, /* no precomputed threshold for this configuration */
+    CRPFB_E_CALLBACK = -59        /* a user callback asked to stop or failed */
+} crpfb_status;
+
+/* Name of a status ("CRPFB_E_NULL", ...); "CRPFB_E_UNKNOWN" for a value not listed. */
+const char *crpfb_status_str(crpfb_status s);
+
+/* Library version, CRPFB_VERSION of the build. */
+uint32_t crpfb_version(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CRPFB_TYPES_H */
