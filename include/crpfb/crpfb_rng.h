@@ -17,7 +17,7 @@
  *
  * Mapping of words to numbers (exact in float and in double):
  *
- *     uniform(w)      = ((w >> 8) + 0.5) * 2^-24            in (0, 1)
+ *     uniform(w)      = ((w >> 9) + 0.5) * 2^-23            in (0, 1)
  *     normal(w0, w1)  = sqrt(-2 ln uniform(w0)) * cos(2 pi uniform(w1))
  *
  * How the bank uses them (SPEC sections 3 and 4):
