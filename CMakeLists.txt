@@ -1,0 +1,220 @@
+# crpfb - CMake build (the GNU make build in Makefile is the other one).
+#
+#   cmake -S . -B build-cmake
+#   cmake --build build-cmake -j2
+#   ctest --test-dir build-cmake --output-on-failure
+#   cmake --install build-cmake --prefix /some/prefix
+#
+# Options: CRPFB_DOUBLE (real type double), CRPFB_OPENMP (host threads),
+#          CRPFB_BUILD_TESTS (CMocka unit tests and the install check).
+#
+# Builds the static libcrpfb.a (target crpfb::crpfb) and the shared
+# libcrpfb.so (target crpfb::shared) from src/*.c; installs the headers, both
+# libraries, crpfbConfig.cmake (find_package(crpfb)) and crpfb.pc.
+# Keep the build directory out of build/, which belongs to the Makefile.
+
+cmake_minimum_required(VERSION 3.16)
+
+# The version lives in include/crpfb/crpfb_types.h.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/crpfb/crpfb_types.h" _crpfb_ver_lines
+     REGEX "^#define CRPFB_VERSION_(MAJOR|MINOR|PATCH) [0-9]+")
+foreach(_part MAJOR MINOR PATCH)
+  string(REGEX REPLACE ".*#define CRPFB_VERSION_${_part} ([0-9]+).*" "\\1"
+         _crpfb_ver_${_part} "${_crpfb_ver_lines}")
+endforeach()
+
+project(crpfb
+        VERSION ${_crpfb_ver_MAJOR}.${_crpfb_ver_MINOR}.${_crpfb_ver_PATCH}
+        DESCRIPTION "Track-before-detect with a cost-reference particle filter bank"
+        LANGUAGES C)
+
+option(CRPFB_DOUBLE "Real type double instead of float" OFF)
+option(CRPFB_OPENMP "Split the filter bank across host threads (OpenMP)" ON)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_crpfb_top ON)
+else()
+  set(_crpfb_top OFF)
+endif()
+option(CRPFB_BUILD_TESTS "Build the CMocka unit tests and the install check" ${_crpfb_top})
+
+if(CMAKE_BINARY_DIR STREQUAL "${CMAKE_SOURCE_DIR}/build")
+  message(FATAL_ERROR "build/ belongs to the Makefile; use another directory, e.g. build-cmake/")
+endif()
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+if(CRPFB_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS C)
+endif()
+
+file(GLOB CRPFB_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.c")
+file(GLOB CRPFB_PUBLIC_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/include/crpfb/*.h")
+if(NOT CRPFB_SOURCES)
+  message(FATAL_ERROR "no sources in src/")
+endif()
+
+# Definitions that change the ABI (real type, workspace size) travel with the
+# targets to every consumer.
+set(CRPFB_PUBLIC_DEFS "")
+if(CRPFB_DOUBLE)
+  list(APPEND CRPFB_PUBLIC_DEFS CRPFB_DOUBLE)
+endif()
+if(CRPFB_OPENMP)
+  list(APPEND CRPFB_PUBLIC_DEFS CRPFB_OPENMP)
+endif()
+
+set(CRPFB_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes)
+# -ffp-contract=fast: fuse multiply-adds in the kernel (ISO C mode turns
+# contraction off by default); no errno from libm.
+set(CRPFB_FPFLAGS -ffp-contract=fast -fno-math-errno)
+
+# One set of position-independent objects feeds both libraries.
+add_library(crpfb_objects OBJECT ${CRPFB_SOURCES})
+set_target_properties(crpfb_objects PROPERTIES
+  C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(crpfb_objects
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(crpfb_objects PUBLIC ${CRPFB_PUBLIC_DEFS})
+target_compile_options(crpfb_objects PRIVATE ${CRPFB_WARNINGS} ${CRPFB_FPFLAGS})
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  # Stack frames in src/ stay small (firmware budget).
+  target_compile_options(crpfb_objects PRIVATE -Wstack-usage=512)
+endif()
+if(CRPFB_OPENMP)
+  target_link_libraries(crpfb_objects PRIVATE OpenMP::OpenMP_C)
+endif()
+
+function(crpfb_library target kind export_name)
+  add_library(${target} ${kind} $<TARGET_OBJECTS:crpfb_objects>)
+  set_target_properties(${target} PROPERTIES
+    OUTPUT_NAME crpfb
+    EXPORT_NAME ${export_name}
+    C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_definitions(${target} PUBLIC ${CRPFB_PUBLIC_DEFS})
+  # For the static library these become link-only dependencies of consumers.
+  if(CRPFB_OPENMP)
+    target_link_libraries(${target} PRIVATE OpenMP::OpenMP_C)
+  endif()
+  target_link_libraries(${target} PRIVATE m)
+endfunction()
+
+crpfb_library(crpfb_static STATIC crpfb)
+crpfb_library(crpfb_shared SHARED shared)
+set_target_properties(crpfb_shared PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+# Same names inside this tree as after find_package(crpfb).
+add_library(crpfb::crpfb ALIAS crpfb_static)
+add_library(crpfb::shared ALIAS crpfb_shared)
+
+# ---- install -------------------------------------------------------------------
+
+set(CRPFB_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/crpfb")
+
+install(FILES ${CRPFB_PUBLIC_HEADERS} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/crpfb")
+install(TARGETS crpfb_static crpfb_shared
+  EXPORT crpfbTargets
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(EXPORT crpfbTargets NAMESPACE crpfb:: DESTINATION "${CRPFB_CMAKE_DIR}")
+
+configure_package_config_file(cmake/crpfbConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfig.cmake"
+  INSTALL_DESTINATION "${CRPFB_CMAKE_DIR}")
+# 0.x: a new minor version may break the API.
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/crpfbConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfigVersion.cmake"
+        DESTINATION "${CRPFB_CMAKE_DIR}")
+
+# pkg-config: relocatable (prefix found from the .pc file's own place).
+set(CRPFB_PC_DIR "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(CRPFB_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH _pc_up "/prefix/${CRPFB_PC_DIR}" "/prefix")
+  string(REGEX REPLACE "/$" "" _pc_up "${_pc_up}")
+  set(CRPFB_PC_PREFIX "\${pcfiledir}/${_pc_up}")
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(CRPFB_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
+else()
+  set(CRPFB_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(CRPFB_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+else()
+  set(CRPFB_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
+set(CRPFB_PC_CFLAGS "")
+foreach(_d IN LISTS CRPFB_PUBLIC_DEFS)
+  string(APPEND CRPFB_PC_CFLAGS " -D${_d}")
+endforeach()
+set(CRPFB_PC_LIBS_PRIVATE "-lm")
+if(CRPFB_OPENMP)
+  string(APPEND CRPFB_PC_LIBS_PRIVATE " ${OpenMP_C_FLAGS}")
+endif()
+configure_file(cmake/crpfb.pc.in "${CMAKE_CURRENT_BINARY_DIR}/crpfb.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfb.pc" DESTINATION "${CRPFB_PC_DIR}")
+
+# ---- tests ---------------------------------------------------------------------
+
+if(CRPFB_BUILD_TESTS)
+  enable_testing()
+
+  find_package(PkgConfig QUIET)
+  if(PKG_CONFIG_FOUND)
+    pkg_check_modules(CMOCKA QUIET IMPORTED_TARGET cmocka)
+  endif()
+  if(TARGET PkgConfig::CMOCKA)
+    set(CRPFB_CMOCKA PkgConfig::CMOCKA)
+  else()
+    find_path(CMOCKA_INCLUDE_DIR cmocka.h)
+    find_library(CMOCKA_LIBRARY cmocka)
+    if(NOT CMOCKA_INCLUDE_DIR OR NOT CMOCKA_LIBRARY)
+      message(FATAL_ERROR "CMocka not found (apt-get install libcmocka-dev), or configure with -DCRPFB_BUILD_TESTS=OFF")
+    endif()
+    add_library(crpfb_cmocka INTERFACE)
+    target_include_directories(crpfb_cmocka INTERFACE "${CMOCKA_INCLUDE_DIR}")
+    target_link_libraries(crpfb_cmocka INTERFACE "${CMOCKA_LIBRARY}")
+    set(CRPFB_CMOCKA crpfb_cmocka)
+  endif()
+
+  file(GLOB CRPFB_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/test_*.c")
+  foreach(_src IN LISTS CRPFB_UNIT_TESTS)
+    get_filename_component(_name "${_src}" NAME_WE)
+    add_executable(${_name} "${_src}")
+    set_target_properties(${_name} PROPERTIES
+      C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+      RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tests")
+    target_include_directories(${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests/unit")
+    target_compile_options(${_name} PRIVATE -Wall -Wextra -Werror)
+    target_link_libraries(${_name} PRIVATE crpfb::crpfb ${CRPFB_CMOCKA} m)
+    if(CRPFB_OPENMP)
+      target_link_libraries(${_name} PRIVATE OpenMP::OpenMP_C)
+    endif()
+    add_test(NAME ${_name} COMMAND ${_name})
+  endforeach()
+
+  # Install into a scratch prefix, then build a consumer with
+  # find_package(crpfb) and with pkg-config (static and shared).
+  add_test(NAME install_consumer
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check.sh"
+            "${CMAKE_CURRENT_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/tests/install/consumer"
+            "${CMAKE_COMMAND}" "${CMAKE_C_COMPILER}" "$<CONFIG>")
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
+endif()
