@@ -1,0 +1,46 @@
+"""crpfb: Python bench for the CRPFB track-before-detect library.
+
+    import crpfb
+    cfg = crpfb.Config.sim2(filters=1, particles=400, prior=crpfb.PRIOR_FULL)
+    det = crpfb.Detector(cfg)
+    res = det.process(z)
+
+Submodules that do not need the shared library:
+    crpfb.signals    s1, s2, cgg_noise (SPEC section 7)
+    crpfb.reference  numpy reference model of the detector (SPEC sections 2-6)
+    crpfb.philox     numpy Philox4x32-10 with the library's counter mapping
+
+The C binding (Config, Detector, gev_fit, ...) loads libcrpfb on first use:
+$CRPFB_LIB or build/libcrpfb.so of the repository.
+"""
+
+from . import philox, reference, signals  # noqa: F401
+
+PRIOR_FULL = 0
+PRIOR_COND1 = 1
+PRIOR_COND2 = 2
+PRIOR_COND3 = 3
+
+_BINDING_NAMES = {
+    "Config", "Detector", "Result", "Library", "CrpfbError", "CrpfbAbiError",
+    "library", "load", "default_library_path", "STATUS_NAMES", "CONFIG_FIELDS",
+}
+_GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_available", "gev_cdf", "gev_quantile",
+              "gev_nll"}
+_NOISE_NAMES = {"noise_available"}
+
+__all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
+                  "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES))
+
+
+def __getattr__(name):
+    if name in _BINDING_NAMES:
+        from . import binding
+        return getattr(binding, name)
+    if name in _GEV_NAMES:
+        from . import gev
+        return getattr(gev, name)
+    if name in _NOISE_NAMES:
+        from . import noise
+        return getattr(noise, name)
+    raise AttributeError(f"module 'crpfb' has no attribute {name!r}")
