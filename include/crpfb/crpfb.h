@@ -8,5 +8,6 @@
 #include "crpfb_types.h"
 #include "crpfb_rng.h"
 #include "crpfb_detector.h"
+#include "crpfb_noise.h"
 
 #endif /* CRPFB_H */
