@@ -132,10 +132,12 @@ def resample_indices(cost, u, q):
     """Multinomial resampling by inverse CDF, per filter (rows).
 
     cost [M, N] costs after the previous step, u [M, N] uniforms of draws j.
-    Weights ((C_min + d) / (C_i + d))^q, d = 1e-6 max(C_max, 1e-30).
+    With C' = max(C, 0): weights ((C'_min + d) / (C'_i + d))^q, d = 1e-6 max(C'_max, 1e-30).
     Returns indices [M, N]: the first i with cumsum(w)_i > u sum(w), else N-1.
     """
     N = cost.shape[1]
+    # costs clamped at zero (rounding can leave a tiny negative cost for a perfect match)
+    cost = np.maximum(cost, 0.0)
     cmin = cost.min(axis=1, keepdims=True)
     cmax = cost.max(axis=1, keepdims=True)
     delta = 1e-6 * np.maximum(cmax, 1e-30)
