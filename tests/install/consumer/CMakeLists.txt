@@ -5,7 +5,7 @@ project(crpfb_consumer LANGUAGES C)
 find_package(crpfb 0.1 REQUIRED)
 
 add_executable(consumer_static main.c)
-target_link_libraries(consumer_static PRIVATE crpfb::crpfb)
+target_link_libraries(consumer_static PRIVATE crpfb::crpfb m)  # libm for main.c itself
 
 add_executable(consumer_shared main.c)
-target_link_libraries(consumer_shared PRIVATE crpfb::shared)
+target_link_libraries(consumer_shared PRIVATE crpfb::shared m)
