@@ -10,7 +10,10 @@
  *                       (default 4 with CRPFB_OPENMP, else 1)
  *   CRPFB_CHUNK         filters processed together by one thread (multiple of
  *                       CRPFB_LANES; default 64)
- *   CRPFB_LANES         lane-block width of the LFM kernel (default 16)
+ *   CRPFB_LANES         lane padding: scratch arrays are rounded up to a
+ *                       multiple of it so the kernel never runs a scalar
+ *                       tail (default 32; the kernel's vector width, chosen
+ *                       from the target, divides it)
  *   CRPFB_ANCHOR        samples between exact sin/cos re-anchors of the phase
  *                       recurrence (default 64, at most 64)
  *   CRPFB_ALIGN         required workspace alignment in bytes (default 8)
@@ -31,7 +34,7 @@
 #endif
 
 #ifndef CRPFB_LANES
-#define CRPFB_LANES 16
+#define CRPFB_LANES 32
 #endif
 
 #ifndef CRPFB_CHUNK

@@ -69,7 +69,7 @@ size_t crpfb_window_length(const crpfb_config *cfg);
 #define CRPFB__PAD(x) ((((size_t)(x)) + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES)
 /* lanes of one thread's scratch: a chunk of filters (N = 1) or one filter's particles */
 #define CRPFB__LANES_FOR(M, N) CRPFB__PAD((N) == 1 ? CRPFB__MIN((size_t)(M), (size_t)CRPFB_CHUNK) : (size_t)(N))
-#define CRPFB__SCRATCH_ARRAYS 13
+#define CRPFB__SCRATCH_ARRAYS 14
 
 /*
  * Bytes of workspace for M filters, N particles, K subintervals, P blocks
@@ -78,7 +78,7 @@ size_t crpfb_window_length(const crpfb_config *cfg);
  *   M*P reals          cumulated cost of every filter
  *   5 x P*K reals      ||z_k||^2, track f, track c, local metric, winner's cost
  *   P uint32           winner per block
- *   T x lanes x 13     per-thread scratch, T = CRPFB_MAX_THREADS,
+ *   T x lanes x 14     per-thread scratch, T = CRPFB_MAX_THREADS,
  *                      lanes = N == 1 ? min(M, CRPFB_CHUNK) : N, padded to CRPFB_LANES
  */
 #define CRPFB_WORKSPACE_BYTES(M, N, K, P)                                           \
@@ -106,7 +106,7 @@ typedef struct crpfb_detector {
     crpfb_real *energy;         /* private: P*K */
     crpfb_real *freq, *chirp, *local, *dcost; /* private: P*K each */
     uint32_t *winner;           /* private: P */
-    crpfb_real *scratch;        /* private: T x lanes x 13 */
+    crpfb_real *scratch;        /* private: T x lanes x 14 */
 } crpfb_detector;
 
 /* Output of one window. The arrays point into the detector's workspace and

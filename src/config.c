@@ -1,0 +1,140 @@
+/* config.c - the paper's configurations, validation, sizes. */
+#include <math.h>
+
+#include "crpfb/crpfb_detector.h"
+
+/* Common to the paper's experiments (SPEC section 8): ts = 1/512 s, L = 32
+ * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
+static void config_common(crpfb_config *cfg)
+{
+    cfg->sample_rate = 512.0;
+    cfg->samples_per_sub = 32;
+    cfg->subs_per_block = 16;
+    cfg->blocks = 1;
+    cfg->filters = 2000;
+    cfg->particles = 1;
+    cfg->f_min = -80.0;
+    cfg->f_max = 80.0;
+    cfg->c_min = -120.0;
+    cfg->c_max = 120.0;
+    cfg->prior = CRPFB_PRIOR_COND2;
+    cfg->sigma_v = 5.0;
+    cfg->q = 5;
+    cfg->seed = 1;
+}
+
+void crpfb_config_sim1(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    config_common(cfg);
+    cfg->subs_per_block = 8; /* T = 0.5 s */
+    cfg->prior = CRPFB_PRIOR_COND1;
+}
+
+void crpfb_config_sim2(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    config_common(cfg); /* T = 1 s, condition 2 */
+}
+
+void crpfb_config_sim3(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    config_common(cfg);
+    cfg->subs_per_block = 4; /* 4 blocks x 4 subintervals, T = 1 s */
+    cfg->blocks = 4;
+    cfg->f_min = -40.0;
+    cfg->f_max = 40.0;
+    cfg->c_min = -260.0;
+    cfg->c_max = 260.0;
+    cfg->prior = CRPFB_PRIOR_COND3;
+}
+
+void crpfb_config_default(crpfb_config *cfg)
+{
+    crpfb_config_sim2(cfg);
+}
+
+static int finite(double x)
+{
+    return x == x && x - x == 0.0; /* false for NaN and +-Inf */
+}
+
+/* largest sizes the 32-bit indices and counters allow */
+#define CRPFB__INDEX_MAX 0x7fffffffull
+#define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
+
+static uint64_t rup64(uint64_t x)
+{
+    return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
+}
+
+/* CRPFB_WORKSPACE_BYTES evaluated without size_t overflow */
+static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
+{
+    uint64_t r = sizeof(crpfb_real), m = cfg->filters, n = cfg->particles;
+    uint64_t pk = (uint64_t)cfg->blocks * cfg->subs_per_block;
+    uint64_t lanes = n == 1 ? (m < CRPFB_CHUNK ? m : CRPFB_CHUNK) : n;
+    lanes = (lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
+    return rup64(m * cfg->blocks * r) + 5u * rup64(pk * r) + rup64((uint64_t)cfg->blocks * 4u) +
+           rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r);
+}
+
+crpfb_status crpfb_config_check(const crpfb_config *cfg)
+{
+    uint64_t samples;
+    if (cfg == NULL)
+        return CRPFB_E_NULL;
+    if (!finite(cfg->sample_rate) || cfg->sample_rate <= 0.0)
+        return CRPFB_E_SAMPLE_RATE;
+    if (cfg->samples_per_sub == 0)
+        return CRPFB_E_SAMPLES_PER_SUB;
+    if (cfg->subs_per_block == 0)
+        return CRPFB_E_SUBS_PER_BLOCK;
+    if (cfg->blocks == 0)
+        return CRPFB_E_BLOCKS;
+    if (cfg->filters == 0)
+        return CRPFB_E_FILTERS;
+    if (cfg->particles == 0)
+        return CRPFB_E_PARTICLES;
+    if (!finite(cfg->f_min) || !finite(cfg->f_max) || cfg->f_min >= cfg->f_max)
+        return CRPFB_E_FREQ_RANGE;
+    if (cfg->prior < CRPFB_PRIOR_FULL || cfg->prior > CRPFB_PRIOR_COND3)
+        return CRPFB_E_PRIOR;
+    if (!finite(cfg->c_min) || !finite(cfg->c_max) || cfg->c_min > cfg->c_max)
+        return CRPFB_E_CHIRP_RANGE;
+    /* conditions 2 and 3 intersect [c_min, c_max] with a range around 0 */
+    if ((cfg->prior == CRPFB_PRIOR_COND2 || cfg->prior == CRPFB_PRIOR_COND3) &&
+        (cfg->c_min > 0.0 || cfg->c_max < 0.0))
+        return CRPFB_E_CHIRP_RANGE;
+    if (!finite(cfg->sigma_v) || cfg->sigma_v < 0.0)
+        return CRPFB_E_SIGMA_V;
+    if (cfg->particles > 1 && cfg->q == 0)
+        return CRPFB_E_Q;
+    samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
+    if (2u * samples > CRPFB__INDEX_MAX || cfg->blocks > CRPFB__BLOCK_MAX ||
+        (uint64_t)cfg->filters * cfg->blocks > CRPFB__INDEX_MAX ||
+        (uint64_t)cfg->filters * cfg->particles > CRPFB__INDEX_MAX ||
+        (uint64_t)cfg->particles * CRPFB__SCRATCH_ARRAYS * CRPFB_MAX_THREADS > CRPFB__INDEX_MAX)
+        return CRPFB_E_SIZE_OVERFLOW;
+    if (workspace_bytes_u64(cfg) > (uint64_t)SIZE_MAX)
+        return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
+    return CRPFB_OK;
+}
+
+size_t crpfb_window_length(const crpfb_config *cfg)
+{
+    if (crpfb_config_check(cfg) != CRPFB_OK)
+        return 0;
+    return (size_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
+}
+
+size_t crpfb_workspace_size(const crpfb_config *cfg)
+{
+    if (crpfb_config_check(cfg) != CRPFB_OK)
+        return 0;
+    return CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block, cfg->blocks);
+}

@@ -1,0 +1,298 @@
+/*
+ * detector.c - the track-before-detect detector over one window:
+ * per block, run the bank, pick the least-cost filter, replay it for the
+ * track; sum the metric over the blocks and decide (SPEC sections 4-5).
+ */
+#include <string.h>
+
+#include "internal.h"
+
+#ifdef CRPFB_OPENMP
+#include <omp.h>
+#endif
+
+static size_t rup(size_t x)
+{
+    return CRPFB__RUP(x);
+}
+
+crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
+                        size_t ws_bytes, const crpfb_rng *rng)
+{
+    crpfb_detector d;
+    crpfb_status st;
+    size_t need, pk, off = 0;
+    unsigned char *base = (unsigned char *)ws;
+    if (det == NULL || cfg == NULL || ws == NULL)
+        return CRPFB_E_NULL;
+    st = crpfb_config_check(cfg);
+    if (st != CRPFB_OK)
+        return st;
+    need = crpfb_workspace_size(cfg);
+    if (((uintptr_t)ws & (CRPFB_ALIGN - 1)) != 0)
+        return CRPFB_E_WORKSPACE_ALIGN;
+    if (ws_bytes < need)
+        return CRPFB_E_WORKSPACE_SMALL;
+
+    memset(&d, 0, sizeof d);
+    d.magic = CRPFB__MAGIC;
+    d.cfg = *cfg;
+    if (rng != NULL)
+        d.rng = *rng;
+    d.threshold = 1.0 / 0.0; /* +inf: never detect until a threshold is set */
+    d.threads = 1;
+#ifdef CRPFB_OPENMP
+    {
+        int t = omp_get_max_threads();
+        d.threads = t < 1 ? 1u : (t > CRPFB_MAX_THREADS ? CRPFB_MAX_THREADS : (unsigned)t);
+    }
+#endif
+    d.ts = (crpfb_real)(1.0 / cfg->sample_rate);
+    d.dT = (crpfb_real)((double)cfg->samples_per_sub / cfg->sample_rate);
+    d.T_block = (crpfb_real)((double)cfg->samples_per_sub * cfg->subs_per_block / cfg->sample_rate);
+    d.lanes = CRPFB__LANES_FOR(cfg->filters, cfg->particles);
+
+    /* carve the workspace in the order of CRPFB_WORKSPACE_BYTES */
+    pk = (size_t)cfg->blocks * cfg->subs_per_block;
+    d.cost = (crpfb_real *)(void *)(base + off);
+    off += rup((size_t)cfg->filters * cfg->blocks * sizeof(crpfb_real));
+    d.energy = (crpfb_real *)(void *)(base + off);
+    off += rup(pk * sizeof(crpfb_real));
+    d.freq = (crpfb_real *)(void *)(base + off);
+    off += rup(pk * sizeof(crpfb_real));
+    d.chirp = (crpfb_real *)(void *)(base + off);
+    off += rup(pk * sizeof(crpfb_real));
+    d.local = (crpfb_real *)(void *)(base + off);
+    off += rup(pk * sizeof(crpfb_real));
+    d.dcost = (crpfb_real *)(void *)(base + off);
+    off += rup(pk * sizeof(crpfb_real));
+    d.winner = (uint32_t *)(void *)(base + off);
+    off += rup((size_t)cfg->blocks * sizeof(uint32_t));
+    d.scratch = (crpfb_real *)(void *)(base + off);
+    *det = d;
+    return CRPFB_OK;
+}
+
+static int ready(const crpfb_detector *det)
+{
+    return det != NULL && det->magic == CRPFB__MAGIC;
+}
+
+crpfb_status crpfb_set_threshold(crpfb_detector *det, double threshold)
+{
+    if (det == NULL)
+        return CRPFB_E_NULL;
+    if (!ready(det))
+        return CRPFB_E_NOT_INIT;
+    if (threshold != threshold)
+        return CRPFB_E_ARGUMENT;
+    det->threshold = threshold;
+    return CRPFB_OK;
+}
+
+crpfb_status crpfb_set_threads(crpfb_detector *det, unsigned threads)
+{
+    if (det == NULL)
+        return CRPFB_E_NULL;
+    if (!ready(det))
+        return CRPFB_E_NOT_INIT;
+    if (threads < 1 || threads > CRPFB_MAX_THREADS)
+        return CRPFB_E_THREADS;
+    det->threads = threads;
+    return CRPFB_OK;
+}
+
+/* 1 when every real of the window is finite (x - x is NaN for NaN and Inf) */
+static int all_finite(const crpfb_real *z, size_t nreal)
+{
+    crpfb_real acc = 0;
+    size_t i;
+    for (i = 0; i < nreal; i++)
+        acc += z[i] - z[i];
+    return acc == 0;
+}
+
+static crpfb_real *thread_scratch(const crpfb_detector *det, unsigned t)
+{
+    return det->scratch + (size_t)t * det->lanes * CRPFB__SCRATCH_ARRAYS;
+}
+
+/* Every filter of block p: cumulated costs into det->cost + p*M. Chunks of
+ * filters are independent, so threads take whole chunks and the result does
+ * not depend on the thread count. */
+static void run_bank(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+{
+    const uint32_t M = det->cfg.filters;
+    const int one = det->cfg.particles == 1;
+    const uint32_t chunk = one ? (uint32_t)det->lanes : 1u;
+    const long nchunks = (long)((M + chunk - 1) / chunk);
+    crpfb_real *cost = det->cost + (size_t)p * M;
+    long ch;
+#ifdef CRPFB_OPENMP
+#pragma omp parallel for num_threads(det->threads) schedule(static)
+#endif
+    for (ch = 0; ch < nchunks; ch++) {
+        crpfb__run r;
+        uint32_t m0 = (uint32_t)ch * chunk;
+#ifdef CRPFB_OPENMP
+        unsigned t = (unsigned)omp_get_thread_num();
+#else
+        unsigned t = 0;
+#endif
+        memset(&r, 0, sizeof r);
+        r.det = det;
+        r.z = zb;
+        r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
+        r.block = p;
+        r.scratch = thread_scratch(det, t);
+        if (one)
+            crpfb__bank_run(&r, m0, M - m0 < chunk ? M - m0 : chunk, cost + m0);
+        else
+            cost[m0] = crpfb__crpf_run(&r, m0);
+    }
+}
+
+/* Re-run the winner of block p, recording its estimates. */
+static void replay(crpfb_detector *det, const crpfb_real *zb, uint32_t p, uint32_t m)
+{
+    const size_t K = det->cfg.subs_per_block;
+    crpfb__run r;
+    crpfb_real unused;
+    r.det = det;
+    r.z = zb;
+    r.energy = det->energy + p * K;
+    r.block = p;
+    r.scratch = thread_scratch(det, 0);
+    r.freq = det->freq + p * K;
+    r.chirp = det->chirp + p * K;
+    r.local = det->local + p * K;
+    r.dcost = det->dcost + p * K;
+    if (det->cfg.particles == 1)
+        crpfb__bank_run(&r, m, 1, &unused);
+    else
+        (void)crpfb__crpf_run(&r, m);
+}
+
+static void fill_result(const crpfb_detector *det, crpfb_result *out)
+{
+    const size_t PK = (size_t)det->cfg.blocks * det->cfg.subs_per_block;
+    double psi = 0;
+    size_t i;
+    for (i = 0; i < PK; i++)
+        psi += det->local[i];
+    out->metric = psi;
+    out->threshold = det->threshold;
+    out->detected = psi > det->threshold;
+    out->blocks = det->cfg.blocks;
+    out->subs_per_block = det->cfg.subs_per_block;
+    out->winner = det->winner;
+    out->freq = det->freq;
+    out->chirp = det->chirp;
+    out->local = det->local;
+    out->cost = det->dcost;
+}
+
+crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
+                           crpfb_result *out)
+{
+    const crpfb_config *cfg;
+    size_t L, K, M, k, i;
+    uint32_t p;
+    if (det == NULL || z == NULL || out == NULL)
+        return CRPFB_E_NULL;
+    if (!ready(det))
+        return CRPFB_E_NOT_INIT;
+    cfg = &det->cfg;
+    if (n != crpfb_window_length(cfg))
+        return CRPFB_E_WINDOW_LENGTH;
+    if (!all_finite(z, 2 * n))
+        return CRPFB_E_NONFINITE_INPUT;
+
+    L = cfg->samples_per_sub;
+    K = cfg->subs_per_block;
+    M = cfg->filters;
+    for (p = 0; p < cfg->blocks; p++) {
+        const crpfb_real *zb = z + 2 * (size_t)p * K * L;
+        const crpfb_real *cost = det->cost + (size_t)p * M;
+        uint32_t best = 0;
+        for (k = 0; k < K; k++) {
+            const crpfb_real *zk = zb + 2 * k * L;
+            crpfb_real e = 0;
+            for (i = 0; i < 2 * L; i++)
+                e += zk[i] * zk[i];
+            det->energy[p * K + k] = e;
+        }
+        run_bank(det, zb, p);
+        for (i = 1; i < M; i++) /* least cumulated cost, lowest index on ties */
+            if (cost[i] < cost[best])
+                best = (uint32_t)i;
+        det->winner[p] = best;
+        replay(det, zb, p, best);
+    }
+    det->has_result = 1;
+    fill_result(det, out);
+    return CRPFB_OK;
+}
+
+crpfb_status crpfb_filter_costs(const crpfb_detector *det, uint32_t block,
+                                const crpfb_real **costs)
+{
+    if (det == NULL || costs == NULL)
+        return CRPFB_E_NULL;
+    if (!ready(det))
+        return CRPFB_E_NOT_INIT;
+    if (!det->has_result)
+        return CRPFB_E_NO_RESULT;
+    if (block >= det->cfg.blocks)
+        return CRPFB_E_ARGUMENT;
+    *costs = det->cost + (size_t)block * det->cfg.filters;
+    return CRPFB_OK;
+}
+
+crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
+                                     uint32_t filter, crpfb_real *freq,
+                                     crpfb_real *chirp)
+{
+    crpfb__lanes ln;
+    crpfb_real f, c;
+    uint32_t k;
+    if (det == NULL || freq == NULL || chirp == NULL)
+        return CRPFB_E_NULL;
+    if (!ready(det))
+        return CRPFB_E_NOT_INIT;
+    if (det->cfg.particles != 1 || block >= det->cfg.blocks || filter >= det->cfg.filters)
+        return CRPFB_E_ARGUMENT;
+    ln.m0 = filter;
+    ln.dm = 1;
+    ln.i0 = 0;
+    ln.di = 0;
+    ln.count = 1;
+    crpfb__prior_draw(det, block, &ln, &f, &c);
+    for (k = 0; k < det->cfg.subs_per_block; k++) {
+        if (k > 0)
+            crpfb__propagate(det, block, k, &ln, &f, &c);
+        freq[k] = f;
+        chirp[k] = c;
+    }
+    return CRPFB_OK;
+}
+
+crpfb_status crpfb_if_curve(const crpfb_detector *det, const crpfb_result *res,
+                            crpfb_real *out, size_t n_out)
+{
+    size_t L, s, n;
+    if (det == NULL || res == NULL || out == NULL)
+        return CRPFB_E_NULL;
+    if (!ready(det))
+        return CRPFB_E_NOT_INIT;
+    if (!det->has_result)
+        return CRPFB_E_NO_RESULT;
+    if (n_out != crpfb_window_length(&det->cfg) || res->freq == NULL || res->chirp == NULL ||
+        res->blocks != det->cfg.blocks || res->subs_per_block != det->cfg.subs_per_block)
+        return CRPFB_E_ARGUMENT;
+    L = det->cfg.samples_per_sub;
+    for (s = 0; s < (size_t)res->blocks * res->subs_per_block; s++)
+        for (n = 0; n < L; n++)
+            out[s * L + n] = res->freq[s] + res->chirp[s] * ((crpfb_real)n * det->ts);
+    return CRPFB_OK;
+}
