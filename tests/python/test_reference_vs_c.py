@@ -58,7 +58,7 @@ def reference_run(fields, z):
     cfg = ref.RefConfig(**fields)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
     zb = np.asarray(z).reshape(P, K, L)
-    return [ref.run_block(cfg, zb[p], p) for p in range(P)]
+    return [ref.run_block(cfg, zb[p], p, record_all=True) for p in range(P)]
 
 
 def compare(lib, fields, z, tol):
@@ -73,7 +73,8 @@ def compare(lib, fields, z, tol):
     span_c = fields["c_max"] - fields["c_min"] + fields["sigma_v"] * K + 1.0
     metric_ref = 0.0
     energy_total = 0.0
-    for p, (Ccum, ef, ec, el, ed, energy) in enumerate(blocks):
+    recs = [b[6] for b in blocks]
+    for p, (Ccum, ef, ec, el, ed, energy, _) in enumerate(blocks):
         costs_c = det.filter_costs(p).astype(np.float64)
         scale = np.maximum(np.abs(Ccum), tol * np.sum(energy))
         err = np.abs(costs_c - Ccum) / scale
@@ -87,15 +88,26 @@ def compare(lib, fields, z, tol):
             assert gap <= 2 * tol, (f"block {p}: winner C {m_c} vs reference {m_ref}, "
                                     f"reference costs differ by {gap:.3g} relative")
         sl = slice(p * K, (p + 1) * K)
-        assert np.all(np.abs(res.freq[sl] - ef[m_c]) <= tol * (np.abs(ef[m_c]) + span_f)), \
-            (f"block {p} track f", res.freq[sl], ef[m_c])
-        assert np.all(np.abs(res.chirp[sl] - ec[m_c]) <= tol * (np.abs(ec[m_c]) + span_c)), \
-            (f"block {p} track c", res.chirp[sl], ec[m_c])
-        assert np.all(np.abs(res.local[sl] - el[m_c]) <= tol * (energy + 1e-300)), \
-            (f"block {p} local", res.local[sl], el[m_c])
-        assert np.all(np.abs(res.cost[sl] - ed[m_c]) <= tol * (energy + 1e-300)), \
-            (f"block {p} dcost", res.cost[sl], ed[m_c])
-        metric_ref += float(np.sum(el[m_c]))
+        rec = recs[p]
+        for k in range(K):
+            # the estimate is the particle of least cost; within the tolerance any
+            # particle of (near-)least reference cost is a correct choice
+            Ck = rec["C"][m_c, :, k]
+            cand = np.nonzero(Ck <= Ck.min() + 2 * tol * max(abs(Ck.min()), tol * np.sum(energy)))[0]
+            fr, cr = rec["f"][m_c, cand, k], rec["c"][m_c, cand, k]
+            ok = ((np.abs(res.freq[p * K + k] - fr) <= tol * (np.abs(fr) + span_f)) &
+                  (np.abs(res.chirp[p * K + k] - cr) <= tol * (np.abs(cr) + span_c)))
+            assert ok.any(), (f"block {p} step {k}: track (f, c) = "
+                              f"({res.freq[p * K + k]!r}, {res.chirp[p * K + k]!r}), reference "
+                              f"estimate ({ef[m_c, k]!r}, {ec[m_c, k]!r}), candidates {cand}")
+            i = cand[np.argmax(ok)]
+            el_k = rec["local"][m_c, i, k]
+            ed_k = rec["dcost"][m_c, i, k]
+            assert abs(res.local[p * K + k] - el_k) <= tol * energy[k] + 1e-300, \
+                (f"block {p} step {k} local", res.local[p * K + k], el_k)
+            assert abs(res.cost[p * K + k] - ed_k) <= tol * energy[k] + 1e-300, \
+                (f"block {p} step {k} dcost", res.cost[p * K + k], ed_k)
+            metric_ref += float(el_k)
         energy_total += float(np.sum(energy))
     assert abs(res.metric - metric_ref) <= tol * max(abs(metric_ref), 1e-3 * energy_total), \
         ("Psi", res.metric, metric_ref)

@@ -149,8 +149,10 @@ def resample_indices(cost, u, q):
 
 
 def run_block(cfg, zb, p, record_all=False):
-    """One block: zb [K, L] complex. Returns per-filter cumulated costs [M] and
-    the estimate sequences of every filter: f, c, local, dcost, each [M, K]."""
+    """One block: zb [K, L] complex. Returns per-filter cumulated costs [M],
+    the estimate sequences of every filter: f, c, local, dcost, each [M, K], and
+    the energies ||z_k||^2 [K]. With record_all, a seventh item: a dict of every
+    particle's f, c, cumulated cost C, local and dcost after each step, [M, N, K]."""
     M, N, K = cfg.filters, cfg.particles, cfg.subs_per_block
     fs = float(cfg.sample_rate)
     dT = cfg.samples_per_sub / fs
@@ -165,6 +167,8 @@ def run_block(cfg, zb, p, record_all=False):
     m_idx = np.arange(M, dtype=np.uint32)[:, None]
     i_idx = np.arange(N, dtype=np.uint32)[None, :]
     rows = np.arange(M)[:, None]
+    if record_all:
+        rec = {n: np.empty((M, N, K)) for n in ("f", "c", "C", "local", "dcost")}
     for k in range(K):
         if k >= 1:
             if N > 1:
@@ -178,6 +182,9 @@ def run_block(cfg, zb, p, record_all=False):
         loc = correlate(zb[k], f, c, fs)
         dc = energy[k] - loc
         C = C + dc
+        if record_all:
+            for n, v in (("f", f), ("c", c), ("C", C), ("local", loc), ("dcost", dc)):
+                rec[n][:, :, k] = v
         best = np.argmin(C, axis=1)  # lowest index on ties
         r = np.arange(M)
         Ccum += dc[r, best]
@@ -185,6 +192,8 @@ def run_block(cfg, zb, p, record_all=False):
         est_c[:, k] = c[r, best]
         est_l[:, k] = loc[r, best]
         est_d[:, k] = dc[r, best]
+    if record_all:
+        return Ccum, est_f, est_c, est_l, est_d, energy, rec
     return Ccum, est_f, est_c, est_l, est_d, energy
 
 
