@@ -222,10 +222,11 @@ void m4_printf(const char *fmt, ...)
     o.n = 0;
     va_start(ap, fmt);
     while (*fmt != '\0') {
-        int lng = 0, zsz = 0, prec = -1, width = 0;
+        int lng = 0, zsz = 0, prec = -1, width = 0, left = 0;
         char pad = ' ';
         if (*fmt != '%') { ob_put(&o, *fmt++); continue; }
         fmt++;
+        if (*fmt == '-') { left = 1; fmt++; }
         if (*fmt == '0') { pad = '0'; fmt++; }
         while (*fmt >= '0' && *fmt <= '9') width = width * 10 + (*fmt++ - '0');
         if (*fmt == '.') {
@@ -236,7 +237,16 @@ void m4_printf(const char *fmt, ...)
         while (*fmt == 'l') { lng++; fmt++; }
         if (*fmt == 'z') { zsz = 1; fmt++; }
         switch (*fmt) {
-        case 's': { const char *s = va_arg(ap, const char *); ob_puts(&o, s != NULL ? s : "(null)"); break; }
+        case 's': {
+            const char *s = va_arg(ap, const char *);
+            int len;
+            if (s == NULL) s = "(null)";
+            len = (int)cstrlen(s);
+            if (!left) while (width-- > len) ob_put(&o, ' ');
+            ob_puts(&o, s);
+            if (left) while (width-- > len) ob_put(&o, ' ');
+            break;
+        }
         case 'c': ob_put(&o, (char)va_arg(ap, int)); break;
         case 'd': case 'i': {
             long long v = lng >= 2 ? va_arg(ap, long long) : lng == 1 ? va_arg(ap, long) : va_arg(ap, int);

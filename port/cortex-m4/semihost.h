@@ -37,7 +37,7 @@ void m4_exit(int status) __attribute__((noreturn));
 void m4_fault(uint32_t ipsr) __attribute__((noreturn));
 
 /* Minimal printf: %s %c %d %i %u %x %ld %lu %lx %zu %g %e %f (precision ok,
- * width ignored except for %0Nx). No heap, no stdio. */
+ * width for integers and strings, %-Ns). No heap, no stdio. */
 void m4_printf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 /* CMSDK APB timer 0 as a free-running down counter at SYSCLK (25 MHz).

@@ -1,0 +1,103 @@
+# firmware.mk - Cortex-M4F (QEMU mps2-an386) build, symbol check, golden
+# vectors under QEMU, footprint report. Included by the top Makefile.
+#
+#   make firmware        src/ for the M4F at -O2 and -Os (warnings are errors),
+#                        the golden-vector image, and the symbol check
+#   make firmware-test   golden vectors under qemu-system-arm (in make test
+#                        when arm-none-eabi-gcc and qemu-system-arm are found)
+#   make footprint       key=value lines: code size, workspace, stack,
+#                        instructions per sim2 window (QEMU -icount shift=0)
+#
+# Options: M4_PREFIX=arm-none-eabi-  QEMU_ARM=qemu-system-arm  QEMU_TIMEOUT=600
+
+M4_PREFIX    ?= arm-none-eabi-
+M4_CC        := $(M4_PREFIX)gcc
+M4_AR        := $(M4_PREFIX)ar
+M4_NM        := $(M4_PREFIX)nm
+M4_SIZE      := $(M4_PREFIX)size
+QEMU_ARM     ?= qemu-system-arm
+QEMU_TIMEOUT ?= 600
+QEMU_M4      := $(QEMU_ARM) -M mps2-an386 -nographic -semihosting-config enable=on,target=native
+
+M4_PORT  := port/cortex-m4
+M4_BUILD := $(BUILD)/m4
+M4_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+# Float build, no OpenMP, one thread; same warnings as the host library.
+M4_LIB_CFLAGS := $(M4_ARCH) $(WARN) -ffp-contract=fast -fno-math-errno \
+                 -ffunction-sections -fdata-sections -fstack-usage -Wstack-usage=512 \
+                 -Iinclude -DCRPFB_MAX_THREADS=1 $(M4_EXTRA_CFLAGS)
+M4_APP_CFLAGS := $(M4_ARCH) -std=c99 -Wall -Wextra -Wpedantic -Werror -O2 -ffunction-sections \
+                 -fdata-sections -Iinclude -I$(M4_PORT) -Itests/target
+M4_LDFLAGS    := $(M4_ARCH) -nostartfiles -T$(M4_PORT)/mps2_an386.ld
+M4_LDLIBS     := -lm -lc -lgcc
+
+# Library at two optimisation levels: $(M4_BUILD)/O2/libcrpfb.a, $(M4_BUILD)/Os/libcrpfb.a
+define M4_LIB_VARIANT
+M4_OBJ_$(1) := $$(patsubst src/%.c,$(M4_BUILD)/$(1)/obj/%.o,$$(LIB_SRC))
+$(M4_BUILD)/$(1)/obj/%.o: src/%.c $$(HEADERS)
+	@mkdir -p $$(@D)
+	$$(M4_CC) $$(M4_LIB_CFLAGS) -$(1) -c $$< -o $$@
+$(M4_BUILD)/$(1)/libcrpfb.a: $$(M4_OBJ_$(1))
+	rm -f $$@
+	$$(M4_AR) rcs $$@ $$^
+endef
+$(eval $(call M4_LIB_VARIANT,O2))
+$(eval $(call M4_LIB_VARIANT,Os))
+
+M4_LIB    := $(M4_BUILD)/O2/libcrpfb.a
+M4_PORT_OBJ := $(M4_BUILD)/port/startup.o $(M4_BUILD)/port/semihost.o
+
+$(M4_BUILD)/port/startup.o: $(M4_PORT)/startup.S
+	@mkdir -p $(@D)
+	$(M4_CC) $(M4_ARCH) -c $< -o $@
+$(M4_BUILD)/port/%.o: $(M4_PORT)/%.c $(M4_PORT)/semihost.h $(HEADERS)
+	@mkdir -p $(@D)
+	$(M4_CC) $(M4_APP_CFLAGS) -c $< -o $@
+
+# Symbol check image: the whole archive linked against newlib.
+$(M4_BUILD)/symcheck.elf: $(M4_PORT_OBJ) $(M4_BUILD)/port/symcheck_main.o $(M4_LIB) $(M4_PORT)/mps2_an386.ld
+	$(M4_CC) $(M4_LDFLAGS) -o $@ $(M4_PORT_OBJ) $(M4_BUILD)/port/symcheck_main.o \
+	  -Wl,--whole-archive $(M4_LIB) -Wl,--no-whole-archive $(M4_LDLIBS)
+
+# Golden vectors: written by the host build, compiled into the image.
+GOLDEN_GEN := $(BUILD)/bin/golden_gen
+$(GOLDEN_GEN): tools/golden/golden_gen.c $(STATIC) $(HEADERS) | $(BUILD)/bin
+	$(CC) $(TEST_CFLAGS) $< -o $@ $(STATIC) $(LDLIBS)
+$(M4_BUILD)/golden/golden_data.c: $(GOLDEN_GEN)
+	@mkdir -p $(@D)
+	$(GOLDEN_GEN) $@.tmp && mv $@.tmp $@
+$(M4_BUILD)/golden/golden_data.o: $(M4_BUILD)/golden/golden_data.c tests/target/golden.h $(HEADERS)
+	$(M4_CC) $(M4_APP_CFLAGS) -c $< -o $@
+$(M4_BUILD)/golden/golden_runner.o: tests/target/golden_runner.c tests/target/golden.h $(M4_PORT)/semihost.h $(HEADERS)
+	@mkdir -p $(@D)
+	$(M4_CC) $(M4_APP_CFLAGS) -c $< -o $@
+$(M4_BUILD)/golden.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_PORT)/mps2_an386.ld
+	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -Wl,-Map=$(M4_BUILD)/golden.map -o $@ $(M4_PORT_OBJ) \
+	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_LDLIBS)
+
+.PHONY: firmware firmware-lib firmware-symcheck firmware-test footprint
+
+firmware-lib: $(M4_BUILD)/O2/libcrpfb.a $(M4_BUILD)/Os/libcrpfb.a
+
+firmware-symcheck: $(M4_BUILD)/symcheck.elf
+	sh $(M4_PORT)/symcheck.sh $(M4_NM) $(M4_LIB) $(M4_BUILD)/symcheck.elf
+	sh $(M4_PORT)/symcheck.sh $(M4_NM) $(M4_BUILD)/Os/libcrpfb.a $(M4_BUILD)/symcheck.elf
+
+firmware: firmware-lib $(M4_BUILD)/golden.elf firmware-symcheck
+
+firmware-test: firmware
+	timeout $(QEMU_TIMEOUT) $(QEMU_M4) -kernel $(M4_BUILD)/golden.elf
+
+# The golden run doubles as the cost measurement: -icount shift=0 makes the
+# virtual clock advance one ns per guest instruction (the runner checks it).
+footprint: firmware
+	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
+	  -kernel $(M4_BUILD)/golden.elf > $(M4_BUILD)/footprint-run.txt || \
+	  { cat $(M4_BUILD)/footprint-run.txt; echo "footprint: the golden run failed"; exit 1; }
+	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt
+
+ifneq ($(shell command -v $(M4_CC) 2>/dev/null),)
+ifneq ($(shell command -v $(QEMU_ARM) 2>/dev/null),)
+TEST_EXTRA += firmware-test
+endif
+endif

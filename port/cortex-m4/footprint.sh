@@ -1,0 +1,34 @@
+#!/bin/sh
+# footprint.sh SIZE M4_BUILD RUN_LOG - key=value footprint of the M4F build.
+#   m4.{text,data,bss}_bytes.{O2,Os}  arm-none-eabi-size totals of libcrpfb.a
+#   sim{1,2,3}.workspace_bytes         crpfb_workspace_size on the target
+#   max_stack_bytes                    largest frame in src/ (-fstack-usage, O2 and Os)
+#   m4.sim2.instructions_per_window    guest instructions of one crpfb_process
+#                                      on the sim2 configuration (M = 2000),
+#                                      QEMU -icount shift=0 + CMSDK timer 0
+set -eu
+SIZE=$1
+B=$2
+LOG=$3
+
+for v in O2 Os; do
+    "$SIZE" -t "$B/$v/libcrpfb.a" | awk -v v=$v '/\(TOTALS\)/ {
+        printf "m4.text_bytes.%s=%d\nm4.data_bytes.%s=%d\nm4.bss_bytes.%s=%d\n", v, $1, v, $2, v, $3 }'
+done
+for s in sim1 sim2 sim3; do
+    grep "^$s.workspace_bytes=" "$LOG" | tr -d '\r'
+done
+# .su lines: file:line:col:function<TAB>bytes<TAB>static|dynamic[,bounded]
+cat "$B"/O2/obj/*.su "$B"/Os/obj/*.su | sort -t '	' -k2,2n | tail -1 | awk -F '	' '{
+    n = split($1, a, ":"); printf "max_stack_bytes=%d\nmax_stack_function=%s (%s)\n", $2, a[n], $3 }'
+if grep -q '[	 ]dynamic' "$B"/O2/obj/*.su "$B"/Os/obj/*.su; then
+    echo "max_stack_dynamic_frames=$(grep -h '[	 ]dynamic' "$B"/O2/obj/*.su "$B"/Os/obj/*.su | cut -f1 | tr '\n' ' ')"
+fi
+ipt=$(grep '^m4.timer_instructions_per_tick=' "$LOG" | cut -d= -f2 | tr -d '\r')
+echo "m4.timer_instructions_per_tick=$ipt"
+# the sim2 vectors marked `measure` (noise only and -10 dB); report the largest
+grep -E '^m4\.sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
+    awk '{ printf "m4.sim2.instructions_per_window=%d\n", $1 }'
+grep -E '^m4\.sim2_M2000_N1_[^.]*\.stack_used_bytes=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
+    awk '{ printf "m4.sim2.stack_used_bytes=%d\n", $1 }'
+grep -E '^m4\.sizeof_detector=' "$LOG" | tr -d '\r'

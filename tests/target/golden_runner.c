@@ -1,0 +1,161 @@
+/*
+ * golden_runner.c - firmware test: run every golden vector (tests/target/
+ * golden.h, data from tools/golden/golden_gen) through crpfb_process on the
+ * target and compare with the host's results.
+ *
+ *   pass:   same status; metric within GOLDEN_METRIC_RTOL relative; the
+ *           same winner in every block; track f_k, c_k and local metrics
+ *           within tolerance; after a refusal the detector, the workspace and
+ *           the result are unchanged.
+ *   output: one line per vector, then key=value lines (workspace bytes of
+ *           the paper's configurations, timer ticks and instructions per
+ *           window for the vectors marked `measure`, stack high-water mark).
+ *   exit:   0 when everything matched, 1 otherwise (semihosting exit code).
+ *
+ * Instruction counts are exact only under QEMU -icount shift=0 (one
+ * instruction per virtual ns; CMSDK timer 0 at 25 MHz, i.e. 40 instructions
+ * per tick, checked by m4_timer_calibrate).
+ */
+#include <string.h>
+
+#include "crpfb/crpfb.h"
+#include "golden.h"
+#include "semihost.h"
+
+#define WS_CAP (256u * 1024u)
+
+static unsigned char ws[WS_CAP] __attribute__((aligned(CRPFB_SEGMENT_ALIGN)));
+static unsigned char ws_copy[WS_CAP];
+static crpfb_detector det;
+
+/* The static-array form of the paper's sim2 workspace (must agree with crpfb_workspace_size). */
+static unsigned char ws_sim2_static[CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1)] __attribute__((used));
+
+static double dabs(double x) { return x < 0 ? -x : x; }
+
+static int close_rel(double a, double b, double rtol, double atol)
+{
+    double s = dabs(a) > dabs(b) ? dabs(a) : dabs(b);
+    return dabs(a - b) <= rtol * s + atol;
+}
+
+static int run_case(const golden_case *g, double ipt)
+{
+    crpfb_result res, res_before;
+    crpfb_detector det_before;
+    crpfb_status st;
+    size_t need = crpfb_workspace_size(&g->cfg), i, P, K;
+    uint32_t ticks;
+    int bad = 0;
+
+    if (need == 0 || need > WS_CAP) {
+        m4_printf("FAIL %s: workspace %zu bytes (cap %u)\n", g->name, need, WS_CAP);
+        return 1;
+    }
+    st = crpfb_init(&det, &g->cfg, ws, need, NULL);
+    if (st != CRPFB_OK) {
+        m4_printf("FAIL %s: init %s\n", g->name, crpfb_status_str(st));
+        return 1;
+    }
+    memset(&res, 0xA5, sizeof res);
+    if (g->status != CRPFB_OK) {
+        memcpy(ws_copy, ws, need);
+        memcpy(&det_before, &det, sizeof det);
+        memcpy(&res_before, &res, sizeof res);
+    }
+    m4_stack_repaint();
+    m4_timer_start();
+    st = crpfb_process(&det, g->z, g->n, &res);
+    ticks = m4_timer_ticks();
+
+    if ((int32_t)st != g->status) {
+        m4_printf("FAIL %s: status %s, host %s\n", g->name, crpfb_status_str(st),
+                  crpfb_status_str((crpfb_status)g->status));
+        return 1;
+    }
+    if (st != CRPFB_OK) {
+        if (memcmp(ws_copy, ws, need) != 0 || memcmp(&det_before, &det, sizeof det) != 0 ||
+            memcmp(&res_before, &res, sizeof res) != 0) {
+            m4_printf("FAIL %s: refused with %s but changed the state\n", g->name, crpfb_status_str(st));
+            return 1;
+        }
+        m4_printf("ok   %-28s %s, state unchanged\n", g->name, crpfb_status_str(st));
+        return 0;
+    }
+
+    P = g->cfg.blocks;
+    K = g->cfg.subs_per_block;
+    if (!close_rel(res.metric, g->metric, GOLDEN_METRIC_RTOL, 0.0)) {
+        m4_printf("FAIL %s: metric %.9g, host %.9g (rel %.3g)\n", g->name, res.metric, g->metric,
+                  dabs(res.metric - g->metric) / dabs(g->metric));
+        bad = 1;
+    }
+    if (res.blocks != P || res.subs_per_block != K) {
+        m4_printf("FAIL %s: result shape %u x %u\n", g->name, (unsigned)res.blocks,
+                  (unsigned)res.subs_per_block);
+        return 1;
+    }
+    for (i = 0; i < P; i++) {
+        if (res.winner[i] != g->winner[i]) {
+            m4_printf("FAIL %s: block %zu winner %u, host %u (host gap to runner-up %.3g)\n", g->name, i,
+                      (unsigned)res.winner[i], (unsigned)g->winner[i], g->gap);
+            bad = 1;
+        }
+    }
+    if (!bad) {
+        for (i = 0; i < P * K; i++) {
+            if (!close_rel(res.freq[i], g->freq[i], GOLDEN_TRACK_RTOL, GOLDEN_FREQ_ATOL) ||
+                !close_rel(res.chirp[i], g->chirp[i], GOLDEN_TRACK_RTOL, GOLDEN_CHIRP_ATOL)) {
+                m4_printf("FAIL %s: track[%zu] (%.7g, %.7g), host (%.7g, %.7g)\n", g->name, i,
+                          (double)res.freq[i], (double)res.chirp[i], (double)g->freq[i], (double)g->chirp[i]);
+                bad = 1;
+                break;
+            }
+            if (!close_rel(res.local[i], g->local[i], 0.0, GOLDEN_LOCAL_RTOL * dabs(g->metric))) {
+                m4_printf("FAIL %s: local[%zu] %.7g, host %.7g\n", g->name, i, (double)res.local[i],
+                          (double)g->local[i]);
+                bad = 1;
+                break;
+            }
+        }
+    }
+    if (bad) return 1;
+    m4_printf("ok   %-28s metric %.9g (host %.9g) winner %u ticks %u\n", g->name, res.metric, g->metric,
+              (unsigned)res.winner[0], (unsigned)ticks);
+    if (g->measure) {
+        m4_printf("m4.%s.timer_ticks=%u\n", g->name, (unsigned)ticks);
+        m4_printf("m4.%s.instructions=%lu\n", g->name, (unsigned long)((double)ticks * ipt + 0.5));
+        m4_printf("m4.%s.stack_used_bytes=%zu\n", g->name, m4_stack_used());
+    }
+    return 0;
+}
+
+int main(void)
+{
+    size_t i;
+    int failures = 0;
+    double ipt = m4_timer_calibrate();
+    crpfb_config c;
+
+    m4_printf("crpfb golden vectors on Cortex-M4F (mps2-an386), %u vectors\n", (unsigned)golden_case_count);
+    m4_printf("m4.timer_instructions_per_tick=%.6g\n", ipt);
+
+    crpfb_config_sim1(&c);
+    m4_printf("sim1.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
+    crpfb_config_sim2(&c);
+    m4_printf("sim2.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
+    if (crpfb_workspace_size(&c) != sizeof ws_sim2_static) {
+        m4_printf("FAIL CRPFB_WORKSPACE_BYTES(sim2) = %zu != crpfb_workspace_size %zu\n",
+                  sizeof ws_sim2_static, crpfb_workspace_size(&c));
+        failures++;
+    }
+    crpfb_config_sim3(&c);
+    m4_printf("sim3.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
+    m4_printf("m4.sizeof_detector=%zu\n", sizeof(crpfb_detector));
+
+    for (i = 0; i < golden_case_count; i++) failures += run_case(&golden_cases[i], ipt);
+
+    m4_printf("%s: %d of %u vectors failed\n", failures ? "FAILED" : "PASSED", failures,
+              (unsigned)golden_case_count);
+    return failures ? 1 : 0;
+}
