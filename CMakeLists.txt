@@ -6,7 +6,12 @@
 #   cmake --install build-cmake --prefix /some/prefix
 #
 # Options: CRPFB_DOUBLE (real type double), CRPFB_OPENMP (host threads),
-#          CRPFB_BUILD_TESTS (CMocka unit tests and the install check).
+#          CRPFB_BUILD_TESTS (CMocka unit tests and the install check),
+#          CRPFB_STACK_USAGE (gcc -Wstack-usage limit, 0 for sanitizer builds).
+#
+# Sanitizers, for example:
+#   cmake -S . -B build-cmake-asan -DCMAKE_BUILD_TYPE=Debug -DCRPFB_STACK_USAGE=0 \
+#     -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all"
 #
 # Builds the static libcrpfb.a (target crpfb::crpfb) and the shared
 # libcrpfb.so (target crpfb::shared) from src/*.c; installs the headers, both
@@ -30,6 +35,9 @@ project(crpfb
 
 option(CRPFB_DOUBLE "Real type double instead of float" OFF)
 option(CRPFB_OPENMP "Split the filter bank across host threads (OpenMP)" ON)
+# gcc -Wstack-usage limit for src/ in bytes (0: off, e.g. for sanitizer builds,
+# whose instrumented frames are larger).
+set(CRPFB_STACK_USAGE 512 CACHE STRING "gcc -Wstack-usage limit for src/ (0 disables)")
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(_crpfb_top ON)
 else()
@@ -83,9 +91,9 @@ target_include_directories(crpfb_objects
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(crpfb_objects PUBLIC ${CRPFB_PUBLIC_DEFS})
 target_compile_options(crpfb_objects PRIVATE ${CRPFB_WARNINGS} ${CRPFB_FPFLAGS})
-if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CRPFB_STACK_USAGE GREATER 0)
   # Stack frames in src/ stay small (firmware budget).
-  target_compile_options(crpfb_objects PRIVATE -Wstack-usage=512)
+  target_compile_options(crpfb_objects PRIVATE -Wstack-usage=${CRPFB_STACK_USAGE})
 endif()
 if(CRPFB_OPENMP)
   target_link_libraries(crpfb_objects PRIVATE OpenMP::OpenMP_C)
@@ -212,8 +220,12 @@ if(CRPFB_BUILD_TESTS)
 
   # Install into a scratch prefix, then build a consumer with
   # find_package(crpfb) and with pkg-config (static and shared).
+  # The consumer is built with this build's C and linker flags (a sanitizer
+  # build's library needs the sanitizer runtime in the consumer too).
   add_test(NAME install_consumer
-    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check.sh"
+    COMMAND "${CMAKE_COMMAND}" -E env
+            "CONSUMER_CFLAGS=${CMAKE_C_FLAGS}" "CONSUMER_LDFLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+            sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check.sh"
             "${CMAKE_CURRENT_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/tests/install/consumer"
             "${CMAKE_COMMAND}" "${CMAKE_C_COMPILER}" "$<CONFIG>")
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)

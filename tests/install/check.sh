@@ -5,6 +5,8 @@
 # runs the consumer in CONSUMER_DIR three ways: CMake find_package(crpfb) with
 # crpfb::crpfb (static) and crpfb::shared, and plain cc with pkg-config
 # (static and shared). Everything is removed afterwards.
+# CONSUMER_CFLAGS / CONSUMER_LDFLAGS: extra flags for every consumer build
+# (for example the sanitizer flags of the library's build).
 set -eu
 
 build=$(cd "$1" && pwd)
@@ -13,6 +15,8 @@ cmake=${3:-cmake}
 cc=${4:-cc}
 config=${5:-}
 [ -n "$config" ] || config=Release
+cflags=${CONSUMER_CFLAGS:-}
+ldflags=${CONSUMER_LDFLAGS:-}
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/crpfb-install.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -33,7 +37,8 @@ ls "$libdir"/libcrpfb.so* >/dev/null 2>&1 || { echo "missing libcrpfb.so"; exit 
 
 echo "== find_package(crpfb)"
 "$cmake" -S "$consumer" -B "$tmp/consumer-build" -DCMAKE_PREFIX_PATH="$prefix" \
-  -DCMAKE_C_COMPILER="$cc" -DCMAKE_BUILD_TYPE=Release >"$tmp/configure.log" 2>&1 ||
+  -DCMAKE_C_COMPILER="$cc" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_C_FLAGS="$cflags" -DCMAKE_EXE_LINKER_FLAGS="$ldflags" >"$tmp/configure.log" 2>&1 ||
   { cat "$tmp/configure.log"; exit 1; }
 "$cmake" --build "$tmp/consumer-build" >"$tmp/build.log" 2>&1 || { cat "$tmp/build.log"; exit 1; }
 "$tmp/consumer-build/consumer_static"
@@ -46,19 +51,19 @@ pkg-config --exists crpfb
 pkg-config --modversion crpfb
 # static: Libs.private brings libm (and OpenMP)
 # shellcheck disable=SC2046
-"$cc" -std=c99 -Wall -Wextra -Wpedantic -Werror $(pkg-config --cflags crpfb) "$consumer/main.c" \
-  -o "$tmp/pc_static" "$libdir/libcrpfb.a" $(pkg-config --libs-only-other --static crpfb) -lm
+"$cc" $cflags -std=c99 -Wall -Wextra -Wpedantic -Werror $(pkg-config --cflags crpfb) "$consumer/main.c" \
+  -o "$tmp/pc_static" "$libdir/libcrpfb.a" $(pkg-config --libs-only-other --static crpfb) -lm $ldflags
 "$tmp/pc_static"
 # shellcheck disable=SC2046
-"$cc" -std=c99 -Wall -Wextra -Wpedantic -Werror $(pkg-config --cflags crpfb) "$consumer/main.c" \
-  -o "$tmp/pc_shared" $(pkg-config --libs crpfb) -lm -Wl,-rpath,"$libdir"
+"$cc" $cflags -std=c99 -Wall -Wextra -Wpedantic -Werror $(pkg-config --cflags crpfb) "$consumer/main.c" \
+  -o "$tmp/pc_shared" $(pkg-config --libs crpfb) -lm -Wl,-rpath,"$libdir" $ldflags
 "$tmp/pc_shared"
 # the static link through pkg-config --static alone, with the shared library hidden
 mkdir "$tmp/staticonly"
 cp "$libdir/libcrpfb.a" "$tmp/staticonly/"
 # shellcheck disable=SC2046
-"$cc" -std=c99 $(pkg-config --cflags crpfb) "$consumer/main.c" -o "$tmp/pc_static2" \
-  -L"$tmp/staticonly" $(pkg-config --libs --static crpfb)
+"$cc" $cflags -std=c99 $(pkg-config --cflags crpfb) "$consumer/main.c" -o "$tmp/pc_static2" \
+  -L"$tmp/staticonly" $(pkg-config --libs --static crpfb) $ldflags
 "$tmp/pc_static2"
 
 echo "install check: OK"
