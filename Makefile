@@ -35,9 +35,11 @@ OMPFLAG :=
 endif
 
 # Stack frames in src/ stay small (firmware budget); gcc can check it.
+# (wide-vector builds spill vector registers, so the bench build allows more)
+STACK_LIMIT ?= 512
 IS_GCC := $(shell $(CC) -v 2>&1 | grep -c '^gcc version')
 ifneq ($(IS_GCC),0)
-CFLAGS_LIB += -Wstack-usage=512
+CFLAGS_LIB += -Wstack-usage=$(STACK_LIMIT)
 endif
 
 CFLAGS_ALL := $(CFLAGS_LIB) $(DEFS) $(OMPFLAG) $(EXTRA_CFLAGS)
@@ -55,6 +57,7 @@ TEST_CFLAGS := -std=c99 -Wall -Wextra -Werror -O2 -g -Iinclude -Itests/unit $(DE
 
 # Fragments for the firmware, robustness and threshold-table targets; they
 # may add targets to TEST_EXTRA (run by make test after the Python bench).
+.DEFAULT_GOAL := all
 TEST_EXTRA :=
 -include $(wildcard mk/*.mk)
 
@@ -103,7 +106,7 @@ demo: $(BUILD)/bin/demo
 
 BENCH_BUILD := $(BUILD)/bench
 bench:
-	$(MAKE) --no-print-directory BUILD=$(BENCH_BUILD) OPT='-O3 -march=native' OPENMP=1 $(BENCH_BUILD)/libcrpfb.a
+	$(MAKE) --no-print-directory BUILD=$(BENCH_BUILD) OPT='-O3 -march=native' OPENMP=1 STACK_LIMIT=4096 $(BENCH_BUILD)/libcrpfb.a
 	mkdir -p $(BENCH_BUILD)/bin
 	$(CC) -std=c99 -Wall -Wextra -Werror -O3 -march=native -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp \
 	  tools/bench/bench.c -o $(BENCH_BUILD)/bin/bench $(BENCH_BUILD)/libcrpfb.a $(LDLIBS)

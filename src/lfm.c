@@ -16,29 +16,47 @@
 #include "lfm.h"
 #include "mathx.h"
 
-/* Phase of the atom and of the phase step at sample n0, in turns, wrapped.
- * Each product is wrapped on its own so a large f*tau loses no precision of
- * the small terms. */
-static void anchor(crpfb_real f, crpfb_real c, crpfb_real ts, uint32_t n0, crpfb_real scale,
-                   crpfb_real *hr, crpfb_real *hi, crpfb_real *rr, crpfb_real *ri)
+/*
+ * Atom, phase step and chirp step at sample n0 for lanes j < count, as phases
+ * in turns wrapped to [-1/2, 1/2]. Each product is wrapped on its own so a
+ * large f*tau loses no precision of the small terms. A plain loop over lanes
+ * that the compiler vectorises.
+ */
+static void anchor_arrays(const crpfb_real *restrict f, const crpfb_real *restrict c,
+                          crpfb_real ts, uint32_t n0, crpfb_real scale, size_t count,
+                          crpfb_real *restrict hr, crpfb_real *restrict hi,
+                          crpfb_real *restrict rr, crpfb_real *restrict ri,
+                          crpfb_real *restrict dr, crpfb_real *restrict di)
 {
-    crpfb_real tau = (crpfb_real)n0 * ts;
-    crpfb_real ph = crpfb__wrap_turns(crpfb__wrap_turns(f * tau) +
-                                      crpfb__wrap_turns(c * tau * tau * (crpfb_real)0.5));
-    crpfb_real pr = crpfb__wrap_turns(crpfb__wrap_turns(f * ts) +
-                                      crpfb__wrap_turns(c * ts * ts * ((crpfb_real)n0 + (crpfb_real)0.5)));
-    crpfb_real s, co;
-    crpfb__sincos_turns(ph, &s, &co);
-    *hr = co * scale;
-    *hi = s * scale;
-    crpfb__sincos_turns(pr, &s, &co);
-    *rr = co;
-    *ri = s;
+    const crpfb_real tau = (crpfb_real)n0 * ts;
+    const crpfb_real half_tau2 = tau * tau * (crpfb_real)0.5;
+    const crpfb_real ts2 = ts * ts;
+    const crpfb_real mid = (crpfb_real)n0 + (crpfb_real)0.5;
+    size_t j;
+    for (j = 0; j < count; j++) {
+        crpfb_real ph = crpfb__wrap_turns(crpfb__wrap_turns(f[j] * tau) +
+                                          crpfb__wrap_turns(c[j] * half_tau2));
+        crpfb_real pr = crpfb__wrap_turns(crpfb__wrap_turns(f[j] * ts) +
+                                          crpfb__wrap_turns(c[j] * ts2 * mid));
+        crpfb_real pd = crpfb__wrap_turns(c[j] * ts2);
+        crpfb_real sh, ch, sr, cr, sd, cd;
+        crpfb__sincos_turns(ph, &sh, &ch);
+        crpfb__sincos_turns(pr, &sr, &cr);
+        crpfb__sincos_turns(pd, &sd, &cd);
+        hr[j] = ch * scale;
+        hi[j] = sh * scale;
+        rr[j] = cr;
+        ri[j] = sr;
+        dr[j] = cd;
+        di[j] = sd;
+    }
 }
 
-static void chirp_step(crpfb_real c, crpfb_real ts, crpfb_real *dr, crpfb_real *di)
+/* (restrict is honoured on parameters, so the arrays are passed one by one) */
+static void anchor(const crpfb_real *f, const crpfb_real *c, crpfb_real ts, uint32_t n0,
+                   crpfb_real scale, size_t count, const crpfb__lfm_scratch *s)
 {
-    crpfb__sincos_turns(crpfb__wrap_turns(c * ts * ts), di, dr);
+    anchor_arrays(f, c, ts, n0, scale, count, s->hr, s->hi, s->rr, s->ri, s->dr, s->di);
 }
 
 static crpfb_real inv_sqrt(uint32_t L)
@@ -46,14 +64,28 @@ static crpfb_real inv_sqrt(uint32_t L)
     return (crpfb_real)1 / crpfb__sqrt((crpfb_real)L);
 }
 
-/* Atoms per vector block: two of the target's vector registers per state
- * variable, enough independent work to hide the latency of the recurrence
- * while the 8 state vectors still fit in the register file. */
+/* One step of the recurrence for one sample (zr, zi): accumulate, then
+ * advance the atom and the phase step. */
+#define CRPFB__LFM_STEP(ar, ai, hr, hi, rr, ri, dr, di, t)                                  \
+    do {                                                                                     \
+        ar += zr * hr + zi * hi;                                                             \
+        ai += zi * hr - zr * hi;                                                             \
+        t = hr * rr - hi * ri;                                                               \
+        hi = hr * ri + hi * rr;                                                              \
+        hr = t;                                                                              \
+        t = rr * dr - ri * di;                                                               \
+        ri = rr * di + ri * dr;                                                              \
+        rr = t;                                                                              \
+    } while (0)
+
+/* Atoms per vector: one vector register of the target. The kernel runs two
+ * vectors side by side, enough independent work to hide the latency of the
+ * recurrence while the 16 state vectors still fit in the register file. */
 #ifndef CRPFB_VECTOR_BYTES
 #if defined(__AVX512F__)
-#define CRPFB_VECTOR_BYTES 128
-#elif defined(__AVX__)
 #define CRPFB_VECTOR_BYTES 64
+#elif defined(__AVX__)
+#define CRPFB_VECTOR_BYTES 32
 #elif defined(__SSE2__) || defined(__ARM_NEON) || defined(__ALTIVEC__)
 #define CRPFB_VECTOR_BYTES 16
 #else
@@ -66,46 +98,59 @@ static crpfb_real inv_sqrt(uint32_t L)
 #define CRPFB__VW (CRPFB_VECTOR_BYTES / 4)
 #endif
 
-#if defined(__GNUC__) && CRPFB_VECTOR_BYTES > 0 && (CRPFB_LANES % CRPFB__VW) == 0 && \
+#if defined(__GNUC__) && CRPFB_VECTOR_BYTES > 0 && (CRPFB_LANES % (2 * CRPFB__VW)) == 0 && \
     !defined(CRPFB_NO_VECTOR_EXT)
 
 typedef crpfb_real crpfb__vreal __attribute__((vector_size(CRPFB_VECTOR_BYTES)));
+
+#define CRPFB__LOAD(v, p) memcpy(&(v), (p), sizeof(v))
 
 void crpfb__lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts,
                           const crpfb_real *f, const crpfb_real *c, crpfb_real *loc,
                           size_t lanes, const crpfb__lfm_scratch *s)
 {
     const crpfb_real scale = inv_sqrt(L);
-    size_t jb, j;
-    for (j = 0; j < lanes; j++)
-        chirp_step(c[j], ts, &s->dr[j], &s->di[j]);
-    for (jb = 0; jb < lanes; jb += CRPFB__VW) {
+    size_t jb;
+    anchor(f, c, ts, 0, scale, lanes, s);
+    for (jb = 0; jb < lanes; jb += 2 * CRPFB__VW) {
+        const size_t jc = jb + CRPFB__VW;
         crpfb__vreal ar = {0}, ai = {0}, hr, hi, rr, ri, dr, di, t;
+        crpfb__vreal br = {0}, bi = {0}, gr, gi, qr, qi, er, ei, u;
         uint32_t n0, n;
-        memcpy(&dr, s->dr + jb, sizeof dr);
-        memcpy(&di, s->di + jb, sizeof di);
+        CRPFB__LOAD(dr, s->dr + jb);
+        CRPFB__LOAD(di, s->di + jb);
+        CRPFB__LOAD(er, s->dr + jc);
+        CRPFB__LOAD(ei, s->di + jc);
         for (n0 = 0; n0 < L; n0 += CRPFB_ANCHOR) {
-            uint32_t n1 = L - n0 < CRPFB_ANCHOR ? L : n0 + CRPFB_ANCHOR;
-            for (j = jb; j < jb + CRPFB__VW; j++)
-                anchor(f[j], c[j], ts, n0, scale, &s->hr[j], &s->hi[j], &s->rr[j], &s->ri[j]);
-            memcpy(&hr, s->hr + jb, sizeof hr);
-            memcpy(&hi, s->hi + jb, sizeof hi);
-            memcpy(&rr, s->rr + jb, sizeof rr);
-            memcpy(&ri, s->ri + jb, sizeof ri);
+            const uint32_t n1 = L - n0 < CRPFB_ANCHOR ? L : n0 + CRPFB_ANCHOR;
+            if (n0 > 0) { /* re-anchor this block from exact sin/cos */
+                crpfb__lfm_scratch sb;
+                sb.hr = s->hr + jb;
+                sb.hi = s->hi + jb;
+                sb.rr = s->rr + jb;
+                sb.ri = s->ri + jb;
+                sb.dr = s->dr + jb;
+                sb.di = s->di + jb;
+                anchor(f + jb, c + jb, ts, n0, scale, 2 * CRPFB__VW, &sb);
+            }
+            CRPFB__LOAD(hr, s->hr + jb);
+            CRPFB__LOAD(hi, s->hi + jb);
+            CRPFB__LOAD(rr, s->rr + jb);
+            CRPFB__LOAD(ri, s->ri + jb);
+            CRPFB__LOAD(gr, s->hr + jc);
+            CRPFB__LOAD(gi, s->hi + jc);
+            CRPFB__LOAD(qr, s->rr + jc);
+            CRPFB__LOAD(qi, s->ri + jc);
             for (n = n0; n < n1; n++) {
                 const crpfb_real zr = z[2 * n], zi = z[2 * n + 1];
-                ar += zr * hr + zi * hi;
-                ai += zi * hr - zr * hi;
-                t = hr * rr - hi * ri;
-                hi = hr * ri + hi * rr;
-                hr = t;
-                t = rr * dr - ri * di;
-                ri = rr * di + ri * dr;
-                rr = t;
+                CRPFB__LFM_STEP(ar, ai, hr, hi, rr, ri, dr, di, t);
+                CRPFB__LFM_STEP(br, bi, gr, gi, qr, qi, er, ei, u);
             }
         }
         t = ar * ar + ai * ai;
+        u = br * br + bi * bi;
         memcpy(loc + jb, &t, sizeof t);
+        memcpy(loc + jc, &u, sizeof u);
     }
 }
 
@@ -117,28 +162,27 @@ void crpfb__lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts,
 {
     const crpfb_real scale = inv_sqrt(L);
     size_t j;
-    (void)s;
     for (j = 0; j < lanes; j++) {
         crpfb_real ar = 0, ai = 0, hr, hi, rr, ri, dr, di, t;
         uint32_t n0, n;
-        chirp_step(c[j], ts, &dr, &di);
+        crpfb__lfm_scratch one;
+        one.hr = &hr;
+        one.hi = &hi;
+        one.rr = &rr;
+        one.ri = &ri;
+        one.dr = &dr;
+        one.di = &di;
         for (n0 = 0; n0 < L; n0 += CRPFB_ANCHOR) {
-            uint32_t n1 = L - n0 < CRPFB_ANCHOR ? L : n0 + CRPFB_ANCHOR;
-            anchor(f[j], c[j], ts, n0, scale, &hr, &hi, &rr, &ri);
+            const uint32_t n1 = L - n0 < CRPFB_ANCHOR ? L : n0 + CRPFB_ANCHOR;
+            anchor(f + j, c + j, ts, n0, scale, 1, &one);
             for (n = n0; n < n1; n++) {
                 const crpfb_real zr = z[2 * n], zi = z[2 * n + 1];
-                ar += zr * hr + zi * hi;
-                ai += zi * hr - zr * hi;
-                t = hr * rr - hi * ri;
-                hi = hr * ri + hi * rr;
-                hr = t;
-                t = rr * dr - ri * di;
-                ri = rr * di + ri * dr;
-                rr = t;
+                CRPFB__LFM_STEP(ar, ai, hr, hi, rr, ri, dr, di, t);
             }
         }
         loc[j] = ar * ar + ai * ai;
     }
+    (void)s;
 }
 
 #endif

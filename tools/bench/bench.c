@@ -1,0 +1,155 @@
+/*
+ * bench.c - speed of the detector, printed as key=value lines.
+ *
+ * Times crpfb_process on noise windows of the paper's three settings (medians
+ * of repeated runs), on 1 and 2 threads, and a register-resident FMA loop
+ * built with the same flags as the peak to compare against. Flop model: 20
+ * flop per filter-sample (the LFM kernel: 8 for the complex multiply-add, 6 +
+ * 6 for the two phase recurrences).
+ */
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "crpfb/crpfb.h"
+#include "crpfb/crpfb_noise.h"
+
+#define REPS 21
+#define MAX_LEN 4096
+
+static double ws[(1u << 20) / sizeof(double)]; /* 1 MiB, enough for every setting below */
+static crpfb_real win[2 * MAX_LEN];
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof v[0], cmp);
+    return v[n / 2];
+}
+
+static void die(const char *what, crpfb_status st)
+{
+    fprintf(stderr, "bench: %s: %s\n", what, crpfb_status_str(st));
+    exit(1);
+}
+
+/* median seconds per window of cfg on `threads` threads */
+static double time_window(const crpfb_config *cfg, unsigned threads)
+{
+    crpfb_detector det;
+    crpfb_result res;
+    double t[REPS];
+    size_t n = crpfb_window_length(cfg);
+    crpfb_status st;
+    int r, w;
+    if (crpfb_workspace_size(cfg) > sizeof ws || n > MAX_LEN)
+        die("setting too large for the bench buffers", CRPFB_E_ARGUMENT);
+    if ((st = crpfb_init(&det, cfg, ws, sizeof ws, NULL)) != CRPFB_OK)
+        die("init", st);
+    if ((st = crpfb_set_threads(&det, threads)) != CRPFB_OK)
+        die("threads", st);
+    crpfb_noise_gaussian(7, 0, win, n);
+    crpfb_process(&det, win, n, &res); /* warm up */
+    for (r = 0; r < REPS; r++) {
+        double t0 = now();
+        int windows = 0;
+        /* batches of windows long enough for the clock */
+        for (w = 0; w == 0 || now() - t0 < 0.02; w++, windows++)
+            crpfb_process(&det, win, n, &res);
+        t[r] = (now() - t0) / windows;
+    }
+    return median(t, REPS);
+}
+
+/* Peak: independent FMA chains held in registers, widest vector the flags allow. */
+#if defined(__AVX512F__)
+#define VBYTES 64
+#elif defined(__AVX__)
+#define VBYTES 32
+#else
+#define VBYTES 16
+#endif
+typedef float vf __attribute__((vector_size(VBYTES)));
+#define CHAINS 16
+
+static double peak_gflops(void)
+{
+    double t[REPS];
+    int r;
+    volatile float sink = 0;
+    for (r = 0; r < REPS; r++) {
+        vf acc[CHAINS], x, y;
+        long it, iters = 2000000;
+        int c, j;
+        double t0;
+        for (j = 0; j < (int)(VBYTES / sizeof(float)); j++) {
+            x[j] = 0.999999f;
+            y[j] = 1e-7f * (float)j;
+        }
+        for (c = 0; c < CHAINS; c++)
+            acc[c] = x * (float)(c + 1);
+        t0 = now();
+        for (it = 0; it < iters; it++)
+            for (c = 0; c < CHAINS; c++)
+                acc[c] = acc[c] * x + y;
+        t[r] = (now() - t0);
+        for (c = 0; c < CHAINS; c++)
+            sink += acc[c][0];
+        t[r] = 2.0 * (VBYTES / sizeof(float)) * CHAINS * (double)iters / t[r] * 1e-9;
+    }
+    (void)sink;
+    return median(t, REPS);
+}
+
+static double flops_per_window(const crpfb_config *c)
+{
+    return 20.0 * c->filters * c->particles * (double)crpfb_window_length(c);
+}
+
+int main(void)
+{
+    crpfb_config s1, s2, s3, crpf;
+    double t1, t2, t3, t2x2, tc, peak, gf;
+    crpfb_config_sim1(&s1);
+    crpfb_config_sim2(&s2);
+    crpfb_config_sim3(&s3);
+    crpfb_config_sim2(&crpf); /* the CRPF-detector: one filter of 400 particles */
+    crpf.filters = 1;
+    crpf.particles = 400;
+    crpf.prior = CRPFB_PRIOR_FULL;
+
+    peak = peak_gflops();
+    t1 = time_window(&s1, 1);
+    t2 = time_window(&s2, 1);
+    t3 = time_window(&s3, 1);
+    t2x2 = CRPFB_MAX_THREADS >= 2 ? time_window(&s2, 2) : t2;
+    tc = time_window(&crpf, 1);
+    gf = flops_per_window(&s2) / t2 * 1e-9;
+
+    printf("sim1.ms_per_window.t1=%.4f\n", t1 * 1e3);
+    printf("sim2.ms_per_window.t1=%.4f\n", t2 * 1e3);
+    printf("sim3.ms_per_window.t1=%.4f\n", t3 * 1e3);
+    printf("sim2.ms_per_window.t2=%.4f\n", t2x2 * 1e3);
+    printf("sim2.speedup.t2=%.3f\n", t2 / t2x2);
+    printf("sim2.us_per_crpf.t1=%.4f\n", t2 / s2.filters * 1e6);
+    printf("crpf_detector.sim2.ms_per_window.t1=%.4f\n", tc * 1e3);
+    printf("peak_gflops=%.2f\n", peak);
+    printf("sim2.gflops.t1=%.2f\n", gf);
+    printf("sim2.fraction_of_peak.t1=%.3f\n", gf / peak);
+    printf("sim2.workspace_bytes=%lu\n", (unsigned long)crpfb_workspace_size(&s2));
+    return 0;
+}
