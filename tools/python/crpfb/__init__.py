@@ -25,8 +25,8 @@ _BINDING_NAMES = {
     "Config", "Detector", "Result", "Library", "CrpfbError", "CrpfbAbiError",
     "library", "load", "default_library_path", "STATUS_NAMES", "CONFIG_FIELDS",
 }
-_GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_available", "gev_cdf", "gev_quantile",
-              "gev_nll"}
+_GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_available",
+              "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
 
 __all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
