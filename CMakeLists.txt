@@ -7,6 +7,7 @@
 #
 # Options: CRPFB_DOUBLE (real type double), CRPFB_OPENMP (host threads),
 #          CRPFB_BUILD_TESTS (CMocka unit tests and the install check),
+#          CRPFB_BUILD_SHARED (libcrpfb.so; off on bare-metal targets),
 #          CRPFB_STACK_USAGE (gcc -Wstack-usage limit, 0 for sanitizer builds).
 #
 # Sanitizers, for example:
@@ -38,12 +39,22 @@ option(CRPFB_OPENMP "Split the filter bank across host threads (OpenMP)" ON)
 # gcc -Wstack-usage limit for src/ in bytes (0: off, e.g. for sanitizer builds,
 # whose instrumented frames are larger).
 set(CRPFB_STACK_USAGE 512 CACHE STRING "gcc -Wstack-usage limit for src/ (0 disables)")
-if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
-  set(_crpfb_top ON)
+# Tests by default only at top level and when the host can run them.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT CMAKE_CROSSCOMPILING)
+  set(_crpfb_tests_default ON)
 else()
-  set(_crpfb_top OFF)
+  set(_crpfb_tests_default OFF)
 endif()
-option(CRPFB_BUILD_TESTS "Build the CMocka unit tests and the install check" ${_crpfb_top})
+option(CRPFB_BUILD_TESTS "Build the CMocka unit tests and the install check" ${_crpfb_tests_default})
+# The shared library where the platform has them (not on bare-metal targets,
+# e.g. port/cortex-m4/arm-none-eabi.cmake).
+get_property(_crpfb_shared_ok GLOBAL PROPERTY TARGET_SUPPORTS_SHARED_LIBS)
+if(_crpfb_shared_ok)
+  set(_crpfb_shared_default ON)
+else()
+  set(_crpfb_shared_default OFF)
+endif()
+option(CRPFB_BUILD_SHARED "Build libcrpfb.so besides libcrpfb.a" ${_crpfb_shared_default})
 
 if(CMAKE_BINARY_DIR STREQUAL "${CMAKE_SOURCE_DIR}/build")
   message(FATAL_ERROR "build/ belongs to the Makefile; use another directory, e.g. build-cmake/")
@@ -117,26 +128,27 @@ function(crpfb_library target kind export_name)
 endfunction()
 
 crpfb_library(crpfb_static STATIC crpfb)
-crpfb_library(crpfb_shared SHARED shared)
-set_target_properties(crpfb_shared PROPERTIES
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-
-# Same names inside this tree as after find_package(crpfb).
-add_library(crpfb::crpfb ALIAS crpfb_static)
-add_library(crpfb::shared ALIAS crpfb_shared)
+add_library(crpfb::crpfb ALIAS crpfb_static) # same name as after find_package(crpfb)
+set(CRPFB_INSTALL_TARGETS crpfb_static)
+if(CRPFB_BUILD_SHARED)
+  crpfb_library(crpfb_shared SHARED shared)
+  set_target_properties(crpfb_shared PROPERTIES
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  add_library(crpfb::shared ALIAS crpfb_shared)
+  list(APPEND CRPFB_INSTALL_TARGETS crpfb_shared)
+endif()
 
 # ---- install -------------------------------------------------------------------
 
 set(CRPFB_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/crpfb")
 
 install(FILES ${CRPFB_PUBLIC_HEADERS} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/crpfb")
-install(TARGETS crpfb_static crpfb_shared
+install(TARGETS ${CRPFB_INSTALL_TARGETS}
   EXPORT crpfbTargets
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
-  INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(EXPORT crpfbTargets NAMESPACE crpfb:: DESTINATION "${CRPFB_CMAKE_DIR}")
 
 configure_package_config_file(cmake/crpfbConfig.cmake.in
@@ -220,6 +232,9 @@ if(CRPFB_BUILD_TESTS)
 
   # Install into a scratch prefix, then build a consumer with
   # find_package(crpfb) and with pkg-config (static and shared).
+  if(NOT CRPFB_BUILD_SHARED)
+    message(FATAL_ERROR "the install check needs CRPFB_BUILD_SHARED=ON")
+  endif()
   # The consumer is built with this build's C and linker flags (a sanitizer
   # build's library needs the sanitizer runtime in the consumer too).
   add_test(NAME install_consumer
