@@ -13,12 +13,17 @@ void crpfb__bank_run(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_rea
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block;
     const size_t lanes = CRPFB__PAD(count);
     crpfb_real *f = r->scratch, *c = f + lanes, *C = c + lanes, *loc = C + lanes;
+    crpfb_real *v[4]; /* normals of four steps, after the kernel's scratch */
     crpfb__lfm_scratch ks;
     crpfb__lanes ln;
     size_t j;
     uint32_t k;
 
     crpfb__lfm_scratch_at(loc + lanes, lanes, &ks);
+    v[0] = loc + 7 * lanes;
+    v[1] = v[0] + lanes;
+    v[2] = v[1] + lanes;
+    v[3] = v[2] + lanes;
     ln.m0 = m0;
     ln.dm = 1;
     ln.i0 = 0;
@@ -30,8 +35,11 @@ void crpfb__bank_run(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_rea
 
     for (k = 0; k < K; k++) {
         const crpfb_real E = r->energy[k];
-        if (k > 0)
-            crpfb__propagate(det, r->block, k, &ln, f, c);
+        if (k > 0) {
+            if (((k - 1) & 3u) == 0)
+                crpfb__normals4(det, r->block, (k - 1) >> 2, &ln, v);
+            crpfb__advance(det, count, v[(k - 1) & 3u], f, c);
+        }
         crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, loc, lanes, &ks);
         for (j = 0; j < lanes; j++)
             C[j] += E - loc[j];

@@ -268,6 +268,7 @@ crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
     ln.di = 0;
     ln.count = 1;
     crpfb__prior_draw(det, block, &ln, &f, &c);
+    /* one lane: the per-step draw gives the same normals as the bank's batches */
     for (k = 0; k < det->cfg.subs_per_block; k++) {
         if (k > 0)
             crpfb__propagate(det, block, k, &ln, &f, &c);

@@ -1,24 +1,78 @@
-/* dynamics.c - the piecewise-LFM state model (SPEC section 2, paper eq. 2):
- *   f <- f + dT c + (dT/2) v,   c <- c + v,   v ~ N(0, sigma_v^2). */
+/*
+ * dynamics.c - the piecewise-LFM state model (SPEC section 2, paper eq. 2):
+ *   f <- f + dT c + (dT/2) v,   c <- c + v,   v ~ N(0, sigma_v^2).
+ *
+ * One generator block gives four normals (two Box-Muller pairs, both
+ * branches), so it serves four consecutive steps (crpfb_rng.h).
+ */
 #include "internal.h"
 #include "philox.h"
 #include "rng_map.h"
 
+/* The four normals of block (i, m, g) from its words. */
+static inline void normals_of(const uint32_t w[4], crpfb_real sigma, crpfb_real v[4])
+{
+    crpfb_real a, b, c, d;
+    crpfb__normal_pair(w[0], w[1], &a, &b);
+    crpfb__normal_pair(w[2], w[3], &c, &d);
+    v[0] = sigma * a;
+    v[1] = sigma * b;
+    v[2] = sigma * c;
+    v[3] = sigma * d;
+}
+
 /* Built-in generator inline; restrict parameters and plain locals so the loop
  * vectorises across lanes. */
-static void propagate_philox(uint32_t k0, uint32_t k1, uint32_t i0, uint32_t di, uint32_t m0,
-                             uint32_t dm, uint32_t k, uint32_t c3, uint32_t count,
-                             crpfb_real sigma, crpfb_real dT, crpfb_real half,
-                             crpfb_real *restrict f, crpfb_real *restrict c)
+static void normals_philox(uint32_t k0, uint32_t k1, uint32_t i0, uint32_t di, uint32_t m0,
+                           uint32_t dm, uint32_t g, uint32_t c3, uint32_t count,
+                           crpfb_real sigma, crpfb_real *restrict v0, crpfb_real *restrict v1,
+                           crpfb_real *restrict v2, crpfb_real *restrict v3)
 {
     uint32_t j;
     for (j = 0; j < count; j++) {
         uint32_t w[4];
-        crpfb_real v;
-        crpfb__philox(k0, k1, i0 + j * di, m0 + j * dm, k, c3, w);
-        v = sigma * crpfb__normal(w[0], w[1]);
-        f[j] = f[j] + dT * c[j] + half * v;
-        c[j] = c[j] + v;
+        crpfb_real v[4];
+        crpfb__philox(k0, k1, i0 + j * di, m0 + j * dm, g, c3, w);
+        normals_of(w, sigma, v);
+        v0[j] = v[0];
+        v1[j] = v[1];
+        v2[j] = v[2];
+        v3[j] = v[3];
+    }
+}
+
+void crpfb__normals4(const crpfb_detector *det, uint32_t block, uint32_t g,
+                     const crpfb__lanes *ln, crpfb_real *const v[4])
+{
+    const crpfb_real sigma = (crpfb_real)det->cfg.sigma_v;
+    uint32_t j;
+    if (det->rng.block == NULL) {
+        normals_philox((uint32_t)det->cfg.seed, (uint32_t)(det->cfg.seed >> 32), ln->i0, ln->di,
+                       ln->m0, ln->dm, g, (block << 2) | CRPFB_STREAM_PROPAGATE, ln->count,
+                       sigma, v[0], v[1], v[2], v[3]);
+        return;
+    }
+    for (j = 0; j < ln->count; j++) {
+        uint32_t w[4];
+        crpfb_real x[4];
+        crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g,
+                       block, CRPFB_STREAM_PROPAGATE, w);
+        normals_of(w, sigma, x);
+        v[0][j] = x[0];
+        v[1][j] = x[1];
+        v[2][j] = x[2];
+        v[3][j] = x[3];
+    }
+}
+
+void crpfb__advance(const crpfb_detector *det, uint32_t count, const crpfb_real *restrict v,
+                    crpfb_real *restrict f, crpfb_real *restrict c)
+{
+    const crpfb_real dT = det->dT, half = det->dT * (crpfb_real)0.5;
+    uint32_t j;
+    for (j = 0; j < count; j++) {
+        f[j] = f[j] + dT * c[j] + half * v[j];
+        c[j] = c[j] + v[j];
     }
 }
 
@@ -27,20 +81,15 @@ void crpfb__propagate(const crpfb_detector *det, uint32_t block, uint32_t k,
 {
     const crpfb_real sigma = (crpfb_real)det->cfg.sigma_v;
     const crpfb_real dT = det->dT, half = det->dT * (crpfb_real)0.5;
+    const uint32_t g = (k - 1) >> 2, s = (k - 1) & 3u;
     uint32_t j;
-    if (det->rng.block == NULL) {
-        propagate_philox((uint32_t)det->cfg.seed, (uint32_t)(det->cfg.seed >> 32), ln->i0, ln->di,
-                         ln->m0, ln->dm, k, (block << 2) | CRPFB_STREAM_PROPAGATE, ln->count,
-                         sigma, dT, half, f, c);
-        return;
-    }
     for (j = 0; j < ln->count; j++) {
         uint32_t w[4];
-        crpfb_real v;
-        crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, k,
+        crpfb_real v[4];
+        crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g,
                        block, CRPFB_STREAM_PROPAGATE, w);
-        v = sigma * crpfb__normal(w[0], w[1]);
-        f[j] = f[j] + dT * c[j] + half * v;
-        c[j] = c[j] + v;
+        normals_of(w, sigma, v);
+        f[j] = f[j] + dT * c[j] + half * v[s];
+        c[j] = c[j] + v[s];
     }
 }

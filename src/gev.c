@@ -367,22 +367,26 @@ static int gev_newton(const double *x, size_t n, double th[3], double *f_out, do
                       uint32_t *iters)
 {
     double g[3], d[3], trial[3], nb[3];
-    double f = gev_eval(x, n, th, g, h), tol = 1e-20 * (double)n;
+    double f = gev_eval(x, n, th, g, h), nn = (double)n, prev_dec = INFINITY;
     uint32_t it;
     int converged = 0;
     for (it = 0; it < CRPFB_GEV_MAX_ITER; it++) {
-        double lambda = 0.0, dec, scale_h = (fabs(h[0]) + fabs(h[3]) + fabs(h[5])) / 3.0;
+        double lambda = 0.0, dec = INFINITY, scale_h = (fabs(h[0]) + fabs(h[3]) + fabs(h[5])) / 3.0;
         int tries, accepted = 0;
         nb[0] = -g[0];
         nb[1] = -g[1];
         nb[2] = -g[2];
         if (gev_solve(h, 0.0, nb, d)) {
             dec = -(g[0] * d[0] + g[1] * d[1] + g[2] * d[2]);
-            if (dec >= 0.0 && dec < tol) {
+            if (!(dec >= 0.0)) dec = INFINITY;
+            /* converged: the Newton decrement is negligible, or it is small and
+             * no longer shrinks (the rounding floor of the gradient) */
+            if (dec < 1e-20 * nn || (dec < 1e-12 * nn && dec > 0.25 * prev_dec)) {
                 converged = 1;
                 break;
             }
         }
+        prev_dec = dec;
         if (!(scale_h > 0.0) || !isfinite(scale_h)) scale_h = 1.0;
         for (tries = 0; tries < 60; tries++) {
             double m, ft;
@@ -400,7 +404,10 @@ static int gev_newton(const double *x, size_t n, double th[3], double *f_out, do
                 trial[1] = th[1] + d[1];
                 trial[2] = th[2] + d[2];
                 ft = gev_eval(x, n, trial, NULL, NULL);
-                if (ft <= f) {
+                /* near the optimum f cannot resolve the predicted decrease
+                 * dec / 2: take the undamped Newton step unless f visibly rises */
+                if (ft <= f || (lambda == 0.0 && dec < 1e-8 * nn &&
+                                ft <= f + 1e-12 * (fabs(f) + nn))) {
                     th[0] = trial[0];
                     th[1] = trial[1];
                     th[2] = trial[2];

@@ -30,7 +30,14 @@ typedef struct crpfb__run {
 void crpfb__prior_draw(const crpfb_detector *det, uint32_t block, const crpfb__lanes *ln,
                        crpfb_real *f, crpfb_real *c);
 
-/* One step of the dynamics for the lanes at subinterval k >= 1 (dynamics.c). */
+/* Dynamics (dynamics.c). The normals of steps k = 4g+1 .. 4g+4 of the lanes
+ * into v[0..3] (each count long, sigma_v applied); one step with normals v;
+ * or one step k >= 1 drawing its own normals (one block per lane per step:
+ * simpler, for filters whose lanes change between steps). */
+void crpfb__normals4(const crpfb_detector *det, uint32_t block, uint32_t g,
+                     const crpfb__lanes *ln, crpfb_real *const v[4]);
+void crpfb__advance(const crpfb_detector *det, uint32_t count, const crpfb_real *v,
+                    crpfb_real *f, crpfb_real *c);
 void crpfb__propagate(const crpfb_detector *det, uint32_t block, uint32_t k,
                       const crpfb__lanes *ln, crpfb_real *f, crpfb_real *c);
 

@@ -33,6 +33,23 @@ static void anchor_arrays(const crpfb_real *restrict f, const crpfb_real *restri
     const crpfb_real ts2 = ts * ts;
     const crpfb_real mid = (crpfb_real)n0 + (crpfb_real)0.5;
     size_t j;
+    if (n0 == 0) { /* the atom starts at phase 0: h = 1/sqrt(L) */
+        for (j = 0; j < count; j++) {
+            crpfb_real pr = crpfb__wrap_turns(crpfb__wrap_turns(f[j] * ts) +
+                                              crpfb__wrap_turns(c[j] * ts2 * (crpfb_real)0.5));
+            crpfb_real pd = crpfb__wrap_turns(c[j] * ts2);
+            crpfb_real sr, cr, sd, cd;
+            crpfb__sincos_turns(pr, &sr, &cr);
+            crpfb__sincos_turns(pd, &sd, &cd);
+            hr[j] = scale;
+            hi[j] = 0;
+            rr[j] = cr;
+            ri[j] = sr;
+            dr[j] = cd;
+            di[j] = sd;
+        }
+        return;
+    }
     for (j = 0; j < count; j++) {
         crpfb_real ph = crpfb__wrap_turns(crpfb__wrap_turns(f[j] * tau) +
                                           crpfb__wrap_turns(c[j] * half_tau2));
@@ -68,8 +85,10 @@ static crpfb_real inv_sqrt(uint32_t L)
  * advance the atom and the phase step. */
 #define CRPFB__LFM_STEP(ar, ai, hr, hi, rr, ri, dr, di, t)                                  \
     do {                                                                                     \
-        ar += zr * hr + zi * hi;                                                             \
-        ai += zi * hr - zr * hi;                                                             \
+        ar += zr * hr; /* four separate multiply-adds: each fuses into one FMA */        \
+        ar += zi * hi;                                                                       \
+        ai += zi * hr;                                                                       \
+        ai -= zr * hi;                                                                       \
         t = hr * rr - hi * ri;                                                               \
         hi = hr * ri + hi * rr;                                                              \
         hr = t;                                                                              \

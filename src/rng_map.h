@@ -22,4 +22,16 @@ static inline crpfb_real crpfb__normal(uint32_t w0, uint32_t w1)
     return crpfb__sqrt((crpfb_real)-2 * crpfb__log_unit(u0)) * -c;
 }
 
+/* Both Box-Muller normals of one pair of words: cosine and sine branch. */
+static inline void crpfb__normal_pair(uint32_t w0, uint32_t w1, crpfb_real *vc, crpfb_real *vs)
+{
+    crpfb_real u0 = crpfb__uniform(w0);
+    crpfb_real u1 = crpfb__uniform(w1);
+    crpfb_real s, c, r;
+    crpfb__sincos_turns(u1 - (crpfb_real)0.5, &s, &c);
+    r = crpfb__sqrt((crpfb_real)-2 * crpfb__log_unit(u0));
+    *vc = r * -c;
+    *vs = r * -s;
+}
+
 #endif /* CRPFB_RNG_MAP_H */

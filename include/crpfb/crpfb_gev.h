@@ -115,7 +115,10 @@ size_t crpfb_gev_fit_work_bytes(size_t n);
  * Steps leaving the support, or reaching xi <= -1 where the likelihood is
  * unbounded, are rejected. Converged when the Newton decrement
  * g^T H^-1 g falls below 1e-20 n (the parameters are then at the optimum
- * to about 1e-10 relative). Standard errors: inverse of the observed
+ * to about 1e-10 relative), or below 1e-12 n and no longer shrinking (the
+ * rounding floor of the gradient). Near the optimum, where f cannot resolve
+ * the predicted decrease, the undamped Newton step is taken unless f rises
+ * by more than 1e-12 (|f| + n). Standard errors: inverse of the observed
  * information (the analytic Hessian at the estimate), mapped to
  * (mu, sigma, xi).
  *

@@ -19,6 +19,7 @@
  *
  *     uniform(w)      = ((w >> 9) + 0.5) * 2^-23            in (0, 1)
  *     normal(w0, w1)  = sqrt(-2 ln uniform(w0)) * cos(2 pi uniform(w1))
+ *     (and its sine branch, sqrt(-2 ln uniform(w0)) * sin(2 pi uniform(w1)))
  *
  * How the bank uses them (SPEC sections 3 and 4):
  *
@@ -27,7 +28,12 @@
  *                  filter) and ctr i = particle for CRPFB_PRIOR_FULL;
  *                  c0 = lo + (hi - lo) * uniform(w1) of ctr i = particle,
  *                  where [lo, hi] is the prior's chirp range.
- *   propagate (k >= 1): v = sigma_v * normal(w0, w1),
+ *   propagate (k >= 1): one block serves four steps. With g = (k-1) >> 2,
+ *                  s = (k-1) & 3, the block of ctr (i, m, g, p, PROPAGATE)
+ *                  gives the Box-Muller pairs (w0, w1) and (w2, w3):
+ *                  v = sigma_v * { r01 cos t01, r01 sin t01, r23 cos t23,
+ *                  r23 sin t23 }[s], r = sqrt(-2 ln uniform(wa)),
+ *                  t = 2 pi uniform(wb);
  *                  f += dT * c + (dT / 2) * v;  c += v   (f updated first,
  *                  with the old c)
  *   resample (k >= 1, N > 1): draw j uses uniform(w0) of ctr i = j.
