@@ -116,6 +116,23 @@ def initial_state(cfg, p):
     return np.array(f0, dtype=np.float64), np.array(c0, dtype=np.float64)
 
 
+def propagation_normal(seed, i, m, k, p):
+    """The standard normal of particle slot i, filter m, step k >= 1 of block p.
+
+    One generator block serves four steps (docs/algorithm.md): with g = (k-1) >> 2 and
+    s = (k-1) & 3, the block of counter (i, m, g, PROPAGATE) gives the Box-Muller pairs
+    (w0, w1), (w2, w3) and the normal is
+    [r01 cos t01, r01 sin t01, r23 cos t23, r23 sin t23][s],
+    r = sqrt(-2 ln uniform(wa)), t = 2 pi uniform(wb).
+    """
+    g, s = (k - 1) >> 2, (k - 1) & 3
+    w = philox.draw(seed, i, m, g, p, STREAM_PROPAGATE)
+    a, b = (w[0], w[1]) if s < 2 else (w[2], w[3])
+    r = np.sqrt(-2.0 * np.log(philox.uniform(a)))
+    t = 2.0 * np.pi * philox.uniform(b)
+    return r * (np.cos(t) if s % 2 == 0 else np.sin(t))
+
+
 def correlate(zk, f, c, fs):
     """|<z_k, h(f, c)>|^2 for arrays f, c of any shape; h unit-norm LFM atom."""
     L = zk.shape[-1]
@@ -175,8 +192,7 @@ def run_block(cfg, zb, p, record_all=False):
                 wr = philox.draw(cfg.seed, i_idx, m_idx, k, p, STREAM_RESAMPLE)
                 idx = resample_indices(C, philox.uniform(wr[0]), cfg.q)
                 f, c, C = f[rows, idx], c[rows, idx], C[rows, idx]
-            wp = philox.draw(cfg.seed, i_idx, m_idx, k, p, STREAM_PROPAGATE)
-            v = cfg.sigma_v * philox.normal(wp[0], wp[1])
+            v = cfg.sigma_v * propagation_normal(cfg.seed, i_idx, m_idx, k, p)
             f = f + dT * c + (dT / 2) * v
             c = c + v
         loc = correlate(zb[k], f, c, fs)
@@ -231,8 +247,7 @@ def trajectory(cfg, p, m):
     fs, cs = np.empty(K), np.empty(K)
     for k in range(K):
         if k >= 1:
-            w = philox.draw(cfg.seed, 0, m, k, p, STREAM_PROPAGATE)
-            v = cfg.sigma_v * float(philox.normal(w[0], w[1]))
+            v = cfg.sigma_v * float(propagation_normal(cfg.seed, 0, m, k, p))
             f = f + dT * c + (dT / 2) * v
             c = c + v
         fs[k], cs[k] = f, c
