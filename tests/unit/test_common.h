@@ -14,6 +14,10 @@
 
 #include "crpfb/crpfb.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 /* |a - b| <= tol * max(|a|, |b|, floor) */
 static inline int crpfb_test_close(double a, double b, double tol, double floor_)
 {
