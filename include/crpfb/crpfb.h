@@ -9,5 +9,8 @@
 #include "crpfb_rng.h"
 #include "crpfb_detector.h"
 #include "crpfb_noise.h"
+#include "crpfb_gev.h"
+#include "crpfb_threshold.h"
+#include "crpfb_calibrate.h"
 
 #endif /* CRPFB_H */

@@ -1,0 +1,113 @@
+/*
+ * crpfb_threshold.h - detection thresholds V_T for a false-alarm
+ * probability: the empirical order statistic of noise-only metrics, and a
+ * table of thresholds precomputed for the paper's configurations.
+ */
+#ifndef CRPFB_THRESHOLD_H
+#define CRPFB_THRESHOLD_H
+
+#include "crpfb_types.h"
+#include "crpfb_detector.h"
+#include "crpfb_gev.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- empirical threshold ------------------------------------------------- */
+
+/*
+ * Rank rule. With k = floor(n * pfa * (1 + 1e-12)) (the factor absorbs the
+ * rounding of n * pfa, so 1e5 * 1e-3 gives 100), the threshold is the order
+ * statistic of rank r = n - k (1-based, ascending), x_(n-k): at most k of
+ * the n metrics exceed it (exactly k without ties), so the empirical false
+ * alarm rate of "Psi > V_T" is k / n <= pfa. This is the inverse of the
+ * empirical distribution function, x_(ceil(n (1 - pfa))). It needs k >= 1.
+ *
+ * crpfb_threshold_rank returns r (0 when k < 1 or the arguments are bad).
+ */
+size_t crpfb_threshold_rank(size_t n, double pfa);
+
+/*
+ * Empirical threshold of the n metrics x for pfa, by selection in x (which
+ * is reordered: partitioned around the result): introselect, that is
+ * quickselect with a median-of-three pivot, O(n) expected, falling back to
+ * a heap selection (O(n log n) worst case) when the partitions stop
+ * shrinking. No heap, no recursion.
+ * Errors: CRPFB_E_NULL, CRPFB_E_GEV_PFA (pfa not in (0, 1)),
+ * CRPFB_E_GEV_TOO_FEW (n * pfa < 1: no sample can exceed the threshold),
+ * CRPFB_E_GEV_NONFINITE (a metric is NaN or infinite; x is then unchanged).
+ */
+crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpfb_real *out);
+
+/* ---- precomputed table ------------------------------------------------------ */
+
+#define CRPFB_TABLE_MAX_PFA 8
+#define CRPFB_TABLE_CHECK 8
+
+/*
+ * One precomputed entry: the detector configuration, the noise it was run
+ * on (crpfb_noise_cgg with noise_seed, windows first_window ...
+ * first_window + windows - 1), the GEV fit to the metrics of the first
+ * gev_windows of them and the thresholds. Thresholds are crpfb_real values
+ * of the generating build (real_size == sizeof(float) for the committed
+ * table); emp[i] is NaN where windows * pfa[i] < 100.
+ * check[] holds the metrics of the first n_check windows: a test recomputes
+ * them to detect a table made by a different detector kernel.
+ */
+typedef struct crpfb_threshold_entry {
+    const char *name;         /* "sim2/cgg0.5", ... */
+    crpfb_config cfg;
+    double noise_shape;       /* 1: complex Gaussian */
+    uint64_t noise_seed;
+    uint64_t first_window;
+    uint32_t windows;         /* noise-only windows run */
+    uint32_t gev_windows;     /* metrics the GEV was fitted to (the first ones) */
+    uint32_t real_size;       /* sizeof(crpfb_real) of the generating build */
+    float mu, sigma, xi;      /* the GEV fit */
+    double nll;
+    double cov[3][3];         /* its covariance (mu, sigma, xi) */
+    uint32_t n_pfa;
+    double pfa[CRPFB_TABLE_MAX_PFA];
+    float gev[CRPFB_TABLE_MAX_PFA]; /* GEV thresholds */
+    float emp[CRPFB_TABLE_MAX_PFA]; /* empirical thresholds (NaN: not enough windows) */
+    uint32_t n_check;
+    float check[CRPFB_TABLE_CHECK];
+} crpfb_threshold_entry;
+
+/* The committed table (src/threshold_table.c). */
+size_t crpfb_threshold_table_size(void);
+const crpfb_threshold_entry *crpfb_threshold_table_entry(size_t i); /* NULL past the end */
+
+/*
+ * The entry made for exactly this configuration (every field of cfg equal)
+ * and noise shape. Errors: CRPFB_E_NULL, CRPFB_E_NO_TABLE_ENTRY.
+ */
+crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,
+                                  const crpfb_threshold_entry **out);
+
+/* The entry's GEV as a crpfb_gev (with its covariance, so that
+ * crpfb_gev_threshold_se works). Errors: CRPFB_E_NULL. */
+crpfb_status crpfb_threshold_entry_gev(const crpfb_threshold_entry *e, crpfb_gev *out);
+
+enum {
+    CRPFB_THRESHOLD_GEV = 0,      /* from the GEV fit, any pfa in (0, 1) */
+    CRPFB_THRESHOLD_EMPIRICAL = 1 /* tabulated pfa values only */
+};
+
+/*
+ * Threshold for cfg under noise of this shape at pfa, by method
+ * CRPFB_THRESHOLD_GEV (the tabulated value when pfa is tabulated, else
+ * crpfb_gev_threshold of the entry's fit) or CRPFB_THRESHOLD_EMPIRICAL.
+ * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_GEV_PFA,
+ * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg and shape, or no empirical value
+ * for this pfa).
+ */
+crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape, double pfa,
+                                    int method, crpfb_real *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CRPFB_THRESHOLD_H */
