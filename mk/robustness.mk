@@ -1,0 +1,122 @@
+# robustness.mk - sanitizers, valgrind, fuzzing and static analysis.
+# Included by the top Makefile.
+#
+#   make sanitize      unit tests rebuilt with ASan + UBSan (no recovery) in
+#                      $(BUILD)/sanitize; any report fails
+#   make memcheck      unit tests under valgrind memcheck (errors and leaks
+#                      fail), built in $(BUILD)/memcheck
+#   make fuzz          libFuzzer targets (clang), FUZZ_TIME seconds each on a
+#                      scratch copy of the committed corpus
+#   make fuzz-replay   replay the committed corpus and regression inputs, then
+#                      FUZZ_REPLAY_TIME seconds of fresh fuzzing per target (CI)
+#   make fuzz-merge    minimise the scratch corpus back into tests/fuzz/corpus
+#   make lint          cppcheck and clang-tidy on src/ (settings:
+#                      tools/lint/cppcheck-suppressions.txt, .clang-tidy);
+#                      cppcheck runs for the x86-64 float, double and the M4F
+#                      preprocessor configurations
+#
+# Options: SAN_CC=$(CC)  FUZZ_CC=clang  FUZZ_TIME=60  FUZZ_REPLAY_TIME=20
+#          CPPCHECK=cppcheck  CLANG_TIDY=clang-tidy  VALGRIND=valgrind
+
+SAN_CC        ?= $(CC)
+SAN_BUILD     := $(BUILD)/sanitize
+SAN_FLAGS     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+SAN_ENV       := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1:check_initialization_order=1:strict_string_checks=1 \
+                 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+MEMCHECK_BUILD := $(BUILD)/memcheck
+VALGRIND       ?= valgrind
+VALGRIND_FLAGS := --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible \
+                  --show-leak-kinds=definite,indirect,possible --track-origins=yes -q
+MEMCHECK_BIN   := $(patsubst tests/unit/%.c,$(MEMCHECK_BUILD)/tests/%,$(TEST_SRC))
+
+FUZZ_CC          ?= clang
+FUZZ_BUILD       := $(BUILD)/fuzz
+FUZZ_TIME        ?= 60
+FUZZ_REPLAY_TIME ?= 20
+FUZZ_TARGETS     := fuzz_config fuzz_process
+FUZZ_FLAGS       := -std=c99 -Wall -Wextra -Werror -g -O2 -fsanitize=fuzzer,address,undefined \
+                    -fno-sanitize-recover=all -Iinclude $(FUZZ_EXTRA_CFLAGS)
+FUZZ_BIN         := $(addprefix $(FUZZ_BUILD)/,$(FUZZ_TARGETS))
+FUZZ_ENV         := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+CPPCHECK   ?= cppcheck
+CLANG_TIDY ?= clang-tidy
+LINT_DEFS  := -DCRPFB_OPENMP
+CPPCHECK_FLAGS := --std=c99 --language=c --enable=warning,style,performance,portability \
+                  --inline-suppr --suppressions-list=tools/lint/cppcheck-suppressions.txt \
+                  --error-exitcode=1 --quiet -Iinclude -Isrc \
+                  -DCRPFB_MAX_THREADS=1 -D__GNUC__=12
+CPPCHECK_HOST := -D__x86_64__ -D__SSE2__
+CPPCHECK_M4   := -D__arm__ -D__ARM_ARCH_7EM__ -D__thumb2__
+
+.PHONY: sanitize memcheck fuzz fuzz-build fuzz-replay fuzz-merge lint lint-cppcheck lint-clang-tidy
+
+# ---- sanitizers -----------------------------------------------------------------
+
+sanitize:
+	$(SAN_ENV) $(MAKE) --no-print-directory CC='$(SAN_CC)' BUILD=$(SAN_BUILD) OPT='-O1' \
+	  EXTRA_CFLAGS='$(SAN_FLAGS)' TEST_CFLAGS='$(TEST_CFLAGS) $(SAN_FLAGS)' unit
+	@echo "sanitize: clean"
+
+# ---- valgrind -------------------------------------------------------------------
+
+memcheck:
+	$(MAKE) --no-print-directory BUILD=$(MEMCHECK_BUILD) OPT='-O1 -g' $(MEMCHECK_BIN)
+	@set -e; for t in $(MEMCHECK_BIN); do echo "== valgrind $$t"; \
+	  $(VALGRIND) $(VALGRIND_FLAGS) --suppressions=tools/lint/valgrind.supp $$t; done
+	@echo "memcheck: clean"
+
+# ---- fuzzing --------------------------------------------------------------------
+
+$(FUZZ_BUILD)/%: tests/fuzz/%.c tests/fuzz/fuzz_common.h $(LIB_SRC) $(HEADERS)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(LIB_SRC) -lm -o $@
+
+fuzz-build: $(FUZZ_BIN)
+
+# New inputs go to a scratch corpus so the committed one stays minimal.
+fuzz: $(FUZZ_BIN)
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/artifacts; \
+	  echo "== $$t for $(FUZZ_TIME) s"; \
+	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -max_total_time=$(FUZZ_TIME) -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t; \
+	done
+
+fuzz-replay: $(FUZZ_BIN)
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  echo "== $$t: committed corpus and regressions"; \
+	  files=$$(find tests/fuzz/corpus/$$t tests/fuzz/regressions/$$t -type f 2>/dev/null | sort); \
+	  if [ -n "$$files" ]; then $(FUZZ_ENV) $(FUZZ_BUILD)/$$t $$files 2>&1 | tail -3; fi; \
+	  echo "== $$t: $(FUZZ_REPLAY_TIME) s fresh"; \
+	  rm -rf $(FUZZ_BUILD)/replay/$$t; mkdir -p $(FUZZ_BUILD)/replay/$$t $(FUZZ_BUILD)/artifacts; \
+	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -max_total_time=$(FUZZ_REPLAY_TIME) -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- $(FUZZ_BUILD)/replay/$$t tests/fuzz/corpus/$$t 2>&1 | \
+	    grep -E '^(stat::number_of_executed_units|Done|==|SUMMARY|.*runtime error|property violated)' || true; \
+	  test -z "$$(ls $(FUZZ_BUILD)/artifacts/$$t-* 2>/dev/null)" || \
+	    { echo "fuzz-replay: $$t failed, see $(FUZZ_BUILD)/artifacts"; exit 1; }; \
+	done
+	@echo "fuzz-replay: clean"
+
+fuzz-merge: $(FUZZ_BIN)
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p tests/fuzz/corpus/$$t.new; \
+	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -merge=1 tests/fuzz/corpus/$$t.new tests/fuzz/corpus/$$t $(FUZZ_BUILD)/corpus/$$t; \
+	  rm -rf tests/fuzz/corpus/$$t; mv tests/fuzz/corpus/$$t.new tests/fuzz/corpus/$$t; \
+	  echo "$$t: $$(ls tests/fuzz/corpus/$$t | wc -l) inputs"; \
+	done
+
+# ---- static analysis ------------------------------------------------------------
+
+lint: lint-cppcheck lint-clang-tidy
+	@echo "lint: clean"
+
+lint-cppcheck:
+	$(CPPCHECK) $(CPPCHECK_FLAGS) $(CPPCHECK_HOST) src/
+	$(CPPCHECK) $(CPPCHECK_FLAGS) $(CPPCHECK_HOST) -DCRPFB_DOUBLE src/
+	$(CPPCHECK) $(CPPCHECK_FLAGS) $(CPPCHECK_M4) src/
+
+lint-clang-tidy:
+	$(CLANG_TIDY) --quiet $(LIB_SRC) -- -std=c99 -Iinclude $(LINT_DEFS)
+	$(CLANG_TIDY) --quiet $(LIB_SRC) -- -std=c99 -Iinclude -DCRPFB_DOUBLE
