@@ -62,7 +62,7 @@ TEST_CFLAGS := -std=c99 -Wall -Wextra -Werror -O2 -g -Iinclude -Itests/unit $(DE
 TEST_EXTRA :=
 -include $(wildcard mk/*.mk)
 
-.PHONY: all lib test unit demo bench clean python-test
+.PHONY: all lib test unit demo bench clean python-test deps
 
 all: $(STATIC) $(SHARED)
 lib: all
@@ -112,6 +112,9 @@ bench:
 	$(CC) -std=c99 -Wall -Wextra -Werror -O3 -march=native -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp \
 	  tools/bench/bench.c -o $(BENCH_BUILD)/bin/bench $(BENCH_BUILD)/libcrpfb.a $(LDLIBS)
 	$(BENCH_BUILD)/bin/bench
+
+deps:
+	bash tools/install-deps.sh
 
 clean:
 	rm -rf $(BUILD)
