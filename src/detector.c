@@ -118,8 +118,9 @@ static crpfb_real *thread_scratch(const crpfb_detector *det, unsigned t)
 }
 
 /* Every filter of block p: cumulated costs into det->cost + p*M. Chunks of
- * filters are independent, so threads take whole chunks and the result does
- * not depend on the thread count. */
+ * filters are independent, so threads take whole chunks (dynamically: a
+ * thread slowed by other load takes fewer) and the result does not depend on
+ * the thread count or the order. */
 static void run_bank(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const uint32_t M = det->cfg.filters;
@@ -129,7 +130,7 @@ static void run_bank(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
     crpfb_real *cost = det->cost + (size_t)p * M;
     long ch;
 #ifdef CRPFB_OPENMP
-#pragma omp parallel for num_threads(det->threads) schedule(static)
+#pragma omp parallel for num_threads(det->threads) schedule(dynamic, 1)
 #endif
     for (ch = 0; ch < nchunks; ch++) {
         crpfb__run r;
