@@ -377,21 +377,27 @@ static void ref_trajectory(const crpfb_config *cfg, uint32_t p, uint32_t m, word
     }
     f[0] = f0;
     c[0] = lo + (hi - lo) * ref_uniform(w[1]);
+    /* propagation: one block of ctr (i, m, g, p, PROPAGATE) serves the four
+     * steps k - 1 = 4g + s through its two Box-Muller pairs */
     for (k = 1; k < cfg->subs_per_block; k++) {
-        double v;
+        const double two_pi = 6.283185307179586476925286766559;
+        uint32_t g = (k - 1) >> 2, slot = (k - 1) & 3u;
+        double r, t, v;
         ctr[0] = 0u;
         ctr[1] = m;
-        ctr[2] = k;
+        ctr[2] = g;
         ctr[3] = (p << 2) | CRPFB_STREAM_PROPAGATE;
         fn(arg, key, ctr, w);
-        v = cfg->sigma_v * ref_normal(w[0], w[1]);
+        r = sqrt(-2.0 * log(ref_uniform(w[slot < 2 ? 0 : 2])));
+        t = two_pi * ref_uniform(w[slot < 2 ? 1 : 3]);
+        v = cfg->sigma_v * r * ((slot & 1u) ? sin(t) : cos(t));
         f[k] = f[k - 1] + dT * c[k - 1] + 0.5 * dT * v;
         c[k] = c[k - 1] + v;
     }
 }
 
 #define RT_M 40u
-#define RT_K 6u
+#define RT_K 11u /* more than two propagation blocks of four steps */
 #define RT_L 32u
 #define RT_P 2u
 
@@ -444,7 +450,9 @@ static void check_trajectories(const crpfb_detector *det, const crpfb_config *cf
             assert_int_equal(crpfb_filter_trajectory(det, p, m, f, c), CRPFB_OK);
             ref_trajectory(cfg, p, m, fn, arg, fr, cr);
             for (k = 0; k < cfg->subs_per_block; k++) {
-                if (!crpfb_test_close(f[k], fr[k], 1e-5, 1.0) || !crpfb_test_close(c[k], cr[k], 1e-5, 1.0))
+                /* float sums over K steps: about 1e-5 of the ranges
+                 * (100 Hz, 100 Hz/s); one wrong draw moves f by ~0.1 Hz */
+                if (!crpfb_test_close(f[k], fr[k], 1e-5, 100.0) || !crpfb_test_close(c[k], cr[k], 1e-5, 100.0))
                     fail_msg("block %u filter %u step %u: (f, c) = (%.7g, %.7g), expected (%.7g, %.7g)",
                              (unsigned)p, (unsigned)m, (unsigned)k, (double)f[k], (double)c[k], fr[k], cr[k]);
             }
@@ -477,8 +485,8 @@ static void check_track_is_winner(const run *r, const crpfb_config *cfg, words_f
         assert_true(m < cfg->filters);
         ref_trajectory(cfg, p, m, fn, arg, fr, cr);
         for (k = 0; k < cfg->subs_per_block; k++) {
-            assert_true(crpfb_test_close(r->res.freq[p * cfg->subs_per_block + k], fr[k], 1e-5, 1.0));
-            assert_true(crpfb_test_close(r->res.chirp[p * cfg->subs_per_block + k], cr[k], 1e-5, 1.0));
+            assert_true(crpfb_test_close(r->res.freq[p * cfg->subs_per_block + k], fr[k], 1e-5, 100.0));
+            assert_true(crpfb_test_close(r->res.chirp[p * cfg->subs_per_block + k], cr[k], 1e-5, 100.0));
         }
     }
 }
