@@ -62,7 +62,7 @@ TEST_CFLAGS := -std=c99 -Wall -Wextra -Werror -O2 -g -Iinclude -Itests/unit $(DE
 TEST_EXTRA :=
 -include $(wildcard mk/*.mk)
 
-.PHONY: all lib test unit demo bench clean python-test deps
+.PHONY: all lib test unit demo bench clean python-test deps examples
 
 all: $(STATIC) $(SHARED)
 lib: all
@@ -93,7 +93,7 @@ python-test: $(SHARED)
 	  CRPFB_LIB=$(abspath $(SHARED)) PYTHONPATH=tools/python $(PYTHON) -m pytest -q tests/python; \
 	else echo "python bench: no tests yet"; fi
 
-test: unit python-test $(TEST_EXTRA)
+test: unit examples python-test $(TEST_EXTRA)
 
 # ---- demo -----------------------------------------------------------------------
 
@@ -102,6 +102,15 @@ $(BUILD)/bin/demo: tools/examples/demo.c $(STATIC) | $(BUILD)/bin
 
 demo: $(BUILD)/bin/demo
 	$(BUILD)/bin/demo
+
+# The README's minimal example, built and run by make test. Code using the
+# library is compiled with the library's CRPFB_* options ($(DEFS)): they set
+# the workspace size.
+$(BUILD)/bin/minimal: tools/examples/minimal.c $(STATIC) | $(BUILD)/bin
+	$(CC) $(TEST_CFLAGS) $< -o $@ $(STATIC) $(LDLIBS)
+
+examples: $(BUILD)/bin/minimal $(BUILD)/bin/demo
+	$(BUILD)/bin/minimal
 
 # ---- benchmark (separate build at -O3 -march=native) ----------------------------------
 
