@@ -79,9 +79,12 @@ $(M4_BUILD)/golden.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_B
 
 firmware-lib: $(M4_BUILD)/O2/libcrpfb.a $(M4_BUILD)/Os/libcrpfb.a
 
-firmware-symcheck: $(M4_BUILD)/symcheck.elf
+# archives first (a clear message), then the image linked with the whole archive
+firmware-symcheck: firmware-lib
+	sh $(M4_PORT)/symcheck.sh $(M4_NM) $(M4_BUILD)/Os/libcrpfb.a
+	sh $(M4_PORT)/symcheck.sh $(M4_NM) $(M4_LIB)
+	$(MAKE) --no-print-directory $(M4_BUILD)/symcheck.elf
 	sh $(M4_PORT)/symcheck.sh $(M4_NM) $(M4_LIB) $(M4_BUILD)/symcheck.elf
-	sh $(M4_PORT)/symcheck.sh $(M4_NM) $(M4_BUILD)/Os/libcrpfb.a $(M4_BUILD)/symcheck.elf
 
 firmware: firmware-lib $(M4_BUILD)/golden.elf firmware-symcheck
 

@@ -35,6 +35,7 @@ static void make_config(fz_reader *r, crpfb_config *c)
     static const double rates[] = {512.0, 1.0, 1000.0, 8000.0, 44100.0, 1e6};
     static const double sig[] = {0.0, 5.0, 1.0, 50.0, 1e-3};
     uint8_t a = fz_u8(r), b = fz_u8(r), d = fz_u8(r);
+    memset(c, 0, sizeof *c); /* padding too: the detector keeps a copy that is compared bytewise */
     crpfb_config_sim2(c);
     c->samples_per_sub = 1u + (a & 15u);             /* 1..16 */
     c->subs_per_block = 1u + ((a >> 4) & 3u);        /* 1..4 */
