@@ -36,9 +36,15 @@ project(crpfb
 
 option(CRPFB_DOUBLE "Real type double instead of float" OFF)
 option(CRPFB_OPENMP "Split the filter bank across host threads (OpenMP)" ON)
-# gcc -Wstack-usage limit for src/ in bytes (0: off, e.g. for sanitizer builds,
-# whose instrumented frames are larger).
-set(CRPFB_STACK_USAGE 512 CACHE STRING "gcc -Wstack-usage limit for src/ (0 disables)")
+# gcc -Wstack-usage limit for src/ in bytes, as the Makefile's STACK_LIMIT
+# (1024 on the host; the firmware build holds frames to 512). 0: off, e.g.
+# for sanitizer builds, whose instrumented frames are larger.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(_crpfb_stack_default 512)
+else()
+  set(_crpfb_stack_default 1024)
+endif()
+set(CRPFB_STACK_USAGE ${_crpfb_stack_default} CACHE STRING "gcc -Wstack-usage limit for src/ (0 disables)")
 # Tests by default only at top level and when the host can run them.
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT CMAKE_CROSSCOMPILING)
   set(_crpfb_tests_default ON)
