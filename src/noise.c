@@ -65,7 +65,10 @@ crpfb_status crpfb_noise_cgg(uint64_t seed, uint64_t window, double shape,
 
     if (!(shape >= CRPFB_NOISE_SHAPE_MIN && shape <= CRPFB_NOISE_SHAPE_MAX))
         return CRPFB_E_ARGUMENT;
-    if ((uint64_t)n > (uint64_t)0xffffffffu + 1u) return CRPFB_E_ARGUMENT;
+    {
+        const uint64_t n64 = n; /* (a 32-bit size_t can never exceed the counter range) */
+        if (n64 > (uint64_t)0xffffffffu + 1u) return CRPFB_E_ARGUMENT;
+    }
     if (n == 0) return CRPFB_OK;
     if (z == NULL) return CRPFB_E_NULL;
 
