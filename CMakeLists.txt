@@ -8,7 +8,10 @@
 # Options: CRPFB_DOUBLE (real type double), CRPFB_OPENMP (host threads),
 #          CRPFB_BUILD_TESTS (CMocka unit tests and the install check),
 #          CRPFB_BUILD_SHARED (libcrpfb.so; off on bare-metal targets),
-#          CRPFB_STACK_USAGE (gcc -Wstack-usage limit, 0 for sanitizer builds).
+#          CRPFB_STACK_USAGE (gcc -Wstack-usage limit, 0 for sanitizer builds),
+#          CRPFB_DEFINES (other crpfb_config.h options, e.g. "CRPFB_MAX_THREADS=8";
+#          like CRPFB_DOUBLE and CRPFB_OPENMP they reach consumers through
+#          crpfb::crpfb and crpfb.pc).
 #
 # Sanitizers, for example:
 #   cmake -S . -B build-cmake-asan -DCMAKE_BUILD_TYPE=Debug -DCRPFB_STACK_USAGE=0 \
@@ -92,6 +95,10 @@ endif()
 if(CRPFB_OPENMP)
   list(APPEND CRPFB_PUBLIC_DEFS CRPFB_OPENMP)
 endif()
+# Other options of crpfb_config.h (CRPFB_MAX_THREADS=8;CRPFB_CHUNK=128, ...)
+# change the workspace size too: given here, they travel the same way.
+set(CRPFB_DEFINES "" CACHE STRING "Extra crpfb_config.h options, a ;-list such as CRPFB_MAX_THREADS=8")
+list(APPEND CRPFB_PUBLIC_DEFS ${CRPFB_DEFINES})
 
 set(CRPFB_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes)
 # -ffp-contract=fast: fuse multiply-adds in the kernel (ISO C mode turns
