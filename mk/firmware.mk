@@ -31,18 +31,20 @@ M4_APP_CFLAGS := $(M4_ARCH) -std=c99 -Wall -Wextra -Wpedantic -Werror -O2 -ffunc
 M4_LDFLAGS    := $(M4_ARCH) -nostartfiles -T$(M4_PORT)/mps2_an386.ld
 M4_LDLIBS     := -lm -lc -lgcc
 
-# Library at two optimisation levels: $(M4_BUILD)/O2/libcrpfb.a, $(M4_BUILD)/Os/libcrpfb.a
+# Library variants: $(M4_BUILD)/<name>/libcrpfb.a for -O2, -Os and
+# -O2 -funroll-loops (the last one only for the cost report).
 define M4_LIB_VARIANT
 M4_OBJ_$(1) := $$(patsubst src/%.c,$(M4_BUILD)/$(1)/obj/%.o,$$(LIB_SRC))
 $(M4_BUILD)/$(1)/obj/%.o: src/%.c $$(HEADERS)
 	@mkdir -p $$(@D)
-	$$(M4_CC) $$(M4_LIB_CFLAGS) -$(1) -c $$< -o $$@
+	$$(M4_CC) $$(M4_LIB_CFLAGS) $(2) -c $$< -o $$@
 $(M4_BUILD)/$(1)/libcrpfb.a: $$(M4_OBJ_$(1))
 	rm -f $$@
 	$$(M4_AR) rcs $$@ $$^
 endef
-$(eval $(call M4_LIB_VARIANT,O2))
-$(eval $(call M4_LIB_VARIANT,Os))
+$(eval $(call M4_LIB_VARIANT,O2,-O2))
+$(eval $(call M4_LIB_VARIANT,Os,-Os))
+$(eval $(call M4_LIB_VARIANT,O2u,-O2 -funroll-loops))
 
 M4_LIB    := $(M4_BUILD)/O2/libcrpfb.a
 M4_PORT_OBJ := $(M4_BUILD)/port/startup.o $(M4_BUILD)/port/semihost.o
@@ -75,7 +77,24 @@ $(M4_BUILD)/golden.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_B
 	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -Wl,-Map=$(M4_BUILD)/golden.map -o $@ $(M4_PORT_OBJ) \
 	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_LDLIBS)
 
-.PHONY: firmware firmware-lib firmware-symcheck firmware-test footprint
+# The same runner on the -O2 -funroll-loops library (cost report only).
+$(M4_BUILD)/golden-O2u.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/O2u/libcrpfb.a $(M4_PORT)/mps2_an386.ld
+	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -o $@ $(M4_PORT_OBJ) \
+	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/O2u/libcrpfb.a $(M4_LDLIBS)
+
+# Profile image: only the vectors marked `measure` (the sim2 windows).
+$(M4_BUILD)/golden/golden_runner_measured.o: tests/target/golden_runner.c tests/target/golden.h $(M4_PORT)/semihost.h $(HEADERS)
+	@mkdir -p $(@D)
+	$(M4_CC) $(M4_APP_CFLAGS) -DGOLDEN_ONLY_MEASURED -c $< -o $@
+$(M4_BUILD)/golden-measured.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner_measured.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_PORT)/mps2_an386.ld
+	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -o $@ $(M4_PORT_OBJ) \
+	  $(M4_BUILD)/golden/golden_runner_measured.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_LDLIBS)
+# TCG plugin counting instructions per translation block (host shared object).
+$(M4_BUILD)/insn_profile.so: $(M4_PORT)/qemu-plugin/insn_profile.c
+	@mkdir -p $(@D)
+	$(CC) -shared -fPIC -O2 -Wall -Wextra -fvisibility=hidden $< -o $@
+
+.PHONY: firmware firmware-lib firmware-symcheck firmware-test footprint footprint-profile
 
 firmware-lib: $(M4_BUILD)/O2/libcrpfb.a $(M4_BUILD)/Os/libcrpfb.a
 
@@ -93,11 +112,21 @@ firmware-test: firmware
 
 # The golden run doubles as the cost measurement: -icount shift=0 makes the
 # virtual clock advance one ns per guest instruction (the runner checks it).
-footprint: firmware
+footprint: firmware $(M4_BUILD)/golden-O2u.elf
 	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
 	  -kernel $(M4_BUILD)/golden.elf > $(M4_BUILD)/footprint-run.txt || \
 	  { cat $(M4_BUILD)/footprint-run.txt; echo "footprint: the golden run failed"; exit 1; }
-	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt
+	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
+	  -kernel $(M4_BUILD)/golden-O2u.elf > $(M4_BUILD)/footprint-run-O2u.txt || \
+	  { cat $(M4_BUILD)/footprint-run-O2u.txt; echo "footprint: the golden run (-funroll-loops) failed"; exit 1; }
+	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt $(M4_BUILD)/footprint-run-O2u.txt
+
+# Where the instructions of a sim2 window go, per function (TCG plugin; the
+# image processes the two `measure` windows, hence the divisor 2).
+footprint-profile: $(M4_BUILD)/golden-measured.elf $(M4_BUILD)/insn_profile.so
+	timeout $(QEMU_TIMEOUT) $(QEMU_M4) -plugin $(abspath $(M4_BUILD)/insn_profile.so),out=$(abspath $(M4_BUILD)/insn_profile.txt) \
+	  -kernel $(M4_BUILD)/golden-measured.elf
+	@sh $(M4_PORT)/qemu-plugin/profile.sh $(M4_NM) $(M4_BUILD)/golden-measured.elf $(M4_BUILD)/insn_profile.txt 2
 
 ifneq ($(shell command -v $(M4_CC) 2>/dev/null),)
 ifneq ($(shell command -v $(QEMU_ARM) 2>/dev/null),)

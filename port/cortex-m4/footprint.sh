@@ -1,5 +1,5 @@
 #!/bin/sh
-# footprint.sh SIZE M4_BUILD RUN_LOG - key=value footprint of the M4F build.
+# footprint.sh SIZE M4_BUILD RUN_LOG [RUN_LOG_O2U] - key=value footprint of the M4F build.
 #   m4.{text,data,bss}_bytes.{O2,Os}  arm-none-eabi-size totals of libcrpfb.a
 #   sim{1,2,3}.workspace_bytes         crpfb_workspace_size on the target
 #   max_stack_bytes                    largest frame in src/ (-fstack-usage, O2 and Os)
@@ -10,6 +10,7 @@ set -eu
 SIZE=$1
 B=$2
 LOG=$3
+LOG_U=${4:-}
 
 for v in O2 Os; do
     "$SIZE" -t "$B/$v/libcrpfb.a" | awk -v v=$v '/\(TOTALS\)/ {
@@ -32,3 +33,9 @@ grep -E '^m4\.sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= 
 grep -E '^m4\.sim2_M2000_N1_[^.]*\.stack_used_bytes=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
     awk '{ printf "m4.sim2.stack_used_bytes=%d\n", $1 }'
 grep -E '^m4\.sizeof_detector=' "$LOG" | tr -d '\r'
+# the same window with the library at -O2 -funroll-loops
+if [ -n "$LOG_U" ]; then
+    "$SIZE" -t "$B/O2u/libcrpfb.a" | awk '/\(TOTALS\)/ { printf "m4.text_bytes.O2_unroll=%d\n", $1 }'
+    grep -E '^m4\.sim2_M2000_N1_[^.]*\.instructions=' "$LOG_U" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
+        awk '{ printf "m4.sim2.instructions_per_window.O2_unroll=%d\n", $1 }'
+fi

@@ -12,6 +12,9 @@
  *           window for the vectors marked `measure`, stack high-water mark).
  *   exit:   0 when everything matched, 1 otherwise (semihosting exit code).
  *
+ * Built with -DGOLDEN_ONLY_MEASURED it runs only the vectors marked
+ * `measure` (for instruction profiles of one configuration).
+ *
  * Instruction counts are exact only under QEMU -icount shift=0 (one
  * instruction per virtual ns; CMSDK timer 0 at 25 MHz, i.e. 40 instructions
  * per tick, checked by m4_timer_calibrate).
@@ -153,7 +156,12 @@ int main(void)
     m4_printf("sim3.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
     m4_printf("m4.sizeof_detector=%zu\n", sizeof(crpfb_detector));
 
-    for (i = 0; i < golden_case_count; i++) failures += run_case(&golden_cases[i], ipt);
+    for (i = 0; i < golden_case_count; i++) {
+#ifdef GOLDEN_ONLY_MEASURED
+        if (!golden_cases[i].measure) continue;
+#endif
+        failures += run_case(&golden_cases[i], ipt);
+    }
 
     m4_printf("%s: %d of %u vectors failed\n", failures ? "FAILED" : "PASSED", failures,
               (unsigned)golden_case_count);
