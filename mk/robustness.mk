@@ -15,6 +15,7 @@
 #                      cppcheck runs for the x86-64 float, double and the M4F
 #                      preprocessor configurations
 #
+# (sanitizer frames are larger: the frame budget is the firmware build's check)
 # Options: SAN_CC=$(CC)  FUZZ_CC=clang  FUZZ_TIME=60  FUZZ_REPLAY_TIME=20
 #          CPPCHECK=cppcheck  CLANG_TIDY=clang-tidy  VALGRIND=valgrind
 
@@ -55,7 +56,7 @@ CPPCHECK_M4   := -D__arm__ -D__ARM_ARCH_7EM__ -D__thumb2__
 # ---- sanitizers -----------------------------------------------------------------
 
 sanitize:
-	$(SAN_ENV) $(MAKE) --no-print-directory CC='$(SAN_CC)' BUILD=$(SAN_BUILD) OPT='-O1' \
+	$(SAN_ENV) $(MAKE) --no-print-directory CC='$(SAN_CC)' BUILD=$(SAN_BUILD) OPT='-O1' STACK_LIMIT=65536 \
 	  EXTRA_CFLAGS='$(SAN_FLAGS)' TEST_CFLAGS='$(TEST_CFLAGS) $(SAN_FLAGS)' unit
 	@echo "sanitize: clean"
 
