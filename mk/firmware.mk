@@ -77,10 +77,11 @@ $(M4_BUILD)/golden.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_B
 	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -Wl,-Map=$(M4_BUILD)/golden.map -o $@ $(M4_PORT_OBJ) \
 	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_LDLIBS)
 
-# The same runner on the -O2 -funroll-loops library (cost report only).
-$(M4_BUILD)/golden-O2u.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/O2u/libcrpfb.a $(M4_PORT)/mps2_an386.ld
+# The same runner on the -Os library (tested too) and on the -O2
+# -funroll-loops library (cost report only).
+$(M4_BUILD)/golden-%.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/%/libcrpfb.a $(M4_PORT)/mps2_an386.ld
 	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -o $@ $(M4_PORT_OBJ) \
-	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/O2u/libcrpfb.a $(M4_LDLIBS)
+	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/$*/libcrpfb.a $(M4_LDLIBS)
 
 # Profile image: only the vectors marked `measure` (the sim2 windows).
 $(M4_BUILD)/golden/golden_runner_measured.o: tests/target/golden_runner.c tests/target/golden.h $(M4_PORT)/semihost.h $(HEADERS)
@@ -105,10 +106,12 @@ firmware-symcheck: firmware-lib
 	$(MAKE) --no-print-directory $(M4_BUILD)/symcheck.elf
 	sh $(M4_PORT)/symcheck.sh $(M4_NM) $(M4_LIB) $(M4_BUILD)/symcheck.elf
 
-firmware: firmware-lib $(M4_BUILD)/golden.elf firmware-symcheck
+firmware: firmware-lib $(M4_BUILD)/golden.elf $(M4_BUILD)/golden-Os.elf firmware-symcheck
 
 firmware-test: firmware
 	timeout $(QEMU_TIMEOUT) $(QEMU_M4) -kernel $(M4_BUILD)/golden.elf
+	@echo "== the same vectors on the -Os build"
+	timeout $(QEMU_TIMEOUT) $(QEMU_M4) -kernel $(M4_BUILD)/golden-Os.elf
 
 # The golden run doubles as the cost measurement: -icount shift=0 makes the
 # virtual clock advance one ns per guest instruction (the runner checks it).

@@ -86,17 +86,22 @@ fuzz: $(FUZZ_BIN)
 	done
 
 fuzz-replay: $(FUZZ_BIN)
-	@set -e; for t in $(FUZZ_TARGETS); do \
-	  echo "== $$t: committed corpus and regressions"; \
+	@set -e; mkdir -p $(FUZZ_BUILD)/artifacts $(FUZZ_BUILD)/logs; for t in $(FUZZ_TARGETS); do \
 	  files=$$(find tests/fuzz/corpus/$$t tests/fuzz/regressions/$$t -type f 2>/dev/null | sort); \
-	  if [ -n "$$files" ]; then $(FUZZ_ENV) $(FUZZ_BUILD)/$$t $$files 2>&1 | tail -3; fi; \
-	  echo "== $$t: $(FUZZ_REPLAY_TIME) s fresh"; \
-	  rm -rf $(FUZZ_BUILD)/replay/$$t; mkdir -p $(FUZZ_BUILD)/replay/$$t $(FUZZ_BUILD)/artifacts; \
+	  echo "== $$t: $$(echo $$files | wc -w) committed inputs (corpus and regressions)"; \
+	  if [ -n "$$files" ]; then \
+	    $(FUZZ_ENV) $(FUZZ_BUILD)/$$t $$files > $(FUZZ_BUILD)/logs/$$t-replay.log 2>&1 || \
+	      { grep -E 'runtime error|property violated|ERROR|SUMMARY|Running:' $(FUZZ_BUILD)/logs/$$t-replay.log | tail -8; \
+	        echo "fuzz-replay: $$t fails on a committed input (log: $(FUZZ_BUILD)/logs/$$t-replay.log)"; exit 1; }; \
+	  fi; \
+	  echo "== $$t: $(FUZZ_REPLAY_TIME) s of fresh fuzzing"; \
+	  rm -rf $(FUZZ_BUILD)/replay/$$t; mkdir -p $(FUZZ_BUILD)/replay/$$t; \
 	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -max_total_time=$(FUZZ_REPLAY_TIME) -print_final_stats=1 \
-	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- $(FUZZ_BUILD)/replay/$$t tests/fuzz/corpus/$$t 2>&1 | \
-	    grep -E '^(stat::number_of_executed_units|Done|==|SUMMARY|.*runtime error|property violated)' || true; \
-	  test -z "$$(ls $(FUZZ_BUILD)/artifacts/$$t-* 2>/dev/null)" || \
-	    { echo "fuzz-replay: $$t failed, see $(FUZZ_BUILD)/artifacts"; exit 1; }; \
+	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- $(FUZZ_BUILD)/replay/$$t tests/fuzz/corpus/$$t \
+	    > $(FUZZ_BUILD)/logs/$$t-fresh.log 2>&1 || \
+	    { grep -E 'runtime error|property violated|ERROR|SUMMARY|Test unit written' $(FUZZ_BUILD)/logs/$$t-fresh.log | tail -8; \
+	      echo "fuzz-replay: $$t failed (log: $(FUZZ_BUILD)/logs/$$t-fresh.log)"; exit 1; }; \
+	  grep -E '^stat::number_of_executed_units' $(FUZZ_BUILD)/logs/$$t-fresh.log || true; \
 	done
 	@echo "fuzz-replay: clean"
 
