@@ -152,4 +152,26 @@ static inline int fz_known_issue_config(const crpfb_config *c)
 #endif
 }
 
+/*
+ *   K2: crpfb_gev_fit on samples of denormal scale (range < ~1e-30) returns
+ *       CRPFB_OK or CRPFB_E_GEV_NO_CONVERGENCE with sigma rounded to 0 in
+ *       crpfb_real, a GEV every other function refuses (CRPFB_E_GEV_PARAM).
+ */
+static inline int fz_known_issue_gev(const crpfb_real *x, size_t n)
+{
+#if defined(CRPFB_FUZZ_SKIP_KNOWN) && CRPFB_FUZZ_SKIP_KNOWN
+    double lo = INFINITY, hi = -INFINITY;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if ((double)x[i] < lo) lo = (double)x[i];
+        if ((double)x[i] > hi) hi = (double)x[i];
+    }
+    return !(hi - lo >= 1e-30);
+#else
+    (void)x;
+    (void)n;
+    return 0;
+#endif
+}
+
 #endif
