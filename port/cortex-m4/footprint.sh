@@ -26,6 +26,8 @@ if grep -q '[	 ]dynamic' "$B"/O2/obj/*.su "$B"/Os/obj/*.su; then
     echo "max_stack_dynamic_frames=$(grep -h '[	 ]dynamic' "$B"/O2/obj/*.su "$B"/Os/obj/*.su | cut -f1 | tr '\n' ' ')"
 fi
 ipt=$(grep '^m4.timer_instructions_per_tick=' "$LOG" | cut -d= -f2 | tr -d '\r')
+echo "# instructions: QEMU -icount shift=0 (1 ns per guest instruction), CMSDK timer 0 at 25 MHz around crpfb_process"
+echo "m4.instructions_method=qemu-icount-shift0-timer"
 echo "m4.timer_instructions_per_tick=$ipt"
 # the sim2 vectors marked `measure` (noise only and -10 dB); report the largest
 grep -E '^m4\.sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
