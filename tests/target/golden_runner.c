@@ -141,7 +141,7 @@ int main(void)
     crpfb_config c;
 
     m4_printf("crpfb golden vectors on Cortex-M4F (mps2-an386), %u vectors\n", (unsigned)golden_case_count);
-    m4_printf("m4.timer_instructions_per_tick=%.6g\n", ipt);
+    m4_printf("m4.timer_instructions_per_tick=%.3f\n", ipt);
 
     crpfb_config_sim1(&c);
     m4_printf("sim1.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
