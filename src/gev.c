@@ -470,6 +470,14 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
 
     converged = gev_newton(w, n, th, &f, h, &iters);
 
+    /* a scale that crpfb_real cannot represent (samples of denormal spread in
+     * the float build) has no usable fit */
+    {
+        crpfb_real s_r = (crpfb_real)(sd * exp(th[1]));
+        if (!(s_r > 0) || !isfinite((double)s_r) || !isfinite(mean + sd * th[0]))
+            return CRPFB_E_GEV_DEGENERATE;
+    }
+
     out->mu = (crpfb_real)(mean + sd * th[0]);
     out->sigma = (crpfb_real)(sd * exp(th[1]));
     out->xi = (crpfb_real)th[2];

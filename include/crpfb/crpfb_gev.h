@@ -125,9 +125,12 @@ size_t crpfb_gev_fit_work_bytes(size_t n);
  * x is not modified. work/work_bytes: scratch of crpfb_gev_fit_work_bytes(n)
  * bytes, not aliasing x or out.
  *
- * Errors: CRPFB_E_NULL, CRPFB_E_GEV_TOO_FEW (n < CRPFB_GEV_MIN_SAMPLES),
- * CRPFB_E_GEV_WORK_SMALL, CRPFB_E_GEV_NONFINITE (a sample not finite),
- * CRPFB_E_GEV_DEGENERATE (all samples equal). CRPFB_E_GEV_NO_CONVERGENCE:
+ * Errors: CRPFB_E_NULL (x or out NULL), CRPFB_E_GEV_TOO_FEW
+ * (n < CRPFB_GEV_MIN_SAMPLES), CRPFB_E_GEV_WORK_SMALL (work NULL or too
+ * small), CRPFB_E_GEV_NONFINITE (a sample not finite),
+ * CRPFB_E_GEV_DEGENERATE (all samples equal, or a spread so small that the
+ * fitted sigma rounds to 0 in crpfb_real). xi may round to exactly -1 in the
+ * float build although the fit keeps xi > -1 in double. CRPFB_E_GEV_NO_CONVERGENCE:
  * the iteration limit was reached or no step could improve the likelihood;
  * *out then holds the best estimate found with converged = 0 (its standard
  * errors, when cov_ok, are those of that point). On the other errors *out

@@ -234,6 +234,17 @@ static void test_bad_input(void **state)
     /* all samples equal */
     for (i = 0; i < 100; i++) xbuf[i] = 3.5f;
     assert_int_equal(crpfb_gev_fit(xbuf, 100, work, sizeof work, &out), CRPFB_E_GEV_DEGENERATE);
+    /* a spread of denormal size: sigma would round to 0 in float */
+    for (i = 0; i < 12; i++) xbuf[i] = 0;
+    xbuf[8] = xbuf[9] = xbuf[10] = (crpfb_real)-1e-45f;
+    xbuf[11] = (crpfb_real)5e-39f;
+    {
+        crpfb_status st = crpfb_gev_fit(xbuf, 12, work, sizeof work, &out);
+        /* whatever the outcome, a returned fit has a usable scale */
+        assert_true(st == CRPFB_E_GEV_DEGENERATE || st == CRPFB_OK ||
+                    st == CRPFB_E_GEV_NO_CONVERGENCE);
+        if (st != CRPFB_E_GEV_DEGENERATE) assert_true(out.sigma > 0 && isfinite(out.mu));
+    }
 }
 
 /* Samples crowding at an upper end (quantiles of a density 30 x^29 on
