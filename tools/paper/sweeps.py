@@ -7,7 +7,8 @@ fluctuation b, the subinterval length dT and the resampling exponent q, for CRPF
 
 Each configuration gets its own empirical threshold (Pfa = 1e-3) from H0 windows,
 except that b does not change H0 (the threshold of b = 0.6 is used for all b) and q
-does not change the CRPFB at all (N = 1: no resampling).
+does not change the CRPFB at all (N = 1: no resampling). Within each sweep every point
+sees the same signals and noise (paired comparison).
 """
 
 import numpy as np
@@ -37,7 +38,7 @@ def run(a):
     for d in C.DETECTORS:
         det = C.detector("sim2", d, threads=a.threads)
         thr = C.empirical_threshold(C.cached_h0(f"sim2_{d}", det, a.h0, a.seed, True))
-        out[f"b_{d}"] = [pd_for(det, thr, a, (1, i), b=b) for i, b in enumerate(BS)]
+        out[f"b_{d}"] = [pd_for(det, thr, a, (1,), b=b) for i, b in enumerate(BS)]
         prog.update()
     # (b) dT: L = dT * 512 samples, K = 1 s / dT subintervals
     for d in C.DETECTORS:
@@ -47,19 +48,19 @@ def run(a):
             det = C.detector("sim2", d, threads=a.threads, samples_per_sub=L,
                              subs_per_block=int(round(512 / L)))
             thr = C.empirical_threshold(C.cached_h0(f"sim2_{d}_L{L}", det, a.h0, a.seed, True))
-            vals.append(pd_for(det, thr, a, (2, i)))
+            vals.append(pd_for(det, thr, a, (2,)))
             prog.update()
         out[f"dT_{d}"] = vals
     # (c) q: only the CRPF-detector resamples
     det = C.detector("sim2", "CRPFB", threads=a.threads)
     thr = C.empirical_threshold(C.cached_h0("sim2_CRPFB", det, a.h0, a.seed, True))
-    out["q_CRPFB"] = [pd_for(C.detector("sim2", "CRPFB", threads=a.threads, q=q), thr, a, (3, i))
+    out["q_CRPFB"] = [pd_for(C.detector("sim2", "CRPFB", threads=a.threads, q=q), thr, a, (3,))
                       for i, q in enumerate(QS)]
     vals = []
     for i, q in enumerate(QS):
         det = C.detector("sim2", "CRPF-detector", threads=a.threads, q=q)
         thr = C.empirical_threshold(C.cached_h0(f"sim2_CRPF_q{q}", det, a.h0, a.seed, True))
-        vals.append(pd_for(det, thr, a, (4, i)))
+        vals.append(pd_for(det, thr, a, (3,)))
         prog.update()
     out["q_CRPF-detector"] = vals
     return out
