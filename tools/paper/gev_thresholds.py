@@ -31,7 +31,18 @@ def run(a):
     out = {"scale": a.scale, "pool": int(pool.size), "gev_source": source,
            "fit": dict(mu=g.mu, sigma=g.sigma, xi=g.xi, nll=g.nll, converged=g.converged),
            "NS": NS, "reps": a.reps}
+    gp = fit(pool)
+    out["fit_pool"] = dict(mu=gp.mu, sigma=gp.sigma, xi=gp.xi, converged=gp.converged)
+    out["gev_pool"] = {str(p): thr_fn(gp, p) for p in (1e-2, 1e-3)}
     out["empirical"] = {str(p): C.empirical_threshold(pool, p) for p in (1e-2, 1e-3)}
+    # distribution-free 95% interval of the empirical quantile (order statistics)
+    xs = np.sort(pool)
+    out["empirical_ci"] = {}
+    for p in (1e-2, 1e-3):
+        n, q = xs.size, 1 - p
+        lo = int(np.floor(n * q - 1.96 * np.sqrt(n * q * p)))
+        hi = int(np.ceil(n * q + 1.96 * np.sqrt(n * q * p)))
+        out["empirical_ci"][str(p)] = (float(xs[max(lo, 0)]), float(xs[min(hi, n - 1)]))
     out["gev1500"] = {str(p): thr_fn(g, p) for p in (1e-2, 1e-3)}
     rng = np.random.default_rng([a.seed, 14])
     prog = C.Progress(len(NS) * a.reps, "Fig. 14 GEV fits", a.quiet)
@@ -136,16 +147,31 @@ def write(out, pool, g):
             f"(scipy c = {-f['xi']:.4f}), converged = {f['converged']}; Kolmogorov-Smirnov "
             f"distance to the {out['pool']} pooled H0 metrics: {ks.statistic:.4f} "
             f"(p = {ks.pvalue:.3g}).\n\n")
+    fp = out["fit_pool"]
+    ks_pool = stats.kstest(pool, stats.genextreme(-fp["xi"], loc=fp["mu"], scale=fp["sigma"]).cdf)
+    body += (f"GEV fitted to the whole pool instead: mu = {fp['mu']:.4f}, sigma = "
+             f"{fp['sigma']:.4f}, xi = {fp['xi']:.4f}; Kolmogorov-Smirnov distance "
+             f"{ks_pool.statistic:.4f} (p = {ks_pool.pvalue:.3g}, parameters estimated from "
+             f"the same data, so the p-value is optimistic).\n\n")
     rows = [[p, f"{out['empirical'][p]:.3f}", f"{out['gev1500'][p]:.3f}",
-             f"{100 * (out['gev1500'][p] / out['empirical'][p] - 1):+.2f}%"]
+             f"{100 * (out['gev1500'][p] / out['empirical'][p] - 1):+.2f}%",
+             f"{out['gev_pool'][p]:.3f}",
+             f"{100 * (out['gev_pool'][p] / out['empirical'][p] - 1):+.2f}%"]
             for p in ("0.01", "0.001")]
-    body += C.md_table(["Pfa", "empirical", "GEV (1,500)", "difference"], rows) + "\n"
+    body += C.md_table(["Pfa", "empirical", "GEV (1,500)", "difference", "GEV (pool)",
+                        "difference"], rows) + "\n"
+    body += ("\nRealised false-alarm rate on the pool of the GEV (1,500) threshold: " +
+             ", ".join(f"nominal {p}: {np.mean(pool > out['gev1500'][p]):.5f}"
+                       for p in ("0.01", "0.001")) + ".\n")
     body += "\n## Fig. 14: mean (std) of the GEV threshold against the fit's sample size\n\n"
     rows = []
     for n in NS:
         r = out["fig14"][str(n)]
         rows.append([n] + [f"{r[p][0]:.3f} ({r[p][1]:.3f})" for p in ("0.01", "0.001")])
     rows.append(["empirical"] + [f"{out['empirical'][p]:.3f}" for p in ("0.01", "0.001")])
+    rows.append(["empirical, 95% interval"] +
+                [f"{out['empirical_ci'][p][0]:.3f} .. {out['empirical_ci'][p][1]:.3f}"
+                 for p in ("0.01", "0.001")])
     body += C.md_table(["n", "Pfa = 1e-2", "Pfa = 1e-3"], rows) + "\n"
     C.write_md("gev_thresholds", "Fig. 13 and Fig. 14: GEV model of the H0 metric", lines, body)
     C.save_json("gev_thresholds", out)
