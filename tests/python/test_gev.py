@@ -55,9 +55,8 @@ def test_port_pirie_known_answer(glib):
 def test_fit_matches_scipy_mle(glib, xi, n):
     rng = np.random.default_rng([int(1000 * xi) + 500, n])
     x = stats.genextreme.rvs(-xi, loc=30.0, scale=2.5, size=n, random_state=rng)
-    # the estimate is compared even when the fit reports no convergence (see
-    # test_fit_converges_on_float_sample); convergence is required elsewhere
-    g = crpfb.gev_fit(x, lib=glib, allow_no_convergence=True)
+    g = crpfb.gev_fit(x, lib=glib)
+    assert g.converged
     mu, sigma, xi_s, nll_s = scipy_tight_fit(x)
     # the C maximum is at least as good as scipy's (likelihoods compared, SPEC 6)
     nll_c = scipy_nll(x.astype(glib.dtype).astype(float), g.mu, g.sigma, g.xi)
@@ -156,9 +155,9 @@ def test_threshold_bad_param(glib):
     assert e.value.name == "CRPFB_E_GEV_PARAM"
 
 
-# 50 float32 values drawn from GEV(mu=30, sigma=2.5, xi=0.4): the fit reaches the
-# maximum (it agrees with scipy to 1e-8) but reports CRPFB_E_GEV_NO_CONVERGENCE after
-# CRPFB_GEV_MAX_ITER iterations, in the float and in the double build.
+# 50 float32 values drawn from GEV(mu=30, sigma=2.5, xi=0.4), on which the fit once
+# reached the maximum but reported CRPFB_E_GEV_NO_CONVERGENCE at CRPFB_GEV_MAX_ITER
+# (the Newton decrement stayed above 1e-20 n at the rounding floor).
 FLOAT_SAMPLE = [
     47.04685592651367, 31.196977615356445, 28.802616119384766, 34.83417892456055,
     31.377105712890625, 28.176525115966797, 35.73081970214844, 39.841556549072266,
@@ -176,15 +175,11 @@ FLOAT_SAMPLE = [
 ]
 
 
-@pytest.mark.xfail(reason="crpfb_gev_fit stops at the iteration limit at the optimum "
-                          "(convergence test 1e-20 n not reached); reported", strict=False)
 def test_fit_converges_on_float_sample(glib):
     g = crpfb.gev_fit(FLOAT_SAMPLE, lib=glib)
     assert g.converged
 
 
-@pytest.mark.xfail(reason="crpfb_gev_fit reports CRPFB_E_GEV_NO_CONVERGENCE at the optimum for "
-                          "some samples (float seed 14, double seed 18); reported", strict=False)
 @pytest.mark.parametrize("seed", range(20))
 def test_fit_converges_on_h0_like_samples(glib, seed):
     """1,500 samples, as the paper's threshold fit uses: the fit must converge."""
