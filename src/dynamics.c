@@ -7,6 +7,7 @@
  */
 #include "internal.h"
 #include "philox.h"
+#include "philox_simd.h"
 #include "rng_map.h"
 
 /* The four normals of block (i, m, g) from its words. */
@@ -21,6 +22,41 @@ static inline void normals_of(const uint32_t w[4], crpfb_real sigma, crpfb_real 
     v[3] = sigma * d;
 }
 
+#ifdef CRPFB__HAVE_PHILOX_SIMD
+/* The normals of one group of words (a separate function: its restrict
+ * parameters let the loop vectorise). */
+static void normals_group(const uint32_t *restrict w0, const uint32_t *restrict w1,
+                          const uint32_t *restrict w2, const uint32_t *restrict w3,
+                          crpfb_real sigma, crpfb_real *restrict v0, crpfb_real *restrict v1,
+                          crpfb_real *restrict v2, crpfb_real *restrict v3)
+{
+    int t;
+    for (t = 0; t < CRPFB__PHILOX_W; t++) {
+        crpfb_real a, b, c, d;
+        crpfb__normal_pair(w0[t], w1[t], &a, &b);
+        crpfb__normal_pair(w2[t], w3[t], &c, &d);
+        v0[t] = sigma * a;
+        v1[t] = sigma * b;
+        v2[t] = sigma * c;
+        v3[t] = sigma * d;
+    }
+}
+
+/* Built-in generator, CRPFB__PHILOX_W lanes per call. The v arrays are padded
+ * to CRPFB_LANES (a multiple of the width), so whole groups are stored. */
+static void normals_philox(uint32_t k0, uint32_t k1, uint32_t i0, uint32_t di, uint32_t m0,
+                           uint32_t dm, uint32_t g, uint32_t c3, uint32_t count,
+                           crpfb_real sigma, crpfb_real *v0, crpfb_real *v1, crpfb_real *v2,
+                           crpfb_real *v3)
+{
+    uint32_t j;
+    for (j = 0; j < count; j += CRPFB__PHILOX_W) {
+        uint32_t w0[CRPFB__PHILOX_W], w1[CRPFB__PHILOX_W], w2[CRPFB__PHILOX_W], w3[CRPFB__PHILOX_W];
+        crpfb__philox_lanes(k0, k1, i0 + j * di, di, m0 + j * dm, dm, g, c3, w0, w1, w2, w3);
+        normals_group(w0, w1, w2, w3, sigma, v0 + j, v1 + j, v2 + j, v3 + j);
+    }
+}
+#else
 /* Built-in generator inline; restrict parameters and plain locals so the loop
  * vectorises across lanes. */
 static void normals_philox(uint32_t k0, uint32_t k1, uint32_t i0, uint32_t di, uint32_t m0,
@@ -40,6 +76,7 @@ static void normals_philox(uint32_t k0, uint32_t k1, uint32_t i0, uint32_t di, u
         v3[j] = v[3];
     }
 }
+#endif
 
 void crpfb__normals4(const crpfb_detector *det, uint32_t block, uint32_t g,
                      const crpfb__lanes *ln, crpfb_real *const v[4])
