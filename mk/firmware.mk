@@ -31,20 +31,29 @@ M4_APP_CFLAGS := $(M4_ARCH) -std=c99 -Wall -Wextra -Wpedantic -Werror -O2 -ffunc
 M4_LDFLAGS    := $(M4_ARCH) -nostartfiles -T$(M4_PORT)/mps2_an386.ld
 M4_LDLIBS     := -lm -lc -lgcc
 
-# Library variants: $(M4_BUILD)/<name>/libcrpfb.a for -O2, -Os and
-# -O2 -funroll-loops (the last one only for the cost report).
+# The LFM correlation kernel is about 90 % of the instructions of a window;
+# unrolling its sample loop removes the register copies of the recurrence and
+# the loop overhead (-24 % instructions for +0.1 KiB of code at -O2).
+M4_KERNEL_SRC    ?= src/lfm.c
+M4_KERNEL_CFLAGS ?= -funroll-loops
+
+# Library variants, $(M4_BUILD)/<name>/libcrpfb.a:
+#   O2       -O2, the kernel with $(M4_KERNEL_CFLAGS)  (the firmware library)
+#   Os       -Os                                       (size)
+#   O2plain  -O2 throughout                            (cost report only)
 define M4_LIB_VARIANT
 M4_OBJ_$(1) := $$(patsubst src/%.c,$(M4_BUILD)/$(1)/obj/%.o,$$(LIB_SRC))
 $(M4_BUILD)/$(1)/obj/%.o: src/%.c $$(HEADERS)
 	@mkdir -p $$(@D)
-	$$(M4_CC) $$(M4_LIB_CFLAGS) $(2) -c $$< -o $$@
+	$$(M4_CC) $$(M4_LIB_CFLAGS) $(2) $$(M4_OBJ_FLAGS) -c $$< -o $$@
 $(M4_BUILD)/$(1)/libcrpfb.a: $$(M4_OBJ_$(1))
 	rm -f $$@
 	$$(M4_AR) rcs $$@ $$^
+$(patsubst src/%.c,$(M4_BUILD)/$(1)/obj/%.o,$(M4_KERNEL_SRC)): M4_OBJ_FLAGS := $(3)
 endef
-$(eval $(call M4_LIB_VARIANT,O2,-O2))
-$(eval $(call M4_LIB_VARIANT,Os,-Os))
-$(eval $(call M4_LIB_VARIANT,O2u,-O2 -funroll-loops))
+$(eval $(call M4_LIB_VARIANT,O2,-O2,$(M4_KERNEL_CFLAGS)))
+$(eval $(call M4_LIB_VARIANT,Os,-Os,))
+$(eval $(call M4_LIB_VARIANT,O2plain,-O2,))
 
 M4_LIB    := $(M4_BUILD)/O2/libcrpfb.a
 M4_PORT_OBJ := $(M4_BUILD)/port/startup.o $(M4_BUILD)/port/semihost.o
@@ -77,8 +86,8 @@ $(M4_BUILD)/golden.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_B
 	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -Wl,-Map=$(M4_BUILD)/golden.map -o $@ $(M4_PORT_OBJ) \
 	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_LDLIBS)
 
-# The same runner on the -Os library (tested too) and on the -O2
-# -funroll-loops library (cost report only).
+# The same runner on the -Os library (tested too) and on the plain -O2
+# library (cost report only).
 $(M4_BUILD)/golden-%.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/%/libcrpfb.a $(M4_PORT)/mps2_an386.ld
 	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -o $@ $(M4_PORT_OBJ) \
 	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/$*/libcrpfb.a $(M4_LDLIBS)
@@ -115,14 +124,14 @@ firmware-test: firmware
 
 # The golden run doubles as the cost measurement: -icount shift=0 makes the
 # virtual clock advance one ns per guest instruction (the runner checks it).
-footprint: firmware $(M4_BUILD)/golden-O2u.elf
+footprint: firmware $(M4_BUILD)/golden-O2plain.elf
 	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
 	  -kernel $(M4_BUILD)/golden.elf > $(M4_BUILD)/footprint-run.txt || \
 	  { cat $(M4_BUILD)/footprint-run.txt; echo "footprint: the golden run failed"; exit 1; }
 	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
-	  -kernel $(M4_BUILD)/golden-O2u.elf > $(M4_BUILD)/footprint-run-O2u.txt || \
-	  { cat $(M4_BUILD)/footprint-run-O2u.txt; echo "footprint: the golden run (-funroll-loops) failed"; exit 1; }
-	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt $(M4_BUILD)/footprint-run-O2u.txt
+	  -kernel $(M4_BUILD)/golden-O2plain.elf > $(M4_BUILD)/footprint-run-O2plain.txt || \
+	  { cat $(M4_BUILD)/footprint-run-O2plain.txt; echo "footprint: the golden run (plain -O2) failed"; exit 1; }
+	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt $(M4_BUILD)/footprint-run-O2plain.txt
 
 # Where the instructions of a sim2 window go, per function (TCG plugin; the
 # image processes the two `measure` windows, hence the divisor 2).

@@ -1,6 +1,7 @@
 #!/bin/sh
-# footprint.sh SIZE M4_BUILD RUN_LOG [RUN_LOG_O2U] - key=value footprint of the M4F build.
-#   m4.{text,data,bss}_bytes.{O2,Os}  arm-none-eabi-size totals of libcrpfb.a
+# footprint.sh SIZE M4_BUILD RUN_LOG [RUN_LOG_O2PLAIN] - key=value footprint of the M4F build.
+#   m4.{text,data,bss}_bytes.{O2,Os}  arm-none-eabi-size totals of libcrpfb.a (O2: the
+#                                      firmware library, kernel file with -funroll-loops)
 #   sim{1,2,3}.workspace_bytes         crpfb_workspace_size on the target
 #   max_stack_bytes                    largest frame in src/ (-fstack-usage, O2 and Os)
 #   m4.sim2.instructions_per_window    guest instructions of one crpfb_process
@@ -35,9 +36,9 @@ grep -E '^m4\.sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= 
 grep -E '^m4\.sim2_M2000_N1_[^.]*\.stack_used_bytes=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
     awk '{ printf "m4.sim2.stack_used_bytes=%d\n", $1 }'
 grep -E '^m4\.sizeof_detector=' "$LOG" | tr -d '\r'
-# the same window with the library at -O2 -funroll-loops
+# the same window with plain -O2 everywhere (no unrolled kernel), for comparison
 if [ -n "$LOG_U" ]; then
-    "$SIZE" -t "$B/O2u/libcrpfb.a" | awk '/\(TOTALS\)/ { printf "m4.text_bytes.O2_unroll=%d\n", $1 }'
+    "$SIZE" -t "$B/O2plain/libcrpfb.a" | awk '/\(TOTALS\)/ { printf "m4.text_bytes.O2plain=%d\n", $1 }'
     grep -E '^m4\.sim2_M2000_N1_[^.]*\.instructions=' "$LOG_U" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
-        awk '{ printf "m4.sim2.instructions_per_window.O2_unroll=%d\n", $1 }'
+        awk '{ printf "m4.sim2.instructions_per_window.O2plain=%d\n", $1 }'
 fi
