@@ -9,7 +9,8 @@
 #                      scratch copy of the committed corpus
 #   make fuzz-replay   replay the committed corpus and regression inputs, then
 #                      FUZZ_REPLAY_TIME seconds of fresh fuzzing per target (CI)
-#   make fuzz-merge    minimise the scratch corpus back into tests/fuzz/corpus
+#   make fuzz-merge    minimise the scratch corpus (and FUZZ_MERGE_FROM/<target>) into
+#                      tests/fuzz/corpus; inputs that fail are left out
 #   make lint          cppcheck and clang-tidy on src/ (settings:
 #                      tools/lint/cppcheck-suppressions.txt, .clang-tidy);
 #                      cppcheck runs for the x86-64 float, double and the M4F
@@ -81,8 +82,9 @@ fuzz: $(FUZZ_BIN)
 	@set -e; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/artifacts; \
 	  echo "== $$t for $(FUZZ_TIME) s"; \
+	  seeds=$$(test -d tests/fuzz/corpus/$$t && echo tests/fuzz/corpus/$$t || true); \
 	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -max_total_time=$(FUZZ_TIME) -print_final_stats=1 \
-	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t; \
+	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- $(FUZZ_BUILD)/corpus/$$t $$seeds; \
 	done
 
 fuzz-replay: $(FUZZ_BIN)
@@ -96,8 +98,9 @@ fuzz-replay: $(FUZZ_BIN)
 	  fi; \
 	  echo "== $$t: $(FUZZ_REPLAY_TIME) s of fresh fuzzing"; \
 	  rm -rf $(FUZZ_BUILD)/replay/$$t; mkdir -p $(FUZZ_BUILD)/replay/$$t; \
+	  seeds=$$(test -d tests/fuzz/corpus/$$t && echo tests/fuzz/corpus/$$t || true); \
 	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -max_total_time=$(FUZZ_REPLAY_TIME) -print_final_stats=1 \
-	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- $(FUZZ_BUILD)/replay/$$t tests/fuzz/corpus/$$t \
+	    -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- $(FUZZ_BUILD)/replay/$$t $$seeds \
 	    > $(FUZZ_BUILD)/logs/$$t-fresh.log 2>&1 || \
 	    { grep -E 'runtime error|property violated|ERROR|SUMMARY|Test unit written' $(FUZZ_BUILD)/logs/$$t-fresh.log | tail -8; \
 	      echo "fuzz-replay: $$t failed (log: $(FUZZ_BUILD)/logs/$$t-fresh.log)"; exit 1; }; \
@@ -107,8 +110,8 @@ fuzz-replay: $(FUZZ_BIN)
 
 fuzz-merge: $(FUZZ_BIN)
 	@set -e; for t in $(FUZZ_TARGETS); do \
-	  mkdir -p tests/fuzz/corpus/$$t.new; \
-	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -merge=1 tests/fuzz/corpus/$$t.new tests/fuzz/corpus/$$t $(FUZZ_BUILD)/corpus/$$t; \
+	  mkdir -p tests/fuzz/corpus/$$t tests/fuzz/corpus/$$t.new $(FUZZ_BUILD)/corpus/$$t; \
+	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -merge=1 tests/fuzz/corpus/$$t.new tests/fuzz/corpus/$$t $(FUZZ_BUILD)/corpus/$$t $(if $(FUZZ_MERGE_FROM),$(FUZZ_MERGE_FROM)/$$t); \
 	  rm -rf tests/fuzz/corpus/$$t; mv tests/fuzz/corpus/$$t.new tests/fuzz/corpus/$$t; \
 	  echo "$$t: $$(ls tests/fuzz/corpus/$$t | wc -l) inputs"; \
 	done
