@@ -111,7 +111,7 @@ fuzz-replay: $(FUZZ_BIN)
 fuzz-merge: $(FUZZ_BIN)
 	@set -e; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p tests/fuzz/corpus/$$t tests/fuzz/corpus/$$t.new $(FUZZ_BUILD)/corpus/$$t; \
-	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -merge=1 tests/fuzz/corpus/$$t.new tests/fuzz/corpus/$$t $(FUZZ_BUILD)/corpus/$$t $(if $(FUZZ_MERGE_FROM),$(FUZZ_MERGE_FROM)/$$t); \
+	  $(FUZZ_ENV) $(FUZZ_BUILD)/$$t -merge=1 -artifact_prefix=$(FUZZ_BUILD)/artifacts/merge-$$t- tests/fuzz/corpus/$$t.new tests/fuzz/corpus/$$t $(FUZZ_BUILD)/corpus/$$t $(if $(FUZZ_MERGE_FROM),$(FUZZ_MERGE_FROM)/$$t); \
 	  rm -rf tests/fuzz/corpus/$$t; mv tests/fuzz/corpus/$$t.new tests/fuzz/corpus/$$t; \
 	  echo "$$t: $$(ls tests/fuzz/corpus/$$t | wc -l) inputs"; \
 	done
