@@ -2,7 +2,10 @@
  * threshold_table.c - precomputed detection thresholds (generated, do not edit).
  *
  * Made by:  make threshold-table
- * which ran: /tmp/my/build/bin/gen_threshold_table --only sim2-m64/gauss --scale 100 --out /tmp/my/tt_small.c
+ * which runs: gen_threshold_table --threads 1 --fig14 --log LOG --out src/threshold_table.c
+ * (or, entry by entry, gen_threshold_table --only NAME --frag-dir DIR for each
+ * entry, then gen_threshold_table --assemble DIR --out src/threshold_table.c:
+ * the same bits). This file was written by: build/bin/gen_threshold_table --assemble frag --out threshold_table.c
  *
  * Each entry: the detector configuration, run on noise-only windows
  * 0 .. windows-1 of crpfb_noise_cgg(0x5eedc0de, window, shape) by crpfb_calibrate;
@@ -15,7 +18,116 @@
 
 #include "crpfb/crpfb_threshold.h"
 
-const crpfb_threshold_entry crpfb__threshold_table[1] = {
+const crpfb_threshold_entry crpfb__threshold_table[7] = {
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
+    {"sim1/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 16.00915 sigma 2.22232 xi -0.09892399 nll 231656.2671 */
+     0x1.00257cp+4f, 0x1.1c74fep+1f, -0x1.953152p-4f, 0x1.c47422301ebd8p+17,
+     {{0x1.f5abab705adf5p-15, 0x1.50da393f37318p-17, -0x1.39fc4a5b49fep-18}, {0x1.50da393f37318p-17, 0x1.ec7e04aef797dp-16, -0x1.ddd8966c5363dp-19}, {-0x1.39fc4a5b49fep-18, -0x1.ddd8966c5363dp-19, 0x1.cb244331e997bp-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 24.22218 27.13038 29.44151 31.28149 32.74663 */
+     {0x1.838e0cp+4f, 0x1.b2160ep+4f, 0x1.d7106ep+4f, 0x1.f480fcp+4f, 0x1.05f91ap+5f},
+     /* empirical: 24.19393 27.62837 nan nan nan */
+     {0x1.831a5ap+4f, 0x1.ba0dd2p+4f, NAN, NAN, NAN},
+     8,
+     {0x1.07747ep+4f, 0x1.7bd354p+3f, 0x1.0377bep+4f, 0x1.51a166p+4f, 0x1.021a1ep+4f, 0x1.22bcfap+4f, 0x1.0668b6p+4f, 0x1.1f3cc2p+4f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1/cgg0.5 --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
+    {"sim1/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 15.82647 sigma 2.462228 xi -0.1018535 nll 241698.4819 */
+     0x1.fa7274p+3f, 0x1.3b2a48p+1f, -0x1.a1313p-4f, 0x1.d8113daf98856p+17,
+     {{0x1.3279b3b8b0cb3p-14, 0x1.90a830ef2ae01p-17, -0x1.4b08ad89914p-18}, {0x1.90a830ef2ae01p-17, 0x1.2cce2320b17cep-15, -0x1.016294084df2fp-18}, {-0x1.4b08ad89914p-18, -0x1.016294084df2fp-18, 0x1.b0115d97199abp-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 24.86969 28.0384 30.5396 32.51752 34.08191 */
+     {0x1.8dea3ep+4f, 0x1.c09d4ap+4f, 0x1.e8a236p+4f, 0x1.0423ep+5f, 0x1.10a7cp+5f},
+     /* empirical: 24.83629 28.54376 nan nan nan */
+     {0x1.8d6174p+4f, 0x1.c8b33ep+4f, NAN, NAN, NAN},
+     8,
+     {0x1.09508ep+4f, 0x1.b610b2p+3f, 0x1.ed03e2p+3f, 0x1.47941p+4f, 0x1.147d32p+4f, 0x1.36a7b2p+4f, 0x1.22c09cp+4f, 0x1.3b8776p+4f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim2/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
+    {"sim2/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 27.37295 sigma 2.909754 xi -0.1274098 nll 256831.0993 */
+     0x1.b5f798p+4f, 0x1.7472d2p+1f, -0x1.04ef7p-3f, 0x1.f59f8cb4f7d53p+17,
+     {{0x1.a863042fbe669p-14, 0x1.cab8b8227fa3p-17, -0x1.6e412f68c6c2p-18}, {0x1.cab8b8227fa3p-17, 0x1.9a7e94004c2b9p-15, -0x1.3291ea4542288p-18}, {-0x1.6e412f68c6c2p-18, -0x1.3291ea4542288p-18, 0x1.8445e309c51ddp-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 37.5017 40.73848 43.14725 44.9432 46.28249 */
+     {0x1.2c037ap+5f, 0x1.45e86ap+5f, 0x1.592d92p+5f, 0x1.678baep+5f, 0x1.72428cp+5f},
+     /* empirical: 37.60722 41.23029 nan nan nan */
+     {0x1.2cdb94p+5f, 0x1.49d7ap+5f, NAN, NAN, NAN},
+     8,
+     {0x1.ba4a5cp+4f, 0x1.aab8b6p+4f, 0x1.037b82p+5f, 0x1.3f4f88p+5f, 0x1.a6bb18p+4f, 0x1.062d16p+5f, 0x1.eef482p+4f, 0x1.f59282p+4f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim2/cgg0.5 --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
+    {"sim2/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 27.19264 sigma 3.192213 xi -0.129356 nll 265939.7825 */
+     0x1.b3150cp+4f, 0x1.989a6cp+1f, -0x1.08ebc8p-3f, 0x1.03b4f21432385p+18,
+     {{0x1.fe4dcf707f2eap-14, 0x1.0e9ab7de4c614p-16, -0x1.8da88cd74e20dp-18}, {0x1.0e9ab7de4c614p-16, 0x1.ec66329d8254ep-15, -0x1.4e54173f2a3cdp-18}, {-0x1.8da88cd74e20dp-18, -0x1.4e54173f2a3cdp-18, 0x1.7e3b4408a24ecp-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 38.25983 41.77168 44.37343 46.3046 47.73829 */
+     {0x1.321422p+5f, 0x1.4e2c64p+5f, 0x1.62fccap+5f, 0x1.726fd2p+5f, 0x1.7de804p+5f},
+     /* empirical: 38.38436 42.86954 nan nan nan */
+     {0x1.33132cp+5f, 0x1.56f4dp+5f, NAN, NAN, NAN},
+     8,
+     {0x1.dc8d8ap+4f, 0x1.aa73ap+4f, 0x1.ecfb34p+4f, 0x1.46056ep+5f, 0x1.cca542p+4f, 0x1.0aa1fap+5f, 0x1.d78926p+4f, 0x1.1cbdb6p+5f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim3/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
+    {"sim3/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
+      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 33.97528 sigma 4.200039 xi -0.1594993 nll 291466.0787 */
+     0x1.0fcd62p+5f, 0x1.0ccd7p+2f, -0x1.46a796p-3f, 0x1.1ca285096016cp+18,
+     {{0x1.a3d0099bce9f7p-13, 0x1.1230d3c7ee5fep-16, -0x1.dfd3deeda7fe2p-19}, {0x1.1230d3c7ee5fep-16, 0x1.975867182f67cp-14, -0x1.3d90abdae488ep-18}, {-0x1.dfd3deeda7fe2p-19, -0x1.3d90abdae488ep-18, 0x1.fa20cc872879fp-21}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 47.66512 51.55746 54.24754 56.11036 57.40057 */
+     {0x1.7d522ap+5f, 0x1.9c75bp+5f, 0x1.b1faf4p+5f, 0x1.c0e202p+5f, 0x1.cb345ep+5f},
+     /* empirical: 47.48743 52.26677 nan nan nan */
+     {0x1.7be64p+5f, 0x1.a22256p+5f, NAN, NAN, NAN},
+     8,
+     {0x1.201706p+5f, 0x1.21438cp+5f, 0x1.4702f4p+5f, 0x1.ba8306p+5f, 0x1.319ep+5f, 0x1.4418e2p+5f, 0x1.5c4142p+5f, 0x1.28cbap+5f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim3/cgg0.5 --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
+    {"sim3/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
+      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 33.55072 sigma 4.41711 xi -0.1244216 nll 297851.0898 */
+     0x1.0c67ep+5f, 0x1.1ab1fp+2f, -0x1.fda184p-4f, 0x1.22dec5bf00a4p+18,
+     {{0x1.c7fba9ebfa974p-13, 0x1.8749fa3ec8595p-16, -0x1.a87653eb54b75p-20}, {0x1.8749fa3ec8595p-16, 0x1.bb4cff17a886bp-14, -0x1.a5399f316b9eep-19}, {-0x1.a87653eb54b75p-20, -0x1.a5399f316b9eep-19, 0x1.54b1ebb64e762p-23}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 49.02235 54.02029 57.76539 60.57697 62.68813 */
+     {0x1.882dc8p+5f, 0x1.b0298ep+5f, 0x1.ce1f84p+5f, 0x1.e49da2p+5f, 0x1.f58148p+5f},
+     /* empirical: 48.10785 53.25913 nan nan nan */
+     {0x1.80dcdep+5f, 0x1.aa12b2p+5f, NAN, NAN, NAN},
+     8,
+     {0x1.21edbep+5f, 0x1.007f6ap+5f, 0x1.203938p+5f, 0x1.e1493ep+5f, 0x1.37d64p+5f, 0x1.57bf58p+5f, 0x1.37f66ap+5f, 0x1.19a2b2p+5f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim2-m64/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
     {"sim2-m64/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 64, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
@@ -35,4 +147,4 @@ const crpfb_threshold_entry crpfb__threshold_table[1] = {
      {0x1.aff57cp+4f, 0x1.aab8b6p+4f, 0x1.d1ca38p+4f, 0x1.2cfeb6p+5f, 0x1.701ed8p+4f, 0x1.004dc8p+5f, 0x1.cce568p+4f, 0x1.dbf932p+4f}},
 };
 
-const size_t crpfb__threshold_table_n = 1;
+const size_t crpfb__threshold_table_n = 7;

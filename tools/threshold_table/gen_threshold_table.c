@@ -445,6 +445,12 @@ int main(int argc, char **argv)
                 logmsg("cannot write %s\n", path);
                 return 1;
             }
+            {
+                int a;
+                fputs("    /* computed by:", ff);
+                for (a = 0; a < argc; a++) fprintf(ff, " %s", argv[a]);
+                fputs(" */\n", ff);
+            }
             write_entry(ff, &res[k].e);
             fclose(ff);
         }

@@ -1,0 +1,316 @@
+/* test_threshold.c - empirical thresholds by selection, and the precomputed table. */
+#include "test_common.h"
+
+#define NMAX 20000
+
+static crpfb_real a[NMAX], b[NMAX];
+
+static int cmp_real(const void *p, const void *q)
+{
+    crpfb_real x = *(const crpfb_real *)p, y = *(const crpfb_real *)q;
+    return (x > y) - (x < y);
+}
+
+/* xorshift64*, test-side data only */
+static uint64_t rs = 88172645463325252ull;
+static double rnd(void)
+{
+    rs ^= rs >> 12;
+    rs ^= rs << 25;
+    rs ^= rs >> 27;
+    return (double)((rs * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+static void test_rank_rule(void **state)
+{
+    (void)state;
+    /* r = n - floor(n pfa): at most floor(n pfa) metrics exceed x_(r) */
+    assert_int_equal(crpfb_threshold_rank(100000, 1e-3), 99900);
+    assert_int_equal(crpfb_threshold_rank(100000, 1e-2), 99000);
+    assert_int_equal(crpfb_threshold_rank(1000, 0.01), 990);
+    assert_int_equal(crpfb_threshold_rank(100, 0.29), 71); /* 100 * 0.29 = 28.999999999999996 */
+    assert_int_equal(crpfb_threshold_rank(100, 0.07), 93);
+    assert_int_equal(crpfb_threshold_rank(1500, 1e-3), 1499); /* floor(1.5) = 1 */
+    assert_int_equal(crpfb_threshold_rank(999, 1e-3), 0);     /* no sample can exceed */
+    assert_int_equal(crpfb_threshold_rank(10, 0.5), 5);
+    assert_int_equal(crpfb_threshold_rank(0, 0.5), 0);
+    assert_int_equal(crpfb_threshold_rank(10, 0.0), 0);
+    assert_int_equal(crpfb_threshold_rank(10, 1.0), 0);
+    assert_int_equal(crpfb_threshold_rank(10, NAN), 0);
+}
+
+/* selection against sorting, for many shapes of input */
+static void check_against_sort(size_t n, double pfa)
+{
+    crpfb_real v;
+    size_t r = crpfb_threshold_rank(n, pfa), i, above = 0, k = n - r;
+    memcpy(b, a, n * sizeof a[0]);
+    qsort(b, n, sizeof b[0], cmp_real);
+    assert_int_equal(crpfb_threshold_empirical(a, n, pfa, &v), CRPFB_OK);
+    if (v != b[r - 1]) fail_msg("n %zu pfa %g: %.9g vs sorted %.9g", n, pfa, (double)v, (double)b[r - 1]);
+    /* a is a permutation of the input, partitioned around the result */
+    for (i = 0; i < n; i++) above += a[i] > v;
+    assert_true(above <= k);
+    for (i = 0; i < r - 1; i++) assert_true(a[i] <= v);
+    for (i = r; i < n; i++) assert_true(a[i] >= v);
+    qsort(a, n, sizeof a[0], cmp_real);
+    assert_memory_equal(a, b, n * sizeof a[0]);
+}
+
+static void test_empirical_selection(void **state)
+{
+    static const size_t sizes[] = {10, 11, 100, 1000, 1500, 4097, 20000};
+    static const double pfas[] = {0.5, 0.1, 1e-2, 1e-3};
+    size_t si, pi, i, kind;
+    (void)state;
+    for (kind = 0; kind < 6; kind++)
+        for (si = 0; si < sizeof sizes / sizeof sizes[0]; si++)
+            for (pi = 0; pi < sizeof pfas / sizeof pfas[0]; pi++) {
+                size_t n = sizes[si];
+                if (crpfb_threshold_rank(n, pfas[pi]) == 0) continue;
+                for (i = 0; i < n; i++) {
+                    switch (kind) {
+                    case 0: a[i] = (crpfb_real)rnd(); break;                     /* random */
+                    case 1: a[i] = (crpfb_real)i; break;                         /* sorted */
+                    case 2: a[i] = (crpfb_real)(n - i); break;                   /* reversed */
+                    case 3: a[i] = (crpfb_real)(int)(rnd() * 4); break;          /* many ties */
+                    case 4: a[i] = 7; break;                                     /* all equal */
+                    default: a[i] = (crpfb_real)((i % 2) ? i : n - i); break;    /* organ pipe */
+                    }
+                }
+                check_against_sort(n, pfas[pi]);
+            }
+}
+
+static void test_empirical_errors(void **state)
+{
+    crpfb_real v = 0;
+    size_t i;
+    (void)state;
+    for (i = 0; i < 100; i++) a[i] = (crpfb_real)i;
+    assert_int_equal(crpfb_threshold_empirical(NULL, 100, 0.1, &v), CRPFB_E_NULL);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, NULL), CRPFB_E_NULL);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.0, &v), CRPFB_E_GEV_PFA);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 1.0, &v), CRPFB_E_GEV_PFA);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, NAN, &v), CRPFB_E_GEV_PFA);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 1e-3, &v), CRPFB_E_GEV_TOO_FEW);
+    assert_int_equal(crpfb_threshold_empirical(a, 0, 0.5, &v), CRPFB_E_GEV_TOO_FEW);
+    a[40] = (crpfb_real)NAN;
+    memcpy(b, a, 100 * sizeof a[0]);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, &v), CRPFB_E_GEV_NONFINITE);
+    assert_memory_equal(a, b, 100 * sizeof a[0]); /* unchanged */
+    a[40] = (crpfb_real)INFINITY;
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, &v), CRPFB_E_GEV_NONFINITE);
+    /* the threshold itself: 10 of 0..99 exceed 89 */
+    for (i = 0; i < 100; i++) a[i] = (crpfb_real)(99 - i);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, &v), CRPFB_OK);
+    assert_true(v == 89);
+}
+
+static const crpfb_threshold_entry *entry_named(const char *name)
+{
+    size_t i;
+    for (i = 0; i < crpfb_threshold_table_size(); i++)
+        if (!strcmp(crpfb_threshold_table_entry(i)->name, name)) return crpfb_threshold_table_entry(i);
+    return NULL;
+}
+
+static void test_table_lookup(void **state)
+{
+    size_t i, j;
+    crpfb_config cfg;
+    crpfb_real v;
+    const crpfb_threshold_entry *e;
+    (void)state;
+    assert_true(crpfb_threshold_table_size() >= 1);
+    assert_null(crpfb_threshold_table_entry(crpfb_threshold_table_size()));
+    for (i = 0; i < crpfb_threshold_table_size(); i++) {
+        const crpfb_threshold_entry *t = crpfb_threshold_table_entry(i);
+        crpfb_gev g;
+        assert_int_equal(crpfb_config_check(&t->cfg), CRPFB_OK);
+        assert_int_equal(crpfb_threshold_find(&t->cfg, t->noise_shape, &e), CRPFB_OK);
+        assert_ptr_equal(e, t);
+        assert_int_equal(crpfb_threshold_entry_gev(t, &g), CRPFB_OK);
+        assert_int_equal(g.cov_ok, 1);
+        assert_true(t->windows >= 10000 && t->gev_windows >= 10000);
+        for (j = 0; j < t->n_pfa; j++) {
+            crpfb_real direct;
+            double se;
+            assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, t->pfa[j],
+                                                    CRPFB_THRESHOLD_GEV, &v), CRPFB_OK);
+            assert_true(v == (crpfb_real)t->gev[j]);
+            /* the stored GEV threshold is that of the stored fit */
+            assert_int_equal(crpfb_gev_threshold(&g, t->pfa[j], &direct), CRPFB_OK);
+            assert_close(direct, t->gev[j], 1e-6);
+            assert_int_equal(crpfb_gev_threshold_se(&g, t->pfa[j], &se), CRPFB_OK);
+            assert_true(se > 0 && se < 0.1 * t->gev[j]);
+            if (j > 0) assert_true(t->gev[j] > t->gev[j - 1]);
+            if ((double)t->windows * t->pfa[j] >= 100) {
+                assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, t->pfa[j],
+                                                        CRPFB_THRESHOLD_EMPIRICAL, &v), CRPFB_OK);
+                assert_true(v == (crpfb_real)t->emp[j]);
+                /* GEV and empirical agree (both estimate the same quantile) */
+                if (!crpfb_test_close(t->emp[j], t->gev[j], 0.05, 0))
+                    fail_msg("%s pfa %g: empirical %g vs GEV %g", t->name, t->pfa[j],
+                             (double)t->emp[j], (double)t->gev[j]);
+            } else {
+                assert_true(isnan(t->emp[j]));
+                assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, t->pfa[j],
+                                                        CRPFB_THRESHOLD_EMPIRICAL, &v),
+                                 CRPFB_E_NO_TABLE_ENTRY);
+            }
+        }
+        /* an untabulated pfa: from the fit */
+        assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, 3e-3, CRPFB_THRESHOLD_GEV, &v),
+                         CRPFB_OK);
+        assert_true(v > t->gev[0] && v < t->gev[1]);
+        assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, 3e-3,
+                                                CRPFB_THRESHOLD_EMPIRICAL, &v),
+                         CRPFB_E_NO_TABLE_ENTRY);
+    }
+    /* refused: configurations and noises the table was not made for */
+    e = crpfb_threshold_table_entry(0);
+    cfg = e->cfg;
+    cfg.filters += 1;
+    assert_int_equal(crpfb_threshold_find(&cfg, e->noise_shape, &e), CRPFB_E_NO_TABLE_ENTRY);
+    assert_int_equal(crpfb_threshold_lookup(&cfg, 1.0, 1e-3, CRPFB_THRESHOLD_GEV, &v),
+                     CRPFB_E_NO_TABLE_ENTRY);
+    e = crpfb_threshold_table_entry(0);
+    cfg = e->cfg;
+    cfg.seed ^= 1;
+    assert_int_equal(crpfb_threshold_lookup(&cfg, e->noise_shape, 1e-3, CRPFB_THRESHOLD_GEV, &v),
+                     CRPFB_E_NO_TABLE_ENTRY);
+    cfg = e->cfg;
+    cfg.sigma_v *= 1.0000001;
+    assert_int_equal(crpfb_threshold_lookup(&cfg, e->noise_shape, 1e-3, CRPFB_THRESHOLD_GEV, &v),
+                     CRPFB_E_NO_TABLE_ENTRY);
+    cfg = e->cfg;
+    assert_int_equal(crpfb_threshold_lookup(&cfg, 0.7, 1e-3, CRPFB_THRESHOLD_GEV, &v),
+                     CRPFB_E_NO_TABLE_ENTRY);
+    /* argument errors */
+    assert_int_equal(crpfb_threshold_lookup(&cfg, e->noise_shape, 0.0, CRPFB_THRESHOLD_GEV, &v),
+                     CRPFB_E_GEV_PFA);
+    assert_int_equal(crpfb_threshold_lookup(&cfg, e->noise_shape, 1e-3, 7, &v), CRPFB_E_ARGUMENT);
+    assert_int_equal(crpfb_threshold_lookup(NULL, 1.0, 1e-3, CRPFB_THRESHOLD_GEV, &v), CRPFB_E_NULL);
+    assert_int_equal(crpfb_threshold_lookup(&cfg, 1.0, 1e-3, CRPFB_THRESHOLD_GEV, NULL), CRPFB_E_NULL);
+    assert_int_equal(crpfb_threshold_find(&cfg, 1.0, NULL), CRPFB_E_NULL);
+}
+
+/* the paper's configurations are in the table, for both noises */
+static void test_table_has_paper_entries(void **state)
+{
+    static const char *names[] = {"sim1/gauss", "sim1/cgg0.5", "sim2/gauss",
+                                  "sim2/cgg0.5", "sim3/gauss", "sim3/cgg0.5"};
+    size_t i;
+    crpfb_config cfg;
+    const crpfb_threshold_entry *e;
+    (void)state;
+    for (i = 0; i < 6; i++) {
+        e = entry_named(names[i]);
+        if (e == NULL) fail_msg("no table entry %s", names[i]);
+        if (i < 2) crpfb_config_sim1(&cfg);
+        else if (i < 4) crpfb_config_sim2(&cfg);
+        else crpfb_config_sim3(&cfg);
+        assert_int_equal(crpfb_threshold_find(&cfg, (i % 2) ? 0.5 : 1.0, &e), CRPFB_OK);
+        assert_string_equal(e->name, names[i]);
+        assert_true(e->windows >= 100000 && e->gev_windows >= 10000);
+        assert_int_equal(e->n_pfa, 5);
+    }
+}
+
+/* Staleness: the metrics of the first windows of every entry, recomputed by
+ * this build of the detector, are the committed ones bit for bit. */
+static void test_table_check_metrics(void **state)
+{
+    size_t i, k;
+    static unsigned char ws[1 << 20];
+    static crpfb_real z[2 * 4096];
+    (void)state;
+    for (i = 0; i < crpfb_threshold_table_size(); i++) {
+        const crpfb_threshold_entry *t = crpfb_threshold_table_entry(i);
+        crpfb_detector det;
+        crpfb_result res;
+        size_t n = crpfb_window_length(&t->cfg);
+        if (t->real_size != sizeof(crpfb_real)) {
+            skip();
+        }
+        assert_true(crpfb_workspace_size(&t->cfg) <= sizeof ws && n <= 4096);
+        assert_int_equal(crpfb_init(&det, &t->cfg, ws, sizeof ws, NULL), CRPFB_OK);
+        assert_int_equal(crpfb_set_threads(&det, 1), CRPFB_OK);
+        for (k = 0; k < t->n_check; k++) {
+            float f;
+            assert_int_equal(crpfb_noise_cgg(t->noise_seed, t->first_window + k, t->noise_shape, z, n),
+                             CRPFB_OK);
+            assert_int_equal(crpfb_process(&det, z, n, &res), CRPFB_OK);
+            f = (float)res.metric;
+            if (memcmp(&f, &t->check[k], sizeof f) != 0)
+                fail_msg("%s window %zu: metric %a, table %a: the table was made by another "
+                         "detector kernel (make threshold-table)", t->name, k, (double)f,
+                         (double)t->check[k]);
+        }
+    }
+}
+
+static crpfb_real metrics[NMAX];
+static double work[NMAX + 1];
+static crpfb_real window[2 * 512];
+
+/* The small entry, regenerated by crpfb_calibrate exactly as the generator
+ * does, is the committed one bit for bit. */
+static void test_table_regenerate_small_entry(void **state)
+{
+    const crpfb_threshold_entry *t = entry_named("sim2-m64/gauss");
+    static unsigned char ws[1 << 18];
+    crpfb_detector det;
+    crpfb_calibration cal;
+    crpfb_cgg_noise noise;
+    crpfb_gev gev;
+    crpfb_real gthr[CRPFB_TABLE_MAX_PFA], ethr[CRPFB_TABLE_MAX_PFA];
+    float f;
+    uint32_t j;
+    (void)state;
+    assert_non_null(t);
+    if (t->real_size != sizeof(crpfb_real)) skip();
+    assert_true(t->windows <= NMAX && crpfb_window_length(&t->cfg) <= 512);
+    assert_int_equal(crpfb_init(&det, &t->cfg, ws, sizeof ws, NULL), CRPFB_OK);
+    assert_int_equal(crpfb_set_threads(&det, 1), CRPFB_OK); /* (the result does not depend on it) */
+    noise.seed = t->noise_seed;
+    noise.shape = t->noise_shape;
+    memset(&cal, 0, sizeof cal);
+    cal.noise = crpfb_noise_cgg_source;
+    cal.noise_ctx = &noise;
+    cal.first_window = t->first_window;
+    cal.windows = t->windows;
+    cal.gev_windows = t->gev_windows;
+    cal.pfa = t->pfa;
+    cal.n_pfa = t->n_pfa;
+    assert_int_equal(crpfb_calibrate(&det, &cal, window, crpfb_window_length(&t->cfg), metrics, work,
+                                     sizeof work, &gev, gthr, ethr),
+                     CRPFB_OK);
+#define SAME(x, y) do { f = (float)(x); if (memcmp(&f, &(y), sizeof f)) \
+        fail_msg("%s: %s = %a, table %a", t->name, #y, (double)f, (double)(y)); } while (0)
+    SAME(gev.mu, t->mu);
+    SAME(gev.sigma, t->sigma);
+    SAME(gev.xi, t->xi);
+    assert_true(gev.nll == t->nll);
+    for (j = 0; j < t->n_pfa; j++) {
+        SAME(gthr[j], t->gev[j]);
+        if (!isnan(t->emp[j])) SAME(ethr[j], t->emp[j]);
+    }
+    for (j = 0; j < t->n_check; j++) SAME(metrics[j], t->check[j]);
+#undef SAME
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_rank_rule),
+        cmocka_unit_test(test_empirical_selection),
+        cmocka_unit_test(test_empirical_errors),
+        cmocka_unit_test(test_table_lookup),
+        cmocka_unit_test(test_table_has_paper_entries),
+        cmocka_unit_test(test_table_check_metrics),
+        cmocka_unit_test(test_table_regenerate_small_entry),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
