@@ -3,8 +3,10 @@
  *
  * The paper's sim2 setting: s1 (a cubic-phase chirp with amplitude ripple
  * b = 0.6) over T = 1 s at 512 Hz, 16 subintervals of 32 samples, in
- * circular complex generalized Gaussian noise of shape 0.5. A threshold for
- * P_fa = 1e-2 is calibrated from noise-only windows, then one window with
+ * circular complex generalized Gaussian noise of shape 0.5. The threshold
+ * for P_fa = 1e-3 comes from the library's precomputed table (10^5
+ * noise-only windows; the GEV value is shown beside it); without a table
+ * entry it is calibrated here from noise-only windows. Then one window with
  * the signal and one without are processed. All memory is static.
  */
 #include <math.h>
@@ -13,14 +15,15 @@
 
 #include "crpfb/crpfb.h"
 #include "crpfb/crpfb_noise.h"
+#include "crpfb/crpfb_threshold.h"
 
 #define M 2000
 #define N 1
 #define K 16
 #define L 32
 #define LEN (K * L)
-#define CAL_WINDOWS 400
-#define PFA 1e-2
+#define CAL_WINDOWS 2000
+#define PFA 1e-3
 #define SNR_DB -11.0
 #define NOISE_SHAPE 0.5
 
@@ -84,6 +87,7 @@ int main(void)
     crpfb_config cfg;
     crpfb_detector det;
     crpfb_result res;
+    crpfb_real vt, vt_gev;
     int w;
 
     crpfb_config_sim2(&cfg);
@@ -93,16 +97,23 @@ int main(void)
            cfg.samples_per_sub, cfg.sample_rate, NOISE_SHAPE, SNR_DB);
     printf("workspace: %lu bytes (static)\n", (unsigned long)crpfb_workspace_size(&cfg));
 
-    /* threshold: empirical (1 - P_fa) quantile of the metric over noise-only windows */
-    for (w = 0; w < CAL_WINDOWS; w++) {
-        check(crpfb_noise_cgg(noise_seed, (uint64_t)w, NOISE_SHAPE, window, LEN), "noise");
-        check(crpfb_process(&det, window, LEN, &res), "process");
-        h0[w] = res.metric;
+    if (crpfb_threshold_lookup(&cfg, NOISE_SHAPE, PFA, CRPFB_THRESHOLD_EMPIRICAL, &vt) == CRPFB_OK &&
+        crpfb_threshold_lookup(&cfg, NOISE_SHAPE, PFA, CRPFB_THRESHOLD_GEV, &vt_gev) == CRPFB_OK) {
+        printf("threshold for P_fa=%g from the precomputed table: empirical %.3f (GEV fit %.3f)\n",
+               PFA, (double)vt, (double)vt_gev);
+    } else {
+        /* no entry for this build: the (1 - P_fa) quantile of noise-only windows */
+        for (w = 0; w < CAL_WINDOWS; w++) {
+            check(crpfb_noise_cgg(noise_seed, (uint64_t)w, NOISE_SHAPE, window, LEN), "noise");
+            check(crpfb_process(&det, window, LEN, &res), "process");
+            h0[w] = res.metric;
+        }
+        qsort(h0, CAL_WINDOWS, sizeof h0[0], cmp_desc);
+        vt = (crpfb_real)h0[(int)(PFA * CAL_WINDOWS) - 1];
+        printf("threshold for P_fa=%g from %d noise-only windows: %.3f\n", PFA, CAL_WINDOWS,
+               (double)vt);
     }
-    qsort(h0, CAL_WINDOWS, sizeof h0[0], cmp_desc);
-    check(crpfb_set_threshold(&det, h0[(int)(PFA * CAL_WINDOWS) - 1]), "threshold");
-    printf("threshold for P_fa=%g from %d noise-only windows: %.3f\n", PFA, CAL_WINDOWS,
-           h0[(int)(PFA * CAL_WINDOWS) - 1]);
+    check(crpfb_set_threshold(&det, vt), "threshold");
 
     make_s1(SNR_DB, 0.6, coef, cfg.sample_rate);
     check(crpfb_noise_cgg(noise_seed, 1000000u, NOISE_SHAPE, window, LEN), "noise");
