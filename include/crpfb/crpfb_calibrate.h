@@ -70,7 +70,9 @@ size_t crpfb_calibrate_work_bytes(size_t n);
  *
  * No buffer may alias another or the detector's workspace. The run is
  * deterministic: the same inputs give the same bits, for any thread count
- * of the detector.
+ * of the detector. Windows are processed one after the other with the
+ * detector's own thread setting (crpfb_set_threads; crpfb_init defaults to
+ * every OpenMP thread).
  *
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (n == 0, or n_pfa > 0 with pfa
  * NULL), CRPFB_E_GEV_TOO_FEW (a fit asked for with fewer than
