@@ -40,13 +40,7 @@ crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
     if (rng != NULL)
         d.rng = *rng;
     d.threshold = 1.0 / 0.0; /* +inf: never detect until a threshold is set */
-    d.threads = 1;
-#ifdef CRPFB_OPENMP
-    {
-        int t = omp_get_max_threads();
-        d.threads = t < 1 ? 1u : (t > CRPFB_MAX_THREADS ? CRPFB_MAX_THREADS : (unsigned)t);
-    }
-#endif
+    d.threads = 1; /* more only when asked (crpfb_set_threads): the caller owns the cores */
     d.ts = (crpfb_real)(1.0 / cfg->sample_rate);
     d.dT = (crpfb_real)((double)cfg->samples_per_sub / cfg->sample_rate);
     d.T_block = (crpfb_real)((double)cfg->samples_per_sub * cfg->subs_per_block / cfg->sample_rate);

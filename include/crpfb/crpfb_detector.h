@@ -138,7 +138,7 @@ crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
 crpfb_status crpfb_set_threshold(crpfb_detector *det, double threshold);
 
 /* Threads used by crpfb_process, 1..CRPFB_MAX_THREADS (always 1 without
- * CRPFB_OPENMP). Results do not depend on it. */
+ * CRPFB_OPENMP); 1 after crpfb_init. Results do not depend on it. */
 crpfb_status crpfb_set_threads(crpfb_detector *det, unsigned threads);
 
 /*
