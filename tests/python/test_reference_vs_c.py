@@ -147,13 +147,14 @@ def test_double_build_matches_reference(lib_double, prior, particles, index):
 
 
 @pytest.mark.parametrize("preset", ["sim1", "sim2", "sim3"])
-def test_paper_presets_match_reference(lib, preset):
+def test_paper_presets_match_reference(any_lib, preset):
     """A full-size paper configuration (M = 2000) on an s1/s2 window."""
     from crpfb import signals
+    lib = any_lib
     cfg = getattr(crpfb.Config, preset)(lib=lib, seed=99)
     fields = cfg.as_dict()
     rng = np.random.default_rng(7)
     T = cfg.window_length / cfg.sample_rate
     s, _ = (signals.s2 if preset == "sim3" else signals.s1)(rng, T, -9.0)
     z = s + signals.cgg_noise(rng, s.size)
-    compare(lib, fields, z, TOL["float"])
+    compare(lib, fields, z, TOL["double" if lib.is_double else "float"])
