@@ -3,6 +3,7 @@
  * per block, run the bank, pick the least-cost filter, replay it for the
  * track; sum the metric over the blocks and decide (SPEC sections 4-5).
  */
+#include <math.h>
 #include <string.h>
 
 #include "internal.h"
@@ -39,7 +40,7 @@ crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
     d.cfg = *cfg;
     if (rng != NULL)
         d.rng = *rng;
-    d.threshold = 1.0 / 0.0; /* +inf: never detect until a threshold is set */
+    d.threshold = HUGE_VAL; /* +inf: never detect until a threshold is set */
     d.threads = 1; /* more only when asked (crpfb_set_threads): the caller owns the cores */
     d.ts = (crpfb_real)(1.0 / cfg->sample_rate);
     d.dT = (crpfb_real)((double)cfg->samples_per_sub / cfg->sample_rate);
@@ -96,14 +97,20 @@ crpfb_status crpfb_set_threads(crpfb_detector *det, unsigned threads)
     return CRPFB_OK;
 }
 
-/* 1 when every real of the window is finite (x - x is NaN for NaN and Inf) */
-static int all_finite(const crpfb_real *z, size_t nreal)
+/* CRPFB_OK when every real of the window is finite and at most
+ * CRPFB_SAMPLE_MAX in magnitude (a NaN fails the comparison too). */
+static crpfb_status check_samples(const crpfb_real *z, size_t nreal)
 {
-    crpfb_real acc = 0;
+    int bad = 0;
     size_t i;
     for (i = 0; i < nreal; i++)
-        acc += z[i] - z[i];
-    return acc == 0;
+        bad |= !(z[i] <= CRPFB_SAMPLE_MAX && z[i] >= -CRPFB_SAMPLE_MAX);
+    if (!bad)
+        return CRPFB_OK;
+    for (i = 0; i < nreal; i++) /* which refusal: non-finite before too large */
+        if (z[i] - z[i] != 0)
+            return CRPFB_E_NONFINITE_INPUT;
+    return CRPFB_E_INPUT_RANGE;
 }
 
 static crpfb_real *thread_scratch(const crpfb_detector *det, unsigned t)
@@ -191,6 +198,7 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                            crpfb_result *out)
 {
     const crpfb_config *cfg;
+    crpfb_status st;
     size_t L, K, M, k, i;
     uint32_t p;
     if (det == NULL || z == NULL || out == NULL)
@@ -200,8 +208,9 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     cfg = &det->cfg;
     if (n != crpfb_window_length(cfg))
         return CRPFB_E_WINDOW_LENGTH;
-    if (!all_finite(z, 2 * n))
-        return CRPFB_E_NONFINITE_INPUT;
+    st = check_samples(z, 2 * n);
+    if (st != CRPFB_OK)
+        return st;
 
     L = cfg->samples_per_sub;
     K = cfg->subs_per_block;

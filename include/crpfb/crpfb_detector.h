@@ -143,8 +143,9 @@ crpfb_status crpfb_set_threads(crpfb_detector *det, unsigned threads);
 
 /*
  * Process one window z of n complex samples (2n reals, interleaved), n ==
- * crpfb_window_length. A wrong length or a non-finite sample is refused
- * (CRPFB_E_WINDOW_LENGTH, CRPFB_E_NONFINITE_INPUT) before anything is written:
+ * crpfb_window_length. A wrong length, a non-finite sample or one beyond
+ * +-CRPFB_SAMPLE_MAX is refused (CRPFB_E_WINDOW_LENGTH,
+ * CRPFB_E_NONFINITE_INPUT, CRPFB_E_INPUT_RANGE) before anything is written:
  * the detector and *out are left as they were. z must not alias the workspace.
  */
 crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,

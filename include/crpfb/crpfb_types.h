@@ -28,6 +28,14 @@ typedef double crpfb_real;
 typedef float crpfb_real;
 #endif
 
+/* Largest accepted magnitude of a sample's re or im: the energy of a
+ * subinterval of up to 2^31 samples stays finite in the real type. */
+#ifdef CRPFB_DOUBLE
+#define CRPFB_SAMPLE_MAX 1e150
+#else
+#define CRPFB_SAMPLE_MAX 1e14f
+#endif
+
 typedef enum crpfb_status {
     CRPFB_OK = 0,
 
@@ -59,6 +67,7 @@ typedef enum crpfb_status {
     CRPFB_E_WINDOW_LENGTH = -40,  /* window length differs from crpfb_window_length */
     CRPFB_E_NONFINITE_INPUT = -41,/* a sample is NaN or infinite */
     CRPFB_E_NO_RESULT = -42,      /* no window processed yet */
+    CRPFB_E_INPUT_RANGE = -43,    /* a sample's magnitude exceeds CRPFB_SAMPLE_MAX */
 
     /* GEV and thresholds */
     CRPFB_E_GEV_TOO_FEW = -50,    /* fewer samples than CRPFB_GEV_MIN_SAMPLES */

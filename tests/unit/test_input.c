@@ -126,8 +126,18 @@ static void check_bad_windows(fixture *f)
                          (unsigned long)where[a], (unsigned long)n);
                 expect_refused(f, f->bad, n, CRPFB_E_NONFINITE_INPUT, what);
             }
-    /* a sample too large for the energy is still finite input: not refused
-     * here; NaN in both parts and in every sample */
+    /* a finite sample beyond CRPFB_SAMPLE_MAX (its energy could overflow) */
+    for (a = 0; a < ARRAY_LEN(where); a++) {
+        memcpy(f->bad, f->z, 2 * n * sizeof(crpfb_real));
+        f->bad[2 * where[a] + (a & 1)] = (crpfb_real)(a == 1 ? -2.0 : 2.0) * CRPFB_SAMPLE_MAX;
+        expect_refused(f, f->bad, n, CRPFB_E_INPUT_RANGE, "sample beyond CRPFB_SAMPLE_MAX");
+    }
+    /* a NaN wins over a too-large sample elsewhere */
+    memcpy(f->bad, f->z, 2 * n * sizeof(crpfb_real));
+    f->bad[0] = (crpfb_real)2.0 * CRPFB_SAMPLE_MAX;
+    f->bad[2 * n - 1] = (crpfb_real)NAN;
+    expect_refused(f, f->bad, n, CRPFB_E_NONFINITE_INPUT, "too large and NaN");
+    /* NaN in both parts and in every sample */
     for (a = 0; a < 2 * n; a++)
         f->bad[a] = (crpfb_real)NAN;
     expect_refused(f, f->bad, n, CRPFB_E_NONFINITE_INPUT, "all NaN");
@@ -226,6 +236,23 @@ static void test_bad_windows(void **state)
 }
 
 /* ---- an uninitialised detector -------------------------------------------- */
+
+/* Samples at +-CRPFB_SAMPLE_MAX are accepted and give a finite metric. */
+static void test_sample_limit_accepted(void **state)
+{
+    crpfb_config cfg;
+    fixture *f;
+    crpfb_result out;
+    (void)state;
+    small_config(&cfg, 1);
+    f = fixture_new(&cfg);
+    memcpy(f->bad, f->z, 2 * f->n * sizeof(crpfb_real));
+    f->bad[1] = CRPFB_SAMPLE_MAX;
+    f->bad[2 * f->n - 2] = -CRPFB_SAMPLE_MAX;
+    assert_int_equal(crpfb_process(&f->det, f->bad, f->n, &out), CRPFB_OK);
+    assert_true(isfinite(out.metric) && out.metric > 0);
+    fixture_free(f);
+}
 
 static void test_not_initialised(void **state)
 {
@@ -427,6 +454,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_windows),
+        cmocka_unit_test(test_sample_limit_accepted),
         cmocka_unit_test(test_not_initialised),
         cmocka_unit_test(test_threshold),
         cmocka_unit_test(test_threads),
