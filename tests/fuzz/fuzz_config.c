@@ -155,7 +155,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             const unsigned char *lo = ws, *hi = ws + ws_bytes;
             st = crpfb_noise_gaussian(fz_u8(&r), 0, window, wl);
             FZ_CHECK(st == CRPFB_OK, "noise: %s", crpfb_status_str(st));
-            if (isfinite(scale) && fabs(scale) < 1e15) {
+            if (isfinite(scale) && fabs(scale) < 1e12) { /* keeps |z| well below CRPFB_SAMPLE_MAX */
                 for (i = 0; i < 2 * wl; i++) window[i] = (crpfb_real)(window[i] * scale);
             }
             st = crpfb_process(&det, window, wl, &res);

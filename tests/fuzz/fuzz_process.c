@@ -11,13 +11,14 @@
  *
  * Properties (a violation aborts):
  *   - a wrong length is refused with CRPFB_E_WINDOW_LENGTH, a non-finite
- *     sample with CRPFB_E_NONFINITE_INPUT; any other status is an error;
+ *     sample with CRPFB_E_NONFINITE_INPUT, one beyond +-CRPFB_SAMPLE_MAX
+ *     with CRPFB_E_INPUT_RANGE; any other status is an error;
  *   - after a refusal the detector, the whole workspace and *out are
  *     byte-for-byte unchanged (snapshots), and the previous result still
  *     reads back;
  *   - an accepted window gives winners in range, a metric that is the sum of
- *     the local metrics, local <= ||z_k||^2 (Cauchy-Schwarz), all finite when
- *     every |sample| <= 1e15; processing it again gives identical output;
+ *     the local metrics, local <= ||z_k||^2 (Cauchy-Schwarz), all finite;
+ *     processing it again gives identical output;
  *   - the accessors refuse out-of-range blocks and filters with a status.
  */
 #include "fuzz_common.h"
@@ -69,7 +70,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     crpfb_config cfg;
     crpfb_detector det, det_snap;
     crpfb_result res, res_snap, res0;
-    double bound = 1e15;
+    double bound = (double)CRPFB_SAMPLE_MAX;
     crpfb_status st;
     size_t wl, need, n = 0, i, P, K;
     uint8_t mode;
@@ -163,6 +164,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FZ_CHECK(st == CRPFB_E_WINDOW_LENGTH, "length %zu of %zu: %s", n, wl, crpfb_status_str(st));
     } else if (!finite) {
         FZ_CHECK(st == CRPFB_E_NONFINITE_INPUT, "non-finite window: %s", crpfb_status_str(st));
+    } else if (!bounded) {
+        FZ_CHECK(st == CRPFB_E_INPUT_RANGE, "a sample beyond CRPFB_SAMPLE_MAX: %s", crpfb_status_str(st));
     } else {
         FZ_CHECK(st == CRPFB_OK, "finite window of the right length: %s", crpfb_status_str(st));
     }
