@@ -104,6 +104,13 @@ $(M4_BUILD)/insn_profile.so: $(M4_PORT)/qemu-plugin/insn_profile.c
 	@mkdir -p $(@D)
 	$(CC) -shared -fPIC -O2 -Wall -Wextra -fvisibility=hidden $< -o $@
 
+# Size of the detector path alone: detector.elf minus the empty image.
+$(M4_BUILD)/empty.elf: $(M4_PORT_OBJ) $(M4_BUILD)/port/symcheck_main.o $(M4_PORT)/mps2_an386.ld
+	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -o $@ $(M4_PORT_OBJ) $(M4_BUILD)/port/symcheck_main.o $(M4_LDLIBS)
+$(M4_BUILD)/detector-%.elf: $(M4_PORT_OBJ) $(M4_BUILD)/port/detector_main.o $(M4_BUILD)/%/libcrpfb.a $(M4_PORT)/mps2_an386.ld
+	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -o $@ $(M4_PORT_OBJ) $(M4_BUILD)/port/detector_main.o \
+	  $(M4_BUILD)/$*/libcrpfb.a $(M4_LDLIBS)
+
 .PHONY: firmware firmware-lib firmware-symcheck firmware-test footprint footprint-profile
 
 firmware-lib: $(M4_BUILD)/O2/libcrpfb.a $(M4_BUILD)/Os/libcrpfb.a
@@ -124,7 +131,7 @@ firmware-test: firmware
 
 # The golden run doubles as the cost measurement: -icount shift=0 makes the
 # virtual clock advance one ns per guest instruction (the runner checks it).
-footprint: firmware $(M4_BUILD)/golden-O2plain.elf
+footprint: firmware $(M4_BUILD)/golden-O2plain.elf $(M4_BUILD)/empty.elf $(M4_BUILD)/detector-O2.elf $(M4_BUILD)/detector-Os.elf
 	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
 	  -kernel $(M4_BUILD)/golden.elf > $(M4_BUILD)/footprint-run.txt || \
 	  { cat $(M4_BUILD)/footprint-run.txt; echo "footprint: the golden run failed"; exit 1; }

@@ -2,6 +2,7 @@
 # footprint.sh SIZE M4_BUILD RUN_LOG [RUN_LOG_O2PLAIN] - key=value footprint of the M4F build.
 #   m4.{text,data,bss}_bytes.{O2,Os}  arm-none-eabi-size totals of libcrpfb.a (O2: the
 #                                      firmware library, kernel file with -funroll-loops)
+#   m4.detector_image_text_bytes.{O2,Os}  code of init + process in a --gc-sections image
 #   sim{1,2,3}.workspace_bytes         crpfb_workspace_size on the target
 #   max_stack_bytes                    largest frame in src/ (-fstack-usage, O2 and Os)
 #   m4.sim2.instructions_per_window    guest instructions of one crpfb_process
@@ -16,6 +17,14 @@ LOG_U=${4:-}
 for v in O2 Os; do
     "$SIZE" -t "$B/$v/libcrpfb.a" | awk -v v=$v '/\(TOTALS\)/ {
         printf "m4.text_bytes.%s=%d\nm4.data_bytes.%s=%d\nm4.bss_bytes.%s=%d\n", v, $1, v, $2, v, $3 }'
+done
+# the detector path alone in a --gc-sections image (no GEV, thresholds, noise)
+for v in O2 Os; do
+    if [ -f "$B/detector-$v.elf" ] && [ -f "$B/empty.elf" ]; then
+        e=$("$SIZE" "$B/empty.elf" | awk 'NR == 2 { print $1 }')
+        d=$("$SIZE" "$B/detector-$v.elf" | awk 'NR == 2 { print $1 }')
+        echo "m4.detector_image_text_bytes.$v=$((d - e))"
+    fi
 done
 for s in sim1 sim2 sim3; do
     grep "^$s.workspace_bytes=" "$LOG" | tr -d '\r'
