@@ -122,6 +122,10 @@ def test_process_errors(lib):
     with pytest.raises(crpfb.CrpfbError) as e:
         det.process(z)
     assert e.value.name == "CRPFB_E_NONFINITE_INPUT"
+    z[5] = 2 * binding.SAMPLE_MAX[lib.abi["real_size"]]
+    with pytest.raises(crpfb.CrpfbError) as e:
+        det.process(z)
+    assert e.value.name == "CRPFB_E_INPUT_RANGE"
     res = det.process(np.ones(n, complex))
     with pytest.raises(crpfb.CrpfbError) as e:
         det.filter_costs(1)

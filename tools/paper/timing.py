@@ -10,6 +10,7 @@ a few microseconds).
     PYTHONPATH=tools/python python3 tools/paper/timing.py [--full]
 """
 
+import os
 import platform
 import time
 
@@ -59,6 +60,7 @@ def run(a):
         r["M"], r["P"], r["N_crpf"] = bank.M, bank.P, crpf.N
         out["sims"][sim] = r
         prog.update()
+    out["load"] = os.getloadavg()
     out["machine"] = f"{platform.machine()}, {platform.processor() or 'cpu'}, python {platform.python_version()}"
     return out
 
@@ -70,7 +72,10 @@ def fmt(t):
 def write(out):
     lines = [f"scale: {out['scale']}: median of {out['reps']} windows per entry (SNR -11 dB "
              "signal plus noise), build/libcrpfb.so as built by `make` (-O3)",
-             f"machine: {out['machine']} (2 cores, shared)", "produced by `tools/paper/timing.py`"]
+             f"machine: {out['machine']} (2 cores, shared); load average at the end of the run "
+             f"{out['load'][0]:.2f} / {out['load'][1]:.2f} / {out['load'][2]:.2f} (1 / 5 / 15 min): "
+             "with another job on the second core the 2-thread times are not meaningful",
+             "produced by `tools/paper/timing.py`"]
     sims = list(C.SIMS)
     body = "\n## Table I: detection time per window (this library)\n\n"
     rows = [

@@ -23,6 +23,9 @@ import numpy as np
 # Mirrors of include/crpfb/crpfb_types.h and crpfb_detector.h
 ABI_VERSION = (0 << 16) | (1 << 8) | 0   # CRPFB_VERSION 0.1.0
 
+# CRPFB_SAMPLE_MAX: largest accepted |re|, |im| of a sample, by real size
+SAMPLE_MAX = {4: 1e14, 8: 1e150}
+
 PRIOR_FULL = 0
 PRIOR_COND1 = 1
 PRIOR_COND2 = 2
@@ -36,6 +39,7 @@ STATUS_NAMES = {
     -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW",
     -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
     -40: "CRPFB_E_WINDOW_LENGTH", -41: "CRPFB_E_NONFINITE_INPUT", -42: "CRPFB_E_NO_RESULT",
+    -43: "CRPFB_E_INPUT_RANGE",
     -50: "CRPFB_E_GEV_TOO_FEW", -51: "CRPFB_E_GEV_NONFINITE", -52: "CRPFB_E_GEV_DEGENERATE",
     -53: "CRPFB_E_GEV_PARAM", -54: "CRPFB_E_GEV_PFA", -55: "CRPFB_E_GEV_WORK_SMALL",
     -56: "CRPFB_E_GEV_NO_CONVERGENCE", -57: "CRPFB_E_GEV_SUPPORT",
