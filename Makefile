@@ -89,9 +89,7 @@ unit: $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
 
 python-test: $(SHARED)
-	@if [ -d tests/python ] && ls tests/python/test_*.py >/dev/null 2>&1; then \
-	  CRPFB_LIB=$(abspath $(SHARED)) PYTHONPATH=tools/python $(PYTHON) -m pytest -q tests/python; \
-	else echo "python bench: no tests yet"; fi
+	CRPFB_LIB=$(abspath $(SHARED)) PYTHONPATH=tools/python $(PYTHON) -m pytest -q tests/python
 
 test: unit examples python-test $(TEST_EXTRA)
 
