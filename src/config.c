@@ -83,6 +83,45 @@ static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
            rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r);
 }
 
+static int positive_real(double x)
+{
+    crpfb_real r = (crpfb_real)x;
+    return r > 0 && finite((double)r);
+}
+
+/*
+ * What the real type must hold. The times ts, dT, T and 1/T must be finite
+ * and positive in crpfb_real. The generator's normals are bounded
+ * (|normal| <= sqrt(-2 ln 2^-24) < 5.77), so the states are too:
+ *   |c_k| <= C = max|c_min|, |c_max| + K * 5.77 sigma_v,
+ *   |f_k| <= F = max|f_min|, |f_max| + K dT C + K (dT/2) 5.77 sigma_v;
+ * the phase of an atom inside a subinterval, at most F L ts + C (L ts)^2
+ * turns, must stay below CRPFB__PHASE_MAX, where turns are still wrapped
+ * exactly (and far from overflow).
+ */
+#ifdef CRPFB_DOUBLE
+#define CRPFB__PHASE_MAX 281474976710656.0 /* 2^48 */
+#else
+#define CRPFB__PHASE_MAX 1048576.0         /* 2^20 */
+#endif
+
+static crpfb_status check_ranges(const crpfb_config *cfg)
+{
+    const double fs = cfg->sample_rate, L = cfg->samples_per_sub, K = cfg->subs_per_block;
+    const double ts = 1.0 / fs, dT = L / fs, T = K * L / fs, vmax = 5.77 * cfg->sigma_v;
+    double fa = fabs(cfg->f_min) > fabs(cfg->f_max) ? fabs(cfg->f_min) : fabs(cfg->f_max);
+    double ca = fabs(cfg->c_min) > fabs(cfg->c_max) ? fabs(cfg->c_min) : fabs(cfg->c_max);
+    double C, F, phase;
+    if (!positive_real(ts) || !positive_real(dT) || !positive_real(T) || !positive_real(1.0 / T))
+        return CRPFB_E_SAMPLE_RATE;
+    C = ca + K * vmax;
+    F = fa + K * dT * C + K * 0.5 * dT * vmax;
+    phase = F * dT + C * dT * dT;
+    if (!(phase <= CRPFB__PHASE_MAX)) /* (false for NaN or Inf too) */
+        return CRPFB_E_PHASE_RANGE;
+    return CRPFB_OK;
+}
+
 crpfb_status crpfb_config_check(const crpfb_config *cfg)
 {
     uint64_t samples;
@@ -114,7 +153,10 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;
-    samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
+    samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block; /* (each factor < 2^32) */
+    if (samples > CRPFB__INDEX_MAX)
+        return CRPFB_E_SIZE_OVERFLOW;
+    samples *= cfg->blocks;
     if (2u * samples > CRPFB__INDEX_MAX || cfg->blocks > CRPFB__BLOCK_MAX ||
         (uint64_t)cfg->filters * cfg->blocks > CRPFB__INDEX_MAX ||
         (uint64_t)cfg->filters * cfg->particles > CRPFB__INDEX_MAX ||
@@ -122,7 +164,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_SIZE_OVERFLOW;
     if (workspace_bytes_u64(cfg) > (uint64_t)SIZE_MAX)
         return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
-    return CRPFB_OK;
+    return check_ranges(cfg);
 }
 
 size_t crpfb_window_length(const crpfb_config *cfg)

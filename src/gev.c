@@ -366,10 +366,17 @@ static int gev_covariance(const double h[6], double scale, double sigma, double 
 static int gev_newton(const double *x, size_t n, double th[3], double *f_out, double h[6],
                       uint32_t *iters)
 {
-    double g[3], d[3], trial[3], nb[3];
-    double f = gev_eval(x, n, th, g, h), nn = (double)n, prev_dec = INFINITY;
+    double g[3] = {0, 0, 0}, d[3], trial[3], nb[3];
+    double f, nn = (double)n, prev_dec = INFINITY;
     uint32_t it;
     int converged = 0;
+    h[0] = h[1] = h[2] = h[3] = h[4] = h[5] = 0.0;
+    f = gev_eval(x, n, th, g, h);
+    if (!isfinite(f)) { /* a start outside the support: nothing to iterate from */
+        *f_out = f;
+        *iters = 0;
+        return 0;
+    }
     for (it = 0; it < CRPFB_GEV_MAX_ITER; it++) {
         double lambda = 0.0, dec = INFINITY, scale_h = (fabs(h[0]) + fabs(h[3]) + fabs(h[5])) / 3.0;
         int tries, accepted = 0;

@@ -15,6 +15,7 @@
 
 #include <stdint.h>
 
+#include "crpfb/crpfb_config.h"
 #include "philox.h"
 
 #if !defined(CRPFB_NO_SIMD) && (defined(__AVX512F__) || defined(__AVX2__) || defined(__SSE2__))
@@ -105,7 +106,10 @@ static inline void crpfb__philox_lanes(uint32_t k0, uint32_t k1, uint32_t i0, ui
     CRPFB__STORE(out3, x3);
 }
 
+/* the bank stores whole groups of lanes: only when its padding is a multiple */
+#if (CRPFB_LANES % CRPFB__PHILOX_W) == 0
 #define CRPFB__HAVE_PHILOX_SIMD 1
+#endif
 #endif
 
 #endif /* CRPFB_PHILOX_SIMD_H */

@@ -7,7 +7,7 @@ SUDO=""
 [ "$(id -u)" = 0 ] || SUDO=sudo
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends \
-    build-essential make cmake pkg-config libcmocka-dev \
+    build-essential make cmake pkg-config libcmocka-dev python3-pip \
     clang llvm lld libclang-rt-14-dev valgrind cppcheck clang-tidy \
     gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 PY=${PYTHON:-python3}

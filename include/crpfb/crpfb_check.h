@@ -20,6 +20,12 @@
 #if CRPFB_ALIGN < 1 || (CRPFB_ALIGN & (CRPFB_ALIGN - 1)) != 0
 #error "CRPFB_ALIGN must be a power of two"
 #endif
+#if defined(CRPFB_DOUBLE) && CRPFB_ALIGN < 8
+#error "CRPFB_ALIGN must be at least 8 (sizeof(double)) with CRPFB_DOUBLE"
+#endif
+#if CRPFB_ALIGN < 4
+#error "CRPFB_ALIGN must be at least 4 (sizeof(float), the workspace's arrays)"
+#endif
 #if CRPFB_ALIGN > CRPFB_SEGMENT_ALIGN
 #error "CRPFB_ALIGN must not exceed CRPFB_SEGMENT_ALIGN"
 #endif

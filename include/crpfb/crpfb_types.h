@@ -29,9 +29,9 @@ typedef float crpfb_real;
 #endif
 
 /* Largest accepted magnitude of a sample's re or im: the energy of a
- * subinterval of up to 2^31 samples stays finite in the real type. */
+ * subinterval (at most 2^31 reals) stays finite in the real type. */
 #ifdef CRPFB_DOUBLE
-#define CRPFB_SAMPLE_MAX 1e150
+#define CRPFB_SAMPLE_MAX 1e148
 #else
 #define CRPFB_SAMPLE_MAX 1e14f
 #endif
@@ -57,6 +57,8 @@ typedef enum crpfb_status {
     CRPFB_E_SIGMA_V = -19,        /* sigma_v not finite or < 0 */
     CRPFB_E_Q = -20,              /* q == 0 while particles > 1 */
     CRPFB_E_SIZE_OVERFLOW = -21,  /* a product of sizes overflows 32-bit indices */
+    CRPFB_E_PHASE_RANGE = -22,    /* f, c, sigma_v and the subinterval length let an atom's
+                                     phase leave the range the real type wraps exactly */
 
     /* memory */
     CRPFB_E_WORKSPACE_SMALL = -30,/* workspace smaller than crpfb_workspace_size */

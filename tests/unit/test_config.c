@@ -59,8 +59,16 @@ static void test_sample_rate(void **state)
         expect(&cfg, CRPFB_E_SAMPLE_RATE, "sample_rate not finite");
     }
     valid(&cfg);
-    cfg.sample_rate = 1e-3;
+    cfg.sample_rate = 64.0;
     expect(&cfg, CRPFB_OK, "small positive sample_rate");
+    valid(&cfg);
+    cfg.sample_rate = 1e-3; /* 32000 s subintervals: 2.6e6 turns of phase at 80 Hz */
+    expect(&cfg, sizeof(crpfb_real) == 4 ? CRPFB_E_PHASE_RANGE : CRPFB_OK,
+           "sample_rate so small the phases leave the float range");
+    valid(&cfg);
+    cfg.sample_rate = 1e-40; /* ts = 1e40 is not a float; in double, the phases overflow */
+    expect(&cfg, sizeof(crpfb_real) == 4 ? CRPFB_E_SAMPLE_RATE : CRPFB_E_PHASE_RANGE,
+           "ts beyond the real type");
 }
 
 static void test_zero_sizes(void **state)
@@ -231,8 +239,12 @@ static void test_sigma_v(void **state)
     cfg.sigma_v = 0.0;
     expect(&cfg, CRPFB_OK, "sigma_v = 0");
     valid(&cfg);
-    cfg.sigma_v = 1e6;
+    cfg.sigma_v = 1e3;
     expect(&cfg, CRPFB_OK, "sigma_v large");
+    valid(&cfg);
+    cfg.sigma_v = 1e6;
+    expect(&cfg, sizeof(crpfb_real) == 4 ? CRPFB_E_PHASE_RANGE : CRPFB_OK,
+           "sigma_v so large the chirp's phase leaves the range");
 }
 
 static void test_q(void **state)
@@ -255,6 +267,41 @@ static void test_q(void **state)
     cfg.particles = 2;
     cfg.q = 1;
     expect(&cfg, CRPFB_OK, "q = 1, N = 2");
+}
+
+/* Values finite in double but beyond what the real type can phase: refused,
+ * never undefined behaviour later (f_max = 1e39 is no float; the bound on
+ * the states' excursion follows the documented formula). */
+static void test_phase_range(void **state)
+{
+    crpfb_config cfg;
+    double dT, F;
+    (void)state;
+    valid(&cfg);
+    cfg.f_max = 1e39;
+    expect(&cfg, CRPFB_E_PHASE_RANGE, "f_max = 1e39");
+    valid(&cfg);
+    cfg.c_max = 3e38;
+    expect(&cfg, CRPFB_E_PHASE_RANGE, "c_max = 3e38");
+    valid(&cfg);
+    cfg.sigma_v = 1e39;
+    expect(&cfg, CRPFB_E_PHASE_RANGE, "sigma_v = 1e39");
+    valid(&cfg);
+    cfg.sample_rate = 1e300; /* ts rounds to 0 in float */
+    expect(&cfg, sizeof(crpfb_real) == 4 ? CRPFB_E_SAMPLE_RATE : CRPFB_OK, "sample_rate = 1e300");
+    /* just inside and just outside the bound for a wide f range */
+    valid(&cfg);
+    cfg.sigma_v = 0;
+    cfg.c_min = cfg.c_max = 0;
+    cfg.prior = CRPFB_PRIOR_COND1;
+    dT = cfg.samples_per_sub / cfg.sample_rate;
+    /* with no chirp and sigma_v = 0 the phase bound is max|f| dT */
+    F = (sizeof(crpfb_real) == 4 ? 1048576.0 : 281474976710656.0) / dT;
+    cfg.f_min = -0.99 * F;
+    cfg.f_max = 0.99 * F;
+    expect(&cfg, CRPFB_OK, "phase just inside the bound");
+    cfg.f_max = 1.01 * F;
+    expect(&cfg, CRPFB_E_PHASE_RANGE, "phase just outside the bound");
 }
 
 /* Products of sizes that cannot be indexed with 32 bits. */
@@ -304,6 +351,7 @@ static void test_size_overflow(void **state)
     valid(&cfg);
     cfg.samples_per_sub = 1u << 12;
     cfg.subs_per_block = 1u << 12;
+    cfg.sample_rate = 1e6; /* (so the atoms' phases stay in range: see test_phase_range) */
     expect(&cfg, CRPFB_OK, "P*K*L = 2^24");
     assert_int_equal(crpfb_window_length(&cfg), (size_t)1 << 24);
 }
@@ -439,6 +487,7 @@ static const struct {
     S(CRPFB_E_SIGMA_V),
     S(CRPFB_E_Q),
     S(CRPFB_E_SIZE_OVERFLOW),
+    S(CRPFB_E_PHASE_RANGE),
     S(CRPFB_E_WORKSPACE_SMALL),
     S(CRPFB_E_WORKSPACE_ALIGN),
     S(CRPFB_E_THREADS),
@@ -513,6 +562,7 @@ int main(void)
         cmocka_unit_test(test_prior),
         cmocka_unit_test(test_sigma_v),
         cmocka_unit_test(test_q),
+        cmocka_unit_test(test_phase_range),
         cmocka_unit_test(test_size_overflow),
         cmocka_unit_test(test_sim1),
         cmocka_unit_test(test_sim2),

@@ -214,6 +214,7 @@ static void run_bad_input(const crpfb_config *cfg)
 
 static void small_config(crpfb_config *cfg, uint32_t N)
 {
+    memset(cfg, 0, sizeof *cfg); /* padding too: the detector's copy is compared bytewise */
     crpfb_config_default(cfg);
     cfg->samples_per_sub = 16;
     cfg->subs_per_block = 5;
@@ -227,6 +228,7 @@ static void test_bad_windows(void **state)
 {
     crpfb_config cfg;
     (void)state;
+    memset(&cfg, 0, sizeof cfg); /* padding too: compared bytewise */
     crpfb_config_sim2(&cfg);
     run_bad_input(&cfg);
     small_config(&cfg, 1);
@@ -261,6 +263,7 @@ static void test_not_initialised(void **state)
     crpfb_real *z;
     size_t n, t;
     (void)state;
+    memset(&cfg, 0, sizeof cfg); /* padding too: compared bytewise */
     crpfb_config_sim2(&cfg);
     n = crpfb_window_length(&cfg);
     z = (crpfb_real *)calloc(2 * n, sizeof(crpfb_real));

@@ -53,6 +53,18 @@ static void test_threads_bit_identical(void **state)
 {
     crpfb_config cfg;
     (void)state;
+#ifdef CRPFB_OPENMP
+    { /* the comparison means something only if two threads can run */
+        int team = 0;
+#pragma omp parallel num_threads(2)
+        {
+#pragma omp atomic
+            team++;
+        }
+        if (team < 2)
+            fail_msg("OpenMP gave a team of %d for 2 threads (OMP_THREAD_LIMIT?)", team);
+    }
+#endif
     crpfb_config_sim2(&cfg);
     compare(&cfg);
     crpfb_config_sim1(&cfg);
