@@ -44,12 +44,11 @@ static inline crpfb_real crpfb__wrap_turns(crpfb_real x)
  */
 static inline void crpfb__sincos_turns(crpfb_real x, crpfb_real *s, crpfb_real *c)
 {
-    /* 4x + 2.5 lies in [0.5, 4.5]: truncation is floor, q in -2..2. (An x
-     * outside the domain, or NaN, is taken as 0, so the cast is always
-     * defined; crpfb_config_check keeps the bank's phases inside.) */
-    int q;
-    x = (x >= (crpfb_real)-0.5 && x <= (crpfb_real)0.5) ? x : (crpfb_real)0;
-    q = (int)(x * (crpfb_real)4 + (crpfb_real)2.5) - 2;
+    /* 4x + 2.5 lies in [0.5, 4.5]: truncation is floor, q in -2..2. Callers
+     * keep x in the domain: the generator's arguments are in it by
+     * construction, and crpfb_config_check bounds the bank's phases so that
+     * every wrapped phase is (CRPFB_E_PHASE_RANGE). */
+    int q = (int)(x * (crpfb_real)4 + (crpfb_real)2.5) - 2;
     crpfb_real t = (x - (crpfb_real)q * (crpfb_real)0.25) * (crpfb_real)CRPFB__TWO_PI;
     crpfb_real t2 = t * t;
     crpfb_real sp, cp;
