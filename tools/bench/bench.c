@@ -3,7 +3,9 @@
  *
  * Times crpfb_process on noise windows of the paper's three settings (medians
  * of repeated runs), on 1 and 2 threads, and a register-resident FMA loop
- * built with the same flags as the peak to compare against. Flop model: 20
+ * built with the same flags as the peak to compare against. The ratios
+ * (fraction of peak, 2-thread speedup) are medians of ratios of measurements
+ * taken side by side. Flop model: 20
  * flop per filter-sample (the LFM kernel: 8 for the complex multiply-add, 6 +
  * 6 for the two phase recurrences).
  */
@@ -47,32 +49,50 @@ static void die(const char *what, crpfb_status st)
     exit(1);
 }
 
+/* A detector set up for timing: cfg on `threads` threads, warmed up. */
+typedef struct timed {
+    crpfb_detector det;
+    size_t n;
+} timed;
+
+static void timed_init(timed *t, const crpfb_config *cfg, unsigned threads, double *ws_)
+{
+    crpfb_result res;
+    crpfb_status st;
+    t->n = crpfb_window_length(cfg);
+    if (crpfb_workspace_size(cfg) > sizeof ws / 2 || t->n > MAX_LEN)
+        die("setting too large for the bench buffers", CRPFB_E_ARGUMENT);
+    if ((st = crpfb_init(&t->det, cfg, ws_, sizeof ws / 2, NULL)) != CRPFB_OK)
+        die("init", st);
+    if ((st = crpfb_set_threads(&t->det, threads)) != CRPFB_OK)
+        die("threads", st);
+    crpfb_noise_gaussian(7, 0, win, t->n);
+    crpfb_process(&t->det, win, t->n, &res); /* warm up */
+}
+
+/* seconds per window, from a batch long enough for the clock */
+static double timed_once(timed *t)
+{
+    crpfb_result res;
+    double t0 = now();
+    int windows = 0;
+    do {
+        crpfb_process(&t->det, win, t->n, &res);
+        windows++;
+    } while (now() - t0 < 0.02);
+    return (now() - t0) / windows;
+}
+
 /* median seconds per window of cfg on `threads` threads */
 static double time_window(const crpfb_config *cfg, unsigned threads)
 {
-    crpfb_detector det;
-    crpfb_result res;
-    double t[REPS];
-    size_t n = crpfb_window_length(cfg);
-    crpfb_status st;
-    int r, w;
-    if (crpfb_workspace_size(cfg) > sizeof ws || n > MAX_LEN)
-        die("setting too large for the bench buffers", CRPFB_E_ARGUMENT);
-    if ((st = crpfb_init(&det, cfg, ws, sizeof ws, NULL)) != CRPFB_OK)
-        die("init", st);
-    if ((st = crpfb_set_threads(&det, threads)) != CRPFB_OK)
-        die("threads", st);
-    crpfb_noise_gaussian(7, 0, win, n);
-    crpfb_process(&det, win, n, &res); /* warm up */
-    for (r = 0; r < REPS; r++) {
-        double t0 = now();
-        int windows = 0;
-        /* batches of windows long enough for the clock */
-        for (w = 0; w == 0 || now() - t0 < 0.02; w++, windows++)
-            crpfb_process(&det, win, n, &res);
-        t[r] = (now() - t0) / windows;
-    }
-    return median(t, REPS);
+    static timed t;
+    double v[REPS];
+    int r;
+    timed_init(&t, cfg, threads, ws);
+    for (r = 0; r < REPS; r++)
+        v[r] = timed_once(&t);
+    return median(v, REPS);
 }
 
 /* Peak: independent FMA chains held in registers, widest vector the flags allow. */
@@ -86,33 +106,27 @@ static double time_window(const crpfb_config *cfg, unsigned threads)
 typedef float vf __attribute__((vector_size(VBYTES)));
 #define CHAINS 16
 
-static double peak_gflops(void)
+static double peak_once(void)
 {
-    double t[REPS];
-    int r;
-    volatile float sink = 0;
-    for (r = 0; r < REPS; r++) {
-        vf acc[CHAINS], x, y;
-        long it, iters = 2000000;
-        int c, j;
-        double t0;
-        for (j = 0; j < (int)(VBYTES / sizeof(float)); j++) {
-            x[j] = 0.999999f;
-            y[j] = 1e-7f * (float)j;
-        }
-        for (c = 0; c < CHAINS; c++)
-            acc[c] = x * (float)(c + 1);
-        t0 = now();
-        for (it = 0; it < iters; it++)
-            for (c = 0; c < CHAINS; c++)
-                acc[c] = acc[c] * x + y;
-        t[r] = (now() - t0);
-        for (c = 0; c < CHAINS; c++)
-            sink += acc[c][0];
-        t[r] = 2.0 * (VBYTES / sizeof(float)) * CHAINS * (double)iters / t[r] * 1e-9;
+    static volatile float sink;
+    vf acc[CHAINS], x, y;
+    long it, iters = 400000;
+    int c, j;
+    double t0, dt;
+    for (j = 0; j < (int)(VBYTES / sizeof(float)); j++) {
+        x[j] = 0.999999f;
+        y[j] = 1e-7f * (float)j;
     }
-    (void)sink;
-    return median(t, REPS);
+    for (c = 0; c < CHAINS; c++)
+        acc[c] = x * (float)(c + 1);
+    t0 = now();
+    for (it = 0; it < iters; it++)
+        for (c = 0; c < CHAINS; c++)
+            acc[c] = acc[c] * x + y;
+    dt = now() - t0;
+    for (c = 0; c < CHAINS; c++)
+        sink += acc[c][0];
+    return 2.0 * (VBYTES / sizeof(float)) * CHAINS * (double)iters / dt * 1e-9;
 }
 
 static double flops_per_window(const crpfb_config *c)
@@ -122,8 +136,11 @@ static double flops_per_window(const crpfb_config *c)
 
 int main(void)
 {
+    static timed a, b;
     crpfb_config s1, s2, s3, crpf;
-    double t1, t2, t3, t2x2, tc, peak, gf;
+    double t1, t3, tc, peak[REPS], g1[REPS], g2[REPS], frac[REPS], speed[REPS];
+    double fl;
+    int r;
     crpfb_config_sim1(&s1);
     crpfb_config_sim2(&s2);
     crpfb_config_sim3(&s3);
@@ -132,24 +149,34 @@ int main(void)
     crpf.particles = 400;
     crpf.prior = CRPFB_PRIOR_FULL;
 
-    peak = peak_gflops();
     t1 = time_window(&s1, 1);
-    t2 = time_window(&s2, 1);
     t3 = time_window(&s3, 1);
-    t2x2 = CRPFB_MAX_THREADS >= 2 ? time_window(&s2, 2) : t2;
     tc = time_window(&crpf, 1);
-    gf = flops_per_window(&s2) / t2 * 1e-9;
+
+    /* sim2 on 1 and 2 threads and the peak loop, interleaved rep by rep so
+     * that the ratios compare measurements taken moments apart on a shared
+     * machine; the figures are medians over the reps */
+    fl = flops_per_window(&s2);
+    timed_init(&a, &s2, 1, ws);
+    timed_init(&b, &s2, CRPFB_MAX_THREADS >= 2 ? 2u : 1u, ws + sizeof ws / sizeof ws[0] / 2);
+    for (r = 0; r < REPS; r++) {
+        peak[r] = peak_once();
+        g1[r] = timed_once(&a);
+        g2[r] = timed_once(&b);
+        frac[r] = fl / g1[r] * 1e-9 / peak[r];
+        speed[r] = g1[r] / g2[r];
+    }
 
     printf("sim1.ms_per_window.t1=%.4f\n", t1 * 1e3);
-    printf("sim2.ms_per_window.t1=%.4f\n", t2 * 1e3);
+    printf("sim2.ms_per_window.t1=%.4f\n", median(g1, REPS) * 1e3);
     printf("sim3.ms_per_window.t1=%.4f\n", t3 * 1e3);
-    printf("sim2.ms_per_window.t2=%.4f\n", t2x2 * 1e3);
-    printf("sim2.speedup.t2=%.3f\n", t2 / t2x2);
-    printf("sim2.us_per_crpf.t1=%.4f\n", t2 / s2.filters * 1e6);
+    printf("sim2.ms_per_window.t2=%.4f\n", median(g2, REPS) * 1e3);
+    printf("sim2.speedup.t2=%.3f\n", median(speed, REPS));
+    printf("sim2.us_per_crpf.t1=%.4f\n", median(g1, REPS) / s2.filters * 1e6);
     printf("crpf_detector.sim2.ms_per_window.t1=%.4f\n", tc * 1e3);
-    printf("peak_gflops=%.2f\n", peak);
-    printf("sim2.gflops.t1=%.2f\n", gf);
-    printf("sim2.fraction_of_peak.t1=%.3f\n", gf / peak);
+    printf("peak_gflops=%.2f\n", median(peak, REPS));
+    printf("sim2.gflops.t1=%.2f\n", fl / median(g1, REPS) * 1e-9);
+    printf("sim2.fraction_of_peak.t1=%.3f\n", median(frac, REPS));
     printf("sim2.workspace_bytes=%lu\n", (unsigned long)crpfb_workspace_size(&s2));
     return 0;
 }
