@@ -34,4 +34,26 @@ static inline int crpfb_test_close(double a, double b, double tol, double floor_
         }                                                                              \
     } while (0)
 
+/* A chirp f0 + chirp*t of amplitude amp in unit-variance complex Gaussian
+ * noise (a 64-bit LCG and Box-Muller: independent of the library's
+ * generator), n samples at sample rate fs. */
+static inline void crpfb_test_chirp_window(crpfb_real *z, size_t n, double fs, uint64_t seed,
+                                           double f0, double chirp, double amp)
+{
+    uint64_t s = seed;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        double t = (double)i / fs;
+        double ph = 6.283185307179586 * (f0 * t + 0.5 * chirp * t * t);
+        double u1, u2, r;
+        s = s * 6364136223846793005ull + 1442695040888963407ull;
+        u1 = ((double)(s >> 11) + 0.5) / 9007199254740992.0;
+        s = s * 6364136223846793005ull + 1442695040888963407ull;
+        u2 = ((double)(s >> 11) + 0.5) / 9007199254740992.0;
+        r = sqrt(-log(u1));
+        z[2 * i] = (crpfb_real)(amp * cos(ph) + r * cos(6.283185307179586 * u2));
+        z[2 * i + 1] = (crpfb_real)(amp * sin(ph) + r * sin(6.283185307179586 * u2));
+    }
+}
+
 #endif

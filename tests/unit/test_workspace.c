@@ -140,20 +140,7 @@ static crpfb_detector static_det;
 /* window: a chirp in deterministic Gaussian noise */
 static void make_window(crpfb_real *z, size_t n, double fs, uint64_t seed)
 {
-    uint64_t s = seed;
-    size_t i;
-    for (i = 0; i < n; i++) {
-        double t = (double)i / fs;
-        double ph = 6.283185307179586 * (-20.0 * t + 0.5 * 40.0 * t * t);
-        double u1, u2, r;
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        u1 = ((double)(s >> 11) + 0.5) / 9007199254740992.0;
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        u2 = ((double)(s >> 11) + 0.5) / 9007199254740992.0;
-        r = sqrt(-log(u1));
-        z[2 * i] = (crpfb_real)(0.5 * cos(ph) + r * cos(6.283185307179586 * u2));
-        z[2 * i + 1] = (crpfb_real)(0.5 * sin(ph) + r * sin(6.283185307179586 * u2));
-    }
+    crpfb_test_chirp_window(z, n, fs, seed, -20.0, 40.0, 0.5);
 }
 
 static void test_static_array(void **state)
