@@ -78,6 +78,24 @@ static void normals_philox(uint32_t k0, uint32_t k1, uint32_t i0, uint32_t di, u
 }
 #endif
 
+/* The four normals of lane j for group g, through the pluggable generator. */
+static void lane_normals(const crpfb_detector *det, uint32_t block, uint32_t g,
+                         const crpfb__lanes *ln, uint32_t j, crpfb_real sigma, crpfb_real v[4])
+{
+    uint32_t w[4];
+    crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, block,
+                   CRPFB_STREAM_PROPAGATE, w);
+    normals_of(w, sigma, v);
+}
+
+/* One step of the dynamics for one state (f first, with the old c). */
+static inline void step(crpfb_real *f, crpfb_real *c, crpfb_real v, crpfb_real dT,
+                        crpfb_real half)
+{
+    *f = *f + dT * *c + half * v;
+    *c = *c + v;
+}
+
 void crpfb__normals4(const crpfb_detector *det, uint32_t block, uint32_t g,
                      const crpfb__lanes *ln, crpfb_real *const v[4])
 {
@@ -90,11 +108,8 @@ void crpfb__normals4(const crpfb_detector *det, uint32_t block, uint32_t g,
         return;
     }
     for (j = 0; j < ln->count; j++) {
-        uint32_t w[4];
         crpfb_real x[4];
-        crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g,
-                       block, CRPFB_STREAM_PROPAGATE, w);
-        normals_of(w, sigma, x);
+        lane_normals(det, block, g, ln, j, sigma, x);
         v[0][j] = x[0];
         v[1][j] = x[1];
         v[2][j] = x[2];
@@ -107,10 +122,8 @@ void crpfb__advance(const crpfb_detector *det, uint32_t count, const crpfb_real 
 {
     const crpfb_real dT = det->dT, half = det->dT * (crpfb_real)0.5;
     uint32_t j;
-    for (j = 0; j < count; j++) {
-        f[j] = f[j] + dT * c[j] + half * v[j];
-        c[j] = c[j] + v[j];
-    }
+    for (j = 0; j < count; j++)
+        step(&f[j], &c[j], v[j], dT, half);
 }
 
 void crpfb__propagate(const crpfb_detector *det, uint32_t block, uint32_t k,
@@ -118,15 +131,10 @@ void crpfb__propagate(const crpfb_detector *det, uint32_t block, uint32_t k,
 {
     const crpfb_real sigma = (crpfb_real)det->cfg.sigma_v;
     const crpfb_real dT = det->dT, half = det->dT * (crpfb_real)0.5;
-    const uint32_t g = (k - 1) >> 2, s = (k - 1) & 3u;
     uint32_t j;
     for (j = 0; j < ln->count; j++) {
-        uint32_t w[4];
         crpfb_real v[4];
-        crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g,
-                       block, CRPFB_STREAM_PROPAGATE, w);
-        normals_of(w, sigma, v);
-        f[j] = f[j] + dT * c[j] + half * v[s];
-        c[j] = c[j] + v[s];
+        lane_normals(det, block, (k - 1) >> 2, ln, j, sigma, v);
+        step(&f[j], &c[j], v[(k - 1) & 3u], dT, half);
     }
 }
