@@ -18,7 +18,7 @@
 #     -DCMAKE_C_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all"
 #
 # Builds the static libcrpfb.a (target crpfb::crpfb) and the shared
-# libcrpfb.so (target crpfb::shared) from src/*.c; installs the headers, both
+# libcrpfb.so (target crpfb::shared) from the sources listed below; installs the headers, both
 # libraries, crpfbConfig.cmake (find_package(crpfb)) and crpfb.pc.
 # Keep the build directory out of build/, which belongs to the Makefile.
 
@@ -80,11 +80,19 @@ if(CRPFB_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS C)
 endif()
 
-file(GLOB CRPFB_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.c")
+# The library's sources, one line per layer of src/ (mk/sources.mk lists the
+# same files for the Makefile build).
+set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c)
+set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c)
+set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c)
+set(CRPFB_SRC_KERNELS src/kernels/lfm.c)
+set(CRPFB_SRC_RNG     src/rng/rng.c)
+set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
+                      src/stats/calibrate.c)
+set(CRPFB_SRC_EVAL    src/eval/noise.c)
+set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}
+                  ${CRPFB_SRC_RNG} ${CRPFB_SRC_STATS} ${CRPFB_SRC_EVAL})
 file(GLOB CRPFB_PUBLIC_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/include/crpfb/*.h")
-if(NOT CRPFB_SOURCES)
-  message(FATAL_ERROR "no sources in src/")
-endif()
 
 # Definitions that change the ABI (real type, workspace size) travel with the
 # targets to every consumer.

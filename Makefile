@@ -20,7 +20,7 @@ PYTHON  ?= python3
 WARN    := -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
 # -ffp-contract=fast: let the compiler fuse multiply-adds in the kernel
 # (ISO C mode turns contraction off by default).
-CFLAGS_LIB := $(WARN) $(OPT) -fPIC -ffp-contract=fast -fno-math-errno -Iinclude
+CFLAGS_LIB := $(WARN) $(OPT) -fPIC -ffp-contract=fast -fno-math-errno -Iinclude -Isrc
 DEFS    :=
 LDLIBS  := -lm
 
@@ -45,9 +45,10 @@ endif
 
 CFLAGS_ALL := $(CFLAGS_LIB) $(DEFS) $(OMPFLAG) $(EXTRA_CFLAGS)
 
-LIB_SRC := $(wildcard src/*.c)
+include mk/sources.mk
+LIB_SRC := $(CRPFB_SOURCES)
 LIB_OBJ := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
-HEADERS := $(wildcard include/crpfb/*.h) $(wildcard src/*.h)
+HEADERS := $(wildcard include/crpfb/*.h) $(wildcard src/*/*.h)
 
 STATIC  := $(BUILD)/libcrpfb.a
 SHARED  := $(BUILD)/libcrpfb.so
@@ -60,14 +61,15 @@ TEST_CFLAGS := -std=c99 -Wall -Wextra -Werror -O2 -g -Iinclude -Itests/unit $(DE
 # may add targets to TEST_EXTRA (run by make test after the Python bench).
 .DEFAULT_GOAL := all
 TEST_EXTRA :=
--include $(wildcard mk/*.mk)
+-include $(filter-out mk/sources.mk,$(wildcard mk/*.mk))
 
 .PHONY: all lib test unit demo bench clean python-test deps examples
 
 all: $(STATIC) $(SHARED)
 lib: all
 
-$(BUILD)/obj/%.o: src/%.c $(HEADERS) | $(BUILD)/obj
+$(BUILD)/obj/%.o: src/%.c $(HEADERS)
+	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) -c $< -o $@
 
 $(BUILD)/obj $(BUILD)/tests $(BUILD)/bin:

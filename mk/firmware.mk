@@ -25,7 +25,7 @@ M4_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # Float build, no OpenMP, one thread; same warnings as the host library.
 M4_LIB_CFLAGS := $(M4_ARCH) $(WARN) -ffp-contract=fast -fno-math-errno \
                  -ffunction-sections -fdata-sections -fstack-usage -Wstack-usage=512 \
-                 -Iinclude -DCRPFB_MAX_THREADS=1 $(M4_EXTRA_CFLAGS)
+                 -Iinclude -Isrc -DCRPFB_MAX_THREADS=1 $(M4_EXTRA_CFLAGS)
 M4_APP_CFLAGS := $(M4_ARCH) -std=c99 -Wall -Wextra -Wpedantic -Werror -O2 -ffunction-sections \
                  -fdata-sections -Iinclude -I$(M4_PORT) -Itests/target
 M4_LDFLAGS    := $(M4_ARCH) -nostartfiles -T$(M4_PORT)/mps2_an386.ld
@@ -34,7 +34,7 @@ M4_LDLIBS     := -lm -lc -lgcc
 # The LFM correlation kernel is about 90 % of the instructions of a window;
 # unrolling its sample loop removes the register copies of the recurrence and
 # the loop overhead (-24 % instructions for +0.1 KiB of code at -O2).
-M4_KERNEL_SRC    ?= src/lfm.c
+M4_KERNEL_SRC    ?= src/kernels/lfm.c
 M4_KERNEL_CFLAGS ?= -funroll-loops
 
 # Library variants, $(M4_BUILD)/<name>/libcrpfb.a:

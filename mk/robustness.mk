@@ -73,7 +73,7 @@ memcheck:
 
 $(FUZZ_BUILD)/%: tests/fuzz/%.c tests/fuzz/fuzz_common.h $(LIB_SRC) $(HEADERS)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(LIB_SRC) -lm -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) -Isrc $< $(LIB_SRC) -lm -o $@
 
 fuzz-build: $(FUZZ_BIN)
 
@@ -127,5 +127,5 @@ lint-cppcheck:
 	$(CPPCHECK) $(CPPCHECK_FLAGS) $(CPPCHECK_M4) src/
 
 lint-clang-tidy:
-	$(CLANG_TIDY) --quiet $(LIB_SRC) -- -std=c99 -Iinclude $(LINT_DEFS)
-	$(CLANG_TIDY) --quiet $(LIB_SRC) -- -std=c99 -Iinclude -DCRPFB_DOUBLE
+	$(CLANG_TIDY) --quiet $(LIB_SRC) -- -std=c99 -Iinclude -Isrc $(LINT_DEFS)
+	$(CLANG_TIDY) --quiet $(LIB_SRC) -- -std=c99 -Iinclude -Isrc -DCRPFB_DOUBLE

@@ -1,17 +1,17 @@
 # thresholds.mk - precomputed threshold table. Included by the top Makefile.
 #
-#   make threshold-table        regenerate src/threshold_table.c (all entries,
+#   make threshold-table        regenerate src/stats/threshold_table.c (all entries,
 #                               10^5 noise-only windows each: about half an
 #                               hour per core; TT_THREADS=2 to use two)
 #   make threshold-table-check  regenerate the small entry and compare it bit
 #                               for bit with the committed table (in make test)
 #
 # Options: TT_THREADS=1  TT_ARGS='--scale 100' (quick trial, writes to TT_OUT)
-#          TT_OUT=src/threshold_table.c
+#          TT_OUT=src/stats/threshold_table.c
 
 TT_THREADS ?= 1
 TT_ARGS    ?=
-TT_OUT     ?= src/threshold_table.c
+TT_OUT     ?= src/stats/threshold_table.c
 TT_GEN     := $(BUILD)/bin/gen_threshold_table
 TT_CHECK_ENTRY := sim2-m64/gauss
 

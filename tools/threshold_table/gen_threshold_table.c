@@ -1,6 +1,6 @@
 /*
  * gen_threshold_table - compute the precomputed thresholds of crpfb and write
- * them as C source (src/threshold_table.c).
+ * them as C source (src/stats/threshold_table.c).
  *
  *   gen_threshold_table [--out FILE] [--threads T] [--only NAME] [--scale S]
  *                       [--log FILE] [--psi-dir DIR] [--check NAME]
@@ -482,9 +482,9 @@ int main(int argc, char **argv)
     }
     fputs("/*\n * threshold_table.c - precomputed detection thresholds (generated, do not edit).\n *\n"
           " * Made by:  make threshold-table\n"
-          " * which runs: gen_threshold_table --threads 1 --fig14 --log LOG --out src/threshold_table.c\n"
+          " * which runs: gen_threshold_table --threads 1 --fig14 --log LOG --out src/stats/threshold_table.c\n"
           " * (or, entry by entry, gen_threshold_table --only NAME --frag-dir DIR for each\n"
-          " * entry, then gen_threshold_table --assemble DIR --out src/threshold_table.c:\n"
+          " * entry, then gen_threshold_table --assemble DIR --out src/stats/threshold_table.c:\n"
           " * the same bits). This file was written by: ", f);
     for (i = 0; i < argc; i++) fprintf(f, "%s%s", i ? " " : "", argv[i]);
     fprintf(f, "\n *\n * Each entry: the detector configuration, run on noise-only windows\n"

@@ -13,8 +13,8 @@
  */
 #include <string.h>
 
-#include "lfm.h"
-#include "mathx.h"
+#include "kernels/lfm.h"
+#include "math/mathx.h"
 
 /*
  * Atom, phase step and chirp step at sample n0 for lanes j < count, as phases

@@ -16,7 +16,7 @@
 #include <stdint.h>
 
 #include "crpfb/crpfb_config.h"
-#include "philox.h"
+#include "rng/philox.h"
 
 #if !defined(CRPFB_NO_SIMD) && (defined(__AVX512F__) || defined(__AVX2__) || defined(__SSE2__))
 #include <immintrin.h>

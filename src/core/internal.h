@@ -3,7 +3,7 @@
 #define CRPFB_INTERNAL_H
 
 #include "crpfb/crpfb_detector.h"
-#include "lfm.h"
+#include "kernels/lfm.h"
 
 #define CRPFB__MAGIC 0x43525046u /* "CRPF" */
 

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "internal.h"
+#include "core/internal.h"
 
 #ifdef CRPFB_OPENMP
 #include <omp.h>

@@ -5,7 +5,7 @@
  * random trajectory, independent of the data, and its cumulated cost is the
  * sum over the subintervals of ||z_k||^2 - |<z_k, h(f_k, c_k)>|^2.
  */
-#include "internal.h"
+#include "core/internal.h"
 
 void crpfb__bank_run(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
 {

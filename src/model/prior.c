@@ -1,7 +1,7 @@
 /* prior.c - initial state of every particle (SPEC section 3). */
-#include "internal.h"
-#include "philox.h"
-#include "rng_map.h"
+#include "core/internal.h"
+#include "rng/philox.h"
+#include "rng/rng_map.h"
 
 /* What the lanes' initial draw needs, hoisted out of the configuration. */
 typedef struct prior_params {

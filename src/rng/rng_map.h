@@ -2,7 +2,7 @@
 #ifndef CRPFB_RNG_MAP_H
 #define CRPFB_RNG_MAP_H
 
-#include "mathx.h"
+#include "math/mathx.h"
 
 /* ((w >> 9) + 0.5) * 2^-23: exact, in (0, 1) */
 static inline crpfb_real crpfb__uniform(uint32_t w)

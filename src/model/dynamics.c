@@ -5,10 +5,10 @@
  * One generator block gives four normals (two Box-Muller pairs, both
  * branches), so it serves four consecutive steps (crpfb_rng.h).
  */
-#include "internal.h"
-#include "philox.h"
-#include "philox_simd.h"
-#include "rng_map.h"
+#include "core/internal.h"
+#include "rng/philox.h"
+#include "kernels/philox_simd.h"
+#include "rng/rng_map.h"
 
 /* The four normals of block (i, m, g) from its words. */
 static inline void normals_of(const uint32_t w[4], crpfb_real sigma, crpfb_real v[4])

@@ -6,8 +6,8 @@
  * take the least-cost particle as the estimate; the filter's cumulated cost
  * is the sum of the estimates' incremental costs (paper eqs. 10-13).
  */
-#include "internal.h"
-#include "rng_map.h"
+#include "core/internal.h"
+#include "rng/rng_map.h"
 
 static crpfb_real pow_uint(crpfb_real x, uint32_t q)
 {

@@ -2,9 +2,9 @@
 #include <math.h>
 
 #include "crpfb/crpfb_rng.h"
-#include "mathx.h"
-#include "philox.h"
-#include "rng_map.h"
+#include "math/mathx.h"
+#include "rng/philox.h"
+#include "rng/rng_map.h"
 
 void crpfb_philox4x32_10(const uint32_t key[2], const uint32_t ctr[4], uint32_t out[4])
 {
