@@ -121,7 +121,7 @@ typedef struct crpfb_result {
     const crpfb_real *freq;     /* [P*K] f_k of the track, Hz, at the start of subinterval k */
     const crpfb_real *chirp;    /* [P*K] c_k of the track, Hz/s */
     const crpfb_real *local;    /* [P*K] |<z_k, h(f_k, c_k)>|^2 */
-    const crpfb_real *cost;     /* [P*K] winner's incremental cost Delta C_k */
+    const crpfb_real *dcost;    /* [P*K] winner's incremental cost Delta C_k */
 } crpfb_result;
 
 /*
@@ -164,7 +164,7 @@ crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
 
 /* Per-sample IF of the track: out[n] = f_k + c_k * tau for sample n in
  * subinterval k, tau its local time. n_out must equal the window length. */
-crpfb_status crpfb_if_curve(const crpfb_detector *det, const crpfb_result *res,
+crpfb_status crpfb_track_ifreq(const crpfb_detector *det, const crpfb_result *res,
                             crpfb_real *out, size_t n_out);
 
 /* ---- ABI tag (checked by bindings) ---------------------------------------- */

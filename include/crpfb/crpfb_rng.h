@@ -3,7 +3,7 @@
  *
  * Every random number the bank uses is a pure function of
  * (seed, block, filter, particle, step, stream): one call of a counter-based
- * block function with
+ * generator with
  *
  *     key  = { seed & 0xffffffff, seed >> 32 }
  *     ctr  = { i, m, k, (p << 2) | stream }
@@ -11,7 +11,7 @@
  * i = particle index (0..N-1) or, for resampling, the draw index; m = filter
  * (0..M-1); k = subinterval within the block (0..K-1); p = block (0..P-1);
  * stream = CRPFB_STREAM_INIT, CRPFB_STREAM_PROPAGATE or CRPFB_STREAM_RESAMPLE.
- * The block function returns four 32-bit words w0..w3. The built-in one is
+ * The generator returns four 32-bit words w0..w3. The built-in one is
  * Philox4x32-10 (Salmon et al., SC'11); a user may plug in any other
  * counter-based function through crpfb_rng.
  *
@@ -53,14 +53,14 @@ enum {
     CRPFB_STREAM_RESAMPLE = 2
 };
 
-/* A counter-based block function: out = F(key, ctr). Must be pure. */
-typedef void (*crpfb_rng_block_fn)(void *ctx, const uint32_t key[2],
+/* A counter-based generator: out = F(key, ctr). Must be pure. */
+typedef void (*crpfb_rng_fn)(void *ctx, const uint32_t key[2],
                                    const uint32_t ctr[4], uint32_t out[4]);
 
-/* Pluggable generator. block == NULL (or a NULL crpfb_rng pointer) selects
+/* Pluggable generator. generate == NULL (or a NULL crpfb_rng pointer) selects
  * the built-in Philox4x32-10, which the bank also runs vectorised inline. */
 typedef struct crpfb_rng {
-    crpfb_rng_block_fn block;
+    crpfb_rng_fn generate;
     void *ctx;
 } crpfb_rng;
 
@@ -71,9 +71,9 @@ void crpfb_philox4x32_10(const uint32_t key[2], const uint32_t ctr[4], uint32_t 
 crpfb_real crpfb_rng_uniform(uint32_t w);
 crpfb_real crpfb_rng_normal(uint32_t w0, uint32_t w1);
 
-/* One block of the generator r (NULL or r->block == NULL: Philox). */
+/* Four words of the generator r (NULL or r->generate == NULL: Philox). */
 void crpfb_rng_draw(const crpfb_rng *r, uint64_t seed, uint32_t i, uint32_t m,
-                    uint32_t k, uint32_t block, uint32_t stream, uint32_t out[4]);
+                    uint32_t k, uint32_t p, uint32_t stream, uint32_t out[4]);
 
 #ifdef __cplusplus
 }

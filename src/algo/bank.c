@@ -31,13 +31,13 @@ void crpfb__bank_run(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_rea
     ln.count = count;
     for (j = 0; j < lanes; j++) /* padding lanes stay at f = c = 0 */
         f[j] = c[j] = C[j] = 0;
-    crpfb__prior_draw(det, r->block, &ln, f, c);
+    crpfb__prior_draw(det, r->p, &ln, f, c);
 
     for (k = 0; k < K; k++) {
         const crpfb_real E = r->energy[k];
         if (k > 0) {
             if (((k - 1) & 3u) == 0)
-                crpfb__normals4(det, r->block, (k - 1) >> 2, &ln, v);
+                crpfb__normals4(det, r->p, (k - 1) >> 2, &ln, v);
             crpfb__advance(det, count, v[(k - 1) & 3u], f, c);
         }
         crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, loc, lanes, &ks);

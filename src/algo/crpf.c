@@ -51,7 +51,7 @@ static void resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N, cr
     for (j = 0; j < N; j++) {
         uint32_t w[4], lo = 0, hi = N - 1;
         crpfb_real target;
-        crpfb_rng_draw(&det->rng, det->cfg.seed, j, m, k, r->block, CRPFB_STREAM_RESAMPLE, w);
+        crpfb_rng_draw(&det->rng, det->cfg.seed, j, m, k, r->p, CRPFB_STREAM_RESAMPLE, w);
         target = crpfb__uniform(w[0]) * total;
         while (lo < hi) { /* first i with cw[i] > target; N - 1 if none */
             uint32_t mid = lo + (hi - lo) / 2;
@@ -93,14 +93,14 @@ crpfb_real crpfb__crpf_run(const crpfb__run *r, uint32_t m)
     ln.count = N;
     for (j = 0; j < lanes; j++)
         f[j] = c[j] = C[j] = 0;
-    crpfb__prior_draw(det, r->block, &ln, f, c);
+    crpfb__prior_draw(det, r->p, &ln, f, c);
 
     for (k = 0; k < K; k++) {
         const crpfb_real E = r->energy[k];
         uint32_t best = 0, i;
         if (k > 0) {
             resample(r, m, k, N, f, c, C, nf, nc, nC, cw);
-            crpfb__propagate(det, r->block, k, &ln, f, c);
+            crpfb__propagate(det, r->p, k, &ln, f, c);
         }
         crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, loc, lanes, &ks);
         for (i = 0; i < N; i++) {

@@ -145,7 +145,7 @@ static void run_bank(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
         r.det = det;
         r.z = zb;
         r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
-        r.block = p;
+        r.p = p;
         r.scratch = thread_scratch(det, t);
         if (one)
             crpfb__bank_run(&r, m0, M - m0 < chunk ? M - m0 : chunk, cost + m0);
@@ -163,7 +163,7 @@ static void replay(crpfb_detector *det, const crpfb_real *zb, uint32_t p, uint32
     r.det = det;
     r.z = zb;
     r.energy = det->energy + p * K;
-    r.block = p;
+    r.p = p;
     r.scratch = thread_scratch(det, 0);
     r.freq = det->freq + p * K;
     r.chirp = det->chirp + p * K;
@@ -191,7 +191,7 @@ static void fill_result(const crpfb_detector *det, crpfb_result *out)
     out->freq = det->freq;
     out->chirp = det->chirp;
     out->local = det->local;
-    out->cost = det->dcost;
+    out->dcost = det->dcost;
 }
 
 crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
@@ -282,7 +282,7 @@ crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
     return CRPFB_OK;
 }
 
-crpfb_status crpfb_if_curve(const crpfb_detector *det, const crpfb_result *res,
+crpfb_status crpfb_track_ifreq(const crpfb_detector *det, const crpfb_result *res,
                             crpfb_real *out, size_t n_out)
 {
     size_t L, s, n;

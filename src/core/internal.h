@@ -20,7 +20,7 @@ typedef struct crpfb__run {
     const crpfb_detector *det;
     const crpfb_real *z;      /* the block's K*L complex samples */
     const crpfb_real *energy; /* the block's ||z_k||^2, K values */
-    uint32_t block;
+    uint32_t p;               /* the window block, 0..P-1 */
     crpfb_real *scratch;      /* one thread's lanes x CRPFB__SCRATCH_ARRAYS reals */
     /* when not NULL, the estimate of every step is recorded here (K values) */
     crpfb_real *freq, *chirp, *local, *dcost;

@@ -101,7 +101,7 @@ void crpfb__normals4(const crpfb_detector *det, uint32_t block, uint32_t g,
 {
     const crpfb_real sigma = (crpfb_real)det->cfg.sigma_v;
     uint32_t j;
-    if (det->rng.block == NULL) {
+    if (det->rng.generate == NULL) {
         normals_philox((uint32_t)det->cfg.seed, (uint32_t)(det->cfg.seed >> 32), ln->i0, ln->di,
                        ln->m0, ln->dm, g, (block << 2) | CRPFB_STREAM_PROPAGATE, ln->count,
                        sigma, v[0], v[1], v[2], v[3]);

@@ -52,7 +52,7 @@ void crpfb__prior_draw(const crpfb_detector *det, uint32_t block, const crpfb__l
         crpfb_rng_draw(&det->rng, cfg->seed, 0, ln->m0, 0, block, CRPFB_STREAM_INIT, w);
         shared_f0 = draw_f0(&pp, w[0]);
     }
-    if (det->rng.block == NULL && own_f0) { /* the common case, vectorised */
+    if (det->rng.generate == NULL && own_f0) { /* the common case, vectorised */
         for (j = 0; j < ln->count; j++) {
             uint32_t w[4];
             crpfb_real f0;

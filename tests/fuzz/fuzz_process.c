@@ -227,9 +227,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (cfg.particles > 1 || p >= P || m >= cfg.filters)
             FZ_CHECK(st != CRPFB_OK, "trajectory accepted p=%u m=%u N=%u", (unsigned)p, (unsigned)m,
                      (unsigned)cfg.particles);
-        st = crpfb_if_curve(&det, &res, tmp, wl);
+        st = crpfb_track_ifreq(&det, &res, tmp, wl);
         FZ_CHECK(st == CRPFB_OK, "if_curve: %s", crpfb_status_str(st));
-        st = crpfb_if_curve(&det, &res, tmp, wl + 1);
+        st = crpfb_track_ifreq(&det, &res, tmp, wl + 1);
         FZ_CHECK(st != CRPFB_OK && fz_status_defined(st), "if_curve accepted a wrong length");
     }
     return 0;

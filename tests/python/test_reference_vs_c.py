@@ -105,8 +105,8 @@ def compare(lib, fields, z, tol):
             ed_k = rec["dcost"][m_c, i, k]
             assert abs(res.local[p * K + k] - el_k) <= tol * energy[k] + 1e-300, \
                 (f"block {p} step {k} local", res.local[p * K + k], el_k)
-            assert abs(res.cost[p * K + k] - ed_k) <= tol * energy[k] + 1e-300, \
-                (f"block {p} step {k} dcost", res.cost[p * K + k], ed_k)
+            assert abs(res.dcost[p * K + k] - ed_k) <= tol * energy[k] + 1e-300, \
+                (f"block {p} step {k} dcost", res.dcost[p * K + k], ed_k)
             metric_ref += float(el_k)
         energy_total += float(np.sum(energy))
     assert abs(res.metric - metric_ref) <= tol * max(abs(metric_ref), 1e-3 * energy_total), \

@@ -105,8 +105,8 @@ static void test_metric_identity_in_noise(void **state)
     assert_int_equal(crpfb_filter_costs(&det, 0, &costs), CRPFB_OK);
     for (k = 0; k < cfg.subs_per_block; k++) {
         psi_from_local += res.local[k];
-        cum += res.cost[k];
-        assert_true(res.cost[k] > -1e-4 * e); /* Cauchy-Schwarz: Delta C >= 0 */
+        cum += res.dcost[k];
+        assert_true(res.dcost[k] > -1e-4 * e); /* Cauchy-Schwarz: Delta C >= 0 */
     }
     /* Psi = Sum ||z_k||^2 - C_cum of the winner, which has the least cost */
     assert_close(res.metric, psi_from_local, 1e-12);
@@ -253,7 +253,7 @@ static void test_crpf_tracks_strong_chirp(void **state)
     /* deterministic; IF curve is f_k + c_k tau */
     assert_int_equal(crpfb_process(&det, z, n, &res2), CRPFB_OK);
     assert_true(res.metric == res2.metric);
-    assert_int_equal(crpfb_if_curve(&det, &res, curve, n), CRPFB_OK);
+    assert_int_equal(crpfb_track_ifreq(&det, &res, curve, n), CRPFB_OK);
     for (i = 0; i < n; i++) {
         size_t kk = i / cfg.samples_per_sub, j = i % cfg.samples_per_sub;
         assert_close(curve[i], res.freq[kk] + res.chirp[kk] * (j / cfg.sample_rate), 1e-6);

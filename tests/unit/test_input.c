@@ -156,7 +156,7 @@ static void same_result(const crpfb_result *a, const crpfb_result *b, uint32_t P
     assert_memory_equal(a->freq, b->freq, (size_t)P * K * sizeof(crpfb_real));
     assert_memory_equal(a->chirp, b->chirp, (size_t)P * K * sizeof(crpfb_real));
     assert_memory_equal(a->local, b->local, (size_t)P * K * sizeof(crpfb_real));
-    assert_memory_equal(a->cost, b->cost, (size_t)P * K * sizeof(crpfb_real));
+    assert_memory_equal(a->dcost, b->dcost, (size_t)P * K * sizeof(crpfb_real));
 }
 
 static void run_bad_input(const crpfb_config *cfg)
@@ -179,7 +179,7 @@ static void run_bad_input(const crpfb_config *cfg)
     memcpy(track1, first.freq, PK * sizeof(crpfb_real));
     memcpy(track1 + PK, first.chirp, PK * sizeof(crpfb_real));
     memcpy(track1 + 2 * PK, first.local, PK * sizeof(crpfb_real));
-    memcpy(track1 + 3 * PK, first.cost, PK * sizeof(crpfb_real));
+    memcpy(track1 + 3 * PK, first.dcost, PK * sizeof(crpfb_real));
     memcpy(win1, first.winner, cfg->blocks * sizeof(uint32_t));
     check_bad_windows(f);
     /* the result arrays still hold the first window's values */
@@ -192,7 +192,7 @@ static void run_bad_input(const crpfb_config *cfg)
     same_result(&first, &again, cfg->blocks, cfg->subs_per_block);
     assert_memory_equal(again.freq, track1, PK * sizeof(crpfb_real));
     assert_memory_equal(again.chirp, track1 + PK, PK * sizeof(crpfb_real));
-    assert_memory_equal(again.cost, track1 + 3 * PK, PK * sizeof(crpfb_real));
+    assert_memory_equal(again.dcost, track1 + 3 * PK, PK * sizeof(crpfb_real));
 
     free(track1);
     free(win1);
@@ -366,7 +366,7 @@ static void test_accessors(void **state)
     assert_int_equal(crpfb_filter_costs(&f->det, 0, &costs), CRPFB_E_NO_RESULT);
     assert_null(costs);
     memset(&res, 0, sizeof res);
-    assert_int_equal(crpfb_if_curve(&f->det, &res, curve, f->n), CRPFB_E_NO_RESULT);
+    assert_int_equal(crpfb_track_ifreq(&f->det, &res, curve, f->n), CRPFB_E_NO_RESULT);
 
     assert_int_equal(crpfb_process(&f->det, f->z, f->n, &res), CRPFB_OK);
 
@@ -389,13 +389,13 @@ static void test_accessors(void **state)
     }
 
     /* IF curve: wrong sizes, NULL, and the values f_k + c_k * n * ts */
-    assert_int_equal(crpfb_if_curve(&f->det, &res, curve, f->n - 1), CRPFB_E_ARGUMENT);
-    assert_int_equal(crpfb_if_curve(&f->det, &res, curve, f->n + 1), CRPFB_E_ARGUMENT);
-    assert_int_equal(crpfb_if_curve(&f->det, &res, curve, 0), CRPFB_E_ARGUMENT);
-    assert_int_equal(crpfb_if_curve(&f->det, &res, NULL, f->n), CRPFB_E_NULL);
-    assert_int_equal(crpfb_if_curve(&f->det, NULL, curve, f->n), CRPFB_E_NULL);
-    assert_int_equal(crpfb_if_curve(NULL, &res, curve, f->n), CRPFB_E_NULL);
-    assert_int_equal(crpfb_if_curve(&f->det, &res, curve, f->n), CRPFB_OK);
+    assert_int_equal(crpfb_track_ifreq(&f->det, &res, curve, f->n - 1), CRPFB_E_ARGUMENT);
+    assert_int_equal(crpfb_track_ifreq(&f->det, &res, curve, f->n + 1), CRPFB_E_ARGUMENT);
+    assert_int_equal(crpfb_track_ifreq(&f->det, &res, curve, 0), CRPFB_E_ARGUMENT);
+    assert_int_equal(crpfb_track_ifreq(&f->det, &res, NULL, f->n), CRPFB_E_NULL);
+    assert_int_equal(crpfb_track_ifreq(&f->det, NULL, curve, f->n), CRPFB_E_NULL);
+    assert_int_equal(crpfb_track_ifreq(NULL, &res, curve, f->n), CRPFB_E_NULL);
+    assert_int_equal(crpfb_track_ifreq(&f->det, &res, curve, f->n), CRPFB_OK);
     for (p = 0; p < cfg.blocks; p++)
         for (k = 0; k < cfg.subs_per_block; k++)
             for (nn = 0; nn < cfg.samples_per_sub; nn++) {
@@ -436,7 +436,7 @@ static void test_accessors_not_initialised(void **state)
     assert_int_equal(crpfb_set_threshold(&det, 1.0), CRPFB_E_NOT_INIT);
     assert_int_equal(crpfb_set_threads(&det, 1), CRPFB_E_NOT_INIT);
     assert_int_equal(crpfb_filter_costs(&det, 0, &costs), CRPFB_E_NOT_INIT);
-    assert_int_equal(crpfb_if_curve(&det, &res, buf, 16), CRPFB_E_NOT_INIT);
+    assert_int_equal(crpfb_track_ifreq(&det, &res, buf, 16), CRPFB_E_NOT_INIT);
     assert_int_equal(crpfb_filter_trajectory(&det, 0, 0, buf, buf + 8), CRPFB_E_NOT_INIT);
 }
 

@@ -202,7 +202,7 @@ static void test_draw_user_block(void **state)
     (void)state;
     memset(&u, 0, sizeof u);
     u.salt = 0x5eed5eedull;
-    r.block = user_block;
+    r.generate = user_block;
     r.ctx = &u;
     crpfb_rng_draw(&r, DRAW_SEED, 7u, 5u, 2u, 3u, CRPFB_STREAM_RESAMPLE, out);
     assert_int_equal(u.calls, 1);
@@ -520,9 +520,9 @@ static void test_bank_uses_user_generator(void **state)
     memset(&u1, 0, sizeof u1);
     memset(&u2, 0, sizeof u2);
     u1.salt = u2.salt = 0x0ddba11ull;
-    g1.block = user_block;
+    g1.generate = user_block;
     g1.ctx = &u1;
-    g2.block = user_block;
+    g2.generate = user_block;
     g2.ctx = &u2;
 
     run_window(&a, &cfg, &g1, z);

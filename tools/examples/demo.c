@@ -71,7 +71,7 @@ static void report(const char *name, const crpfb_detector *det, const crpfb_resu
     if (with_truth) {
         double se = 0;
         int n;
-        check(crpfb_if_curve(det, res, if_est, LEN), "if curve");
+        check(crpfb_track_ifreq(det, res, if_est, LEN), "if curve");
         for (n = 0; n < LEN; n++)
             se += (double)(if_est[n] - if_true[n]) * (if_est[n] - if_true[n]);
         printf(" if_rmse_hz=%.2f", sqrt(se / LEN));

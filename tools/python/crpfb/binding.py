@@ -87,7 +87,7 @@ _BLOCK_FN = ctypes.CFUNCTYPE(None, c_void_p, POINTER(c_uint32), POINTER(c_uint32
 
 
 class _RngStruct(Structure):
-    _fields_ = [("block", c_void_p), ("ctx", c_void_p)]
+    _fields_ = [("generate", c_void_p), ("ctx", c_void_p)]
 
 
 class _AbiStruct(Structure):
@@ -127,7 +127,7 @@ def _structs_for(real):
             ("freq", POINTER(real)),
             ("chirp", POINTER(real)),
             ("local", POINTER(real)),
-            ("cost", POINTER(real)),
+            ("dcost", POINTER(real)),
         ]
 
     return DetectorStruct, ResultStruct
@@ -216,7 +216,7 @@ class Library:
             "crpfb_process": (c_int, [detp, c_void_p, c_size_t, resp]),
             "crpfb_filter_costs": (c_int, [detp, c_uint32, POINTER(POINTER(R))]),
             "crpfb_filter_trajectory": (c_int, [detp, c_uint32, c_uint32, POINTER(R), POINTER(R)]),
-            "crpfb_if_curve": (c_int, [detp, resp, POINTER(R), c_size_t]),
+            "crpfb_track_ifreq": (c_int, [detp, resp, POINTER(R), c_size_t]),
             "crpfb_philox4x32_10": (None, [POINTER(c_uint32), POINTER(c_uint32), POINTER(c_uint32)]),
             "crpfb_rng_uniform": (R, [c_uint32]),
             "crpfb_rng_normal": (R, [c_uint32, c_uint32]),
@@ -377,7 +377,7 @@ class Config:
 class Result:
     """Output of one window, copied out of the workspace."""
 
-    def __init__(self, metric, threshold, detected, winner, freq, chirp, local, cost, if_curve):
+    def __init__(self, metric, threshold, detected, winner, freq, chirp, local, dcost, if_curve):
         self.metric = metric
         self.threshold = threshold
         self.detected = detected
@@ -385,7 +385,7 @@ class Result:
         self.freq = freq
         self.chirp = chirp
         self.local = local
-        self.cost = cost
+        self.dcost = dcost
         self.if_curve = if_curve
 
     def __repr__(self):
@@ -469,12 +469,12 @@ class Detector:
             metric=float(res.metric), threshold=float(res.threshold),
             detected=bool(res.detected), winner=arr(res.winner, P).astype(np.int64),
             freq=arr(res.freq, PK), chirp=arr(res.chirp, PK), local=arr(res.local, PK),
-            cost=arr(res.cost, PK), if_curve=None)
+            dcost=arr(res.dcost, PK), if_curve=None)
         if if_curve:
             curve = np.empty(self.window_length, dtype=self.lib.dtype)
-            self.lib.check(self.lib.dll.crpfb_if_curve(
+            self.lib.check(self.lib.dll.crpfb_track_ifreq(
                 byref(self._det), byref(res), curve.ctypes.data_as(POINTER(self.lib.real)),
-                curve.size), "crpfb_if_curve")
+                curve.size), "crpfb_track_ifreq")
             out.if_curve = curve
         return out
 
@@ -498,9 +498,9 @@ class Detector:
         return f, c
 
     def if_curve_raw(self, n_out):
-        """crpfb_if_curve with a caller-chosen length (to test its checks)."""
+        """crpfb_track_ifreq with a caller-chosen length (to test its checks)."""
         curve = np.empty(max(int(n_out), 1), dtype=self.lib.dtype)
-        self.lib.check(self.lib.dll.crpfb_if_curve(
+        self.lib.check(self.lib.dll.crpfb_track_ifreq(
             byref(self._det), byref(self._last), curve.ctypes.data_as(POINTER(self.lib.real)),
-            int(n_out)), "crpfb_if_curve")
+            int(n_out)), "crpfb_track_ifreq")
         return curve[:n_out]
