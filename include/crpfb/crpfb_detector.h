@@ -180,6 +180,11 @@ typedef struct crpfb_abi {
 
 void crpfb_abi_get(crpfb_abi *abi);
 
+/* sizeof(crpfb_detector) of the library as built: bindings allocate the
+ * detector as that many bytes (aligned to 16) instead of mirroring its
+ * private fields. */
+size_t crpfb_detector_sizeof(void);
+
 #ifdef __cplusplus
 }
 #endif

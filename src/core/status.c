@@ -60,3 +60,8 @@ void crpfb_abi_get(crpfb_abi *abi)
     abi->result_size = (uint32_t)sizeof(crpfb_result);
     abi->max_threads = (uint32_t)CRPFB_MAX_THREADS;
 }
+
+size_t crpfb_detector_sizeof(void)
+{
+    return sizeof(crpfb_detector);
+}
