@@ -107,6 +107,8 @@ typedef struct crpfb_detector {
     crpfb_real *freq, *chirp, *local, *dcost; /* private: P*K each */
     uint32_t *winner;           /* private: P */
     crpfb_real *scratch;        /* private: T x lanes x 14 */
+    unsigned char *ws;          /* private: the workspace */
+    size_t ws_used;             /* private: its bytes in use, crpfb_workspace_size */
 } crpfb_detector;
 
 /* Output of one window. The arrays point into the detector's workspace and
@@ -143,10 +145,11 @@ crpfb_status crpfb_set_threads(crpfb_detector *det, unsigned threads);
 
 /*
  * Process one window z of n complex samples (2n reals, interleaved), n ==
- * crpfb_window_length. A wrong length, a non-finite sample or one beyond
- * +-CRPFB_SAMPLE_MAX is refused (CRPFB_E_WINDOW_LENGTH,
- * CRPFB_E_NONFINITE_INPUT, CRPFB_E_INPUT_RANGE) before anything is written:
- * the detector and *out are left as they were. z must not alias the workspace.
+ * crpfb_window_length. A wrong length, a window that overlaps the first
+ * crpfb_workspace_size bytes of the workspace, a non-finite sample or one
+ * beyond +-CRPFB_SAMPLE_MAX is refused (CRPFB_E_WINDOW_LENGTH,
+ * CRPFB_E_WINDOW_OVERLAP, CRPFB_E_NONFINITE_INPUT, CRPFB_E_INPUT_RANGE)
+ * before anything is written: the detector and *out are left as they were.
  */
 crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                            crpfb_result *out);

@@ -106,8 +106,10 @@ size_t crpfb_gev_fit_work_bytes(size_t n);
 /*
  * Maximum-likelihood fit of a GEV to the n samples x.
  *
- * Method: the samples are copied to the scratch in double and standardised
- * (mean 0, sd 1); start from Hosking's L-moment estimate (Hosking, Wallis
+ * Method: the samples are copied to the scratch in double, divided by the
+ * power of two 2^e just above max |x| (exact; the mean and variance of
+ * samples near DBL_MAX cannot overflow, nor those near DBL_MIN underflow),
+ * and standardised (mean 0, sd 1); start from Hosking's L-moment estimate (Hosking, Wallis
  * and Wood 1985) when it puts every sample inside the support and has
  * |xi| < 1, else from the Gumbel moment estimate (sigma = sqrt(6) s / pi,
  * mu = mean - 0.5772 sigma, xi = 0); then damped Newton (Levenberg-
@@ -128,8 +130,10 @@ size_t crpfb_gev_fit_work_bytes(size_t n);
  * Errors: CRPFB_E_NULL (x or out NULL), CRPFB_E_GEV_TOO_FEW
  * (n < CRPFB_GEV_MIN_SAMPLES), CRPFB_E_GEV_WORK_SMALL (work NULL or too
  * small), CRPFB_E_GEV_NONFINITE (a sample not finite),
- * CRPFB_E_GEV_DEGENERATE (all samples equal, or a spread so small that the
- * fitted sigma rounds to 0 in crpfb_real). xi may round to exactly -1 in the
+ * CRPFB_E_GEV_DEGENERATE (all samples equal, or a fitted mu or sigma that
+ * crpfb_real cannot represent: a spread so small that sigma rounds to 0, or
+ * samples so large that mu or sigma exceed the largest real). cov_ok is 0
+ * when the covariance overflows (samples near DBL_MAX). xi may round to exactly -1 in the
  * float build although the fit keeps xi > -1 in double. CRPFB_E_GEV_NO_CONVERGENCE:
  * the iteration limit was reached or no step could improve the likelihood;
  * *out then holds the best estimate found with converged = 0 (its standard

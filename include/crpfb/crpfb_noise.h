@@ -78,8 +78,11 @@ crpfb_status crpfb_noise_gaussian(uint64_t seed, uint64_t window,
 
 /*
  * z[j] += amplitude * s[j] for the 2n reals of n complex samples (adds a
- * scaled signal to noise). z and s may be the same array. Errors:
- * CRPFB_E_NULL, CRPFB_E_ARGUMENT (amplitude not finite).
+ * scaled signal to noise), with amplitude rounded to crpfb_real first. z and
+ * s may be the same array. Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (amplitude
+ * not finite in crpfb_real -- 1e39 in the float build --, or a z[j] or s[j]
+ * not finite, or a sum that could round beyond the real type's range); z is
+ * unchanged after an error.
  */
 crpfb_status crpfb_noise_add_signal(crpfb_real *z, const crpfb_real *s,
                                     double amplitude, size_t n);

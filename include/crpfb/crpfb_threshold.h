@@ -17,12 +17,20 @@ extern "C" {
 /* ---- empirical threshold ------------------------------------------------- */
 
 /*
- * Rank rule. With k = floor(n * pfa * (1 + 1e-12)) (the factor absorbs the
- * rounding of n * pfa, so 1e5 * 1e-3 gives 100), the threshold is the order
- * statistic of rank r = n - k (1-based, ascending), x_(n-k): at most k of
- * the n metrics exceed it (exactly k without ties), so the empirical false
- * alarm rate of "Psi > V_T" is k / n <= pfa. This is the inverse of the
- * empirical distribution function, x_(ceil(n (1 - pfa))). It needs k >= 1.
+ * Rank rule. With k = floor(n * pfa), computed exactly in integers (pfa is
+ * a binary fraction m 2^-s, and n m is formed in 128 bits), the threshold
+ * is the order statistic of rank r = n - k (1-based, ascending), x_(n-k): at
+ * most k of the n metrics exceed it (exactly k without ties), so the
+ * empirical false alarm rate of "Psi > V_T" is k / n <= pfa. This is the
+ * inverse of the empirical distribution function, x_(ceil(n (1 - pfa))).
+ * It needs k >= 1.
+ *
+ * One tolerance: an exact n * pfa below an integer by at most 2^-52 n pfa
+ * (the relative rounding of a decimal pfa to a double) and at most 2^-10
+ * counts as that integer: 1e-6 is stored as 0.99999999999999995e-6, and
+ * 10^6 * 1e-6 gives k = 1, 100 * 0.29 gives 29. Only then does k / n exceed
+ * the double pfa, by less than 2^-52 pfa and less than 2^-10 / n: k / n <=
+ * pfa holds for the decimal pfa, for any n (n * pfa up to 2^64).
  *
  * crpfb_threshold_rank returns r (0 when k < 1 or the arguments are bad).
  */
@@ -81,7 +89,11 @@ const crpfb_threshold_entry *crpfb_threshold_table_entry(size_t i); /* NULL past
 
 /*
  * The entry made for exactly this configuration (every field of cfg equal)
- * and noise shape. Errors: CRPFB_E_NULL, CRPFB_E_NO_TABLE_ENTRY.
+ * and noise shape by a build of this build's real type (real_size ==
+ * sizeof(crpfb_real)): the metrics, hence the thresholds, of a float and a
+ * double build differ in their last bits, so the double build finds none of
+ * the committed (float) entries and calibrates instead. Errors:
+ * CRPFB_E_NULL, CRPFB_E_NO_TABLE_ENTRY.
  */
 crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,
                                   const crpfb_threshold_entry **out);
@@ -100,8 +112,8 @@ enum {
  * CRPFB_THRESHOLD_GEV (the tabulated value when pfa is tabulated, else
  * crpfb_gev_threshold of the entry's fit) or CRPFB_THRESHOLD_EMPIRICAL.
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_GEV_PFA,
- * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg and shape, or no empirical value
- * for this pfa).
+ * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg, shape and this build's real
+ * type -- crpfb_threshold_find --, or no empirical value for this pfa).
  */
 crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape, double pfa,
                                     int method, crpfb_real *out);

@@ -59,6 +59,10 @@ typedef enum crpfb_status {
     CRPFB_E_SIZE_OVERFLOW = -21,  /* a product of sizes overflows 32-bit indices */
     CRPFB_E_PHASE_RANGE = -22,    /* f, c, sigma_v and the subinterval length let an atom's
                                      phase leave the range the real type wraps exactly */
+    CRPFB_E_REAL_RANGE = -23,     /* a field, or a quantity the bank derives from the fields
+                                     (range widths, (f_max - f_min)/T, sigma_v times the largest
+                                     normal, the state's excursion over K steps, dT c, dT^2), is
+                                     not finite in crpfb_real (with a margin of 16) */
 
     /* memory */
     CRPFB_E_WORKSPACE_SMALL = -30,/* workspace smaller than crpfb_workspace_size */
@@ -70,6 +74,7 @@ typedef enum crpfb_status {
     CRPFB_E_NONFINITE_INPUT = -41,/* a sample is NaN or infinite */
     CRPFB_E_NO_RESULT = -42,      /* no window processed yet */
     CRPFB_E_INPUT_RANGE = -43,    /* a sample's magnitude exceeds CRPFB_SAMPLE_MAX */
+    CRPFB_E_WINDOW_OVERLAP = -44, /* the window overlaps the detector's workspace */
 
     /* GEV and thresholds */
     CRPFB_E_GEV_TOO_FEW = -50,    /* fewer samples than CRPFB_GEV_MIN_SAMPLES */

@@ -1,4 +1,5 @@
 /* config.c - the paper's configurations, validation, sizes. */
+#include <float.h>
 #include <math.h>
 
 #include "crpfb/crpfb_detector.h"
@@ -91,34 +92,70 @@ static int positive_real(double x)
 
 /*
  * What the real type must hold. The times ts, dT, T and 1/T must be finite
- * and positive in crpfb_real. The generator's normals are bounded
- * (|normal| <= sqrt(-2 ln 2^-24) < 5.77), so the states are too:
- *   |c_k| <= C = max|c_min|, |c_max| + K * 5.77 sigma_v,
- *   |f_k| <= F = max|f_min|, |f_max| + K dT C + K (dT/2) 5.77 sigma_v;
+ * and positive in crpfb_real (T at least the smallest normal, so that the
+ * prior's 1/T computed in crpfb_real is finite too). The generator's normals
+ * are bounded (|normal| <= sqrt(-2 ln 2^-24) < CRPFB__NORMAL_MAX), so the
+ * states are too:
+ *   |c_k| <= C = max(|c_min|, |c_max|) + K V,  V = CRPFB__NORMAL_MAX sigma_v,
+ *   |f_k| <= F = max(|f_min|, |f_max|) + K dT C + K (dT/2) V;
  * the phase of an atom inside a subinterval, at most F L ts + C (L ts)^2
  * turns, must stay below CRPFB__PHASE_MAX, where turns are still wrapped
  * exactly (and far from overflow).
  */
+#define CRPFB__NORMAL_MAX 5.77
 #ifdef CRPFB_DOUBLE
 #define CRPFB__PHASE_MAX 281474976710656.0 /* 2^48 */
+#define CRPFB__REAL_TINY DBL_MIN
+#define CRPFB__REAL_BIG (DBL_MAX / 16)
 #else
 #define CRPFB__PHASE_MAX 1048576.0         /* 2^20 */
+#define CRPFB__REAL_TINY ((double)FLT_MIN)
+#define CRPFB__REAL_BIG ((double)FLT_MAX / 16)
 #endif
+
+/* x within the real type's range with a margin of 16 for the rounding of the
+ * few operations that combine such bounds (false for NaN) */
+static int real_holds(double x)
+{
+    return x <= CRPFB__REAL_BIG;
+}
+
+/*
+ * Every other quantity the bank computes in crpfb_real is bounded by one of
+ * these (prior.c, dynamics.c, kernels/lfm.c, the track): the ends of the
+ * ranges and their widths (f0 = f_min + (f_max - f_min) u, the same for
+ * c0); (f_max - f_min) / T (the chirp limits of conditions 2 and 3);
+ * sigma_v times the largest normal; the state's excursion over K steps (C,
+ * F) and dT C; dT^2 (tau^2 in the kernel's anchors). Energies and costs are
+ * bounded by CRPFB_SAMPLE_MAX.
+ */
+static int derived_hold(const crpfb_config *cfg, double fa, double ca, double dT, double V,
+                        double C, double F, double T)
+{
+    const double fspan = cfg->f_max - cfg->f_min, cspan = cfg->c_max - cfg->c_min;
+    const int cond23 = cfg->prior == CRPFB_PRIOR_COND2 || cfg->prior == CRPFB_PRIOR_COND3;
+    return real_holds(fa) && real_holds(ca) && real_holds(fspan) && real_holds(cspan) &&
+           (!cond23 || real_holds(fspan / T)) && real_holds(V) && real_holds(C) &&
+           real_holds(dT * C) && real_holds(F) && real_holds(dT * dT);
+}
 
 static crpfb_status check_ranges(const crpfb_config *cfg)
 {
     const double fs = cfg->sample_rate, L = cfg->samples_per_sub, K = cfg->subs_per_block;
-    const double ts = 1.0 / fs, dT = L / fs, T = K * L / fs, vmax = 5.77 * cfg->sigma_v;
+    const double ts = 1.0 / fs, dT = L / fs, T = K * L / fs, V = CRPFB__NORMAL_MAX * cfg->sigma_v;
     double fa = fabs(cfg->f_min) > fabs(cfg->f_max) ? fabs(cfg->f_min) : fabs(cfg->f_max);
     double ca = fabs(cfg->c_min) > fabs(cfg->c_max) ? fabs(cfg->c_min) : fabs(cfg->c_max);
     double C, F, phase;
-    if (!positive_real(ts) || !positive_real(dT) || !positive_real(T) || !positive_real(1.0 / T))
+    if (!positive_real(ts) || !positive_real(dT) || !positive_real(T) ||
+        !positive_real(1.0 / T) || !(T >= CRPFB__REAL_TINY))
         return CRPFB_E_SAMPLE_RATE;
-    C = ca + K * vmax;
-    F = fa + K * dT * C + K * 0.5 * dT * vmax;
+    C = ca + K * V;
+    F = fa + K * dT * C + K * 0.5 * dT * V;
     phase = F * dT + C * dT * dT;
     if (!(phase <= CRPFB__PHASE_MAX)) /* (false for NaN or Inf too) */
         return CRPFB_E_PHASE_RANGE;
+    if (!derived_hold(cfg, fa, ca, dT, V, C, F, T))
+        return CRPFB_E_REAL_RANGE;
     return CRPFB_OK;
 }
 

@@ -64,6 +64,8 @@ crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
     d.winner = (uint32_t *)(void *)(base + off);
     off += rup((size_t)cfg->blocks * sizeof(uint32_t));
     d.scratch = (crpfb_real *)(void *)(base + off);
+    d.ws = base;
+    d.ws_used = need;
     *det = d;
     return CRPFB_OK;
 }
@@ -111,6 +113,15 @@ static crpfb_status check_samples(const crpfb_real *z, size_t nreal)
         if (z[i] - z[i] != 0)
             return CRPFB_E_NONFINITE_INPUT;
     return CRPFB_E_INPUT_RANGE;
+}
+
+/* The window's 2n reals share a byte with the workspace's used part (the
+ * bank would read what it writes). */
+static int overlaps_workspace(const crpfb_detector *det, const crpfb_real *z, size_t n)
+{
+    const uintptr_t z0 = (uintptr_t)z, z1 = z0 + 2 * n * sizeof(crpfb_real);
+    const uintptr_t w0 = (uintptr_t)det->ws, w1 = w0 + det->ws_used;
+    return z0 < w1 && w0 < z1;
 }
 
 static crpfb_real *thread_scratch(const crpfb_detector *det, unsigned t)
@@ -208,6 +219,8 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     cfg = &det->cfg;
     if (n != crpfb_window_length(cfg))
         return CRPFB_E_WINDOW_LENGTH;
+    if (overlaps_workspace(det, z, n))
+        return CRPFB_E_WINDOW_OVERLAP;
     st = check_samples(z, 2 * n);
     if (st != CRPFB_OK)
         return st;

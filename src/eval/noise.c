@@ -1,5 +1,6 @@
 /* noise.c - deterministic circular complex generalized Gaussian noise
  * (the mapping is documented in crpfb_noise.h). */
+#include <float.h>
 #include <math.h>
 
 #include "crpfb/crpfb_noise.h"
@@ -97,15 +98,29 @@ crpfb_status crpfb_noise_gaussian(uint64_t seed, uint64_t window, crpfb_real *z,
     return crpfb_noise_cgg(seed, window, 1.0, z, n);
 }
 
+/* Largest |z + a s| bound that rounds to a finite crpfb_real: the sum and the
+ * product each round once, by at most a relative 2^-24 (float). */
+#ifdef CRPFB_DOUBLE
+#define NOISE_REAL_LIMIT (DBL_MAX * (1.0 - 0x1p-40))
+#else
+#define NOISE_REAL_LIMIT ((double)FLT_MAX * (1.0 - 0x1p-20))
+#endif
+
 crpfb_status crpfb_noise_add_signal(crpfb_real *z, const crpfb_real *s, double amplitude,
                                     size_t n)
 {
     size_t i;
     crpfb_real a;
+    double abs_a;
     if (n == 0) return CRPFB_OK;
     if (z == NULL || s == NULL) return CRPFB_E_NULL;
-    if (!isfinite(amplitude)) return CRPFB_E_ARGUMENT;
     a = (crpfb_real)amplitude;
+    if (!isfinite((double)a)) return CRPFB_E_ARGUMENT; /* (NaN, Inf, or beyond the real type) */
+    /* every sum finite before anything is written (false for NaN too) */
+    abs_a = fabs((double)a);
+    for (i = 0; i < 2 * n; i++)
+        if (!(fabs((double)z[i]) + abs_a * fabs((double)s[i]) <= NOISE_REAL_LIMIT))
+            return CRPFB_E_ARGUMENT;
     for (i = 0; i < 2 * n; i++) z[i] += a * s[i];
     return CRPFB_OK;
 }

@@ -432,14 +432,25 @@ static int gev_newton(const double *x, size_t n, double th[3], double *f_out, do
     return converged;
 }
 
+/* 2^e with 2^(e-1) <= a < 2^e for a > 0: the fit works on x / 2^e, whose
+ * mean and variance cannot overflow (samples near DBL_MAX) or underflow
+ * (samples near DBL_MIN); the scaling by a power of two is exact. */
+static int gev_scale_exponent(double xmin, double xmax)
+{
+    double a = fabs(xmin) > fabs(xmax) ? fabs(xmin) : fabs(xmax);
+    int e = 0;
+    if (a > 0.0) (void)frexp(a, &e);
+    return e;
+}
+
 crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t work_bytes,
                            crpfb_gev *out)
 {
-    double *w, mean = 0.0, var = 0.0, sd, xmin, xmax, th[3], h[6], f;
+    double *w, mean = 0.0, var = 0.0, sd, xmin, xmax, th[3], h[6], f, mu, sigma, log_sd;
     size_t i, need;
     uintptr_t addr;
     uint32_t iters = 0;
-    int start = CRPFB_GEV_START_LMOMENTS, converged;
+    int start = CRPFB_GEV_START_LMOMENTS, converged, e;
 
     if (x == NULL || out == NULL) return CRPFB_E_NULL;
     if (n < CRPFB_GEV_MIN_SAMPLES) return CRPFB_E_GEV_TOO_FEW;
@@ -453,12 +464,16 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
     for (i = 0; i < n; i++) {
         double v = (double)x[i];
         if (!isfinite(v)) return CRPFB_E_GEV_NONFINITE;
-        w[i] = v;
-        mean += v;
         if (v < xmin) xmin = v;
         if (v > xmax) xmax = v;
     }
     if (xmin == xmax) return CRPFB_E_GEV_DEGENERATE;
+    /* mean and sd of x / 2^e (|x| / 2^e < 1), so mu = 2^e (mean + sd th0) */
+    e = gev_scale_exponent(xmin, xmax);
+    for (i = 0; i < n; i++) {
+        w[i] = ldexp((double)x[i], -e);
+        mean += w[i];
+    }
     mean /= (double)n;
     for (i = 0; i < n; i++) var += (w[i] - mean) * (w[i] - mean);
     sd = sqrt(var / (double)(n - 1));
@@ -477,28 +492,35 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
 
     converged = gev_newton(w, n, th, &f, h, &iters);
 
-    /* a scale that crpfb_real cannot represent (samples of denormal spread in
-     * the float build) has no usable fit */
+    /* back to the samples' scale; a location or scale that crpfb_real cannot
+     * represent (samples of denormal spread, or a spread near the largest
+     * real) has no usable fit */
+    mu = ldexp(mean + sd * th[0], e);
+    sigma = ldexp(sd * exp(th[1]), e);
     {
-        crpfb_real s_r = (crpfb_real)(sd * exp(th[1]));
-        if (!(s_r > 0) || !isfinite((double)s_r) || !isfinite(mean + sd * th[0]))
+        crpfb_real s_r = (crpfb_real)sigma, mu_r = (crpfb_real)mu;
+        if (!(s_r > 0) || !isfinite((double)s_r) || !isfinite((double)mu_r))
             return CRPFB_E_GEV_DEGENERATE;
     }
+    log_sd = log(ldexp(sd, e));
+    if (!isfinite(log_sd)) log_sd = log(sd) + (double)e * 0.69314718055994530942;
 
-    out->mu = (crpfb_real)(mean + sd * th[0]);
-    out->sigma = (crpfb_real)(sd * exp(th[1]));
+    out->mu = (crpfb_real)mu;
+    out->sigma = (crpfb_real)sigma;
     out->xi = (crpfb_real)th[2];
-    out->nll = f + (double)n * log(sd);
+    out->nll = f + (double)n * log_sd;
     out->start = start;
     out->iterations = iters;
     out->n = n > 0xffffffffu ? 0xffffffffu : (uint32_t)n;
     out->converged = converged;
-    out->cov_ok = gev_covariance(h, sd, sd * exp(th[1]), out->cov);
+    out->cov_ok = gev_covariance(h, ldexp(sd, e), sigma, out->cov);
     if (out->cov_ok) {
         out->se_mu = sqrt(out->cov[0][0]);
         out->se_sigma = sqrt(out->cov[1][1]);
         out->se_xi = sqrt(out->cov[2][2]);
-    } else {
+        out->cov_ok = isfinite(out->se_mu) && isfinite(out->se_sigma) && isfinite(out->se_xi);
+    }
+    if (!out->cov_ok) { /* (also when the covariance overflows: samples near DBL_MAX) */
         int a, b;
         for (a = 0; a < 3; a++)
             for (b = 0; b < 3; b++) out->cov[a][b] = NAN;

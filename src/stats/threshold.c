@@ -10,13 +10,88 @@ extern const size_t crpfb__threshold_table_n;
 
 /* ---- empirical ------------------------------------------------------------- */
 
+/* Unsigned 128-bit integers, enough for n * m (n < 2^64, m < 2^53). */
+typedef struct thr_u128 {
+    uint64_t hi, lo;
+} thr_u128;
+
+static thr_u128 thr_mul(uint64_t a, uint64_t b)
+{
+    const uint64_t a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
+    const uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+    const uint64_t mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
+    thr_u128 r;
+    r.lo = (mid << 32) | (p00 & 0xffffffffu);
+    r.hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+    return r;
+}
+
+/* x >> s for 0 <= s < 128 */
+static thr_u128 thr_shr(thr_u128 x, unsigned s)
+{
+    thr_u128 r;
+    if (s == 0) return x;
+    if (s >= 64) {
+        r.hi = 0;
+        r.lo = x.hi >> (s - 64);
+    } else {
+        r.hi = x.hi >> s;
+        r.lo = (x.lo >> s) | (x.hi << (64 - s));
+    }
+    return r;
+}
+
+static int thr_le(thr_u128 a, thr_u128 b)
+{
+    return a.hi < b.hi || (a.hi == b.hi && a.lo <= b.lo);
+}
+
+/*
+ * k = floor(n pfa) exactly: pfa = m 2^-s with m < 2^53 an integer, so
+ * k = (n m) >> s in 128 bits; the distance d = 2^s - (n m mod 2^s) to
+ * the next integer (in units of 2^-s) counts it as reached when d is at
+ * most n m 2^-52 and at most 2^-10 (crpfb_threshold.h).
+ */
+static uint64_t thr_count(uint64_t n, double pfa)
+{
+    int ex;
+    unsigned s;
+    uint64_t m;
+    thr_u128 p, k, rem, d, tol, cap;
+    m = (uint64_t)ldexp(frexp(pfa, &ex), 53); /* pfa = m 2^(ex - 53), ex <= 0 */
+    s = (unsigned)(53 - ex);
+    if (s >= 128) return 0; /* n m < 2^117: n pfa < 2^-11, far from 1 */
+    p = thr_mul(n, m);
+    k = thr_shr(p, s);
+    if (s >= 64) { /* rem = p mod 2^s, d = 2^s - rem */
+        const uint64_t top = UINT64_C(1) << (s - 64); /* 2^s = (top, 0) */
+        rem.hi = p.hi & (top - 1u);
+        rem.lo = p.lo;
+        d.hi = top - rem.hi - (rem.lo != 0 ? 1u : 0u);
+        d.lo = (uint64_t)0 - rem.lo;
+    } else {
+        rem.hi = 0;
+        rem.lo = p.lo & ((UINT64_C(1) << s) - 1u);
+        d.hi = 0;
+        d.lo = (UINT64_C(1) << s) - rem.lo;
+    }
+    tol = thr_shr(p, 52);
+    if (s - 10 >= 64) {
+        cap.hi = UINT64_C(1) << (s - 10 - 64);
+        cap.lo = 0;
+    } else {
+        cap.hi = 0;
+        cap.lo = UINT64_C(1) << (s - 10);
+    }
+    return k.lo + (thr_le(d, tol) && thr_le(d, cap) ? 1u : 0u);
+}
+
 size_t crpfb_threshold_rank(size_t n, double pfa)
 {
-    double k;
+    uint64_t k;
     if (!(pfa > 0.0 && pfa < 1.0) || n == 0) return 0;
-    k = floor((double)n * pfa * (1.0 + 1e-12));
-    if (k < 1.0) return 0;
-    if (k >= (double)n) return 0;
+    k = thr_count((uint64_t)n, pfa);
+    if (k < 1u || k >= (uint64_t)n) return 0;
     return n - (size_t)k;
 }
 
@@ -141,7 +216,9 @@ crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,
     if (cfg == NULL || out == NULL) return CRPFB_E_NULL;
     for (i = 0; i < crpfb__threshold_table_n; i++) {
         const crpfb_threshold_entry *e = &crpfb__threshold_table[i];
-        if (e->noise_shape == noise_shape && thr_same_config(&e->cfg, cfg)) {
+        /* an entry of another real type holds that build's metrics */
+        if (e->real_size == sizeof(crpfb_real) && e->noise_shape == noise_shape &&
+            thr_same_config(&e->cfg, cfg)) {
             *out = e;
             return CRPFB_OK;
         }
