@@ -11,8 +11,8 @@
  *     CRPFB_E_WORKSPACE_SMALL, a misaligned one with CRPFB_E_WORKSPACE_ALIGN,
  *     and leaves the detector untouched every time;
  *   - for accepted, small configurations one window of noise is processed:
- *     CRPFB_OK, winners in range, the result inside the workspace, nothing
- *     written past the workspace.
+ *     CRPFB_OK, a finite metric and track, winners in range, the result
+ *     inside the workspace, nothing written past the workspace.
  *
  * Input: byte 0 picks raw mode (every field from raw bytes) or mutation of a
  * paper configuration (fields replaced one by one under a bit mask).
@@ -164,6 +164,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             for (i = 0; i < cfg.blocks; i++)
                 FZ_CHECK(res.winner[i] < cfg.filters, "winner %u of %u", (unsigned)res.winner[i],
                          (unsigned)cfg.filters);
+            FZ_CHECK(isfinite(res.metric), "accepted configuration, metric %g", res.metric);
+            for (i = 0; i < (size_t)cfg.blocks * cfg.subs_per_block; i++)
+                FZ_CHECK(isfinite((double)res.freq[i]) && isfinite((double)res.chirp[i]) &&
+                             isfinite((double)res.local[i]),
+                         "accepted configuration, track not finite at %zu", i);
             FZ_CHECK((const unsigned char *)res.winner >= lo && (const unsigned char *)res.winner < hi &&
                          (const unsigned char *)res.freq >= lo && (const unsigned char *)res.freq < hi &&
                          (const unsigned char *)res.local >= lo && (const unsigned char *)res.local < hi,

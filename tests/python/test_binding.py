@@ -15,7 +15,7 @@ def test_abi_tag(any_lib):
     assert a["version"] == binding.ABI_VERSION == any_lib.version()
     assert a["real_size"] == (8 if any_lib.is_double else 4)
     assert a["config_size"] == ctypes.sizeof(binding._ConfigStruct)
-    assert a["detector_size"] == ctypes.sizeof(any_lib.DetectorStruct)
+    assert a["detector_size"] == any_lib.detector_size  # crpfb_detector is opaque: not mirrored
     assert a["result_size"] == ctypes.sizeof(any_lib.ResultStruct)
     assert a["max_threads"] >= 1
 
@@ -29,9 +29,13 @@ def test_abi_mismatch_refused(lib, monkeypatch):
 def test_struct_mismatch_refused(lib, monkeypatch):
     real_structs = binding._structs_for
 
-    def wrong(real):  # a binding whose detector mirror uses the other real type
-        other = ctypes.c_double if real is ctypes.c_float else ctypes.c_float
-        return real_structs(other)
+    def wrong(real):  # a binding whose result mirror lacks the last field
+        good = real_structs(real)
+
+        class Short(ctypes.Structure):
+            _fields_ = good._fields_[:-1]
+
+        return Short
 
     monkeypatch.setattr(binding, "_structs_for", wrong)
     with pytest.raises(crpfb.CrpfbAbiError, match="struct layout"):

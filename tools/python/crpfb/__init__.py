@@ -22,7 +22,7 @@ PRIOR_COND2 = 2
 PRIOR_COND3 = 3
 
 _BINDING_NAMES = {
-    "Config", "Detector", "Result", "Library", "CrpfbError", "CrpfbAbiError",
+    "Config", "Detector", "Result", "BatchResult", "Library", "CrpfbError", "CrpfbAbiError",
     "library", "load", "default_library_path", "STATUS_NAMES", "CONFIG_FIELDS",
 }
 _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_available",

@@ -2,18 +2,37 @@
 
 The library is found in $CRPFB_LIB, else build/libcrpfb.so relative to the
 repository. On load the ABI tag (crpfb_abi_get: version, size of crpfb_real,
-struct sizes) is checked against the structs mirrored here; a mismatch is
-refused with CrpfbAbiError.
+struct sizes) is checked against the public structs mirrored here
+(crpfb_config, crpfb_result); a mismatch is refused with CrpfbAbiError. The
+detector itself is opaque: crpfb_detector_sizeof() bytes the binding never
+looks into.
 
     import crpfb
     cfg = crpfb.Config.sim2(filters=500, seed=7)
     det = crpfb.Detector(cfg)
     res = det.process(z)        # z: complex numpy array, crpfb_window_length samples
     res.metric, res.winner, res.freq, res.chirp, res.local, res.if_curve
+    many = det.process_many(Z)  # Z: windows x samples; many.metric, .winner, .detected
+
+Arguments are checked before they reach C: a non-integer where C takes an
+integer raises TypeError, an integer outside the range of the C type (a
+negative seed, filters=2**32+64) raises ValueError, an interleaved real
+window of odd length raises CrpfbError (CRPFB_E_WINDOW_LENGTH); values the C
+type can hold go to C, which refuses bad ones with its status (CrpfbError).
+
+Threads: one Detector holds one window at a time in its workspace, and ctypes
+releases the GIL during the C call, so every call on a Detector takes the
+Detector's lock: calls from several Python threads run one after the other,
+never interleaved. For windows in parallel use one Detector per thread (or
+set_threads, which splits the bank of one window over C threads).
 """
 
 import ctypes
+import numbers
+import operator
 import os
+import threading
+import weakref
 from ctypes import (POINTER, Structure, byref, c_char_p, c_double, c_int, c_int32,
                     c_size_t, c_uint, c_uint32, c_uint64, c_void_p)
 from pathlib import Path
@@ -37,9 +56,10 @@ STATUS_NAMES = {
     -13: "CRPFB_E_BLOCKS", -14: "CRPFB_E_FILTERS", -15: "CRPFB_E_PARTICLES",
     -16: "CRPFB_E_FREQ_RANGE", -17: "CRPFB_E_CHIRP_RANGE", -18: "CRPFB_E_PRIOR",
     -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
+    -23: "CRPFB_E_REAL_RANGE",
     -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
     -40: "CRPFB_E_WINDOW_LENGTH", -41: "CRPFB_E_NONFINITE_INPUT", -42: "CRPFB_E_NO_RESULT",
-    -43: "CRPFB_E_INPUT_RANGE",
+    -43: "CRPFB_E_INPUT_RANGE", -44: "CRPFB_E_WINDOW_OVERLAP",
     -50: "CRPFB_E_GEV_TOO_FEW", -51: "CRPFB_E_GEV_NONFINITE", -52: "CRPFB_E_GEV_DEGENERATE",
     -53: "CRPFB_E_GEV_PARAM", -54: "CRPFB_E_GEV_PFA", -55: "CRPFB_E_GEV_WORK_SMALL",
     -56: "CRPFB_E_GEV_NO_CONVERGENCE", -57: "CRPFB_E_GEV_SUPPORT",
@@ -82,6 +102,35 @@ class _ConfigStruct(Structure):
 
 CONFIG_FIELDS = [name for name, _ in _ConfigStruct._fields_]
 
+# range of each integer ctypes type: what a value must fit before it is stored
+_INT_RANGE = {c_uint32: (0, 2**32 - 1), c_int32: (-2**31, 2**31 - 1), c_uint64: (0, 2**64 - 1),
+              c_uint: (0, 2**(8 * ctypes.sizeof(c_uint)) - 1), c_size_t: (0, 2**(8 * ctypes.sizeof(c_size_t)) - 1)}
+_CONFIG_TYPES = dict(_ConfigStruct._fields_)
+
+
+def _c_int(value, ctype, name):
+    """value as a Python int that fits ctype: TypeError for a non-integer
+    (1.7, "3"), ValueError outside the type's range (-1 for unsigned)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral, np.integer)):
+        raise TypeError(f"{name} must be an integer, not {type(value).__name__} {value!r}")
+    v = operator.index(value)
+    lo, hi = _INT_RANGE[ctype]
+    if not lo <= v <= hi:
+        raise ValueError(f"{name} = {v} does not fit the C type ({lo} .. {hi})")
+    return v
+
+
+def _c_double(value, name):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating,
+                                                                      np.integer)):
+        raise TypeError(f"{name} must be a real number, not {type(value).__name__} {value!r}")
+    return float(value)
+
+
+def _config_value(name, value):
+    t = _CONFIG_TYPES[name]
+    return _c_double(value, name) if t is c_double else _c_int(value, t, name)
+
 _BLOCK_FN = ctypes.CFUNCTYPE(None, c_void_p, POINTER(c_uint32), POINTER(c_uint32),
                              POINTER(c_uint32))
 
@@ -96,25 +145,8 @@ class _AbiStruct(Structure):
 
 
 def _structs_for(real):
-    """Detector and result structs for a crpfb_real of ctypes type real."""
-
-    class DetectorStruct(Structure):
-        _fields_ = [
-            ("magic", c_uint32),
-            ("cfg", _ConfigStruct),
-            ("rng", _RngStruct),
-            ("threshold", c_double),
-            ("threads", c_uint),
-            ("has_result", c_int),
-            ("ts", real), ("dT", real), ("T_block", real),
-            ("lanes", c_size_t),
-            ("cost", POINTER(real)),
-            ("energy", POINTER(real)),
-            ("freq", POINTER(real)), ("chirp", POINTER(real)),
-            ("local", POINTER(real)), ("dcost", POINTER(real)),
-            ("winner", POINTER(c_uint32)),
-            ("scratch", POINTER(real)),
-        ]
+    """The result struct for a crpfb_real of ctypes type real (crpfb_detector
+    is not mirrored: it is opaque to the binding)."""
 
     class ResultStruct(Structure):
         _fields_ = [
@@ -130,7 +162,7 @@ def _structs_for(real):
             ("dcost", POINTER(real)),
         ]
 
-    return DetectorStruct, ResultStruct
+    return ResultStruct
 
 
 def _repo_root():
@@ -168,7 +200,12 @@ class Library:
         self.cdtype = np.complex64 if abi.real_size == 4 else np.complex128
         self.is_double = abi.real_size == 8
         self.max_threads = abi.max_threads
-        self.DetectorStruct, self.ResultStruct = _structs_for(self.real)
+        self.ResultStruct = _structs_for(self.real)
+        if not hasattr(d, "crpfb_detector_sizeof"):
+            raise CrpfbAbiError(f"crpfb: {self.path} exports no crpfb_detector_sizeof")
+        d.crpfb_detector_sizeof.argtypes = []
+        d.crpfb_detector_sizeof.restype = c_size_t
+        self.detector_size = int(d.crpfb_detector_sizeof())
         self._check_sizes()
         self._declare()
 
@@ -187,7 +224,7 @@ class Library:
     def _check_sizes(self):
         a = self.abi
         want = {"config_size": ctypes.sizeof(_ConfigStruct),
-                "detector_size": ctypes.sizeof(self.DetectorStruct),
+                "detector_size": self.detector_size,
                 "result_size": ctypes.sizeof(self.ResultStruct)}
         bad = [f"{k}: library {a[k]}, binding {v}" for k, v in want.items() if a[k] != v]
         if bad:
@@ -198,7 +235,7 @@ class Library:
         d = self.dll
         R = self.real
         cfgp = POINTER(_ConfigStruct)
-        detp = POINTER(self.DetectorStruct)
+        detp = c_void_p  # the opaque crpfb_detector: its address
         resp = POINTER(self.ResultStruct)
         sig = {
             "crpfb_status_str": (c_char_p, [c_int]),
@@ -294,6 +331,8 @@ class Config:
 
     Config.sim1(), .sim2(), .sim3() start from the library's presets and take
     keyword overrides: Config.sim2(filters=1, particles=400, prior=PRIOR_FULL).
+    Values are checked against the C field's type (TypeError, ValueError);
+    crpfb_config_check judges the rest (Config.check, Detector).
     """
 
     def __init__(self, lib=None, **overrides):
@@ -328,9 +367,11 @@ class Config:
         return cls._preset("crpfb_config_sim3", lib, kw)
 
     def update(self, **kw):
-        for k, v in kw.items():
+        for k in kw:
             if k not in CONFIG_FIELDS:
                 raise TypeError(f"crpfb_config has no field {k!r}")
+        values = {k: _config_value(k, v) for k, v in kw.items()}  # all checked before any is set
+        for k, v in values.items():
             setattr(self._s, k, v)
         return self
 
@@ -346,7 +387,7 @@ class Config:
 
     def __setattr__(self, name, value):
         if name in CONFIG_FIELDS:
-            setattr(self._s, name, value)
+            setattr(self._s, name, _config_value(name, value))
         else:
             object.__setattr__(self, name, value)
 
@@ -374,27 +415,89 @@ class Config:
         return self._s
 
 
-class Result:
-    """Output of one window, copied out of the workspace."""
+_RESULT_ARRAYS = ("winner", "freq", "chirp", "local", "dcost", "if_curve")
 
-    def __init__(self, metric, threshold, detected, winner, freq, chirp, local, dcost, if_curve):
+
+class Result:
+    """Output of one window: metric, threshold, detected; the arrays winner,
+    freq, chirp, local, dcost and if_curve (the per-sample IF of the track,
+    None when process was asked for none).
+
+    The arrays are read from the workspace when first used (copies: they stay
+    valid whatever the Detector does next); a Result still alive when its
+    Detector processes the next window takes its copies first. A Result keeps
+    its Detector alive.
+    """
+
+    __slots__ = ("metric", "threshold", "detected", "_det", "_want_curve", "_arrays",
+                 "__weakref__")
+
+    def __init__(self, det, metric, threshold, detected, want_curve):
         self.metric = metric
         self.threshold = threshold
         self.detected = detected
-        self.winner = winner
-        self.freq = freq
-        self.chirp = chirp
-        self.local = local
-        self.dcost = dcost
-        self.if_curve = if_curve
+        self._det = det
+        self._want_curve = want_curve
+        self._arrays = None
+
+    def _take(self):
+        """Copy the arrays out of the workspace (the caller holds the lock and
+        the workspace still holds this result)."""
+        if self._arrays is None:
+            self._arrays = self._det._copy_arrays(self._want_curve)
+
+    def _get(self, name):
+        if self._arrays is None:
+            with self._det._lock:
+                if self._arrays is None:  # (another thread may have copied them meanwhile)
+                    self._take()
+        return self._arrays[name]
+
+    winner = property(lambda self: self._get("winner"))
+    freq = property(lambda self: self._get("freq"))
+    chirp = property(lambda self: self._get("chirp"))
+    local = property(lambda self: self._get("local"))
+    dcost = property(lambda self: self._get("dcost"))
+    if_curve = property(lambda self: self._get("if_curve"))
 
     def __repr__(self):
         return (f"Result(metric={self.metric:.6g}, detected={self.detected}, "
                 f"winner={self.winner.tolist()})")
 
 
+class BatchResult:
+    """Output of Detector.process_many: per window the metric (float64), the
+    decision (bool) and the winner of every block (int64, windows x blocks)."""
+
+    __slots__ = ("metric", "detected", "winner")
+
+    def __init__(self, metric, detected, winner):
+        self.metric = metric
+        self.detected = detected
+        self.winner = winner
+
+    def __len__(self):
+        return self.metric.shape[0]
+
+    def __repr__(self):
+        return f"BatchResult({len(self)} windows, {int(self.detected.sum())} detected)"
+
+
+def _aligned_bytes(nbytes, align=64):
+    """(owner, address): a zeroed numpy buffer of nbytes at an aligned address."""
+    raw = np.zeros(nbytes + align, dtype=np.uint8)
+    off = (-raw.ctypes.data) % align
+    view = raw[off:off + nbytes]
+    return view, raw.ctypes.data + off
+
+
 class Detector:
-    """crpfb_detector with its own workspace (aligned numpy buffer)."""
+    """crpfb_detector with its own workspace (aligned numpy buffers).
+
+    Calls on one Detector are serialised by its lock (see the module notes);
+    the window is copied into a buffer of the Detector, converted to the
+    library's real type, before the C call.
+    """
 
     def __init__(self, cfg=None, threshold=None, threads=None, lib=None, **overrides):
         if cfg is None:
@@ -411,96 +514,191 @@ class Detector:
         nbytes = int(lib.dll.crpfb_workspace_size(byref(cfg_s)))
         if nbytes == 0:
             raise CrpfbError(-2, "CRPFB_E_ARGUMENT", "crpfb_workspace_size")
-        align = 64
-        self._ws_raw = np.zeros(nbytes + align, dtype=np.uint8)
-        off = (-self._ws_raw.ctypes.data) % align
-        self._ws = self._ws_raw[off:off + nbytes]
-        self._det = lib.DetectorStruct()
-        lib.check(lib.dll.crpfb_init(byref(self._det), byref(cfg_s), self._ws.ctypes.data,
-                                     nbytes, None), "crpfb_init")
-        self.window_length = int(lib.dll.crpfb_window_length(byref(cfg_s)))
+        self._lock = threading.RLock()
+        self._ws, ws_addr = _aligned_bytes(nbytes)
+        self._det_mem, self._det = _aligned_bytes(lib.detector_size)  # opaque crpfb_detector
+        lib.check(lib.dll.crpfb_init(self._det, byref(cfg_s), ws_addr, nbytes, None),
+                  "crpfb_init")
+        self.window_length = n = int(lib.dll.crpfb_window_length(byref(cfg_s)))
         self.P = cfg_s.blocks
         self.K = cfg_s.subs_per_block
         self.M = cfg_s.filters
         self.N = cfg_s.particles
         self.workspace_bytes = nbytes
+        # the window buffer: complex and interleaved views of the same memory
+        self._zmem, self._zaddr = _aligned_bytes(2 * n * np.dtype(lib.dtype).itemsize)
+        self._zr = self._zmem.view(lib.dtype)
+        self._zc = self._zmem.view(lib.cdtype)
+        self._res = lib.ResultStruct()
+        self._res_ref = byref(self._res)
+        self._process_fn = lib.dll.crpfb_process
+        self._views = None      # numpy views of the result arrays in the workspace
+        self._live = None       # weak reference to the last Result
+        self._has_result = False
         if threshold is not None:
             self.set_threshold(threshold)
         if threads is not None:
             self.set_threads(threads)
 
+    # -- settings -------------------------------------------------------------------
     def set_threshold(self, v):
-        self.lib.check(self.lib.dll.crpfb_set_threshold(byref(self._det), float(v)),
-                       "crpfb_set_threshold")
+        v = _c_double(v, "threshold")
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_set_threshold(self._det, v), "crpfb_set_threshold")
 
     def set_threads(self, n):
-        self.lib.check(self.lib.dll.crpfb_set_threads(byref(self._det), int(n)),
-                       "crpfb_set_threads")
+        n = _c_int(n, c_uint, "threads")
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_set_threads(self._det, n), "crpfb_set_threads")
 
-    def _window(self, z):
+    # -- one window ---------------------------------------------------------------------
+    def _load(self, z):
+        """Copy window z into the Detector's buffer (caller holds the lock)."""
         z = np.asarray(z)
-        if np.iscomplexobj(z):
-            buf = np.ascontiguousarray(z, dtype=self.lib.cdtype).view(self.lib.dtype)
-            n = z.size
+        if z.ndim != 1:
+            z = z.reshape(-1)
+        n = self.window_length
+        if z.dtype.kind == "c":
+            if z.size != n:
+                self._length_error(f"{z.size} complex samples, expected {n}")
+            np.copyto(self._zc, z, casting="same_kind")
         else:
-            # interleaved reals
-            buf = np.ascontiguousarray(z, dtype=self.lib.dtype)
-            n = buf.size // 2
-        return buf, n
+            if z.size % 2:
+                self._length_error(f"an odd number ({z.size}) of interleaved reals")
+            if z.size != 2 * n:
+                self._length_error(f"{z.size // 2} complex samples, expected {n}")
+            np.copyto(self._zr, z, casting="same_kind")
 
-    def process_raw(self, z):
-        """Run crpfb_process; return the C result struct (no copies)."""
-        buf, n = self._window(z)
-        res = self.lib.ResultStruct()
-        self.lib.check(self.lib.dll.crpfb_process(byref(self._det), buf.ctypes.data, n,
-                                                  byref(res)), "crpfb_process")
-        self._last = res
-        return res
+    def _length_error(self, what):
+        raise CrpfbError(-40, self.lib.status_name(-40), f"Detector.process ({what})")
 
-    def process(self, z, if_curve=True):
-        res = self.process_raw(z)
-        P, K = res.blocks, res.subs_per_block
-        PK = P * K
+    def _run(self):
+        """crpfb_process on the loaded window (caller holds the lock)."""
+        live = self._live() if self._live is not None else None
+        if live is not None:
+            live._take()  # the next window overwrites what it has not copied yet
+        self._live = None
+        st = self._process_fn(self._det, self._zaddr, self.window_length, self._res_ref)
+        if st < 0:
+            raise CrpfbError(st, self.lib.status_name(st), "crpfb_process")
+        self._has_result = True
 
-        def arr(ptr, n):
-            return np.ctypeslib.as_array(ptr, shape=(n,)).copy()
+    def _result_views(self):
+        """numpy views of the result arrays inside the workspace (the pointers
+        of crpfb_result are fixed for a detector)."""
+        if self._views is None:
+            r, ws = self._res, self._ws
+            base = ws.ctypes.data
+            PK = self.P * self.K
 
-        out = Result(
-            metric=float(res.metric), threshold=float(res.threshold),
-            detected=bool(res.detected), winner=arr(res.winner, P).astype(np.int64),
-            freq=arr(res.freq, PK), chirp=arr(res.chirp, PK), local=arr(res.local, PK),
-            dcost=arr(res.dcost, PK), if_curve=None)
-        if if_curve:
+            def view(ptr, count, dtype):
+                off = ctypes.cast(ptr, c_void_p).value - base
+                nb = count * np.dtype(dtype).itemsize
+                if not (0 <= off and off + nb <= ws.size):
+                    raise CrpfbAbiError("crpfb: a result array lies outside the workspace")
+                return ws[off:off + nb].view(dtype)
+
+            self._views = {"winner": view(r.winner, self.P, np.uint32),
+                           "freq": view(r.freq, PK, self.lib.dtype),
+                           "chirp": view(r.chirp, PK, self.lib.dtype),
+                           "local": view(r.local, PK, self.lib.dtype),
+                           "dcost": view(r.dcost, PK, self.lib.dtype)}
+        return self._views
+
+    def _copy_arrays(self, want_curve):
+        v = self._result_views()
+        out = {k: v[k].copy() for k in ("freq", "chirp", "local", "dcost")}
+        out["winner"] = v["winner"].astype(np.int64)
+        out["if_curve"] = None
+        if want_curve:
             curve = np.empty(self.window_length, dtype=self.lib.dtype)
             self.lib.check(self.lib.dll.crpfb_track_ifreq(
-                byref(self._det), byref(res), curve.ctypes.data_as(POINTER(self.lib.real)),
+                self._det, self._res_ref, curve.ctypes.data_as(POINTER(self.lib.real)),
                 curve.size), "crpfb_track_ifreq")
-            out.if_curve = curve
+            out["if_curve"] = curve
+        return out
+
+    def process(self, z, if_curve=True):
+        """Process one window (complex samples, or interleaved reals); a Result."""
+        with self._lock:
+            self._load(z)
+            self._run()
+            r = self._res
+            out = Result(self, r.metric, r.threshold, bool(r.detected), if_curve)
+            self._live = weakref.ref(out)
         return out
 
     def metric(self, z):
         """Psi only (fast path for Monte Carlo)."""
-        return float(self.process_raw(z).metric)
+        with self._lock:
+            self._load(z)
+            self._run()
+            return self._res.metric
 
+    def process_many(self, Z):
+        """Process the windows of Z, one per row (complex samples, or
+        interleaved reals): a BatchResult of metrics, decisions and winners."""
+        Z = np.asarray(Z)
+        if Z.ndim != 2:
+            raise ValueError(f"process_many takes a 2-D array (windows x samples), not {Z.ndim}-D")
+        W = Z.shape[0]
+        metric = np.empty(W, dtype=np.float64)
+        detected = np.empty(W, dtype=bool)
+        winner = np.empty((W, self.P), dtype=np.int64)
+        with self._lock:
+            if W:
+                self._load(Z[0])  # checks the length before anything runs
+            views = None
+            for i in range(W):
+                if i:
+                    self._load(Z[i])
+                self._run()
+                if views is None:
+                    views = self._result_views()["winner"]
+                metric[i] = self._res.metric
+                detected[i] = self._res.detected
+                winner[i] = views
+        return BatchResult(metric, detected, winner)
+
+    def process_raw(self, z):
+        """Run crpfb_process; return the C result struct (no copies): its
+        arrays point into the workspace and hold until the next window. The
+        struct keeps the Detector alive."""
+        with self._lock:
+            self._load(z)
+            self._run()
+            res = self.lib.ResultStruct()
+            ctypes.memmove(byref(res), self._res_ref, ctypes.sizeof(res))
+            res._detector = self
+            return res
+
+    # -- the bank after a window ----------------------------------------------------------
     def filter_costs(self, block=0):
+        block = _c_int(block, c_uint32, "block")
         ptr = POINTER(self.lib.real)()
-        self.lib.check(self.lib.dll.crpfb_filter_costs(byref(self._det), int(block), byref(ptr)),
-                       "crpfb_filter_costs")
-        return np.ctypeslib.as_array(ptr, shape=(self.M,)).copy()
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_filter_costs(self._det, block, byref(ptr)),
+                           "crpfb_filter_costs")
+            return np.ctypeslib.as_array(ptr, shape=(self.M,)).copy()
 
     def filter_trajectory(self, block, filt):
+        block = _c_int(block, c_uint32, "block")
+        filt = _c_int(filt, c_uint32, "filter")
         f = np.empty(self.K, dtype=self.lib.dtype)
         c = np.empty(self.K, dtype=self.lib.dtype)
-        self.lib.check(self.lib.dll.crpfb_filter_trajectory(
-            byref(self._det), int(block), int(filt),
-            f.ctypes.data_as(POINTER(self.lib.real)), c.ctypes.data_as(POINTER(self.lib.real))),
-            "crpfb_filter_trajectory")
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_filter_trajectory(
+                self._det, block, filt,
+                f.ctypes.data_as(POINTER(self.lib.real)), c.ctypes.data_as(POINTER(self.lib.real))),
+                "crpfb_filter_trajectory")
         return f, c
 
     def if_curve_raw(self, n_out):
         """crpfb_track_ifreq with a caller-chosen length (to test its checks)."""
-        curve = np.empty(max(int(n_out), 1), dtype=self.lib.dtype)
-        self.lib.check(self.lib.dll.crpfb_track_ifreq(
-            byref(self._det), byref(self._last), curve.ctypes.data_as(POINTER(self.lib.real)),
-            int(n_out)), "crpfb_track_ifreq")
+        n_out = _c_int(n_out, c_size_t, "n_out")
+        curve = np.empty(max(n_out, 1), dtype=self.lib.dtype)
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_track_ifreq(
+                self._det, self._res_ref, curve.ctypes.data_as(POINTER(self.lib.real)),
+                n_out), "crpfb_track_ifreq")
         return curve[:n_out]
