@@ -41,12 +41,14 @@ STACK_LIMIT ?= 1024
 IS_GCC := $(shell $(CC) -v 2>&1 | grep -c '^gcc version')
 ifneq ($(IS_GCC),0)
 CFLAGS_LIB += -Wstack-usage=$(STACK_LIMIT)
+CRPFB_WIDE_STACK := -Wstack-usage=4096
 endif
 
 CFLAGS_ALL := $(CFLAGS_LIB) $(DEFS) $(OMPFLAG) $(EXTRA_CFLAGS)
 
 include mk/sources.mk
-LIB_SRC := $(CRPFB_SOURCES)
+CRPFB_TARGET_ARCH ?= $(call crpfb_arch_of,$(CC))
+LIB_SRC := $(call crpfb_sources_for,$(CRPFB_TARGET_ARCH))
 LIB_OBJ := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 HEADERS := $(wildcard include/crpfb/*.h) $(wildcard src/*/*.h)
 
@@ -70,7 +72,7 @@ lib: all
 
 $(BUILD)/obj/%.o: src/%.c $(HEADERS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS_ALL) -c $< -o $@
+	$(CC) $(CFLAGS_ALL) $(CRPFB_ISA_FLAGS_$<) -c $< -o $@
 
 $(BUILD)/obj $(BUILD)/tests $(BUILD)/bin:
 	mkdir -p $@

@@ -23,6 +23,8 @@ M4_PORT  := port/cortex-m4
 M4_BUILD := $(BUILD)/m4
 M4_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # Float build, no OpenMP, one thread; same warnings as the host library.
+# the M4 compiles only its own kernel (the scalar one)
+M4_LIB_SRC    := $(call crpfb_sources_for,other)
 M4_LIB_CFLAGS := $(M4_ARCH) $(WARN) -ffp-contract=fast -fno-math-errno \
                  -ffunction-sections -fdata-sections -fstack-usage -Wstack-usage=512 \
                  -Iinclude -Isrc -DCRPFB_MAX_THREADS=1 $(M4_EXTRA_CFLAGS)
@@ -34,7 +36,7 @@ M4_LDLIBS     := -lm -lc -lgcc
 # The LFM correlation kernel is about 90 % of the instructions of a window;
 # unrolling its sample loop removes the register copies of the recurrence and
 # the loop overhead (-24 % instructions for +0.1 KiB of code at -O2).
-M4_KERNEL_SRC    ?= src/kernels/lfm.c
+M4_KERNEL_SRC    ?= src/kernels/kernels_scalar.c
 M4_KERNEL_CFLAGS ?= -funroll-loops
 
 # Library variants, $(M4_BUILD)/<name>/libcrpfb.a:
@@ -42,7 +44,7 @@ M4_KERNEL_CFLAGS ?= -funroll-loops
 #   Os       -Os                                       (size)
 #   O2plain  -O2 throughout                            (cost report only)
 define M4_LIB_VARIANT
-M4_OBJ_$(1) := $$(patsubst src/%.c,$(M4_BUILD)/$(1)/obj/%.o,$$(LIB_SRC))
+M4_OBJ_$(1) := $$(patsubst src/%.c,$(M4_BUILD)/$(1)/obj/%.o,$$(M4_LIB_SRC))
 $(M4_BUILD)/$(1)/obj/%.o: src/%.c $$(HEADERS)
 	@mkdir -p $$(@D)
 	$$(M4_CC) $$(M4_LIB_CFLAGS) $(2) $$(M4_OBJ_FLAGS) -c $$< -o $$@

@@ -8,6 +8,7 @@
 #include "crpfb_types.h"
 #include "crpfb_rng.h"
 #include "crpfb_detector.h"
+#include "crpfb_kernels.h"
 #include "crpfb_noise.h"
 #include "crpfb_gev.h"
 #include "crpfb_threshold.h"

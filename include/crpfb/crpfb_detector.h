@@ -22,6 +22,7 @@
 
 #include "crpfb_types.h"
 #include "crpfb_rng.h"
+#include "crpfb_workspace.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -62,51 +63,43 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg);
 /* Complex samples per window, P*K*L (0 for a bad configuration). */
 size_t crpfb_window_length(const crpfb_config *cfg);
 
-/* ---- workspace ---------------------------------------------------------- */
-
-#define CRPFB__RUP(x) ((((size_t)(x)) + (CRPFB_SEGMENT_ALIGN - 1)) & ~(size_t)(CRPFB_SEGMENT_ALIGN - 1))
-#define CRPFB__MIN(a, b) ((a) < (b) ? (a) : (b))
-#define CRPFB__PAD(x) ((((size_t)(x)) + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES)
-/* lanes of one thread's scratch: a chunk of filters (N = 1) or one filter's particles */
-#define CRPFB__LANES_FOR(M, N) CRPFB__PAD((N) == 1 ? CRPFB__MIN((size_t)(M), (size_t)CRPFB_CHUNK) : (size_t)(N))
-#define CRPFB__SCRATCH_ARRAYS 14
-
-/*
- * Bytes of workspace for M filters, N particles, K subintervals, P blocks
- * (a constant expression, for static arrays). Layout, each segment rounded up
- * to CRPFB_SEGMENT_ALIGN bytes:
- *   M*P reals          cumulated cost of every filter
- *   5 x P*K reals      ||z_k||^2, track f, track c, local metric, winner's cost
- *   P uint32           winner per block
- *   T x lanes x 14     per-thread scratch, T = CRPFB_MAX_THREADS,
- *                      lanes = N == 1 ? min(M, CRPFB_CHUNK) : N, padded to CRPFB_LANES
- */
-#define CRPFB_WORKSPACE_BYTES(M, N, K, P)                                           \
-    (CRPFB__RUP((size_t)(M) * (size_t)(P) * sizeof(crpfb_real)) +                   \
-     5u * CRPFB__RUP((size_t)(P) * (size_t)(K) * sizeof(crpfb_real)) +              \
-     CRPFB__RUP((size_t)(P) * sizeof(uint32_t)) +                                   \
-     CRPFB__RUP((size_t)CRPFB_MAX_THREADS * CRPFB__LANES_FOR(M, N) *                \
-                CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)))
+/* ---- workspace ----------------------------------------------------------
+ * CRPFB_WORKSPACE_BYTES(M, N, K, P) and the layout query: crpfb_workspace.h. */
 
 /* Same number at run time; 0 when the configuration is invalid. */
 size_t crpfb_workspace_size(const crpfb_config *cfg);
 
 /* ---- detector ----------------------------------------------------------- */
 
+/* Private fields are renamed by CRPFB_PRIVATE unless CRPFB_ALLOW_PRIVATE_ACCESS
+ * is defined (the library's own sources do): read them through the accessors.
+ * Bindings that cannot include this header allocate crpfb_detector_sizeof()
+ * bytes, aligned to 16. */
+#ifdef CRPFB_ALLOW_PRIVATE_ACCESS
+#define CRPFB_PRIVATE(member) member
+#else
+#define CRPFB_PRIVATE(member) private_##member
+#endif
+
+struct crpfb__kernels;
+
 typedef struct crpfb_detector {
-    uint32_t magic;             /* private: set by crpfb_init */
-    crpfb_config cfg;           /* private copy */
-    crpfb_rng rng;              /* private: block == NULL -> built-in Philox */
-    double threshold;           /* private: see crpfb_set_threshold */
-    unsigned threads;           /* private */
-    int has_result;             /* private */
-    crpfb_real ts, dT, T_block; /* private: derived times */
-    size_t lanes;               /* private: scratch lanes per thread */
-    crpfb_real *cost;           /* private: M*P */
-    crpfb_real *energy;         /* private: P*K */
-    crpfb_real *freq, *chirp, *local, *dcost; /* private: P*K each */
-    uint32_t *winner;           /* private: P */
-    crpfb_real *scratch;        /* private: T x lanes x 14 */
+    uint32_t CRPFB_PRIVATE(magic);             /* set by crpfb_init */
+    crpfb_config CRPFB_PRIVATE(cfg);           /* copy of the configuration */
+    crpfb_rng CRPFB_PRIVATE(rng);              /* generate == NULL: built-in Philox */
+    const struct crpfb__kernels *CRPFB_PRIVATE(kernels); /* chosen at crpfb_init */
+    double CRPFB_PRIVATE(threshold);           /* see crpfb_set_threshold */
+    unsigned CRPFB_PRIVATE(threads);
+    int CRPFB_PRIVATE(has_result);
+    size_t CRPFB_PRIVATE(window_len);          /* P*K*L complex samples */
+    crpfb_real CRPFB_PRIVATE(ts), CRPFB_PRIVATE(dT), CRPFB_PRIVATE(T_block); /* derived times */
+    size_t CRPFB_PRIVATE(lanes);               /* scratch lanes per thread */
+    crpfb_real *CRPFB_PRIVATE(cost);           /* M*P cumulated costs */
+    crpfb_real *CRPFB_PRIVATE(energy);         /* P*K */
+    crpfb_real *CRPFB_PRIVATE(freq), *CRPFB_PRIVATE(chirp); /* P*K track */
+    crpfb_real *CRPFB_PRIVATE(local), *CRPFB_PRIVATE(dcost); /* P*K */
+    uint32_t *CRPFB_PRIVATE(winner);           /* P */
+    crpfb_real *CRPFB_PRIVATE(scratch);        /* T x lanes x CRPFB__SCRATCH_ARRAYS */
 } crpfb_detector;
 
 /* Output of one window. The arrays point into the detector's workspace and

@@ -7,49 +7,44 @@
  */
 #include "core/internal.h"
 
-void crpfb__bank_run(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
+void crpfb__run_chunk_n1(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
 {
     const crpfb_detector *det = r->det;
+    const crpfb__kernels *kern = det->kernels;
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block;
     const size_t lanes = CRPFB__PAD(count);
-    crpfb_real *f = r->scratch, *c = f + lanes, *C = c + lanes, *loc = C + lanes;
-    crpfb_real *v[4]; /* normals of four steps, after the kernel's scratch */
-    crpfb__lfm_scratch ks;
+    crpfb__scratch s;
     crpfb__lanes ln;
     size_t j;
     uint32_t k;
 
-    crpfb__lfm_scratch_at(loc + lanes, lanes, &ks);
-    v[0] = loc + 7 * lanes;
-    v[1] = v[0] + lanes;
-    v[2] = v[1] + lanes;
-    v[3] = v[2] + lanes;
+    crpfb__scratch_at(r->scratch, lanes, &s);
     ln.m0 = m0;
     ln.dm = 1;
     ln.i0 = 0;
     ln.di = 0;
     ln.count = count;
     for (j = 0; j < lanes; j++) /* padding lanes stay at f = c = 0 */
-        f[j] = c[j] = C[j] = 0;
-    crpfb__prior_draw(det, r->p, &ln, f, c);
+        s.f[j] = s.c[j] = s.C[j] = 0;
+    crpfb__prior_draw(det, r->p, &ln, s.f, s.c);
 
     for (k = 0; k < K; k++) {
         const crpfb_real E = r->energy[k];
         if (k > 0) {
-            if (((k - 1) & 3u) == 0)
-                crpfb__normals4(det, r->p, (k - 1) >> 2, &ln, v);
-            crpfb__advance(det, count, v[(k - 1) & 3u], f, c);
+            if (((k - 1) & 3u) == 0) /* one draw serves steps 4g+1 .. 4g+4 */
+                crpfb__normals4(det, r->p, (k - 1) >> 2, &ln, s.extra);
+            crpfb__step_with(det, count, s.extra[(k - 1) & 3u], s.f, s.c);
         }
-        crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, loc, lanes, &ks);
+        kern->lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, s.f, s.c, s.loc, lanes, &s.lfm);
         for (j = 0; j < lanes; j++)
-            C[j] += E - loc[j];
+            s.C[j] += E - s.loc[j];
         if (r->freq != NULL) {
-            r->freq[k] = f[0];
-            r->chirp[k] = c[0];
-            r->local[k] = loc[0];
-            r->dcost[k] = E - loc[0];
+            r->freq[k] = s.f[0];
+            r->chirp[k] = s.c[0];
+            r->local[k] = s.loc[0];
+            r->dcost[k] = E - s.loc[0];
         }
     }
     for (j = 0; j < count; j++)
-        cost[j] = C[j];
+        cost[j] = s.C[j];
 }

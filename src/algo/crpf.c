@@ -71,49 +71,51 @@ static void resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N, cr
     }
 }
 
-crpfb_real crpfb__crpf_run(const crpfb__run *r, uint32_t m)
+crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m)
 {
     const crpfb_detector *det = r->det;
+    const crpfb__kernels *kern = det->kernels;
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block;
     const uint32_t N = det->cfg.particles;
     const size_t lanes = CRPFB__PAD(N);
-    crpfb_real *f = r->scratch, *c = f + lanes, *C = c + lanes, *loc = C + lanes;
-    crpfb_real *nf = loc + 7 * lanes, *nc = nf + lanes, *nC = nc + lanes, *cw = nC + lanes;
     crpfb_real ccum = 0;
-    crpfb__lfm_scratch ks;
+    crpfb__scratch s;
     crpfb__lanes ln;
     size_t j;
     uint32_t k;
 
-    crpfb__lfm_scratch_at(loc + lanes, lanes, &ks);
+    crpfb__scratch_at(r->scratch, lanes, &s);
     ln.m0 = m;
     ln.dm = 0;
     ln.i0 = 0;
     ln.di = 1;
     ln.count = N;
     for (j = 0; j < lanes; j++)
-        f[j] = c[j] = C[j] = 0;
-    crpfb__prior_draw(det, r->p, &ln, f, c);
+        s.f[j] = s.c[j] = s.C[j] = 0;
+    crpfb__prior_draw(det, r->p, &ln, s.f, s.c);
 
     for (k = 0; k < K; k++) {
         const crpfb_real E = r->energy[k];
         uint32_t best = 0, i;
         if (k > 0) {
-            resample(r, m, k, N, f, c, C, nf, nc, nC, cw);
-            crpfb__propagate(det, r->p, k, &ln, f, c);
+            /* the extra arrays hold the resampler's copies, then the normals
+             * of steps 4g+1 .. 4g+4 (of which this step takes one) */
+            resample(r, m, k, N, s.f, s.c, s.C, s.extra[0], s.extra[1], s.extra[2], s.extra[3]);
+            crpfb__normals4(det, r->p, (k - 1) >> 2, &ln, s.extra);
+            crpfb__step_with(det, N, s.extra[(k - 1) & 3u], s.f, s.c);
         }
-        crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, loc, lanes, &ks);
+        kern->lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, s.f, s.c, s.loc, lanes, &s.lfm);
         for (i = 0; i < N; i++) {
-            C[i] += E - loc[i];
-            if (C[i] < C[best])
+            s.C[i] += E - s.loc[i];
+            if (s.C[i] < s.C[best])
                 best = i;
         }
-        ccum += E - loc[best];
+        ccum += E - s.loc[best];
         if (r->freq != NULL) {
-            r->freq[k] = f[best];
-            r->chirp[k] = c[best];
-            r->local[k] = loc[best];
-            r->dcost[k] = E - loc[best];
+            r->freq[k] = s.f[best];
+            r->chirp[k] = s.c[best];
+            r->local[k] = s.loc[best];
+            r->dcost[k] = E - s.loc[best];
         }
     }
     return ccum;

@@ -1,7 +1,7 @@
 /* config.c - the paper's configurations, validation, sizes. */
 #include <math.h>
 
-#include "crpfb/crpfb_detector.h"
+#include "core/internal.h"
 
 /* Common to the paper's experiments (SPEC section 8): ts = 1/512 s, L = 32
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
@@ -67,21 +67,6 @@ static int finite(double x)
 #define CRPFB__INDEX_MAX 0x7fffffffull
 #define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
 
-static uint64_t rup64(uint64_t x)
-{
-    return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
-}
-
-/* CRPFB_WORKSPACE_BYTES evaluated without size_t overflow */
-static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
-{
-    uint64_t r = sizeof(crpfb_real), m = cfg->filters, n = cfg->particles;
-    uint64_t pk = (uint64_t)cfg->blocks * cfg->subs_per_block;
-    uint64_t lanes = n == 1 ? (m < CRPFB_CHUNK ? m : CRPFB_CHUNK) : n;
-    lanes = (lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
-    return rup64(m * cfg->blocks * r) + 5u * rup64(pk * r) + rup64((uint64_t)cfg->blocks * 4u) +
-           rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r);
-}
 
 static int positive_real(double x)
 {
@@ -162,7 +147,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         (uint64_t)cfg->filters * cfg->particles > CRPFB__INDEX_MAX ||
         (uint64_t)cfg->particles * CRPFB__SCRATCH_ARRAYS * CRPFB_MAX_THREADS > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
-    if (workspace_bytes_u64(cfg) > (uint64_t)SIZE_MAX)
+    if (crpfb__workspace_carve(cfg, NULL, NULL) > (uint64_t)SIZE_MAX)
         return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
     return check_ranges(cfg);
 }
@@ -178,5 +163,5 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
 {
     if (crpfb_config_check(cfg) != CRPFB_OK)
         return 0;
-    return CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block, cfg->blocks);
+    return (size_t)crpfb__workspace_carve(cfg, NULL, NULL);
 }

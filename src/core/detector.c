@@ -1,38 +1,34 @@
 /*
  * detector.c - the track-before-detect detector over one window:
  * per block, run the bank, pick the least-cost filter, replay it for the
- * track; sum the metric over the blocks and decide (SPEC sections 4-5).
+ * track; sum the metric over the blocks and decide (docs/algorithm.md).
  */
 #include <math.h>
 #include <string.h>
 
 #include "core/internal.h"
+#include "kernels/fpenv.h"
 
 #ifdef CRPFB_OPENMP
 #include <omp.h>
 #endif
-
-static size_t rup(size_t x)
-{
-    return CRPFB__RUP(x);
-}
 
 crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
                         size_t ws_bytes, const crpfb_rng *rng)
 {
     crpfb_detector d;
     crpfb_status st;
-    size_t need, pk, off = 0;
+    uint64_t off[CRPFB_SEG_COUNT], need;
     unsigned char *base = (unsigned char *)ws;
     if (det == NULL || cfg == NULL || ws == NULL)
         return CRPFB_E_NULL;
     st = crpfb_config_check(cfg);
     if (st != CRPFB_OK)
         return st;
-    need = crpfb_workspace_size(cfg);
+    need = crpfb__workspace_carve(cfg, off, NULL);
     if (((uintptr_t)ws & (CRPFB_ALIGN - 1)) != 0)
         return CRPFB_E_WORKSPACE_ALIGN;
-    if (ws_bytes < need)
+    if ((uint64_t)ws_bytes < need)
         return CRPFB_E_WORKSPACE_SMALL;
 
     memset(&d, 0, sizeof d);
@@ -40,30 +36,24 @@ crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
     d.cfg = *cfg;
     if (rng != NULL)
         d.rng = *rng;
+    d.kernels = crpfb__kernels_get(CRPFB_KERNEL_AUTO);
     d.threshold = HUGE_VAL; /* +inf: never detect until a threshold is set */
     d.threads = 1; /* more only when asked (crpfb_set_threads): the caller owns the cores */
+    d.window_len = (size_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
     d.ts = (crpfb_real)(1.0 / cfg->sample_rate);
     d.dT = (crpfb_real)((double)cfg->samples_per_sub / cfg->sample_rate);
     d.T_block = (crpfb_real)((double)cfg->samples_per_sub * cfg->subs_per_block / cfg->sample_rate);
-    d.lanes = CRPFB__LANES_FOR(cfg->filters, cfg->particles);
+    d.lanes = (size_t)crpfb__scratch_lanes(cfg);
 
-    /* carve the workspace in the order of CRPFB_WORKSPACE_BYTES */
-    pk = (size_t)cfg->blocks * cfg->subs_per_block;
-    d.cost = (crpfb_real *)(void *)(base + off);
-    off += rup((size_t)cfg->filters * cfg->blocks * sizeof(crpfb_real));
-    d.energy = (crpfb_real *)(void *)(base + off);
-    off += rup(pk * sizeof(crpfb_real));
-    d.freq = (crpfb_real *)(void *)(base + off);
-    off += rup(pk * sizeof(crpfb_real));
-    d.chirp = (crpfb_real *)(void *)(base + off);
-    off += rup(pk * sizeof(crpfb_real));
-    d.local = (crpfb_real *)(void *)(base + off);
-    off += rup(pk * sizeof(crpfb_real));
-    d.dcost = (crpfb_real *)(void *)(base + off);
-    off += rup(pk * sizeof(crpfb_real));
-    d.winner = (uint32_t *)(void *)(base + off);
-    off += rup((size_t)cfg->blocks * sizeof(uint32_t));
-    d.scratch = (crpfb_real *)(void *)(base + off);
+    /* carve the workspace by the layout table (workspace.c) */
+    d.cost = (crpfb_real *)(void *)(base + off[CRPFB_SEG_COST]);
+    d.energy = (crpfb_real *)(void *)(base + off[CRPFB_SEG_ENERGY]);
+    d.freq = (crpfb_real *)(void *)(base + off[CRPFB_SEG_FREQ]);
+    d.chirp = (crpfb_real *)(void *)(base + off[CRPFB_SEG_CHIRP]);
+    d.local = (crpfb_real *)(void *)(base + off[CRPFB_SEG_LOCAL]);
+    d.dcost = (crpfb_real *)(void *)(base + off[CRPFB_SEG_DCOST]);
+    d.winner = (uint32_t *)(void *)(base + off[CRPFB_SEG_WINNER]);
+    d.scratch = (crpfb_real *)(void *)(base + off[CRPFB_SEG_SCRATCH]);
     *det = d;
     return CRPFB_OK;
 }
@@ -122,35 +112,41 @@ static crpfb_real *thread_scratch(const crpfb_detector *det, unsigned t)
  * filters are independent, so threads take whole chunks (dynamically: a
  * thread slowed by other load takes fewer) and the result does not depend on
  * the thread count or the order. */
-static void run_bank(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+static void run_block(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const uint32_t M = det->cfg.filters;
     const int one = det->cfg.particles == 1;
     const uint32_t chunk = one ? (uint32_t)det->lanes : 1u;
     const long nchunks = (long)((M + chunk - 1) / chunk);
     crpfb_real *cost = det->cost + (size_t)p * M;
-    long ch;
 #ifdef CRPFB_OPENMP
-#pragma omp parallel for num_threads(det->threads) schedule(dynamic, 1)
+#pragma omp parallel num_threads(det->threads)
 #endif
-    for (ch = 0; ch < nchunks; ch++) {
-        crpfb__run r;
-        uint32_t m0 = (uint32_t)ch * chunk;
+    {
+        /* every thread flushes subnormals (the mode is per thread) */
+        const crpfb__fpenv env = crpfb__fpenv_enter();
+        long ch;
 #ifdef CRPFB_OPENMP
-        unsigned t = (unsigned)omp_get_thread_num();
+        const unsigned t = (unsigned)omp_get_thread_num();
+#pragma omp for schedule(dynamic, 1)
 #else
-        unsigned t = 0;
+        const unsigned t = 0;
 #endif
-        memset(&r, 0, sizeof r);
-        r.det = det;
-        r.z = zb;
-        r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
-        r.p = p;
-        r.scratch = thread_scratch(det, t);
-        if (one)
-            crpfb__bank_run(&r, m0, M - m0 < chunk ? M - m0 : chunk, cost + m0);
-        else
-            cost[m0] = crpfb__crpf_run(&r, m0);
+        for (ch = 0; ch < nchunks; ch++) {
+            crpfb__run r;
+            const uint32_t m0 = (uint32_t)ch * chunk;
+            memset(&r, 0, sizeof r);
+            r.det = det;
+            r.z = zb;
+            r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
+            r.p = p;
+            r.scratch = thread_scratch(det, t);
+            if (one)
+                crpfb__run_chunk_n1(&r, m0, M - m0 < chunk ? M - m0 : chunk, cost + m0);
+            else
+                cost[m0] = crpfb__run_crpf(&r, m0);
+        }
+        crpfb__fpenv_leave(env);
     }
 }
 
@@ -170,9 +166,9 @@ static void replay(crpfb_detector *det, const crpfb_real *zb, uint32_t p, uint32
     r.local = det->local + p * K;
     r.dcost = det->dcost + p * K;
     if (det->cfg.particles == 1)
-        crpfb__bank_run(&r, m, 1, &unused);
+        crpfb__run_chunk_n1(&r, m, 1, &unused);
     else
-        (void)crpfb__crpf_run(&r, m);
+        (void)crpfb__run_crpf(&r, m);
 }
 
 static void fill_result(const crpfb_detector *det, crpfb_result *out)
@@ -198,15 +194,16 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                            crpfb_result *out)
 {
     const crpfb_config *cfg;
+    crpfb__fpenv env;
     crpfb_status st;
-    size_t L, K, M, k, i;
+    size_t L, K, M, i;
     uint32_t p;
     if (det == NULL || z == NULL || out == NULL)
         return CRPFB_E_NULL;
     if (!ready(det))
         return CRPFB_E_NOT_INIT;
     cfg = &det->cfg;
-    if (n != crpfb_window_length(cfg))
+    if (n != det->window_len)
         return CRPFB_E_WINDOW_LENGTH;
     st = check_samples(z, 2 * n);
     if (st != CRPFB_OK)
@@ -215,24 +212,20 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     L = cfg->samples_per_sub;
     K = cfg->subs_per_block;
     M = cfg->filters;
+    env = crpfb__fpenv_enter();
     for (p = 0; p < cfg->blocks; p++) {
         const crpfb_real *zb = z + 2 * (size_t)p * K * L;
         const crpfb_real *cost = det->cost + (size_t)p * M;
         uint32_t best = 0;
-        for (k = 0; k < K; k++) {
-            const crpfb_real *zk = zb + 2 * k * L;
-            crpfb_real e = 0;
-            for (i = 0; i < 2 * L; i++)
-                e += zk[i] * zk[i];
-            det->energy[p * K + k] = e;
-        }
-        run_bank(det, zb, p);
+        det->kernels->energies(zb, (uint32_t)L, (uint32_t)K, det->energy + p * K);
+        run_block(det, zb, p);
         for (i = 1; i < M; i++) /* least cumulated cost, lowest index on ties */
             if (cost[i] < cost[best])
                 best = (uint32_t)i;
         det->winner[p] = best;
         replay(det, zb, p, best);
     }
+    crpfb__fpenv_leave(env);
     det->has_result = 1;
     fill_result(det, out);
     return CRPFB_OK;
@@ -275,7 +268,7 @@ crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
     /* one lane: the per-step draw gives the same normals as the bank's batches */
     for (k = 0; k < det->cfg.subs_per_block; k++) {
         if (k > 0)
-            crpfb__propagate(det, block, k, &ln, &f, &c);
+            crpfb__step_draw(det, block, k, &ln, &f, &c);
         freq[k] = f;
         chirp[k] = c;
     }

@@ -5,7 +5,9 @@
  * lanes and shuffles, several times slower than the even/odd-lane unsigned
  * multiply the instruction sets offer. This file uses it directly where
  * available (AVX-512F, AVX2, SSE2); the output is the same integers as
- * crpfb__philox, lane by lane. CRPFB_NO_SIMD turns it off.
+ * crpfb__philox, lane by lane. The including kernel file picks the width
+ * through CRPFB__ISA_VECTOR_BYTES (64, 32, 16 on x86-64; anything else, or
+ * CRPFB_NO_SIMD: none, and the caller uses crpfb__philox).
  *
  * crpfb__philox_lanes(k0, k1, i0, di, m0, dm, c2, c3, out0..out3): lane j
  * (j < CRPFB__PHILOX_W) gets counter {i0 + j di, m0 + j dm, c2, c3}.
@@ -16,12 +18,13 @@
 #include <stdint.h>
 
 #include "crpfb/crpfb_config.h"
+#include "kernels/kernels.h"
 #include "rng/philox.h"
 
-#if !defined(CRPFB_NO_SIMD) && (defined(__AVX512F__) || defined(__AVX2__) || defined(__SSE2__))
+#if !defined(CRPFB_NO_SIMD) && defined(CRPFB__KERNELS_X86) && CRPFB__ISA_VECTOR_BYTES >= 16
 #include <immintrin.h>
 
-#if defined(__AVX512F__)
+#if CRPFB__ISA_VECTOR_BYTES == 64
 #define CRPFB__PHILOX_W 16
 typedef __m512i crpfb__vu32;
 #define CRPFB__SET1(x) _mm512_set1_epi32((int)(x))
@@ -37,7 +40,7 @@ static inline void crpfb__mulhilo_v(crpfb__vu32 a, crpfb__vu32 m, crpfb__vu32 *h
     *lo = _mm512_mask_blend_epi32((__mmask16)0xAAAA, pe, _mm512_slli_epi64(po, 32));
     *hi = _mm512_mask_blend_epi32((__mmask16)0xAAAA, _mm512_srli_epi64(pe, 32), po);
 }
-#elif defined(__AVX2__)
+#elif CRPFB__ISA_VECTOR_BYTES == 32
 #define CRPFB__PHILOX_W 8
 typedef __m256i crpfb__vu32;
 #define CRPFB__SET1(x) _mm256_set1_epi32((int)(x))

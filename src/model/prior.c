@@ -28,12 +28,12 @@ static crpfb_real draw_c0(const prior_params *pp, crpfb_real f0, uint32_t w)
     return lo + (hi - lo) * crpfb__uniform(w);
 }
 
-void crpfb__prior_draw(const crpfb_detector *det, uint32_t block, const crpfb__lanes *ln,
+void crpfb__prior_draw(const crpfb_detector *det, uint32_t p, const crpfb__lanes *ln,
                        crpfb_real *f, crpfb_real *c)
 {
     const crpfb_config *cfg = &det->cfg;
     const uint32_t k0 = (uint32_t)cfg->seed, k1 = (uint32_t)(cfg->seed >> 32);
-    const uint32_t c3 = (block << 2) | CRPFB_STREAM_INIT;
+    const uint32_t c3 = (p << 2) | CRPFB_STREAM_INIT;
     /* one x_val per filter (the f0 of particle 0) unless every particle draws its own */
     const int own_f0 = cfg->prior == CRPFB_PRIOR_FULL || ln->di == 0;
     prior_params pp;
@@ -49,7 +49,7 @@ void crpfb__prior_draw(const crpfb_detector *det, uint32_t block, const crpfb__l
     pp.cond2 = cfg->prior == CRPFB_PRIOR_COND2 || cfg->prior == CRPFB_PRIOR_COND3;
     if (!own_f0) {
         uint32_t w[4];
-        crpfb_rng_draw(&det->rng, cfg->seed, 0, ln->m0, 0, block, CRPFB_STREAM_INIT, w);
+        crpfb_rng_draw(&det->rng, cfg->seed, 0, ln->m0, 0, p, CRPFB_STREAM_INIT, w);
         shared_f0 = draw_f0(&pp, w[0]);
     }
     if (det->rng.generate == NULL && own_f0) { /* the common case, vectorised */
@@ -66,7 +66,7 @@ void crpfb__prior_draw(const crpfb_detector *det, uint32_t block, const crpfb__l
     for (j = 0; j < ln->count; j++) {
         uint32_t w[4];
         crpfb_real f0;
-        crpfb_rng_draw(&det->rng, cfg->seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, 0, block,
+        crpfb_rng_draw(&det->rng, cfg->seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, 0, p,
                        CRPFB_STREAM_INIT, w);
         f0 = own_f0 ? draw_f0(&pp, w[0]) : shared_f0;
         f[j] = f0;

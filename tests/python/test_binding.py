@@ -29,9 +29,12 @@ def test_abi_mismatch_refused(lib, monkeypatch):
 def test_struct_mismatch_refused(lib, monkeypatch):
     real_structs = binding._structs_for
 
-    def wrong(real):  # a binding whose detector mirror uses the other real type
-        other = ctypes.c_double if real is ctypes.c_float else ctypes.c_float
-        return real_structs(other)
+    def wrong(real, detector_size):  # a binding whose result mirror lacks a field
+        det_s, res_s = real_structs(real, detector_size)
+
+        class Short(ctypes.Structure):
+            _fields_ = res_s._fields_[:-1]
+        return det_s, Short
 
     monkeypatch.setattr(binding, "_structs_for", wrong)
     with pytest.raises(crpfb.CrpfbAbiError, match="struct layout"):

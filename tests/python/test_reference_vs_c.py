@@ -76,7 +76,12 @@ def compare(lib, fields, z, tol):
     recs = [b[6] for b in blocks]
     for p, (Ccum, ef, ec, el, ed, energy, _) in enumerate(blocks):
         costs_c = det.filter_costs(p).astype(np.float64)
-        scale = np.maximum(np.abs(Ccum), tol * np.sum(energy))
+        # a cost is a difference of energies: its rounding error is a few
+        # ulp of the energy whatever the cost (kernels that fuse
+        # multiply-adds round it differently), so costs near 0 are compared
+        # against the energy
+        floor_ = max(tol, 16 * np.finfo(lib.dtype).eps / tol) * np.sum(energy)
+        scale = np.maximum(np.abs(Ccum), floor_)
         err = np.abs(costs_c - Ccum) / scale
         assert np.max(err) <= tol, (
             f"block {p}: filter {int(np.argmax(err))} cost C {costs_c[np.argmax(err)]!r} "
@@ -84,7 +89,7 @@ def compare(lib, fields, z, tol):
         m_ref = int(np.argmin(Ccum))
         m_c = int(res.winner[p])
         if m_c != m_ref:
-            gap = abs(Ccum[m_c] - Ccum[m_ref]) / max(abs(Ccum[m_ref]), 1e-300)
+            gap = abs(Ccum[m_c] - Ccum[m_ref]) / max(abs(Ccum[m_ref]), floor_)
             assert gap <= 2 * tol, (f"block {p}: winner C {m_c} vs reference {m_ref}, "
                                     f"reference costs differ by {gap:.3g} relative")
         sl = slice(p * K, (p + 1) * K)
@@ -93,7 +98,7 @@ def compare(lib, fields, z, tol):
             # the estimate is the particle of least cost; within the tolerance any
             # particle of (near-)least reference cost is a correct choice
             Ck = rec["C"][m_c, :, k]
-            cand = np.nonzero(Ck <= Ck.min() + 2 * tol * max(abs(Ck.min()), tol * np.sum(energy)))[0]
+            cand = np.nonzero(Ck <= Ck.min() + 2 * tol * max(abs(Ck.min()), floor_))[0]
             fr, cr = rec["f"][m_c, cand, k], rec["c"][m_c, cand, k]
             ok = ((np.abs(res.freq[p * K + k] - fr) <= tol * (np.abs(fr) + span_f)) &
                   (np.abs(res.chirp[p * K + k] - cr) <= tol * (np.abs(cr) + span_c)))

@@ -9,10 +9,41 @@
 #include <cmocka.h>
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "crpfb/crpfb.h"
+
+/* The kernel every detector of a test binary runs: $CRPFB_KERNEL ("scalar",
+ * "sse2", "avx2", "avx512", "neon") when set, else crpfb_init's choice.
+ * `make unit-kernels` runs the unit tests once per kernel the CPU has. */
+static inline crpfb_kernel crpfb_test_kernel(void)
+{
+    const char *want = getenv("CRPFB_KERNEL");
+    int k;
+    if (want == NULL || *want == 0)
+        return CRPFB_KERNEL_AUTO;
+    for (k = 1; k < CRPFB_KERNEL_COUNT; k++)
+        if (strcmp(want, crpfb_kernel_name((crpfb_kernel)k)) == 0)
+            return (crpfb_kernel)k;
+    fprintf(stderr, "CRPFB_KERNEL=%s: no such kernel\n", want);
+    exit(2);
+}
+
+static inline crpfb_status crpfb_test_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
+                                           size_t bytes, const crpfb_rng *rng)
+{
+    crpfb_status st = (crpfb_init)(det, cfg, ws, bytes, rng);
+    crpfb_kernel k = crpfb_test_kernel();
+    if (st == CRPFB_OK && k != CRPFB_KERNEL_AUTO && crpfb_set_kernel(det, k) != CRPFB_OK) {
+        fprintf(stderr, "CRPFB_KERNEL=%s: not available on this CPU or build\n",
+                crpfb_kernel_name(k));
+        exit(2);
+    }
+    return st;
+}
+#define crpfb_init crpfb_test_init
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

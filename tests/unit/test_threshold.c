@@ -219,7 +219,9 @@ static void test_table_has_paper_entries(void **state)
 }
 
 /* Staleness: the metrics of the first windows of every entry, recomputed by
- * this build of the detector, are the committed ones bit for bit. */
+ * this build of the detector, are the committed ones: bit for bit with a
+ * kernel that does not fuse multiply-adds (scalar, SSE2: the table's
+ * arithmetic), within rounding with the others. */
 static void test_table_check_metrics(void **state)
 {
     size_t i, k;
@@ -230,6 +232,8 @@ static void test_table_check_metrics(void **state)
         const crpfb_threshold_entry *t = crpfb_threshold_table_entry(i);
         crpfb_detector det;
         crpfb_result res;
+        crpfb_kernel kern;
+        int exact;
         size_t n = crpfb_window_length(&t->cfg);
         if (t->real_size != sizeof(crpfb_real)) {
             skip();
@@ -237,13 +241,19 @@ static void test_table_check_metrics(void **state)
         assert_true(crpfb_workspace_size(&t->cfg) <= sizeof ws && n <= 4096);
         assert_int_equal(crpfb_init(&det, &t->cfg, ws, sizeof ws, NULL), CRPFB_OK);
         assert_int_equal(crpfb_set_threads(&det, 1), CRPFB_OK);
+        kern = crpfb_get_kernel(&det);
+        exact = kern == CRPFB_KERNEL_SCALAR || kern == CRPFB_KERNEL_SSE2;
         for (k = 0; k < t->n_check; k++) {
             float f;
             assert_int_equal(crpfb_noise_cgg(t->noise_seed, t->first_window + k, t->noise_shape, z, n),
                              CRPFB_OK);
             assert_int_equal(crpfb_process(&det, z, n, &res), CRPFB_OK);
             f = (float)res.metric;
-            if (memcmp(&f, &t->check[k], sizeof f) != 0)
+            if (!exact) {
+                if (fabs((double)f - (double)t->check[k]) > 1e-5 * fabs((double)t->check[k]))
+                    fail_msg("%s window %zu: metric %.9g, table %.9g (kernel %s)", t->name, k,
+                             (double)f, (double)t->check[k], crpfb_kernel_name(kern));
+            } else if (memcmp(&f, &t->check[k], sizeof f) != 0)
                 fail_msg("%s window %zu: metric %a, table %a: the table was made by another "
                          "detector kernel (make threshold-table)", t->name, k, (double)f,
                          (double)t->check[k]);
@@ -274,6 +284,7 @@ static void test_table_regenerate_small_entry(void **state)
     assert_true(t->windows <= NMAX && crpfb_window_length(&t->cfg) <= 512);
     assert_int_equal(crpfb_init(&det, &t->cfg, ws, sizeof ws, NULL), CRPFB_OK);
     assert_int_equal(crpfb_set_threads(&det, 1), CRPFB_OK); /* (the result does not depend on it) */
+    assert_int_equal(crpfb_set_kernel(&det, CRPFB_KERNEL_SCALAR), CRPFB_OK); /* the generator's */
     noise.seed = t->noise_seed;
     noise.shape = t->noise_shape;
     memset(&cal, 0, sizeof cal);

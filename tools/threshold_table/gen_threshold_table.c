@@ -19,6 +19,10 @@
  *   --scale S      divide the window counts of the big entries by S (trial runs)
  *   --psi-dir DIR  also write the metrics of each entry to DIR/NAME.f32
  *                  (raw float32, window order), for the paper scripts
+ *   --kernel NAME  run the detector with this kernel (crpfb_kernels.h; default
+ *                  scalar: the committed table is made with a kernel that
+ *                  does not fuse multiply-adds, so scalar and SSE2 reproduce it
+ *                  bit for bit on every CPU, and FMA kernels within rounding)
  *   --check NAME   recompute entry NAME and compare it bit for bit with the
  *                  table linked into the library; exit status 0 when equal
  *   --frag-dir DIR write each computed entry to DIR/NAME.inc as well
@@ -39,6 +43,9 @@
 
 #define TABLE_NOISE_SEED 0x5EEDC0DEull
 #define N_PFA 5
+
+/* the kernel every entry is computed with (--kernel) */
+static crpfb_kernel table_kernel = CRPFB_KERNEL_SCALAR;
 
 static const double table_pfa[N_PFA] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
 
@@ -152,6 +159,7 @@ static int run_entry(const spec *s, uint32_t windows, unsigned threads, result *
     }
     st = crpfb_init(&det, &cfg, ws, wsb, NULL);
     if (st == CRPFB_OK) st = crpfb_set_threads(&det, threads);
+    if (st == CRPFB_OK) st = crpfb_set_kernel(&det, table_kernel);
     if (st != CRPFB_OK) {
         logmsg("%s: init: %s\n", s->name, crpfb_status_str(st));
         return 1;
@@ -361,6 +369,17 @@ int main(int argc, char **argv)
             scale = (unsigned)atoi(argv[++i]);
         else if (!strcmp(argv[i], "--check") && i + 1 < argc)
             check = argv[++i];
+        else if (!strcmp(argv[i], "--kernel") && i + 1 < argc) {
+            const char *name = argv[++i];
+            int kk;
+            for (kk = 1; kk < CRPFB_KERNEL_COUNT; kk++)
+                if (!strcmp(name, crpfb_kernel_name((crpfb_kernel)kk))) break;
+            if (kk == CRPFB_KERNEL_COUNT || !crpfb_kernel_available((crpfb_kernel)kk)) {
+                fprintf(stderr, "--kernel %s: not a kernel this CPU and build have\n", name);
+                return 2;
+            }
+            table_kernel = (crpfb_kernel)kk;
+        }
         else if (!strcmp(argv[i], "--psi-dir") && i + 1 < argc)
             psi_dir = argv[++i];
         else if (!strcmp(argv[i], "--log") && i + 1 < argc)
@@ -375,7 +394,7 @@ int main(int argc, char **argv)
         }
         else {
             fprintf(stderr, "usage: %s [--out FILE] [--threads T] [--only NAME] [--scale S] "
-                            "[--log FILE] [--psi-dir DIR] [--check NAME] [--fig14] [--frag-dir DIR] "
+                            "[--log FILE] [--psi-dir DIR] [--check NAME] [--kernel NAME] [--fig14] [--frag-dir DIR] "
                             "[--assemble DIR]\n", argv[0]);
             return 2;
         }

@@ -24,6 +24,7 @@ PRIOR_COND3 = 3
 _BINDING_NAMES = {
     "Config", "Detector", "Result", "Library", "CrpfbError", "CrpfbAbiError",
     "library", "load", "default_library_path", "STATUS_NAMES", "CONFIG_FIELDS",
+    "KERNELS", "kernels_available",
 }
 _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_available",
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}

@@ -37,7 +37,7 @@ STATUS_NAMES = {
     -13: "CRPFB_E_BLOCKS", -14: "CRPFB_E_FILTERS", -15: "CRPFB_E_PARTICLES",
     -16: "CRPFB_E_FREQ_RANGE", -17: "CRPFB_E_CHIRP_RANGE", -18: "CRPFB_E_PRIOR",
     -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
-    -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
+    -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS", -33: "CRPFB_E_KERNEL",
     -40: "CRPFB_E_WINDOW_LENGTH", -41: "CRPFB_E_NONFINITE_INPUT", -42: "CRPFB_E_NO_RESULT",
     -43: "CRPFB_E_INPUT_RANGE",
     -50: "CRPFB_E_GEV_TOO_FEW", -51: "CRPFB_E_GEV_NONFINITE", -52: "CRPFB_E_GEV_DEGENERATE",
@@ -95,26 +95,12 @@ class _AbiStruct(Structure):
                                         "detector_size", "result_size", "max_threads")]
 
 
-def _structs_for(real):
-    """Detector and result structs for a crpfb_real of ctypes type real."""
+def _structs_for(real, detector_size):
+    """ctypes mirrors of the public structs; the detector is opaque bytes of
+    crpfb_detector_sizeof() (its fields are private)."""
 
     class DetectorStruct(Structure):
-        _fields_ = [
-            ("magic", c_uint32),
-            ("cfg", _ConfigStruct),
-            ("rng", _RngStruct),
-            ("threshold", c_double),
-            ("threads", c_uint),
-            ("has_result", c_int),
-            ("ts", real), ("dT", real), ("T_block", real),
-            ("lanes", c_size_t),
-            ("cost", POINTER(real)),
-            ("energy", POINTER(real)),
-            ("freq", POINTER(real)), ("chirp", POINTER(real)),
-            ("local", POINTER(real)), ("dcost", POINTER(real)),
-            ("winner", POINTER(c_uint32)),
-            ("scratch", POINTER(real)),
-        ]
+        _fields_ = [("opaque", c_uint64 * ((detector_size + 7) // 8))]
 
     class ResultStruct(Structure):
         _fields_ = [
@@ -168,7 +154,7 @@ class Library:
         self.cdtype = np.complex64 if abi.real_size == 4 else np.complex128
         self.is_double = abi.real_size == 8
         self.max_threads = abi.max_threads
-        self.DetectorStruct, self.ResultStruct = _structs_for(self.real)
+        self.DetectorStruct, self.ResultStruct = _structs_for(self.real, abi.detector_size)
         self._check_sizes()
         self._declare()
 
@@ -187,7 +173,6 @@ class Library:
     def _check_sizes(self):
         a = self.abi
         want = {"config_size": ctypes.sizeof(_ConfigStruct),
-                "detector_size": ctypes.sizeof(self.DetectorStruct),
                 "result_size": ctypes.sizeof(self.ResultStruct)}
         bad = [f"{k}: library {a[k]}, binding {v}" for k, v in want.items() if a[k] != v]
         if bad:
@@ -213,6 +198,10 @@ class Library:
             "crpfb_init": (c_int, [detp, cfgp, c_void_p, c_size_t, POINTER(_RngStruct)]),
             "crpfb_set_threshold": (c_int, [detp, c_double]),
             "crpfb_set_threads": (c_int, [detp, c_uint]),
+            "crpfb_set_kernel": (c_int, [detp, c_int]),
+            "crpfb_get_kernel": (c_int, [detp]),
+            "crpfb_kernel_available": (c_int, [c_int]),
+            "crpfb_kernel_name": (c_char_p, [c_int]),
             "crpfb_process": (c_int, [detp, c_void_p, c_size_t, resp]),
             "crpfb_filter_costs": (c_int, [detp, c_uint32, POINTER(POINTER(R))]),
             "crpfb_filter_trajectory": (c_int, [detp, c_uint32, c_uint32, POINTER(R), POINTER(R)]),
@@ -374,6 +363,15 @@ class Config:
         return self._s
 
 
+KERNELS = {"auto": 0, "scalar": 1, "sse2": 2, "avx2": 3, "avx512": 4, "neon": 5}
+
+
+def kernels_available(lib=None):
+    """Names of the kernels the library has and this CPU runs."""
+    lib = lib or library()
+    return [n for n, k in KERNELS.items() if k != 0 and lib.dll.crpfb_kernel_available(k)]
+
+
 class Result:
     """Output of one window, copied out of the workspace."""
 
@@ -396,7 +394,8 @@ class Result:
 class Detector:
     """crpfb_detector with its own workspace (aligned numpy buffer)."""
 
-    def __init__(self, cfg=None, threshold=None, threads=None, lib=None, **overrides):
+    def __init__(self, cfg=None, threshold=None, threads=None, lib=None, kernel=None,
+                 **overrides):
         if cfg is None:
             cfg = Config.default(lib=lib)
         if overrides:
@@ -428,6 +427,11 @@ class Detector:
             self.set_threshold(threshold)
         if threads is not None:
             self.set_threads(threads)
+        # kernel=None: $CRPFB_KERNEL when set (the test suite runs once per
+        # kernel that way), else crpfb_init's choice
+        kernel = kernel if kernel is not None else os.environ.get("CRPFB_KERNEL")
+        if kernel:
+            self.set_kernel(kernel)
 
     def set_threshold(self, v):
         self.lib.check(self.lib.dll.crpfb_set_threshold(byref(self._det), float(v)),
@@ -436,6 +440,19 @@ class Detector:
     def set_threads(self, n):
         self.lib.check(self.lib.dll.crpfb_set_threads(byref(self._det), int(n)),
                        "crpfb_set_threads")
+
+    def set_kernel(self, name):
+        """Force the compiled kernel ("scalar", "sse2", "avx2", "avx512",
+        "neon", or "auto"); CrpfbError CRPFB_E_KERNEL when it is absent."""
+        if name not in KERNELS:
+            raise ValueError(f"unknown kernel {name!r}; one of {sorted(KERNELS)}")
+        self.lib.check(self.lib.dll.crpfb_set_kernel(byref(self._det), KERNELS[name]),
+                       "crpfb_set_kernel")
+
+    @property
+    def kernel(self):
+        """Name of the kernel this detector runs."""
+        return self.lib.dll.crpfb_kernel_name(self.lib.dll.crpfb_get_kernel(byref(self._det))).decode()
 
     def _window(self, z):
         z = np.asarray(z)

@@ -1,0 +1,93 @@
+/*
+ * kernels.h - the kernel table: the bank's hot loops, compiled once per
+ * instruction set (kernels_<isa>.c) and chosen at crpfb_init (dispatch.c).
+ * Not installed.
+ */
+#ifndef CRPFB_KERNELS_PRIVATE_H
+#define CRPFB_KERNELS_PRIVATE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "crpfb/crpfb_kernels.h"
+#include "crpfb/crpfb_types.h"
+
+/* Which tables this target compiles. x86-64 builds list every x86 file
+ * (each with its own -m flags: mk/sources.mk, CMakeLists.txt), AArch64 the
+ * NEON one; every build has the scalar one. CRPFB_NO_SIMD keeps only it. */
+#if !defined(CRPFB_NO_SIMD) && (defined(__x86_64__) || defined(_M_X64)) && defined(__GNUC__)
+#define CRPFB__KERNELS_X86 1
+#elif !defined(CRPFB_NO_SIMD) && defined(__aarch64__) && defined(__ARM_NEON) && defined(__GNUC__)
+#define CRPFB__KERNELS_NEON 1
+#endif
+
+/* The widest kernel's lanes: two 64-byte vectors of float (AVX-512). The
+ * scratch is padded to CRPFB_LANES for every kernel, so its size cannot
+ * depend on the kernel chosen. */
+#if defined(CRPFB__KERNELS_X86) && (CRPFB_LANES % 32) != 0
+#error "CRPFB_LANES must be a multiple of 32 on x86-64 (two AVX-512 vectors of float)"
+#endif
+#if defined(CRPFB__KERNELS_NEON) && (CRPFB_LANES % 8) != 0
+#error "CRPFB_LANES must be a multiple of 8 on AArch64 (two NEON vectors of float)"
+#endif
+
+/* Most lanes a kernel's normals4 stores for a count of 1 (the AVX-512
+ * Philox group); the lane padding holds whole groups. */
+#define CRPFB__KERNEL_GROUP_MAX 16
+#if CRPFB__KERNEL_GROUP_MAX > CRPFB_LANES && defined(CRPFB__KERNELS_X86)
+#error "CRPFB_LANES must hold a whole AVX-512 Philox group"
+#endif
+
+/* Per-lane scratch of the LFM kernel, each array `lanes` long. */
+typedef struct crpfb__lfm_scratch {
+    crpfb_real *hr, *hi; /* atom at the anchor */
+    crpfb_real *rr, *ri; /* phase step at the anchor */
+    crpfb_real *dr, *di; /* chirp step, constant per subinterval */
+} crpfb__lfm_scratch;
+
+/* Arguments of the built-in generator's normals for a set of lanes: lane j
+ * draws from counter {i0 + j di, m0 + j dm, g, c3} under key {k0, k1}. */
+typedef struct crpfb__normals_args {
+    uint32_t k0, k1, i0, di, m0, dm, g, c3, count;
+    crpfb_real sigma;
+} crpfb__normals_args;
+
+typedef struct crpfb__kernels {
+    crpfb_kernel id;
+    /*
+     * loc[j] = |<z, h(f[j], c[j])>|^2, j < lanes, for one subinterval z of L
+     * complex samples with sample period ts. lanes is a multiple of
+     * CRPFB_LANES; f, c, loc and the scratch arrays must not overlap. Lane
+     * j's result depends only on f[j], c[j] and z.
+     */
+    void (*lfm_correlate)(const crpfb_real *z, uint32_t L, crpfb_real ts, const crpfb_real *f,
+                          const crpfb_real *c, crpfb_real *loc, size_t lanes,
+                          const crpfb__lfm_scratch *s);
+    /* The four normals (sigma applied) of every lane into v[0..3][j]; the
+     * arrays are padded to CRPFB_LANES past count (whole vectors are stored). */
+    void (*normals4)(const crpfb__normals_args *a, crpfb_real *const v[4]);
+    /* e[k] = ||z_k||^2 for K subintervals of L complex samples. */
+    void (*energies)(const crpfb_real *z, uint32_t L, uint32_t K, crpfb_real *e);
+} crpfb__kernels;
+
+extern const crpfb__kernels crpfb__kernels_scalar;
+#ifdef CRPFB__KERNELS_X86
+extern const crpfb__kernels crpfb__kernels_sse2;
+extern const crpfb__kernels crpfb__kernels_avx2;
+extern const crpfb__kernels crpfb__kernels_avx512;
+#endif
+#ifdef CRPFB__KERNELS_NEON
+extern const crpfb__kernels crpfb__kernels_neon;
+#endif
+
+/* The table of kernel k, or NULL when it is not compiled in or the CPU
+ * cannot run it; CRPFB_KERNEL_AUTO gives the widest available (dispatch.c). */
+const crpfb__kernels *crpfb__kernels_get(crpfb_kernel k);
+
+/* x86 CPU features, probed once (cpu_x86.c). */
+#ifdef CRPFB__KERNELS_X86
+int crpfb__cpu_has_avx2_fma(void);
+int crpfb__cpu_has_avx512f(void);
+#endif
+
+#endif /* CRPFB_KERNELS_PRIVATE_H */

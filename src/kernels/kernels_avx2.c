@@ -1,0 +1,13 @@
+/* kernels_avx2.c - the kernel table for AVX2 with FMA (built with -mavx2 -mfma). */
+#include "kernels/kernels.h"
+
+#ifdef CRPFB__KERNELS_X86
+#define CRPFB__ISA_VECTOR_BYTES 32
+#include "kernels/energy_body.h"
+#include "kernels/lfm_body.h"
+#include "kernels/normals_body.h"
+
+const crpfb__kernels crpfb__kernels_avx2 = {CRPFB_KERNEL_AVX2, lfm_correlate, normals4, energies};
+#else
+typedef int crpfb__no_avx2_kernel; /* (ISO C forbids an empty file) */
+#endif

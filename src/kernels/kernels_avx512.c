@@ -1,0 +1,13 @@
+/* kernels_avx512.c - the kernel table for AVX-512F with FMA (built with -mavx512f -mfma). */
+#include "kernels/kernels.h"
+
+#ifdef CRPFB__KERNELS_X86
+#define CRPFB__ISA_VECTOR_BYTES 64
+#include "kernels/energy_body.h"
+#include "kernels/lfm_body.h"
+#include "kernels/normals_body.h"
+
+const crpfb__kernels crpfb__kernels_avx512 = {CRPFB_KERNEL_AVX512, lfm_correlate, normals4, energies};
+#else
+typedef int crpfb__no_avx512_kernel; /* (ISO C forbids an empty file) */
+#endif

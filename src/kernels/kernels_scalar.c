@@ -1,0 +1,9 @@
+/* kernels_scalar.c - the kernel table for portable C, no vectors (every target). */
+#include "kernels/kernels.h"
+
+#define CRPFB__ISA_VECTOR_BYTES 0
+#include "kernels/energy_body.h"
+#include "kernels/lfm_body.h"
+#include "kernels/normals_body.h"
+
+const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies};

@@ -1,0 +1,13 @@
+/* kernels_sse2.c - the kernel table for x86-64's baseline SSE2 (built with -msse2). */
+#include "kernels/kernels.h"
+
+#ifdef CRPFB__KERNELS_X86
+#define CRPFB__ISA_VECTOR_BYTES 16
+#include "kernels/energy_body.h"
+#include "kernels/lfm_body.h"
+#include "kernels/normals_body.h"
+
+const crpfb__kernels crpfb__kernels_sse2 = {CRPFB_KERNEL_SSE2, lfm_correlate, normals4, energies};
+#else
+typedef int crpfb__no_sse2_kernel; /* (ISO C forbids an empty file) */
+#endif
