@@ -59,18 +59,28 @@ TEST_SRC  := $(wildcard tests/unit/test_*.c)
 TEST_BIN  := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 TEST_CFLAGS := -std=c99 -Wall -Wextra -Werror -O2 -g -Iinclude -Itests/unit $(DEFS) $(OMPFLAG)
 
+# A build folder remembers the flags it was built with: a change (DOUBLE=1,
+# OPENMP=0, CC=clang, OPT=...) rebuilds everything instead of mixing objects
+# of two configurations.
+FLAGS_STAMP := $(BUILD)/flags.stamp
+FLAGS_LINE  := $(CC) $(CFLAGS_ALL) | $(TEST_CFLAGS) | $(LDLIBS) | $(CRPFB_TARGET_ARCH)
+ifneq ($(file <$(FLAGS_STAMP)),$(FLAGS_LINE))
+$(shell mkdir -p $(BUILD))
+$(file >$(FLAGS_STAMP),$(FLAGS_LINE))
+endif
+
 # Fragments for the firmware, robustness and threshold-table targets; they
 # may add targets to TEST_EXTRA (run by make test after the Python bench).
 .DEFAULT_GOAL := all
 TEST_EXTRA :=
 -include $(filter-out mk/sources.mk,$(wildcard mk/*.mk))
 
-.PHONY: all lib test unit demo bench clean python-test deps examples
+.PHONY: all lib test unit unit-kernels demo bench clean python-test deps examples
 
 all: $(STATIC) $(SHARED)
 lib: all
 
-$(BUILD)/obj/%.o: src/%.c $(HEADERS)
+$(BUILD)/obj/%.o: src/%.c $(HEADERS) $(FLAGS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(CRPFB_ISA_FLAGS_$<) -c $< -o $@
 
@@ -86,16 +96,28 @@ $(SHARED): $(LIB_OBJ)
 
 # ---- unit tests (CMocka) ------------------------------------------------------
 
-$(BUILD)/tests/%: tests/unit/%.c tests/unit/test_common.h $(STATIC) | $(BUILD)/tests
+$(BUILD)/tests/%: tests/unit/%.c tests/unit/test_common.h $(STATIC) $(FLAGS_STAMP) | $(BUILD)/tests
 	$(CC) $(TEST_CFLAGS) $< -o $@ $(STATIC) -lcmocka $(LDLIBS)
 
 unit: $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
 
+# The unit tests and the reference-model checks once per kernel this CPU
+# runs besides the default one (test_kernels --list names them).
+unit-kernels: $(TEST_BIN) $(SHARED)
+	@set -e; for k in $$($(BUILD)/tests/test_kernels --list); do \
+	  echo "== kernel $$k: unit tests"; \
+	  for t in $(TEST_BIN); do CRPFB_KERNEL=$$k $$t > $(BUILD)/tests/kernel-$$k.log 2>&1 || \
+	    { cat $(BUILD)/tests/kernel-$$k.log; echo "unit-kernels: $$t fails with kernel $$k"; exit 1; }; done; \
+	  echo "== kernel $$k: reference model"; \
+	  CRPFB_KERNEL=$$k CRPFB_LIB=$(abspath $(SHARED)) PYTHONPATH=tools/python $(PYTHON) -m pytest -q \
+	    tests/python/test_reference_vs_c.py | tail -1; \
+	done
+
 python-test: $(SHARED)
 	CRPFB_LIB=$(abspath $(SHARED)) PYTHONPATH=tools/python $(PYTHON) -m pytest -q tests/python
 
-test: unit examples python-test $(TEST_EXTRA)
+test: unit unit-kernels examples python-test $(TEST_EXTRA)
 
 # ---- demo -----------------------------------------------------------------------
 

@@ -118,14 +118,33 @@ typedef struct crpfb_result {
 } crpfb_result;
 
 /*
+ * The build options that set struct and workspace sizes, as the caller was
+ * compiled with them. crpfb_init passes it, and a library built with other
+ * options (CRPFB_DOUBLE, CRPFB_MAX_THREADS, CRPFB_LANES, CRPFB_CHUNK)
+ * refuses with CRPFB_E_ABI instead of reading past the caller's buffers.
+ */
+#define CRPFB_ABI_TAG                                                              \
+    ((uint32_t)sizeof(crpfb_real) | ((uint32_t)sizeof(crpfb_detector) << 4) |   \
+     ((uint32_t)(CRPFB_MAX_THREADS & 0xff) << 16) | ((uint32_t)(CRPFB_LANES & 0x7f) << 24) | \
+     ((uint32_t)((CRPFB_CHUNK / CRPFB_LANES) & 1u) << 31))
+
+/*
  * Set up det over workspace ws of ws_bytes bytes. rng may be NULL (built-in
  * Philox4x32-10). The threshold starts at +infinity (never detect) until
- * crpfb_set_threshold. Errors: any crpfb_config_check status, CRPFB_E_NULL,
- * CRPFB_E_WORKSPACE_SMALL, CRPFB_E_WORKSPACE_ALIGN. On error det is left as
- * it was.
+ * crpfb_set_threshold; the kernel is the widest the CPU runs
+ * (crpfb_kernels.h). Errors: CRPFB_E_ABI (the caller was compiled with other
+ * build options than the library), any crpfb_config_check status,
+ * CRPFB_E_NULL, CRPFB_E_WORKSPACE_SMALL, CRPFB_E_WORKSPACE_ALIGN. On error
+ * det is left as it was. crpfb_init is a macro passing CRPFB_ABI_TAG;
+ * (crpfb_init)(...) calls the function without the check (for bindings that
+ * compare crpfb_abi_get themselves).
  */
 crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
                         size_t ws_bytes, const crpfb_rng *rng);
+crpfb_status crpfb_init_abi(crpfb_detector *det, const crpfb_config *cfg, void *ws,
+                            size_t ws_bytes, const crpfb_rng *rng, uint32_t abi_tag);
+#define crpfb_init(det, cfg, ws, ws_bytes, rng) \
+    crpfb_init_abi((det), (cfg), (ws), (ws_bytes), (rng), CRPFB_ABI_TAG)
 
 /* Threshold V_T (not NaN; +inf disables detection). */
 crpfb_status crpfb_set_threshold(crpfb_detector *det, double threshold);

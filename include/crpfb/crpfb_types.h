@@ -65,6 +65,7 @@ typedef enum crpfb_status {
     CRPFB_E_WORKSPACE_ALIGN = -31,/* workspace not aligned to CRPFB_ALIGN */
     CRPFB_E_THREADS = -32,        /* thread count 0 or above CRPFB_MAX_THREADS */
     CRPFB_E_KERNEL = -33,         /* kernel not compiled in, or the CPU lacks its instructions */
+    CRPFB_E_ABI = -34,            /* caller compiled with other build options than the library */
 
     /* input window */
     CRPFB_E_WINDOW_LENGTH = -40,  /* window length differs from crpfb_window_length */

@@ -13,8 +13,16 @@
 #include <omp.h>
 #endif
 
-crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
-                        size_t ws_bytes, const crpfb_rng *rng)
+crpfb_status crpfb_init_abi(crpfb_detector *det, const crpfb_config *cfg, void *ws,
+                            size_t ws_bytes, const crpfb_rng *rng, uint32_t abi_tag)
+{
+    if (abi_tag != CRPFB_ABI_TAG)
+        return CRPFB_E_ABI;
+    return (crpfb_init)(det, cfg, ws, ws_bytes, rng);
+}
+
+crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws,
+                          size_t ws_bytes, const crpfb_rng *rng)
 {
     crpfb_detector d;
     crpfb_status st;

@@ -34,7 +34,7 @@ static inline crpfb_kernel crpfb_test_kernel(void)
 static inline crpfb_status crpfb_test_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
                                            size_t bytes, const crpfb_rng *rng)
 {
-    crpfb_status st = (crpfb_init)(det, cfg, ws, bytes, rng);
+    crpfb_status st = crpfb_init_abi(det, cfg, ws, bytes, rng, CRPFB_ABI_TAG);
     crpfb_kernel k = crpfb_test_kernel();
     if (st == CRPFB_OK && k != CRPFB_KERNEL_AUTO && crpfb_set_kernel(det, k) != CRPFB_OK) {
         fprintf(stderr, "CRPFB_KERNEL=%s: not available on this CPU or build\n",
@@ -43,7 +43,8 @@ static inline crpfb_status crpfb_test_init(crpfb_detector *det, const crpfb_conf
     }
     return st;
 }
-#define crpfb_init crpfb_test_init
+#undef crpfb_init
+#define crpfb_init(det, cfg, ws, bytes, rng) crpfb_test_init((det), (cfg), (ws), (bytes), (rng))
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -2,7 +2,7 @@
  * test_workspace.c - the one caller-owned workspace.
  *
  * crpfb_workspace_size agrees with CRPFB_WORKSPACE_BYTES and with the layout
- * documented above the macro in crpfb_detector.h; a static array sized by the
+ * documented in crpfb_workspace.h and with crpfb_workspace_layout; a static array sized by the
  * macro is accepted; a workspace one byte short or misaligned is refused and
  * leaves the detector as it was; crpfb_init and crpfb_process write nothing
  * outside the bytes they are given.
@@ -11,7 +11,7 @@
 
 #define ARRAY_LEN(a) (sizeof(a) / sizeof((a)[0]))
 
-/* The layout documented in crpfb_detector.h, written out independently of
+/* The layout documented in crpfb_workspace.h, written out independently of
  * the macro (the scratch array count is the header's). */
 static size_t rup(size_t x)
 {
@@ -37,6 +37,66 @@ static void grid_config(crpfb_config *cfg, uint32_t M, uint32_t N, uint32_t K, u
     cfg->subs_per_block = K;
     cfg->blocks = P;
     cfg->prior = P > 1 ? CRPFB_PRIOR_COND3 : CRPFB_PRIOR_COND2;
+}
+
+/* crpfb_workspace_layout (the table crpfb_init carves by): segments in
+ * address order, aligned, back to back, of the documented sizes, ending at
+ * the workspace size. */
+static void check_layout(const crpfb_config *cfg, size_t total, size_t M, size_t N, size_t K,
+                         size_t P)
+{
+    crpfb_segment seg[CRPFB_SEG_COUNT];
+    size_t lanes = N == 1 ? (M < CRPFB_CHUNK ? M : CRPFB_CHUNK) : N;
+    const size_t want[CRPFB_SEG_COUNT] = {
+        M * P * sizeof(crpfb_real), P * K * sizeof(crpfb_real), P * K * sizeof(crpfb_real),
+        P * K * sizeof(crpfb_real), P * K * sizeof(crpfb_real), P * K * sizeof(crpfb_real),
+        P * sizeof(uint32_t),
+        (size_t)CRPFB_MAX_THREADS * ((lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES) *
+            CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)};
+    size_t at = 0;
+    int i;
+    assert_int_equal(crpfb_workspace_layout(cfg, seg), CRPFB_OK);
+    for (i = 0; i < CRPFB_SEG_COUNT; i++) {
+        assert_non_null(seg[i].name);
+        assert_int_equal(seg[i].offset, at);
+        assert_int_equal(seg[i].bytes, want[i]);
+        at += rup(seg[i].bytes);
+    }
+    assert_int_equal(at, total);
+}
+
+static void test_layout_refusals(void **state)
+{
+    crpfb_config cfg;
+    crpfb_segment seg[CRPFB_SEG_COUNT];
+    (void)state;
+    crpfb_config_sim2(&cfg);
+    assert_int_equal(crpfb_workspace_layout(NULL, seg), CRPFB_E_NULL);
+    assert_int_equal(crpfb_workspace_layout(&cfg, NULL), CRPFB_E_NULL);
+    cfg.filters = 0;
+    assert_int_equal(crpfb_workspace_layout(&cfg, seg), CRPFB_E_FILTERS);
+    assert_string_equal((crpfb_config_sim2(&cfg), crpfb_workspace_layout(&cfg, seg), seg[0].name),
+                        "cost");
+    assert_string_equal(seg[CRPFB_SEG_SCRATCH].name, "scratch");
+}
+
+/* A caller compiled with other size-setting options (another tag) is
+ * refused before anything is written. */
+static void test_abi_tag_refused(void **state)
+{
+    static double buf[CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1) / sizeof(double) + 1];
+    crpfb_config cfg;
+    crpfb_detector det, before;
+    (void)state;
+    crpfb_config_sim2(&cfg);
+    memset(&det, 0x5a, sizeof det);
+    before = det;
+    assert_int_equal(crpfb_init_abi(&det, &cfg, buf, sizeof buf, NULL, CRPFB_ABI_TAG ^ 1u),
+                     CRPFB_E_ABI);
+    assert_int_equal(crpfb_init_abi(&det, &cfg, buf, sizeof buf, NULL, CRPFB_ABI_TAG ^ (1u << 31)),
+                     CRPFB_E_ABI);
+    assert_memory_equal(&det, &before, sizeof det);
+    assert_int_equal(crpfb_init_abi(&det, &cfg, buf, sizeof buf, NULL, CRPFB_ABI_TAG), CRPFB_OK);
 }
 
 static void test_size_matches_macro(void **state)
@@ -68,6 +128,7 @@ static void test_size_matches_macro(void **state)
                                  (unsigned long)M, (unsigned long)N, (unsigned long)K, (unsigned long)P,
                                  (unsigned long)got, (unsigned long)macro, (unsigned long)mine);
                     assert_true(got % CRPFB_SEGMENT_ALIGN == 0);
+                    check_layout(&cfg, got, M, N, K, P);
                 }
     /* the paper's settings */
     {
@@ -348,6 +409,8 @@ int main(void)
         cmocka_unit_test(test_static_array),
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_canary),
+        cmocka_unit_test(test_layout_refusals),
+        cmocka_unit_test(test_abi_tag_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
