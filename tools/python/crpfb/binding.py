@@ -58,6 +58,7 @@ STATUS_NAMES = {
     -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
     -23: "CRPFB_E_REAL_RANGE",
     -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
+    -33: "CRPFB_E_KERNEL", -34: "CRPFB_E_ABI",
     -40: "CRPFB_E_WINDOW_LENGTH", -41: "CRPFB_E_NONFINITE_INPUT", -42: "CRPFB_E_NO_RESULT",
     -43: "CRPFB_E_INPUT_RANGE", -44: "CRPFB_E_WINDOW_OVERLAP",
     -50: "CRPFB_E_GEV_TOO_FEW", -51: "CRPFB_E_GEV_NONFINITE", -52: "CRPFB_E_GEV_DEGENERATE",
@@ -250,6 +251,10 @@ class Library:
             "crpfb_init": (c_int, [detp, cfgp, c_void_p, c_size_t, POINTER(_RngStruct)]),
             "crpfb_set_threshold": (c_int, [detp, c_double]),
             "crpfb_set_threads": (c_int, [detp, c_uint]),
+            "crpfb_set_kernel": (c_int, [detp, c_int]),
+            "crpfb_get_kernel": (c_int, [detp]),
+            "crpfb_kernel_available": (c_int, [c_int]),
+            "crpfb_kernel_name": (c_char_p, [c_int]),
             "crpfb_process": (c_int, [detp, c_void_p, c_size_t, resp]),
             "crpfb_filter_costs": (c_int, [detp, c_uint32, POINTER(POINTER(R))]),
             "crpfb_filter_trajectory": (c_int, [detp, c_uint32, c_uint32, POINTER(R), POINTER(R)]),
@@ -415,6 +420,15 @@ class Config:
         return self._s
 
 
+KERNELS = {"auto": 0, "scalar": 1, "sse2": 2, "avx2": 3, "avx512": 4, "neon": 5}
+
+
+def kernels_available(lib=None):
+    """Names of the kernels the library has and this CPU runs."""
+    lib = lib or library()
+    return [n for n, k in KERNELS.items() if k != 0 and lib.dll.crpfb_kernel_available(k)]
+
+
 _RESULT_ARRAYS = ("winner", "freq", "chirp", "local", "dcost", "if_curve")
 
 
@@ -499,7 +513,8 @@ class Detector:
     library's real type, before the C call.
     """
 
-    def __init__(self, cfg=None, threshold=None, threads=None, lib=None, **overrides):
+    def __init__(self, cfg=None, threshold=None, threads=None, lib=None, kernel=None,
+                 **overrides):
         if cfg is None:
             cfg = Config.default(lib=lib)
         if overrides:
@@ -539,6 +554,11 @@ class Detector:
             self.set_threshold(threshold)
         if threads is not None:
             self.set_threads(threads)
+        # kernel=None: $CRPFB_KERNEL when set (the test suite runs once per
+        # kernel that way), else crpfb_init's choice
+        kernel = kernel if kernel is not None else os.environ.get("CRPFB_KERNEL")
+        if kernel:
+            self.set_kernel(kernel)
 
     # -- settings -------------------------------------------------------------------
     def set_threshold(self, v):
@@ -550,6 +570,21 @@ class Detector:
         n = _c_int(n, c_uint, "threads")
         with self._lock:
             self.lib.check(self.lib.dll.crpfb_set_threads(self._det, n), "crpfb_set_threads")
+
+    def set_kernel(self, name):
+        """Force the compiled kernel ("scalar", "sse2", "avx2", "avx512",
+        "neon", or "auto"); CrpfbError CRPFB_E_KERNEL when it is absent."""
+        if name not in KERNELS:
+            raise ValueError(f"unknown kernel {name!r}; one of {sorted(KERNELS)}")
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_set_kernel(self._det, KERNELS[name]),
+                           "crpfb_set_kernel")
+
+    @property
+    def kernel(self):
+        """Name of the kernel this detector runs."""
+        with self._lock:
+            return self.lib.dll.crpfb_kernel_name(self.lib.dll.crpfb_get_kernel(self._det)).decode()
 
     # -- one window ---------------------------------------------------------------------
     def _load(self, z):
