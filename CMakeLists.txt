@@ -81,17 +81,33 @@ if(CRPFB_OPENMP)
 endif()
 
 # The library's sources, one line per layer of src/ (mk/sources.mk lists the
-# same files for the Makefile build).
-set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c)
+# same files for the Makefile build). The kernels are one file per
+# instruction set: x86-64 builds every x86 file with its own flags (the CPU
+# is probed at crpfb_init), AArch64 the NEON file, other targets (Cortex-M)
+# only the scalar one.
+set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c)
 set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c)
-set(CRPFB_SRC_KERNELS src/kernels/lfm.c)
+set(CRPFB_SRC_KERNELS src/kernels/dispatch.c src/kernels/kernels_scalar.c)
+set(CRPFB_SRC_KERNELS_X86  src/kernels/cpu_x86.c src/kernels/kernels_sse2.c
+                           src/kernels/kernels_avx2.c src/kernels/kernels_avx512.c)
+set(CRPFB_SRC_KERNELS_NEON src/kernels/kernels_neon.c)
 set(CRPFB_SRC_RNG     src/rng/rng.c)
 set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
                       src/stats/calibrate.c)
 set(CRPFB_SRC_EVAL    src/eval/noise.c)
 set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}
                   ${CRPFB_SRC_RNG} ${CRPFB_SRC_STATS} ${CRPFB_SRC_EVAL})
+string(TOLOWER "${CMAKE_SYSTEM_PROCESSOR}" _crpfb_cpu)
+if(_crpfb_cpu MATCHES "^(x86_64|amd64)$")
+  list(APPEND CRPFB_SOURCES ${CRPFB_SRC_KERNELS_X86})
+  set_source_files_properties(src/kernels/kernels_sse2.c PROPERTIES COMPILE_OPTIONS "-msse2")
+  set_source_files_properties(src/kernels/kernels_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(src/kernels/kernels_avx512.c PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma")
+  set(CRPFB_WIDE_KERNELS src/kernels/kernels_avx2.c src/kernels/kernels_avx512.c)
+elseif(_crpfb_cpu MATCHES "^(aarch64|arm64)$")
+  list(APPEND CRPFB_SOURCES ${CRPFB_SRC_KERNELS_NEON})
+endif()
 file(GLOB CRPFB_PUBLIC_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/include/crpfb/*.h")
 
 # Definitions that change the ABI (real type, workspace size) travel with the
@@ -124,8 +140,13 @@ target_include_directories(crpfb_objects
 target_compile_definitions(crpfb_objects PUBLIC ${CRPFB_PUBLIC_DEFS})
 target_compile_options(crpfb_objects PRIVATE ${CRPFB_WARNINGS} ${CRPFB_FPFLAGS})
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CRPFB_STACK_USAGE GREATER 0)
-  # Stack frames in src/ stay small (firmware budget).
+  # Stack frames in src/ stay small (firmware budget); the wide x86 kernels
+  # spill vector registers (host only).
   target_compile_options(crpfb_objects PRIVATE -Wstack-usage=${CRPFB_STACK_USAGE})
+  foreach(_wide IN LISTS CRPFB_WIDE_KERNELS)
+    get_source_file_property(_opts ${_wide} COMPILE_OPTIONS)
+    set_source_files_properties(${_wide} PROPERTIES COMPILE_OPTIONS "${_opts};-Wstack-usage=4096")
+  endforeach()
 endif()
 if(CRPFB_OPENMP)
   target_link_libraries(crpfb_objects PRIVATE OpenMP::OpenMP_C)

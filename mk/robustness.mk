@@ -71,9 +71,17 @@ memcheck:
 
 # ---- fuzzing --------------------------------------------------------------------
 
-$(FUZZ_BUILD)/%: tests/fuzz/%.c tests/fuzz/fuzz_common.h $(LIB_SRC) $(HEADERS)
+# The library for the fuzzers: the ordinary build (per-file kernel flags)
+# with the sanitizers and libFuzzer's coverage, no OpenMP.
+FUZZ_LIB := $(FUZZ_BUILD)/lib/libcrpfb.a
+$(FUZZ_LIB): $(LIB_SRC) $(HEADERS)
+	$(MAKE) --no-print-directory CC=$(FUZZ_CC) BUILD=$(FUZZ_BUILD)/lib OPENMP=0 OPT='-O2 -g' \
+	  EXTRA_CFLAGS='-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all $(FUZZ_EXTRA_CFLAGS)' \
+	  $(FUZZ_LIB)
+
+$(FUZZ_BUILD)/%: tests/fuzz/%.c tests/fuzz/fuzz_common.h $(FUZZ_LIB)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -Isrc $< $(LIB_SRC) -lm -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_LIB) -lm -o $@
 
 fuzz-build: $(FUZZ_BIN)
 
@@ -126,6 +134,10 @@ lint-cppcheck:
 	$(CPPCHECK) $(CPPCHECK_FLAGS) $(CPPCHECK_HOST) -DCRPFB_DOUBLE src/
 	$(CPPCHECK) $(CPPCHECK_FLAGS) $(CPPCHECK_M4) src/
 
+# each file with its own instruction-set flags (the kernels' intrinsics need them)
 lint-clang-tidy:
-	$(CLANG_TIDY) --quiet $(LIB_SRC) -- -std=c99 -Iinclude -Isrc $(LINT_DEFS)
-	$(CLANG_TIDY) --quiet $(LIB_SRC) -- -std=c99 -Iinclude -Isrc -DCRPFB_DOUBLE
+	@set -e; for f in $(LIB_SRC); do \
+	  isa=$$(case $$f in *kernels_avx512.c) echo "-mavx512f -mfma";; *kernels_avx2.c) echo "-mavx2 -mfma";; esac); \
+	  $(CLANG_TIDY) --quiet $$f -- -std=c99 -Iinclude -Isrc $(LINT_DEFS) $$isa; \
+	  $(CLANG_TIDY) --quiet $$f -- -std=c99 -Iinclude -Isrc -DCRPFB_DOUBLE $$isa; \
+	done
