@@ -139,12 +139,14 @@ examples: $(BUILD)/bin/minimal $(BUILD)/bin/demo
 # ---- benchmark (separate build at -O3 -march=native) ----------------------------------
 
 BENCH_BUILD := $(BUILD)/bench
-bench:
+BENCH_CFLAGS := -std=c99 -Wall -Wextra -Werror -O3 -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp
+bench: $(STATIC)
 	$(MAKE) --no-print-directory BUILD=$(BENCH_BUILD) OPT='-O3 -march=native -mprefer-vector-width=512' OPENMP=1 STACK_LIMIT=4096 $(BENCH_BUILD)/libcrpfb.a
 	mkdir -p $(BENCH_BUILD)/bin
-	$(CC) -std=c99 -Wall -Wextra -Werror -O3 -march=native -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp \
-	  tools/bench/bench.c -o $(BENCH_BUILD)/bin/bench $(BENCH_BUILD)/libcrpfb.a $(LDLIBS)
+	$(CC) $(BENCH_CFLAGS) -march=native tools/bench/bench.c -o $(BENCH_BUILD)/bin/bench $(BENCH_BUILD)/libcrpfb.a $(LDLIBS)
+	$(CC) $(BENCH_CFLAGS) tools/bench/bench.c -o $(BENCH_BUILD)/bin/bench-default $(STATIC) $(LDLIBS)
 	$(BENCH_BUILD)/bin/bench
+	$(PYTHON) tools/bench/default_vs_native.py $(BENCH_BUILD)/bin/bench-default $(BENCH_BUILD)/bin/bench
 
 deps:
 	bash tools/install-deps.sh

@@ -134,13 +134,58 @@ static double flops_per_window(const crpfb_config *c)
     return 20.0 * c->filters * c->particles * (double)crpfb_window_length(c);
 }
 
-int main(void)
+/* `bench --sim2 R`: median ms per sim2 window over R batches on one thread,
+ * one line (the default-build comparison runs two builds of this program in
+ * turn: tools/bench/default_vs_native.py). */
+static int sim2_only(int reps)
+{
+    static timed t;
+    static double v[101];
+    crpfb_config s2;
+    int r;
+    if (reps < 1 || reps > 101)
+        reps = 5;
+    crpfb_config_sim2(&s2);
+    timed_init(&t, &s2, 1, ws);
+    for (r = 0; r < reps; r++)
+        v[r] = timed_once(&t);
+    printf("%.6f %s\n", median(v, reps) * 1e3, crpfb_kernel_name(crpfb_get_kernel(&t.det)));
+    return 0;
+}
+
+/* Noise scaled into the subnormal range against unit noise, interleaved:
+ * the worst case a real-time loop sees must not be set by the data. */
+static double subnormal_ratio(const crpfb_config *s2)
+{
+    static timed t;
+    static crpfb_real tiny[2 * MAX_LEN], unit[2 * MAX_LEN];
+    double v[REPS];
+    size_t i;
+    int r;
+    timed_init(&t, s2, 1, ws);
+    crpfb_noise_gaussian(11, 0, unit, t.n);
+    for (i = 0; i < 2 * t.n; i++)
+        tiny[i] = unit[i] * (crpfb_real)1e-20 * (crpfb_real)1e-20; /* ~1e-40 */
+    for (r = 0; r < REPS; r++) {
+        double a, b;
+        memcpy(win, tiny, 2 * t.n * sizeof *win);
+        a = timed_once(&t);
+        memcpy(win, unit, 2 * t.n * sizeof *win);
+        b = timed_once(&t);
+        v[r] = a / b;
+    }
+    return median(v, REPS);
+}
+
+int main(int argc, char **argv)
 {
     static timed a, b;
     crpfb_config s1, s2, s3, crpf;
     double t1, t3, tc, peak[REPS], g1[REPS], g2[REPS], frac[REPS], speed[REPS];
     double fl;
     int r;
+    if (argc == 3 && strcmp(argv[1], "--sim2") == 0)
+        return sim2_only(atoi(argv[2]));
     crpfb_config_sim1(&s1);
     crpfb_config_sim2(&s2);
     crpfb_config_sim3(&s3);
@@ -178,5 +223,7 @@ int main(void)
     printf("sim2.gflops.t1=%.2f\n", fl / median(g1, REPS) * 1e-9);
     printf("sim2.fraction_of_peak.t1=%.3f\n", median(frac, REPS));
     printf("sim2.workspace_bytes=%lu\n", (unsigned long)crpfb_workspace_size(&s2));
+    printf("sim2.subnormal_vs_normal=%.3f\n", subnormal_ratio(&s2));
+    printf("kernel=%s\n", crpfb_kernel_name(crpfb_get_kernel(&a.det)));
     return 0;
 }
