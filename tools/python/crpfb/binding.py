@@ -452,20 +452,25 @@ class Result:
         self.detected = detected
         self._det = det
         self._want_curve = want_curve
-        self._arrays = None
+        self._arrays = {}
 
     def _take(self):
-        """Copy the arrays out of the workspace (the caller holds the lock and
-        the workspace still holds this result)."""
-        if self._arrays is None:
-            self._arrays = self._det._copy_arrays(self._want_curve)
+        """Copy the arrays not copied yet out of the workspace (the caller holds
+        the lock, and the workspace still holds this result)."""
+        for name in _RESULT_ARRAYS:
+            if name not in self._arrays:
+                self._arrays[name] = self._det._copy_array(name, self._want_curve)
 
     def _get(self, name):
-        if self._arrays is None:
+        a = self._arrays.get(name)
+        if a is None and name not in self._arrays:
             with self._det._lock:
-                if self._arrays is None:  # (another thread may have copied them meanwhile)
-                    self._take()
-        return self._arrays[name]
+                # still the Detector's current result: a Result older than that
+                # was given all its copies before the next window
+                if name not in self._arrays:
+                    self._arrays[name] = self._det._copy_array(name, self._want_curve)
+                a = self._arrays[name]
+        return a
 
     winner = property(lambda self: self._get("winner"))
     freq = property(lambda self: self._get("freq"))
@@ -547,6 +552,9 @@ class Detector:
         self._res = lib.ResultStruct()
         self._res_ref = byref(self._res)
         self._process_fn = lib.dll.crpfb_process
+        self._ifreq_fn = lib.dll["crpfb_track_ifreq"]  # (its own handle: the output as an address)
+        self._ifreq_fn.argtypes = [c_void_p, POINTER(lib.ResultStruct), c_void_p, c_size_t]
+        self._ifreq_fn.restype = c_int
         self._views = None      # numpy views of the result arrays in the workspace
         self._live = None       # weak reference to the last Result
         self._has_result = False
@@ -640,18 +648,18 @@ class Detector:
                            "dcost": view(r.dcost, PK, self.lib.dtype)}
         return self._views
 
-    def _copy_arrays(self, want_curve):
-        v = self._result_views()
-        out = {k: v[k].copy() for k in ("freq", "chirp", "local", "dcost")}
-        out["winner"] = v["winner"].astype(np.int64)
-        out["if_curve"] = None
-        if want_curve:
+    def _copy_array(self, name, want_curve):
+        """A copy of one array of the current result (caller holds the lock)."""
+        if name == "if_curve":
+            if not want_curve:
+                return None
             curve = np.empty(self.window_length, dtype=self.lib.dtype)
-            self.lib.check(self.lib.dll.crpfb_track_ifreq(
-                self._det, self._res_ref, curve.ctypes.data_as(POINTER(self.lib.real)),
-                curve.size), "crpfb_track_ifreq")
-            out["if_curve"] = curve
-        return out
+            self.lib.check(self._ifreq_fn(self._det, self._res_ref,
+                                          curve.__array_interface__["data"][0], curve.size),
+                           "crpfb_track_ifreq")
+            return curve
+        v = self._result_views()[name]
+        return v.astype(np.int64) if name == "winner" else v.copy()
 
     def process(self, z, if_curve=True):
         """Process one window (complex samples, or interleaved reals); a Result."""
