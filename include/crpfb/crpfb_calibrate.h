@@ -2,7 +2,7 @@
  * crpfb_calibrate.h - thresholds from noise-only windows: run a configured
  * detector on n windows drawn by a noise source, collect the metrics Psi,
  * fit a GEV and give the GEV and empirical thresholds for a list of false
- * alarm probabilities (SPEC section 6). No heap: the caller gives the window
+ * alarm probabilities (docs/spec.md §6). No heap: the caller gives the window
  * buffer, the metric buffer and the scratch.
  */
 #ifndef CRPFB_CALIBRATE_H
@@ -71,13 +71,13 @@ size_t crpfb_calibrate_work_bytes(size_t n);
  * No buffer may alias another or the detector's workspace. The run is
  * deterministic: the same inputs give the same bits, for any thread count
  * of the detector. Windows are processed one after the other with the
- * detector's own thread setting (crpfb_set_threads; crpfb_init defaults to
- * every OpenMP thread).
+ * detector's own thread setting (crpfb_set_threads; one thread after
+ * crpfb_init).
  *
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (n == 0, or n_pfa > 0 with pfa
- * NULL), CRPFB_E_GEV_TOO_FEW (a fit asked for with fewer than
- * CRPFB_GEV_MIN_SAMPLES metrics), CRPFB_E_GEV_PFA (a pfa not in
- * (0, 1)), CRPFB_E_GEV_WORK_SMALL, CRPFB_E_CALLBACK (the noise failed or
+ * NULL), CRPFB_E_TOO_FEW (a fit asked for with fewer than
+ * CRPFB_GEV_MIN_SAMPLES metrics), CRPFB_E_PFA (a pfa not in
+ * (0, 1)), CRPFB_E_WORK_SMALL, CRPFB_E_CALLBACK (the noise failed or
  * the progress callback asked to stop; metrics holds the windows done), any
  * status of crpfb_process (CRPFB_E_WINDOW_LENGTH when window_len is not
  * the detector's window length), and the status of crpfb_gev_fit (with

@@ -1,10 +1,13 @@
 /*
- * crpfb_config.h - build-time options.
+ * crpfb_config.h - build-time options: every one the library reads.
  *
  * Define CRPFB_CONFIG_FILE="my_config.h" to include your own settings first;
- * anything it leaves undefined gets the default below.
+ * anything it leaves undefined gets the default below. tests/configs/ holds
+ * sample configurations that `make configs` builds and tests. Options marked
+ * (ABI) change struct or workspace sizes: the library and its callers must
+ * agree (crpfb_init refuses a mismatch with CRPFB_E_ABI).
  *
- *   CRPFB_DOUBLE        real type double instead of float
+ *   CRPFB_DOUBLE        (ABI) real type double instead of float
  *   CRPFB_OPENMP        split the bank across host threads (needs -fopenmp)
  *   CRPFB_MAX_THREADS   per-thread scratch reserved in the workspace
  *                       (default 4 with CRPFB_OPENMP, else 1)
@@ -17,6 +20,14 @@
  *   CRPFB_ANCHOR        samples between exact sin/cos re-anchors of the phase
  *                       recurrence (default 64, at most 64)
  *   CRPFB_ALIGN         required workspace alignment in bytes (default 8)
+ *   CRPFB_NO_SIMD       compile only the portable scalar kernel, no
+ *                       intrinsics or vector types (crpfb_kernels.h); the
+ *                       kernel files of other instruction sets compile empty
+ *
+ * CRPFB_MAX_THREADS, CRPFB_CHUNK and CRPFB_LANES are (ABI) too. On x86-64
+ * CRPFB_LANES must be a multiple of 32 (two AVX-512 vectors of float: the
+ * scratch is padded for the widest kernel, so its size does not depend on
+ * the kernel chosen at run time).
  */
 #ifndef CRPFB_CONFIG_H
 #define CRPFB_CONFIG_H

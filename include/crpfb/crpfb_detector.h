@@ -28,7 +28,7 @@
 extern "C" {
 #endif
 
-/* How the initial state of each filter is drawn (SPEC section 3). */
+/* How the initial state of each filter is drawn (docs/spec.md §3). */
 typedef enum crpfb_prior {
     CRPFB_PRIOR_FULL = 0,  /* every particle: f0 ~ U[f_min, f_max], c0 ~ U[c_min, c_max] */
     CRPFB_PRIOR_COND1 = 1, /* one f0 per filter, c0 ~ U[c_min, c_max] */
@@ -51,7 +51,7 @@ typedef struct crpfb_config {
     uint64_t seed;             /* generator key */
 } crpfb_config;
 
-/* The paper's experiments (SPEC section 8); default == sim2. */
+/* The paper's experiments (docs/spec.md §8); default == sim2. */
 void crpfb_config_default(crpfb_config *cfg);
 void crpfb_config_sim1(crpfb_config *cfg);
 void crpfb_config_sim2(crpfb_config *cfg);

@@ -1,7 +1,7 @@
 /*
  * crpfb_gev.h - generalized extreme value (GEV) distribution: cdf, pdf,
  * negative log-likelihood, threshold (quantile) and maximum-likelihood fit
- * (SPEC section 6).
+ * (docs/spec.md §6).
  *
  * Parameters: location mu (paper rho), scale sigma > 0 (paper eta), shape xi
  * (paper kappa), support 1 + xi (x - mu) / sigma > 0:
@@ -58,7 +58,7 @@ typedef struct crpfb_gev {
  * Distribution function G(x). Outside the support G is 0 (below the lower
  * end, xi > 0) or 1 (above the upper end, xi < 0), status CRPFB_OK.
  * Errors: CRPFB_E_NULL, CRPFB_E_GEV_PARAM (sigma <= 0 or a parameter not
- * finite), CRPFB_E_GEV_NONFINITE (x not finite).
+ * finite), CRPFB_E_NONFINITE_DATA (x not finite).
  */
 crpfb_status crpfb_gev_cdf(const crpfb_gev *g, crpfb_real x, crpfb_real *out);
 
@@ -73,7 +73,7 @@ crpfb_status crpfb_gev_pdf(const crpfb_gev *g, crpfb_real x, crpfb_real *out);
  * Negative log-likelihood of the n samples x (n >= 1), summed in double.
  * A sample outside the support gives *out = +inf and CRPFB_E_GEV_SUPPORT.
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (n == 0), CRPFB_E_GEV_PARAM,
- * CRPFB_E_GEV_NONFINITE.
+ * CRPFB_E_NONFINITE_DATA.
  */
 crpfb_status crpfb_gev_nll(const crpfb_gev *g, const crpfb_real *x, size_t n, crpfb_real *out);
 
@@ -86,7 +86,7 @@ crpfb_status crpfb_gev_nll(const crpfb_gev *g, const crpfb_real *x, size_t n, cr
  * accurate to a few ulp of double for every xi (including |xi| ~ 1e-12)
  * and pfa down to the smallest double, then rounded to crpfb_real (which
  * may overflow to +inf for large xi and tiny pfa).
- * Errors: CRPFB_E_NULL, CRPFB_E_GEV_PARAM, CRPFB_E_GEV_PFA (pfa not in (0, 1)).
+ * Errors: CRPFB_E_NULL, CRPFB_E_GEV_PARAM, CRPFB_E_PFA (pfa not in (0, 1)).
  */
 crpfb_status crpfb_gev_threshold(const crpfb_gev *g, double pfa, crpfb_real *out);
 
@@ -95,7 +95,7 @@ crpfb_status crpfb_gev_threshold(const crpfb_gev *g, double pfa, crpfb_real *out
  * se^2 = grad(V)^T cov grad(V), grad(V) = (1, dV/dsigma, dV/dxi), evaluated
  * without cancellation near xi = 0. Needs g->cov_ok (a converged fit).
  * Errors: CRPFB_E_NULL, CRPFB_E_GEV_PARAM (bad parameters or no valid
- * covariance), CRPFB_E_GEV_PFA.
+ * covariance), CRPFB_E_PFA.
  */
 crpfb_status crpfb_gev_threshold_se(const crpfb_gev *g, double pfa, double *se);
 
@@ -125,9 +125,9 @@ size_t crpfb_gev_fit_work_bytes(size_t n);
  * x is not modified. work/work_bytes: scratch of crpfb_gev_fit_work_bytes(n)
  * bytes, not aliasing x or out.
  *
- * Errors: CRPFB_E_NULL (x or out NULL), CRPFB_E_GEV_TOO_FEW
- * (n < CRPFB_GEV_MIN_SAMPLES), CRPFB_E_GEV_WORK_SMALL (work NULL or too
- * small), CRPFB_E_GEV_NONFINITE (a sample not finite),
+ * Errors: CRPFB_E_NULL (x or out NULL), CRPFB_E_TOO_FEW
+ * (n < CRPFB_GEV_MIN_SAMPLES), CRPFB_E_WORK_SMALL (work NULL or too
+ * small), CRPFB_E_NONFINITE_DATA (a sample not finite),
  * CRPFB_E_GEV_DEGENERATE (all samples equal, or a spread so small that the
  * fitted sigma rounds to 0 in crpfb_real). xi may round to exactly -1 in the
  * float build although the fit keeps xi > -1 in double. CRPFB_E_GEV_NO_CONVERGENCE:

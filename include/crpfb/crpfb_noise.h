@@ -3,7 +3,7 @@
  *
  * Circular complex generalized Gaussian (CGG) noise of unit variance,
  * E|w|^2 = 1, of shape s (s = 1: complex Gaussian; s = 0.5: the paper's
- * heavy-tailed noise), SPEC section 7:
+ * heavy-tailed noise), docs/spec.md §7:
  *
  *     g ~ Gamma(1/s, 1),   |w|^2 = g^(1/s) / alpha,   alpha = G(2/s) / G(1/s),
  *     arg w ~ U[0, 2 pi)

@@ -21,7 +21,7 @@
  *     normal(w0, w1)  = sqrt(-2 ln uniform(w0)) * cos(2 pi uniform(w1))
  *     (and its sine branch, sqrt(-2 ln uniform(w0)) * sin(2 pi uniform(w1)))
  *
- * How the bank uses them (SPEC sections 3 and 4):
+ * How the bank uses them (docs/spec.md §3 and §4):
  *
  *   init (k = 0):  f0 = f_min + (f_max - f_min) * uniform(w0)
  *                  with ctr i = 0 for the prior conditions (one x_val per

@@ -34,9 +34,9 @@ size_t crpfb_threshold_rank(size_t n, double pfa);
  * quickselect with a median-of-three pivot, O(n) expected, falling back to
  * a heap selection (O(n log n) worst case) when the partitions stop
  * shrinking. No heap, no recursion.
- * Errors: CRPFB_E_NULL, CRPFB_E_GEV_PFA (pfa not in (0, 1)),
- * CRPFB_E_GEV_TOO_FEW (n * pfa < 1: no sample can exceed the threshold),
- * CRPFB_E_GEV_NONFINITE (a metric is NaN or infinite; x is then unchanged).
+ * Errors: CRPFB_E_NULL, CRPFB_E_PFA (pfa not in (0, 1)),
+ * CRPFB_E_TOO_FEW (n * pfa < 1: no sample can exceed the threshold),
+ * CRPFB_E_NONFINITE_DATA (a metric is NaN or infinite; x is then unchanged).
  */
 crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpfb_real *out);
 
@@ -99,7 +99,7 @@ enum {
  * Threshold for cfg under noise of this shape at pfa, by method
  * CRPFB_THRESHOLD_GEV (the tabulated value when pfa is tabulated, else
  * crpfb_gev_threshold of the entry's fit) or CRPFB_THRESHOLD_EMPIRICAL.
- * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_GEV_PFA,
+ * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_PFA,
  * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg and shape, or no empirical value
  * for this pfa).
  */

@@ -73,18 +73,25 @@ typedef enum crpfb_status {
     CRPFB_E_NO_RESULT = -42,      /* no window processed yet */
     CRPFB_E_INPUT_RANGE = -43,    /* a sample's magnitude exceeds CRPFB_SAMPLE_MAX */
 
-    /* GEV and thresholds */
-    CRPFB_E_GEV_TOO_FEW = -50,    /* fewer samples than CRPFB_GEV_MIN_SAMPLES */
-    CRPFB_E_GEV_NONFINITE = -51,  /* a sample is NaN or infinite */
+    /* statistics: GEV, thresholds, calibration */
+    CRPFB_E_TOO_FEW = -50,        /* fewer metrics than the routine needs (CRPFB_GEV_MIN_SAMPLES
+                                     for a fit, 1 for a quantile) */
+    CRPFB_E_NONFINITE_DATA = -51, /* a metric or sample is NaN or infinite */
     CRPFB_E_GEV_DEGENERATE = -52, /* all samples equal: no scale to fit */
     CRPFB_E_GEV_PARAM = -53,      /* sigma <= 0 or a parameter not finite */
-    CRPFB_E_GEV_PFA = -54,        /* pfa outside (0, 1) */
-    CRPFB_E_GEV_WORK_SMALL = -55, /* work buffer smaller than crpfb_gev_fit_work_bytes */
+    CRPFB_E_PFA = -54,            /* pfa outside (0, 1) */
+    CRPFB_E_WORK_SMALL = -55,     /* work buffer smaller than its *_work_bytes query */
     CRPFB_E_GEV_NO_CONVERGENCE = -56, /* fit stopped before converging; best estimate flagged */
     CRPFB_E_GEV_SUPPORT = -57,    /* x outside the support (pdf/nll) -- reported, not fatal */
     CRPFB_E_NO_TABLE_ENTRY = -58, /* no precomputed threshold for this configuration */
     CRPFB_E_CALLBACK = -59        /* a user callback asked to stop or failed */
 } crpfb_status;
+
+/* The names these codes had when only the GEV fit returned them. */
+#define CRPFB_E_GEV_TOO_FEW CRPFB_E_TOO_FEW
+#define CRPFB_E_GEV_NONFINITE CRPFB_E_NONFINITE_DATA
+#define CRPFB_E_GEV_PFA CRPFB_E_PFA
+#define CRPFB_E_GEV_WORK_SMALL CRPFB_E_WORK_SMALL
 
 /* Name of a status ("CRPFB_E_NULL", ...); "CRPFB_E_UNKNOWN" for a value not listed. */
 const char *crpfb_status_str(crpfb_status s);

@@ -3,7 +3,7 @@
 
 #include "core/internal.h"
 
-/* Common to the paper's experiments (SPEC section 8): ts = 1/512 s, L = 32
+/* Common to the paper's experiments (docs/spec.md §8): ts = 1/512 s, L = 32
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
 static void config_common(crpfb_config *cfg)
 {

@@ -1,4 +1,4 @@
-/* prior.c - initial state of every particle (SPEC section 3). */
+/* prior.c - initial state of every particle (docs/spec.md §3). */
 #include "core/internal.h"
 #include "rng/philox.h"
 #include "rng/rng_map.h"

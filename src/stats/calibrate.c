@@ -42,12 +42,12 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
     if (n == 0) return CRPFB_E_ARGUMENT;
     if (cal->n_pfa > 0 && cal->pfa == NULL) return CRPFB_E_ARGUMENT;
     for (i = 0; i < cal->n_pfa; i++)
-        if (!(cal->pfa[i] > 0.0 && cal->pfa[i] < 1.0)) return CRPFB_E_GEV_PFA;
+        if (!(cal->pfa[i] > 0.0 && cal->pfa[i] < 1.0)) return CRPFB_E_PFA;
     nfit = cal->gev_windows == 0 || cal->gev_windows > n ? n : cal->gev_windows;
-    if (gev != NULL && nfit < CRPFB_GEV_MIN_SAMPLES) return CRPFB_E_GEV_TOO_FEW;
+    if (gev != NULL && nfit < CRPFB_GEV_MIN_SAMPLES) return CRPFB_E_TOO_FEW;
     need = crpfb_calibrate_work_bytes(n);
     if ((gev != NULL || emp_thr != NULL) && (work == NULL || need == 0 || work_bytes < need))
-        return CRPFB_E_GEV_WORK_SMALL;
+        return CRPFB_E_WORK_SMALL;
 
     for (i = 0; i < n; i++) {
         crpfb_result res;
@@ -82,7 +82,7 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
             /* the value of an order statistic does not depend on the order
              * the previous selections left */
             st = crpfb_threshold_empirical(copy, n, cal->pfa[i], &emp_thr[i]);
-            if (st == CRPFB_E_GEV_TOO_FEW)
+            if (st == CRPFB_E_TOO_FEW)
                 emp_thr[i] = (crpfb_real)NAN;
             else if (st != CRPFB_OK)
                 return st;

@@ -67,7 +67,7 @@ crpfb_status crpfb_gev_cdf(const crpfb_gev *g, crpfb_real x, crpfb_real *out)
     double z, t, xi;
     if (g == NULL || out == NULL) return CRPFB_E_NULL;
     if (!gev_params_ok(g)) return CRPFB_E_GEV_PARAM;
-    if (!isfinite((double)x)) return CRPFB_E_GEV_NONFINITE;
+    if (!isfinite((double)x)) return CRPFB_E_NONFINITE_DATA;
     xi = (double)g->xi;
     z = ((double)x - (double)g->mu) / (double)g->sigma;
     t = 1.0 + xi * z;
@@ -84,7 +84,7 @@ crpfb_status crpfb_gev_pdf(const crpfb_gev *g, crpfb_real x, crpfb_real *out)
     double z, t, xi, y, s;
     if (g == NULL || out == NULL) return CRPFB_E_NULL;
     if (!gev_params_ok(g)) return CRPFB_E_GEV_PARAM;
-    if (!isfinite((double)x)) return CRPFB_E_GEV_NONFINITE;
+    if (!isfinite((double)x)) return CRPFB_E_NONFINITE_DATA;
     xi = (double)g->xi;
     s = (double)g->sigma;
     z = ((double)x - (double)g->mu) / s;
@@ -111,7 +111,7 @@ crpfb_status crpfb_gev_nll(const crpfb_gev *g, const crpfb_real *x, size_t n, cr
     xi = (double)g->xi;
     for (i = 0; i < n; i++) {
         double z, y;
-        if (!isfinite((double)x[i])) return CRPFB_E_GEV_NONFINITE;
+        if (!isfinite((double)x[i])) return CRPFB_E_NONFINITE_DATA;
         z = ((double)x[i] - mu) / s;
         if (1.0 + xi * z <= 0.0) {
             outside = 1;
@@ -140,7 +140,7 @@ crpfb_status crpfb_gev_threshold(const crpfb_gev *g, double pfa, crpfb_real *out
     double L, xi, v;
     if (g == NULL || out == NULL) return CRPFB_E_NULL;
     if (!gev_params_ok(g)) return CRPFB_E_GEV_PARAM;
-    if (!gev_pfa_ok(pfa)) return CRPFB_E_GEV_PFA;
+    if (!gev_pfa_ok(pfa)) return CRPFB_E_PFA;
     L = log(-log1p(-pfa)); /* ln y, y = -ln(1 - pfa) */
     xi = (double)g->xi;
     if (xi == 0.0)
@@ -174,7 +174,7 @@ crpfb_status crpfb_gev_threshold_se(const crpfb_gev *g, double pfa, double *se)
     int a, b;
     if (g == NULL || se == NULL) return CRPFB_E_NULL;
     if (!gev_params_ok(g) || g->cov_ok != 1) return CRPFB_E_GEV_PARAM;
-    if (!gev_pfa_ok(pfa)) return CRPFB_E_GEV_PFA;
+    if (!gev_pfa_ok(pfa)) return CRPFB_E_PFA;
     L = log(-log1p(-pfa));
     xi = (double)g->xi;
     s = (double)g->sigma;
@@ -442,9 +442,9 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
     int start = CRPFB_GEV_START_LMOMENTS, converged;
 
     if (x == NULL || out == NULL) return CRPFB_E_NULL;
-    if (n < CRPFB_GEV_MIN_SAMPLES) return CRPFB_E_GEV_TOO_FEW;
+    if (n < CRPFB_GEV_MIN_SAMPLES) return CRPFB_E_TOO_FEW;
     need = crpfb_gev_fit_work_bytes(n);
-    if (work == NULL || need == 0 || work_bytes < need) return CRPFB_E_GEV_WORK_SMALL;
+    if (work == NULL || need == 0 || work_bytes < need) return CRPFB_E_WORK_SMALL;
     addr = (uintptr_t)work;
     addr = (addr + (sizeof(double) - 1u)) & ~(uintptr_t)(sizeof(double) - 1u);
     w = (double *)addr;
@@ -452,7 +452,7 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
     xmin = xmax = (double)x[0];
     for (i = 0; i < n; i++) {
         double v = (double)x[i];
-        if (!isfinite(v)) return CRPFB_E_GEV_NONFINITE;
+        if (!isfinite(v)) return CRPFB_E_NONFINITE_DATA;
         w[i] = v;
         mean += v;
         if (v < xmin) xmin = v;

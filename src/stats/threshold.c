@@ -102,11 +102,11 @@ crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpf
 {
     size_t r, i;
     if (x == NULL || out == NULL) return CRPFB_E_NULL;
-    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_GEV_PFA;
+    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
     r = crpfb_threshold_rank(n, pfa);
-    if (r == 0) return CRPFB_E_GEV_TOO_FEW;
+    if (r == 0) return CRPFB_E_TOO_FEW;
     for (i = 0; i < n; i++)
-        if (!isfinite((double)x[i])) return CRPFB_E_GEV_NONFINITE;
+        if (!isfinite((double)x[i])) return CRPFB_E_NONFINITE_DATA;
     thr_select(x, n, r - 1);
     *out = x[r - 1];
     return CRPFB_OK;
@@ -179,7 +179,7 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
     if (cfg == NULL || out == NULL) return CRPFB_E_NULL;
     if (method != CRPFB_THRESHOLD_GEV && method != CRPFB_THRESHOLD_EMPIRICAL)
         return CRPFB_E_ARGUMENT;
-    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_GEV_PFA;
+    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
     st = crpfb_threshold_find(cfg, noise_shape, &e);
     if (st != CRPFB_OK) return st;
     for (i = 0; i < e->n_pfa && i < CRPFB_TABLE_MAX_PFA; i++) {

@@ -64,16 +64,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (n >= 1) {
         st = crpfb_gev_fit(x, n, work, wb - 1, &g);
         if (n >= CRPFB_GEV_MIN_SAMPLES)
-            FZ_CHECK(st == CRPFB_E_GEV_WORK_SMALL, "short work: %s", crpfb_status_str(st));
+            FZ_CHECK(st == CRPFB_E_WORK_SMALL, "short work: %s", crpfb_status_str(st));
         else
-            FZ_CHECK(st == CRPFB_E_GEV_TOO_FEW || st == CRPFB_E_GEV_WORK_SMALL, "n=%zu: %s", n,
+            FZ_CHECK(st == CRPFB_E_TOO_FEW || st == CRPFB_E_WORK_SMALL, "n=%zu: %s", n,
                      crpfb_status_str(st));
         FZ_CHECK(gev_equal(&g, &before), "refused fit changed *out");
     }
     st = crpfb_gev_fit(x, n, NULL, wb, &g);
-    /* a NULL work buffer is reported as CRPFB_E_GEV_WORK_SMALL by the library */
-    FZ_CHECK(st == CRPFB_E_NULL || st == CRPFB_E_GEV_WORK_SMALL ||
-                 (n < CRPFB_GEV_MIN_SAMPLES && st == CRPFB_E_GEV_TOO_FEW),
+    /* a NULL work buffer is reported as CRPFB_E_WORK_SMALL by the library */
+    FZ_CHECK(st == CRPFB_E_NULL || st == CRPFB_E_WORK_SMALL ||
+                 (n < CRPFB_GEV_MIN_SAMPLES && st == CRPFB_E_TOO_FEW),
              "NULL work: %s", crpfb_status_str(st));
     FZ_CHECK(gev_equal(&g, &before), "refused fit changed *out");
 
@@ -81,9 +81,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FZ_CHECK(fz_status_defined(st), "fit status %d", (int)st);
     FZ_CHECK(memcmp(x, x_copy, n * sizeof x[0]) == 0, "fit modified x");
     if (n < CRPFB_GEV_MIN_SAMPLES) {
-        FZ_CHECK(st == CRPFB_E_GEV_TOO_FEW, "n=%zu: %s", n, crpfb_status_str(st));
+        FZ_CHECK(st == CRPFB_E_TOO_FEW, "n=%zu: %s", n, crpfb_status_str(st));
     } else if (!finite) {
-        FZ_CHECK(st == CRPFB_E_GEV_NONFINITE, "non-finite samples: %s", crpfb_status_str(st));
+        FZ_CHECK(st == CRPFB_E_NONFINITE_DATA, "non-finite samples: %s", crpfb_status_str(st));
     } else if (all_equal) {
         FZ_CHECK(st == CRPFB_E_GEV_DEGENERATE, "equal samples: %s", crpfb_status_str(st));
     } else {
@@ -129,7 +129,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         st = crpfb_gev_threshold(&p, pfa, &t);
         FZ_CHECK(fz_status_defined(st), "threshold status %d", (int)st);
         if (!(pfa > 0 && pfa < 1) && isfinite(p.mu) && isfinite(p.sigma) && isfinite(p.xi) && p.sigma > 0)
-            FZ_CHECK(st == CRPFB_E_GEV_PFA, "pfa %g accepted: %s", pfa, crpfb_status_str(st));
+            FZ_CHECK(st == CRPFB_E_PFA, "pfa %g accepted: %s", pfa, crpfb_status_str(st));
         if (st == CRPFB_OK) FZ_CHECK(!isnan(t), "threshold NaN for pfa %g", pfa);
         st = crpfb_gev_threshold_se(&p, pfa, &se);
         FZ_CHECK(fz_status_defined(st), "threshold_se status %d", (int)st);

@@ -48,7 +48,7 @@ def test_missing_library(tmp_path):
 
 @pytest.mark.parametrize("preset", ["sim1", "sim2", "sim3"])
 def test_presets_are_the_papers(lib, preset):
-    """C presets against the reference's presets written from SPEC section 8."""
+    """C presets against the reference's presets written from docs/spec.md §8."""
     c = getattr(crpfb.Config, preset)(lib=lib).as_dict()
     r = getattr(ref.RefConfig, preset)()
     for k in ("sample_rate", "samples_per_sub", "subs_per_block", "blocks", "filters",

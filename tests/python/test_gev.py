@@ -31,7 +31,7 @@ def scipy_nll(x, mu, sigma, xi):
 
 
 def scipy_tight_fit(x):
-    """scipy's MLE polished with tight tolerances (its default stops early, SPEC 6)."""
+    """scipy's MLE polished with tight tolerances (its default stops early, docs/spec.md §6)."""
     x = np.asarray(x, float)
     c, loc, sc = stats.genextreme.fit(x)
     f = lambda th: scipy_nll(x, th[0], math.exp(th[1]), th[2])  # noqa: E731
@@ -58,7 +58,7 @@ def test_fit_matches_scipy_mle(glib, xi, n):
     g = crpfb.gev_fit(x, lib=glib)
     assert g.converged
     mu, sigma, xi_s, nll_s = scipy_tight_fit(x)
-    # the C maximum is at least as good as scipy's (likelihoods compared, SPEC 6)
+    # the C maximum is at least as good as scipy's (likelihoods compared, docs/spec.md §6)
     nll_c = scipy_nll(x.astype(glib.dtype).astype(float), g.mu, g.sigma, g.xi)
     assert nll_c <= nll_s + 1e-6 * max(1.0, abs(nll_s)) + (1e-3 if not glib.is_double else 0)
     assert g.nll == pytest.approx(nll_c, rel=1e-5, abs=1e-5)
@@ -131,9 +131,9 @@ def test_standard_errors_against_numeric_hessian(glib):
 
 
 @pytest.mark.parametrize("x,name", [
-    (np.arange(5.0), "CRPFB_E_GEV_TOO_FEW"),
+    (np.arange(5.0), "CRPFB_E_TOO_FEW"),
     (np.full(20, 3.0), "CRPFB_E_GEV_DEGENERATE"),
-    (np.r_[np.arange(19.0), np.nan], "CRPFB_E_GEV_NONFINITE"),
+    (np.r_[np.arange(19.0), np.nan], "CRPFB_E_NONFINITE_DATA"),
 ])
 def test_fit_errors_carry_status_name(glib, x, name):
     with pytest.raises(crpfb.CrpfbError) as e:
@@ -146,7 +146,7 @@ def test_fit_errors_carry_status_name(glib, x, name):
 def test_threshold_bad_pfa(glib, pfa):
     with pytest.raises(crpfb.CrpfbError) as e:
         crpfb.gev_threshold(crpfb.Gev(0, 1, 0), pfa, lib=glib)
-    assert e.value.name == "CRPFB_E_GEV_PFA"
+    assert e.value.name == "CRPFB_E_PFA"
 
 
 def test_threshold_bad_param(glib):

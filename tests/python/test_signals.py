@@ -1,4 +1,4 @@
-"""Stated properties of the test signals and noise (SPEC section 7)."""
+"""Stated properties of the test signals and noise (docs/spec.md §7)."""
 
 import math
 

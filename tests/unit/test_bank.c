@@ -184,7 +184,7 @@ static void check_prior(int prior, uint32_t K, uint32_t P, double f_a, double f_
             c0 = chirp[0];
             assert_true(f0 >= f_a && f0 <= f_b);
             if (prior == CRPFB_PRIOR_COND2 || prior == CRPFB_PRIOR_COND3) {
-                /* SPEC eq. 8: the line f0 + c0 t stays in the field of view */
+                /* paper eq. 8: the line f0 + c0 t stays in the field of view */
                 lo = fmax((f_a - f0) / T, c_a);
                 hi = fmin((f_b - f0) / T, c_b);
             }

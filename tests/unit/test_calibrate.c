@@ -227,16 +227,16 @@ static void test_errors(void **state)
     cal.pfa = bad_pfa;
     cal.n_pfa = 2;
     assert_int_equal(crpfb_calibrate(&det, &cal, window, n, metrics, work, sizeof work, &gev, t, e),
-                     CRPFB_E_GEV_PFA);
+                     CRPFB_E_PFA);
     base_cal(&cal, &noise, 100);
     assert_int_equal(crpfb_calibrate(&det, &cal, window, n, metrics, work, crpfb_calibrate_work_bytes(100) - 1,
                                      &gev, t, e),
-                     CRPFB_E_GEV_WORK_SMALL);
+                     CRPFB_E_WORK_SMALL);
     assert_int_equal(crpfb_calibrate(&det, &cal, window, n, metrics, NULL, 0, &gev, t, e),
-                     CRPFB_E_GEV_WORK_SMALL);
+                     CRPFB_E_WORK_SMALL);
     cal.windows = CRPFB_GEV_MIN_SAMPLES - 1;
     assert_int_equal(crpfb_calibrate(&det, &cal, window, n, metrics, work, sizeof work, &gev, t, e),
-                     CRPFB_E_GEV_TOO_FEW);
+                     CRPFB_E_TOO_FEW);
     base_cal(&cal, &noise, 100);
     /* wrong window length: the detector's status */
     assert_int_equal(crpfb_calibrate(&det, &cal, window, n - 1, metrics, work, sizeof work, &gev, t, e),

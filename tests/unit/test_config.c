@@ -3,7 +3,7 @@
  * crpfb_status_str.
  *
  * Expected statuses are those documented next to each code in crpfb_types.h;
- * the paper's settings are those of SPEC section 8.
+ * the paper's settings are those of docs/spec.md §8.
  */
 #include "test_common.h"
 
@@ -356,7 +356,7 @@ static void test_size_overflow(void **state)
     assert_int_equal(crpfb_window_length(&cfg), (size_t)1 << 24);
 }
 
-/* ---- the paper's configurations (SPEC section 8) -------------------------- */
+/* ---- the paper's configurations (docs/spec.md §8) -------------------------- */
 
 static void check_common(const crpfb_config *cfg, const char *name)
 {
@@ -383,7 +383,7 @@ static void test_sim1(void **state)
     assert_int_equal(cfg.prior, CRPFB_PRIOR_COND1);
     assert_true(cfg.f_min == -80.0 && cfg.f_max == 80.0);
     assert_true(cfg.c_min == -120.0 && cfg.c_max == 120.0);
-    assert_true(cfg.sigma_v == 5.0); /* the s1 default of SPEC section 2 */
+    assert_true(cfg.sigma_v == 5.0); /* the s1 default of docs/spec.md §2 */
     assert_true((double)cfg.subs_per_block * cfg.samples_per_sub / cfg.sample_rate == 0.5);
     assert_int_equal(crpfb_window_length(&cfg), 8 * 32);
 }
@@ -497,12 +497,12 @@ static const struct {
     S(CRPFB_E_NONFINITE_INPUT),
     S(CRPFB_E_NO_RESULT),
     S(CRPFB_E_INPUT_RANGE),
-    S(CRPFB_E_GEV_TOO_FEW),
-    S(CRPFB_E_GEV_NONFINITE),
+    S(CRPFB_E_TOO_FEW),
+    S(CRPFB_E_NONFINITE_DATA),
     S(CRPFB_E_GEV_DEGENERATE),
     S(CRPFB_E_GEV_PARAM),
-    S(CRPFB_E_GEV_PFA),
-    S(CRPFB_E_GEV_WORK_SMALL),
+    S(CRPFB_E_PFA),
+    S(CRPFB_E_WORK_SMALL),
     S(CRPFB_E_GEV_NO_CONVERGENCE),
     S(CRPFB_E_GEV_SUPPORT),
     S(CRPFB_E_NO_TABLE_ENTRY),

@@ -40,7 +40,7 @@ static void test_port_pirie(void **state)
     assert_int_equal(crpfb_gev_fit(xbuf, 65, work, sizeof work, &g), CRPFB_OK);
     assert_int_equal(g.converged, 1);
     assert_int_equal(g.n, 65);
-    /* SPEC section 6: mu = 3.874750, sigma = 0.198044, xi = -0.050110, NLL = -4.339058 */
+    /* docs/spec.md §6: mu = 3.874750, sigma = 0.198044, xi = -0.050110, NLL = -4.339058 */
     assert_close(g.mu, 3.874750, 1e-4);
     assert_close(g.sigma, 0.198044, 1e-4);
     assert_close(g.xi, -0.050110, 1e-4);
@@ -194,10 +194,10 @@ static void test_bad_input(void **state)
     bad = make_gev(0, 1, INFINITY);
     assert_int_equal(crpfb_gev_nll(&bad, xbuf, 10, &v), CRPFB_E_GEV_PARAM);
     /* pfa outside (0, 1) */
-    assert_int_equal(crpfb_gev_threshold(&g, 0.0, &v), CRPFB_E_GEV_PFA);
-    assert_int_equal(crpfb_gev_threshold(&g, 1.0, &v), CRPFB_E_GEV_PFA);
-    assert_int_equal(crpfb_gev_threshold(&g, -0.1, &v), CRPFB_E_GEV_PFA);
-    assert_int_equal(crpfb_gev_threshold(&g, NAN, &v), CRPFB_E_GEV_PFA);
+    assert_int_equal(crpfb_gev_threshold(&g, 0.0, &v), CRPFB_E_PFA);
+    assert_int_equal(crpfb_gev_threshold(&g, 1.0, &v), CRPFB_E_PFA);
+    assert_int_equal(crpfb_gev_threshold(&g, -0.1, &v), CRPFB_E_PFA);
+    assert_int_equal(crpfb_gev_threshold(&g, NAN, &v), CRPFB_E_PFA);
     /* no covariance in a hand-made struct */
     assert_int_equal(crpfb_gev_threshold_se(&g, 0.01, &se), CRPFB_E_GEV_PARAM);
     /* NULLs */
@@ -209,28 +209,28 @@ static void test_bad_input(void **state)
     assert_int_equal(crpfb_gev_fit(NULL, 100, work, sizeof work, &out), CRPFB_E_NULL);
     assert_int_equal(crpfb_gev_fit(xbuf, 100, work, sizeof work, NULL), CRPFB_E_NULL);
     /* non-finite x */
-    assert_int_equal(crpfb_gev_cdf(&g, NAN, &v), CRPFB_E_GEV_NONFINITE);
-    assert_int_equal(crpfb_gev_pdf(&g, INFINITY, &v), CRPFB_E_GEV_NONFINITE);
+    assert_int_equal(crpfb_gev_cdf(&g, NAN, &v), CRPFB_E_NONFINITE_DATA);
+    assert_int_equal(crpfb_gev_pdf(&g, INFINITY, &v), CRPFB_E_NONFINITE_DATA);
     /* too few samples */
     memset(&out, 0x5a, sizeof out);
     bad = out;
     assert_int_equal(crpfb_gev_fit(xbuf, CRPFB_GEV_MIN_SAMPLES - 1, work, sizeof work, &out),
-                     CRPFB_E_GEV_TOO_FEW);
+                     CRPFB_E_TOO_FEW);
     assert_memory_equal(&out, &bad, sizeof out); /* left as it was */
     assert_int_equal(crpfb_gev_fit(xbuf, CRPFB_GEV_MIN_SAMPLES, work, sizeof work, &out), CRPFB_OK);
     /* work too small, or missing */
     assert_int_equal(crpfb_gev_fit_work_bytes(100), 101 * sizeof(double));
     assert_int_equal(crpfb_gev_fit(xbuf, 100, work, crpfb_gev_fit_work_bytes(100) - 1, &out),
-                     CRPFB_E_GEV_WORK_SMALL);
-    assert_int_equal(crpfb_gev_fit(xbuf, 100, NULL, sizeof work, &out), CRPFB_E_GEV_WORK_SMALL);
+                     CRPFB_E_WORK_SMALL);
+    assert_int_equal(crpfb_gev_fit(xbuf, 100, NULL, sizeof work, &out), CRPFB_E_WORK_SMALL);
     /* misaligned work of the stated size is fine */
     assert_int_equal(crpfb_gev_fit(xbuf, 100, (char *)work + 1, crpfb_gev_fit_work_bytes(100), &out),
                      CRPFB_OK);
     /* a non-finite sample */
     xbuf[50] = (crpfb_real)NAN;
-    assert_int_equal(crpfb_gev_fit(xbuf, 100, work, sizeof work, &out), CRPFB_E_GEV_NONFINITE);
+    assert_int_equal(crpfb_gev_fit(xbuf, 100, work, sizeof work, &out), CRPFB_E_NONFINITE_DATA);
     xbuf[50] = (crpfb_real)INFINITY;
-    assert_int_equal(crpfb_gev_fit(xbuf, 100, work, sizeof work, &out), CRPFB_E_GEV_NONFINITE);
+    assert_int_equal(crpfb_gev_fit(xbuf, 100, work, sizeof work, &out), CRPFB_E_NONFINITE_DATA);
     /* all samples equal */
     for (i = 0; i < 100; i++) xbuf[i] = 3.5f;
     assert_int_equal(crpfb_gev_fit(xbuf, 100, work, sizeof work, &out), CRPFB_E_GEV_DEGENERATE);

@@ -6,7 +6,7 @@
 static crpfb_real buf[2 * NS];
 static crpfb_real buf2[2 * NS];
 
-/* E|w|^4 of unit-variance CGG of shape s (SPEC section 7) */
+/* E|w|^4 of unit-variance CGG of shape s (docs/spec.md §7) */
 static double fourth_moment(double s)
 {
     return tgamma(1.0 / s) * tgamma(3.0 / s) / (tgamma(2.0 / s) * tgamma(2.0 / s));

@@ -90,17 +90,17 @@ static void test_empirical_errors(void **state)
     for (i = 0; i < 100; i++) a[i] = (crpfb_real)i;
     assert_int_equal(crpfb_threshold_empirical(NULL, 100, 0.1, &v), CRPFB_E_NULL);
     assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, NULL), CRPFB_E_NULL);
-    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.0, &v), CRPFB_E_GEV_PFA);
-    assert_int_equal(crpfb_threshold_empirical(a, 100, 1.0, &v), CRPFB_E_GEV_PFA);
-    assert_int_equal(crpfb_threshold_empirical(a, 100, NAN, &v), CRPFB_E_GEV_PFA);
-    assert_int_equal(crpfb_threshold_empirical(a, 100, 1e-3, &v), CRPFB_E_GEV_TOO_FEW);
-    assert_int_equal(crpfb_threshold_empirical(a, 0, 0.5, &v), CRPFB_E_GEV_TOO_FEW);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.0, &v), CRPFB_E_PFA);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 1.0, &v), CRPFB_E_PFA);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, NAN, &v), CRPFB_E_PFA);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 1e-3, &v), CRPFB_E_TOO_FEW);
+    assert_int_equal(crpfb_threshold_empirical(a, 0, 0.5, &v), CRPFB_E_TOO_FEW);
     a[40] = (crpfb_real)NAN;
     memcpy(b, a, 100 * sizeof a[0]);
-    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, &v), CRPFB_E_GEV_NONFINITE);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, &v), CRPFB_E_NONFINITE_DATA);
     assert_memory_equal(a, b, 100 * sizeof a[0]); /* unchanged */
     a[40] = (crpfb_real)INFINITY;
-    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, &v), CRPFB_E_GEV_NONFINITE);
+    assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, &v), CRPFB_E_NONFINITE_DATA);
     /* the threshold itself: 10 of 0..99 exceed 89 */
     for (i = 0; i < 100; i++) a[i] = (crpfb_real)(99 - i);
     assert_int_equal(crpfb_threshold_empirical(a, 100, 0.1, &v), CRPFB_OK);
@@ -189,7 +189,7 @@ static void test_table_lookup(void **state)
                      CRPFB_E_NO_TABLE_ENTRY);
     /* argument errors */
     assert_int_equal(crpfb_threshold_lookup(&cfg, e->noise_shape, 0.0, CRPFB_THRESHOLD_GEV, &v),
-                     CRPFB_E_GEV_PFA);
+                     CRPFB_E_PFA);
     assert_int_equal(crpfb_threshold_lookup(&cfg, e->noise_shape, 1e-3, 7, &v), CRPFB_E_ARGUMENT);
     assert_int_equal(crpfb_threshold_lookup(NULL, 1.0, 1e-3, CRPFB_THRESHOLD_GEV, &v), CRPFB_E_NULL);
     assert_int_equal(crpfb_threshold_lookup(&cfg, 1.0, 1e-3, CRPFB_THRESHOLD_GEV, NULL), CRPFB_E_NULL);

@@ -6,7 +6,7 @@
  *
  *   golden_gen out.c
  *
- * Signals follow SPEC section 7: s1 (polynomial-phase with amplitude
+ * Signals follow docs/spec.md §7: s1 (polynomial-phase with amplitude
  * modulation b = 0.6) for sim1/sim2, s2 (sinusoidal IF) for sim3, in
  * unit-variance circular complex generalized Gaussian noise of shape 0.5
  * (crpfb_noise_cgg). The output is C source with hexadecimal float literals,

@@ -1,4 +1,4 @@
-"""Shared pieces of the paper reproduction scripts (SPEC section 8).
+"""Shared pieces of the paper reproduction scripts (docs/spec.md §8).
 
 Scale: every script has a default scale that runs in minutes and --full for
 the paper's (10^5 H0 windows, 2,000 signals per point). Results go to

@@ -6,8 +6,8 @@
     res = det.process(z)
 
 Submodules that do not need the shared library:
-    crpfb.signals    s1, s2, cgg_noise (SPEC section 7)
-    crpfb.reference  numpy reference model of the detector (SPEC sections 2-6)
+    crpfb.signals    s1, s2, cgg_noise (docs/spec.md §7)
+    crpfb.reference  numpy reference model of the detector (docs/spec.md §2–6)
     crpfb.philox     numpy Philox4x32-10 with the library's counter mapping
 
 The C binding (Config, Detector, gev_fit, ...) loads libcrpfb on first use:

@@ -7,7 +7,7 @@ include/crpfb/crpfb_rng.h, evaluated in double:
     uniform(w)     = ((w >> 9) + 0.5) * 2^-23
     normal(w0, w1) = sqrt(-2 ln uniform(w0)) * cos(2 pi uniform(w1))
 
-The counter layout used by the bank (SPEC section 4, docs/algorithm.md):
+The counter layout used by the bank (docs/spec.md §4, docs/algorithm.md):
 
     key = (seed & 0xffffffff, seed >> 32)
     ctr = (i, m, k, (p << 2) | stream)

@@ -1,6 +1,6 @@
 """Reference model of the CRPFB detector in numpy (double precision).
 
-Written from SPEC.md sections 2-6 and docs/algorithm.md, independently of the
+Written from docs/spec.md §2–6 and docs/algorithm.md, independently of the
 C sources, so that the library can be checked filter by filter: with the same
 seed the counter-based generator (crpfb.philox) gives the same bank.
 
@@ -43,7 +43,7 @@ class RefConfig:
     q: int = 5
     seed: int = 0
 
-    # The paper's experiments, SPEC section 8.
+    # The paper's experiments, docs/spec.md §8.
     @classmethod
     def sim1(cls, **kw):
         base = cls(subs_per_block=8, prior=PRIOR_COND1)

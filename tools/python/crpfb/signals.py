@@ -1,4 +1,4 @@
-"""Test signals and noise of the paper (SPEC section 7).
+"""Test signals and noise of the paper (docs/spec.md §7).
 
 All functions take a numpy Generator ``rng`` (np.random.default_rng(seed)).
 
