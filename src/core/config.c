@@ -2,6 +2,7 @@
 #include <math.h>
 
 #include "core/internal.h"
+#include "math/mathx.h"
 
 /* Common to the paper's experiments (docs/spec.md §8): ts = 1/512 s, L = 32
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
@@ -58,11 +59,6 @@ void crpfb_config_default(crpfb_config *cfg)
     crpfb_config_sim2(cfg);
 }
 
-static int finite(double x)
-{
-    return x == x && x - x == 0.0; /* false for NaN and +-Inf */
-}
-
 /* largest sizes the 32-bit indices and counters allow */
 #define CRPFB__INDEX_MAX 0x7fffffffull
 #define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
@@ -71,7 +67,7 @@ static int finite(double x)
 static int positive_real(double x)
 {
     crpfb_real r = (crpfb_real)x;
-    return r > 0 && finite((double)r);
+    return r > 0 && crpfb__finite((double)r);
 }
 
 /*
@@ -112,7 +108,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
     uint64_t samples;
     if (cfg == NULL)
         return CRPFB_E_NULL;
-    if (!finite(cfg->sample_rate) || cfg->sample_rate <= 0.0)
+    if (!crpfb__finite(cfg->sample_rate) || cfg->sample_rate <= 0.0)
         return CRPFB_E_SAMPLE_RATE;
     if (cfg->samples_per_sub == 0)
         return CRPFB_E_SAMPLES_PER_SUB;
@@ -124,17 +120,17 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_FILTERS;
     if (cfg->particles == 0)
         return CRPFB_E_PARTICLES;
-    if (!finite(cfg->f_min) || !finite(cfg->f_max) || cfg->f_min >= cfg->f_max)
+    if (!crpfb__finite(cfg->f_min) || !crpfb__finite(cfg->f_max) || cfg->f_min >= cfg->f_max)
         return CRPFB_E_FREQ_RANGE;
     if (cfg->prior < CRPFB_PRIOR_FULL || cfg->prior > CRPFB_PRIOR_COND3)
         return CRPFB_E_PRIOR;
-    if (!finite(cfg->c_min) || !finite(cfg->c_max) || cfg->c_min > cfg->c_max)
+    if (!crpfb__finite(cfg->c_min) || !crpfb__finite(cfg->c_max) || cfg->c_min > cfg->c_max)
         return CRPFB_E_CHIRP_RANGE;
     /* conditions 2 and 3 intersect [c_min, c_max] with a range around 0 */
     if ((cfg->prior == CRPFB_PRIOR_COND2 || cfg->prior == CRPFB_PRIOR_COND3) &&
         (cfg->c_min > 0.0 || cfg->c_max < 0.0))
         return CRPFB_E_CHIRP_RANGE;
-    if (!finite(cfg->sigma_v) || cfg->sigma_v < 0.0)
+    if (!crpfb__finite(cfg->sigma_v) || cfg->sigma_v < 0.0)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;

@@ -8,6 +8,7 @@
 
 #include "core/internal.h"
 #include "kernels/fpenv.h"
+#include "math/mathx.h"
 
 #ifdef CRPFB_OPENMP
 #include <omp.h>
@@ -106,7 +107,7 @@ static crpfb_status check_samples(const crpfb_real *z, size_t nreal)
     if (!bad)
         return CRPFB_OK;
     for (i = 0; i < nreal; i++) /* which refusal: non-finite before too large */
-        if (z[i] - z[i] != 0)
+        if (!crpfb__finite((double)z[i]))
             return CRPFB_E_NONFINITE_INPUT;
     return CRPFB_E_INPUT_RANGE;
 }

@@ -3,8 +3,8 @@
 #include <math.h>
 
 #include "crpfb/crpfb_noise.h"
+#include "math/mathx.h"
 
-#define NOISE_TWO_PI 6.28318530717958647692
 #define NOISE_MT_ROUNDS 64u
 
 /* (w + 0.5) * 2^-32: exact in double, in (0, 1) */
@@ -42,7 +42,7 @@ static double noise_gamma(uint64_t seed, uint32_t n, uint32_t mlo, uint32_t khi,
     for (j = 1u; j <= NOISE_MT_ROUNDS; j++) {
         double x, v, lu;
         crpfb_rng_draw(NULL, seed, n, mlo, khi, j, CRPFB_NOISE_STREAM, w);
-        x = sqrt(-2.0 * log(noise_u(w[0]))) * cos(NOISE_TWO_PI * noise_u(w[1]));
+        x = sqrt(-2.0 * log(noise_u(w[0]))) * cos(CRPFB__TWO_PI * noise_u(w[1]));
         v = 1.0 + c * x;
         if (v <= 0.0) continue;
         v = v * v * v;
@@ -85,7 +85,7 @@ crpfb_status crpfb_noise_cgg(uint64_t seed, uint64_t window, double shape,
         crpfb_rng_draw(NULL, seed, (uint32_t)i, mlo, khi, 0u, CRPFB_NOISE_STREAM, w0);
         g = noise_gamma(seed, (uint32_t)i, mlo, khi, a, order, w0);
         r = pow(g, half_inv_s) * inv_sqrt_alpha;
-        phi = NOISE_TWO_PI * noise_u(w0[3]);
+        phi = CRPFB__TWO_PI * noise_u(w0[3]);
         z[2 * i] = (crpfb_real)(r * cos(phi));
         z[2 * i + 1] = (crpfb_real)(r * sin(phi));
     }
@@ -104,7 +104,7 @@ crpfb_status crpfb_noise_add_signal(crpfb_real *z, const crpfb_real *s, double a
     crpfb_real a;
     if (n == 0) return CRPFB_OK;
     if (z == NULL || s == NULL) return CRPFB_E_NULL;
-    if (!isfinite(amplitude)) return CRPFB_E_ARGUMENT;
+    if (!crpfb__finite(amplitude)) return CRPFB_E_ARGUMENT;
     a = (crpfb_real)amplitude;
     for (i = 0; i < 2 * n; i++) z[i] += a * s[i];
     return CRPFB_OK;

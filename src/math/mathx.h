@@ -18,6 +18,14 @@
 #define CRPFB__PI 3.14159265358979323846
 #define CRPFB__TWO_PI 6.28318530717958647692
 
+/* 1 when x is neither NaN nor infinite: one helper for the whole library. A
+ * plain comparison (x - x is 0 only for finite x) inlines and vectorises
+ * everywhere, where isfinite may not. */
+static inline int crpfb__finite(double x)
+{
+    return x == x && x - x == 0.0;
+}
+
 /* Round to nearest integer (ties to even) with the add-and-subtract trick:
  * exact for |x| < 2^22 (float) or 2^51 (double). Vectorises everywhere. */
 static inline crpfb_real crpfb__round(crpfb_real x)

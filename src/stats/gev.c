@@ -3,9 +3,9 @@
 #include <math.h>
 
 #include "crpfb/crpfb_gev.h"
+#include "math/mathx.h"
 
 #define GEV_EULER 0.57721566490153286061
-#define GEV_PI 3.14159265358979323846
 #define GEV_SERIES_U 1e-2
 
 /* ---- small helpers -------------------------------------------------------- */
@@ -13,7 +13,7 @@
 static int gev_params_ok(const crpfb_gev *g)
 {
     double mu = (double)g->mu, s = (double)g->sigma, xi = (double)g->xi;
-    return isfinite(mu) && isfinite(s) && isfinite(xi) && s > 0.0;
+    return crpfb__finite(mu) && crpfb__finite(s) && crpfb__finite(xi) && s > 0.0;
 }
 
 /* y = log1p(xi z) / xi, z for xi == 0; t = 1 + xi z must be > 0 */
@@ -67,7 +67,7 @@ crpfb_status crpfb_gev_cdf(const crpfb_gev *g, crpfb_real x, crpfb_real *out)
     double z, t, xi;
     if (g == NULL || out == NULL) return CRPFB_E_NULL;
     if (!gev_params_ok(g)) return CRPFB_E_GEV_PARAM;
-    if (!isfinite((double)x)) return CRPFB_E_NONFINITE_DATA;
+    if (!crpfb__finite((double)x)) return CRPFB_E_NONFINITE_DATA;
     xi = (double)g->xi;
     z = ((double)x - (double)g->mu) / (double)g->sigma;
     t = 1.0 + xi * z;
@@ -84,7 +84,7 @@ crpfb_status crpfb_gev_pdf(const crpfb_gev *g, crpfb_real x, crpfb_real *out)
     double z, t, xi, y, s;
     if (g == NULL || out == NULL) return CRPFB_E_NULL;
     if (!gev_params_ok(g)) return CRPFB_E_GEV_PARAM;
-    if (!isfinite((double)x)) return CRPFB_E_NONFINITE_DATA;
+    if (!crpfb__finite((double)x)) return CRPFB_E_NONFINITE_DATA;
     xi = (double)g->xi;
     s = (double)g->sigma;
     z = ((double)x - (double)g->mu) / s;
@@ -111,7 +111,7 @@ crpfb_status crpfb_gev_nll(const crpfb_gev *g, const crpfb_real *x, size_t n, cr
     xi = (double)g->xi;
     for (i = 0; i < n; i++) {
         double z, y;
-        if (!isfinite((double)x[i])) return CRPFB_E_NONFINITE_DATA;
+        if (!crpfb__finite((double)x[i])) return CRPFB_E_NONFINITE_DATA;
         z = ((double)x[i] - mu) / s;
         if (1.0 + xi * z <= 0.0) {
             outside = 1;
@@ -184,7 +184,7 @@ crpfb_status crpfb_gev_threshold_se(const crpfb_gev *g, double pfa, double *se)
     gr[2] = s * L * L * gev_dE(w);          /* dV/dxi = sigma q'(xi) */
     for (a = 0; a < 3; a++)
         for (b = 0; b < 3; b++) v += gr[a] * g->cov[a][b] * gr[b];
-    if (!(v >= 0.0) || !isfinite(v)) return CRPFB_E_GEV_PARAM;
+    if (!(v >= 0.0) || !crpfb__finite(v)) return CRPFB_E_GEV_PARAM;
     *se = sqrt(v);
     return CRPFB_OK;
 }
@@ -237,7 +237,7 @@ static double gev_eval(const double *x, size_t n, const double th[3], double gra
     double s = exp(tau), is = 1.0 / s, acc = 0.0;
     double g0 = 0, g1 = 0, g2 = 0, h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0;
     size_t i;
-    if (!(xi > -1.0) || !isfinite(mu) || !isfinite(tau) || !isfinite(xi)) return INFINITY;
+    if (!(xi > -1.0) || !crpfb__finite(mu) || !crpfb__finite(tau) || !crpfb__finite(xi)) return INFINITY;
     for (i = 0; i < n; i++) {
         double z = (x[i] - mu) * is;
         double u = xi * z, t = 1.0 + u, y, e;
@@ -299,7 +299,7 @@ static int gev_solve(const double h[6], double lambda, const double b[3], double
     d[2] = y2 / l22;
     d[1] = (y1 - l21 * d[2]) / l11;
     d[0] = (y0 - l10 * d[1] - l20 * d[2]) / l00;
-    return isfinite(d[0]) && isfinite(d[1]) && isfinite(d[2]);
+    return crpfb__finite(d[0]) && crpfb__finite(d[1]) && crpfb__finite(d[2]);
 }
 
 /* Hosking's L-moment start on sorted standardised x (xi = -k) */
@@ -332,7 +332,7 @@ static int gev_lmoment_start(const double *x, size_t n, double th[3])
         sg = l2 * k / ((1.0 - pow(2.0, -k)) * gk);
         mu = l1 - sg * (1.0 - gk) / k;
     }
-    if (!(sg > 0.0) || !isfinite(mu)) return 0;
+    if (!(sg > 0.0) || !crpfb__finite(mu)) return 0;
     th[0] = mu;
     th[1] = log(sg);
     th[2] = -k;
@@ -372,7 +372,7 @@ static int gev_newton(const double *x, size_t n, double th[3], double *f_out, do
     int converged = 0;
     h[0] = h[1] = h[2] = h[3] = h[4] = h[5] = 0.0;
     f = gev_eval(x, n, th, g, h);
-    if (!isfinite(f)) { /* a start outside the support: nothing to iterate from */
+    if (!crpfb__finite(f)) { /* a start outside the support: nothing to iterate from */
         *f_out = f;
         *iters = 0;
         return 0;
@@ -394,7 +394,7 @@ static int gev_newton(const double *x, size_t n, double th[3], double *f_out, do
             }
         }
         prev_dec = dec;
-        if (!(scale_h > 0.0) || !isfinite(scale_h)) scale_h = 1.0;
+        if (!(scale_h > 0.0) || !crpfb__finite(scale_h)) scale_h = 1.0;
         for (tries = 0; tries < 60; tries++) {
             double m, ft;
             if (gev_solve(h, lambda, nb, d)) {
@@ -452,7 +452,7 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
     xmin = xmax = (double)x[0];
     for (i = 0; i < n; i++) {
         double v = (double)x[i];
-        if (!isfinite(v)) return CRPFB_E_NONFINITE_DATA;
+        if (!crpfb__finite(v)) return CRPFB_E_NONFINITE_DATA;
         w[i] = v;
         mean += v;
         if (v < xmin) xmin = v;
@@ -462,13 +462,13 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
     mean /= (double)n;
     for (i = 0; i < n; i++) var += (w[i] - mean) * (w[i] - mean);
     sd = sqrt(var / (double)(n - 1));
-    if (!(sd > 0.0) || !isfinite(sd)) return CRPFB_E_GEV_DEGENERATE;
+    if (!(sd > 0.0) || !crpfb__finite(sd)) return CRPFB_E_GEV_DEGENERATE;
     for (i = 0; i < n; i++) w[i] = (w[i] - mean) / sd;
     gev_sort(w, n);
 
-    if (!gev_lmoment_start(w, n, th) || !isfinite(gev_eval(w, n, th, NULL, NULL))) {
+    if (!gev_lmoment_start(w, n, th) || !crpfb__finite(gev_eval(w, n, th, NULL, NULL))) {
         /* Gumbel moments of the standardised sample: sd 1, mean 0 */
-        double sg = sqrt(6.0) / GEV_PI;
+        double sg = sqrt(6.0) / CRPFB__PI;
         th[0] = -GEV_EULER * sg;
         th[1] = log(sg);
         th[2] = 0.0;
@@ -481,7 +481,7 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
      * the float build) has no usable fit */
     {
         crpfb_real s_r = (crpfb_real)(sd * exp(th[1]));
-        if (!(s_r > 0) || !isfinite((double)s_r) || !isfinite(mean + sd * th[0]))
+        if (!(s_r > 0) || !crpfb__finite((double)s_r) || !crpfb__finite(mean + sd * th[0]))
             return CRPFB_E_GEV_DEGENERATE;
     }
 

@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "crpfb/crpfb_threshold.h"
+#include "math/mathx.h"
 
 /* the table itself lives in threshold_table.c */
 extern const crpfb_threshold_entry crpfb__threshold_table[];
@@ -106,7 +107,7 @@ crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpf
     r = crpfb_threshold_rank(n, pfa);
     if (r == 0) return CRPFB_E_TOO_FEW;
     for (i = 0; i < n; i++)
-        if (!isfinite((double)x[i])) return CRPFB_E_NONFINITE_DATA;
+        if (!crpfb__finite((double)x[i])) return CRPFB_E_NONFINITE_DATA;
     thr_select(x, n, r - 1);
     *out = x[r - 1];
     return CRPFB_OK;
@@ -162,7 +163,7 @@ crpfb_status crpfb_threshold_entry_gev(const crpfb_threshold_entry *e, crpfb_gev
     out->se_mu = sqrt(e->cov[0][0]);
     out->se_sigma = sqrt(e->cov[1][1]);
     out->se_xi = sqrt(e->cov[2][2]);
-    out->cov_ok = isfinite(out->se_mu) && isfinite(out->se_sigma) && isfinite(out->se_xi);
+    out->cov_ok = crpfb__finite(out->se_mu) && crpfb__finite(out->se_sigma) && crpfb__finite(out->se_xi);
     out->converged = 1;
     out->start = CRPFB_GEV_START_LMOMENTS;
     out->iterations = 0;
@@ -188,7 +189,7 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
             *out = (crpfb_real)e->gev[i];
             return CRPFB_OK;
         }
-        if (!isfinite(e->emp[i])) return CRPFB_E_NO_TABLE_ENTRY;
+        if (!crpfb__finite(e->emp[i])) return CRPFB_E_NO_TABLE_ENTRY;
         *out = (crpfb_real)e->emp[i];
         return CRPFB_OK;
     }
