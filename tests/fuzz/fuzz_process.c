@@ -13,6 +13,8 @@
  *   - a wrong length is refused with CRPFB_E_WINDOW_LENGTH, a non-finite
  *     sample with CRPFB_E_NONFINITE_INPUT, one beyond +-CRPFB_SAMPLE_MAX
  *     with CRPFB_E_INPUT_RANGE; any other status is an error;
+ *   - a window of the right length inside the workspace is refused with
+ *     CRPFB_E_WINDOW_OVERLAP;
  *   - after a refusal the detector, the whole workspace and *out are
  *     byte-for-byte unchanged (snapshots), and the previous result still
  *     reads back;
@@ -157,6 +159,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(&det_snap, &det, sizeof det);
     memset(&res, 0x3C, sizeof res);
     memcpy(&res_snap, &res, sizeof res);
+
+    /* the same length from inside the workspace: refused, nothing changed */
+    if (size > 0) {
+        size_t at = ((size_t)data[size - 1] * 8u) % need & ~(sizeof(crpfb_real) - 1u);
+        st = crpfb_process(&det, (const crpfb_real *)(const void *)(ws + at), wl, &res);
+        FZ_CHECK(st == CRPFB_E_WINDOW_OVERLAP, "window inside the workspace: %s",
+                 crpfb_status_str(st));
+        FZ_CHECK(memcmp(ws_snap, ws, need) == 0, "overlap refusal changed the workspace");
+        FZ_CHECK(memcmp(&det_snap, &det, sizeof det) == 0, "overlap refusal changed the detector");
+        FZ_CHECK(memcmp(&res_snap, &res, sizeof res) == 0, "overlap refusal changed *out");
+    }
 
     st = crpfb_process(&det, z, n, &res);
     FZ_CHECK(fz_status_defined(st), "status %d", (int)st);
