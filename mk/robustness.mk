@@ -66,7 +66,7 @@ sanitize:
 memcheck:
 	$(MAKE) --no-print-directory BUILD=$(MEMCHECK_BUILD) OPT='-O1 -g' $(MEMCHECK_BIN)
 	@set -e; for t in $(MEMCHECK_BIN); do echo "== valgrind $$t"; \
-	  $(VALGRIND) $(VALGRIND_FLAGS) --suppressions=tools/lint/valgrind.supp $$t; done
+	  CRPFB_TEST_CONFIGS=20000 $(VALGRIND) $(VALGRIND_FLAGS) --suppressions=tools/lint/valgrind.supp $$t; done
 	@echo "memcheck: clean"
 
 # ---- fuzzing --------------------------------------------------------------------

@@ -198,13 +198,23 @@ static int processes_finite(const crpfb_config *cfg, const char **why)
     return 1;
 }
 
+/* CRPFB_TEST_CONFIGS in the environment overrides the count (a quick look
+ * under valgrind); make test runs the full 10^6 */
+static uint32_t config_count(void)
+{
+    const char *e = getenv("CRPFB_TEST_CONFIGS");
+    long v = e != NULL ? strtol(e, NULL, 10) : 0;
+    return v > 0 ? (uint32_t)v : CONFIGS;
+}
+
 static void test_accepted_configs_process_finite(void **state)
 {
+    const uint32_t count = config_count();
     uint64_t s = 0x7e57ab1eull;
     uint32_t t, accepted = 0, big = 0;
     (void)state;
     assert_true(WS_BYTES <= sizeof ws);
-    for (t = 0; t < CONFIGS; t++) {
+    for (t = 0; t < count; t++) {
         crpfb_config cfg;
         const char *why;
         random_config(&s, &cfg);
@@ -224,10 +234,10 @@ static void test_accepted_configs_process_finite(void **state)
         }
     }
     print_message("%u of %u random configurations accepted (%u with a value beyond 1e32), all "
-                  "finite\n", (unsigned)accepted, (unsigned)CONFIGS, (unsigned)big);
+                  "finite\n", (unsigned)accepted, (unsigned)count, (unsigned)big);
     /* the property must not be vacuous */
-    assert_true(accepted >= CONFIGS / 10);
-    assert_true(big >= CONFIGS / 1000);
+    assert_true(accepted >= count / 10);
+    assert_true(big >= count / 1000);
 }
 
 /* A config that once passed the check: refused (with the given status for
