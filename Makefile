@@ -8,7 +8,7 @@
 #   make clean
 #
 # Options: DOUBLE=1 (real type double), OPENMP=0 (no host threads),
-#          CC=clang, BUILD=dir, OPT='-O2'.
+#          CC=clang, BUILD=dir, OPT='-O2', CONFIG=tests/configs/<name>.h.
 
 CC      ?= cc
 BUILD   ?= build
@@ -26,6 +26,12 @@ LDLIBS  := -lm
 
 ifeq ($(DOUBLE),1)
 DEFS    += -DCRPFB_DOUBLE
+endif
+# CONFIG=file.h: a CRPFB_CONFIG_FILE for the library and everything built
+# against it (tests/configs/ has samples)
+CONFIG  ?=
+ifneq ($(CONFIG),)
+DEFS    += -DCRPFB_CONFIG_FILE='"$(abspath $(CONFIG))"'
 endif
 ifeq ($(OPENMP),1)
 DEFS    += -DCRPFB_OPENMP
@@ -75,7 +81,7 @@ endif
 TEST_EXTRA :=
 -include $(filter-out mk/sources.mk,$(wildcard mk/*.mk))
 
-.PHONY: all lib test unit unit-kernels demo bench clean python-test deps examples
+.PHONY: all lib test unit unit-kernels unit-kernels-c demo bench clean python-test deps examples
 
 all: $(STATIC) $(SHARED)
 lib: all
@@ -99,19 +105,25 @@ $(SHARED): $(LIB_OBJ)
 $(BUILD)/tests/%: tests/unit/%.c tests/unit/test_common.h $(STATIC) $(FLAGS_STAMP) | $(BUILD)/tests
 	$(CC) $(TEST_CFLAGS) $< -o $@ $(STATIC) -lcmocka $(LDLIBS)
 
+# TEST_RUNNER runs a test binary of another architecture (qemu-aarch64 ...).
+TEST_RUNNER ?=
 unit: $(TEST_BIN)
-	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
+	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $(TEST_RUNNER) $$t; done
 
 # The unit tests and the reference-model checks once per kernel this CPU
 # runs besides the default one (test_kernels --list names them).
-unit-kernels: $(TEST_BIN) $(SHARED)
+unit-kernels: unit-kernels-c $(SHARED)
 	@set -e; for k in $$($(BUILD)/tests/test_kernels --list); do \
-	  echo "== kernel $$k: unit tests"; \
-	  for t in $(TEST_BIN); do CRPFB_KERNEL=$$k $$t > $(BUILD)/tests/kernel-$$k.log 2>&1 || \
-	    { cat $(BUILD)/tests/kernel-$$k.log; echo "unit-kernels: $$t fails with kernel $$k"; exit 1; }; done; \
 	  echo "== kernel $$k: reference model"; \
 	  CRPFB_KERNEL=$$k CRPFB_LIB=$(abspath $(SHARED)) PYTHONPATH=tools/python $(PYTHON) -m pytest -q \
 	    tests/python/test_reference_vs_c.py | tail -1; \
+	done
+
+unit-kernels-c: $(TEST_BIN)
+	@set -e; for k in $$($(TEST_RUNNER) $(BUILD)/tests/test_kernels --list); do \
+	  echo "== kernel $$k: unit tests"; \
+	  for t in $(TEST_BIN); do CRPFB_KERNEL=$$k $(TEST_RUNNER) $$t > $(BUILD)/tests/kernel-$$k.log 2>&1 || \
+	    { cat $(BUILD)/tests/kernel-$$k.log; echo "unit-kernels: $$t fails with kernel $$k"; exit 1; }; done; \
 	done
 
 python-test: $(SHARED)

@@ -23,13 +23,16 @@ M4_PORT  := port/cortex-m4
 M4_BUILD := $(BUILD)/m4
 M4_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # Float build, no OpenMP, one thread; same warnings as the host library.
+# M4_CONFIG=file.h: a CRPFB_CONFIG_FILE for the firmware library and images
+M4_CONFIG ?=
+M4_CONFIG_DEF := $(if $(M4_CONFIG),-DCRPFB_CONFIG_FILE='"$(abspath $(M4_CONFIG))"')
 # the M4 compiles only its own kernel (the scalar one)
 M4_LIB_SRC    := $(call crpfb_sources_for,other)
 M4_LIB_CFLAGS := $(M4_ARCH) $(WARN) -ffp-contract=fast -fno-math-errno \
                  -ffunction-sections -fdata-sections -fstack-usage -Wstack-usage=512 \
-                 -Iinclude -Isrc -DCRPFB_MAX_THREADS=1 $(M4_EXTRA_CFLAGS)
+                 -Iinclude -Isrc -DCRPFB_MAX_THREADS=1 $(M4_CONFIG_DEF) $(M4_EXTRA_CFLAGS)
 M4_APP_CFLAGS := $(M4_ARCH) -std=c99 -Wall -Wextra -Wpedantic -Werror -O2 -ffunction-sections \
-                 -fdata-sections -Iinclude -I$(M4_PORT) -Itests/target
+                 -fdata-sections -Iinclude -I$(M4_PORT) -Itests/target $(M4_CONFIG_DEF)
 M4_LDFLAGS    := $(M4_ARCH) -nostartfiles -T$(M4_PORT)/mps2_an386.ld
 M4_LDLIBS     := -lm -lc -lgcc
 
