@@ -1,7 +1,8 @@
 # configs.mk - build and test the sample configurations of tests/configs/.
 # Included by the top Makefile.
 #
-#   make configs    each host configuration: library + unit tests + examples
+#   make configs    each host configuration: library, unit tests once per
+#                   kernel, examples
 #                   in $(BUILD)/configs/<name>; the M4F one: firmware library
 #                   and golden vectors under QEMU (when the cross tools exist)
 
@@ -14,7 +15,7 @@ configs:
 	@set -e; for c in $(CONFIG_NAMES); do \
 	  echo "== configuration $$c"; \
 	  args=$$(case $$c in host_no_openmp) echo "$(CONFIG_ARGS_host_no_openmp)";; esac); \
-	  $(MAKE) --no-print-directory BUILD=$(BUILD)/configs/$$c CONFIG=tests/configs/$$c.h $$args unit examples \
+	  $(MAKE) --no-print-directory BUILD=$(BUILD)/configs/$$c CONFIG=tests/configs/$$c.h $$args unit unit-kernels-c examples \
 	    > $(BUILD)/configs-$$c.log 2>&1 || { tail -30 $(BUILD)/configs-$$c.log; echo "configs: $$c failed"; exit 1; }; \
 	  grep -c '^\[  PASSED  \]' $(BUILD)/configs-$$c.log | sed "s/^/   test binaries passed: /"; \
 	done

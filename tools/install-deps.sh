@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# install-deps.sh - everything the tests, the firmware build and the Python
-# bench need, on Debian (run as root). Used by `make deps` and CI.
+# install-deps.sh - everything the tests, the firmware and AArch64 builds and
+# the Python bench need, on Debian (run as root). Used by `make deps` and CI.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 SUDO=""
 [ "$(id -u)" = 0 ] || SUDO=sudo
+# arm64 packages (CMocka for the AArch64 unit tests under qemu-aarch64)
+if [ "$(dpkg --print-architecture)" != arm64 ]; then
+    $SUDO dpkg --add-architecture arm64
+fi
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends \
     build-essential make cmake pkg-config libcmocka-dev python3-pip \
     clang llvm lld libclang-rt-14-dev libomp-dev valgrind cppcheck clang-tidy \
-    gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
+    gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm \
+    gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libcmocka-dev:arm64
 PY=${PYTHON:-python3}
 $PY -m pip install -q numpy scipy matplotlib pytest 2>/dev/null ||
     $PY -m pip install -q --break-system-packages numpy scipy matplotlib pytest
