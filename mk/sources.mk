@@ -1,5 +1,6 @@
 # sources.mk - the library's sources, one line per layer of src/.
-# CMakeLists.txt lists the same files (CRPFB_SRC_*); keep the two equal.
+# CMakeLists.txt lists the same files (CRPFB_SRC_*); `make sources-check`
+# (in make test) holds the two lists and the tree equal.
 #
 # The kernels are one file per instruction set. A host build for x86-64
 # compiles every x86 file, each with its own flags (the CPU is probed at
