@@ -56,7 +56,7 @@ extern "C" {
 #endif
 
 /* Stream field of the counter used by the noise generator. */
-#define CRPFB_NOISE_STREAM 3u
+#define CRPFB_NOISE_STREAM ((uint32_t)CRPFB_STREAM_NOISE) /* (crpfb_rng.h) */
 
 /* Accepted range of the shape s. */
 #define CRPFB_NOISE_SHAPE_MIN 0.1

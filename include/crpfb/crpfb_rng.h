@@ -47,10 +47,13 @@
 extern "C" {
 #endif
 
+/* The counter's stream field (two bits): every user of the generator, in
+ * one place so that no two draw the same numbers. */
 enum {
-    CRPFB_STREAM_INIT = 0,
-    CRPFB_STREAM_PROPAGATE = 1,
-    CRPFB_STREAM_RESAMPLE = 2
+    CRPFB_STREAM_INIT = 0,      /* initial states */
+    CRPFB_STREAM_PROPAGATE = 1, /* dynamics noise */
+    CRPFB_STREAM_RESAMPLE = 2,  /* resampling draws */
+    CRPFB_STREAM_NOISE = 3      /* test noise of crpfb_noise.h */
 };
 
 /* A counter-based generator: out = F(key, ctr). Must be pure. */

@@ -4,10 +4,7 @@
 
 #include "crpfb/crpfb_threshold.h"
 #include "math/mathx.h"
-
-/* the table itself lives in threshold_table.c */
-extern const crpfb_threshold_entry crpfb__threshold_table[];
-extern const size_t crpfb__threshold_table_n;
+#include "stats/threshold_table.h"
 
 /* ---- empirical ------------------------------------------------------------- */
 

@@ -17,6 +17,7 @@
 #include <math.h>
 
 #include "crpfb/crpfb_threshold.h"
+#include "stats/threshold_table.h"
 
 const crpfb_threshold_entry crpfb__threshold_table[7] = {
     /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */

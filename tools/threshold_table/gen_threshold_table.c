@@ -513,7 +513,7 @@ int main(int argc, char **argv)
                " * check = metrics of the first %d windows. Values are hexadecimal floats of\n"
                " * the float build (real_size %u), decimal in the comments.\n */\n",
             TABLE_NOISE_SEED, CRPFB_TABLE_CHECK, (unsigned)sizeof(crpfb_real));
-    fputs("#include <math.h>\n\n#include \"crpfb/crpfb_threshold.h\"\n\n", f);
+    fputs("#include <math.h>\n\n#include \"crpfb/crpfb_threshold.h\"\n#include \"stats/threshold_table.h\"\n\n", f);
     fprintf(f, "const crpfb_threshold_entry crpfb__threshold_table[%zu] = {\n", n_done ? n_done : 1);
     for (k = 0; k < N_SPECS; k++) {
         if (res[k].metrics != NULL)
