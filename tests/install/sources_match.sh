@@ -8,19 +8,18 @@ mk=$(grep -o 'src/[a-z0-9_/]*\.c' mk/sources.mk | sort -u)
 cm=$(grep -o 'src/[a-z0-9_/]*\.c' CMakeLists.txt | sort -u)
 tree=$(find src -name '*.c' | sort -u)
 status=0
-if [ "$mk" != "$cm" ]; then
-    echo "sources differ between mk/sources.mk and CMakeLists.txt:"
-    printf '%s\n' "$mk" > /tmp/crpfb-mk.$$; printf '%s\n' "$cm" > /tmp/crpfb-cm.$$
-    diff /tmp/crpfb-mk.$$ /tmp/crpfb-cm.$$ || true
-    rm -f /tmp/crpfb-mk.$$ /tmp/crpfb-cm.$$
+
+# same WHAT A B: report the lines of lists A and B that differ
+same() {
+    [ "$2" = "$3" ] && return 0
+    echo "$1:"
+    printf '%s\n' "$2" > "${TMPDIR:-/tmp}/crpfb-a.$$"
+    printf '%s\n' "$3" > "${TMPDIR:-/tmp}/crpfb-b.$$"
+    diff "${TMPDIR:-/tmp}/crpfb-a.$$" "${TMPDIR:-/tmp}/crpfb-b.$$" || true
+    rm -f "${TMPDIR:-/tmp}/crpfb-a.$$" "${TMPDIR:-/tmp}/crpfb-b.$$"
     status=1
-fi
-if [ "$mk" != "$tree" ]; then
-    echo "mk/sources.mk does not list exactly the .c files under src/:"
-    printf '%s\n' "$mk" > /tmp/crpfb-mk.$$; printf '%s\n' "$tree" > /tmp/crpfb-tr.$$
-    diff /tmp/crpfb-mk.$$ /tmp/crpfb-tr.$$ || true
-    rm -f /tmp/crpfb-mk.$$ /tmp/crpfb-tr.$$
-    status=1
-fi
+}
+same "sources differ between mk/sources.mk (<) and CMakeLists.txt (>)" "$mk" "$cm"
+same "mk/sources.mk (<) does not list exactly the .c files under src/ (>)" "$mk" "$tree"
 [ "$status" = 0 ] && echo "sources: make and CMake list the same $(echo "$mk" | wc -l) files"
 exit "$status"
