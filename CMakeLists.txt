@@ -56,7 +56,7 @@ else()
 endif()
 option(CRPFB_BUILD_TESTS "Build the CMocka unit tests and the install check" ${_crpfb_tests_default})
 # The shared library where the platform has them (not on bare-metal targets,
-# e.g. port/cortex-m4/arm-none-eabi.cmake).
+# e.g. port/qemu-mps2-an386/arm-none-eabi.cmake).
 get_property(_crpfb_shared_ok GLOBAL PROPERTY TARGET_SUPPORTS_SHARED_LIBS)
 if(_crpfb_shared_ok)
   set(_crpfb_shared_default ON)

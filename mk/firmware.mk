@@ -19,7 +19,7 @@ QEMU_ARM     ?= qemu-system-arm
 QEMU_TIMEOUT ?= 600
 QEMU_M4      := $(QEMU_ARM) -M mps2-an386 -nographic -semihosting-config enable=on,target=native
 
-M4_PORT  := port/cortex-m4
+M4_PORT  := port/qemu-mps2-an386
 M4_BUILD := $(BUILD)/m4
 M4_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # Float build, no OpenMP, one thread; same warnings as the host library.

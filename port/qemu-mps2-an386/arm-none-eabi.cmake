@@ -1,6 +1,6 @@
 # arm-none-eabi.cmake - CMake toolchain file for the Cortex-M4F (mps2-an386).
 #
-#   cmake -B build-m4 -DCMAKE_TOOLCHAIN_FILE=port/cortex-m4/arm-none-eabi.cmake
+#   cmake -B build-m4 -DCMAKE_TOOLCHAIN_FILE=port/qemu-mps2-an386/arm-none-eabi.cmake
 #
 # Float build, hardware single-precision FPU, no OpenMP (CRPFB_MAX_THREADS 1).
 # Executables link with the mps2-an386 linker script and the startup file in
