@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "crpfb/crpfb_gev.h"
+#include "math/heap.h"
 #include "math/mathx.h"
 
 #define GEV_EULER 0.57721566490153286061
@@ -197,33 +198,8 @@ size_t crpfb_gev_fit_work_bytes(size_t n)
     return (n + 1u) * sizeof(double);
 }
 
-/* in-place ascending heapsort (no recursion, O(n log n)) */
-static void gev_sift(double *a, size_t root, size_t end)
-{
-    double v = a[root];
-    for (;;) {
-        size_t c = 2 * root + 1;
-        if (c >= end) break;
-        if (c + 1 < end && a[c + 1] > a[c]) c++;
-        if (a[c] <= v) break;
-        a[root] = a[c];
-        root = c;
-    }
-    a[root] = v;
-}
-
-static void gev_sort(double *a, size_t n)
-{
-    size_t i;
-    if (n < 2) return;
-    for (i = n / 2; i-- > 0;) gev_sift(a, i, n);
-    for (i = n - 1; i > 0; i--) {
-        double t = a[0];
-        a[0] = a[i];
-        a[i] = t;
-        gev_sift(a, 0, i);
-    }
-}
+CRPFB__HEAP_SIFT(gev, double)
+CRPFB__HEAP_SORT(gev, double)
 
 /*
  * Negative log-likelihood of standardised samples at th = (mu, ln sigma, xi);
@@ -464,7 +440,7 @@ crpfb_status crpfb_gev_fit(const crpfb_real *x, size_t n, void *work, size_t wor
     sd = sqrt(var / (double)(n - 1));
     if (!(sd > 0.0) || !crpfb__finite(sd)) return CRPFB_E_GEV_DEGENERATE;
     for (i = 0; i < n; i++) w[i] = (w[i] - mean) / sd;
-    gev_sort(w, n);
+    gev_heap_sort(w, n);
 
     if (!gev_lmoment_start(w, n, th) || !crpfb__finite(gev_eval(w, n, th, NULL, NULL))) {
         /* Gumbel moments of the standardised sample: sd 1, mean 0 */

@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "crpfb/crpfb_threshold.h"
+#include "math/heap.h"
 #include "math/mathx.h"
 #include "stats/threshold_table.h"
 
@@ -25,34 +26,8 @@ static void thr_swap(crpfb_real *a, size_t i, size_t j)
     a[j] = t;
 }
 
-/* max-heap sift on a[lo .. lo+len) */
-static void thr_sift(crpfb_real *a, size_t lo, size_t root, size_t len)
-{
-    for (;;) {
-        size_t c = 2 * root + 1;
-        if (c >= len) break;
-        if (c + 1 < len && a[lo + c + 1] > a[lo + c]) c++;
-        if (!(a[lo + c] > a[lo + root])) break;
-        thr_swap(a, lo + root, lo + c);
-        root = c;
-    }
-}
-
-/* place the element of 0-based rank k of a[lo..hi] at k by heap selection:
- * a max-heap of the k - lo + 1 smallest, scanning the rest */
-static void thr_heapselect(crpfb_real *a, size_t lo, size_t hi, size_t k)
-{
-    size_t len = k - lo + 1, i;
-    for (i = len / 2; i-- > 0;) thr_sift(a, lo, i, len);
-    for (i = k + 1; i <= hi; i++) {
-        if (a[i] < a[lo]) {
-            thr_swap(a, i, lo);
-            thr_sift(a, lo, 0, len);
-        }
-    }
-    /* the largest of the smallest len is the answer */
-    thr_swap(a, lo, k);
-}
+CRPFB__HEAP_SIFT(thr, crpfb_real)
+CRPFB__HEAP_SELECT(thr, crpfb_real)
 
 /* introselect: on return a[k] holds the element of 0-based rank k, smaller or
  * equal ones before it, greater or equal ones after it */
@@ -68,7 +43,7 @@ static void thr_select(crpfb_real *a, size_t n, size_t k)
         size_t mid, i, j;
         crpfb_real p;
         if (budget-- == 0) {
-            thr_heapselect(a, lo, hi, k);
+            thr_heap_select(a + lo, hi - lo + 1, k - lo);
             return;
         }
         /* median of three to a[lo] */
