@@ -10,6 +10,7 @@ CRPFB_SRC_RNG     := src/rng/rng.c
 CRPFB_SRC_STATS   := src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c \
                      src/stats/calibrate.c
 CRPFB_SRC_EVAL    := src/eval/noise.c
+CRPFB_SRC_STREAM  := src/stream/stream.c src/stream/channels.c src/stream/normalise.c
 
 CRPFB_SOURCES := $(CRPFB_SRC_CORE) $(CRPFB_SRC_ALGO) $(CRPFB_SRC_MODEL) $(CRPFB_SRC_KERNELS) \
-                 $(CRPFB_SRC_RNG) $(CRPFB_SRC_STATS) $(CRPFB_SRC_EVAL)
+                 $(CRPFB_SRC_RNG) $(CRPFB_SRC_STATS) $(CRPFB_SRC_EVAL) $(CRPFB_SRC_STREAM)

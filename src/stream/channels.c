@@ -1,0 +1,60 @@
+/*
+ * channels.c - one window of every channel of a stream: the channels share
+ * the configuration (so the bank), each has its own detector workspace, and
+ * threads take whole channels. Each channel's result is what crpfb_process
+ * gives on its window: it does not depend on the thread count.
+ */
+#include <math.h>
+
+#include "stream/stream_internal.h"
+
+#ifdef CRPFB_OPENMP
+#include <omp.h>
+#endif
+
+static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index, uint64_t start)
+{
+    const size_t W = s->window;
+    const crpfb_real *z = c->ring + 2 * (size_t)(start % W);
+    const double e = crpfb__energy_per_sample(z, W);
+    const double np = crpfb__noise_power(&s->sc, &c->floor, e);
+    crpfb_window_result *w = &c->out;
+    crpfb_status st;
+
+    w->start = start;
+    w->channel = index;
+    w->noise_power = np;
+    w->threshold = s->sc.threshold;
+    /* Psi / np > V_T as the detector's own decision: Psi > V_T np */
+    (void)crpfb_set_threshold(&c->det, s->sc.threshold * np);
+    st = crpfb_process(&c->det, z, W, &c->res);
+    w->status = st;
+    if (st != CRPFB_OK) {
+        w->metric = 0;
+        w->psi = 0;
+        w->detected = 0;
+        w->res = NULL;
+        return;
+    }
+    w->psi = c->res.metric;
+    w->metric = c->res.metric / np;
+    w->detected = c->res.detected;
+    w->res = &c->res;
+    if (s->sc.normalise == CRPFB_NORM_FLOOR)
+        crpfb__floor_update(&s->sc, &c->floor, e, w->detected);
+}
+
+void crpfb__stream_run_window(crpfb_stream *s, uint64_t start)
+{
+    const long n = (long)s->sc.channels;
+    long i;
+    if (n == 1) {
+        run_channel(s, &s->ch[0], 0, start);
+        return;
+    }
+#ifdef CRPFB_OPENMP
+#pragma omp parallel for num_threads(s->sc.threads) schedule(dynamic, 1)
+#endif
+    for (i = 0; i < n; i++)
+        run_channel(s, &s->ch[i], (uint32_t)i, start);
+}
