@@ -8,6 +8,7 @@
 # Options: CRPFB_DOUBLE (real type double), CRPFB_OPENMP (host threads),
 #          CRPFB_BUILD_TESTS (CMocka unit tests and the install check),
 #          CRPFB_BUILD_SHARED (libcrpfb.so; off on bare-metal targets),
+#          CRPFB_BUILD_CLI (the crpfb-detect tool; off when cross-compiling),
 #          CRPFB_STACK_USAGE (gcc -Wstack-usage limit, 0 for sanitizer builds),
 #          CRPFB_DEFINES (other crpfb_config.h options, e.g. "CRPFB_MAX_THREADS=8";
 #          like CRPFB_DOUBLE and CRPFB_OPENMP they reach consumers through
@@ -64,6 +65,13 @@ else()
   set(_crpfb_shared_default OFF)
 endif()
 option(CRPFB_BUILD_SHARED "Build libcrpfb.so besides libcrpfb.a" ${_crpfb_shared_default})
+# The command-line detector crpfb-detect (tools/cli), on hosts.
+if(CMAKE_CROSSCOMPILING)
+  set(_crpfb_cli_default OFF)
+else()
+  set(_crpfb_cli_default ON)
+endif()
+option(CRPFB_BUILD_CLI "Build and install crpfb-detect (needs cJSON and libsndfile)" ${_crpfb_cli_default})
 
 if(CMAKE_BINARY_DIR STREQUAL "${CMAKE_SOURCE_DIR}/build")
   message(FATAL_ERROR "build/ belongs to the Makefile; use another directory, e.g. build-cmake/")
@@ -159,6 +167,10 @@ if(CRPFB_BUILD_SHARED)
     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   add_library(crpfb::shared ALIAS crpfb_shared)
   list(APPEND CRPFB_INSTALL_TARGETS crpfb_shared)
+endif()
+
+if(CRPFB_BUILD_CLI)
+  add_subdirectory(tools/cli)
 endif()
 
 # ---- install -------------------------------------------------------------------

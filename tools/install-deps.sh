@@ -8,8 +8,9 @@ SUDO=""
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends \
     build-essential make cmake pkg-config libcmocka-dev python3-pip \
+    libcjson-dev libsndfile1-dev \
     clang llvm lld libclang-rt-14-dev valgrind cppcheck clang-tidy \
     gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 PY=${PYTHON:-python3}
-$PY -m pip install -q numpy scipy matplotlib pytest 2>/dev/null ||
-    $PY -m pip install -q --break-system-packages numpy scipy matplotlib pytest
+$PY -m pip install -q numpy scipy matplotlib pytest sigmf 2>/dev/null ||
+    $PY -m pip install -q --break-system-packages numpy scipy matplotlib pytest sigmf
