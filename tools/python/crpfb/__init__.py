@@ -28,9 +28,10 @@ _BINDING_NAMES = {
 _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_available",
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
+_STREAM_NAMES = {"Stream", "threshold_lookup", "read_sigmf"}
 
 __all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
-                  "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES))
+                  "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES | _STREAM_NAMES))
 
 
 def __getattr__(name):
@@ -40,6 +41,9 @@ def __getattr__(name):
     if name in _GEV_NAMES:
         from . import gev
         return getattr(gev, name)
+    if name in _STREAM_NAMES:
+        from . import stream
+        return getattr(stream, name)
     if name in _NOISE_NAMES:
         from . import noise
         return getattr(noise, name)

@@ -478,6 +478,11 @@ class Detector:
             out.if_curve = curve
         return out
 
+    def stream(self, chunks, **kw):
+        """Windows over an iterable of chunks (crpfb.stream.stream)."""
+        from .stream import stream
+        return stream(self, chunks, **kw)
+
     def metric(self, z):
         """Psi only (fast path for Monte Carlo)."""
         return float(self.process_raw(z).metric)
