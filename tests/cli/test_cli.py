@@ -1,0 +1,219 @@
+"""crpfb-detect: every bad file and option refused with one line on stderr and
+a non-zero exit; refused windows reported in the stream; the results equal
+the library's on whole windows (Detector.process through the binding); SigMF
+reading (cf32, ci16, channels) and annotations."""
+
+import json
+import struct
+
+import numpy as np
+import pytest
+import scipy.io.wavfile as wavfile
+
+import crpfb
+
+W = 512
+
+
+def _noise(seed, n, amp=0.0, f=20.0):
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) / 512
+    z = (rng.normal(size=n) + 1j * rng.normal(size=n)) / np.sqrt(2)
+    return (z + amp * np.exp(2j * np.pi * f * t)).astype(np.complex64)
+
+
+def _lines(r):
+    return [json.loads(x) for x in r.stdout.decode().splitlines()]
+
+
+def _sigmf(tmp_path, name, meta, data):
+    (tmp_path / f"{name}.sigmf-meta").write_text(meta if isinstance(meta, str) else json.dumps(meta))
+    if data is not None:
+        (tmp_path / f"{name}.sigmf-data").write_bytes(data)
+    return tmp_path / f"{name}.sigmf-meta"
+
+
+def _meta(**glob):
+    g = {"core:datatype": "cf32_le", "core:sample_rate": 512, "core:version": "1.0.0"}
+    g.update(glob)
+    return {"global": {k: v for k, v in g.items() if v is not None},
+            "captures": [{"core:sample_start": 0}], "annotations": []}
+
+
+def _refused(r, code, *words, streamed=False):
+    assert r.returncode == code, r.stderr
+    err = r.stderr.decode()
+    assert len(err.strip().splitlines()) == 1, err
+    assert err.startswith("crpfb-detect: ")
+    for w in words:
+        assert w in err, err
+    if not streamed:  # refused before any window; a pipe is found truncated at its end
+        assert r.stdout == b""
+
+
+GOOD = _noise(1, 3 * W).tobytes()
+
+
+@pytest.mark.parametrize("name, meta, data, words", [
+    ("malformed", '{"global": {"core:datatype": "cf32_le",', GOOD, ["malformed JSON"]),
+    ("noglobal", {"captures": []}, GOOD, ['no "global"']),
+    ("nodatatype", _meta(**{"core:datatype": None}), GOOD, ["core:datatype"]),
+    ("ri8", _meta(**{"core:datatype": "ri8"}), GOOD, ['unsupported core:datatype "ri8"']),
+    ("badrate", _meta(**{"core:sample_rate": -5}), GOOD, ["core:sample_rate"]),
+    ("badchannels", _meta(**{"core:num_channels": 1.5}), GOOD, ["core:num_channels"]),
+    ("nodata", _meta(), None, ["nodata.sigmf-data", "No such file"]),
+    ("truncated", _meta(), GOOD[:-3], ["truncated"]),
+    ("truncated2", _meta(**{"core:num_channels": 2}), GOOD[:-8], ["truncated"]),
+    ("truncated16", _meta(**{"core:datatype": "ci16_le"}), b"\0" * 4098, ["truncated"]),
+])
+def test_bad_sigmf(tmp_path, run, name, meta, data, words):
+    _refused(run(_sigmf(tmp_path, name, meta, data)), 1, *words)
+
+
+def test_bad_files(tmp_path, run):
+    _refused(run(tmp_path / "missing.cf32"), 1, "missing.cf32", "No such file")
+    (tmp_path / "odd.cf32").write_bytes(GOOD[:-1])
+    _refused(run(tmp_path / "odd.cf32"), 1, "truncated")
+    _refused(run("-", stdin=GOOD[:-5]), 1, "truncated", streamed=True)
+    (tmp_path / "short.cf32").write_bytes(GOOD[:8 * 100])
+    r = run(tmp_path / "short.cf32")
+    assert r.returncode == 1 and b"fewer than one window" in r.stderr
+    (tmp_path / "junk.wav").write_bytes(b"RIFF\x10\0\0\0WAVEjunkjunkjunk")
+    _refused(run(tmp_path / "junk.wav"), 1, "junk.wav")
+    (tmp_path / "text.wav").write_text("not audio\n")
+    _refused(run(tmp_path / "text.wav"), 1, "text.wav")
+    (tmp_path / "x.dat").write_bytes(GOOD)
+    _refused(run(tmp_path / "x.dat"), 1, "--format")
+    wavfile.write(tmp_path / "fast.wav", 300000, np.zeros(4000, np.int16))
+    _refused(run(tmp_path / "fast.wav"), 2, "300000 Hz", "--rate 512")
+    _refused(run("--rate", 1000, tmp_path / "fast.wav"), 2, "--rate 512")
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--preset", "sim9"], ["--preset"]),
+    (["--pfa", "2"], ["--pfa"]),
+    (["--hop", "0"], ["--hop"]),
+    (["--hop", "513"], ["--hop is 1..512"]),
+    (["--threads", "99"], ["--threads"]),
+    (["--rate", "-1"], ["--rate"]),
+    (["--normalise", "median"], ["--normalise"]),
+    (["--channel", "1"], ["1 channel"]),
+    (["--bogus"], ["unknown option"]),
+    (["--filters", "100"], ["no table threshold", "--calibrate"]),
+])
+def test_bad_options(tmp_path, run, args, words):
+    (tmp_path / "ok.cf32").write_bytes(GOOD)
+    _refused(run(*args, tmp_path / "ok.cf32"), 2, *words)
+    r = run(tmp_path / "ok.cf32", tmp_path / "ok.cf32")
+    assert r.returncode == 2
+
+
+def test_help_lists_every_option(run):
+    r = run("--help")
+    assert r.returncode == 0
+    text = r.stdout.decode()
+    for opt in ["--preset", "--rate", "--mix", "--hop", "--channel", "--pfa", "--threshold",
+                "--calibrate", "--no-normalise", "--normalise", "--annotate", "--noise-shape",
+                "--filters", "--threads", "--format", "--help"]:
+        assert opt in text, opt
+
+
+def _whole_windows(lib, z, hop=128, **cfg):
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg))
+    starts = list(range(0, z.size - W + 1, hop))
+    if starts[-1] + W < z.size:
+        starts.append(z.size - W)
+    return [(s, det.process(z[s:s + W], if_curve=False)) for s in starts]
+
+
+def test_equals_library_and_refused_windows(tmp_path, run, lib):
+    z = _noise(2, 3000, amp=0.6)
+    (tmp_path / "z.cf32").write_bytes(z.tobytes())
+    r = run("--no-normalise", "--filters", 64, "--threshold", 35, tmp_path / "z.cf32")
+    assert r.returncode == 0, r.stderr
+    got = _lines(r)
+    ref = _whole_windows(lib, z, filters=64)
+    assert [g["start"] for g in got] == [s for s, _ in ref]
+    for g, (s, res) in zip(got, ref):
+        assert g["metric"] == pytest.approx(res.metric, rel=1e-7)
+        assert g["detected"] == (res.metric > 35)
+        np.testing.assert_allclose(g["freq"], res.freq, rtol=1e-6)
+        assert g["channel"] == 0 and g["time"] == pytest.approx(s / 512)
+    # the same samples through a pipe, with a NaN and an Inf in the middle
+    bad = z.copy()
+    bad[1100] = np.nan
+    bad[2000] = np.inf
+    r = run("--no-normalise", "--filters", 64, "--threshold", 35, "-", stdin=bad.tobytes())
+    assert r.returncode == 0, r.stderr
+    got2 = _lines(r)
+    assert [g["start"] for g in got2] == [g["start"] for g in got]
+    for g, h in zip(got2, got):
+        covers = g["start"] <= 1100 < g["start"] + W or g["start"] <= 2000 < g["start"] + W
+        if covers:
+            assert g == {"start": g["start"], "time": g["time"], "channel": 0,
+                         "error": "CRPFB_E_NONFINITE_INPUT"}
+        else:
+            assert g == h
+    assert sum("error" in g for g in got2) == 8
+
+
+def test_sigmf_ci16_and_channels(tmp_path, run, lib):
+    a, b = _noise(3, 1800, amp=0.8), _noise(4, 1800)
+    q = np.stack([a, b], axis=1).reshape(-1)           # frames of two channels
+    iq = np.round(np.stack([q.real, q.imag], axis=1) * 8192).astype("<i2")
+    meta = _sigmf(tmp_path, "two", _meta(**{"core:datatype": "ci16_le", "core:num_channels": 2}),
+                  iq.tobytes())
+    r = run("--no-normalise", "--filters", 64, "--threshold", 35, meta)
+    assert r.returncode == 0, r.stderr
+    got = _lines(r)
+    deq = (iq[:, 0] / 32768.0 + 1j * iq[:, 1] / 32768.0).astype(np.complex64).reshape(-1, 2)
+    for ch in (0, 1):
+        mine = [g for g in got if g["channel"] == ch]
+        ref = _whole_windows(lib, deq[:, ch], filters=64)
+        assert len(mine) == len(ref)
+        for g, (s, res) in zip(mine, ref):
+            assert g["start"] == s and g["metric"] == pytest.approx(res.metric, rel=1e-7)
+    one = _lines(run("--no-normalise", "--filters", 64, "--threshold", 35, "--channel", 1,
+                     tmp_path / "two.sigmf-data"))
+    assert [g["metric"] for g in one] == [g["metric"] for g in got if g["channel"] == 1]
+    assert {g["channel"] for g in one} == {0}
+
+
+def test_annotations_and_sigmf_package(tmp_path, run, lib):
+    from sigmf import sigmffile
+    z = _noise(5, 4000) * np.float32(3.0)
+    t = np.arange(z.size) / 512
+    z[1500:3000] += (1.5 * np.exp(2j * np.pi * 30 * t[1500:3000])).astype(np.complex64)
+    meta = _sigmf(tmp_path, "rec", _meta(**{"core:sample_rate": 512}), z.tobytes())
+    out = tmp_path / "det.sigmf-meta"
+    r = run("--annotate", out, meta)
+    assert r.returncode == 0, r.stderr
+    got = _lines(r)
+    hits = [g for g in got if g["detected"]]
+    assert 6 <= len(hits) and all(1000 < g["start"] < 3000 for g in hits)
+    ann = json.loads(out.read_text())
+    assert ann["global"]["core:sample_rate"] == 512
+    assert [a["core:sample_start"] for a in ann["annotations"]] == [g["start"] for g in hits]
+    assert all(a["core:sample_count"] == W for a in ann["annotations"])
+    assert all(a["core:freq_lower_edge"] <= 30 + 6 and a["core:freq_upper_edge"] >= 30 - 6
+               for a in ann["annotations"])
+    # the annotations beside the data make a recording the sigmf package accepts
+    (tmp_path / "det.sigmf-data").write_bytes(z.tobytes())
+    f = sigmffile.fromfile(str(out))
+    f.validate()
+    assert len(f.get_annotations()) == len(hits)
+    # the Python stream on the same file (read with sigmf) gives the same windows
+    zz, rate = crpfb.read_sigmf(meta)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib))
+    py = list(det.stream([zz], pfa=1e-3))
+    assert [w.start for w in py] == [g["start"] for g in got]
+    for w, g in zip(py, got):
+        assert w.metric == pytest.approx(g["metric"], rel=1e-7) and w.detected == g["detected"]
+
+
+def test_calibrate(tmp_path, run):
+    (tmp_path / "z.cf32").write_bytes(_noise(6, 1024).tobytes())
+    r = run("--filters", 100, "--calibrate", 300, "--pfa", 1e-2, tmp_path / "z.cf32")
+    assert r.returncode == 0, r.stderr
+    thr = {g["threshold"] for g in _lines(r)}
+    assert len(thr) == 1 and 25 < thr.pop() < 45
