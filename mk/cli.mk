@@ -26,7 +26,7 @@ cli-test: $(CLI_BIN) $(SHARED)
 
 TEST_EXTRA += cli-test
 
-BENCH_STREAM_BIN := $(BENCH_BUILD)/bin/bench_stream
+BENCH_STREAM_BIN = $(BENCH_BUILD)/bin/bench_stream
 bench-stream:
 	$(MAKE) --no-print-directory BUILD=$(BENCH_BUILD) OPT='-O3 -march=native -mprefer-vector-width=512' OPENMP=1 STACK_LIMIT=4096 $(BENCH_BUILD)/libcrpfb.a
 	mkdir -p $(BENCH_BUILD)/bin
