@@ -42,6 +42,7 @@
 
 #include "crpfb_types.h"
 #include "crpfb_detector.h"
+#include "crpfb_kernels.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -138,6 +139,11 @@ crpfb_status crpfb_stream_init(crpfb_stream *s, const crpfb_config *cfg,
  */
 crpfb_status crpfb_stream_push(crpfb_stream *s, const crpfb_real *const *z, size_t n,
                                size_t *consumed);
+
+/* Run every channel's detector with kernel k (crpfb_set_kernel; the
+ * default is crpfb_init's choice). Errors: CRPFB_E_NULL, CRPFB_E_NOT_INIT,
+ * CRPFB_E_KERNEL; on error nothing changes. */
+crpfb_status crpfb_stream_set_kernel(crpfb_stream *s, crpfb_kernel k);
 
 /* 1 when a window waits to be read in poll mode, else 0. */
 int crpfb_stream_ready(const crpfb_stream *s);

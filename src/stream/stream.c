@@ -220,6 +220,24 @@ crpfb_status crpfb_stream_push(crpfb_stream *s, const crpfb_real *const *z, size
     return CRPFB_OK;
 }
 
+crpfb_status crpfb_stream_set_kernel(crpfb_stream *s, crpfb_kernel k)
+{
+    crpfb_status st;
+    uint32_t c;
+    if (s == NULL)
+        return CRPFB_E_NULL;
+    if (!ready(s))
+        return CRPFB_E_NOT_INIT;
+    if (!crpfb_kernel_available(k))
+        return CRPFB_E_KERNEL;
+    for (c = 0; c < s->sc.channels; c++) {
+        st = crpfb_set_kernel(&s->ch[c].det, k);
+        if (st != CRPFB_OK)
+            return st;
+    }
+    return CRPFB_OK;
+}
+
 int crpfb_stream_ready(const crpfb_stream *s)
 {
     return ready(s) && s->ready;

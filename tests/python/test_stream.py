@@ -107,7 +107,7 @@ def test_threshold_lookup(lib):
     assert e.value.name == "CRPFB_E_NO_TABLE_ENTRY"
     with pytest.raises(binding.CrpfbError) as e:
         crpfb.threshold_lookup(cfg, 1.5)
-    assert e.value.name == "CRPFB_E_GEV_PFA"
+    assert e.value.name == "CRPFB_E_PFA"
 
 
 def test_read_sigmf(tmp_path):

@@ -181,6 +181,9 @@ static void box_init(stream_box *b, const crpfb_config *cfg, const crpfb_stream_
     b->ws = malloc(bytes);
     assert_non_null(b->ws);
     assert_int_equal(crpfb_stream_init(&b->s, cfg, sc, b->ws, bytes, fn, ctx), CRPFB_OK);
+    /* the kernel of the reference detectors (make unit-kernels) */
+    if (crpfb_test_kernel() != CRPFB_KERNEL_AUTO)
+        assert_int_equal(crpfb_stream_set_kernel(&b->s, crpfb_test_kernel()), CRPFB_OK);
 }
 
 /* Push channels' recordings in chunks of `chunk` samples (callback mode), flush. */
@@ -559,6 +562,7 @@ static void test_bad_arguments(void **state)
     memset(&s, 0x5a, sizeof s);
     assert_int_equal(crpfb_stream_push(&s, zp, 1, &used), CRPFB_E_NOT_INIT);
     assert_int_equal(crpfb_stream_flush(&s), CRPFB_E_NOT_INIT);
+    assert_int_equal(crpfb_stream_set_kernel(&s, CRPFB_KERNEL_SCALAR), CRPFB_E_NOT_INIT);
     assert_int_equal(crpfb_stream_init(&s, &cfg, &sc, ws, bytes - 1, NULL, NULL),
                      CRPFB_E_WORKSPACE_SMALL);
     assert_int_equal(crpfb_stream_init(&s, &cfg, &sc, (char *)ws + 1, bytes, NULL, NULL),
@@ -570,6 +574,8 @@ static void test_bad_arguments(void **state)
     assert_int_equal(crpfb_stream_push(&s, zp, 0, NULL), CRPFB_E_NULL); /* poll mode needs consumed */
     assert_int_equal(crpfb_stream_push(&s, zp, 0, &used), CRPFB_OK);
     assert_int_equal(used, 0);
+    assert_int_equal(crpfb_stream_set_kernel(&s, (crpfb_kernel)99), CRPFB_E_KERNEL);
+    assert_int_equal(crpfb_stream_set_kernel(&s, CRPFB_KERNEL_SCALAR), CRPFB_OK);
     assert_int_equal(crpfb_stream_flush(&s), CRPFB_OK); /* shorter than a window: nothing */
     assert_false(crpfb_stream_ready(&s));
     assert_true(crpfb_stream_sizeof() == sizeof(crpfb_stream));
