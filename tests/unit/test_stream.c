@@ -385,7 +385,7 @@ static void test_refused_mid_stream(void **state)
     small_config(&cfg);
     default_sc(&cfg, &sc, CRPFB_NORM_FLOOR);
     z[2 * bad + 1] = (crpfb_real)NAN;
-    z[2 * (bad + 300)] = (crpfb_real)1e30; /* beyond CRPFB_SAMPLE_MAX in float and double */
+    z[2 * (bad + 300)] = (crpfb_real)(10.0 * CRPFB_SAMPLE_MAX); /* finite, too large */
     nr = reference(&cfg, &sc, z, n, ref, 64);
     zp[0] = z;
     run_stream(&cfg, &sc, zp, n, 7, &c);
