@@ -92,19 +92,21 @@ typedef int (*crpfb_window_fn)(void *ctx, const crpfb_window_result *w);
 
 typedef struct crpfb_stream_channel crpfb_stream_channel; /* private */
 
+/* The fields are private (CRPFB_PRIVATE, crpfb_detector.h); the struct is
+ * complete so that it can be static. */
 typedef struct crpfb_stream {
-    uint32_t magic;               /* private */
-    crpfb_config cfg;             /* private */
-    crpfb_stream_config sc;       /* private */
-    size_t window;                /* private: samples per window */
-    uint64_t total;               /* private: samples pushed */
-    uint64_t next_start;          /* private: start of the next window */
-    uint64_t covered;             /* private: end of the last window processed */
-    int ready;                    /* private: a window waits to be polled */
-    int restart;                  /* private: flushed; start again at the next push */
-    crpfb_window_fn fn;           /* private */
-    void *ctx;                    /* private */
-    crpfb_stream_channel *ch;     /* private: per-channel state, each with its detector */
+    uint32_t CRPFB_PRIVATE(magic);
+    crpfb_config CRPFB_PRIVATE(cfg);
+    crpfb_stream_config CRPFB_PRIVATE(sc);
+    size_t CRPFB_PRIVATE(window);         /* samples per window */
+    uint64_t CRPFB_PRIVATE(total);        /* samples pushed */
+    uint64_t CRPFB_PRIVATE(next_start);   /* start of the next window */
+    uint64_t CRPFB_PRIVATE(covered);      /* end of the last window processed */
+    int CRPFB_PRIVATE(ready);             /* a window waits to be polled */
+    int CRPFB_PRIVATE(restart);           /* flushed: start again at the next push */
+    crpfb_window_fn CRPFB_PRIVATE(fn);
+    void *CRPFB_PRIVATE(ctx);
+    crpfb_stream_channel *CRPFB_PRIVATE(ch); /* per-channel state, each with its detector */
 } crpfb_stream;
 
 /* Bytes of workspace for the stream (0 when cfg or sc is invalid). */

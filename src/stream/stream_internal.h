@@ -2,6 +2,8 @@
 #ifndef CRPFB_STREAM_INTERNAL_H
 #define CRPFB_STREAM_INTERNAL_H
 
+#define CRPFB_ALLOW_PRIVATE_ACCESS
+
 #include "crpfb/crpfb_stream.h"
 
 #define CRPFB__STREAM_MAGIC 0x5354524du /* "STRM" */
