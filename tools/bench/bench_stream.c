@@ -10,7 +10,9 @@
  *                                    channel-windows per second, and the channels
  *                                    kept in real time at the quarter-window hop
  *
- * Noise windows from crpfb_noise_gaussian; medians of REPS runs.
+ * Noise windows from crpfb_noise_gaussian; medians of REPS runs. The
+ * machine's load average is printed with them: the 2-thread figure is wall
+ * time and means nothing while other processes hold the cores.
  */
 
 #include <stdio.h>
@@ -145,6 +147,14 @@ int main(void)
     }
     {
         double m1 = median(t1, REPS), m2 = median(t2, REPS);
+        FILE *f = fopen("/proc/loadavg", "r");
+        double load = -1;
+        if (f != NULL) {
+            if (fscanf(f, "%lf", &load) != 1)
+                load = -1;
+            fclose(f);
+        }
+        printf("machine.load_average=%.2f\n", load);
         printf("stream.sim2.hop=%zu\n", hop);
         printf("stream.sim2.realtime_factor.t1=%.1f\n", median(rt, REPS));
         printf("channels64.ms_per_window.t1=%.3f\n", 1e3 * m1);
