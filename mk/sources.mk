@@ -18,6 +18,7 @@ CRPFB_SRC_RNG     := src/rng/rng.c
 CRPFB_SRC_STATS   := src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c \
                      src/stats/calibrate.c
 CRPFB_SRC_EVAL    := src/eval/noise.c
+CRPFB_SRC_STREAM  := src/stream/stream.c src/stream/channels.c src/stream/normalise.c
 
 # Per-file instruction-set flags (x86-64). The wide kernels spill vector
 # registers: their frames may exceed the host's 1024 B (gcc's check only;
@@ -29,7 +30,8 @@ CRPFB_ISA_FLAGS_src/kernels/kernels_avx512.c := -mavx512f -mfma $(CRPFB_WIDE_STA
 # The portable part (every target) and the kernels of one target:
 #   crpfb_sources_for = $(call crpfb_sources_for,x86_64|aarch64|other)
 CRPFB_SOURCES_PORTABLE := $(CRPFB_SRC_CORE) $(CRPFB_SRC_ALGO) $(CRPFB_SRC_MODEL) \
-                          $(CRPFB_SRC_KERNELS) $(CRPFB_SRC_RNG) $(CRPFB_SRC_STATS) $(CRPFB_SRC_EVAL)
+                          $(CRPFB_SRC_KERNELS) $(CRPFB_SRC_RNG) $(CRPFB_SRC_STATS) $(CRPFB_SRC_EVAL) \
+                          $(CRPFB_SRC_STREAM)
 crpfb_sources_for = $(CRPFB_SOURCES_PORTABLE) \
                     $(if $(filter x86_64,$(1)),$(CRPFB_SRC_KERNELS_X86)) \
                     $(if $(filter aarch64,$(1)),$(CRPFB_SRC_KERNELS_NEON))
