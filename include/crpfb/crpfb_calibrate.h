@@ -49,6 +49,12 @@ typedef struct crpfb_calibration {
     crpfb_progress_fn progress;   /* may be NULL */
     void *progress_ctx;
     size_t progress_every;        /* 0: only at the end */
+    /* The thresholds to use: n_pfa values that deliver the false-alarm rate
+     * asked for (crpfb_threshold_tail of all n metrics, an exponential tail
+     * over their top tail_fraction; realised rate 0.95 x pfa at 1e-3 from
+     * 1,500 sim2 windows where the GEV gives 1.9 x). May be NULL. */
+    crpfb_real *tail_thr;
+    double tail_fraction;         /* 0: CRPFB_TAIL_FRACTION */
 } crpfb_calibration;
 
 /* Scratch bytes for crpfb_calibrate with n windows (the GEV fit's, which
@@ -67,6 +73,8 @@ size_t crpfb_calibrate_work_bytes(size_t n);
  *   gev_thr   n_pfa GEV thresholds (may be NULL)
  *   emp_thr   n_pfa empirical thresholds of all n metrics
  *             (crpfb_threshold_empirical; NaN where n * pfa < 1) (may be NULL)
+ *   cal->tail_thr  n_pfa tail thresholds (crpfb_threshold_tail; NaN where it
+ *             has too few metrics) (may be NULL)
  *
  * No buffer may alias another or the detector's workspace. The run is
  * deterministic: the same inputs give the same bits, for any thread count
@@ -75,7 +83,7 @@ size_t crpfb_calibrate_work_bytes(size_t n);
  * every OpenMP thread).
  *
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (n == 0, or n_pfa > 0 with pfa
- * NULL), CRPFB_E_GEV_TOO_FEW (a fit asked for with fewer than
+ * NULL, or tail_fraction not in [0, 1)), CRPFB_E_GEV_TOO_FEW (a fit asked for with fewer than
  * CRPFB_GEV_MIN_SAMPLES metrics), CRPFB_E_GEV_PFA (a pfa not in
  * (0, 1)), CRPFB_E_GEV_WORK_SMALL, CRPFB_E_CALLBACK (the noise failed or
  * the progress callback asked to stop; metrics holds the windows done), any

@@ -40,6 +40,35 @@ size_t crpfb_threshold_rank(size_t n, double pfa);
  */
 crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpfb_real *out);
 
+/* ---- tail threshold ----------------------------------------------------- */
+
+/* Share of the largest metrics crpfb_threshold_tail models by default. */
+#define CRPFB_TAIL_FRACTION 0.05
+/* Fewest exceedances it fits. */
+#define CRPFB_TAIL_MIN 10u
+
+/*
+ * Threshold for pfa from the upper tail of the n metrics x: peaks over the
+ * order statistic u = x_(n-k), k = floor(n * frac) (at least
+ * CRPFB_TAIL_MIN), with an exponential tail (a generalised Pareto of
+ * shape 0) whose scale is the mean excess over u:
+ *
+ *     V_T = u + mean(x_i - u | x_i > u) * ln((k / n) / pfa).
+ *
+ * Why: the maximum of a bank of correlated chi-square-like costs has a tail
+ * heavier than the GEV fitted to the bulk of the metrics says (the bulk gives
+ * xi < 0), so the GEV quantile is low and the realised false-alarm rate
+ * 1.9 x pfa at 1e-3 on sim2 from 1,500 windows; the exponential tail over the
+ * top 5 % delivers 0.95 x (docs/results/beyond/calibration.md). For
+ * pfa >= k / n the empirical threshold (crpfb_threshold_empirical) is given.
+ * frac == 0 means CRPFB_TAIL_FRACTION. x is reordered (partitioned).
+ * Errors: CRPFB_E_NULL, CRPFB_E_GEV_PFA, CRPFB_E_ARGUMENT (frac not in
+ * [0, 1)), CRPFB_E_GEV_TOO_FEW (fewer than CRPFB_TAIL_MIN exceedances, or
+ * n * pfa < 1 when pfa >= k / n), CRPFB_E_GEV_NONFINITE (x unchanged).
+ */
+crpfb_status crpfb_threshold_tail(crpfb_real *x, size_t n, double pfa, double frac,
+                                  crpfb_real *out);
+
 /* ---- precomputed table ------------------------------------------------------ */
 
 #define CRPFB_TABLE_MAX_PFA 8

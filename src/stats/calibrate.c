@@ -43,10 +43,11 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
     if (cal->n_pfa > 0 && cal->pfa == NULL) return CRPFB_E_ARGUMENT;
     for (i = 0; i < cal->n_pfa; i++)
         if (!(cal->pfa[i] > 0.0 && cal->pfa[i] < 1.0)) return CRPFB_E_GEV_PFA;
+    if (!(cal->tail_fraction >= 0.0 && cal->tail_fraction < 1.0)) return CRPFB_E_ARGUMENT;
     nfit = cal->gev_windows == 0 || cal->gev_windows > n ? n : cal->gev_windows;
     if (gev != NULL && nfit < CRPFB_GEV_MIN_SAMPLES) return CRPFB_E_GEV_TOO_FEW;
     need = crpfb_calibrate_work_bytes(n);
-    if ((gev != NULL || emp_thr != NULL) && (work == NULL || need == 0 || work_bytes < need))
+    if ((gev != NULL || emp_thr != NULL || cal->tail_thr != NULL) && (work == NULL || need == 0 || work_bytes < need))
         return CRPFB_E_GEV_WORK_SMALL;
 
     for (i = 0; i < n; i++) {
@@ -72,18 +73,25 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
             }
     }
 
-    if (emp_thr != NULL) {
+    if (emp_thr != NULL || cal->tail_thr != NULL) {
         /* selections on a copy, so that metrics stays in window order; the
-         * fit's scratch is free again */
+         * fit's scratch is free again. The value of an order statistic, and
+         * of the tail threshold, does not depend on the order the previous
+         * selections left. */
         uintptr_t addr = ((uintptr_t)work + (sizeof(double) - 1u)) & ~(uintptr_t)(sizeof(double) - 1u);
         copy = (crpfb_real *)addr;
         for (i = 0; i < n; i++) copy[i] = metrics[i];
-        for (i = 0; i < cal->n_pfa; i++) {
-            /* the value of an order statistic does not depend on the order
-             * the previous selections left */
+        for (i = 0; emp_thr != NULL && i < cal->n_pfa; i++) {
             st = crpfb_threshold_empirical(copy, n, cal->pfa[i], &emp_thr[i]);
             if (st == CRPFB_E_GEV_TOO_FEW)
                 emp_thr[i] = (crpfb_real)NAN;
+            else if (st != CRPFB_OK)
+                return st;
+        }
+        for (i = 0; cal->tail_thr != NULL && i < cal->n_pfa; i++) {
+            st = crpfb_threshold_tail(copy, n, cal->pfa[i], cal->tail_fraction, &cal->tail_thr[i]);
+            if (st == CRPFB_E_GEV_TOO_FEW)
+                cal->tail_thr[i] = (crpfb_real)NAN;
             else if (st != CRPFB_OK)
                 return st;
         }

@@ -112,6 +112,30 @@ crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpf
     return CRPFB_OK;
 }
 
+/* ---- tail threshold -------------------------------------------------------- */
+
+crpfb_status crpfb_threshold_tail(crpfb_real *x, size_t n, double pfa, double frac,
+                                  crpfb_real *out)
+{
+    size_t k, i;
+    double u, excess = 0.0, share;
+    if (x == NULL || out == NULL) return CRPFB_E_NULL;
+    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_GEV_PFA;
+    if (!(frac >= 0.0 && frac < 1.0)) return CRPFB_E_ARGUMENT;
+    if (frac == 0.0) frac = CRPFB_TAIL_FRACTION;
+    k = (size_t)((double)n * frac);
+    if (k < CRPFB_TAIL_MIN || k >= n) return CRPFB_E_GEV_TOO_FEW;
+    share = (double)k / (double)n;
+    if (pfa >= share) return crpfb_threshold_empirical(x, n, pfa, out);
+    for (i = 0; i < n; i++)
+        if (!isfinite((double)x[i])) return CRPFB_E_GEV_NONFINITE;
+    thr_select(x, n, n - k - 1); /* the k largest after u */
+    u = (double)x[n - k - 1];
+    for (i = n - k; i < n; i++) excess += (double)x[i] - u;
+    *out = (crpfb_real)(u + excess / (double)k * log(share / pfa));
+    return CRPFB_OK;
+}
+
 /* ---- table ------------------------------------------------------------------ */
 
 size_t crpfb_threshold_table_size(void)
