@@ -83,7 +83,7 @@ endif()
 # The library's sources, one line per layer of src/ (mk/sources.mk lists the
 # same files for the Makefile build).
 set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c)
-set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c)
+set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c src/algo/followup.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c)
 set(CRPFB_SRC_KERNELS src/kernels/lfm.c)
 set(CRPFB_SRC_RNG     src/rng/rng.c)

@@ -48,10 +48,30 @@ typedef struct crpfb_config {
     double sigma_v;            /* Hz/s, std of the chirp increment per subinterval */
     uint32_t q;                /* resampling exponent, mu ~ C^-q (N > 1) */
     uint64_t seed;             /* generator key */
+    /* Coherent follow-up of the bank's best filters (N = 1; 0 candidates: off,
+     * the paper's detector). Per block, the followup_candidates filters of
+     * least cost are re-scored: the block is cut into followup_spans spans;
+     * in each, the candidate's IF is fitted by a quadratic, the span is
+     * dechirped by its phase and a grid of (2 followup_freq_cells + 1) x
+     * (2 followup_chirp_cells + 1) LFM offsets around it (steps 1/(2 T_s) Hz
+     * and 1/T_s^2 Hz/s, T_s the span) is correlated coherently over the
+     * span; the span's best power is kept and the spans are summed. Psi is
+     * the best candidate's sum (summed over blocks); the track stays the
+     * bank's winner. Cells at most 1024 each side. docs/results/beyond/README.md. */
+    uint32_t followup_candidates;
+    uint32_t followup_spans;
+    uint32_t followup_freq_cells;
+    uint32_t followup_chirp_cells;
 } crpfb_config;
+
+/* Most candidates the follow-up re-scores. */
+#define CRPFB_FOLLOWUP_MAX 64u
 
 /* The paper's experiments (SPEC section 8); default == sim2. */
 void crpfb_config_default(crpfb_config *cfg);
+/* The library's best detector for sim2's geometry: sim2 with the follow-up
+ * (docs/results/beyond/README.md). */
+void crpfb_config_beyond_paper(crpfb_config *cfg);
 void crpfb_config_sim1(crpfb_config *cfg);
 void crpfb_config_sim2(crpfb_config *cfg);
 void crpfb_config_sim3(crpfb_config *cfg);
@@ -88,7 +108,18 @@ size_t crpfb_window_length(const crpfb_config *cfg);
      CRPFB__RUP((size_t)CRPFB_MAX_THREADS * CRPFB__LANES_FOR(M, N) *                \
                 CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)))
 
-/* Same number at run time; 0 when the configuration is invalid. */
+/* Extra bytes the follow-up needs after that (0 when followup_candidates is
+ * 0): R candidates' indices and costs, the K-step trajectory, one dechirped
+ * span of K*L/S samples. */
+#define CRPFB_FOLLOWUP_BYTES(R, K, L, S)                                            \
+    ((R) == 0 ? (size_t)0                                                           \
+              : CRPFB__RUP((size_t)(R) * sizeof(uint32_t)) +                         \
+                    CRPFB__RUP((size_t)(R) * sizeof(crpfb_real)) +                       \
+                    CRPFB__RUP(2u * (size_t)(K) * sizeof(crpfb_real)) +             \
+                    CRPFB__RUP(2u * (size_t)(K) * (size_t)(L) / (size_t)(S) * sizeof(crpfb_real)))
+
+/* Same number at run time, plus CRPFB_FOLLOWUP_BYTES for a follow-up; 0
+ * when the configuration is invalid. */
 size_t crpfb_workspace_size(const crpfb_config *cfg);
 
 /* ---- detector ----------------------------------------------------------- */

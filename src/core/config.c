@@ -21,6 +21,10 @@ static void config_common(crpfb_config *cfg)
     cfg->sigma_v = 5.0;
     cfg->q = 5;
     cfg->seed = 1;
+    cfg->followup_candidates = 0; /* the paper's detector: no follow-up */
+    cfg->followup_spans = 0;
+    cfg->followup_freq_cells = 0;
+    cfg->followup_chirp_cells = 0;
 }
 
 void crpfb_config_sim1(crpfb_config *cfg)
@@ -53,6 +57,17 @@ void crpfb_config_sim3(crpfb_config *cfg)
     cfg->prior = CRPFB_PRIOR_COND3;
 }
 
+void crpfb_config_beyond_paper(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    crpfb_config_sim2(cfg);
+    cfg->followup_candidates = 8;
+    cfg->followup_spans = 2;
+    cfg->followup_freq_cells = 4;
+    cfg->followup_chirp_cells = 4;
+}
+
 void crpfb_config_default(crpfb_config *cfg)
 {
     crpfb_config_sim2(cfg);
@@ -79,8 +94,27 @@ static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
     uint64_t pk = (uint64_t)cfg->blocks * cfg->subs_per_block;
     uint64_t lanes = n == 1 ? (m < CRPFB_CHUNK ? m : CRPFB_CHUNK) : n;
     lanes = (lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
+    uint64_t fu = 0;
+    if (cfg->followup_candidates > 0)
+        fu = rup64((uint64_t)cfg->followup_candidates * 4u) +
+             rup64((uint64_t)cfg->followup_candidates * r) +
+             rup64(2u * (uint64_t)cfg->subs_per_block * r) +
+             rup64(2u * (uint64_t)cfg->subs_per_block * cfg->samples_per_sub /
+                   cfg->followup_spans * r);
     return rup64(m * cfg->blocks * r) + 5u * rup64(pk * r) + rup64((uint64_t)cfg->blocks * 4u) +
-           rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r);
+           rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r) + fu;
+}
+
+static crpfb_status check_followup(const crpfb_config *cfg)
+{
+    if (cfg->followup_candidates == 0)
+        return CRPFB_OK;
+    if (cfg->followup_spans == 0 || cfg->subs_per_block % cfg->followup_spans != 0 ||
+        cfg->followup_candidates > cfg->filters ||
+        cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
+        cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u)
+        return CRPFB_E_FOLLOWUP;
+    return CRPFB_OK;
 }
 
 static int positive_real(double x)
@@ -153,6 +187,8 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;
+    if (check_followup(cfg) != CRPFB_OK)
+        return CRPFB_E_FOLLOWUP;
     samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block; /* (each factor < 2^32) */
     if (samples > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
@@ -178,5 +214,7 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
 {
     if (crpfb_config_check(cfg) != CRPFB_OK)
         return 0;
-    return CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block, cfg->blocks);
+    return CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block, cfg->blocks) +
+           CRPFB_FOLLOWUP_BYTES(cfg->followup_candidates, cfg->subs_per_block,
+                                cfg->samples_per_sub, cfg->followup_spans);
 }

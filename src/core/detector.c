@@ -201,6 +201,7 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     crpfb_status st;
     size_t L, K, M, k, i;
     uint32_t p;
+    double followup = 0;
     if (det == NULL || z == NULL || out == NULL)
         return CRPFB_E_NULL;
     if (!ready(det))
@@ -232,9 +233,15 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                 best = (uint32_t)i;
         det->winner[p] = best;
         replay(det, zb, p, best);
+        if (cfg->followup_candidates > 0)
+            followup += crpfb__followup(det, zb, p);
     }
     det->has_result = 1;
     fill_result(det, out);
+    if (cfg->followup_candidates > 0) { /* the follow-up's statistic replaces Psi */
+        out->metric = followup;
+        out->detected = followup > det->threshold;
+    }
     return CRPFB_OK;
 }
 

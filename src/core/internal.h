@@ -49,6 +49,10 @@ void crpfb__bank_run(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_rea
 /* N > 1: filter m with resampling; returns its cumulated cost (crpf.c). */
 crpfb_real crpfb__crpf_run(const crpfb__run *r, uint32_t m);
 
+/* Follow-up statistic of block p after its bank run (followup.c): the best
+ * candidate's semi-coherent sum over the spans. */
+crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p);
+
 /* Carve the kernel's scratch out of a lanes-long slice set. */
 static inline void crpfb__lfm_scratch_at(crpfb_real *base, size_t lanes, crpfb__lfm_scratch *s)
 {

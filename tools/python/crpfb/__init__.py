@@ -16,6 +16,12 @@ $CRPFB_LIB or build/libcrpfb.so of the repository.
 
 from . import philox, reference, signals  # noqa: F401
 
+# The library's best detector for sim2's geometry, as Config overrides:
+# crpfb.Config.sim2(**crpfb.BEYOND_PAPER) (C: crpfb_config_beyond_paper).
+# A coherent follow-up of the bank's best filters; docs/results/beyond/.
+BEYOND_PAPER = dict(followup_candidates=8, followup_spans=2, followup_freq_cells=4,
+                    followup_chirp_cells=4)
+
 PRIOR_FULL = 0
 PRIOR_COND1 = 1
 PRIOR_COND2 = 2
@@ -29,7 +35,7 @@ _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_availa
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
 
-__all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
+__all__ = sorted(["BEYOND_PAPER", "PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
                   "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES))
 
 

@@ -36,7 +36,7 @@ STATUS_NAMES = {
     -10: "CRPFB_E_SAMPLE_RATE", -11: "CRPFB_E_SAMPLES_PER_SUB", -12: "CRPFB_E_SUBS_PER_BLOCK",
     -13: "CRPFB_E_BLOCKS", -14: "CRPFB_E_FILTERS", -15: "CRPFB_E_PARTICLES",
     -16: "CRPFB_E_FREQ_RANGE", -17: "CRPFB_E_CHIRP_RANGE", -18: "CRPFB_E_PRIOR",
-    -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
+    -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE", -29: "CRPFB_E_FOLLOWUP",
     -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
     -40: "CRPFB_E_WINDOW_LENGTH", -41: "CRPFB_E_NONFINITE_INPUT", -42: "CRPFB_E_NO_RESULT",
     -43: "CRPFB_E_INPUT_RANGE",
@@ -77,6 +77,10 @@ class _ConfigStruct(Structure):
         ("sigma_v", c_double),
         ("q", c_uint32),
         ("seed", c_uint64),
+        ("followup_candidates", c_uint32),
+        ("followup_spans", c_uint32),
+        ("followup_freq_cells", c_uint32),
+        ("followup_chirp_cells", c_uint32),
     ]
 
 
@@ -326,6 +330,11 @@ class Config:
     @classmethod
     def sim3(cls, lib=None, **kw):
         return cls._preset("crpfb_config_sim3", lib, kw)
+
+    @classmethod
+    def beyond_paper(cls, lib=None, **kw):
+        """crpfb_config_beyond_paper: sim2 with the follow-up (== sim2(**BEYOND_PAPER))."""
+        return cls._preset("crpfb_config_beyond_paper", lib, kw)
 
     def update(self, **kw):
         for k, v in kw.items():

@@ -42,6 +42,10 @@ class RefConfig:
     sigma_v: float = 5.0
     q: int = 5
     seed: int = 0
+    followup_candidates: int = 0
+    followup_spans: int = 0
+    followup_freq_cells: int = 0
+    followup_chirp_cells: int = 0
 
     # The paper's experiments, SPEC section 8.
     @classmethod
@@ -230,6 +234,8 @@ def run(cfg, z):
         freq[sl], chirp[sl], local[sl], dcost[sl] = ef[mw], ec[mw], el[mw], ed[mw]
         energy[sl] = en
     metric = float(np.sum(local))
+    if cfg.followup_candidates > 0:
+        metric = float(sum(followup(cfg, z[p], costs[p], p) for p in range(P)))
     tau = np.arange(L) / cfg.sample_rate
     if_curve = (freq[:, None] + chirp[:, None] * tau).ravel()
     return RefResult(metric=metric, winner=winner, freq=freq, chirp=chirp,
@@ -252,3 +258,43 @@ def trajectory(cfg, p, m):
             c = c + v
         fs[k], cs[k] = f, c
     return fs, cs
+
+
+def followup(cfg, zb, costs, p):
+    """Follow-up statistic of block p (crpfb_config's followup_* fields).
+
+    The R filters of least cumulated cost (lowest index on ties); for each,
+    its trajectory's per-sample IF over each of the S spans is fitted by a
+    least-squares quadratic, the span is multiplied by exp(-j 2 pi phi), phi
+    the fit's integral from the span's start, and correlated with the unit
+    atoms of IF df + dc (t - T_s/2) on the grid df = i / (2 T_s),
+    dc = j / T_s^2, |i| <= freq_cells, |j| <= chirp_cells. The span's
+    largest power is kept; the statistic is the best candidate's sum over the
+    spans.
+    """
+    K, L, S = cfg.subs_per_block, cfg.samples_per_sub, cfg.followup_spans
+    fs = float(cfg.sample_rate)
+    Ls = K // S * L
+    Ts = Ls / fs
+    order = np.argsort(costs, kind="stable")[:cfg.followup_candidates]
+    i = np.arange(-cfg.followup_freq_cells, cfg.followup_freq_cells + 1)
+    j = np.arange(-cfg.followup_chirp_cells, cfg.followup_chirp_cells + 1)
+    dc, df = np.meshgrid(j / Ts ** 2, i * 0.5 / Ts, indexing="ij")
+    fa, ca = (df - 0.5 * dc * Ts).ravel(), dc.ravel()
+    z = zb.reshape(-1)
+    n = np.arange(Ls)
+    u = n / fs - 0.5 * (Ls - 1) / fs
+    best = 0.0
+    for m in order:
+        fk, ck = trajectory(cfg, p, int(m))
+        ifreq = (fk[:, None] + ck[:, None] * (np.arange(L) / fs)).ravel()
+        total = 0.0
+        for s_ in range(S):
+            seg = ifreq[s_ * Ls:(s_ + 1) * Ls]
+            coef = np.linalg.lstsq(np.stack([np.ones(Ls), u, u * u], axis=1), seg, rcond=None)[0]
+            anti = np.polynomial.Polynomial(coef).integ()
+            phi = anti(u) - anti(u[0])
+            y = z[s_ * Ls:(s_ + 1) * Ls] * np.exp(-2j * np.pi * phi)
+            total += float(np.max(correlate(y, fa, ca, fs)))
+        best = max(best, total)
+    return best

@@ -1,0 +1,178 @@
+/*
+ * followup.c - coherent follow-up of the bank's best candidates (N = 1).
+ *
+ * The bank's filters follow random piecewise-LFM trajectories, so the best of
+ * them lies near the signal's IF but each subinterval is scored on its own
+ * (incoherently). The follow-up takes the R filters of least cost, fits a
+ * quadratic to each one's IF over a span of several subintervals, removes
+ * that phase from the data and searches a small grid of LFM offsets
+ * coherently over the whole span: the span's power integrates the signal
+ * coherently over K/S subintervals instead of one, while the small grid (a
+ * few hundred cells per span instead of the bank's whole (f, c) plane) keeps
+ * the look-elsewhere cost of the noise-only maximum low.
+ */
+#include <math.h>
+
+#include "core/internal.h"
+#include "math/mathx.h"
+
+/* The follow-up's segment: after the per-thread scratch (CRPFB_FOLLOWUP_BYTES). */
+typedef struct followup_mem {
+    uint32_t *idx;       /* R candidates, least cost first */
+    crpfb_real *best;    /* their costs */
+    crpfb_real *f, *c;   /* one candidate's trajectory, K each */
+    crpfb_real *y;       /* one dechirped span, 2 Ls reals */
+} followup_mem;
+
+static followup_mem followup_carve(const crpfb_detector *det)
+{
+    const size_t R = det->cfg.followup_candidates, K = det->cfg.subs_per_block;
+    unsigned char *p = (unsigned char *)det->scratch +
+                       CRPFB__RUP((size_t)CRPFB_MAX_THREADS * det->lanes * CRPFB__SCRATCH_ARRAYS *
+                                  sizeof(crpfb_real));
+    followup_mem m;
+    m.idx = (uint32_t *)(void *)p;
+    p += CRPFB__RUP(R * sizeof(uint32_t));
+    m.best = (crpfb_real *)(void *)p;
+    p += CRPFB__RUP(R * sizeof(crpfb_real));
+    m.f = (crpfb_real *)(void *)p;
+    m.c = m.f + K;
+    p += CRPFB__RUP(2 * K * sizeof(crpfb_real));
+    m.y = (crpfb_real *)(void *)p;
+    return m;
+}
+
+/* The R least costs of the block, ascending, lowest index first on ties. */
+static uint32_t select_candidates(const crpfb_real *cost, uint32_t M, uint32_t R, uint32_t *idx,
+                                  crpfb_real *best)
+{
+    uint32_t m, n = 0;
+    for (m = 0; m < M; m++) {
+        uint32_t j;
+        if (n == R && !(cost[m] < best[R - 1]))
+            continue;
+        j = n < R ? n++ : R - 1;
+        while (j > 0 && cost[m] < best[j - 1]) { /* insertion keeps ties in index order */
+            best[j] = best[j - 1];
+            idx[j] = idx[j - 1];
+            j--;
+        }
+        best[j] = cost[m];
+        idx[j] = m;
+    }
+    return n;
+}
+
+static void trajectory(const crpfb_detector *det, uint32_t p, uint32_t m, crpfb_real *f,
+                       crpfb_real *c)
+{
+    crpfb__lanes ln;
+    crpfb_real fk, ck;
+    uint32_t k;
+    ln.m0 = m;
+    ln.dm = 1;
+    ln.i0 = 0;
+    ln.di = 0;
+    ln.count = 1;
+    crpfb__prior_draw(det, p, &ln, &fk, &ck);
+    for (k = 0; k < det->cfg.subs_per_block; k++) {
+        if (k > 0)
+            crpfb__propagate(det, p, k, &ln, &fk, &ck);
+        f[k] = fk;
+        c[k] = ck;
+    }
+}
+
+/*
+ * Least-squares quadratic IF(u) = b0 + b1 u + b2 u^2 of the trajectory's
+ * per-sample IF over subintervals k0 .. k0+Ks-1, u the time from the span's
+ * centre (so the odd moments vanish), then y = z exp(-j 2 pi phi) with
+ * phi(t) = integral_0^t IF, t the time from the span's start.
+ */
+static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_real *f,
+                    const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y)
+{
+    const uint32_t L = det->cfg.samples_per_sub, Ls = Ks * L;
+    const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(Ls - 1) * ts;
+    double S0 = 0, S2 = 0, S4 = 0, T0 = 0, T1 = 0, T2 = 0, b0, b1, b2, d;
+    uint32_t n;
+    for (n = 0; n < Ls; n++) {
+        const uint32_t k = k0 + n / L;
+        const double u = (double)n * ts - tc, u2 = u * u;
+        const double fi = (double)f[k] + (double)c[k] * (double)(n % L) * ts;
+        S0 += 1.0;
+        S2 += u2;
+        S4 += u2 * u2;
+        T0 += fi;
+        T1 += fi * u;
+        T2 += fi * u2;
+    }
+    d = S0 * S4 - S2 * S2;
+    b1 = T1 / S2;
+    b0 = (T0 * S4 - S2 * T2) / d;
+    b2 = (S0 * T2 - S2 * T0) / d;
+    for (n = 0; n < Ls; n++) {
+        const double t = (double)n * ts, u = t - tc;
+        const double turns = b0 * t + 0.5 * b1 * (u * u - tc * tc) + b2 * (u * u * u + tc * tc * tc) / 3.0;
+        const crpfb_real zr = z[2 * n], zi = z[2 * n + 1];
+        crpfb_real s, co;
+        crpfb__sincos_turns((crpfb_real)(turns - floor(turns + 0.5)), &s, &co);
+        y[2 * n] = zr * co + zi * s; /* z * exp(-j 2 pi phi) */
+        y[2 * n + 1] = zi * co - zr * s;
+    }
+}
+
+/* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid, in chunks of the
+ * thread scratch's lanes. */
+static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint32_t Ls)
+{
+    const crpfb_config *cfg = &det->cfg;
+    const size_t lanes = det->lanes;
+    const crpfb_real ts = det->ts;
+    const double Ts = (double)Ls / cfg->sample_rate;
+    const double step_f = 0.5 / Ts, step_c = 1.0 / (Ts * Ts);
+    const int32_t nf = (int32_t)cfg->followup_freq_cells, nc = (int32_t)cfg->followup_chirp_cells;
+    const uint32_t cells = (uint32_t)(2 * nf + 1) * (uint32_t)(2 * nc + 1);
+    crpfb_real *fa = det->scratch, *ca = fa + lanes, *loc = ca + lanes, best = 0;
+    crpfb__lfm_scratch ks;
+    uint32_t i0;
+    crpfb__lfm_scratch_at(loc + lanes, lanes, &ks);
+    for (i0 = 0; i0 < cells; i0 += (uint32_t)lanes) {
+        size_t j;
+        for (j = 0; j < lanes; j++) {
+            const uint32_t i = i0 + (uint32_t)j < cells ? i0 + (uint32_t)j : cells - 1;
+            const double dc = step_c * (double)((int32_t)(i / (uint32_t)(2 * nf + 1)) - nc);
+            const double df = step_f * (double)((int32_t)(i % (uint32_t)(2 * nf + 1)) - nf);
+            fa[j] = (crpfb_real)(df - 0.5 * dc * Ts);
+            ca[j] = (crpfb_real)dc;
+        }
+        crpfb__lfm_correlate(y, Ls, ts, fa, ca, loc, lanes, &ks);
+        for (j = 0; j < lanes; j++)
+            if (loc[j] > best)
+                best = loc[j];
+    }
+    return best;
+}
+
+crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+{
+    const crpfb_config *cfg = &det->cfg;
+    const uint32_t K = cfg->subs_per_block, S = cfg->followup_spans, Ks = K / S;
+    const uint32_t Ls = Ks * cfg->samples_per_sub;
+    followup_mem mem = followup_carve(det);
+    uint32_t n = select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
+                                   cfg->followup_candidates, mem.idx, mem.best);
+    crpfb_real top = 0;
+    uint32_t r, s;
+    for (r = 0; r < n; r++) {
+        crpfb_real sum = 0;
+        trajectory(det, p, mem.idx[r], mem.f, mem.c);
+        for (s = 0; s < S; s++) {
+            dechirp(det, zb + (size_t)2 * s * Ls, mem.f, mem.c, s * Ks, Ks, mem.y);
+            sum += grid_max(det, mem.y, Ls);
+        }
+        if (sum > top)
+            top = sum;
+    }
+    return top;
+}

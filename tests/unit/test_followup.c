@@ -1,0 +1,78 @@
+/* test_followup.c - the follow-up's configuration, workspace and refusals
+ * (its statistic is checked against the numpy reference model in
+ * tests/python/test_followup.py). */
+#include "test_common.h"
+
+#define BP_BYTES (CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1) + CRPFB_FOLLOWUP_BYTES(8, 16, 32, 2))
+static unsigned char ws[BP_BYTES] __attribute__((aligned(64)));
+static crpfb_real z[2 * 512];
+
+static void test_preset_and_workspace(void **state)
+{
+    crpfb_config cfg, s2;
+    crpfb_detector det;
+    crpfb_result a, b;
+    size_t i;
+    (void)state;
+    crpfb_config_beyond_paper(&cfg);
+    crpfb_config_sim2(&s2);
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    assert_int_equal(s2.followup_candidates, 0);
+    assert_true(cfg.followup_candidates > 0 && cfg.filters == s2.filters);
+    assert_int_equal(crpfb_workspace_size(&s2), CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1));
+    assert_int_equal(crpfb_workspace_size(&cfg),
+                     CRPFB_WORKSPACE_BYTES(cfg.filters, 1, 16, 1) +
+                         CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, 16, 32, cfg.followup_spans));
+    assert_true(crpfb_workspace_size(&cfg) <= sizeof ws);
+    assert_int_equal(crpfb_init(&det, &cfg, ws, crpfb_workspace_size(&cfg) - 1, NULL),
+                     CRPFB_E_WORKSPACE_SMALL);
+    assert_int_equal(crpfb_init(&det, &cfg, ws, sizeof ws, NULL), CRPFB_OK);
+    for (i = 0; i < 512; i++) { /* a chirp, so that the statistic is not trivial */
+        double t = (double)i / 512.0, ph = 6.2831853 * (10.0 * t + 15.0 * t * t);
+        z[2 * i] = (crpfb_real)cos(ph);
+        z[2 * i + 1] = (crpfb_real)sin(ph);
+    }
+    assert_int_equal(crpfb_process(&det, z, 512, &a), CRPFB_OK);
+    assert_int_equal(crpfb_process(&det, z, 512, &b), CRPFB_OK);
+    assert_true(a.metric == b.metric);
+    /* a noiseless chirp in two coherent spans of 256 samples: close to all
+     * of its energy (512), more than the bank's incoherent sum */
+    assert_true(a.metric > 450.0 && a.metric <= 512.5);
+}
+
+static void test_refusals(void **state)
+{
+    crpfb_config cfg;
+    (void)state;
+    crpfb_config_beyond_paper(&cfg);
+    cfg.followup_spans = 0;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    cfg.followup_spans = 5; /* does not divide 16 */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    crpfb_config_beyond_paper(&cfg);
+    cfg.followup_candidates = CRPFB_FOLLOWUP_MAX + 1;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    crpfb_config_beyond_paper(&cfg);
+    cfg.filters = 3;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    crpfb_config_beyond_paper(&cfg);
+    cfg.particles = 2;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    crpfb_config_beyond_paper(&cfg);
+    cfg.followup_chirp_cells = 1025;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    assert_int_equal(crpfb_workspace_size(&cfg), 0);
+    /* off: the other fields are not looked at */
+    cfg.followup_candidates = 0;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    assert_string_equal(crpfb_status_str(CRPFB_E_FOLLOWUP), "CRPFB_E_FOLLOWUP");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_preset_and_workspace),
+        cmocka_unit_test(test_refusals),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,302 @@
+"""Research bench: Pd against SNR at a realised false-alarm rate, for any
+detector configuration, over several signal families and noises.
+
+Every detector is a function of a batch of windows (complex [B, n]) that
+returns one statistic per window. Its threshold for P_fa comes from
+--h0-cal noise-only windows by the tail estimator crpfb_calibrate gives
+(crpfb_threshold_tail: exponential tail over the top 5 %), and its realised
+false-alarm rate is counted on --h0-check *other* noise-only windows. All
+detectors see the same windows (paired comparison). Time per window is the
+median over the batches of (batch time / batch size), 1 thread.
+
+    python3 tools/research/bench.py --detectors crpfb,beyond,soap --h1 300
+    python3 tools/research/bench.py --sweep     # the follow-up's settings on s1, -12 dB
+
+Results: docs/results/beyond/bench_<tag>.{json,md,png}.
+"""
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "tools" / "python"))
+
+import crpfb  # noqa: E402
+from crpfb import signals  # noqa: E402
+
+OUT = REPO / "docs" / "results" / "beyond"
+FS = 512.0
+T = 1.0
+N = int(FS * T)
+PFA = 1e-3
+
+# ---- signal families (T = 1 s, inside sim2's field of view |f| <= 80 Hz, |c| <= 120 Hz/s) ----
+
+
+def _unit_power(s, snr_db):
+    return s * math.sqrt(10 ** (snr_db / 10) / np.mean(np.abs(s) ** 2))
+
+
+def _from_if(f):
+    return np.exp(2j * np.pi * np.cumsum(f) / FS)
+
+
+def fam_s1(rng, snr):
+    return signals.s1(rng, T, snr, b=0.6)[0]
+
+
+def fam_s1_const(rng, snr):
+    return signals.s1(rng, T, snr, b=0.0)[0]
+
+
+def fam_s2(rng, snr):
+    return signals.s2(rng, T, snr)[0]
+
+
+def fam_sfm(rng, snr):
+    """Sinusoidal FM of random period 0.7..2 s and phase, |c| <= 100 Hz/s."""
+    t = np.arange(N) / FS
+    tp = rng.uniform(0.7, 2.0)
+    A = rng.uniform(5.0, min(30.0, 100.0 * tp / (2 * np.pi)))
+    f0 = rng.uniform(-(70.0 - A), 70.0 - A)
+    f = f0 + A * np.sin(2 * np.pi * t / tp + rng.uniform(0, 2 * np.pi))
+    return _unit_power(_from_if(f), snr)
+
+
+def fam_kink(rng, snr):
+    """IF of two straight pieces (chirps in [-80, 80] Hz/s) meeting at 0.3..0.7 s."""
+    t = np.arange(N) / FS
+    t0 = rng.uniform(0.3, 0.7)
+    c1, c2 = rng.uniform(-80.0, 80.0, 2)
+    f = np.where(t < t0, c1 * (t - t0), c2 * (t - t0))
+    f = f - 0.5 * (f.max() + f.min()) + rng.uniform(-20.0, 20.0)
+    return _unit_power(_from_if(f), snr)
+
+
+def fam_fading(rng, snr):
+    """s1's phase with a Rayleigh-fading gain (complex Gaussian, 1 Hz Doppler)."""
+    s = signals.s1(rng, T, 0.0, b=0.0)[0]
+    k = 6
+    g = (rng.normal(size=k) + 1j * rng.normal(size=k)) / math.sqrt(2 * k)
+    t = np.arange(N) / FS
+    gain = sum(g[i] * np.exp(2j * np.pi * rng.uniform(-1, 1) * t) for i in range(k))
+    s = s * gain
+    return s * math.sqrt(10 ** (snr / 10) / 1.0)  # mean power over the ensemble
+
+
+FAMILIES = {"s1": fam_s1, "s1-const": fam_s1_const, "s2": fam_s2, "sfm": fam_sfm,
+            "kink": fam_kink, "s1-fading": fam_fading}
+NOISES = {"cgg0.5": 0.5, "gauss": 1.0}
+
+# ---- detectors ------------------------------------------------------------------
+
+
+class LibraryDetector:
+    """A configuration of the library (any Config overrides)."""
+
+    def __init__(self, **overrides):
+        self.cfg = crpfb.Config.sim2(**overrides)
+        self.det = crpfb.Detector(self.cfg)
+        self.det.set_threads(1)
+
+    def __call__(self, z):
+        return np.array([self.det.metric(w) for w in z])
+
+
+class SoapPeer:
+    """Spectrogram plus Viterbi (SOAP-like): |FFT|^2 of segments of seg
+    samples zero-padded to nfft, normalised to unit mean under white noise;
+    the statistic is the largest sum of powers along a path through the
+    segments that moves at most `jump` bins per segment (Viterbi), over the
+    bins inside sim2's field of view."""
+
+    def __init__(self, seg=64, nfft=128, jump=1, fmax=80.0):
+        self.seg, self.nfft, self.jump = seg, nfft, jump
+        freqs = np.fft.fftfreq(nfft, 1 / FS)
+        self.bins = np.flatnonzero(np.abs(freqs) <= fmax + FS / nfft / 2)
+
+    def __call__(self, z):
+        B = z.shape[0]
+        x = z.reshape(B, -1, self.seg)
+        P = np.abs(np.fft.fft(x, self.nfft, axis=2)) ** 2 / self.seg
+        P = P[:, :, self.bins]
+        dp = P[:, 0]
+        for t in range(1, P.shape[1]):
+            m = dp.copy()
+            for j in range(1, self.jump + 1):
+                m[:, j:] = np.maximum(m[:, j:], dp[:, :-j])
+                m[:, :-j] = np.maximum(m[:, :-j], dp[:, j:])
+            dp = m + P[:, t]
+        return dp.max(axis=1)
+
+
+def make_detector(name):
+    if name == "crpfb":
+        return "CRPFB (paper)", LibraryDetector()
+    if name == "beyond":
+        return "CRPFB + follow-up", LibraryDetector(**crpfb.BEYOND_PAPER)
+    if name == "soap":
+        return "spectrogram-Viterbi", SoapPeer()
+    if name.startswith("soap:"):  # soap:seg/nfft/jump
+        seg, nfft, jump = (int(v) for v in name[5:].split("/"))
+        return f"spectrogram-Viterbi {seg}/{nfft}/{jump}", SoapPeer(seg, nfft, jump)
+    if name.startswith("lib:"):   # lib:field=value/field=value
+        kw = {k: float(v) if "." in v else int(v)
+              for k, v in (p.split("=") for p in name[4:].split("/"))}
+        return "library " + name[4:], LibraryDetector(**kw)
+    raise SystemExit(f"unknown detector {name}")
+
+
+# ---- thresholds -------------------------------------------------------------------
+
+
+def tail_threshold(x, pfa, frac=0.05):
+    """crpfb_threshold_tail: u = x_(n-k), V = u + mean excess * ln((k/n) / pfa)."""
+    x = np.sort(np.asarray(x, dtype=np.float64))
+    n = x.size
+    k = int(n * frac)
+    if pfa >= k / n:
+        return float(x[n - int(n * pfa * (1 + 1e-12)) - 1])
+    u = x[n - k - 1]
+    return float(u + np.mean(x[n - k:] - u) * math.log((k / n) / pfa))
+
+
+# ---- the run ------------------------------------------------------------------------
+
+
+def windows(seed, count, shape, family=None, snr=None, batch=250):
+    """Batches of windows: noise (shape) plus, if family is given, a signal."""
+    rng = np.random.default_rng(seed)
+    left = count
+    while left > 0:
+        b = min(batch, left)
+        z = signals.cgg_noise(rng, b * N, shape=shape).reshape(b, N)
+        if family is not None:
+            z = z + np.stack([FAMILIES[family](rng, snr) for _ in range(b)])
+        left -= b
+        yield z
+
+
+def timed(det, z, times):
+    t0 = time.perf_counter()
+    v = det(z)
+    times.append((time.perf_counter() - t0) / z.shape[0])
+    return v
+
+
+def seed_of(*parts):
+    return [2026] + [abs(hash(p)) % (2 ** 31) if isinstance(p, str) else int(p) for p in parts]
+
+
+def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):
+    out = dict(pfa=PFA, h0_cal=h0_cal, h0_check=h0_check, h1=h1, snrs=snrs, families=families,
+               noises=noises, detectors={})
+    for key, (label, det) in dets.items():
+        out["detectors"][key] = dict(label=label, noise={})
+    for nz in noises:
+        shape = NOISES[nz]
+        stat = {k: dict(cal=[], chk=[], times=[]) for k in dets}
+        for part, count, sd in (("cal", h0_cal, 1), ("chk", h0_check, 2)):
+            for z in windows(seed_of(nz, sd), count, shape):
+                for k, (_, det) in dets.items():
+                    stat[k][part].append(timed(det, z, stat[k]["times"]))
+        for k in dets:
+            cal, chk = np.concatenate(stat[k]["cal"]), np.concatenate(stat[k]["chk"])
+            thr = tail_threshold(cal, PFA)
+            rec = dict(threshold=thr, realised_pfa=float(np.mean(chk > thr)),
+                       check_exceed=int(np.sum(chk > thr)), pd={})
+            out["detectors"][k]["noise"][nz] = rec
+            log(f"{nz} {k}: threshold {thr:.3f}, realised P_fa {rec['realised_pfa']:.2e} "
+                f"({rec['check_exceed']} of {chk.size})")
+        for fam in families:
+            for snr in snrs:
+                vals = {k: [] for k in dets}
+                for z in windows(seed_of(nz, fam, 1000 + snr), h1, shape, fam, snr):
+                    for k, (_, det) in dets.items():
+                        vals[k].append(timed(det, z, stat[k]["times"]))
+                for k in dets:
+                    rec = out["detectors"][k]["noise"][nz]
+                    pd = float(np.mean(np.concatenate(vals[k]) > rec["threshold"]))
+                    rec["pd"].setdefault(fam, []).append(pd)
+                log(f"{nz} {fam} {snr:+d} dB: " + "  ".join(
+                    f"{k} {out['detectors'][k]['noise'][nz]['pd'][fam][-1]:.3f}" for k in dets))
+        for k in dets:
+            out["detectors"][k]["noise"][nz]["ms_per_window"] = 1e3 * float(np.median(stat[k]["times"]))
+    return out
+
+
+def write(out, tag):
+    OUT.mkdir(parents=True, exist_ok=True)
+    with open(OUT / f"bench_{tag}.json", "w") as f:
+        json.dump(out, f, indent=1)
+    lines = [f"# Bench {tag}: Pd against SNR at realised P_fa <= {PFA:g}", "",
+             f"- thresholds: tail estimator (crpfb_threshold_tail) on {out['h0_cal']} H0 windows "
+             f"per detector and noise; realised P_fa counted on {out['h0_check']} other H0 windows",
+             f"- {out['h1']} signals per point (standard error of Pd at most "
+             f"{0.5 / math.sqrt(out['h1']):.3f}); T = 1 s, fs = 512 Hz; the same windows for every detector",
+             "- produced by `python3 tools/research/bench.py` (see its --help)", ""]
+    for nz in out["noises"]:
+        lines += [f"## Noise {nz}", "", "| detector | threshold | realised P_fa | ms / window |",
+                  "|---|---|---|---|"]
+        for k, d in out["detectors"].items():
+            r = d["noise"][nz]
+            lines.append(f"| {d['label']} | {r['threshold']:.3f} | {r['realised_pfa']:.1e} "
+                         f"({r['check_exceed']}) | {r['ms_per_window']:.2f} |")
+        lines.append("")
+        head = "| family | detector | " + " | ".join(f"{s:+d} dB" for s in out["snrs"]) + " |"
+        lines += [head, "|" + "---|" * (2 + len(out["snrs"]))]
+        for fam in out["families"]:
+            for k, d in out["detectors"].items():
+                lines.append(f"| {fam} | {d['label']} | " +
+                             " | ".join(f"{v:.3f}" for v in d["noise"][nz]["pd"][fam]) + " |")
+        lines.append("")
+    (OUT / f"bench_{tag}.md").write_text("\n".join(lines))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fams = out["families"]
+    fig, axes = plt.subplots(len(out["noises"]), len(fams), figsize=(3.2 * len(fams), 3.0 * len(out["noises"])),
+                             squeeze=False, sharey=True)
+    for i, nz in enumerate(out["noises"]):
+        for j, fam in enumerate(fams):
+            ax = axes[i][j]
+            for k, d in out["detectors"].items():
+                ax.plot(out["snrs"], d["noise"][nz]["pd"][fam], marker="o", label=d["label"])
+            ax.set_title(f"{fam}, {nz}")
+            ax.grid(alpha=0.3)
+            ax.set_xlabel("SNR (dB)")
+            if j == 0:
+                ax.set_ylabel(f"Pd at P_fa {PFA:g}")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle(f"Pd vs SNR, {out['h1']} signals per point, thresholds from {out['h0_cal']} H0 windows")
+    fig.tight_layout()
+    fig.savefig(OUT / f"bench_{tag}.png", dpi=110)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--detectors", default="crpfb,beyond,soap")
+    ap.add_argument("--families", default=",".join(FAMILIES))
+    ap.add_argument("--noises", default="cgg0.5,gauss")
+    ap.add_argument("--snrs", default="-14,-13,-12,-11,-10")
+    ap.add_argument("--h0-cal", type=int, default=3000)
+    ap.add_argument("--h0-check", type=int, default=5000)
+    ap.add_argument("--h1", type=int, default=200)
+    ap.add_argument("--tag", default="main")
+    ap.add_argument("--no-write", action="store_true")
+    a = ap.parse_args()
+    dets = {n: make_detector(n) for n in a.detectors.split(",")}
+    out = run(dets, a.families.split(","), a.noises.split(","),
+              [int(s) for s in a.snrs.split(",")], a.h0_cal, a.h0_check, a.h1)
+    if not a.no_write:
+        write(out, a.tag)
+
+
+if __name__ == "__main__":
+    main()
