@@ -109,6 +109,31 @@ def main():
         with open(a.json, "w") as f:
             json.dump(dict(n=a.n, pfa=a.pfa, pools=[dict(pool=Path(p).name, windows=w, rows=r)
                                                     for p, w, r in rows]), f, indent=1)
+        plot(rows, a.pfa, a.n, Path(a.json).with_suffix(".png"))
+
+
+def plot(rows, pfa, n, path):
+    """Realised / asked false-alarm rate per estimator and pool, with the band."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    names = [r["name"] for r in rows[0][2]]
+    fig, ax = plt.subplots(figsize=(9, 4))
+    w = 0.8 / len(rows)
+    for i, (p, _, rr) in enumerate(rows):
+        x = np.arange(len(names)) + (i - (len(rows) - 1) / 2) * w
+        ax.bar(x, [r["mean_pfa"] / pfa for r in rr], w,
+               yerr=[2 * r["sem_pfa"] / pfa for r in rr], label=Path(p).stem)
+    ax.axhspan(0.7, 1.2, color="green", alpha=0.12, label="band [0.7, 1.2]")
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.set_xticks(np.arange(len(names)))
+    ax.set_xticklabels(names, rotation=30, ha="right", fontsize=8)
+    ax.set_ylim(0, 2.2)
+    ax.set_ylabel("realised P_fa / asked")
+    ax.set_title(f"Thresholds from {n} H0 windows at P_fa {pfa:g}: mean over disjoint groups (+-2 s.e.)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
 
 
 def exp_pot(frac):
