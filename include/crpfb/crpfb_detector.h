@@ -50,18 +50,25 @@ typedef struct crpfb_config {
     uint64_t seed;             /* generator key */
     /* Coherent follow-up of the bank's best filters (N = 1; 0 candidates: off,
      * the paper's detector). Per block, the followup_candidates filters of
-     * least cost are re-scored: the block is cut into followup_spans spans;
-     * in each, the candidate's IF is fitted by a quadratic, the span is
-     * dechirped by its phase and a grid of (2 followup_freq_cells + 1) x
+     * least cost are re-scored: the block is cut into S = followup_spans
+     * spans; in each, the candidate's IF is fitted by a quadratic, the span
+     * is dechirped by its phase and a grid of (2 followup_freq_cells + 1) x
      * (2 followup_chirp_cells + 1) LFM offsets around it (steps 1/(2 T_s) Hz
      * and 1/T_s^2 Hz/s, T_s the span) is correlated coherently over the
-     * span; the span's best power is kept and the spans are summed. Psi is
-     * the best candidate's sum (summed over blocks); the track stays the
-     * bank's winner. Cells at most 1024 each side. docs/results/beyond/README.md. */
+     * span; the span's best power is kept and the spans are summed. With
+     * followup_levels = J > 1 the same is done with 2S, 4S, ... 2^(J-1) S
+     * spans and the J sums are added (short spans follow a strongly bending
+     * IF, long ones integrate more). Psi is the best candidate's score plus
+     * followup_bank_weight times the bank's Psi (summed over blocks); the
+     * track stays the bank's winner. Cells at most 1024 each side, J at most
+     * 8 (0 means 1), 2^(J-1) S must divide subs_per_block.
+     * docs/results/beyond/README.md. */
     uint32_t followup_candidates;
     uint32_t followup_spans;
     uint32_t followup_freq_cells;
     uint32_t followup_chirp_cells;
+    uint32_t followup_levels;
+    double followup_bank_weight;
 } crpfb_config;
 
 /* Most candidates the follow-up re-scores. */

@@ -59,8 +59,8 @@ typedef enum crpfb_status {
     CRPFB_E_SIZE_OVERFLOW = -21,  /* a product of sizes overflows 32-bit indices */
     CRPFB_E_PHASE_RANGE = -22,    /* f, c, sigma_v and the subinterval length let an atom's
                                      phase leave the range the real type wraps exactly */
-    CRPFB_E_FOLLOWUP = -29,       /* followup_* fields: spans == 0 or not dividing subs_per_block,
-                                     candidates above filters or CRPFB_FOLLOWUP_MAX, or particles > 1 */
+    CRPFB_E_FOLLOWUP = -29,       /* followup_* fields out of range (crpfb_config in
+                                     crpfb_detector.h), or a follow-up with particles > 1 */
 
     /* memory */
     CRPFB_E_WORKSPACE_SMALL = -30,/* workspace smaller than crpfb_workspace_size */

@@ -154,23 +154,34 @@ static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint3
     return best;
 }
 
+/* One candidate's score at one level: the sum over S spans of the span's best power. */
+static crpfb_real level_score(const crpfb_detector *det, const crpfb_real *zb,
+                              const followup_mem *mem, uint32_t S)
+{
+    const uint32_t Ks = det->cfg.subs_per_block / S, Ls = Ks * det->cfg.samples_per_sub;
+    crpfb_real sum = 0;
+    uint32_t s;
+    for (s = 0; s < S; s++) {
+        dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y);
+        sum += grid_max(det, mem->y, Ls);
+    }
+    return sum;
+}
+
 crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
-    const uint32_t K = cfg->subs_per_block, S = cfg->followup_spans, Ks = K / S;
-    const uint32_t Ls = Ks * cfg->samples_per_sub;
+    const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
     followup_mem mem = followup_carve(det);
     uint32_t n = select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
                                    cfg->followup_candidates, mem.idx, mem.best);
     crpfb_real top = 0;
-    uint32_t r, s;
+    uint32_t r, l;
     for (r = 0; r < n; r++) {
         crpfb_real sum = 0;
         trajectory(det, p, mem.idx[r], mem.f, mem.c);
-        for (s = 0; s < S; s++) {
-            dechirp(det, zb + (size_t)2 * s * Ls, mem.f, mem.c, s * Ks, Ks, mem.y);
-            sum += grid_max(det, mem.y, Ls);
-        }
+        for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
+            sum += level_score(det, zb, &mem, cfg->followup_spans << l);
         if (sum > top)
             top = sum;
     }

@@ -25,6 +25,8 @@ static void config_common(crpfb_config *cfg)
     cfg->followup_spans = 0;
     cfg->followup_freq_cells = 0;
     cfg->followup_chirp_cells = 0;
+    cfg->followup_levels = 0;
+    cfg->followup_bank_weight = 0.0;
 }
 
 void crpfb_config_sim1(crpfb_config *cfg)
@@ -107,9 +109,12 @@ static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
 
 static crpfb_status check_followup(const crpfb_config *cfg)
 {
+    const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
     if (cfg->followup_candidates == 0)
         return CRPFB_OK;
-    if (cfg->followup_spans == 0 || cfg->subs_per_block % cfg->followup_spans != 0 ||
+    if (levels > 8u || cfg->followup_spans == 0 || cfg->followup_spans > cfg->subs_per_block ||
+        cfg->subs_per_block % (cfg->followup_spans << (levels - 1u)) != 0 ||
+        !finite(cfg->followup_bank_weight) || cfg->followup_bank_weight < 0.0 ||
         cfg->followup_candidates > cfg->filters ||
         cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
         cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u)

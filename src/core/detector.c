@@ -239,7 +239,7 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     det->has_result = 1;
     fill_result(det, out);
     if (cfg->followup_candidates > 0) { /* the follow-up's statistic replaces Psi */
-        out->metric = followup;
+        out->metric = followup + cfg->followup_bank_weight * out->metric;
         out->detected = followup > det->threshold;
     }
     return CRPFB_OK;

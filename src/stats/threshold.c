@@ -158,7 +158,9 @@ static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
            a->seed == b->seed && a->followup_candidates == b->followup_candidates &&
            a->followup_spans == b->followup_spans &&
            a->followup_freq_cells == b->followup_freq_cells &&
-           a->followup_chirp_cells == b->followup_chirp_cells;
+           a->followup_chirp_cells == b->followup_chirp_cells &&
+           a->followup_levels == b->followup_levels &&
+           a->followup_bank_weight == b->followup_bank_weight;
 }
 
 crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,

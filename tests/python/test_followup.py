@@ -16,7 +16,8 @@ def random_case(index):
     fs = float(rng.choice([256.0, 512.0]))
     L = int(rng.choice([8, 16, 32]))
     S = int(rng.integers(1, 4))
-    K = S * int(rng.integers(1, 5))
+    levels = int(rng.integers(0, 3))
+    K = (S << max(levels - 1, 0)) * int(rng.integers(1, 4))
     P = int(rng.integers(1, 3))
     M = int(rng.integers(1, 70))
     cfg = dict(sample_rate=fs, samples_per_sub=L, subs_per_block=K, blocks=P, filters=M,
@@ -25,7 +26,8 @@ def random_case(index):
                sigma_v=float(rng.uniform(0.0, 8.0)), q=5, seed=int(rng.integers(0, 2 ** 40)),
                followup_candidates=int(rng.integers(1, min(M, 8) + 1)), followup_spans=S,
                followup_freq_cells=int(rng.integers(0, 5)),
-               followup_chirp_cells=int(rng.integers(0, 5)))
+               followup_chirp_cells=int(rng.integers(0, 5)), followup_levels=levels,
+               followup_bank_weight=float(rng.choice([0.0, 0.5, 1.25])))
     n = P * K * L
     t = np.arange(n) / fs
     z = (rng.normal(size=n) + 1j * rng.normal(size=n)) / np.sqrt(2)
@@ -68,6 +70,10 @@ def test_beyond_paper_preset(lib):
     dict(filters=4, followup_candidates=5),    # more candidates than filters
     dict(particles=4),                         # the bank's trajectories must be data-free
     dict(followup_freq_cells=1025),
+    dict(followup_levels=9),
+    dict(followup_spans=16, followup_levels=2),  # 32 spans of a 16-subinterval block
+    dict(followup_bank_weight=-1.0),
+    dict(followup_bank_weight=float("nan")),
 ])
 def test_bad_followup_refused(lib, bad):
     cfg = crpfb.Config.sim2(lib=lib, **crpfb.BEYOND_PAPER)

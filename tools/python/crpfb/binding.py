@@ -81,6 +81,8 @@ class _ConfigStruct(Structure):
         ("followup_spans", c_uint32),
         ("followup_freq_cells", c_uint32),
         ("followup_chirp_cells", c_uint32),
+        ("followup_levels", c_uint32),
+        ("followup_bank_weight", c_double),
     ]
 
 

@@ -46,6 +46,8 @@ class RefConfig:
     followup_spans: int = 0
     followup_freq_cells: int = 0
     followup_chirp_cells: int = 0
+    followup_levels: int = 0
+    followup_bank_weight: float = 0.0
 
     # The paper's experiments, SPEC section 8.
     @classmethod
@@ -235,7 +237,8 @@ def run(cfg, z):
         energy[sl] = en
     metric = float(np.sum(local))
     if cfg.followup_candidates > 0:
-        metric = float(sum(followup(cfg, z[p], costs[p], p) for p in range(P)))
+        metric = float(sum(followup(cfg, z[p], costs[p], p) for p in range(P))
+                       + cfg.followup_bank_weight * metric)
     tau = np.arange(L) / cfg.sample_rate
     if_curve = (freq[:, None] + chirp[:, None] * tau).ravel()
     return RefResult(metric=metric, winner=winner, freq=freq, chirp=chirp,
@@ -264,37 +267,40 @@ def followup(cfg, zb, costs, p):
     """Follow-up statistic of block p (crpfb_config's followup_* fields).
 
     The R filters of least cumulated cost (lowest index on ties); for each,
-    its trajectory's per-sample IF over each of the S spans is fitted by a
-    least-squares quadratic, the span is multiplied by exp(-j 2 pi phi), phi
-    the fit's integral from the span's start, and correlated with the unit
-    atoms of IF df + dc (t - T_s/2) on the grid df = i / (2 T_s),
-    dc = j / T_s^2, |i| <= freq_cells, |j| <= chirp_cells. The span's
-    largest power is kept; the statistic is the best candidate's sum over the
-    spans.
+    at every level l < J (J = followup_levels, 0 meaning 1) the block is cut
+    into S 2^l spans (S = followup_spans); in each span the trajectory's
+    per-sample IF is fitted by a least-squares quadratic, the span is
+    multiplied by exp(-j 2 pi phi), phi the fit's integral from the span's
+    start, and correlated with the unit atoms of IF df + dc (t - T_s/2) on
+    the grid df = i / (2 T_s), dc = j / T_s^2, |i| <= freq_cells,
+    |j| <= chirp_cells. The span's largest power is kept; a candidate's
+    score is the sum over spans and levels; the statistic is the best
+    candidate's score (the bank's weighted Psi is added by run()).
     """
-    K, L, S = cfg.subs_per_block, cfg.samples_per_sub, cfg.followup_spans
+    K, L = cfg.subs_per_block, cfg.samples_per_sub
     fs = float(cfg.sample_rate)
-    Ls = K // S * L
-    Ts = Ls / fs
+    z = zb.reshape(-1)
     order = np.argsort(costs, kind="stable")[:cfg.followup_candidates]
     i = np.arange(-cfg.followup_freq_cells, cfg.followup_freq_cells + 1)
     j = np.arange(-cfg.followup_chirp_cells, cfg.followup_chirp_cells + 1)
-    dc, df = np.meshgrid(j / Ts ** 2, i * 0.5 / Ts, indexing="ij")
-    fa, ca = (df - 0.5 * dc * Ts).ravel(), dc.ravel()
-    z = zb.reshape(-1)
-    n = np.arange(Ls)
-    u = n / fs - 0.5 * (Ls - 1) / fs
     best = 0.0
     for m in order:
         fk, ck = trajectory(cfg, p, int(m))
         ifreq = (fk[:, None] + ck[:, None] * (np.arange(L) / fs)).ravel()
         total = 0.0
-        for s_ in range(S):
-            seg = ifreq[s_ * Ls:(s_ + 1) * Ls]
-            coef = np.linalg.lstsq(np.stack([np.ones(Ls), u, u * u], axis=1), seg, rcond=None)[0]
-            anti = np.polynomial.Polynomial(coef).integ()
-            phi = anti(u) - anti(u[0])
-            y = z[s_ * Ls:(s_ + 1) * Ls] * np.exp(-2j * np.pi * phi)
-            total += float(np.max(correlate(y, fa, ca, fs)))
+        for level in range(max(cfg.followup_levels, 1)):  # spans S, 2S, 4S, ...
+            S = cfg.followup_spans << level
+            Ls = K // S * L
+            Ts = Ls / fs
+            dc, df = np.meshgrid(j / Ts ** 2, i * 0.5 / Ts, indexing="ij")
+            fa, ca = (df - 0.5 * dc * Ts).ravel(), dc.ravel()
+            u = np.arange(Ls) / fs - 0.5 * (Ls - 1) / fs
+            design = np.stack([np.ones(Ls), u, u * u], axis=1)
+            for s_ in range(S):
+                seg = ifreq[s_ * Ls:(s_ + 1) * Ls]
+                anti = np.polynomial.Polynomial(np.linalg.lstsq(design, seg, rcond=None)[0]).integ()
+                phi = anti(u) - anti(u[0])
+                y = z[s_ * Ls:(s_ + 1) * Ls] * np.exp(-2j * np.pi * phi)
+                total += float(np.max(correlate(y, fa, ca, fs)))
         best = max(best, total)
     return best
