@@ -68,6 +68,7 @@ void crpfb_config_beyond_paper(crpfb_config *cfg)
     cfg->followup_spans = 2;
     cfg->followup_freq_cells = 4;
     cfg->followup_chirp_cells = 4;
+    cfg->followup_levels = 2; /* spans of 0.5 s and of 0.25 s */
 }
 
 void crpfb_config_default(crpfb_config *cfg)

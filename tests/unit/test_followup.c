@@ -35,9 +35,9 @@ static void test_preset_and_workspace(void **state)
     assert_int_equal(crpfb_process(&det, z, 512, &a), CRPFB_OK);
     assert_int_equal(crpfb_process(&det, z, 512, &b), CRPFB_OK);
     assert_true(a.metric == b.metric);
-    /* a noiseless chirp in two coherent spans of 256 samples: close to all
-     * of its energy (512), more than the bank's incoherent sum */
-    assert_true(a.metric > 450.0 && a.metric <= 512.5);
+    /* a noiseless chirp, two levels of coherent spans (2 x 256 and 4 x 128
+     * samples): close to twice its energy (2 x 512) */
+    assert_true(a.metric > 900.0 && a.metric <= 1025.0);
 }
 
 static void test_refusals(void **state)

@@ -20,6 +20,7 @@ import json
 import math
 import sys
 import time
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -191,7 +192,8 @@ def timed(det, z, times):
 
 
 def seed_of(*parts):
-    return [2026] + [abs(hash(p)) % (2 ** 31) if isinstance(p, str) else int(p) for p in parts]
+    """A reproducible seed sequence (str hashes are salted per process, crc32 is not)."""
+    return [2026] + [zlib.crc32(p.encode()) if isinstance(p, str) else int(p) for p in parts]
 
 
 def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):

@@ -20,7 +20,7 @@ from . import philox, reference, signals  # noqa: F401
 # crpfb.Config.sim2(**crpfb.BEYOND_PAPER) (C: crpfb_config_beyond_paper).
 # A coherent follow-up of the bank's best filters; docs/results/beyond/.
 BEYOND_PAPER = dict(followup_candidates=8, followup_spans=2, followup_freq_cells=4,
-                    followup_chirp_cells=4)
+                    followup_chirp_cells=4, followup_levels=2)
 
 PRIOR_FULL = 0
 PRIOR_COND1 = 1
