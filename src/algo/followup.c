@@ -24,21 +24,24 @@ typedef struct followup_mem {
     crpfb_real *y;       /* one dechirped span, 2 Ls reals */
 } followup_mem;
 
+/* The segment's place by the layout table (workspace.c), from the
+ * workspace's base (the cost segment, at offset 0). R reals hold the R
+ * uint32 indices (a real has at least 4 bytes). */
 static followup_mem followup_carve(const crpfb_detector *det)
 {
     const size_t R = det->cfg.followup_candidates, K = det->cfg.subs_per_block;
-    unsigned char *p = (unsigned char *)det->scratch +
-                       CRPFB__RUP((size_t)CRPFB_MAX_THREADS * det->lanes * CRPFB__SCRATCH_ARRAYS *
-                                  sizeof(crpfb_real));
+    uint64_t off[CRPFB_SEG_COUNT];
+    unsigned char *base;
+    crpfb_real *a;
     followup_mem m;
-    m.idx = (uint32_t *)(void *)p;
-    p += CRPFB__RUP(R * sizeof(uint32_t));
-    m.best = (crpfb_real *)(void *)p;
-    p += CRPFB__RUP(R * sizeof(crpfb_real));
-    m.f = (crpfb_real *)(void *)p;
+    (void)crpfb__workspace_carve(&det->cfg, off, NULL);
+    base = (unsigned char *)det->cost - off[CRPFB_SEG_COST];
+    a = (crpfb_real *)(void *)(base + off[CRPFB_SEG_FOLLOWUP]);
+    m.idx = (uint32_t *)(void *)a;
+    m.best = a + R;
+    m.f = a + 2 * R;
     m.c = m.f + K;
-    p += CRPFB__RUP(2 * K * sizeof(crpfb_real));
-    m.y = (crpfb_real *)(void *)p;
+    m.y = m.c + K;
     return m;
 }
 
@@ -77,7 +80,7 @@ static void trajectory(const crpfb_detector *det, uint32_t p, uint32_t m, crpfb_
     crpfb__prior_draw(det, p, &ln, &fk, &ck);
     for (k = 0; k < det->cfg.subs_per_block; k++) {
         if (k > 0)
-            crpfb__propagate(det, p, k, &ln, &fk, &ck);
+            crpfb__step_draw(det, p, k, &ln, &fk, &ck);
         f[k] = fk;
         c[k] = ck;
     }
@@ -133,10 +136,13 @@ static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint3
     const double step_f = 0.5 / Ts, step_c = 1.0 / (Ts * Ts);
     const int32_t nf = (int32_t)cfg->followup_freq_cells, nc = (int32_t)cfg->followup_chirp_cells;
     const uint32_t cells = (uint32_t)(2 * nf + 1) * (uint32_t)(2 * nc + 1);
-    crpfb_real *fa = det->scratch, *ca = fa + lanes, *loc = ca + lanes, best = 0;
-    crpfb__lfm_scratch ks;
+    crpfb__scratch sc; /* thread 0's: the follow-up runs after the bank */
+    crpfb_real *fa, *ca, *loc, best = 0;
     uint32_t i0;
-    crpfb__lfm_scratch_at(loc + lanes, lanes, &ks);
+    crpfb__scratch_at(det->scratch, lanes, &sc);
+    fa = sc.f;
+    ca = sc.c;
+    loc = sc.loc;
     for (i0 = 0; i0 < cells; i0 += (uint32_t)lanes) {
         size_t j;
         for (j = 0; j < lanes; j++) {
@@ -146,7 +152,7 @@ static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint3
             fa[j] = (crpfb_real)(df - 0.5 * dc * Ts);
             ca[j] = (crpfb_real)dc;
         }
-        crpfb__lfm_correlate(y, Ls, ts, fa, ca, loc, lanes, &ks);
+        det->kernels->lfm_correlate(y, Ls, ts, fa, ca, loc, lanes, &sc.lfm);
         for (j = 0; j < lanes; j++)
             if (loc[j] > best)
                 best = loc[j];

@@ -1,9 +1,10 @@
 /* config.c - the paper's configurations, validation, sizes. */
 #include <math.h>
 
-#include "crpfb/crpfb_detector.h"
+#include "core/internal.h"
+#include "math/mathx.h"
 
-/* Common to the paper's experiments (SPEC section 8): ts = 1/512 s, L = 32
+/* Common to the paper's experiments (docs/spec.md §8): ts = 1/512 s, L = 32
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
 static void config_common(crpfb_config *cfg)
 {
@@ -76,37 +77,9 @@ void crpfb_config_default(crpfb_config *cfg)
     crpfb_config_sim2(cfg);
 }
 
-static int finite(double x)
-{
-    return x == x && x - x == 0.0; /* false for NaN and +-Inf */
-}
-
 /* largest sizes the 32-bit indices and counters allow */
 #define CRPFB__INDEX_MAX 0x7fffffffull
 #define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
-
-static uint64_t rup64(uint64_t x)
-{
-    return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
-}
-
-/* CRPFB_WORKSPACE_BYTES evaluated without size_t overflow */
-static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
-{
-    uint64_t r = sizeof(crpfb_real), m = cfg->filters, n = cfg->particles;
-    uint64_t pk = (uint64_t)cfg->blocks * cfg->subs_per_block;
-    uint64_t lanes = n == 1 ? (m < CRPFB_CHUNK ? m : CRPFB_CHUNK) : n;
-    lanes = (lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
-    uint64_t fu = 0;
-    if (cfg->followup_candidates > 0)
-        fu = rup64((uint64_t)cfg->followup_candidates * 4u) +
-             rup64((uint64_t)cfg->followup_candidates * r) +
-             rup64(2u * (uint64_t)cfg->subs_per_block * r) +
-             rup64(2u * (uint64_t)cfg->subs_per_block * cfg->samples_per_sub /
-                   cfg->followup_spans * r);
-    return rup64(m * cfg->blocks * r) + 5u * rup64(pk * r) + rup64((uint64_t)cfg->blocks * 4u) +
-           rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r) + fu;
-}
 
 static crpfb_status check_followup(const crpfb_config *cfg)
 {
@@ -115,7 +88,7 @@ static crpfb_status check_followup(const crpfb_config *cfg)
         return CRPFB_OK;
     if (levels > 8u || cfg->followup_spans == 0 || cfg->followup_spans > cfg->subs_per_block ||
         cfg->subs_per_block % (cfg->followup_spans << (levels - 1u)) != 0 ||
-        !finite(cfg->followup_bank_weight) || cfg->followup_bank_weight < 0.0 ||
+        !crpfb__finite(cfg->followup_bank_weight) || cfg->followup_bank_weight < 0.0 ||
         cfg->followup_candidates > cfg->filters ||
         cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
         cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u)
@@ -126,7 +99,7 @@ static crpfb_status check_followup(const crpfb_config *cfg)
 static int positive_real(double x)
 {
     crpfb_real r = (crpfb_real)x;
-    return r > 0 && finite((double)r);
+    return r > 0 && crpfb__finite((double)r);
 }
 
 /*
@@ -167,7 +140,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
     uint64_t samples;
     if (cfg == NULL)
         return CRPFB_E_NULL;
-    if (!finite(cfg->sample_rate) || cfg->sample_rate <= 0.0)
+    if (!crpfb__finite(cfg->sample_rate) || cfg->sample_rate <= 0.0)
         return CRPFB_E_SAMPLE_RATE;
     if (cfg->samples_per_sub == 0)
         return CRPFB_E_SAMPLES_PER_SUB;
@@ -179,17 +152,17 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_FILTERS;
     if (cfg->particles == 0)
         return CRPFB_E_PARTICLES;
-    if (!finite(cfg->f_min) || !finite(cfg->f_max) || cfg->f_min >= cfg->f_max)
+    if (!crpfb__finite(cfg->f_min) || !crpfb__finite(cfg->f_max) || cfg->f_min >= cfg->f_max)
         return CRPFB_E_FREQ_RANGE;
     if (cfg->prior < CRPFB_PRIOR_FULL || cfg->prior > CRPFB_PRIOR_COND3)
         return CRPFB_E_PRIOR;
-    if (!finite(cfg->c_min) || !finite(cfg->c_max) || cfg->c_min > cfg->c_max)
+    if (!crpfb__finite(cfg->c_min) || !crpfb__finite(cfg->c_max) || cfg->c_min > cfg->c_max)
         return CRPFB_E_CHIRP_RANGE;
     /* conditions 2 and 3 intersect [c_min, c_max] with a range around 0 */
     if ((cfg->prior == CRPFB_PRIOR_COND2 || cfg->prior == CRPFB_PRIOR_COND3) &&
         (cfg->c_min > 0.0 || cfg->c_max < 0.0))
         return CRPFB_E_CHIRP_RANGE;
-    if (!finite(cfg->sigma_v) || cfg->sigma_v < 0.0)
+    if (!crpfb__finite(cfg->sigma_v) || cfg->sigma_v < 0.0)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;
@@ -204,7 +177,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         (uint64_t)cfg->filters * cfg->particles > CRPFB__INDEX_MAX ||
         (uint64_t)cfg->particles * CRPFB__SCRATCH_ARRAYS * CRPFB_MAX_THREADS > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
-    if (workspace_bytes_u64(cfg) > (uint64_t)SIZE_MAX)
+    if (crpfb__workspace_carve(cfg, NULL, NULL) > (uint64_t)SIZE_MAX)
         return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
     return check_ranges(cfg);
 }
@@ -220,7 +193,5 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
 {
     if (crpfb_config_check(cfg) != CRPFB_OK)
         return 0;
-    return CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block, cfg->blocks) +
-           CRPFB_FOLLOWUP_BYTES(cfg->followup_candidates, cfg->subs_per_block,
-                                cfg->samples_per_sub, cfg->followup_spans);
+    return (size_t)crpfb__workspace_carve(cfg, NULL, NULL);
 }

@@ -42,13 +42,14 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
     if (n == 0) return CRPFB_E_ARGUMENT;
     if (cal->n_pfa > 0 && cal->pfa == NULL) return CRPFB_E_ARGUMENT;
     for (i = 0; i < cal->n_pfa; i++)
-        if (!(cal->pfa[i] > 0.0 && cal->pfa[i] < 1.0)) return CRPFB_E_GEV_PFA;
+        if (!(cal->pfa[i] > 0.0 && cal->pfa[i] < 1.0)) return CRPFB_E_PFA;
     if (!(cal->tail_fraction >= 0.0 && cal->tail_fraction < 1.0)) return CRPFB_E_ARGUMENT;
     nfit = cal->gev_windows == 0 || cal->gev_windows > n ? n : cal->gev_windows;
-    if (gev != NULL && nfit < CRPFB_GEV_MIN_SAMPLES) return CRPFB_E_GEV_TOO_FEW;
+    if (gev != NULL && nfit < CRPFB_GEV_MIN_SAMPLES) return CRPFB_E_TOO_FEW;
     need = crpfb_calibrate_work_bytes(n);
-    if ((gev != NULL || emp_thr != NULL || cal->tail_thr != NULL) && (work == NULL || need == 0 || work_bytes < need))
-        return CRPFB_E_GEV_WORK_SMALL;
+    if ((gev != NULL || emp_thr != NULL || cal->tail_thr != NULL) &&
+        (work == NULL || need == 0 || work_bytes < need))
+        return CRPFB_E_WORK_SMALL;
 
     for (i = 0; i < n; i++) {
         crpfb_result res;
@@ -83,14 +84,14 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
         for (i = 0; i < n; i++) copy[i] = metrics[i];
         for (i = 0; emp_thr != NULL && i < cal->n_pfa; i++) {
             st = crpfb_threshold_empirical(copy, n, cal->pfa[i], &emp_thr[i]);
-            if (st == CRPFB_E_GEV_TOO_FEW)
+            if (st == CRPFB_E_TOO_FEW)
                 emp_thr[i] = (crpfb_real)NAN;
             else if (st != CRPFB_OK)
                 return st;
         }
         for (i = 0; cal->tail_thr != NULL && i < cal->n_pfa; i++) {
             st = crpfb_threshold_tail(copy, n, cal->pfa[i], cal->tail_fraction, &cal->tail_thr[i]);
-            if (st == CRPFB_E_GEV_TOO_FEW)
+            if (st == CRPFB_E_TOO_FEW)
                 cal->tail_thr[i] = (crpfb_real)NAN;
             else if (st != CRPFB_OK)
                 return st;

@@ -119,13 +119,13 @@ static void test_tail_formula(void **state)
     assert_float_equal(v, e, 0.0);
     /* refusals */
     assert_int_equal(crpfb_threshold_tail(NULL, 1000, 1e-3, 0.05, &v), CRPFB_E_NULL);
-    assert_int_equal(crpfb_threshold_tail(x, 1000, 0.0, 0.05, &v), CRPFB_E_GEV_PFA);
+    assert_int_equal(crpfb_threshold_tail(x, 1000, 0.0, 0.05, &v), CRPFB_E_PFA);
     assert_int_equal(crpfb_threshold_tail(x, 1000, 1e-3, 1.0, &v), CRPFB_E_ARGUMENT);
     assert_int_equal(crpfb_threshold_tail(x, 1000, 1e-3, -0.1, &v), CRPFB_E_ARGUMENT);
-    assert_int_equal(crpfb_threshold_tail(x, 100, 1e-3, 0.05, &v), CRPFB_E_GEV_TOO_FEW);
+    assert_int_equal(crpfb_threshold_tail(x, 100, 1e-3, 0.05, &v), CRPFB_E_TOO_FEW);
     x[3] = (crpfb_real)NAN;
     v = 7;
-    assert_int_equal(crpfb_threshold_tail(x, 1000, 1e-3, 0.05, &v), CRPFB_E_GEV_NONFINITE);
+    assert_int_equal(crpfb_threshold_tail(x, 1000, 1e-3, 0.05, &v), CRPFB_E_NONFINITE_DATA);
     assert_float_equal(v, 7, 0.0);
 }
 
