@@ -84,10 +84,11 @@ void crpfb_config_default(crpfb_config *cfg)
 static crpfb_status check_followup(const crpfb_config *cfg)
 {
     const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
+    const uint64_t finest = (uint64_t)cfg->followup_spans << (levels > 8u ? 0u : levels - 1u);
     if (cfg->followup_candidates == 0)
         return CRPFB_OK;
-    if (levels > 8u || cfg->followup_spans == 0 || cfg->followup_spans > cfg->subs_per_block ||
-        cfg->subs_per_block % (cfg->followup_spans << (levels - 1u)) != 0 ||
+    if (levels > 8u || cfg->followup_spans == 0 || finest > cfg->subs_per_block ||
+        cfg->subs_per_block % finest != 0 ||
         !crpfb__finite(cfg->followup_bank_weight) || cfg->followup_bank_weight < 0.0 ||
         cfg->followup_candidates > cfg->filters ||
         cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||

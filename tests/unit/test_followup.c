@@ -49,6 +49,16 @@ static void test_refusals(void **state)
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     cfg.followup_spans = 5; /* does not divide 16 */
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    cfg.followup_spans = 1u << 25; /* 2^25 << 7 must not wrap to a divisor 0 */
+    cfg.followup_levels = 8;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    cfg.followup_spans = 2;
+    cfg.followup_levels = 9;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    cfg.followup_levels = 4; /* 2, 4, 8, 16 spans of a 16-subinterval block */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    cfg.followup_levels = 5;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     crpfb_config_beyond_paper(&cfg);
     cfg.followup_candidates = CRPFB_FOLLOWUP_MAX + 1;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
