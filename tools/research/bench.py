@@ -211,8 +211,12 @@ def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):
         for k in dets:
             cal, chk = np.concatenate(stat[k]["cal"]), np.concatenate(stat[k]["chk"])
             thr = tail_threshold(cal, PFA)
+            pooled = np.sort(np.concatenate([cal, chk]))
+            # equal-P_fa view: the empirical 1e-3 quantile of every H0 window of this detector
+            thr_pool = float(pooled[pooled.size - int(pooled.size * PFA * (1 + 1e-12)) - 1])
             rec = dict(threshold=thr, realised_pfa=float(np.mean(chk > thr)),
-                       check_exceed=int(np.sum(chk > thr)), pd={})
+                       check_exceed=int(np.sum(chk > thr)), threshold_pooled=thr_pool, pd={},
+                       pd_pooled={})
             out["detectors"][k]["noise"][nz] = rec
             log(f"{nz} {k}: threshold {thr:.3f}, realised P_fa {rec['realised_pfa']:.2e} "
                 f"({rec['check_exceed']} of {chk.size})")
@@ -224,8 +228,10 @@ def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):
                         vals[k].append(timed(det, z, stat[k]["times"]))
                 for k in dets:
                     rec = out["detectors"][k]["noise"][nz]
-                    pd = float(np.mean(np.concatenate(vals[k]) > rec["threshold"]))
-                    rec["pd"].setdefault(fam, []).append(pd)
+                    v = np.concatenate(vals[k])
+                    rec["pd"].setdefault(fam, []).append(float(np.mean(v > rec["threshold"])))
+                    rec["pd_pooled"].setdefault(fam, []).append(
+                        float(np.mean(v > rec["threshold_pooled"])))
                 log(f"{nz} {fam} {snr:+d} dB: " + "  ".join(
                     f"{k} {out['detectors'][k]['noise'][nz]['pd'][fam][-1]:.3f}" for k in dets))
         for k in dets:
@@ -257,6 +263,14 @@ def write(out, tag):
             for k, d in out["detectors"].items():
                 lines.append(f"| {fam} | {d['label']} | " +
                              " | ".join(f"{v:.3f}" for v in d["noise"][nz]["pd"][fam]) + " |")
+        lines.append("")
+        lines += [f"Equal-P_fa view: Pd at each detector's empirical {PFA:g} quantile of all its "
+                  f"{out['h0_cal'] + out['h0_check']} H0 windows (realised rate {PFA:g} on them by "
+                  "construction):", "", head, "|" + "---|" * (2 + len(out["snrs"]))]
+        for fam in out["families"]:
+            for k, d in out["detectors"].items():
+                lines.append(f"| {fam} | {d['label']} | " +
+                             " | ".join(f"{v:.3f}" for v in d["noise"][nz]["pd_pooled"][fam]) + " |")
         lines.append("")
     (OUT / f"bench_{tag}.md").write_text("\n".join(lines))
     import matplotlib
