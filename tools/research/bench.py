@@ -10,7 +10,8 @@ detectors see the same windows (paired comparison). Time per window is the
 median over the batches of (batch time / batch size), 1 thread.
 
     python3 tools/research/bench.py --detectors crpfb,beyond,soap --h1 300
-    python3 tools/research/bench.py --sweep     # the follow-up's settings on s1, -12 dB
+    python3 tools/research/bench.py --families s1 --noises cgg0.5 --snrs=-12 --no-write \
+        --detectors "crpfb,lib:followup_candidates=8/followup_spans=2/followup_freq_cells=4"
 
 Results: docs/results/beyond/bench_<tag>.{json,md,png}.
 """
