@@ -94,7 +94,7 @@ endif()
 # is probed at crpfb_init), AArch64 the NEON file, other targets (Cortex-M)
 # only the scalar one.
 set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c)
-set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c)
+set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c src/algo/followup.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c)
 set(CRPFB_SRC_KERNELS src/kernels/dispatch.c src/kernels/kernels_scalar.c)
 set(CRPFB_SRC_KERNELS_X86  src/kernels/cpu_x86.c src/kernels/kernels_sse2.c

@@ -8,7 +8,7 @@
 # only the scalar one. CRPFB_TARGET_ARCH picks the list (from $(CC)).
 
 CRPFB_SRC_CORE    := src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c
-CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/crpf.c
+CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/crpf.c src/algo/followup.c
 CRPFB_SRC_MODEL   := src/model/prior.c src/model/dynamics.c
 CRPFB_SRC_KERNELS := src/kernels/dispatch.c src/kernels/kernels_scalar.c
 CRPFB_SRC_KERNELS_X86   := src/kernels/cpu_x86.c src/kernels/kernels_sse2.c \

@@ -49,10 +49,37 @@ typedef struct crpfb_config {
     double sigma_v;            /* Hz/s, std of the chirp increment per subinterval */
     uint32_t q;                /* resampling exponent, mu ~ C^-q (N > 1) */
     uint64_t seed;             /* generator key */
+    /* Coherent follow-up of the bank's best filters (N = 1; 0 candidates: off,
+     * the paper's detector). Per block, the followup_candidates filters of
+     * least cost are re-scored: the block is cut into S = followup_spans
+     * spans; in each, the candidate's IF is fitted by a quadratic, the span
+     * is dechirped by its phase and a grid of (2 followup_freq_cells + 1) x
+     * (2 followup_chirp_cells + 1) LFM offsets around it (steps 1/(2 T_s) Hz
+     * and 1/T_s^2 Hz/s, T_s the span) is correlated coherently over the
+     * span; the span's best power is kept and the spans are summed. With
+     * followup_levels = J > 1 the same is done with 2S, 4S, ... 2^(J-1) S
+     * spans and the J sums are added (short spans follow a strongly bending
+     * IF, long ones integrate more). Psi is the best candidate's score plus
+     * followup_bank_weight times the bank's Psi (summed over blocks); the
+     * track stays the bank's winner. Cells at most 1024 each side, J at most
+     * 8 (0 means 1), 2^(J-1) S must divide subs_per_block.
+     * docs/results/beyond/README.md. */
+    uint32_t followup_candidates;
+    uint32_t followup_spans;
+    uint32_t followup_freq_cells;
+    uint32_t followup_chirp_cells;
+    uint32_t followup_levels;
+    double followup_bank_weight;
 } crpfb_config;
+
+/* Most candidates the follow-up re-scores. */
+#define CRPFB_FOLLOWUP_MAX 64u
 
 /* The paper's experiments (docs/spec.md §8); default == sim2. */
 void crpfb_config_default(crpfb_config *cfg);
+/* The library's best detector for sim2's geometry: sim2 with the follow-up
+ * (docs/results/beyond/README.md). */
+void crpfb_config_beyond_paper(crpfb_config *cfg);
 void crpfb_config_sim1(crpfb_config *cfg);
 void crpfb_config_sim2(crpfb_config *cfg);
 void crpfb_config_sim3(crpfb_config *cfg);
@@ -66,7 +93,8 @@ size_t crpfb_window_length(const crpfb_config *cfg);
 /* ---- workspace ----------------------------------------------------------
  * CRPFB_WORKSPACE_BYTES(M, N, K, P) and the layout query: crpfb_workspace.h. */
 
-/* Same number at run time; 0 when the configuration is invalid. */
+/* Same number at run time (plus CRPFB_FOLLOWUP_BYTES with a follow-up); 0
+ * when the configuration is invalid. */
 size_t crpfb_workspace_size(const crpfb_config *cfg);
 
 /* ---- detector ----------------------------------------------------------- */

@@ -36,6 +36,7 @@ typedef enum crpfb_segment_id {
     CRPFB_SEG_DCOST,    /* P*K reals: the winner's incremental cost */
     CRPFB_SEG_WINNER,   /* P uint32: winner per block */
     CRPFB_SEG_SCRATCH,  /* CRPFB_MAX_THREADS x lanes x CRPFB__SCRATCH_ARRAYS reals */
+    CRPFB_SEG_FOLLOWUP, /* the follow-up's (CRPFB_FOLLOWUP_BYTES; empty when it is off) */
     CRPFB_SEG_COUNT
 } crpfb_segment_id;
 
@@ -46,6 +47,16 @@ typedef enum crpfb_segment_id {
      CRPFB__RUP((size_t)(P) * sizeof(uint32_t)) +                                   \
      CRPFB__RUP((size_t)CRPFB_MAX_THREADS * CRPFB__LANES_FOR(M, N) *                \
                 CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)))
+
+/* Bytes of the follow-up's segment, added to CRPFB_WORKSPACE_BYTES for a
+ * configuration with followup_candidates = R > 0 (0 when R is 0): 2R + 2K +
+ * 2KL/S reals, for the candidates' indices and costs, one trajectory (f, c)
+ * and one dechirped span of the longest span length KL/S. */
+#define CRPFB_FOLLOWUP_BYTES(R, K, L, S)                                            \
+    ((R) == 0 ? (size_t)0                                                           \
+              : CRPFB__RUP((2u * (size_t)(R) + 2u * (size_t)(K) +                   \
+                            2u * (size_t)(K) * (size_t)(L) / (size_t)(S)) *         \
+                           sizeof(crpfb_real)))
 
 typedef struct crpfb_segment {
     const char *name; /* "cost", "energy", ... */

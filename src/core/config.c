@@ -22,6 +22,12 @@ static void config_common(crpfb_config *cfg)
     cfg->sigma_v = 5.0;
     cfg->q = 5;
     cfg->seed = 1;
+    cfg->followup_candidates = 0; /* the paper's detector: no follow-up */
+    cfg->followup_spans = 0;
+    cfg->followup_freq_cells = 0;
+    cfg->followup_chirp_cells = 0;
+    cfg->followup_levels = 0;
+    cfg->followup_bank_weight = 0.0;
 }
 
 void crpfb_config_sim1(crpfb_config *cfg)
@@ -54,6 +60,18 @@ void crpfb_config_sim3(crpfb_config *cfg)
     cfg->prior = CRPFB_PRIOR_COND3;
 }
 
+void crpfb_config_beyond_paper(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    crpfb_config_sim2(cfg);
+    cfg->followup_candidates = 8;
+    cfg->followup_spans = 2;
+    cfg->followup_freq_cells = 4;
+    cfg->followup_chirp_cells = 4;
+    cfg->followup_levels = 2; /* spans of 0.5 s and of 0.25 s */
+}
+
 void crpfb_config_default(crpfb_config *cfg)
 {
     crpfb_config_sim2(cfg);
@@ -63,6 +81,21 @@ void crpfb_config_default(crpfb_config *cfg)
 #define CRPFB__INDEX_MAX 0x7fffffffull
 #define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
 
+static crpfb_status check_followup(const crpfb_config *cfg)
+{
+    const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
+    const uint64_t finest = (uint64_t)cfg->followup_spans << (levels > 8u ? 0u : levels - 1u);
+    if (cfg->followup_candidates == 0)
+        return CRPFB_OK;
+    if (levels > 8u || cfg->followup_spans == 0 || finest > cfg->subs_per_block ||
+        cfg->subs_per_block % finest != 0 ||
+        !crpfb__finite(cfg->followup_bank_weight) || cfg->followup_bank_weight < 0.0 ||
+        cfg->followup_candidates > cfg->filters ||
+        cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
+        cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u)
+        return CRPFB_E_FOLLOWUP;
+    return CRPFB_OK;
+}
 
 static int positive_real(double x)
 {
@@ -134,6 +167,8 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;
+    if (check_followup(cfg) != CRPFB_OK)
+        return CRPFB_E_FOLLOWUP;
     samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block; /* (each factor < 2^32) */
     if (samples > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;

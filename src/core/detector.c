@@ -207,6 +207,7 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     crpfb_status st;
     size_t L, K, M, i;
     uint32_t p;
+    double followup = 0;
     if (det == NULL || z == NULL || out == NULL)
         return CRPFB_E_NULL;
     if (!ready(det))
@@ -233,10 +234,16 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                 best = (uint32_t)i;
         det->winner[p] = best;
         replay(det, zb, p, best);
+        if (cfg->followup_candidates > 0)
+            followup += crpfb__followup(det, zb, p);
     }
     crpfb__fpenv_leave(env);
     det->has_result = 1;
     fill_result(det, out);
+    if (cfg->followup_candidates > 0) { /* the follow-up's statistic replaces Psi */
+        out->metric = followup + cfg->followup_bank_weight * out->metric;
+        out->detected = out->metric > det->threshold;
+    }
     return CRPFB_OK;
 }
 

@@ -92,4 +92,8 @@ void crpfb__run_chunk_n1(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb
 /* N > 1: filter m with resampling; returns its cumulated cost (crpf.c). */
 crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m);
 
+/* Follow-up statistic of block p after its bank run (followup.c): the best
+ * candidate's score over the spans and levels. */
+crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p);
+
 #endif /* CRPFB_INTERNAL_H */

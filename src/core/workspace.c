@@ -8,12 +8,13 @@
 /* The sizes a segment's length depends on, in 64 bits (no overflow for any
  * configuration crpfb_config_check's index limits admit). */
 typedef struct sizes {
-    uint64_t M, P, PK, lanes;
+    uint64_t M, P, PK, lanes, followup;
 } sizes;
 
 static uint64_t n_filters(const sizes *s) { return s->M * s->P; }
 static uint64_t n_steps(const sizes *s) { return s->PK; }
 static uint64_t n_blocks(const sizes *s) { return s->P; }
+static uint64_t n_followup(const sizes *s) { return s->followup; }
 static uint64_t n_scratch(const sizes *s)
 {
     return (uint64_t)CRPFB_MAX_THREADS * s->lanes * CRPFB__SCRATCH_ARRAYS;
@@ -31,6 +32,7 @@ static const segment_spec layout[CRPFB_SEG_COUNT] = {
     {"freq", sizeof(crpfb_real), n_steps},    {"chirp", sizeof(crpfb_real), n_steps},
     {"local", sizeof(crpfb_real), n_steps},   {"dcost", sizeof(crpfb_real), n_steps},
     {"winner", sizeof(uint32_t), n_blocks},   {"scratch", sizeof(crpfb_real), n_scratch},
+    {"followup", sizeof(crpfb_real), n_followup},
 };
 
 static uint64_t rup64(uint64_t x)
@@ -55,6 +57,12 @@ uint64_t crpfb__workspace_carve(const crpfb_config *cfg, uint64_t off[CRPFB_SEG_
     s.P = cfg->blocks;
     s.PK = (uint64_t)cfg->blocks * cfg->subs_per_block;
     s.lanes = crpfb__scratch_lanes(cfg);
+    /* CRPFB_FOLLOWUP_BYTES: indices and costs of R candidates, a trajectory, a span */
+    s.followup = cfg->followup_candidates == 0 || cfg->followup_spans == 0
+                     ? 0
+                     : 2u * (uint64_t)cfg->followup_candidates + 2u * (uint64_t)cfg->subs_per_block +
+                           2u * (uint64_t)cfg->subs_per_block * cfg->samples_per_sub /
+                               cfg->followup_spans;
     for (i = 0; i < CRPFB_SEG_COUNT; i++) {
         const uint64_t b = layout[i].count(&s) * layout[i].elem_bytes;
         if (off != NULL)

@@ -85,6 +85,30 @@ crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpf
     return CRPFB_OK;
 }
 
+/* ---- tail threshold -------------------------------------------------------- */
+
+crpfb_status crpfb_threshold_tail(crpfb_real *x, size_t n, double pfa, double frac,
+                                  crpfb_real *out)
+{
+    size_t k, i;
+    double u, excess = 0.0, share;
+    if (x == NULL || out == NULL) return CRPFB_E_NULL;
+    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
+    if (!(frac >= 0.0 && frac < 1.0)) return CRPFB_E_ARGUMENT;
+    if (frac == 0.0) frac = CRPFB_TAIL_FRACTION;
+    k = (size_t)((double)n * frac);
+    if (k < CRPFB_TAIL_MIN || k >= n) return CRPFB_E_TOO_FEW;
+    share = (double)k / (double)n;
+    if (pfa >= share) return crpfb_threshold_empirical(x, n, pfa, out);
+    for (i = 0; i < n; i++)
+        if (!isfinite((double)x[i])) return CRPFB_E_NONFINITE_DATA;
+    thr_select(x, n, n - k - 1); /* the k largest after u */
+    u = (double)x[n - k - 1];
+    for (i = n - k; i < n; i++) excess += (double)x[i] - u;
+    *out = (crpfb_real)(u + excess / (double)k * log(share / pfa));
+    return CRPFB_OK;
+}
+
 /* ---- table ------------------------------------------------------------------ */
 
 size_t crpfb_threshold_table_size(void)
@@ -104,7 +128,12 @@ static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
            a->filters == b->filters && a->particles == b->particles && a->f_min == b->f_min &&
            a->f_max == b->f_max && a->c_min == b->c_min && a->c_max == b->c_max &&
            a->prior == b->prior && a->sigma_v == b->sigma_v && a->q == b->q &&
-           a->seed == b->seed;
+           a->seed == b->seed && a->followup_candidates == b->followup_candidates &&
+           a->followup_spans == b->followup_spans &&
+           a->followup_freq_cells == b->followup_freq_cells &&
+           a->followup_chirp_cells == b->followup_chirp_cells &&
+           a->followup_levels == b->followup_levels &&
+           a->followup_bank_weight == b->followup_bank_weight;
 }
 
 crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,
