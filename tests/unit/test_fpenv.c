@@ -55,13 +55,14 @@ static void test_flush_inside_restored_after(void **state)
     crpfb_result res;
     crpfb_rng rng;
     const unsigned int caller = mode_now() & ~FTZ_DAZ; /* the caller keeps subnormals */
+    const crpfb_real tiny = sizeof(crpfb_real) == 4 ? (crpfb_real)1e-40 : (crpfb_real)1e-310;
     size_t n, i;
     (void)state;
     crpfb_config_sim2(&cfg);
     cfg.filters = 64;
     n = crpfb_window_length(&cfg);
     for (i = 0; i < 2 * n; i++)
-        z[i] = (crpfb_real)((i % 7) - 3) * (crpfb_real)1e-20 * (crpfb_real)1e-20; /* subnormal */
+        z[i] = (crpfb_real)((i % 7) - 3) * tiny; /* subnormal in crpfb_real */
     rng.generate = spy;
     rng.ctx = NULL;
     assert_int_equal(crpfb_init(&det, &cfg, ws, sizeof ws, &rng), CRPFB_OK);
