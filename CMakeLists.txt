@@ -83,9 +83,9 @@ endif()
 # The library's sources, one line per layer of src/ (mk/sources.mk lists the
 # same files for the Makefile build).
 set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c)
-set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c)
+set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c)
-set(CRPFB_SRC_KERNELS src/kernels/lfm.c)
+set(CRPFB_SRC_KERNELS src/kernels/lfm.c src/kernels/powermap.c)
 set(CRPFB_SRC_RNG     src/rng/rng.c)
 set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
                       src/stats/calibrate.c)

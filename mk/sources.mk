@@ -3,9 +3,9 @@
 # (tests/install/check.sh compares them).
 
 CRPFB_SRC_CORE    := src/core/config.c src/core/detector.c src/core/status.c
-CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/crpf.c
+CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c
 CRPFB_SRC_MODEL   := src/model/prior.c src/model/dynamics.c
-CRPFB_SRC_KERNELS := src/kernels/lfm.c
+CRPFB_SRC_KERNELS := src/kernels/lfm.c src/kernels/powermap.c
 CRPFB_SRC_RNG     := src/rng/rng.c
 CRPFB_SRC_STATS   := src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c \
                      src/stats/calibrate.c

@@ -35,6 +35,25 @@ typedef enum crpfb_prior {
     CRPFB_PRIOR_COND3 = 3  /* condition 2 in each of the P blocks, T = block duration */
 } crpfb_prior;
 
+/*
+ * How the bank's costs are evaluated (N = 1 only for the grid).
+ *   CRPFB_EVAL_EXACT  every filter correlates every subinterval with its own
+ *                     atom h(f_k, c_k): the reference.
+ *   CRPFB_EVAL_GRID   per subinterval, a power map |<z_k, h(f, c)>|^2 on the
+ *                     grid f = i * grid_df, c = j * grid_dc (one dechirp and
+ *                     one FFT per chirp value); every filter looks its cost
+ *                     up at its state rounded to the grid. The winner is then
+ *                     replayed with the exact kernel, so the track, the local
+ *                     metrics and the metric are those of the exact
+ *                     trajectory; only the choice of the winner (and
+ *                     crpfb_filter_costs) comes from the grid. The loss this
+ *                     can cause is bounded in docs/algorithm.md.
+ */
+typedef enum crpfb_evaluation {
+    CRPFB_EVAL_EXACT = 0,
+    CRPFB_EVAL_GRID = 1
+} crpfb_evaluation;
+
 typedef struct crpfb_config {
     double sample_rate;        /* Hz, 1/ts */
     uint32_t samples_per_sub;  /* L */
@@ -48,6 +67,10 @@ typedef struct crpfb_config {
     double sigma_v;            /* Hz/s, std of the chirp increment per subinterval */
     uint32_t q;                /* resampling exponent, mu ~ C^-q (N > 1) */
     uint64_t seed;             /* generator key */
+    int32_t evaluation;        /* a crpfb_evaluation (0: exact) */
+    double grid_df;            /* Hz, grid step of f (CRPFB_EVAL_GRID); 0: sample_rate / (4 L).
+                                  Must be sample_rate / (R L) for an integer R in 1..64 */
+    double grid_dc;            /* Hz/s, grid step of c (CRPFB_EVAL_GRID); 0: sample_rate^2 / (8 L^2) */
 } crpfb_config;
 
 /* The paper's experiments (SPEC section 8); default == sim2. */
@@ -88,7 +111,10 @@ size_t crpfb_window_length(const crpfb_config *cfg);
      CRPFB__RUP((size_t)CRPFB_MAX_THREADS * CRPFB__LANES_FOR(M, N) *                \
                 CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)))
 
-/* Same number at run time; 0 when the configuration is invalid. */
+/* Same number at run time; 0 when the configuration is invalid. With
+ * evaluation == CRPFB_EVAL_GRID it adds the grid's arrays (the filters'
+ * states, one subinterval's power map, the FFT buffers), which
+ * CRPFB_WORKSPACE_BYTES does not count: size such a workspace with this. */
 size_t crpfb_workspace_size(const crpfb_config *cfg);
 
 /* ---- detector ----------------------------------------------------------- */

@@ -59,6 +59,10 @@ typedef enum crpfb_status {
     CRPFB_E_SIZE_OVERFLOW = -21,  /* a product of sizes overflows 32-bit indices */
     CRPFB_E_PHASE_RANGE = -22,    /* f, c, sigma_v and the subinterval length let an atom's
                                      phase leave the range the real type wraps exactly */
+    CRPFB_E_EVALUATION = -23,     /* unknown evaluation, or CRPFB_EVAL_GRID with particles > 1 */
+    CRPFB_E_GRID_STEP = -24,      /* grid_df or grid_dc negative or not finite, grid_df not
+                                     sample_rate / (R L) for an integer R in 1..64, or a grid
+                                     too fine for 32-bit indices */
 
     /* memory */
     CRPFB_E_WORKSPACE_SMALL = -30,/* workspace smaller than crpfb_workspace_size */

@@ -2,6 +2,7 @@
 #include <math.h>
 
 #include "crpfb/crpfb_detector.h"
+#include "algo/bank_grid.h"
 
 /* Common to the paper's experiments (SPEC section 8): ts = 1/512 s, L = 32
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
@@ -21,6 +22,9 @@ static void config_common(crpfb_config *cfg)
     cfg->sigma_v = 5.0;
     cfg->q = 5;
     cfg->seed = 1;
+    cfg->evaluation = CRPFB_EVAL_EXACT;
+    cfg->grid_df = 0.0; /* derived (CRPFB_EVAL_GRID) */
+    cfg->grid_dc = 0.0;
 }
 
 void crpfb_config_sim1(crpfb_config *cfg)
@@ -105,17 +109,26 @@ static int positive_real(double x)
 #define CRPFB__PHASE_MAX 1048576.0         /* 2^20 */
 #endif
 
+void crpfb__state_bounds(const crpfb_config *cfg, double *c_abs, double *f_abs)
+{
+    const double L = cfg->samples_per_sub, K = cfg->subs_per_block;
+    const double dT = L / cfg->sample_rate, vmax = 5.77 * cfg->sigma_v;
+    double fa = fabs(cfg->f_min) > fabs(cfg->f_max) ? fabs(cfg->f_min) : fabs(cfg->f_max);
+    double ca = fabs(cfg->c_min) > fabs(cfg->c_max) ? fabs(cfg->c_min) : fabs(cfg->c_max);
+    *c_abs = ca + K * vmax;
+    *f_abs = fa + K * dT * *c_abs + K * 0.5 * dT * vmax;
+}
+
 static crpfb_status check_ranges(const crpfb_config *cfg)
 {
     const double fs = cfg->sample_rate, L = cfg->samples_per_sub, K = cfg->subs_per_block;
-    const double ts = 1.0 / fs, dT = L / fs, T = K * L / fs, vmax = 5.77 * cfg->sigma_v;
-    double fa = fabs(cfg->f_min) > fabs(cfg->f_max) ? fabs(cfg->f_min) : fabs(cfg->f_max);
-    double ca = fabs(cfg->c_min) > fabs(cfg->c_max) ? fabs(cfg->c_min) : fabs(cfg->c_max);
+    const double ts = 1.0 / fs, dT = L / fs, T = K * L / fs;
     double C, F, phase;
     if (!positive_real(ts) || !positive_real(dT) || !positive_real(T) || !positive_real(1.0 / T))
         return CRPFB_E_SAMPLE_RATE;
-    C = ca + K * vmax;
-    F = fa + K * dT * C + K * 0.5 * dT * vmax;
+    crpfb__state_bounds(cfg, &C, &F);
+    if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->grid_dc > 0)
+        C += 0.5 * cfg->grid_dc; /* the map's chirp rows lie up to dc / 2 beyond the states */
     phase = F * dT + C * dT * dT;
     if (!(phase <= CRPFB__PHASE_MAX)) /* (false for NaN or Inf too) */
         return CRPFB_E_PHASE_RANGE;
@@ -124,6 +137,8 @@ static crpfb_status check_ranges(const crpfb_config *cfg)
 
 crpfb_status crpfb_config_check(const crpfb_config *cfg)
 {
+    crpfb__grid_plan pl;
+    crpfb_status st;
     uint64_t samples;
     if (cfg == NULL)
         return CRPFB_E_NULL;
@@ -162,9 +177,20 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         (uint64_t)cfg->filters * cfg->particles > CRPFB__INDEX_MAX ||
         (uint64_t)cfg->particles * CRPFB__SCRATCH_ARRAYS * CRPFB_MAX_THREADS > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
-    if (workspace_bytes_u64(cfg) > (uint64_t)SIZE_MAX)
+    if (cfg->evaluation != CRPFB_EVAL_EXACT && cfg->evaluation != CRPFB_EVAL_GRID)
+        return CRPFB_E_EVALUATION;
+    if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->particles != 1)
+        return CRPFB_E_EVALUATION; /* only one-particle trajectories are data-independent */
+    st = check_ranges(cfg);
+    if (st != CRPFB_OK)
+        return st;
+    st = crpfb__grid_plan_make(cfg, &pl);
+    if (st != CRPFB_OK)
+        return st;
+    if (workspace_bytes_u64(cfg) + (cfg->evaluation == CRPFB_EVAL_GRID ? pl.bytes : 0) >
+        (uint64_t)SIZE_MAX)
         return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
-    return check_ranges(cfg);
+    return CRPFB_OK;
 }
 
 size_t crpfb_window_length(const crpfb_config *cfg)
@@ -178,5 +204,10 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
 {
     if (crpfb_config_check(cfg) != CRPFB_OK)
         return 0;
-    return CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block, cfg->blocks);
+    size_t bytes = CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block,
+                                         cfg->blocks);
+    crpfb__grid_plan pl;
+    if (cfg->evaluation == CRPFB_EVAL_GRID && crpfb__grid_plan_make(cfg, &pl) == CRPFB_OK)
+        bytes += (size_t)pl.bytes; /* after the exact scratch, which the replay uses */
+    return bytes;
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "core/internal.h"
+#include "algo/bank_grid.h"
 
 #ifdef CRPFB_OPENMP
 #include <omp.h>
@@ -64,6 +65,8 @@ crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
     d.winner = (uint32_t *)(void *)(base + off);
     off += rup((size_t)cfg->blocks * sizeof(uint32_t));
     d.scratch = (crpfb_real *)(void *)(base + off);
+    if (cfg->evaluation == CRPFB_EVAL_GRID)
+        crpfb__grid_prepare(&d);
     *det = d;
     return CRPFB_OK;
 }
@@ -130,6 +133,16 @@ static void run_bank(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
     const long nchunks = (long)((M + chunk - 1) / chunk);
     crpfb_real *cost = det->cost + (size_t)p * M;
     long ch;
+    if (det->cfg.evaluation == CRPFB_EVAL_GRID) { /* all filters at once, one thread */
+        crpfb__run r;
+        memset(&r, 0, sizeof r);
+        r.det = det;
+        r.z = zb;
+        r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
+        r.p = p;
+        crpfb__bank_grid_run(&r, cost);
+        return;
+    }
 #ifdef CRPFB_OPENMP
 #pragma omp parallel for num_threads(det->threads) schedule(dynamic, 1)
 #endif

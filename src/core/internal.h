@@ -46,6 +46,10 @@ void crpfb__propagate(const crpfb_detector *det, uint32_t block, uint32_t k,
  * trajectory is recorded. */
 void crpfb__bank_run(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost);
 
+/* N == 1, CRPFB_EVAL_GRID: the cumulated grid costs of all M filters of
+ * the block into cost[0 .. M-1] (bank_grid.c). */
+void crpfb__bank_grid_run(const crpfb__run *r, crpfb_real *cost);
+
 /* N > 1: filter m with resampling; returns its cumulated cost (crpf.c). */
 crpfb_real crpfb__crpf_run(const crpfb__run *r, uint32_t m);
 

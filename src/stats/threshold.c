@@ -131,7 +131,8 @@ static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
            a->filters == b->filters && a->particles == b->particles && a->f_min == b->f_min &&
            a->f_max == b->f_max && a->c_min == b->c_min && a->c_max == b->c_max &&
            a->prior == b->prior && a->sigma_v == b->sigma_v && a->q == b->q &&
-           a->seed == b->seed;
+           a->seed == b->seed && a->evaluation == b->evaluation && a->grid_df == b->grid_df &&
+           a->grid_dc == b->grid_dc;
 }
 
 crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,

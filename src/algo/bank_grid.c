@@ -1,0 +1,257 @@
+/*
+ * bank_grid.c - the grid evaluation of a bank of one-particle CRPFs.
+ *
+ * With N = 1 every filter's trajectory is independent of the data and each
+ * step's cost needs only |<z_k, h(f_k, c_k)>|^2. So the subintervals are
+ * taken one at a time: all M filters advance one step, the power map of the
+ * subinterval over the chirp rows they occupy is computed (one dechirp and
+ * a batch of FFTs per row: kernels/powermap.c), and every filter adds
+ * ||z_k||^2 minus the map at its state rounded to the grid. Memory: the
+ * filters' states and one subinterval's map (rows held at once: the plan's
+ * capacity; a wider spread is done in tiles of that many rows).
+ *
+ * The winner is replayed by the exact bank (detector.c), so the track and
+ * the metric are exact; docs/algorithm.md bounds what the rounding can cost.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "algo/bank_grid.h"
+#include "core/internal.h"
+#include "kernels/powermap.h"
+#include "math/mathx.h"
+
+#define GRID_R_DEFAULT 4u
+#define GRID_R_MAX 64u
+#define GRID_ROWS_MAX 1024u
+#define GRID_INDEX_MAX 2097152.0 /* 2^21: state / step stays an exact integer in float */
+
+static uint64_t rup64(uint64_t x)
+{
+    return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
+}
+
+static int finite(double x)
+{
+    return x == x && x - x == 0.0;
+}
+
+crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl)
+{
+    const double fs = cfg->sample_rate, L = cfg->samples_per_sub;
+    const double K = cfg->subs_per_block;
+    double c_abs, f_abs, spread;
+    uint64_t rows, r = sizeof(crpfb_real);
+    if (!finite(cfg->grid_df) || cfg->grid_df < 0 || !finite(cfg->grid_dc) || cfg->grid_dc < 0)
+        return CRPFB_E_GRID_STEP;
+    if (cfg->grid_df == 0) {
+        pl->R = GRID_R_DEFAULT;
+    } else {
+        double R = fs / (cfg->grid_df * L), Ri = floor(R + 0.5);
+        if (!(Ri >= 1 && Ri <= GRID_R_MAX) || fabs(R - Ri) > 1e-9 * Ri)
+            return CRPFB_E_GRID_STEP;
+        pl->R = (uint32_t)Ri;
+    }
+    pl->nf = pl->R * cfg->samples_per_sub;
+    pl->df = fs / ((double)pl->R * L);
+    /* derived chirp step: a rounding error of dc / 2 adds at most a quarter
+     * of the frequency grid's phase error over the subinterval */
+    pl->dc = cfg->grid_dc > 0 ? cfg->grid_dc : fs * fs / (2.0 * pl->R * L * L);
+    crpfb__state_bounds(cfg, &c_abs, &f_abs);
+    if (!(c_abs / pl->dc + 1 < GRID_INDEX_MAX) || !(f_abs / pl->df + 1 < GRID_INDEX_MAX))
+        return CRPFB_E_GRID_STEP;
+    /* rows held at once: the prior's chirp range widened by 4 standard
+     * deviations of the random walk over the block, in whole batches */
+    spread = cfg->c_max - cfg->c_min + 8.0 * cfg->sigma_v * sqrt(K > 1 ? K - 1 : 0);
+    rows = (uint64_t)ceil(spread / pl->dc) + 2;
+    if (rows > 2 * c_abs / pl->dc + 2)
+        rows = (uint64_t)(2 * c_abs / pl->dc) + 2; /* never more than the states can reach */
+    rows = (rows + CRPFB__PM_BATCH - 1) / CRPFB__PM_BATCH * CRPFB__PM_BATCH;
+    if (rows > GRID_ROWS_MAX)
+        rows = GRID_ROWS_MAX;
+    pl->rows = (uint32_t)rows;
+    pl->lanes = CRPFB__PAD(cfg->filters);
+    pl->steps = (uint64_t)cfg->blocks * cfg->subs_per_block;
+    /* f, c, four steps of normals, the map indices of one step (uint32), the
+     * map, the FFT work; with CRPFB_GRID_TABLE the indices of every step and
+     * the rows spanned by each step */
+    pl->bytes = 7 * rup64((uint64_t)pl->lanes * r) + rup64(rows * pl->nf * r) +
+                rup64((uint64_t)CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) * r) +
+                rup64((uint64_t)CRPFB__PM_TABLE_REALS(cfg->samples_per_sub, pl->R) * r);
+#if CRPFB_GRID_TABLE
+    pl->bytes += rup64(pl->steps * pl->lanes * 4u) + rup64(pl->steps * 2u * 4u);
+#endif
+    return CRPFB_OK;
+}
+
+/* The grid's arrays in an initialised detector's workspace: after the
+ * exact bank's scratch (which the winner's replay uses). */
+typedef struct grid_arrays {
+    crpfb__grid_plan pl;
+    crpfb_real *f, *c, *v[4], *map, *work, *tab;
+    uint32_t *idx;   /* map index of every filter, one step */
+    uint32_t *table; /* CRPFB_GRID_TABLE: [P*K][lanes] map indices */
+    int32_t *span;   /* CRPFB_GRID_TABLE: [P*K][2] lowest and highest chirp row */
+} grid_arrays;
+
+static void grid_arrays_of(const crpfb_detector *det, grid_arrays *g)
+{
+    unsigned char *base = (unsigned char *)det->scratch +
+                          CRPFB__RUP((size_t)CRPFB_MAX_THREADS * det->lanes *
+                                     CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real));
+    size_t seg, i;
+    (void)crpfb__grid_plan_make(&det->cfg, &g->pl); /* valid: crpfb_init checked it */
+    seg = CRPFB__RUP(g->pl.lanes * sizeof(crpfb_real));
+    g->f = (crpfb_real *)(void *)base;
+    g->c = (crpfb_real *)(void *)(base + seg);
+    for (i = 0; i < 4; i++)
+        g->v[i] = (crpfb_real *)(void *)(base + (2 + i) * seg);
+    g->idx = (uint32_t *)(void *)(base + 6 * seg);
+    base += 7 * seg;
+    g->map = (crpfb_real *)(void *)base;
+    base += CRPFB__RUP((size_t)g->pl.rows * g->pl.nf * sizeof(crpfb_real));
+    g->work = (crpfb_real *)(void *)base;
+    base += CRPFB__RUP(CRPFB__PM_WORK_REALS(det->cfg.samples_per_sub, g->pl.R) * sizeof(crpfb_real));
+    g->tab = (crpfb_real *)(void *)base;
+    base += CRPFB__RUP(CRPFB__PM_TABLE_REALS(det->cfg.samples_per_sub, g->pl.R) * sizeof(crpfb_real));
+    g->table = (uint32_t *)(void *)base;
+    base += CRPFB__RUP((size_t)g->pl.steps * g->pl.lanes * 4u);
+    g->span = (int32_t *)(void *)base;
+}
+
+/* Lowest and highest chirp row round(c / dc) of the states. */
+static void chirp_span(const crpfb_real *restrict c, size_t M, crpfb_real inv_dc, int32_t *lo,
+                       int32_t *hi)
+{
+    int32_t a = INT32_MAX, b = INT32_MIN;
+    size_t j;
+    for (j = 0; j < M; j++) {
+        const int32_t i = (int32_t)crpfb__round(c[j] * inv_dc);
+        a = i < a ? i : a;
+        b = i > b ? i : b;
+    }
+    *lo = a;
+    *hi = b;
+}
+
+/* idx[j] = (round(c / dc) - lo) * nf + (round(f / df) mod nf) */
+static void map_index(const crpfb_real *restrict f, const crpfb_real *restrict c, size_t M,
+                      crpfb_real inv_df, crpfb_real inv_dc, uint32_t nf, int32_t lo,
+                      uint32_t *restrict idx)
+{
+    const int32_t n = (int32_t)nf;
+    size_t j;
+    if ((nf & (nf - 1)) == 0) {
+        for (j = 0; j < M; j++) {
+            const int32_t q = (int32_t)crpfb__round(f[j] * inv_df) & (n - 1);
+            const int32_t t = (int32_t)crpfb__round(c[j] * inv_dc) - lo;
+            idx[j] = (uint32_t)(t * n + q);
+        }
+        return;
+    }
+    for (j = 0; j < M; j++) {
+        int32_t q = (int32_t)crpfb__round(f[j] * inv_df) % n;
+        const int32_t t = (int32_t)crpfb__round(c[j] * inv_dc) - lo;
+        q += q < 0 ? n : 0;
+        idx[j] = (uint32_t)(t * n + q);
+    }
+}
+
+/* The states of step k of block p (k = 0: the prior), their chirp rows
+ * and map indices. */
+static void grid_step(const crpfb_detector *det, grid_arrays *g, uint32_t p, uint32_t k,
+                      int32_t *lo, int32_t *hi)
+{
+    const uint32_t M = det->cfg.filters;
+    crpfb__lanes ln;
+    size_t j;
+    ln.m0 = 0;
+    ln.dm = 1;
+    ln.i0 = 0;
+    ln.di = 0;
+    ln.count = M;
+    if (k == 0) {
+        for (j = 0; j < g->pl.lanes; j++) /* padding lanes stay at f = c = 0 */
+            g->f[j] = g->c[j] = 0;
+        crpfb__prior_draw(det, p, &ln, g->f, g->c);
+    } else {
+        if (((k - 1) & 3u) == 0)
+            crpfb__normals4(det, p, (k - 1) >> 2, &ln, g->v);
+        crpfb__advance(det, M, g->v[(k - 1) & 3u], g->f, g->c);
+    }
+    chirp_span(g->c, M, (crpfb_real)(1.0 / g->pl.dc), lo, hi);
+    map_index(g->f, g->c, M, (crpfb_real)(1.0 / g->pl.df), (crpfb_real)(1.0 / g->pl.dc), g->pl.nf,
+              *lo, g->idx);
+}
+
+/* cost += E - map[idx - base] for the indices inside [base, base + span);
+ * all of them when `all` (one tile: the common, branch-free case). */
+static void look_up(const uint32_t *restrict idx, size_t M, const crpfb_real *restrict map,
+                    uint32_t base, uint32_t span, int all, crpfb_real E, crpfb_real *restrict cost)
+{
+    size_t j;
+    if (all) {
+        for (j = 0; j < M; j++)
+            cost[j] += E - map[idx[j]];
+        return;
+    }
+    for (j = 0; j < M; j++) {
+        const uint32_t t = idx[j] - base; /* (wraps for indices below the tile) */
+        cost[j] += t < span ? E - map[t] : 0;
+    }
+}
+
+void crpfb__grid_prepare(const crpfb_detector *det)
+{
+    const crpfb_config *cfg = &det->cfg;
+    grid_arrays g;
+#if CRPFB_GRID_TABLE
+    uint32_t p, k;
+#endif
+    grid_arrays_of(det, &g);
+    crpfb__powermap_tables(cfg->samples_per_sub, g.pl.R, det->ts, (crpfb_real)g.pl.dc, g.tab);
+#if CRPFB_GRID_TABLE
+    for (p = 0; p < cfg->blocks; p++)
+        for (k = 0; k < cfg->subs_per_block; k++) {
+            const size_t s = (size_t)p * cfg->subs_per_block + k;
+            grid_step(det, &g, p, k, &g.span[2 * s], &g.span[2 * s + 1]);
+            memcpy(g.table + s * g.pl.lanes, g.idx, (size_t)cfg->filters * sizeof(uint32_t));
+        }
+#endif
+}
+
+void crpfb__bank_grid_run(const crpfb__run *r, crpfb_real *cost)
+{
+    const crpfb_detector *det = r->det;
+    const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block, M = det->cfg.filters;
+    grid_arrays g;
+    size_t j;
+    uint32_t k;
+
+    grid_arrays_of(det, &g);
+    for (j = 0; j < M; j++)
+        cost[j] = 0;
+    for (k = 0; k < K; k++) {
+        const crpfb_real E = r->energy[k];
+        const uint32_t tile = g.pl.rows * g.pl.nf;
+        const uint32_t *idx;
+        int32_t lo, hi, j0;
+#if CRPFB_GRID_TABLE
+        const size_t s = (size_t)r->p * K + k;
+        idx = g.table + s * g.pl.lanes;
+        lo = g.span[2 * s];
+        hi = g.span[2 * s + 1];
+#else
+        grid_step(det, &g, r->p, k, &lo, &hi);
+        idx = g.idx;
+#endif
+        for (j0 = lo; j0 <= hi; j0 += (int32_t)g.pl.rows) {
+            const uint32_t left = (uint32_t)(hi - j0 + 1);
+            const uint32_t nrows = left < g.pl.rows ? left : g.pl.rows;
+            crpfb__powermap(r->z + (size_t)2 * k * L, L, g.pl.R, det->ts, (crpfb_real)g.pl.dc, j0,
+                            nrows, g.tab, g.map, g.work);
+            look_up(idx, M, g.map, (uint32_t)(j0 - lo) * g.pl.nf, tile, j0 == lo && left <= g.pl.rows,
+                    E, cost);
+        }
+    }
+}

@@ -1,0 +1,43 @@
+/* bank_grid.h - the grid evaluation of a one-particle bank; not installed. */
+#ifndef CRPFB_BANK_GRID_H
+#define CRPFB_BANK_GRID_H
+
+#include "crpfb/crpfb_detector.h"
+
+/*
+ * CRPFB_GRID_TABLE 1 (default): crpfb_init stores the grid index of every
+ * filter and step (P K M uint32 in the workspace), so a window costs only
+ * the power maps and the look-ups. 0: the trajectories are drawn again for
+ * every window (a smaller workspace, the random numbers paid per window).
+ */
+#ifndef CRPFB_GRID_TABLE
+#define CRPFB_GRID_TABLE 1
+#endif
+
+/* What a configuration's grid evaluation needs. */
+typedef struct crpfb__grid_plan {
+    uint32_t R;     /* frequency bins per L-point DFT bin: R L bins over one period 1/ts */
+    uint32_t nf;    /* R L */
+    double df, dc;  /* grid steps (Hz, Hz/s), configured or derived */
+    uint32_t rows;  /* chirp rows of the map held at once (more are done in tiles) */
+    size_t lanes;   /* filters padded to CRPFB_LANES */
+    uint64_t steps; /* P K */
+    uint64_t bytes; /* workspace bytes of the grid's arrays */
+} crpfb__grid_plan;
+
+/* Bounds on |c_k| and |f_k| of every trajectory of cfg (config.c). */
+void crpfb__state_bounds(const crpfb_config *cfg, double *c_abs, double *f_abs);
+
+/*
+ * The plan of cfg (whose other fields are already valid): CRPFB_OK, or
+ * CRPFB_E_GRID_STEP for a bad grid_df or grid_dc (checked whatever the
+ * evaluation), or a grid so fine that the indices of the states (bounded by
+ * crpfb__state_bounds) do not fit 2^21.
+ */
+crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl);
+
+/* CRPFB_GRID_TABLE: the map indices of every filter and step, computed once
+ * by crpfb_init (the trajectories do not depend on the data). */
+void crpfb__grid_prepare(const crpfb_detector *det);
+
+#endif /* CRPFB_BANK_GRID_H */

@@ -1,0 +1,212 @@
+/*
+ * powermap.c - |<z, h(f, c)>|^2 over a grid of (c, f) for one subinterval:
+ * one dechirp per chirp value, then a batch of small FFTs.
+ *
+ * The zero-padded R L-point DFT of a length-L sequence splits into R
+ * L-point DFTs of its residues, z_n d_n exp(-j 2 pi r n / (R L)), so nothing
+ * is spent on the padding. All the FFTs of a batch (R residues x
+ * CRPFB__PM_BATCH chirp values) share their butterflies: the data are stored
+ * sample-major, lanes innermost, and every butterfly is a loop across the
+ * lanes that the compiler vectorises. Portable C: no intrinsics.
+ */
+#include "kernels/powermap.h"
+#include "math/mathx.h"
+
+static int is_pow2(uint32_t x)
+{
+    return x != 0 && (x & (x - 1)) == 0;
+}
+
+static uint32_t bit_reverse(uint32_t x, uint32_t L)
+{
+    uint32_t r = 0, b;
+    for (b = 1; b < L; b <<= 1) {
+        r = (r << 1) | (x & 1u);
+        x >>= 1;
+    }
+    return r;
+}
+
+/* cos and sin of 2 pi a / b turns for integers 0 <= a < b */
+static void unit_root(uint32_t a, uint32_t b, crpfb_real *c, crpfb_real *s)
+{
+    crpfb__sincos_turns(crpfb__wrap_turns((crpfb_real)a / (crpfb_real)b), s, c);
+}
+
+/* One radix-2 butterfly across the lanes: (a, b) <- (a + w b, a - w b). */
+static void butterfly(crpfb_real *restrict ar, crpfb_real *restrict ai, crpfb_real *restrict br,
+                      crpfb_real *restrict bi, crpfb_real wr, crpfb_real wi, size_t lanes)
+{
+    size_t l;
+    for (l = 0; l < lanes; l++) {
+        const crpfb_real tr = br[l] * wr - bi[l] * wi, ti = br[l] * wi + bi[l] * wr;
+        br[l] = ar[l] - tr;
+        bi[l] = ai[l] - ti;
+        ar[l] = ar[l] + tr;
+        ai[l] = ai[l] + ti;
+    }
+}
+
+/* The first stage: w = 1, no multiplies. */
+static void butterfly1(crpfb_real *restrict ar, crpfb_real *restrict ai, crpfb_real *restrict br,
+                       crpfb_real *restrict bi, size_t lanes)
+{
+    size_t l;
+    for (l = 0; l < lanes; l++) {
+        const crpfb_real tr = br[l], ti = bi[l];
+        br[l] = ar[l] - tr;
+        bi[l] = ai[l] - ti;
+        ar[l] = ar[l] + tr;
+        ai[l] = ai[l] + ti;
+    }
+}
+
+/* In-place radix-2 DIT FFT (forward, exp(-j...)) of length L over rows of
+ * `lanes` reals, input rows in bit-reversed order; tc, ts: cos, sin of
+ * 2 pi k / L. */
+static void fft_rows(crpfb_real *yr, crpfb_real *yi, uint32_t L, size_t lanes,
+                     const crpfb_real *tc, const crpfb_real *ts)
+{
+    uint32_t s, g, k;
+    for (g = 0; g + 1 < L; g += 2)
+        butterfly1(yr + g * lanes, yi + g * lanes, yr + (g + 1) * lanes, yi + (g + 1) * lanes,
+                   lanes);
+    for (s = 4; s <= L; s <<= 1) {
+        const uint32_t h = s >> 1, step = L / s;
+        for (g = 0; g < L; g += s)
+            for (k = 0; k < h; k++) {
+                const size_t a = (size_t)(g + k) * lanes, b = (size_t)(g + k + h) * lanes;
+                butterfly(yr + a, yi + a, yr + b, yi + b, tc[k * step], -ts[k * step], lanes);
+            }
+    }
+}
+
+/* Direct DFT of length L (any L): X[q] into xr, xi (lanes each), one q. */
+static void dft_bin(const crpfb_real *restrict yr, const crpfb_real *restrict yi, uint32_t L,
+                    size_t lanes, uint32_t q, const crpfb_real *tc, const crpfb_real *ts,
+                    crpfb_real *restrict xr, crpfb_real *restrict xi)
+{
+    uint32_t n, e = 0;
+    size_t l;
+    for (l = 0; l < lanes; l++)
+        xr[l] = xi[l] = 0;
+    for (n = 0; n < L; n++) {
+        const crpfb_real wr = tc[e], wi = -ts[e]; /* exp(-j 2 pi q n / L) */
+        const crpfb_real *ar = yr + (size_t)n * lanes, *ai = yi + (size_t)n * lanes;
+        for (l = 0; l < lanes; l++) {
+            xr[l] += ar[l] * wr - ai[l] * wi;
+            xi[l] += ar[l] * wi + ai[l] * wr;
+        }
+        e += q;
+        if (e >= L)
+            e %= L;
+    }
+}
+
+/* Phase in turns of c tau_n^2 / 2 for c = j dc, wrapped. */
+static crpfb_real chirp_turns(crpfb_real half_ts2, uint32_t n, crpfb_real c)
+{
+    return crpfb__wrap_turns(c * (half_ts2 * (crpfb_real)n * (crpfb_real)n));
+}
+
+void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
+                            crpfb_real *tab)
+{
+    const size_t lanes = (size_t)R * CRPFB__PM_BATCH;
+    const crpfb_real half_ts2 = ts * ts * (crpfb_real)0.5;
+    const uint32_t nf = R * L;
+    crpfb_real *ur = tab, *ui = ur + (size_t)L * lanes, *tc = ui + (size_t)L * lanes, *tsn = tc + L;
+    uint32_t n, r;
+    int b;
+    for (n = 0; n < L; n++) {
+        unit_root(n, L, &tc[n], &tsn[n]);
+        for (r = 0; r < R; r++) {
+            crpfb_real wc, ws;
+            unit_root((uint32_t)(((uint64_t)r * n) % nf), nf, &wc, &ws);
+            for (b = 0; b < CRPFB__PM_BATCH; b++) {
+                crpfb_real s, c;
+                const size_t l = (size_t)n * lanes + (size_t)r * CRPFB__PM_BATCH + (size_t)b;
+                crpfb__sincos_turns(chirp_turns(half_ts2, n, (crpfb_real)b * dc), &s, &c);
+                /* exp(-j a) exp(-j w) = cos(a + w) - j sin(a + w) */
+                ur[l] = c * wc - s * ws;
+                ui[l] = -(s * wc + c * ws);
+            }
+        }
+    }
+}
+
+/* e[n] = z_n exp(-j 2 pi j0 dc tau_n^2 / 2): the batch's first row */
+static void dechirp(const crpfb_real *restrict z, uint32_t L, crpfb_real ts, crpfb_real c0,
+                    crpfb_real *restrict er, crpfb_real *restrict ei)
+{
+    const crpfb_real half_ts2 = ts * ts * (crpfb_real)0.5;
+    uint32_t n;
+    for (n = 0; n < L; n++) {
+        const crpfb_real zr = z[2 * n], zi = z[2 * n + 1];
+        crpfb_real s, c;
+        crpfb__sincos_turns(chirp_turns(half_ts2, n, c0), &s, &c);
+        er[n] = zr * c + zi * s;
+        ei[n] = zi * c - zr * s;
+    }
+}
+
+/* y[lane] = e * u[lane] across the lanes of one sample */
+static void spread(crpfb_real er, crpfb_real ei, const crpfb_real *restrict ur,
+                   const crpfb_real *restrict ui, size_t lanes, crpfb_real *restrict yr,
+                   crpfb_real *restrict yi)
+{
+    size_t l;
+    for (l = 0; l < lanes; l++) {
+        yr[l] = er * ur[l] - ei * ui[l];
+        yi[l] = er * ui[l] + ei * ur[l];
+    }
+}
+
+/* Power of bin q of every lane into the map rows of this batch. */
+static void store_power(const crpfb_real *xr, const crpfb_real *xi, uint32_t q, uint32_t R,
+                        uint32_t nf, uint32_t nrows, crpfb_real inv_L, crpfb_real *map)
+{
+    uint32_t r, b;
+    for (b = 0; b < nrows; b++)
+        for (r = 0; r < R; r++) {
+            const size_t l = (size_t)r * CRPFB__PM_BATCH + b;
+            map[(size_t)b * nf + (size_t)R * q + r] = (xr[l] * xr[l] + xi[l] * xi[l]) * inv_L;
+        }
+}
+
+void crpfb__powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
+                     int32_t j0, uint32_t rows, const crpfb_real *tab, crpfb_real *map,
+                     crpfb_real *work)
+{
+    const size_t lanes = (size_t)R * CRPFB__PM_BATCH;
+    const uint32_t nf = R * L;
+    const crpfb_real inv_L = (crpfb_real)1 / (crpfb_real)L;
+    const int pow2 = is_pow2(L);
+    const crpfb_real *ur = tab, *ui = ur + (size_t)L * lanes, *tc = ui + (size_t)L * lanes;
+    const crpfb_real *tsn = tc + L;
+    crpfb_real *yr = work, *yi = yr + (size_t)L * lanes;
+    crpfb_real *xr = yi + (size_t)L * lanes, *xi = xr + lanes, *er = xi + lanes, *ei = er + L;
+    uint32_t n, q, row;
+
+    for (row = 0; row < rows; row += CRPFB__PM_BATCH) {
+        const uint32_t nb = rows - row < CRPFB__PM_BATCH ? rows - row : CRPFB__PM_BATCH;
+        crpfb_real *out = map + (size_t)row * nf;
+        dechirp(z, L, ts, (crpfb_real)(j0 + (int32_t)row) * dc, er, ei);
+        for (n = 0; n < L; n++) {
+            const size_t at = (size_t)(pow2 ? bit_reverse(n, L) : n) * lanes;
+            spread(er[n], ei[n], ur + (size_t)n * lanes, ui + (size_t)n * lanes, lanes, yr + at,
+                   yi + at);
+        }
+        if (pow2) {
+            fft_rows(yr, yi, L, lanes, tc, tsn);
+            for (q = 0; q < L; q++)
+                store_power(yr + (size_t)q * lanes, yi + (size_t)q * lanes, q, R, nf, nb, inv_L,
+                            out);
+        } else {
+            for (q = 0; q < L; q++) { /* one bin at a time */
+                dft_bin(yr, yi, L, lanes, q, tc, tsn, xr, xi);
+                store_power(xr, xi, q, R, nf, nb, inv_L, out);
+            }
+        }
+    }
+}

@@ -1,0 +1,49 @@
+/* powermap.h - power of one subinterval against a grid of LFM atoms. */
+#ifndef CRPFB_POWERMAP_H
+#define CRPFB_POWERMAP_H
+
+#include "crpfb/crpfb_types.h"
+
+/* Chirp rows transformed together. Their R residues form the lanes of one
+ * batch of FFTs (R * CRPFB__PM_BATCH lanes), so the inner loops run across
+ * vector registers; on targets without vector registers one row at a time. */
+#if defined(__AVX__) || defined(__SSE2__) || defined(__ARM_NEON) || defined(__ALTIVEC__)
+#ifdef CRPFB_DOUBLE
+#define CRPFB__PM_BATCH 4
+#else
+#define CRPFB__PM_BATCH 8
+#endif
+#else
+#define CRPFB__PM_BATCH 1
+#endif
+
+/* Reals of the constant tables (crpfb__powermap_tables) and of the work
+ * space of crpfb__powermap, for L samples and R residues. */
+#define CRPFB__PM_TABLE_REALS(L, R) \
+    ((size_t)2 * (L) * (R) * CRPFB__PM_BATCH + (size_t)2 * (L))
+#define CRPFB__PM_WORK_REALS(L, R) \
+    ((size_t)2 * (L) * (R) * CRPFB__PM_BATCH + (size_t)2 * (R) * CRPFB__PM_BATCH + (size_t)2 * (L))
+
+/* The tables of (L, R, ts, dc): per sample n and lane r B + b, the chirp
+ * step of row b times the residue twiddle, exp(-j 2 pi (b dc tau_n^2 / 2 +
+ * r n / (R L))); and the L-point DFT's roots of unity. */
+void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
+                            crpfb_real *tab);
+
+/*
+ * map[b * R * L + i] = |<z, h(i * df, (j0 + b) * dc)>|^2 for the rows
+ * b < rows and the bins i < R * L, df = 1 / (R L ts): the power of the
+ * subinterval z (L complex samples, sample period ts) against the unit-norm
+ * atoms h_n(f, c) = exp(j 2 pi (f tau_n + c tau_n^2 / 2)) / sqrt(L) on a
+ * grid of R L frequencies (the whole period 1/ts) and `rows` chirp values.
+ * Per chirp value: dechirp, then R FFTs of length L of the residues
+ * (bin i = R q + r of the zero-padded R L-point DFT is bin q of the L-point
+ * DFT of z_n exp(-j 2 pi r n / (R L))); a direct DFT when L is not a power
+ * of two. tab: from crpfb__powermap_tables with the same (L, R, ts, dc);
+ * work: CRPFB__PM_WORK_REALS(L, R) reals; neither overlaps z or map.
+ */
+void crpfb__powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
+                     int32_t j0, uint32_t rows, const crpfb_real *tab, crpfb_real *map,
+                     crpfb_real *work);
+
+#endif /* CRPFB_POWERMAP_H */
