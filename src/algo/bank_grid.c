@@ -134,26 +134,19 @@ static void chirp_span(const crpfb_real *restrict c, size_t M, crpfb_real inv_dc
     *hi = b;
 }
 
-/* idx[j] = (round(c / dc) - lo) * nf + (round(f / df) mod nf) */
+/* idx[j]: where the map holds the state's grid point, chirp row
+ * round(c / dc) - lo and bin round(f / df) mod nf (crpfb__powermap_at) */
 static void map_index(const crpfb_real *restrict f, const crpfb_real *restrict c, size_t M,
-                      crpfb_real inv_df, crpfb_real inv_dc, uint32_t nf, int32_t lo,
+                      crpfb_real inv_df, crpfb_real inv_dc, uint32_t R, uint32_t L, int32_t lo,
                       uint32_t *restrict idx)
 {
-    const int32_t n = (int32_t)nf;
+    const int32_t n = (int32_t)(R * L);
     size_t j;
-    if ((nf & (nf - 1)) == 0) {
-        for (j = 0; j < M; j++) {
-            const int32_t q = (int32_t)crpfb__round(f[j] * inv_df) & (n - 1);
-            const int32_t t = (int32_t)crpfb__round(c[j] * inv_dc) - lo;
-            idx[j] = (uint32_t)(t * n + q);
-        }
-        return;
-    }
     for (j = 0; j < M; j++) {
-        int32_t q = (int32_t)crpfb__round(f[j] * inv_df) % n;
+        int32_t i = (int32_t)crpfb__round(f[j] * inv_df) % n;
         const int32_t t = (int32_t)crpfb__round(c[j] * inv_dc) - lo;
-        q += q < 0 ? n : 0;
-        idx[j] = (uint32_t)(t * n + q);
+        i += i < 0 ? n : 0;
+        idx[j] = (uint32_t)crpfb__powermap_at((uint32_t)t, (uint32_t)i, R, L);
     }
 }
 
@@ -180,8 +173,8 @@ static void grid_step(const crpfb_detector *det, grid_arrays *g, uint32_t p, uin
         crpfb__advance(det, M, g->v[(k - 1) & 3u], g->f, g->c);
     }
     chirp_span(g->c, M, (crpfb_real)(1.0 / g->pl.dc), lo, hi);
-    map_index(g->f, g->c, M, (crpfb_real)(1.0 / g->pl.df), (crpfb_real)(1.0 / g->pl.dc), g->pl.nf,
-              *lo, g->idx);
+    map_index(g->f, g->c, M, (crpfb_real)(1.0 / g->pl.df), (crpfb_real)(1.0 / g->pl.dc), g->pl.R,
+              det->cfg.samples_per_sub, *lo, g->idx);
 }
 
 /* cost += E - map[idx - base] for the indices inside [base, base + span);

@@ -33,21 +33,7 @@ static void unit_root(uint32_t a, uint32_t b, crpfb_real *c, crpfb_real *s)
     crpfb__sincos_turns(crpfb__wrap_turns((crpfb_real)a / (crpfb_real)b), s, c);
 }
 
-/* One radix-2 butterfly across the lanes: (a, b) <- (a + w b, a - w b). */
-static void butterfly(crpfb_real *restrict ar, crpfb_real *restrict ai, crpfb_real *restrict br,
-                      crpfb_real *restrict bi, crpfb_real wr, crpfb_real wi, size_t lanes)
-{
-    size_t l;
-    for (l = 0; l < lanes; l++) {
-        const crpfb_real tr = br[l] * wr - bi[l] * wi, ti = br[l] * wi + bi[l] * wr;
-        br[l] = ar[l] - tr;
-        bi[l] = ai[l] - ti;
-        ar[l] = ar[l] + tr;
-        ai[l] = ai[l] + ti;
-    }
-}
-
-/* The first stage: w = 1, no multiplies. */
+/* A radix-2 stage of size 2 (w = 1): (a, b) <- (a + b, a - b). */
 static void butterfly1(crpfb_real *restrict ar, crpfb_real *restrict ai, crpfb_real *restrict br,
                        crpfb_real *restrict bi, size_t lanes)
 {
@@ -61,22 +47,58 @@ static void butterfly1(crpfb_real *restrict ar, crpfb_real *restrict ai, crpfb_r
     }
 }
 
-/* In-place radix-2 DIT FFT (forward, exp(-j...)) of length L over rows of
- * `lanes` reals, input rows in bit-reversed order; tc, ts: cos, sin of
- * 2 pi k / L. */
+/* Two radix-2 stages at once (sizes s/2 and s) on the rows x0..x3 =
+ * g + k + {0, 1, 2, 3} s/4: W = exp(-j 2 pi k / (s/2)), V = exp(-j 2 pi k / s),
+ * and the second pair's twiddle is -j V. Four loads and four stores for
+ * two stages. */
+static void butterfly4(crpfb_real *restrict r0, crpfb_real *restrict i0, crpfb_real *restrict r1,
+                       crpfb_real *restrict i1, crpfb_real *restrict r2, crpfb_real *restrict i2,
+                       crpfb_real *restrict r3, crpfb_real *restrict i3, crpfb_real wr,
+                       crpfb_real wi, crpfb_real vr, crpfb_real vi, size_t lanes)
+{
+    size_t l;
+    for (l = 0; l < lanes; l++) {
+        const crpfb_real tr = r1[l] * wr - i1[l] * wi, ti = r1[l] * wi + i1[l] * wr;
+        const crpfb_real ur = r3[l] * wr - i3[l] * wi, ui = r3[l] * wi + i3[l] * wr;
+        const crpfb_real a0r = r0[l] + tr, a0i = i0[l] + ti, a1r = r0[l] - tr, a1i = i0[l] - ti;
+        const crpfb_real a2r = r2[l] + ur, a2i = i2[l] + ui, a3r = r2[l] - ur, a3i = i2[l] - ui;
+        const crpfb_real br = a2r * vr - a2i * vi, bi = a2r * vi + a2i * vr;
+        /* (-j V) a3 = (V a3) rotated by -90 degrees: (im, -re) */
+        const crpfb_real cr = a3r * vi + a3i * vr, ci = -(a3r * vr - a3i * vi);
+        r0[l] = a0r + br;
+        i0[l] = a0i + bi;
+        r2[l] = a0r - br;
+        i2[l] = a0i - bi;
+        r1[l] = a1r + cr;
+        i1[l] = a1i + ci;
+        r3[l] = a1r - cr;
+        i3[l] = a1i - ci;
+    }
+}
+
+/* In-place DIT FFT (forward, exp(-j...)) of length L (a power of two) over
+ * rows of `lanes` reals, input rows in bit-reversed order; tc, ts: cos, sin
+ * of 2 pi k / L. Stages are fused in pairs (an odd one first, alone). */
 static void fft_rows(crpfb_real *yr, crpfb_real *yi, uint32_t L, size_t lanes,
                      const crpfb_real *tc, const crpfb_real *ts)
 {
-    uint32_t s, g, k;
-    for (g = 0; g + 1 < L; g += 2)
-        butterfly1(yr + g * lanes, yi + g * lanes, yr + (g + 1) * lanes, yi + (g + 1) * lanes,
-                   lanes);
-    for (s = 4; s <= L; s <<= 1) {
-        const uint32_t h = s >> 1, step = L / s;
+    uint32_t half = 1, s, g, k, lg = 0;
+    while ((1u << lg) < L)
+        lg++;
+    if (lg & 1u) {
+        for (g = 0; g + 1 < L; g += 2)
+            butterfly1(yr + g * lanes, yi + g * lanes, yr + (g + 1) * lanes,
+                       yi + (g + 1) * lanes, lanes);
+        half = 2;
+    }
+    for (s = half * 4; s <= L; s *= 4) { /* stages s/2 and s */
+        const uint32_t q = s / 4, sw = L / (s / 2), sv = L / s;
         for (g = 0; g < L; g += s)
-            for (k = 0; k < h; k++) {
-                const size_t a = (size_t)(g + k) * lanes, b = (size_t)(g + k + h) * lanes;
-                butterfly(yr + a, yi + a, yr + b, yi + b, tc[k * step], -ts[k * step], lanes);
+            for (k = 0; k < q; k++) {
+                const size_t a = (size_t)(g + k) * lanes, d = (size_t)q * lanes;
+                butterfly4(yr + a, yi + a, yr + a + d, yi + a + d, yr + a + 2 * d, yi + a + 2 * d,
+                           yr + a + 3 * d, yi + a + 3 * d, tc[k * sw], -ts[k * sw], tc[k * sv],
+                           -ts[k * sv], lanes);
             }
     }
 }
@@ -116,9 +138,11 @@ void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc
     const crpfb_real half_ts2 = ts * ts * (crpfb_real)0.5;
     const uint32_t nf = R * L;
     crpfb_real *ur = tab, *ui = ur + (size_t)L * lanes, *tc = ui + (size_t)L * lanes, *tsn = tc + L;
+    uint32_t *perm = (uint32_t *)(void *)(tsn + L);
     uint32_t n, r;
     int b;
     for (n = 0; n < L; n++) {
+        perm[n] = is_pow2(L) ? bit_reverse(n, L) : n;
         unit_root(n, L, &tc[n], &tsn[n]);
         for (r = 0; r < R; r++) {
             crpfb_real wc, ws;
@@ -162,16 +186,13 @@ static void spread(crpfb_real er, crpfb_real ei, const crpfb_real *restrict ur,
     }
 }
 
-/* Power of bin q of every lane into the map rows of this batch. */
-static void store_power(const crpfb_real *xr, const crpfb_real *xi, uint32_t q, uint32_t R,
-                        uint32_t nf, uint32_t nrows, crpfb_real inv_L, crpfb_real *map)
+/* |x|^2 / L across the lanes of one bin */
+static void power(const crpfb_real *restrict xr, const crpfb_real *restrict xi, size_t lanes,
+                  crpfb_real inv_L, crpfb_real *restrict out)
 {
-    uint32_t r, b;
-    for (b = 0; b < nrows; b++)
-        for (r = 0; r < R; r++) {
-            const size_t l = (size_t)r * CRPFB__PM_BATCH + b;
-            map[(size_t)b * nf + (size_t)R * q + r] = (xr[l] * xr[l] + xi[l] * xi[l]) * inv_L;
-        }
+    size_t l;
+    for (l = 0; l < lanes; l++)
+        out[l] = (xr[l] * xr[l] + xi[l] * xi[l]) * inv_L;
 }
 
 void crpfb__powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
@@ -184,28 +205,26 @@ void crpfb__powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts,
     const int pow2 = is_pow2(L);
     const crpfb_real *ur = tab, *ui = ur + (size_t)L * lanes, *tc = ui + (size_t)L * lanes;
     const crpfb_real *tsn = tc + L;
+    const uint32_t *perm = (const uint32_t *)(const void *)(tsn + L);
     crpfb_real *yr = work, *yi = yr + (size_t)L * lanes;
     crpfb_real *xr = yi + (size_t)L * lanes, *xi = xr + lanes, *er = xi + lanes, *ei = er + L;
     uint32_t n, q, row;
 
     for (row = 0; row < rows; row += CRPFB__PM_BATCH) {
-        const uint32_t nb = rows - row < CRPFB__PM_BATCH ? rows - row : CRPFB__PM_BATCH;
         crpfb_real *out = map + (size_t)row * nf;
         dechirp(z, L, ts, (crpfb_real)(j0 + (int32_t)row) * dc, er, ei);
         for (n = 0; n < L; n++) {
-            const size_t at = (size_t)(pow2 ? bit_reverse(n, L) : n) * lanes;
+            const size_t at = (size_t)perm[n] * lanes;
             spread(er[n], ei[n], ur + (size_t)n * lanes, ui + (size_t)n * lanes, lanes, yr + at,
                    yi + at);
         }
         if (pow2) {
             fft_rows(yr, yi, L, lanes, tc, tsn);
-            for (q = 0; q < L; q++)
-                store_power(yr + (size_t)q * lanes, yi + (size_t)q * lanes, q, R, nf, nb, inv_L,
-                            out);
+            power(yr, yi, (size_t)L * lanes, inv_L, out);
         } else {
             for (q = 0; q < L; q++) { /* one bin at a time */
                 dft_bin(yr, yi, L, lanes, q, tc, tsn, xr, xi);
-                store_power(xr, xi, q, R, nf, nb, inv_L, out);
+                power(xr, xi, lanes, inv_L, out + (size_t)q * lanes);
             }
         }
     }

@@ -20,7 +20,7 @@
 /* Reals of the constant tables (crpfb__powermap_tables) and of the work
  * space of crpfb__powermap, for L samples and R residues. */
 #define CRPFB__PM_TABLE_REALS(L, R) \
-    ((size_t)2 * (L) * (R) * CRPFB__PM_BATCH + (size_t)2 * (L))
+    ((size_t)2 * (L) * (R) * CRPFB__PM_BATCH + (size_t)3 * (L))
 #define CRPFB__PM_WORK_REALS(L, R) \
     ((size_t)2 * (L) * (R) * CRPFB__PM_BATCH + (size_t)2 * (R) * CRPFB__PM_BATCH + (size_t)2 * (L))
 
@@ -31,8 +31,10 @@ void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc
                             crpfb_real *tab);
 
 /*
- * map[b * R * L + i] = |<z, h(i * df, (j0 + b) * dc)>|^2 for the rows
- * b < rows and the bins i < R * L, df = 1 / (R L ts): the power of the
+ * The map of `rows` chirp rows (rounded up to whole batches of
+ * CRPFB__PM_BATCH) and R L frequency bins, in the layout the FFTs leave it:
+ * row t, bin i = R q + r is at crpfb__powermap_at(t, i, R, L);
+ * |<z, h(i * df, (j0 + t) * dc)>|^2 with df = 1 / (R L ts): the power of the
  * subinterval z (L complex samples, sample period ts) against the unit-norm
  * atoms h_n(f, c) = exp(j 2 pi (f tau_n + c tau_n^2 / 2)) / sqrt(L) on a
  * grid of R L frequencies (the whole period 1/ts) and `rows` chirp values.
@@ -42,6 +44,12 @@ void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc
  * of two. tab: from crpfb__powermap_tables with the same (L, R, ts, dc);
  * work: CRPFB__PM_WORK_REALS(L, R) reals; neither overlaps z or map.
  */
+static inline size_t crpfb__powermap_at(uint32_t t, uint32_t i, uint32_t R, uint32_t L)
+{
+    const size_t B = CRPFB__PM_BATCH;
+    return (size_t)(t / B) * B * R * L + (size_t)(i / R) * R * B + (size_t)(i % R) * B + t % B;
+}
+
 void crpfb__powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
                      int32_t j0, uint32_t rows, const crpfb_real *tab, crpfb_real *map,
                      crpfb_real *work);
