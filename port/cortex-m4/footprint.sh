@@ -8,6 +8,7 @@
 #   m4.sim2.instructions_per_window    guest instructions of one crpfb_process
 #                                      on the sim2 configuration (M = 2000),
 #                                      QEMU -icount shift=0 + CMSDK timer 0
+#   m4.sim2.grid.instructions_per_window  the same with evaluation = CRPFB_EVAL_GRID
 set -eu
 SIZE=$1
 B=$2
@@ -42,6 +43,10 @@ echo "m4.timer_instructions_per_tick=$ipt"
 # the sim2 vectors marked `measure` (noise only and -10 dB); report the largest
 grep -E '^m4\.sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
     awk '{ printf "m4.sim2.instructions_per_window=%d\n", $1 }'
+# the same windows with the grid evaluation (CRPFB_EVAL_GRID)
+grep -E '^m4\.grid_sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
+    awk '{ printf "m4.sim2.grid.instructions_per_window=%d\n", $1 }'
+grep "^sim2.grid.workspace_bytes=" "$LOG" | tr -d '\r'
 grep -E '^m4\.sim2_M2000_N1_[^.]*\.stack_used_bytes=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
     awk '{ printf "m4.sim2.stack_used_bytes=%d\n", $1 }'
 grep -E '^m4\.sizeof_detector=' "$LOG" | tr -d '\r'

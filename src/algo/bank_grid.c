@@ -58,7 +58,8 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
      * of the frequency grid's phase error over the subinterval */
     pl->dc = cfg->grid_dc > 0 ? cfg->grid_dc : fs * fs / (2.0 * pl->R * L * L);
     crpfb__state_bounds(cfg, &c_abs, &f_abs);
-    if (!(c_abs / pl->dc + 1 < GRID_INDEX_MAX) || !(f_abs / pl->df + 1 < GRID_INDEX_MAX))
+    if (cfg->evaluation == CRPFB_EVAL_GRID &&
+        (!(c_abs / pl->dc + 1 < GRID_INDEX_MAX) || !(f_abs / pl->df + 1 < GRID_INDEX_MAX)))
         return CRPFB_E_GRID_STEP;
     /* rows held at once: the prior's chirp range widened by 4 standard
      * deviations of the random walk over the block, in whole batches */

@@ -31,7 +31,7 @@ void crpfb__state_bounds(const crpfb_config *cfg, double *c_abs, double *f_abs);
 /*
  * The plan of cfg (whose other fields are already valid): CRPFB_OK, or
  * CRPFB_E_GRID_STEP for a bad grid_df or grid_dc (checked whatever the
- * evaluation), or a grid so fine that the indices of the states (bounded by
+ * evaluation), or (CRPFB_EVAL_GRID) a grid so fine that the indices of the states (bounded by
  * crpfb__state_bounds) do not fit 2^21.
  */
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl);

@@ -181,6 +181,8 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_EVALUATION;
     if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->particles != 1)
         return CRPFB_E_EVALUATION; /* only one-particle trajectories are data-independent */
+    if (!finite(cfg->grid_df) || cfg->grid_df < 0.0 || !finite(cfg->grid_dc) || cfg->grid_dc < 0.0)
+        return CRPFB_E_GRID_STEP;
     st = check_ranges(cfg);
     if (st != CRPFB_OK)
         return st;

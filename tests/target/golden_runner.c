@@ -152,13 +152,15 @@ int main(void)
                   sizeof ws_sim2_static, crpfb_workspace_size(&c));
         failures++;
     }
+    c.evaluation = CRPFB_EVAL_GRID;
+    m4_printf("sim2.grid.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
     crpfb_config_sim3(&c);
     m4_printf("sim3.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
     m4_printf("m4.sizeof_detector=%zu\n", sizeof(crpfb_detector));
 
     for (i = 0; i < golden_case_count; i++) {
 #ifdef GOLDEN_ONLY_MEASURED
-        if (!golden_cases[i].measure) continue;
+        if (golden_cases[i].measure != 1) continue; /* the exact sim2 windows */
 #endif
         failures += run_case(&golden_cases[i], ipt);
     }

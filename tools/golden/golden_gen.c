@@ -35,36 +35,42 @@ typedef struct spec {
     int signal;
     double snr_db;
     int poison;
-    int measure;
+    int measure;    /* 1: instructions of the exact sim2 window, 2: of the grid one */
+    int evaluation; /* crpfb_evaluation */
 } spec;
 
 static const spec specs[] = {
     /* the paper's configurations, full bank */
-    {"sim1", 0, 0, -1, SIG_NONE, 0.0, POISON_NONE, 0},
-    {"sim1", 0, 0, -1, SIG_S1, -13.0, POISON_NONE, 0},
-    {"sim1", 0, 0, -1, SIG_S1, -7.0, POISON_NONE, 0},
-    {"sim1", 0, 0, -1, SIG_S1, 0.0, POISON_NONE, 0},
-    {"sim2", 0, 0, -1, SIG_NONE, 0.0, POISON_NONE, 1},
-    {"sim2", 0, 0, -1, SIG_S1, -13.0, POISON_NONE, 0},
-    {"sim2", 0, 0, -1, SIG_S1, -10.0, POISON_NONE, 1},
-    {"sim2", 0, 0, -1, SIG_S1, -7.0, POISON_NONE, 0},
-    {"sim2", 0, 0, -1, SIG_S1, 0.0, POISON_NONE, 0},
-    {"sim3", 0, 0, -1, SIG_NONE, 0.0, POISON_NONE, 0},
-    {"sim3", 0, 0, -1, SIG_S2, -10.0, POISON_NONE, 0},
-    {"sim3", 0, 0, -1, SIG_S2, -4.0, POISON_NONE, 0},
-    {"sim3", 0, 0, -1, SIG_S2, 3.0, POISON_NONE, 0},
+    {"sim1", 0, 0, -1, SIG_NONE, 0.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim1", 0, 0, -1, SIG_S1, -13.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim1", 0, 0, -1, SIG_S1, -7.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim1", 0, 0, -1, SIG_S1, 0.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim2", 0, 0, -1, SIG_NONE, 0.0, POISON_NONE, 1, CRPFB_EVAL_EXACT},
+    {"sim2", 0, 0, -1, SIG_S1, -13.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim2", 0, 0, -1, SIG_S1, -10.0, POISON_NONE, 1, CRPFB_EVAL_EXACT},
+    {"sim2", 0, 0, -1, SIG_S1, -7.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim2", 0, 0, -1, SIG_S1, 0.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim3", 0, 0, -1, SIG_NONE, 0.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim3", 0, 0, -1, SIG_S2, -10.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim3", 0, 0, -1, SIG_S2, -4.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim3", 0, 0, -1, SIG_S2, 3.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
     /* smaller banks with resampling (N > 1) and the other priors */
-    {"sim2", 64, 8, -1, SIG_NONE, 0.0, POISON_NONE, 0},
-    {"sim2", 64, 8, -1, SIG_S1, -7.0, POISON_NONE, 0},
-    {"sim1", 32, 16, CRPFB_PRIOR_FULL, SIG_S1, -4.0, POISON_NONE, 0},
-    {"sim3", 100, 1, -1, SIG_S2, -7.0, POISON_NONE, 0},
-    {"sim2", 200, 1, CRPFB_PRIOR_COND1, SIG_S1, -7.0, POISON_NONE, 0},
+    {"sim2", 64, 8, -1, SIG_NONE, 0.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim2", 64, 8, -1, SIG_S1, -7.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim1", 32, 16, CRPFB_PRIOR_FULL, SIG_S1, -4.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim3", 100, 1, -1, SIG_S2, -7.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
+    {"sim2", 200, 1, CRPFB_PRIOR_COND1, SIG_S1, -7.0, POISON_NONE, 0, CRPFB_EVAL_EXACT},
     /* refusals: nothing may be written */
-    {"sim2", 128, 1, -1, SIG_S1, -7.0, POISON_NAN, 0},
-    {"sim2", 128, 1, -1, SIG_S1, -7.0, POISON_PINF, 0},
-    {"sim3", 128, 1, -1, SIG_S2, -7.0, POISON_NINF, 0},
-    {"sim1", 128, 1, -1, SIG_S1, -7.0, LEN_SHORT, 0},
-    {"sim1", 128, 1, -1, SIG_S1, -7.0, LEN_LONG, 0},
+    {"sim2", 128, 1, -1, SIG_S1, -7.0, POISON_NAN, 0, CRPFB_EVAL_EXACT},
+    {"sim2", 128, 1, -1, SIG_S1, -7.0, POISON_PINF, 0, CRPFB_EVAL_EXACT},
+    {"sim3", 128, 1, -1, SIG_S2, -7.0, POISON_NINF, 0, CRPFB_EVAL_EXACT},
+    {"sim1", 128, 1, -1, SIG_S1, -7.0, LEN_SHORT, 0, CRPFB_EVAL_EXACT},
+    {"sim1", 128, 1, -1, SIG_S1, -7.0, LEN_LONG, 0, CRPFB_EVAL_EXACT},
+    /* the grid evaluation (the track and metric are the exact replay's) */
+    {"sim2", 0, 0, -1, SIG_NONE, 0.0, POISON_NONE, 2, CRPFB_EVAL_GRID},
+    {"sim2", 0, 0, -1, SIG_S1, -10.0, POISON_NONE, 2, CRPFB_EVAL_GRID},
+    {"sim2", 0, 0, -1, SIG_S1, -7.0, POISON_NONE, 0, CRPFB_EVAL_GRID},
+    {"sim3", 0, 0, -1, SIG_S2, -4.0, POISON_NONE, 0, CRPFB_EVAL_GRID},
 };
 
 /* uniform in [lo, hi) from the tool's own Philox stream */
@@ -196,6 +202,7 @@ int main(int argc, char **argv)
         if (sp->particles) cfg.particles = sp->particles;
         if (sp->prior >= 0) cfg.prior = sp->prior;
         cfg.seed = 1000u + i;
+        cfg.evaluation = sp->evaluation;
         check(crpfb_config_check(&cfg), "config");
 
         nwin = crpfb_window_length(&cfg);
@@ -261,11 +268,11 @@ int main(int argc, char **argv)
         fprintf(o, "#define %s_N %zu\n", nm, n);
         fprintf(o, "#define %s_METRIC %a\n", nm, st == CRPFB_OK ? res.metric : 0.0);
         fprintf(o, "#define %s_GAP %a\n", nm, st == CRPFB_OK && gap < 1e300 ? gap : 0.0);
-        fprintf(o, "#define %s_CFG {%a, %uu, %uu, %uu, %uu, %uu, %a, %a, %a, %a, %s, %a, %uu, %lluull}\n\n",
+        fprintf(o, "#define %s_CFG {%a, %uu, %uu, %uu, %uu, %uu, %a, %a, %a, %a, %s, %a, %uu, %lluull, %d, %a, %a}\n\n",
                 nm, cfg.sample_rate, (unsigned)cfg.samples_per_sub, (unsigned)cfg.subs_per_block,
                 (unsigned)cfg.blocks, (unsigned)cfg.filters, (unsigned)cfg.particles, cfg.f_min,
                 cfg.f_max, cfg.c_min, cfg.c_max, prior_name(cfg.prior), cfg.sigma_v, (unsigned)cfg.q,
-                (unsigned long long)cfg.seed);
+                (unsigned long long)cfg.seed, (int)cfg.evaluation, cfg.grid_df, cfg.grid_dc);
         free(z);
     }
 
@@ -274,14 +281,15 @@ int main(int argc, char **argv)
         const spec *sp = &specs[i];
         int ok = sp->poison == POISON_NONE;
         char name[48];
+        const char *ev = sp->evaluation == CRPFB_EVAL_GRID ? "grid_" : "";
         if (sp->poison != POISON_NONE) {
             static const char *const pn[] = {"", "nan", "+inf", "-inf", "short", "long"};
             snprintf(name, sizeof name, "%s_M%u_%s", sp->shape, sp->filters, pn[sp->poison]);
         } else if (sp->signal == SIG_NONE) {
-            snprintf(name, sizeof name, "%s_M%u_N%u_noise", sp->shape, sp->filters ? sp->filters : 2000u,
+            snprintf(name, sizeof name, "%s%s_M%u_N%u_noise", ev, sp->shape, sp->filters ? sp->filters : 2000u,
                      sp->particles ? sp->particles : 1u);
         } else {
-            snprintf(name, sizeof name, "%s_M%u_N%u_snr%+g", sp->shape, sp->filters ? sp->filters : 2000u,
+            snprintf(name, sizeof name, "%s%s_M%u_N%u_snr%+g", ev, sp->shape, sp->filters ? sp->filters : 2000u,
                      sp->particles ? sp->particles : 1u, sp->snr_db);
         }
         fprintf(o, "    {\"%s\", g%zu_CFG, %d, g%zu_N, g%zu_z, g%zu_STATUS, g%zu_METRIC, ", name, i,

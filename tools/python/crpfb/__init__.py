@@ -20,6 +20,8 @@ PRIOR_FULL = 0
 PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
+EVAL_EXACT = 0
+EVAL_GRID = 1
 
 _BINDING_NAMES = {
     "Config", "Detector", "Result", "Library", "CrpfbError", "CrpfbAbiError",
@@ -29,7 +31,7 @@ _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_availa
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
 
-__all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
+__all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3", "EVAL_EXACT", "EVAL_GRID",
                   "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES))
 
 

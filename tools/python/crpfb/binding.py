@@ -31,12 +31,17 @@ PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
 
+# crpfb_evaluation: exact correlations (the reference) or power maps on a grid
+EVAL_EXACT = 0
+EVAL_GRID = 1
+
 STATUS_NAMES = {
     0: "CRPFB_OK", -1: "CRPFB_E_NULL", -2: "CRPFB_E_ARGUMENT", -3: "CRPFB_E_NOT_INIT",
     -10: "CRPFB_E_SAMPLE_RATE", -11: "CRPFB_E_SAMPLES_PER_SUB", -12: "CRPFB_E_SUBS_PER_BLOCK",
     -13: "CRPFB_E_BLOCKS", -14: "CRPFB_E_FILTERS", -15: "CRPFB_E_PARTICLES",
     -16: "CRPFB_E_FREQ_RANGE", -17: "CRPFB_E_CHIRP_RANGE", -18: "CRPFB_E_PRIOR",
     -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
+    -23: "CRPFB_E_EVALUATION", -24: "CRPFB_E_GRID_STEP",
     -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
     -40: "CRPFB_E_WINDOW_LENGTH", -41: "CRPFB_E_NONFINITE_INPUT", -42: "CRPFB_E_NO_RESULT",
     -43: "CRPFB_E_INPUT_RANGE",
@@ -77,6 +82,9 @@ class _ConfigStruct(Structure):
         ("sigma_v", c_double),
         ("q", c_uint32),
         ("seed", c_uint64),
+        ("evaluation", c_int32),
+        ("grid_df", c_double),
+        ("grid_dc", c_double),
     ]
 
 

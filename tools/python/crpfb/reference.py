@@ -24,6 +24,9 @@ PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
 
+EVAL_EXACT = 0
+EVAL_GRID = 1
+
 
 @dataclass
 class RefConfig:
@@ -42,6 +45,9 @@ class RefConfig:
     sigma_v: float = 5.0
     q: int = 5
     seed: int = 0
+    evaluation: int = EVAL_EXACT
+    grid_df: float = 0.0
+    grid_dc: float = 0.0
 
     # The paper's experiments, SPEC section 8.
     @classmethod
@@ -165,6 +171,40 @@ def resample_indices(cost, u, q):
     return np.minimum(idx, N - 1)
 
 
+def grid_steps(cfg):
+    """(R, df, dc) of the grid evaluation (docs/algorithm.md): f on multiples of
+    df = fs / (R L), R = 4 unless grid_df sets it; c on multiples of
+    dc = grid_dc, or fs^2 / (2 R L^2)."""
+    cfg = RefConfig.from_any(cfg)
+    fs, L = float(cfg.sample_rate), cfg.samples_per_sub
+    R = 4 if cfg.grid_df == 0 else int(round(fs / (cfg.grid_df * L)))
+    dc = cfg.grid_dc if cfg.grid_dc > 0 else fs * fs / (2.0 * R * L * L)
+    return R, fs / (R * L), dc
+
+
+def grid_costs(cfg, zb, p):
+    """Grid costs [M] of the one-particle filters of block p: the sum over k of
+    ||z_k||^2 - |<z_k, h(f^, c^)>|^2, (f^, c^) the state rounded to the grid
+    (the nearest multiples of df and dc), correlated directly."""
+    cfg = RefConfig.from_any(cfg)
+    _, df, dc = grid_steps(cfg)
+    M, K = cfg.filters, cfg.subs_per_block
+    fs = float(cfg.sample_rate)
+    dT = cfg.samples_per_sub / fs
+    energy = np.sum(zb.real ** 2 + zb.imag ** 2, axis=1)
+    f, c = initial_state(cfg, p)
+    f, c = f[:, 0], c[:, 0]
+    m_idx = np.arange(M, dtype=np.uint32)
+    cost = np.zeros(M)
+    for k in range(K):
+        if k >= 1:
+            v = cfg.sigma_v * propagation_normal(cfg.seed, np.uint32(0), m_idx, k, p)
+            f = f + dT * c + (dT / 2) * v
+            c = c + v
+        cost += energy[k] - correlate(zb[k], np.round(f / df) * df, np.round(c / dc) * dc, fs)
+    return cost
+
+
 def run_block(cfg, zb, p, record_all=False):
     """One block: zb [K, L] complex. Returns per-filter cumulated costs [M],
     the estimate sequences of every filter: f, c, local, dcost, each [M, K], and
@@ -214,7 +254,11 @@ def run_block(cfg, zb, p, record_all=False):
 
 
 def run(cfg, z):
-    """Process one window z (complex, P*K*L samples) like crpfb_process."""
+    """Process one window z (complex, P*K*L samples) like crpfb_process.
+
+    With evaluation == EVAL_GRID (N = 1) the costs, and so the winners, are the
+    grid costs (grid_costs); track, local metrics and metric are the exact ones
+    of the winners' trajectories."""
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
     z = np.asarray(z, dtype=np.complex128).reshape(P, K, L)
@@ -223,6 +267,8 @@ def run(cfg, z):
     freq, chirp, local, dcost, energy = (np.empty(P * K) for _ in range(5))
     for p in range(P):
         Ccum, ef, ec, el, ed, en = run_block(cfg, z[p], p)
+        if cfg.evaluation == EVAL_GRID:
+            Ccum = grid_costs(cfg, z[p], p)
         costs[p] = Ccum
         mw = int(np.argmin(Ccum))  # lowest m on ties
         winner[p] = mw

@@ -1,0 +1,395 @@
+/*
+ * test_grid.c - the grid evaluation (CRPFB_EVAL_GRID) against independent
+ * references: every filter's grid cost against a direct double-precision
+ * correlation at its state rounded to the grid (power-of-two and other
+ * lengths, map tiles); the exact evaluation: the same winner on noiseless
+ * chirps, and a metric within the bound of docs/algorithm.md; the refusal
+ * of bad grid parameters.
+ */
+#include "test_common.h"
+
+#define MAXW 4096
+
+static crpfb_real z[2 * MAXW];
+static crpfb_real freq[64], chirp[64];
+
+/* unit-variance complex Gaussian noise from the library's generator (a
+ * stream of its own), scaled by sd */
+static void noise(crpfb_real *x, size_t n, uint32_t stream, double sd)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        uint32_t w[4];
+        crpfb_rng_draw(NULL, 777, (uint32_t)i, stream, 0, 0, 3, w);
+        x[2 * i] = (crpfb_real)(sd * crpfb_rng_normal(w[0], w[1]));
+        x[2 * i + 1] = (crpfb_real)(sd * crpfb_rng_normal(w[2], w[3]));
+    }
+}
+
+/* A workspace for cfg, aligned to 64 bytes inside a malloc'ed block;
+ * release() frees it. */
+static void *blocks_[4];
+static int nblocks_;
+
+static void *workspace_for(const crpfb_config *cfg)
+{
+    size_t need = crpfb_workspace_size(cfg);
+    unsigned char *p;
+    assert_true(need > 0 && nblocks_ < 4);
+    p = malloc(need + 64);
+    assert_non_null(p);
+    blocks_[nblocks_++] = p;
+    return p + (64 - (uintptr_t)p % 64);
+}
+
+static void release(void)
+{
+    while (nblocks_ > 0)
+        free(blocks_[--nblocks_]);
+}
+
+/* |<z_k, h(f, c)>|^2 in double, h the unit-norm atom */
+static double correlate(const crpfb_real *zk, uint32_t L, double fs, double f, double c)
+{
+    double ar = 0, ai = 0;
+    uint32_t n;
+    for (n = 0; n < L; n++) {
+        double tau = n / fs, ph = 2 * M_PI * (f * tau + 0.5 * c * tau * tau);
+        double hr = cos(ph), hi = sin(ph);
+        ar += zk[2 * n] * hr + zk[2 * n + 1] * hi;
+        ai += zk[2 * n + 1] * hr - zk[2 * n] * hi;
+    }
+    return (ar * ar + ai * ai) / L;
+}
+
+/* distance of x from the nearest rounding boundary (k + 1/2) */
+static double from_boundary(double x)
+{
+    double r = x - floor(x);
+    return fabs(r - 0.5);
+}
+
+/*
+ * Every filter's grid cost (crpfb_filter_costs) equals the sum over k of
+ * ||z_k||^2 - |<z_k, h(f^, c^)>|^2 with (f^, c^) its trajectory
+ * (crpfb_filter_trajectory) rounded to the grid of steps (df, dc). Filters
+ * whose state lies within 1e-3 of a cell boundary are skipped (float and
+ * double may round them to different cells).
+ */
+static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
+{
+    crpfb_detector det;
+    crpfb_result res;
+    const crpfb_real *costs;
+    const uint32_t K = cfg->subs_per_block, L = cfg->samples_per_sub;
+    const size_t n = crpfb_window_length(cfg);
+    void *ws = workspace_for(cfg);
+    uint32_t p, m, k, checked = 0;
+    assert_true(n <= MAXW);
+    noise(z, n, 1, 1.0);
+    assert_int_equal(crpfb_init(&det, cfg, ws, crpfb_workspace_size(cfg), NULL), CRPFB_OK);
+    assert_int_equal(crpfb_process(&det, z, n, &res), CRPFB_OK);
+    for (p = 0; p < cfg->blocks; p++) {
+        const crpfb_real *zb = z + 2 * (size_t)p * K * L;
+        assert_int_equal(crpfb_filter_costs(&det, p, &costs), CRPFB_OK);
+        for (m = 0; m < cfg->filters; m++) {
+            double ref = 0, scale = 0;
+            int skip = 0;
+            assert_int_equal(crpfb_filter_trajectory(&det, p, m, freq, chirp), CRPFB_OK);
+            for (k = 0; k < K && !skip; k++) {
+                const crpfb_real *zk = zb + 2 * (size_t)k * L;
+                double e = 0, fq = freq[k] / df, cq = chirp[k] / dc;
+                uint32_t i;
+                if (from_boundary(fq) < 1e-3 || from_boundary(cq) < 1e-3)
+                    skip = 1;
+                for (i = 0; i < 2 * L; i++)
+                    e += (double)zk[i] * zk[i];
+                ref += e - correlate(zk, L, cfg->sample_rate, floor(fq + 0.5) * df,
+                                     floor(cq + 0.5) * dc);
+                scale += e;
+            }
+            if (skip)
+                continue;
+            checked++;
+            if (fabs(costs[m] - ref) > 1e-4 * scale)
+                fail_msg("block %u filter %u: grid cost %.7g, reference %.7g", p, m,
+                         (double)costs[m], ref);
+        }
+    }
+    assert_true(checked > cfg->filters * cfg->blocks * 9 / 10);
+    (void)ws;
+    release();
+}
+
+static void test_grid_costs_sim2(void **state)
+{
+    crpfb_config cfg;
+    (void)state;
+    crpfb_config_sim2(&cfg);
+    cfg.filters = 500;
+    cfg.evaluation = CRPFB_EVAL_GRID;
+    /* derived steps: fs / (4 L) and fs^2 / (8 L^2) */
+    check_grid_costs(&cfg, 4.0, 32.0);
+}
+
+static void test_grid_costs_given_steps_and_blocks(void **state)
+{
+    crpfb_config cfg;
+    (void)state;
+    crpfb_config_sim3(&cfg);
+    cfg.filters = 200;
+    cfg.evaluation = CRPFB_EVAL_GRID;
+    cfg.grid_df = 8.0; /* R = 2 */
+    cfg.grid_dc = 20.0;
+    check_grid_costs(&cfg, 8.0, 20.0);
+}
+
+static void test_grid_costs_length_not_power_of_two(void **state)
+{
+    crpfb_config cfg;
+    (void)state;
+    crpfb_config_sim1(&cfg);
+    cfg.sample_rate = 384.0;
+    cfg.samples_per_sub = 24; /* direct DFT, R L = 96 bins */
+    cfg.filters = 200;
+    cfg.evaluation = CRPFB_EVAL_GRID;
+    check_grid_costs(&cfg, 384.0 / 96.0, 384.0 * 384.0 / (8.0 * 24 * 24));
+}
+
+static void test_grid_costs_in_tiles(void **state)
+{
+    crpfb_config cfg;
+    (void)state;
+    crpfb_config_sim2(&cfg);
+    cfg.filters = 300;
+    cfg.evaluation = CRPFB_EVAL_GRID;
+    cfg.grid_dc = 0.25; /* about 1,600 chirp rows: more than the map holds at once */
+    check_grid_costs(&cfg, 4.0, 0.25);
+}
+
+/* 1 - |<h(f, c), h(f + a, c + b)>|^2, the worst over the cell |a| <= df/2,
+ * |b| <= dc/2 (scanned): eta of docs/algorithm.md */
+static double worst_cell_loss(uint32_t L, double fs, double df, double dc)
+{
+    double worst = 0;
+    int i, j;
+    uint32_t n;
+    for (i = -10; i <= 10; i++)
+        for (j = -10; j <= 10; j++) {
+            double a = df / 2 * i / 10, b = dc / 2 * j / 10, sr = 0, si = 0, loss;
+            for (n = 0; n < L; n++) {
+                double tau = n / fs, ph = 2 * M_PI * (a * tau + 0.5 * b * tau * tau);
+                sr += cos(ph);
+                si += sin(ph);
+            }
+            loss = 1 - (sr * sr + si * si) / ((double)L * L);
+            worst = loss > worst ? loss : worst;
+        }
+    return worst;
+}
+
+/* The bound of docs/algorithm.md on Psi_exact - Psi_grid for one window:
+ * sum over k of eps_k (2 sqrt(l_k) + eps_k) for the exact and for the grid
+ * winner, eps_k = ||z_k|| sqrt(2 (1 - sqrt(1 - eta))). */
+static double loss_bound(const crpfb_config *cfg, const crpfb_result *ex, const crpfb_result *gr,
+                         double eta)
+{
+    const uint32_t L = cfg->samples_per_sub;
+    const size_t PK = (size_t)cfg->blocks * cfg->subs_per_block;
+    const double d = sqrt(2 * (1 - sqrt(1 - eta)));
+    double bound = 0;
+    size_t s;
+    uint32_t i;
+    for (s = 0; s < PK; s++) {
+        double e = 0, eps;
+        for (i = 0; i < 2 * L; i++)
+            e += (double)z[2 * s * L + i] * z[2 * s * L + i];
+        eps = sqrt(e) * d;
+        bound += eps * (2 * sqrt(fabs(ex->local[s])) + eps) + eps * (2 * sqrt(fabs(gr->local[s])) + eps);
+    }
+    return bound;
+}
+
+/*
+ * Noiseless chirps on the trajectories of chosen filters: the exact bank
+ * finds the filter with zero cost; the grid evaluation picks the same one,
+ * reports the exact trajectory and the same metric. In noise (where the
+ * winners may differ): 0 <= Psi_exact - Psi_grid <= the bound, the grid's
+ * track is its winner's exact trajectory and its local metrics are exact
+ * correlations along it.
+ */
+static void test_grid_agrees_with_exact(void **state)
+{
+    static const uint32_t picks[] = {3, 250, 777, 1500, 1999};
+    crpfb_config ce, cg;
+    crpfb_detector de, dg;
+    crpfb_result re, rg;
+    void *wse, *wsg;
+    const uint32_t K = 16, L = 32;
+    size_t n, s, i;
+    double eta;
+    int agree = 0, w;
+    (void)state;
+    crpfb_config_sim2(&ce);
+    cg = ce;
+    cg.evaluation = CRPFB_EVAL_GRID;
+    n = crpfb_window_length(&ce);
+    wse = workspace_for(&ce);
+    wsg = workspace_for(&cg);
+    assert_int_equal(crpfb_init(&de, &ce, wse, crpfb_workspace_size(&ce), NULL), CRPFB_OK);
+    assert_int_equal(crpfb_init(&dg, &cg, wsg, crpfb_workspace_size(&cg), NULL), CRPFB_OK);
+    eta = worst_cell_loss(L, 512.0, 4.0, 32.0);
+    assert_true(eta > 0.03 && eta < 0.12); /* the figure docs/algorithm.md states (0.068) */
+
+    for (i = 0; i < sizeof picks / sizeof picks[0]; i++) {
+        uint32_t k, t;
+        assert_int_equal(crpfb_filter_trajectory(&de, 0, picks[i], freq, chirp), CRPFB_OK);
+        memset(z, 0, sizeof z);
+        for (k = 0; k < K; k++)
+            for (t = 0; t < L; t++) {
+                double tau = t / 512.0, ph = 2 * M_PI * (freq[k] * tau + chirp[k] * tau * tau / 2);
+                z[2 * (k * L + t)] = (crpfb_real)cos(ph + 0.3 * k);
+                z[2 * (k * L + t) + 1] = (crpfb_real)sin(ph + 0.3 * k);
+            }
+        assert_int_equal(crpfb_process(&de, z, n, &re), CRPFB_OK);
+        assert_int_equal(re.winner[0], picks[i]);
+        assert_int_equal(crpfb_process(&dg, z, n, &rg), CRPFB_OK);
+        assert_int_equal(rg.winner[0], picks[i]);
+        assert_close(rg.metric, re.metric, 1e-6);
+    }
+
+    for (w = 0; w < 12; w++) {
+        double gap, bound;
+        crpfb_test_chirp_window(z, n, 512.0, 50 + (uint64_t)w, -40 + 6 * w, 60 - 10 * w,
+                                w < 6 ? 0.6 : 0.3);
+        assert_int_equal(crpfb_process(&de, z, n, &re), CRPFB_OK);
+        assert_int_equal(crpfb_process(&dg, z, n, &rg), CRPFB_OK);
+        gap = re.metric - rg.metric;
+        bound = loss_bound(&ce, &re, &rg, eta);
+        if (gap < -1e-5 * re.metric || gap > bound)
+            fail_msg("window %d: exact %.7g, grid %.7g, bound %.4g", w, re.metric, rg.metric, bound);
+        agree += re.winner[0] == rg.winner[0];
+        /* the track is the grid winner's exact trajectory, local metrics along it */
+        assert_int_equal(crpfb_filter_trajectory(&dg, 0, rg.winner[0], freq, chirp), CRPFB_OK);
+        for (s = 0; s < K; s++) {
+            assert_close(rg.freq[s], freq[s], 1e-6);
+            assert_close(rg.chirp[s], chirp[s], 1e-5);
+            assert_true(fabs(rg.local[s] - correlate(z + 2 * s * L, L, 512.0, freq[s], chirp[s])) <
+                        1e-3 * (1 + rg.local[s]));
+        }
+    }
+    assert_true(agree >= 6); /* most winners agree at these SNRs (10 of 12 today) */
+    (void)wse;
+    (void)wsg;
+    release();
+}
+
+/* Results depend only on the window: no state carries over. */
+static void test_grid_repeatable(void **state)
+{
+    crpfb_config cfg;
+    crpfb_detector det;
+    crpfb_result res;
+    void *ws;
+    size_t n;
+    double m1, m2;
+    uint32_t w1;
+    (void)state;
+    crpfb_config_sim3(&cfg);
+    cfg.evaluation = CRPFB_EVAL_GRID;
+    n = crpfb_window_length(&cfg);
+    ws = workspace_for(&cfg);
+    assert_int_equal(crpfb_init(&det, &cfg, ws, crpfb_workspace_size(&cfg), NULL), CRPFB_OK);
+    noise(z, n, 3, 1.0);
+    assert_int_equal(crpfb_process(&det, z, n, &res), CRPFB_OK);
+    m1 = res.metric;
+    w1 = res.winner[2];
+    noise(z, n, 4, 2.0);
+    assert_int_equal(crpfb_process(&det, z, n, &res), CRPFB_OK);
+    noise(z, n, 3, 1.0);
+    assert_int_equal(crpfb_process(&det, z, n, &res), CRPFB_OK);
+    m2 = res.metric;
+    assert_true(m1 == m2);
+    assert_int_equal(res.winner[2], w1);
+    (void)ws;
+    release();
+}
+
+static void test_grid_refusals(void **state)
+{
+    static const struct {
+        double df, dc;
+        int any; /* refused whatever the evaluation */
+    } bad_steps[] = {{-1.0, 0.0, 1}, {0.0, -1.0, 1}, {NAN, 0.0, 1}, {0.0, NAN, 1},
+                     {INFINITY, 0.0, 1}, {0.0, INFINITY, 1}, {5.0, 0.0, 1} /* R = 3.2 */,
+                     {16.0 / 65.0, 0.0, 1} /* R = 65 */, {1e-6, 0.0, 1} /* R too large */,
+                     {0.0, 1e-9, 0} /* chirp rows beyond 2^21 */};
+    crpfb_config cfg, good;
+    crpfb_detector det, before;
+    size_t i;
+    void *ws;
+    (void)state;
+    crpfb_config_sim2(&good);
+    good.evaluation = CRPFB_EVAL_GRID;
+    assert_int_equal(crpfb_config_check(&good), CRPFB_OK);
+
+    cfg = good;
+    cfg.evaluation = 2;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_EVALUATION);
+    cfg.evaluation = -1;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_EVALUATION);
+    cfg = good;
+    cfg.particles = 8; /* resampling makes the trajectories depend on the data */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_EVALUATION);
+    cfg.evaluation = CRPFB_EVAL_EXACT;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    for (i = 0; i < sizeof bad_steps / sizeof bad_steps[0]; i++) {
+        cfg = good;
+        cfg.grid_df = bad_steps[i].df;
+        cfg.grid_dc = bad_steps[i].dc;
+        if (crpfb_config_check(&cfg) != CRPFB_E_GRID_STEP)
+            fail_msg("grid_df %g grid_dc %g: %s", cfg.grid_df, cfg.grid_dc,
+                     crpfb_status_str(crpfb_config_check(&cfg)));
+        assert_int_equal(crpfb_workspace_size(&cfg), 0);
+        cfg.evaluation = CRPFB_EVAL_EXACT;
+        assert_int_equal(crpfb_config_check(&cfg), bad_steps[i].any ? CRPFB_E_GRID_STEP : CRPFB_OK);
+    }
+    assert_string_equal(crpfb_status_str(CRPFB_E_GRID_STEP), "CRPFB_E_GRID_STEP");
+    assert_string_equal(crpfb_status_str(CRPFB_E_EVALUATION), "CRPFB_E_EVALUATION");
+
+    /* a grid step that lets the map's chirp rows leave the phase range */
+    cfg = good;
+    cfg.grid_dc = 1e12;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_PHASE_RANGE);
+
+    /* the grid's workspace is larger; the exact size is refused, det unchanged */
+    ws = workspace_for(&good);
+    assert_true(crpfb_workspace_size(&good) >
+                CRPFB_WORKSPACE_BYTES(good.filters, 1, good.subs_per_block, good.blocks));
+    memset(&det, 0x5a, sizeof det);
+    before = det;
+    assert_int_equal(crpfb_init(&det, &good, ws, crpfb_workspace_size(&good) - 1, NULL),
+                     CRPFB_E_WORKSPACE_SMALL);
+    assert_memory_equal(&det, &before, sizeof det);
+    cfg = good;
+    cfg.grid_df = 5.0;
+    assert_int_equal(crpfb_init(&det, &cfg, ws, crpfb_workspace_size(&good), NULL),
+                     CRPFB_E_GRID_STEP);
+    assert_memory_equal(&det, &before, sizeof det);
+    (void)ws;
+    release();
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_grid_costs_sim2),
+        cmocka_unit_test(test_grid_costs_given_steps_and_blocks),
+        cmocka_unit_test(test_grid_costs_length_not_power_of_two),
+        cmocka_unit_test(test_grid_costs_in_tiles),
+        cmocka_unit_test(test_grid_agrees_with_exact),
+        cmocka_unit_test(test_grid_repeatable),
+        cmocka_unit_test(test_grid_refusals),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
