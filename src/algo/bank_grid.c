@@ -16,8 +16,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "algo/bank_grid.h"
 #include "core/internal.h"
+#include "algo/bank_grid.h"
 #include "kernels/powermap.h"
 #include "math/mathx.h"
 
@@ -58,8 +58,11 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
      * of the frequency grid's phase error over the subinterval */
     pl->dc = cfg->grid_dc > 0 ? cfg->grid_dc : fs * fs / (2.0 * pl->R * L * L);
     crpfb__state_bounds(cfg, &c_abs, &f_abs);
+    /* the states' rows and bins stay exact integers in float, and their map
+     * indices (rows spanned x R L) fit 31 bits */
     if (cfg->evaluation == CRPFB_EVAL_GRID &&
-        (!(c_abs / pl->dc + 1 < GRID_INDEX_MAX) || !(f_abs / pl->df + 1 < GRID_INDEX_MAX)))
+        (!(c_abs / pl->dc + 1 < GRID_INDEX_MAX) || !(f_abs / pl->df + 1 < GRID_INDEX_MAX) ||
+         !((2 * c_abs / pl->dc + 2 + CRPFB__PM_BATCH) * pl->nf < 2147483648.0)))
         return CRPFB_E_GRID_STEP;
     /* rows held at once: the prior's chirp range widened by 4 standard
      * deviations of the random walk over the block, in whole batches */
@@ -85,8 +88,9 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
     return CRPFB_OK;
 }
 
-/* The grid's arrays in an initialised detector's workspace: after the
- * exact bank's scratch (which the winner's replay uses). */
+/* The grid's arrays in an initialised detector's workspace (the grid
+ * segment of the layout table, after the exact bank's scratch, which the
+ * winner's replay uses). */
 typedef struct grid_arrays {
     crpfb__grid_plan pl;
     crpfb_real *f, *c, *v[4], *map, *work, *tab;
@@ -97,10 +101,12 @@ typedef struct grid_arrays {
 
 static void grid_arrays_of(const crpfb_detector *det, grid_arrays *g)
 {
-    unsigned char *base = (unsigned char *)det->scratch +
-                          CRPFB__RUP((size_t)CRPFB_MAX_THREADS * det->lanes *
-                                     CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real));
+    uint64_t off[CRPFB_SEG_COUNT];
+    unsigned char *base;
     size_t seg, i;
+    (void)crpfb__workspace_carve(&det->cfg, off, NULL);
+    /* the cost segment is the first: the workspace's base */
+    base = (unsigned char *)det->cost + off[CRPFB_SEG_GRID];
     (void)crpfb__grid_plan_make(&det->cfg, &g->pl); /* valid: crpfb_init checked it */
     seg = CRPFB__RUP(g->pl.lanes * sizeof(crpfb_real));
     g->f = (crpfb_real *)(void *)base;
@@ -171,7 +177,7 @@ static void grid_step(const crpfb_detector *det, grid_arrays *g, uint32_t p, uin
     } else {
         if (((k - 1) & 3u) == 0)
             crpfb__normals4(det, p, (k - 1) >> 2, &ln, g->v);
-        crpfb__advance(det, M, g->v[(k - 1) & 3u], g->f, g->c);
+        crpfb__step_with(det, M, g->v[(k - 1) & 3u], g->f, g->c);
     }
     chirp_span(g->c, M, (crpfb_real)(1.0 / g->pl.dc), lo, hi);
     map_index(g->f, g->c, M, (crpfb_real)(1.0 / g->pl.df), (crpfb_real)(1.0 / g->pl.dc), g->pl.R,
@@ -214,7 +220,7 @@ void crpfb__grid_prepare(const crpfb_detector *det)
 #endif
 }
 
-void crpfb__bank_grid_run(const crpfb__run *r, crpfb_real *cost)
+void crpfb__run_grid(const crpfb__run *r, crpfb_real *cost)
 {
     const crpfb_detector *det = r->det;
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block, M = det->cfg.filters;
@@ -242,8 +248,8 @@ void crpfb__bank_grid_run(const crpfb__run *r, crpfb_real *cost)
         for (j0 = lo; j0 <= hi; j0 += (int32_t)g.pl.rows) {
             const uint32_t left = (uint32_t)(hi - j0 + 1);
             const uint32_t nrows = left < g.pl.rows ? left : g.pl.rows;
-            crpfb__powermap(r->z + (size_t)2 * k * L, L, g.pl.R, det->ts, (crpfb_real)g.pl.dc, j0,
-                            nrows, g.tab, g.map, g.work);
+            det->kernels->powermap(r->z + (size_t)2 * k * L, L, g.pl.R, det->ts,
+                                   (crpfb_real)g.pl.dc, j0, nrows, g.tab, g.map, g.work);
             look_up(idx, M, g.map, (uint32_t)(j0 - lo) * g.pl.nf, tile, j0 == lo && left <= g.pl.rows,
                     E, cost);
         }

@@ -1,7 +1,7 @@
 /* config.c - the paper's configurations, validation, sizes. */
 #include <math.h>
 
-#include "crpfb/crpfb_detector.h"
+#include "core/internal.h"
 #include "algo/bank_grid.h"
 
 /* Common to the paper's experiments (SPEC section 8): ts = 1/512 s, L = 32
@@ -71,21 +71,6 @@ static int finite(double x)
 #define CRPFB__INDEX_MAX 0x7fffffffull
 #define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
 
-static uint64_t rup64(uint64_t x)
-{
-    return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
-}
-
-/* CRPFB_WORKSPACE_BYTES evaluated without size_t overflow */
-static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
-{
-    uint64_t r = sizeof(crpfb_real), m = cfg->filters, n = cfg->particles;
-    uint64_t pk = (uint64_t)cfg->blocks * cfg->subs_per_block;
-    uint64_t lanes = n == 1 ? (m < CRPFB_CHUNK ? m : CRPFB_CHUNK) : n;
-    lanes = (lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
-    return rup64(m * cfg->blocks * r) + 5u * rup64(pk * r) + rup64((uint64_t)cfg->blocks * 4u) +
-           rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r);
-}
 
 static int positive_real(double x)
 {
@@ -189,8 +174,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
     st = crpfb__grid_plan_make(cfg, &pl);
     if (st != CRPFB_OK)
         return st;
-    if (workspace_bytes_u64(cfg) + (cfg->evaluation == CRPFB_EVAL_GRID ? pl.bytes : 0) >
-        (uint64_t)SIZE_MAX)
+    if (crpfb__workspace_carve(cfg, NULL, NULL) > (uint64_t)SIZE_MAX)
         return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
     return CRPFB_OK;
 }
@@ -206,10 +190,5 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
 {
     if (crpfb_config_check(cfg) != CRPFB_OK)
         return 0;
-    size_t bytes = CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block,
-                                         cfg->blocks);
-    crpfb__grid_plan pl;
-    if (cfg->evaluation == CRPFB_EVAL_GRID && crpfb__grid_plan_make(cfg, &pl) == CRPFB_OK)
-        bytes += (size_t)pl.bytes; /* after the exact scratch, which the replay uses */
-    return bytes;
+    return (size_t)crpfb__workspace_carve(cfg, NULL, NULL);
 }

@@ -2,12 +2,14 @@
 #ifndef CRPFB_POWERMAP_H
 #define CRPFB_POWERMAP_H
 
-#include "crpfb/crpfb_types.h"
+#include "kernels/kernels.h"
 
 /* Chirp rows transformed together. Their R residues form the lanes of one
  * batch of FFTs (R * CRPFB__PM_BATCH lanes), so the inner loops run across
- * vector registers; on targets without vector registers one row at a time. */
-#if defined(__AVX__) || defined(__SSE2__) || defined(__ARM_NEON) || defined(__ALTIVEC__)
+ * vector registers; on targets without vector kernels one row at a time.
+ * The same for every kernel of a build (the map's layout, and so the
+ * workspace, cannot depend on the kernel chosen). */
+#if defined(CRPFB__KERNELS_X86) || defined(CRPFB__KERNELS_NEON)
 #ifdef CRPFB_DOUBLE
 #define CRPFB__PM_BATCH 4
 #else
@@ -31,7 +33,7 @@ void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc
                             crpfb_real *tab);
 
 /*
- * The map of `rows` chirp rows (rounded up to whole batches of
+ * The kernel table's powermap (kernels/powermap_body.h): the map of `rows` chirp rows (rounded up to whole batches of
  * CRPFB__PM_BATCH) and R L frequency bins, in the layout the FFTs leave it:
  * row t, bin i = R q + r is at crpfb__powermap_at(t, i, R, L);
  * |<z, h(i * df, (j0 + t) * dc)>|^2 with df = 1 / (R L ts): the power of the
@@ -50,8 +52,7 @@ static inline size_t crpfb__powermap_at(uint32_t t, uint32_t i, uint32_t R, uint
     return (size_t)(t / B) * B * R * L + (size_t)(i / R) * R * B + (size_t)(i % R) * B + t % B;
 }
 
-void crpfb__powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
-                     int32_t j0, uint32_t rows, const crpfb_real *tab, crpfb_real *map,
-                     crpfb_real *work);
+/* 1 when L is a power of two (the FFT; else a direct DFT). */
+int crpfb__is_pow2(uint32_t x);
 
 #endif /* CRPFB_POWERMAP_H */
