@@ -186,13 +186,13 @@ static void grid_step(const crpfb_detector *det, grid_arrays *g, uint32_t p, uin
 
 /* cost += E - map[idx - base] for the indices inside [base, base + span);
  * all of them when `all` (one tile: the common, branch-free case). */
-static void look_up(const uint32_t *restrict idx, size_t M, const crpfb_real *restrict map,
-                    uint32_t base, uint32_t span, int all, crpfb_real E, crpfb_real *restrict cost)
+static void look_up(const crpfb_detector *det, const uint32_t *restrict idx, size_t M,
+                    const crpfb_real *restrict map, uint32_t base, uint32_t span, int all,
+                    crpfb_real E, crpfb_real *restrict cost)
 {
     size_t j;
     if (all) {
-        for (j = 0; j < M; j++)
-            cost[j] += E - map[idx[j]];
+        det->kernels->map_costs(idx, M, map, E, cost);
         return;
     }
     for (j = 0; j < M; j++) {
@@ -250,7 +250,7 @@ void crpfb__run_grid(const crpfb__run *r, crpfb_real *cost)
             const uint32_t nrows = left < g.pl.rows ? left : g.pl.rows;
             det->kernels->powermap(r->z + (size_t)2 * k * L, L, g.pl.R, det->ts,
                                    (crpfb_real)g.pl.dc, j0, nrows, g.tab, g.map, g.work);
-            look_up(idx, M, g.map, (uint32_t)(j0 - lo) * g.pl.nf, tile, j0 == lo && left <= g.pl.rows,
+            look_up(det, idx, M, g.map, (uint32_t)(j0 - lo) * g.pl.nf, tile, j0 == lo && left <= g.pl.rows,
                     E, cost);
         }
     }

@@ -73,6 +73,9 @@ typedef struct crpfb__kernels {
     void (*powermap)(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
                      int32_t j0, uint32_t rows, const crpfb_real *tab, crpfb_real *map,
                      crpfb_real *work);
+    /* cost[j] += E - map[idx[j]], j < M: every filter's look-up in the map */
+    void (*map_costs)(const uint32_t *idx, size_t M, const crpfb_real *map, crpfb_real E,
+                      crpfb_real *cost);
 } crpfb__kernels;
 
 extern const crpfb__kernels crpfb__kernels_scalar;

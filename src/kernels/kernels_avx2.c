@@ -8,7 +8,7 @@
 #include "kernels/normals_body.h"
 #include "kernels/powermap_body.h"
 
-const crpfb__kernels crpfb__kernels_avx2 = {CRPFB_KERNEL_AVX2, lfm_correlate, normals4, energies, powermap};
+const crpfb__kernels crpfb__kernels_avx2 = {CRPFB_KERNEL_AVX2, lfm_correlate, normals4, energies, powermap, map_costs};
 #else
 typedef int crpfb__no_avx2_kernel; /* (ISO C forbids an empty file) */
 #endif

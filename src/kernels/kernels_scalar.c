@@ -7,4 +7,4 @@
 #include "kernels/normals_body.h"
 #include "kernels/powermap_body.h"
 
-const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies, powermap};
+const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies, powermap, map_costs};

@@ -186,4 +186,13 @@ static void powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts,
     }
 }
 
+/* Every filter's look-up in the map (a gather where the ISA has one). */
+static void map_costs(const uint32_t *restrict idx, size_t M, const crpfb_real *restrict map,
+                      crpfb_real E, crpfb_real *restrict cost)
+{
+    size_t j;
+    for (j = 0; j < M; j++)
+        cost[j] += E - map[idx[j]];
+}
+
 #endif /* CRPFB_POWERMAP_BODY_H */

@@ -239,7 +239,7 @@ static void test_grid_agrees_with_exact(void **state)
     assert_int_equal(crpfb_init(&de, &ce, wse, crpfb_workspace_size(&ce), NULL), CRPFB_OK);
     assert_int_equal(crpfb_init(&dg, &cg, wsg, crpfb_workspace_size(&cg), NULL), CRPFB_OK);
     eta = worst_cell_loss(L, 512.0, 4.0, 32.0);
-    assert_true(eta > 0.03 && eta < 0.12); /* the figure docs/algorithm.md states (0.068) */
+    assert_true(eta > 0.07 && eta < 0.08); /* the figure docs/algorithm.md states (0.077) */
 
     for (i = 0; i < sizeof picks / sizeof picks[0]; i++) {
         uint32_t k, t;

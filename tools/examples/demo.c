@@ -8,6 +8,13 @@
  * noise-only windows; the GEV value is shown beside it); without a table
  * entry it is calibrated here from noise-only windows. Then one window with
  * the signal and one without are processed. All memory is static.
+ *
+ * The bank is evaluated on the power-map grid (CRPFB_EVAL_GRID): about a
+ * fifth of the exact evaluation's time at the same detection probability
+ * (sim2 at -12 dB: Pd 0.706 against 0.712, make bench-grid). Its workspace
+ * is larger than CRPFB_WORKSPACE_BYTES (which counts the exact evaluation
+ * only), so the static buffer has a bound checked against
+ * crpfb_workspace_size.
  */
 #include <math.h>
 #include <stdio.h>
@@ -27,7 +34,8 @@
 #define SNR_DB -11.0
 #define NOISE_SHAPE 0.5
 
-static double ws[CRPFB_WORKSPACE_BYTES(M, N, K, 1) / sizeof(double) + 1];
+#define WS_BOUND (256u * 1024u)
+static double ws[WS_BOUND / sizeof(double)];
 static crpfb_real window[2 * LEN], signal[2 * LEN], if_true[LEN], if_est[LEN];
 static double h0[CAL_WINDOWS];
 
@@ -91,10 +99,13 @@ int main(void)
     int w;
 
     crpfb_config_sim2(&cfg);
+    cfg.evaluation = CRPFB_EVAL_GRID;
+    if (crpfb_workspace_size(&cfg) > sizeof ws)
+        check(CRPFB_E_WORKSPACE_SMALL, "static workspace");
     check(crpfb_init(&det, &cfg, ws, sizeof ws, NULL), "init");
     printf("crpfb demo: sim2, M=%u filters of N=%u particle, K=%u x L=%u samples at %.0f Hz, "
-           "noise CGG(%.1f), SNR %.0f dB\n", cfg.filters, cfg.particles, cfg.subs_per_block,
-           cfg.samples_per_sub, cfg.sample_rate, NOISE_SHAPE, SNR_DB);
+           "grid evaluation, noise CGG(%.1f), SNR %.0f dB\n", cfg.filters, cfg.particles,
+           cfg.subs_per_block, cfg.samples_per_sub, cfg.sample_rate, NOISE_SHAPE, SNR_DB);
     printf("workspace: %lu bytes (static)\n", (unsigned long)crpfb_workspace_size(&cfg));
 
     if (crpfb_threshold_lookup(&cfg, NOISE_SHAPE, PFA, CRPFB_THRESHOLD_EMPIRICAL, &vt) == CRPFB_OK &&

@@ -55,17 +55,25 @@ typedef struct spec {
     uint32_t filters; /* 0: the sim's default */
     double shape;
     uint32_t windows;
+    int evaluation;   /* crpfb_evaluation */
 } spec;
 
 static const spec specs[] = {
-    {"sim1/gauss", 1, 0, 1.0, 100000},
-    {"sim1/cgg0.5", 1, 0, 0.5, 100000},
-    {"sim2/gauss", 2, 0, 1.0, 100000},
-    {"sim2/cgg0.5", 2, 0, 0.5, 100000},
-    {"sim3/gauss", 3, 0, 1.0, 100000},
-    {"sim3/cgg0.5", 3, 0, 0.5, 100000},
+    {"sim1/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_EXACT},
+    {"sim1/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_EXACT},
+    {"sim2/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_EXACT},
+    {"sim2/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_EXACT},
+    {"sim3/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_EXACT},
+    {"sim3/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_EXACT},
     /* small entry, regenerated bit for bit by the tests */
-    {"sim2-m64/gauss", 2, 64, 1.0, 20000},
+    {"sim2-m64/gauss", 2, 64, 1.0, 20000, CRPFB_EVAL_EXACT},
+    /* the grid evaluation (its own thresholds: the grid winner's metric is lower) */
+    {"sim1-grid/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_GRID},
+    {"sim1-grid/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_GRID},
+    {"sim2-grid/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_GRID},
+    {"sim2-grid/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_GRID},
+    {"sim3-grid/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_GRID},
+    {"sim3-grid/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_GRID},
 };
 #define N_SPECS (sizeof(specs) / sizeof(specs[0]))
 
@@ -122,6 +130,7 @@ static void config_of(const spec *s, crpfb_config *cfg)
     else
         crpfb_config_sim3(cfg);
     if (s->filters != 0) cfg->filters = s->filters;
+    cfg->evaluation = s->evaluation;
 }
 
 typedef struct result {
@@ -277,7 +286,11 @@ static void write_entry(FILE *f, const crpfb_threshold_entry *e)
             c->particles, c->f_min, c->f_max);
     fprintf(f, "      .c_min = %a, .c_max = %a, .prior = %d, .sigma_v = %a, .q = %u,\n", c->c_min,
             c->c_max, (int)c->prior, c->sigma_v, c->q);
-    fprintf(f, "      .seed = %lluu},\n", (unsigned long long)c->seed);
+    if (c->evaluation == CRPFB_EVAL_EXACT && c->grid_df == 0 && c->grid_dc == 0)
+        fprintf(f, "      .seed = %lluu},\n", (unsigned long long)c->seed);
+    else
+        fprintf(f, "      .seed = %lluu, .evaluation = %d, .grid_df = %a, .grid_dc = %a},\n",
+                (unsigned long long)c->seed, (int)c->evaluation, c->grid_df, c->grid_dc);
     fprintf(f, "     %a, 0x%llxu, %lluu, %uu, %uu, %uu,\n", e->noise_shape,
             (unsigned long long)e->noise_seed, (unsigned long long)e->first_window, e->windows,
             e->gev_windows, e->real_size);
