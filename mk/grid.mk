@@ -5,6 +5,8 @@
 #                     (-O3 -march=native) and in the default build, then the
 #                     detection loss (sim2, -12 dB, 10^4 H0 + 2,000 signal
 #                     windows); key=value lines. Part of make bench.
+#   make grid-notable-test  the grid tests on a build without the index table
+#                     and without SIMD kernels (part of make test)
 
 GRID_BENCH_BUILD := $(BUILD)/bench
 GRID_BENCH_FLAGS := -std=c99 -Wall -Wextra -Werror -O3 -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp
@@ -20,3 +22,18 @@ bench-grid: $(STATIC)
 	$(CC) $(GRID_BENCH_FLAGS) tools/bench/bench_grid.c -o $(BUILD)/bin/bench_grid_default $(STATIC) $(LDLIBS)
 	$(GRID_BENCH_BUILD)/bin/bench_grid
 	$(BUILD)/bin/bench_grid_default --label default --speed-only
+
+# The grid without the index table (CRPFB_GRID_TABLE=0: trajectories drawn
+# per window) and with one chirp row per batch (no SIMD kernels, the
+# Cortex-M layout), through the grid's unit tests; in make test.
+GRID_NT_BUILD := $(BUILD)/grid-notable
+GRID_NT_DEFS  := -DCRPFB_NO_SIMD -DCRPFB_GRID_TABLE=0
+
+.PHONY: grid-notable-test
+grid-notable-test:
+	$(MAKE) --no-print-directory BUILD=$(GRID_NT_BUILD) OPENMP=0 EXTRA_CFLAGS='$(GRID_NT_DEFS)' $(GRID_NT_BUILD)/libcrpfb.a
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -Iinclude -Itests/unit $(GRID_NT_DEFS) tests/unit/test_grid.c \
+	  -o $(GRID_NT_BUILD)/test_grid $(GRID_NT_BUILD)/libcrpfb.a -lcmocka $(LDLIBS)
+	$(GRID_NT_BUILD)/test_grid
+
+TEST_EXTRA += grid-notable-test

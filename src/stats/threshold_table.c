@@ -2,10 +2,10 @@
  * threshold_table.c - precomputed detection thresholds (generated, do not edit).
  *
  * Made by:  make threshold-table
- * which runs: gen_threshold_table --threads 1 --fig14 --log LOG --out src/threshold_table.c
+ * which runs: gen_threshold_table --threads 1 --fig14 --log LOG --out src/stats/threshold_table.c
  * (or, entry by entry, gen_threshold_table --only NAME --frag-dir DIR for each
- * entry, then gen_threshold_table --assemble DIR --out src/threshold_table.c:
- * the same bits). This file was written by: build/bin/gen_threshold_table --assemble frag --out threshold_table.c
+ * entry, then gen_threshold_table --assemble DIR --out src/stats/threshold_table.c:
+ * the same bits). This file was written by: build/bin/gen_threshold_table --assemble DIR --out src/stats/threshold_table.c
  *
  * Each entry: the detector configuration, run on noise-only windows
  * 0 .. windows-1 of crpfb_noise_cgg(0x5eedc0de, window, shape) by crpfb_calibrate;
@@ -18,7 +18,7 @@
 
 #include "crpfb/crpfb_threshold.h"
 
-const crpfb_threshold_entry crpfb__threshold_table[7] = {
+const crpfb_threshold_entry crpfb__threshold_table[13] = {
     /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
     {"sim1/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
@@ -145,6 +145,114 @@ const crpfb_threshold_entry crpfb__threshold_table[7] = {
      {0x1.11627p+5f, NAN, NAN, NAN, NAN},
      8,
      {0x1.aff57cp+4f, 0x1.aab8b6p+4f, 0x1.d1ca38p+4f, 0x1.2cfeb6p+5f, 0x1.701ed8p+4f, 0x1.004dc8p+5f, 0x1.cce568p+4f, 0x1.dbf932p+4f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1-grid/gauss --frag-dir DIR --log LOG */
+    {"sim1-grid/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 15.65625 sigma 2.241274 xi -0.1028593 nll 232260.8567 */
+     0x1.f50006p+3f, 0x1.1ee214p+1f, -0x1.a54fd8p-4f, 0x1.c5a26da984c71p+17,
+     {{0x1.fd756cad86b2ep-15, 0x1.4d136dcb9393bp-17, -0x1.38a8061076afep-18}, {0x1.4d136dcb9393bp-17, 0x1.f2f4c9b8adff5p-16, -0x1.e1564324114e8p-19}, {-0x1.38a8061076afep-18, -0x1.e1564324114e8p-19, 0x1.c27b3af8b47c3p-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 23.87042 26.73827 28.99674 30.77858 32.18463 */
+     {0x1.7ded3ep+4f, 0x1.abcff2p+4f, 0x1.cff2aap+4f, 0x1.ec751p+4f, 0x1.017a1ep+5f},
+     /* empirical: 23.87074 27.2881 nan nan nan */
+     {0x1.7dee88p+4f, 0x1.b49c0cp+4f, NAN, NAN, NAN},
+     8,
+     {0x1.07747ep+4f, 0x1.77545ap+3f, 0x1.0377bep+4f, 0x1.51a166p+4f, 0x1.eaa41p+3f, 0x1.09dc9p+4f, 0x1.e476ccp+3f, 0x1.1f3cc2p+4f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1-grid/cgg0.5 --frag-dir DIR --log LOG */
+    {"sim1-grid/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 15.48231 sigma 2.468324 xi -0.1038476 nll 241822.5122 */
+     0x1.ef6f1cp+3f, 0x1.3bf20ap+1f, -0x1.a95c1cp-4f, 0x1.d84f419065d88p+17,
+     {{0x1.33854ce6518cp-14, 0x1.8bf38fd3bc012p-17, -0x1.46eecf6f1e7fp-18}, {0x1.8bf38fd3bc012p-17, 0x1.2da2b72af4b91p-15, -0x1.008dbf2470b9cp-18}, {-0x1.46eecf6f1e7fp-18, -0x1.008dbf2470b9cp-18, 0x1.a7c1dd073150cp-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 24.50969 27.65029 30.11794 32.06038 33.58968 */
+     {0x1.8827aep+4f, 0x1.ba679ap+4f, 0x1.e1e316p+4f, 0x1.007ba8p+5f, 0x1.0cb7a8p+5f},
+     /* empirical: 24.51138 28.16239 nan nan nan */
+     {0x1.882e9ap+4f, 0x1.c29922p+4f, NAN, NAN, NAN},
+     8,
+     {0x1.e9ce16p+3f, 0x1.b3f7f4p+3f, 0x1.d89ab6p+3f, 0x1.47941p+4f, 0x1.04ca6ep+4f, 0x1.36a7b2p+4f, 0x1.22c09cp+4f, 0x1.3b7d8p+4f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim2-grid/gauss --frag-dir DIR --log LOG */
+    {"sim2-grid/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 26.88894 sigma 2.959229 xi -0.1304155 nll 258338.4278 */
+     0x1.ae3914p+4f, 0x1.7ac8p+1f, -0x1.0b1744p-3f, 0x1.f89136c358fb5p+17,
+     {{0x1.b5632c17afe35p-14, 0x1.ca30cc9bbad36p-17, -0x1.6697208be62b2p-18}, {0x1.ca30cc9bbad36p-17, 0x1.a7388a5d409f3p-15, -0x1.32d2bf4f1f75ep-18}, {-0x1.6697208be62b2p-18, -0x1.32d2bf4f1f75ep-18, 0x1.71efb72606b11p-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 37.12589 40.36183 42.75333 44.52412 45.83553 */
+     {0x1.2901dp+5f, 0x1.42e506p+5f, 0x1.5606d4p+5f, 0x1.643164p+5f, 0x1.6eaf2cp+5f},
+     /* empirical: 37.18825 41.00343 nan nan nan */
+     {0x1.29818ap+5f, 0x1.480708p+5f, NAN, NAN, NAN},
+     8,
+     {0x1.a64bf8p+4f, 0x1.a16c1cp+4f, 0x1.ded1c4p+4f, 0x1.39d684p+5f, 0x1.9d70aep+4f, 0x1.f51bb8p+4f, 0x1.edbe0cp+4f, 0x1.e39c7ep+4f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim2-grid/cgg0.5 --frag-dir DIR --log LOG */
+    {"sim2-grid/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 26.7214 sigma 3.231085 xi -0.1327383 nll 266930.7284 */
+     0x1.ab8ad6p+4f, 0x1.9d943p+1f, -0x1.0fd91cp-3f, 0x1.04acae9dbed2cp+18,
+     {{0x1.04cb1f87c8bfbp-13, 0x1.0b887f0632bf4p-16, -0x1.88fba1c2f0cdcp-18}, {0x1.0b887f0632bf4p-16, 0x1.f66e20b1173bfp-15, -0x1.4f46a460255c8p-18}, {-0x1.88fba1c2f0cdcp-18, -0x1.4f46a460255c8p-18, 0x1.71ea496f90484p-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 37.84519 41.33197 43.8951 45.78283 47.1734 */
+     {0x1.2ec2f2p+5f, 0x1.4aa7ep+5f, 0x1.5f292ap+5f, 0x1.6e433ep+5f, 0x1.796322p+5f},
+     /* empirical: 37.91 42.37023 nan nan nan */
+     {0x1.2f47acp+5f, 0x1.52f63cp+5f, NAN, NAN, NAN},
+     8,
+     {0x1.ad3fc6p+4f, 0x1.aa73ap+4f, 0x1.e8db58p+4f, 0x1.46056ep+5f, 0x1.cca542p+4f, 0x1.0aa1fap+5f, 0x1.d6a78p+4f, 0x1.11f854p+5f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim3-grid/gauss --frag-dir DIR --log LOG */
+    {"sim3-grid/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
+      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 33.00465 sigma 4.146492 xi -0.1610121 nll 290116.2559 */
+     0x1.080984p+5f, 0x1.096022p+2f, -0x1.49c0b8p-3f, 0x1.1b51105ffb43ap+18,
+     {{0x1.9cb06d77853fdp-13, 0x1.15d66f1d964fep-16, -0x1.1ed4724cfe5adp-18}, {0x1.15d66f1d964fep-16, 0x1.8f265fcfede9p-14, -0x1.5699a115f5072p-18}, {-0x1.1ed4724cfe5adp-18, -0x1.5699a115f5072p-18, 0x1.52510a2d9355fp-20}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 46.47871 50.28854 52.91242 54.72308 55.97281 */
+     {0x1.73d466p+5f, 0x1.924eeep+5f, 0x1.a74ca2p+5f, 0x1.b5c8dcp+5f, 0x1.bfc84ep+5f},
+     /* empirical: 46.33773 50.89361 nan nan nan */
+     {0x1.72b3acp+5f, 0x1.97261cp+5f, NAN, NAN, NAN},
+     8,
+     {0x1.1df67cp+5f, 0x1.174064p+5f, 0x1.3ba594p+5f, 0x1.ac2b9ap+5f, 0x1.2fdaacp+5f, 0x1.389b82p+5f, 0x1.582c6p+5f, 0x1.229ebap+5f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --only sim3-grid/cgg0.5 --frag-dir DIR --log LOG */
+    {"sim3-grid/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
+      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 32.60601 sigma 4.354668 xi -0.1273532 nll 296350.8331 */
+     0x1.04d91ap+5f, 0x1.16b2ep+2f, -0x1.04d1c2p-3f, 0x1.2167b5515e94bp+18,
+     {{0x1.bb34d219586bfp-13, 0x1.728d671506772p-16, -0x1.b220f4d97e75dp-20}, {0x1.728d671506772p-16, 0x1.af715d9c93f69p-14, -0x1.ab1a7cf8502d3p-19}, {-0x1.b220f4d97e75dp-20, -0x1.ab1a7cf8502d3p-19, 0x1.751d2d8ae83p-23}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 47.76623 52.61189 56.21843 58.90777 60.91356 */
+     {0x1.7e213cp+5f, 0x1.a4e528p+5f, 0x1.c1bf56p+5f, 0x1.d7431ep+5f, 0x1.e74ef6p+5f},
+     /* empirical: 46.93128 51.95775 nan nan nan */
+     {0x1.777344p+5f, 0x1.9fa97ap+5f, NAN, NAN, NAN},
+     8,
+     {0x1.12b26ep+5f, 0x1.fe89b6p+4f, 0x1.170b18p+5f, 0x1.cfec64p+5f, 0x1.325a84p+5f, 0x1.4d5f62p+5f, 0x1.34e238p+5f, 0x1.140eccp+5f}},
 };
 
-const size_t crpfb__threshold_table_n = 7;
+const size_t crpfb__threshold_table_n = 13;
