@@ -71,7 +71,8 @@ typedef struct crpfb_config {
     int32_t evaluation;        /* a crpfb_evaluation (0: exact) */
     double grid_df;            /* Hz, grid step of f (CRPFB_EVAL_GRID); 0: sample_rate / (4 L).
                                   Must be sample_rate / (R L) for an integer R in 1..64 */
-    double grid_dc;            /* Hz/s, grid step of c (CRPFB_EVAL_GRID); 0: sample_rate^2 / (8 L^2) */
+    double grid_dc;            /* Hz/s, grid step of c (CRPFB_EVAL_GRID); 0: sample_rate^2 / (2 R L^2),
+                                  R from grid_df (4 by default: sample_rate^2 / (8 L^2)) */
 } crpfb_config;
 
 /* The paper's experiments (SPEC section 8); default == sim2. */
