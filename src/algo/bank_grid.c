@@ -31,18 +31,14 @@ static uint64_t rup64(uint64_t x)
     return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
 }
 
-static int finite(double x)
-{
-    return x == x && x - x == 0.0;
-}
-
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl)
 {
     const double fs = cfg->sample_rate, L = cfg->samples_per_sub;
     const double K = cfg->subs_per_block;
     double c_abs, f_abs, spread;
     uint64_t rows, r = sizeof(crpfb_real);
-    if (!finite(cfg->grid_df) || cfg->grid_df < 0 || !finite(cfg->grid_dc) || cfg->grid_dc < 0)
+    if (!crpfb__finite(cfg->grid_df) || cfg->grid_df < 0 || !crpfb__finite(cfg->grid_dc) ||
+        cfg->grid_dc < 0)
         return CRPFB_E_GRID_STEP;
     if (cfg->grid_df == 0) {
         pl->R = GRID_R_DEFAULT;

@@ -3,8 +3,9 @@
 
 #include "core/internal.h"
 #include "algo/bank_grid.h"
+#include "math/mathx.h"
 
-/* Common to the paper's experiments (SPEC section 8): ts = 1/512 s, L = 32
+/* Common to the paper's experiments (docs/spec.md §8): ts = 1/512 s, L = 32
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
 static void config_common(crpfb_config *cfg)
 {
@@ -62,11 +63,6 @@ void crpfb_config_default(crpfb_config *cfg)
     crpfb_config_sim2(cfg);
 }
 
-static int finite(double x)
-{
-    return x == x && x - x == 0.0; /* false for NaN and +-Inf */
-}
-
 /* largest sizes the 32-bit indices and counters allow */
 #define CRPFB__INDEX_MAX 0x7fffffffull
 #define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
@@ -75,7 +71,7 @@ static int finite(double x)
 static int positive_real(double x)
 {
     crpfb_real r = (crpfb_real)x;
-    return r > 0 && finite((double)r);
+    return r > 0 && crpfb__finite((double)r);
 }
 
 /*
@@ -127,7 +123,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
     uint64_t samples;
     if (cfg == NULL)
         return CRPFB_E_NULL;
-    if (!finite(cfg->sample_rate) || cfg->sample_rate <= 0.0)
+    if (!crpfb__finite(cfg->sample_rate) || cfg->sample_rate <= 0.0)
         return CRPFB_E_SAMPLE_RATE;
     if (cfg->samples_per_sub == 0)
         return CRPFB_E_SAMPLES_PER_SUB;
@@ -139,17 +135,17 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_FILTERS;
     if (cfg->particles == 0)
         return CRPFB_E_PARTICLES;
-    if (!finite(cfg->f_min) || !finite(cfg->f_max) || cfg->f_min >= cfg->f_max)
+    if (!crpfb__finite(cfg->f_min) || !crpfb__finite(cfg->f_max) || cfg->f_min >= cfg->f_max)
         return CRPFB_E_FREQ_RANGE;
     if (cfg->prior < CRPFB_PRIOR_FULL || cfg->prior > CRPFB_PRIOR_COND3)
         return CRPFB_E_PRIOR;
-    if (!finite(cfg->c_min) || !finite(cfg->c_max) || cfg->c_min > cfg->c_max)
+    if (!crpfb__finite(cfg->c_min) || !crpfb__finite(cfg->c_max) || cfg->c_min > cfg->c_max)
         return CRPFB_E_CHIRP_RANGE;
     /* conditions 2 and 3 intersect [c_min, c_max] with a range around 0 */
     if ((cfg->prior == CRPFB_PRIOR_COND2 || cfg->prior == CRPFB_PRIOR_COND3) &&
         (cfg->c_min > 0.0 || cfg->c_max < 0.0))
         return CRPFB_E_CHIRP_RANGE;
-    if (!finite(cfg->sigma_v) || cfg->sigma_v < 0.0)
+    if (!crpfb__finite(cfg->sigma_v) || cfg->sigma_v < 0.0)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;
@@ -166,7 +162,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_EVALUATION;
     if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->particles != 1)
         return CRPFB_E_EVALUATION; /* only one-particle trajectories are data-independent */
-    if (!finite(cfg->grid_df) || cfg->grid_df < 0.0 || !finite(cfg->grid_dc) || cfg->grid_dc < 0.0)
+    if (!crpfb__finite(cfg->grid_df) || cfg->grid_df < 0.0 || !crpfb__finite(cfg->grid_dc) || cfg->grid_dc < 0.0)
         return CRPFB_E_GRID_STEP;
     st = check_ranges(cfg);
     if (st != CRPFB_OK)

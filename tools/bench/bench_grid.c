@@ -122,7 +122,7 @@ static double uniform(uint32_t a, uint32_t b, double lo, double hi)
     return lo + (hi - lo) * ((double)w[0] + 0.5) * 2.3283064365386962890625e-10;
 }
 
-/* s1 with b = 0.6, a1..a4 ~ U[-20, 20] (SPEC section 7), signal i */
+/* s1 with b = 0.6, a1..a4 ~ U[-20, 20] (docs/spec.md §7), signal i */
 static void make_s1(uint32_t i, size_t n, double fs)
 {
     const double b = 0.6, two_pi = 6.28318530717958647692;
