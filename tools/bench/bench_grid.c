@@ -8,6 +8,9 @@
  * ms per window are medians over REPS rounds, the ratio grid / exact is the
  * median of the per-round ratios (measured side by side). With --label the
  * keys carry the build's name (e.g. sim2.grid.ms_per_window.t1.default).
+ * The same windows' thread CPU time (cpu_ms_per_window: what the window
+ * cost the core, without the time other processes of a shared machine held
+ * it) is printed beside the wall-clock time.
  *
  * Detection (sim2, s1 with b = 0.6 at -12 dB in CGG(0.5) noise): thresholds
  * for P_fa = 1e-3 from the (1 - P_fa) order statistic of 10^4 noise-only
@@ -74,17 +77,26 @@ static void setup(crpfb_detector *det, const crpfb_config *cfg, double *ws, size
     check(crpfb_init(det, cfg, ws, bytes, NULL), "init");
 }
 
-/* seconds per window of det on win, from a batch of at least 20 ms */
-static double per_window(crpfb_detector *det, size_t n)
+static double cpu_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* seconds per window of det on win (wall clock; thread CPU time into
+ * *cpu), from a batch of at least 20 ms */
+static double per_window(crpfb_detector *det, size_t n, double *cpu)
 {
     crpfb_result res;
-    double t0 = now(), t;
+    double t0 = now(), c0 = cpu_now(), t;
     int windows = 0;
     do {
         check(crpfb_process(det, win, n, &res), "process");
         windows++;
         t = now() - t0;
     } while (t < 0.02);
+    *cpu = (cpu_now() - c0) / windows;
     return t / windows;
 }
 
@@ -92,7 +104,7 @@ static void speed(const char *name, void (*preset)(crpfb_config *), const char *
 {
     static crpfb_detector de, dg;
     crpfb_config ce, cg;
-    double te[REPS], tg[REPS], ratio[REPS];
+    double te[REPS], tg[REPS], ratio[REPS], cpu_e[REPS], cpu_g[REPS], cratio[REPS], unused;
     size_t n;
     int r;
     preset(&ce);
@@ -102,16 +114,20 @@ static void speed(const char *name, void (*preset)(crpfb_config *), const char *
     setup(&dg, &cg, ws_grid, sizeof ws_grid);
     n = crpfb_window_length(&ce);
     check(crpfb_noise_gaussian(7, 0, win, n), "noise");
-    (void)per_window(&de, n); /* warm up */
-    (void)per_window(&dg, n);
+    (void)per_window(&de, n, &unused); /* warm up */
+    (void)per_window(&dg, n, &unused);
     for (r = 0; r < REPS; r++) {
-        te[r] = per_window(&de, n);
-        tg[r] = per_window(&dg, n);
+        te[r] = per_window(&de, n, &cpu_e[r]);
+        tg[r] = per_window(&dg, n, &cpu_g[r]);
         ratio[r] = tg[r] / te[r];
+        cratio[r] = cpu_g[r] / cpu_e[r];
     }
     printf("%s.grid.ms_per_window.t1%s=%.4f\n", name, label, 1e3 * median(tg, REPS));
     printf("%s.exact.ms_per_window.t1%s=%.4f\n", name, label, 1e3 * median(te, REPS));
     printf("%s.grid_vs_exact.t1%s=%.3f\n", name, label, median(ratio, REPS));
+    printf("%s.grid.cpu_ms_per_window.t1%s=%.4f\n", name, label, 1e3 * median(cpu_g, REPS));
+    printf("%s.exact.cpu_ms_per_window.t1%s=%.4f\n", name, label, 1e3 * median(cpu_e, REPS));
+    printf("%s.grid_vs_exact.cpu.t1%s=%.3f\n", name, label, median(cratio, REPS));
 }
 
 /* uniform in [lo, hi) from the bench's own generator stream */
