@@ -35,8 +35,9 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
 {
     const double fs = cfg->sample_rate, L = cfg->samples_per_sub;
     const double K = cfg->subs_per_block;
-    double c_abs, f_abs, spread;
+    double c_abs, f_abs, spread, want, reach;
     uint64_t rows, r = sizeof(crpfb_real);
+    memset(pl, 0, sizeof *pl);
     if (!crpfb__finite(cfg->grid_df) || cfg->grid_df < 0 || !crpfb__finite(cfg->grid_dc) ||
         cfg->grid_dc < 0)
         return CRPFB_E_GRID_STEP;
@@ -63,9 +64,9 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
     /* rows held at once: the prior's chirp range widened by 4 standard
      * deviations of the random walk over the block, in whole batches */
     spread = cfg->c_max - cfg->c_min + 8.0 * cfg->sigma_v * sqrt(K > 1 ? K - 1 : 0);
-    rows = (uint64_t)ceil(spread / pl->dc) + 2;
-    if (rows > 2 * c_abs / pl->dc + 2)
-        rows = (uint64_t)(2 * c_abs / pl->dc) + 2; /* never more than the states can reach */
+    want = ceil(spread / pl->dc) + 2;
+    reach = floor(2 * c_abs / pl->dc) + 2; /* never more than the states can reach */
+    rows = (uint64_t)(want < reach ? want : reach);
     rows = (rows + CRPFB__PM_BATCH - 1) / CRPFB__PM_BATCH * CRPFB__PM_BATCH;
     if (rows > GRID_ROWS_MAX)
         rows = GRID_ROWS_MAX;

@@ -48,8 +48,8 @@ void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc
  */
 static inline size_t crpfb__powermap_at(uint32_t t, uint32_t i, uint32_t R, uint32_t L)
 {
-    const size_t B = CRPFB__PM_BATCH;
-    return (size_t)(t / B) * B * R * L + (size_t)(i / R) * R * B + (size_t)(i % R) * B + t % B;
+    const size_t B = CRPFB__PM_BATCH, tb = t / B; /* batch, and row inside it */
+    return tb * B * R * L + (size_t)(i / R) * R * B + (size_t)(i % R) * B + (t - tb * B);
 }
 
 /* 1 when L is a power of two (the FFT; else a direct DFT). */
