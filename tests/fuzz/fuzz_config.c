@@ -81,6 +81,9 @@ static void make_config(fz_reader *r, crpfb_config *c)
         if (mask & (1u << 11)) c->sigma_v = fz_double(r);
         if (mask & (1u << 12)) c->q = small_u32(r);
         if (mask & (1u << 13)) c->seed = fz_u64(r);
+        if (mask & (1u << 14)) c->evaluation = (int32_t)(fz_u8(r) % 4u) - 1; /* -1 .. 2 */
+        if (mask & (1u << 15)) c->grid_df = fz_double(r);
+        if (mask & (1u << 16)) c->grid_dc = fz_double(r);
     }
 }
 
@@ -126,8 +129,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     FZ_CHECK(ws_bytes > 0, "accepted config with workspace 0");
     FZ_CHECK(wl == (size_t)cfg.samples_per_sub * cfg.subs_per_block * cfg.blocks, "window length %zu", wl);
-    FZ_CHECK(ws_bytes == CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks),
-             "crpfb_workspace_size %zu != CRPFB_WORKSPACE_BYTES", ws_bytes);
+    /* the macro counts the exact evaluation; the grid adds its segment */
+    if (cfg.evaluation == CRPFB_EVAL_EXACT)
+        FZ_CHECK(ws_bytes == CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks),
+                 "crpfb_workspace_size %zu != CRPFB_WORKSPACE_BYTES", ws_bytes);
+    else
+        FZ_CHECK(ws_bytes > CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks),
+                 "grid workspace %zu not above CRPFB_WORKSPACE_BYTES", ws_bytes);
 
     check_init_refusal(NULL, ws_buf, sizeof ws_buf, CRPFB_E_NULL, "NULL config");
     check_init_refusal(&cfg, NULL, ws_bytes, CRPFB_E_NULL, "NULL workspace");
