@@ -25,6 +25,7 @@
 #define GRID_R_MAX 64u
 #define GRID_ROWS_MAX 1024u
 #define GRID_INDEX_MAX 2097152.0 /* 2^21: state / step stays an exact integer in float */
+#define GRID_BINS_MAX (1u << 24)  /* R L */
 
 static uint64_t rup64(uint64_t x)
 {
@@ -49,6 +50,11 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
             return CRPFB_E_GRID_STEP;
         pl->R = (uint32_t)Ri;
     }
+    if ((uint64_t)pl->R * cfg->samples_per_sub > GRID_BINS_MAX) {
+        if (cfg->evaluation == CRPFB_EVAL_GRID)
+            return CRPFB_E_GRID_STEP;
+        return CRPFB_OK; /* (the exact evaluation never uses the grid) */
+    }
     pl->nf = pl->R * cfg->samples_per_sub;
     pl->df = fs / ((double)pl->R * L);
     /* derived chirp step: a rounding error of dc / 2 adds at most a quarter
@@ -66,7 +72,8 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
     spread = cfg->c_max - cfg->c_min + 8.0 * cfg->sigma_v * sqrt(K > 1 ? K - 1 : 0);
     want = ceil(spread / pl->dc) + 2;
     reach = floor(2 * c_abs / pl->dc) + 2; /* never more than the states can reach */
-    rows = (uint64_t)(want < reach ? want : reach);
+    want = want < reach ? want : reach;
+    rows = want < GRID_ROWS_MAX ? (uint64_t)want : GRID_ROWS_MAX; /* (NaN: the cap) */
     rows = (rows + CRPFB__PM_BATCH - 1) / CRPFB__PM_BATCH * CRPFB__PM_BATCH;
     if (rows > GRID_ROWS_MAX)
         rows = GRID_ROWS_MAX;
