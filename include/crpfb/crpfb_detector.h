@@ -48,7 +48,8 @@ typedef enum crpfb_prior {
  *                     metrics and the metric are those of the exact
  *                     trajectory; only the choice of the winner (and
  *                     crpfb_filter_costs) comes from the grid. The loss this
- *                     can cause is bounded in docs/algorithm.md.
+ *                     can cause is bounded in docs/algorithm.md. One thread;
+ *                     the workspace is larger (crpfb_workspace_size).
  */
 typedef enum crpfb_evaluation {
     CRPFB_EVAL_EXACT = 0,
