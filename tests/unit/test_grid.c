@@ -359,7 +359,7 @@ static void test_grid_refusals(void **state)
 
     /* a grid step that lets the map's chirp rows leave the phase range */
     cfg = good;
-    cfg.grid_dc = 1e12;
+    cfg.grid_dc = 1e200; /* beyond the phase bound of float and double alike */
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_PHASE_RANGE);
 
     /* the grid's workspace is larger; the exact size is refused, det unchanged */
