@@ -37,10 +37,15 @@ typedef enum crpfb_segment_id {
     CRPFB_SEG_WINNER,   /* P uint32: winner per block */
     CRPFB_SEG_SCRATCH,  /* CRPFB_MAX_THREADS x lanes x CRPFB__SCRATCH_ARRAYS reals */
     CRPFB_SEG_FOLLOWUP, /* the follow-up's (CRPFB_FOLLOWUP_BYTES; empty when it is off) */
+    CRPFB_SEG_GRID,     /* CRPFB_EVAL_GRID only (else empty): the filters' states, one
+                           subinterval's power map, FFT tables and buffers, the map
+                           indices of every filter and step (src/algo/bank_grid.c) */
     CRPFB_SEG_COUNT
 } crpfb_segment_id;
 
-/* Bytes of workspace for M filters, N particles, K subintervals, P blocks. */
+/* Bytes of workspace for M filters, N particles, K subintervals, P blocks,
+ * with the exact evaluation (the grid segment of CRPFB_EVAL_GRID is not
+ * counted: size such a workspace with crpfb_workspace_size). */
 #define CRPFB_WORKSPACE_BYTES(M, N, K, P)                                           \
     (CRPFB__RUP((size_t)(M) * (size_t)(P) * sizeof(crpfb_real)) +                   \
      5u * CRPFB__RUP((size_t)(P) * (size_t)(K) * sizeof(crpfb_real)) +              \

@@ -8,6 +8,7 @@
 
 #include "core/internal.h"
 #include "kernels/fpenv.h"
+#include "algo/bank_grid.h"
 #include "math/mathx.h"
 
 #ifdef CRPFB_OPENMP
@@ -63,6 +64,8 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     d.dcost = (crpfb_real *)(void *)(base + off[CRPFB_SEG_DCOST]);
     d.winner = (uint32_t *)(void *)(base + off[CRPFB_SEG_WINNER]);
     d.scratch = (crpfb_real *)(void *)(base + off[CRPFB_SEG_SCRATCH]);
+    if (cfg->evaluation == CRPFB_EVAL_GRID)
+        crpfb__grid_prepare(&d);
     *det = d;
     return CRPFB_OK;
 }
@@ -128,6 +131,16 @@ static void run_block(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
     const uint32_t chunk = one ? (uint32_t)det->lanes : 1u;
     const long nchunks = (long)((M + chunk - 1) / chunk);
     crpfb_real *cost = det->cost + (size_t)p * M;
+    if (det->cfg.evaluation == CRPFB_EVAL_GRID) { /* all filters at once, one thread */
+        crpfb__run r;
+        memset(&r, 0, sizeof r);
+        r.det = det;
+        r.z = zb;
+        r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
+        r.p = p;
+        crpfb__run_grid(&r, cost);
+        return;
+    }
 #ifdef CRPFB_OPENMP
 #pragma omp parallel num_threads(det->threads)
 #endif

@@ -89,6 +89,10 @@ void crpfb__step_draw(const crpfb_detector *det, uint32_t p, uint32_t k, const c
  * trajectory is recorded. */
 void crpfb__run_chunk_n1(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost);
 
+/* N == 1, CRPFB_EVAL_GRID: the cumulated grid costs of all M filters of
+ * the block into cost[0 .. M-1] (bank_grid.c). */
+void crpfb__run_grid(const crpfb__run *r, crpfb_real *cost);
+
 /* N > 1: filter m with resampling; returns its cumulated cost (crpf.c). */
 crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m);
 

@@ -4,17 +4,19 @@
  * and the test of CRPFB_WORKSPACE_BYTES compares the macro with it.
  */
 #include "core/internal.h"
+#include "algo/bank_grid.h"
 
 /* The sizes a segment's length depends on, in 64 bits (no overflow for any
  * configuration crpfb_config_check's index limits admit). */
 typedef struct sizes {
-    uint64_t M, P, PK, lanes, followup;
+    uint64_t M, P, PK, lanes, followup, grid;
 } sizes;
 
 static uint64_t n_filters(const sizes *s) { return s->M * s->P; }
 static uint64_t n_steps(const sizes *s) { return s->PK; }
 static uint64_t n_blocks(const sizes *s) { return s->P; }
 static uint64_t n_followup(const sizes *s) { return s->followup; }
+static uint64_t n_grid(const sizes *s) { return s->grid; }
 static uint64_t n_scratch(const sizes *s)
 {
     return (uint64_t)CRPFB_MAX_THREADS * s->lanes * CRPFB__SCRATCH_ARRAYS;
@@ -33,6 +35,7 @@ static const segment_spec layout[CRPFB_SEG_COUNT] = {
     {"local", sizeof(crpfb_real), n_steps},   {"dcost", sizeof(crpfb_real), n_steps},
     {"winner", sizeof(uint32_t), n_blocks},   {"scratch", sizeof(crpfb_real), n_scratch},
     {"followup", sizeof(crpfb_real), n_followup},
+    {"grid", 1, n_grid},
 };
 
 static uint64_t rup64(uint64_t x)
@@ -63,6 +66,12 @@ uint64_t crpfb__workspace_carve(const crpfb_config *cfg, uint64_t off[CRPFB_SEG_
                      : 2u * (uint64_t)cfg->followup_candidates + 2u * (uint64_t)cfg->subs_per_block +
                            2u * (uint64_t)cfg->subs_per_block * cfg->samples_per_sub /
                                cfg->followup_spans;
+    s.grid = 0;
+    if (cfg->evaluation == CRPFB_EVAL_GRID) {
+        crpfb__grid_plan pl;
+        if (crpfb__grid_plan_make(cfg, &pl) == CRPFB_OK)
+            s.grid = pl.bytes;
+    }
     for (i = 0; i < CRPFB_SEG_COUNT; i++) {
         const uint64_t b = layout[i].count(&s) * layout[i].elem_bytes;
         if (off != NULL)

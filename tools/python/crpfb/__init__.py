@@ -26,6 +26,8 @@ PRIOR_FULL = 0
 PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
+EVAL_EXACT = 0
+EVAL_GRID = 1
 
 _BINDING_NAMES = {
     "Config", "Detector", "Result", "Library", "CrpfbError", "CrpfbAbiError",
@@ -38,6 +40,7 @@ _NOISE_NAMES = {"noise_available"}
 _STREAM_NAMES = {"Stream", "threshold_lookup", "read_sigmf"}
 
 __all__ = sorted(["BEYOND_PAPER", "PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
+                  "EVAL_EXACT", "EVAL_GRID",
                   "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES | _STREAM_NAMES))
 
 
