@@ -269,9 +269,7 @@ int main(int argc, char **argv)
         fprintf(o, "#define %s_METRIC %a\n", nm, st == CRPFB_OK ? res.metric : 0.0);
         fprintf(o, "#define %s_GAP %a\n", nm, st == CRPFB_OK && gap < 1e300 ? gap : 0.0);
         fprintf(o, "#define %s_CFG {%a, %uu, %uu, %uu, %uu, %uu, %a, %a, %a, %a, %s, %a, %uu, %lluull, "
-                   "%uu, %uu, %uu, %uu, %uu, %a, %d, %a, %a}
-
-",
+                   "%uu, %uu, %uu, %uu, %uu, %a, %d, %a, %a}\n\n",
                 nm, cfg.sample_rate, (unsigned)cfg.samples_per_sub, (unsigned)cfg.subs_per_block,
                 (unsigned)cfg.blocks, (unsigned)cfg.filters, (unsigned)cfg.particles, cfg.f_min,
                 cfg.f_max, cfg.c_min, cfg.c_max, prior_name(cfg.prior), cfg.sigma_v, (unsigned)cfg.q,
