@@ -1,5 +1,6 @@
 # sources.mk - the library's sources, one line per layer of src/.
-# CMakeLists.txt lists the same files (CRPFB_SRC_*); keep the two equal.
+# CMakeLists.txt lists the same files (CRPFB_SRC_*); `make sources-check`
+# (in make test) holds the two lists and the tree equal.
 #
 # The kernels are one file per instruction set. A host build for x86-64
 # compiles every x86 file, each with its own flags (the CPU is probed at
@@ -7,9 +8,9 @@
 # only the scalar one. CRPFB_TARGET_ARCH picks the list (from $(CC)).
 
 CRPFB_SRC_CORE    := src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c
-CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/crpf.c
+CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c
 CRPFB_SRC_MODEL   := src/model/prior.c src/model/dynamics.c
-CRPFB_SRC_KERNELS := src/kernels/dispatch.c src/kernels/kernels_scalar.c
+CRPFB_SRC_KERNELS := src/kernels/dispatch.c src/kernels/kernels_scalar.c src/kernels/powermap.c
 CRPFB_SRC_KERNELS_X86   := src/kernels/cpu_x86.c src/kernels/kernels_sse2.c \
                            src/kernels/kernels_avx2.c src/kernels/kernels_avx512.c
 CRPFB_SRC_KERNELS_NEON  := src/kernels/kernels_neon.c
@@ -17,6 +18,7 @@ CRPFB_SRC_RNG     := src/rng/rng.c
 CRPFB_SRC_STATS   := src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c \
                      src/stats/calibrate.c
 CRPFB_SRC_EVAL    := src/eval/noise.c
+CRPFB_SRC_STREAM  := src/stream/stream.c src/stream/channels.c src/stream/normalise.c
 
 # Per-file instruction-set flags (x86-64). The wide kernels spill vector
 # registers: their frames may exceed the host's 1024 B (gcc's check only;
@@ -28,7 +30,8 @@ CRPFB_ISA_FLAGS_src/kernels/kernels_avx512.c := -mavx512f -mfma $(CRPFB_WIDE_STA
 # The portable part (every target) and the kernels of one target:
 #   crpfb_sources_for = $(call crpfb_sources_for,x86_64|aarch64|other)
 CRPFB_SOURCES_PORTABLE := $(CRPFB_SRC_CORE) $(CRPFB_SRC_ALGO) $(CRPFB_SRC_MODEL) \
-                          $(CRPFB_SRC_KERNELS) $(CRPFB_SRC_RNG) $(CRPFB_SRC_STATS) $(CRPFB_SRC_EVAL)
+                          $(CRPFB_SRC_KERNELS) $(CRPFB_SRC_RNG) $(CRPFB_SRC_STATS) $(CRPFB_SRC_EVAL) \
+                          $(CRPFB_SRC_STREAM)
 crpfb_sources_for = $(CRPFB_SOURCES_PORTABLE) \
                     $(if $(filter x86_64,$(1)),$(CRPFB_SRC_KERNELS_X86)) \
                     $(if $(filter aarch64,$(1)),$(CRPFB_SRC_KERNELS_NEON))

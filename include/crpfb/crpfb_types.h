@@ -59,7 +59,13 @@ typedef enum crpfb_status {
     CRPFB_E_SIZE_OVERFLOW = -21,  /* a product of sizes overflows 32-bit indices */
     CRPFB_E_PHASE_RANGE = -22,    /* f, c, sigma_v and the subinterval length let an atom's
                                      phase leave the range the real type wraps exactly */
-    CRPFB_E_REAL_RANGE = -23,     /* a field, or a quantity the bank derives from the fields
+    CRPFB_E_FOLLOWUP = -29,       /* followup_* fields out of range (crpfb_config in
+                                     crpfb_detector.h), or a follow-up with particles > 1 */
+    CRPFB_E_EVALUATION = -23,     /* unknown evaluation, or CRPFB_EVAL_GRID with particles > 1 */
+    CRPFB_E_GRID_STEP = -24,      /* grid_df or grid_dc negative or not finite, grid_df not
+                                     sample_rate / (R L) for an integer R in 1..64, or a grid
+                                     too fine for 32-bit indices */
+    CRPFB_E_REAL_RANGE = -25,     /* a field, or a quantity the bank derives from the fields
                                      (range widths, (f_max - f_min)/T, sigma_v times the largest
                                      normal, the state's excursion over K steps, dT c, dT^2), is
                                      not finite in crpfb_real (with a margin of 16) */

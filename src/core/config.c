@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "core/internal.h"
+#include "algo/bank_grid.h"
 #include "math/mathx.h"
 
 /* Common to the paper's experiments (docs/spec.md §8): ts = 1/512 s, L = 32
@@ -23,6 +24,15 @@ static void config_common(crpfb_config *cfg)
     cfg->sigma_v = 5.0;
     cfg->q = 5;
     cfg->seed = 1;
+    cfg->followup_candidates = 0; /* the paper's detector: no follow-up */
+    cfg->followup_spans = 0;
+    cfg->followup_freq_cells = 0;
+    cfg->followup_chirp_cells = 0;
+    cfg->followup_levels = 0;
+    cfg->followup_bank_weight = 0.0;
+    cfg->evaluation = CRPFB_EVAL_EXACT;
+    cfg->grid_df = 0.0; /* derived (CRPFB_EVAL_GRID) */
+    cfg->grid_dc = 0.0;
 }
 
 void crpfb_config_sim1(crpfb_config *cfg)
@@ -55,6 +65,18 @@ void crpfb_config_sim3(crpfb_config *cfg)
     cfg->prior = CRPFB_PRIOR_COND3;
 }
 
+void crpfb_config_beyond_paper(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    crpfb_config_sim2(cfg);
+    cfg->followup_candidates = 8;
+    cfg->followup_spans = 2;
+    cfg->followup_freq_cells = 4;
+    cfg->followup_chirp_cells = 4;
+    cfg->followup_levels = 2; /* spans of 0.5 s and of 0.25 s */
+}
+
 void crpfb_config_default(crpfb_config *cfg)
 {
     crpfb_config_sim2(cfg);
@@ -64,6 +86,21 @@ void crpfb_config_default(crpfb_config *cfg)
 #define CRPFB__INDEX_MAX 0x7fffffffull
 #define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
 
+static crpfb_status check_followup(const crpfb_config *cfg)
+{
+    const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
+    const uint64_t finest = (uint64_t)cfg->followup_spans << (levels > 8u ? 0u : levels - 1u);
+    if (cfg->followup_candidates == 0)
+        return CRPFB_OK;
+    if (levels > 8u || cfg->followup_spans == 0 || finest > cfg->subs_per_block ||
+        cfg->subs_per_block % finest != 0 ||
+        !crpfb__finite(cfg->followup_bank_weight) || cfg->followup_bank_weight < 0.0 ||
+        cfg->followup_candidates > cfg->filters ||
+        cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
+        cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u)
+        return CRPFB_E_FOLLOWUP;
+    return CRPFB_OK;
+}
 
 static int positive_real(double x)
 {
@@ -120,6 +157,16 @@ static int derived_hold(const crpfb_config *cfg, double fa, double ca, double dT
            real_holds(dT * C) && real_holds(F) && real_holds(dT * dT);
 }
 
+void crpfb__state_bounds(const crpfb_config *cfg, double *c_abs, double *f_abs)
+{
+    const double L = cfg->samples_per_sub, K = cfg->subs_per_block;
+    const double dT = L / cfg->sample_rate, vmax = CRPFB__NORMAL_MAX * cfg->sigma_v;
+    double fa = fabs(cfg->f_min) > fabs(cfg->f_max) ? fabs(cfg->f_min) : fabs(cfg->f_max);
+    double ca = fabs(cfg->c_min) > fabs(cfg->c_max) ? fabs(cfg->c_min) : fabs(cfg->c_max);
+    *c_abs = ca + K * vmax;
+    *f_abs = fa + K * dT * *c_abs + K * 0.5 * dT * vmax;
+}
+
 static crpfb_status check_ranges(const crpfb_config *cfg)
 {
     const double fs = cfg->sample_rate, L = cfg->samples_per_sub, K = cfg->subs_per_block;
@@ -130,8 +177,9 @@ static crpfb_status check_ranges(const crpfb_config *cfg)
     if (!positive_real(ts) || !positive_real(dT) || !positive_real(T) ||
         !positive_real(1.0 / T) || !(T >= CRPFB__REAL_TINY))
         return CRPFB_E_SAMPLE_RATE;
-    C = ca + K * V;
-    F = fa + K * dT * C + K * 0.5 * dT * V;
+    crpfb__state_bounds(cfg, &C, &F);
+    if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->grid_dc > 0)
+        C += 0.5 * cfg->grid_dc; /* the map's chirp rows lie up to dc / 2 beyond the states */
     phase = F * dT + C * dT * dT;
     if (!(phase <= CRPFB__PHASE_MAX)) /* (false for NaN or Inf too) */
         return CRPFB_E_PHASE_RANGE;
@@ -142,6 +190,8 @@ static crpfb_status check_ranges(const crpfb_config *cfg)
 
 crpfb_status crpfb_config_check(const crpfb_config *cfg)
 {
+    crpfb__grid_plan pl;
+    crpfb_status st;
     uint64_t samples;
     if (cfg == NULL)
         return CRPFB_E_NULL;
@@ -171,6 +221,8 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;
+    if (check_followup(cfg) != CRPFB_OK)
+        return CRPFB_E_FOLLOWUP;
     samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block; /* (each factor < 2^32) */
     if (samples > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
@@ -180,9 +232,21 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         (uint64_t)cfg->filters * cfg->particles > CRPFB__INDEX_MAX ||
         (uint64_t)cfg->particles * CRPFB__SCRATCH_ARRAYS * CRPFB_MAX_THREADS > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
+    if (cfg->evaluation != CRPFB_EVAL_EXACT && cfg->evaluation != CRPFB_EVAL_GRID)
+        return CRPFB_E_EVALUATION;
+    if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->particles != 1)
+        return CRPFB_E_EVALUATION; /* only one-particle trajectories are data-independent */
+    if (!crpfb__finite(cfg->grid_df) || cfg->grid_df < 0.0 || !crpfb__finite(cfg->grid_dc) || cfg->grid_dc < 0.0)
+        return CRPFB_E_GRID_STEP;
+    st = check_ranges(cfg);
+    if (st != CRPFB_OK)
+        return st;
+    st = crpfb__grid_plan_make(cfg, &pl);
+    if (st != CRPFB_OK)
+        return st;
     if (crpfb__workspace_carve(cfg, NULL, NULL) > (uint64_t)SIZE_MAX)
         return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
-    return check_ranges(cfg);
+    return CRPFB_OK;
 }
 
 size_t crpfb_window_length(const crpfb_config *cfg)

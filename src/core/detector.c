@@ -8,6 +8,7 @@
 
 #include "core/internal.h"
 #include "kernels/fpenv.h"
+#include "algo/bank_grid.h"
 #include "math/mathx.h"
 
 #ifdef CRPFB_OPENMP
@@ -65,6 +66,8 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     d.scratch = (crpfb_real *)(void *)(base + off[CRPFB_SEG_SCRATCH]);
     d.ws = base;
     d.ws_used = (size_t)need;
+    if (cfg->evaluation == CRPFB_EVAL_GRID)
+        crpfb__grid_prepare(&d);
     *det = d;
     return CRPFB_OK;
 }
@@ -139,6 +142,16 @@ static void run_block(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
     const uint32_t chunk = one ? (uint32_t)det->lanes : 1u;
     const long nchunks = (long)((M + chunk - 1) / chunk);
     crpfb_real *cost = det->cost + (size_t)p * M;
+    if (det->cfg.evaluation == CRPFB_EVAL_GRID) { /* all filters at once, one thread */
+        crpfb__run r;
+        memset(&r, 0, sizeof r);
+        r.det = det;
+        r.z = zb;
+        r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
+        r.p = p;
+        crpfb__run_grid(&r, cost);
+        return;
+    }
 #ifdef CRPFB_OPENMP
 #pragma omp parallel num_threads(det->threads)
 #endif
@@ -218,6 +231,7 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     crpfb_status st;
     size_t L, K, M, i;
     uint32_t p;
+    double followup = 0;
     if (det == NULL || z == NULL || out == NULL)
         return CRPFB_E_NULL;
     if (!ready(det))
@@ -246,10 +260,16 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                 best = (uint32_t)i;
         det->winner[p] = best;
         replay(det, zb, p, best);
+        if (cfg->followup_candidates > 0)
+            followup += crpfb__followup(det, zb, p);
     }
     crpfb__fpenv_leave(env);
     det->has_result = 1;
     fill_result(det, out);
+    if (cfg->followup_candidates > 0) { /* the follow-up's statistic replaces Psi */
+        out->metric = followup + cfg->followup_bank_weight * out->metric;
+        out->detected = out->metric > det->threshold;
+    }
     return CRPFB_OK;
 }
 

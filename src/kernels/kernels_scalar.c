@@ -5,5 +5,6 @@
 #include "kernels/energy_body.h"
 #include "kernels/lfm_body.h"
 #include "kernels/normals_body.h"
+#include "kernels/powermap_body.h"
 
-const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies};
+const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies, powermap, map_costs};

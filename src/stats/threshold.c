@@ -3,11 +3,9 @@
 #include <math.h>
 
 #include "crpfb/crpfb_threshold.h"
+#include "math/heap.h"
 #include "math/mathx.h"
-
-/* the table itself lives in threshold_table.c */
-extern const crpfb_threshold_entry crpfb__threshold_table[];
-extern const size_t crpfb__threshold_table_n;
+#include "stats/threshold_table.h"
 
 /* ---- empirical ------------------------------------------------------------- */
 
@@ -103,34 +101,8 @@ static void thr_swap(crpfb_real *a, size_t i, size_t j)
     a[j] = t;
 }
 
-/* max-heap sift on a[lo .. lo+len) */
-static void thr_sift(crpfb_real *a, size_t lo, size_t root, size_t len)
-{
-    for (;;) {
-        size_t c = 2 * root + 1;
-        if (c >= len) break;
-        if (c + 1 < len && a[lo + c + 1] > a[lo + c]) c++;
-        if (!(a[lo + c] > a[lo + root])) break;
-        thr_swap(a, lo + root, lo + c);
-        root = c;
-    }
-}
-
-/* place the element of 0-based rank k of a[lo..hi] at k by heap selection:
- * a max-heap of the k - lo + 1 smallest, scanning the rest */
-static void thr_heapselect(crpfb_real *a, size_t lo, size_t hi, size_t k)
-{
-    size_t len = k - lo + 1, i;
-    for (i = len / 2; i-- > 0;) thr_sift(a, lo, i, len);
-    for (i = k + 1; i <= hi; i++) {
-        if (a[i] < a[lo]) {
-            thr_swap(a, i, lo);
-            thr_sift(a, lo, 0, len);
-        }
-    }
-    /* the largest of the smallest len is the answer */
-    thr_swap(a, lo, k);
-}
+CRPFB__HEAP_SIFT(thr, crpfb_real)
+CRPFB__HEAP_SELECT(thr, crpfb_real)
 
 /* introselect: on return a[k] holds the element of 0-based rank k, smaller or
  * equal ones before it, greater or equal ones after it */
@@ -146,7 +118,7 @@ static void thr_select(crpfb_real *a, size_t n, size_t k)
         size_t mid, i, j;
         crpfb_real p;
         if (budget-- == 0) {
-            thr_heapselect(a, lo, hi, k);
+            thr_heap_select(a + lo, hi - lo + 1, k - lo);
             return;
         }
         /* median of three to a[lo] */
@@ -188,6 +160,30 @@ crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpf
     return CRPFB_OK;
 }
 
+/* ---- tail threshold -------------------------------------------------------- */
+
+crpfb_status crpfb_threshold_tail(crpfb_real *x, size_t n, double pfa, double frac,
+                                  crpfb_real *out)
+{
+    size_t k, i;
+    double u, excess = 0.0, share;
+    if (x == NULL || out == NULL) return CRPFB_E_NULL;
+    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
+    if (!(frac >= 0.0 && frac < 1.0)) return CRPFB_E_ARGUMENT;
+    if (frac == 0.0) frac = CRPFB_TAIL_FRACTION;
+    k = (size_t)((double)n * frac);
+    if (k < CRPFB_TAIL_MIN || k >= n) return CRPFB_E_TOO_FEW;
+    share = (double)k / (double)n;
+    if (pfa >= share) return crpfb_threshold_empirical(x, n, pfa, out);
+    for (i = 0; i < n; i++)
+        if (!isfinite((double)x[i])) return CRPFB_E_NONFINITE_DATA;
+    thr_select(x, n, n - k - 1); /* the k largest after u */
+    u = (double)x[n - k - 1];
+    for (i = n - k; i < n; i++) excess += (double)x[i] - u;
+    *out = (crpfb_real)(u + excess / (double)k * log(share / pfa));
+    return CRPFB_OK;
+}
+
 /* ---- table ------------------------------------------------------------------ */
 
 size_t crpfb_threshold_table_size(void)
@@ -207,7 +203,13 @@ static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
            a->filters == b->filters && a->particles == b->particles && a->f_min == b->f_min &&
            a->f_max == b->f_max && a->c_min == b->c_min && a->c_max == b->c_max &&
            a->prior == b->prior && a->sigma_v == b->sigma_v && a->q == b->q &&
-           a->seed == b->seed;
+           a->seed == b->seed && a->followup_candidates == b->followup_candidates &&
+           a->followup_spans == b->followup_spans &&
+           a->followup_freq_cells == b->followup_freq_cells &&
+           a->followup_chirp_cells == b->followup_chirp_cells &&
+           a->followup_levels == b->followup_levels &&
+           a->followup_bank_weight == b->followup_bank_weight &&
+           a->evaluation == b->evaluation && a->grid_df == b->grid_df && a->grid_dc == b->grid_dc;
 }
 
 crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,

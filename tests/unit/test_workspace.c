@@ -52,7 +52,8 @@ static void check_layout(const crpfb_config *cfg, size_t total, size_t M, size_t
         P * K * sizeof(crpfb_real), P * K * sizeof(crpfb_real), P * K * sizeof(crpfb_real),
         P * sizeof(uint32_t),
         (size_t)CRPFB_MAX_THREADS * ((lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES) *
-            CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)};
+            CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real),
+        0 /* grid: only with CRPFB_EVAL_GRID */};
     size_t at = 0;
     int i;
     assert_int_equal(crpfb_workspace_layout(cfg, seg), CRPFB_OK);

@@ -16,10 +16,18 @@ $CRPFB_LIB or build/libcrpfb.so of the repository.
 
 from . import philox, reference, signals  # noqa: F401
 
+# The library's best detector for sim2's geometry, as Config overrides:
+# crpfb.Config.sim2(**crpfb.BEYOND_PAPER) (C: crpfb_config_beyond_paper).
+# A coherent follow-up of the bank's best filters; docs/results/beyond/.
+BEYOND_PAPER = dict(followup_candidates=8, followup_spans=2, followup_freq_cells=4,
+                    followup_chirp_cells=4, followup_levels=2)
+
 PRIOR_FULL = 0
 PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
+EVAL_EXACT = 0
+EVAL_GRID = 1
 
 _BINDING_NAMES = {
     "Config", "Detector", "Result", "BatchResult", "Library", "CrpfbError", "CrpfbAbiError",
@@ -29,9 +37,11 @@ _BINDING_NAMES = {
 _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_available",
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
+_STREAM_NAMES = {"Stream", "threshold_lookup", "read_sigmf"}
 
-__all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
-                  "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES))
+__all__ = sorted(["BEYOND_PAPER", "PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
+                  "EVAL_EXACT", "EVAL_GRID",
+                  "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES | _STREAM_NAMES))
 
 
 def __getattr__(name):
@@ -41,6 +51,9 @@ def __getattr__(name):
     if name in _GEV_NAMES:
         from . import gev
         return getattr(gev, name)
+    if name in _STREAM_NAMES:
+        from . import stream
+        return getattr(stream, name)
     if name in _NOISE_NAMES:
         from . import noise
         return getattr(noise, name)

@@ -50,13 +50,18 @@ PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
 
+# crpfb_evaluation: exact correlations (the reference) or power maps on a grid
+EVAL_EXACT = 0
+EVAL_GRID = 1
+
 STATUS_NAMES = {
     0: "CRPFB_OK", -1: "CRPFB_E_NULL", -2: "CRPFB_E_ARGUMENT", -3: "CRPFB_E_NOT_INIT",
     -10: "CRPFB_E_SAMPLE_RATE", -11: "CRPFB_E_SAMPLES_PER_SUB", -12: "CRPFB_E_SUBS_PER_BLOCK",
     -13: "CRPFB_E_BLOCKS", -14: "CRPFB_E_FILTERS", -15: "CRPFB_E_PARTICLES",
     -16: "CRPFB_E_FREQ_RANGE", -17: "CRPFB_E_CHIRP_RANGE", -18: "CRPFB_E_PRIOR",
     -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
-    -23: "CRPFB_E_REAL_RANGE",
+    -23: "CRPFB_E_EVALUATION", -24: "CRPFB_E_GRID_STEP", -25: "CRPFB_E_REAL_RANGE",
+    -29: "CRPFB_E_FOLLOWUP",
     -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
     -33: "CRPFB_E_KERNEL", -34: "CRPFB_E_ABI",
     -40: "CRPFB_E_WINDOW_LENGTH", -41: "CRPFB_E_NONFINITE_INPUT", -42: "CRPFB_E_NO_RESULT",
@@ -65,6 +70,9 @@ STATUS_NAMES = {
     -53: "CRPFB_E_GEV_PARAM", -54: "CRPFB_E_PFA", -55: "CRPFB_E_WORK_SMALL",
     -56: "CRPFB_E_GEV_NO_CONVERGENCE", -57: "CRPFB_E_GEV_SUPPORT",
     -58: "CRPFB_E_NO_TABLE_ENTRY", -59: "CRPFB_E_CALLBACK",
+    -70: "CRPFB_E_ALGORITHM", -71: "CRPFB_E_RESAMPLER", -72: "CRPFB_E_GROUPS",
+    -73: "CRPFB_E_IMH_STEPS", -74: "CRPFB_E_RNA_EXCHANGE", -75: "CRPFB_E_BACKWARD",
+    -76: "CRPFB_E_TV_KIND", -77: "CRPFB_E_CHAIN_GRID", -80: "CRPFB_E_HULL_WORK_SMALL",
 }
 
 
@@ -98,6 +106,15 @@ class _ConfigStruct(Structure):
         ("sigma_v", c_double),
         ("q", c_uint32),
         ("seed", c_uint64),
+        ("followup_candidates", c_uint32),
+        ("followup_spans", c_uint32),
+        ("followup_freq_cells", c_uint32),
+        ("followup_chirp_cells", c_uint32),
+        ("followup_levels", c_uint32),
+        ("followup_bank_weight", c_double),
+        ("evaluation", c_int32),
+        ("grid_df", c_double),
+        ("grid_dc", c_double),
     ]
 
 
@@ -161,6 +178,7 @@ def _structs_for(real):
             ("chirp", POINTER(real)),
             ("local", POINTER(real)),
             ("dcost", POINTER(real)),
+            ("tv", c_double),
         ]
 
     return ResultStruct
@@ -371,6 +389,11 @@ class Config:
     def sim3(cls, lib=None, **kw):
         return cls._preset("crpfb_config_sim3", lib, kw)
 
+    @classmethod
+    def beyond_paper(cls, lib=None, **kw):
+        """crpfb_config_beyond_paper: sim2 with the follow-up (== sim2(**BEYOND_PAPER))."""
+        return cls._preset("crpfb_config_beyond_paper", lib, kw)
+
     def update(self, **kw):
         for k in kw:
             if k not in CONFIG_FIELDS:
@@ -433,7 +456,7 @@ _RESULT_ARRAYS = ("winner", "freq", "chirp", "local", "dcost", "if_curve")
 
 
 class Result:
-    """Output of one window: metric, threshold, detected; the arrays winner,
+    """Output of one window: metric, tv, threshold, detected; the arrays winner,
     freq, chirp, local, dcost and if_curve (the per-sample IF of the track,
     None when process was asked for none).
 
@@ -443,11 +466,12 @@ class Result:
     its Detector alive.
     """
 
-    __slots__ = ("metric", "threshold", "detected", "_det", "_want_curve", "_arrays",
+    __slots__ = ("metric", "tv", "threshold", "detected", "_det", "_want_curve", "_arrays",
                  "__weakref__")
 
-    def __init__(self, det, metric, threshold, detected, want_curve):
+    def __init__(self, det, metric, threshold, detected, want_curve, tv=0.0):
         self.metric = metric
+        self.tv = tv
         self.threshold = threshold
         self.detected = detected
         self._det = det
@@ -542,7 +566,7 @@ class Detector:
         self.window_length = n = int(lib.dll.crpfb_window_length(byref(cfg_s)))
         self.P = cfg_s.blocks
         self.K = cfg_s.subs_per_block
-        self.M = cfg_s.filters
+        self.M = 1 if cfg_s.algorithm == ALGO_CHIRPLET_CHAIN else cfg_s.filters
         self.N = cfg_s.particles
         self.workspace_bytes = nbytes
         # the window buffer: complex and interleaved views of the same memory
@@ -667,9 +691,14 @@ class Detector:
             self._load(z)
             self._run()
             r = self._res
-            out = Result(self, r.metric, r.threshold, bool(r.detected), if_curve)
+            out = Result(self, r.metric, r.threshold, bool(r.detected), if_curve, r.tv)
             self._live = weakref.ref(out)
         return out
+
+    def stream(self, chunks, **kw):
+        """Windows over an iterable of chunks (crpfb.stream.stream)."""
+        from .stream import stream
+        return stream(self, chunks, **kw)
 
     def metric(self, z):
         """Psi only (fast path for Monte Carlo)."""
@@ -677,6 +706,13 @@ class Detector:
             self._load(z)
             self._run()
             return self._res.metric
+
+    def features(self, z):
+        """(Psi, TV) of one window (fast path for the FB-CRPF's hull)."""
+        with self._lock:
+            self._load(z)
+            self._run()
+            return self._res.metric, self._res.tv
 
     def process_many(self, Z):
         """Process the windows of Z, one per row (complex samples, or

@@ -24,6 +24,9 @@ PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
 
+EVAL_EXACT = 0
+EVAL_GRID = 1
+
 
 @dataclass
 class RefConfig:
@@ -42,6 +45,15 @@ class RefConfig:
     sigma_v: float = 5.0
     q: int = 5
     seed: int = 0
+    followup_candidates: int = 0
+    followup_spans: int = 0
+    followup_freq_cells: int = 0
+    followup_chirp_cells: int = 0
+    followup_levels: int = 0
+    followup_bank_weight: float = 0.0
+    evaluation: int = EVAL_EXACT
+    grid_df: float = 0.0
+    grid_dc: float = 0.0
 
     # The paper's experiments, docs/spec.md §8.
     @classmethod
@@ -165,6 +177,40 @@ def resample_indices(cost, u, q):
     return np.minimum(idx, N - 1)
 
 
+def grid_steps(cfg):
+    """(R, df, dc) of the grid evaluation (docs/algorithm.md): f on multiples of
+    df = fs / (R L), R = 4 unless grid_df sets it; c on multiples of
+    dc = grid_dc, or fs^2 / (2 R L^2)."""
+    cfg = RefConfig.from_any(cfg)
+    fs, L = float(cfg.sample_rate), cfg.samples_per_sub
+    R = 4 if cfg.grid_df == 0 else int(round(fs / (cfg.grid_df * L)))
+    dc = cfg.grid_dc if cfg.grid_dc > 0 else fs * fs / (2.0 * R * L * L)
+    return R, fs / (R * L), dc
+
+
+def grid_costs(cfg, zb, p):
+    """Grid costs [M] of the one-particle filters of block p: the sum over k of
+    ||z_k||^2 - |<z_k, h(f^, c^)>|^2, (f^, c^) the state rounded to the grid
+    (the nearest multiples of df and dc), correlated directly."""
+    cfg = RefConfig.from_any(cfg)
+    _, df, dc = grid_steps(cfg)
+    M, K = cfg.filters, cfg.subs_per_block
+    fs = float(cfg.sample_rate)
+    dT = cfg.samples_per_sub / fs
+    energy = np.sum(zb.real ** 2 + zb.imag ** 2, axis=1)
+    f, c = initial_state(cfg, p)
+    f, c = f[:, 0], c[:, 0]
+    m_idx = np.arange(M, dtype=np.uint32)
+    cost = np.zeros(M)
+    for k in range(K):
+        if k >= 1:
+            v = cfg.sigma_v * propagation_normal(cfg.seed, np.uint32(0), m_idx, k, p)
+            f = f + dT * c + (dT / 2) * v
+            c = c + v
+        cost += energy[k] - correlate(zb[k], np.round(f / df) * df, np.round(c / dc) * dc, fs)
+    return cost
+
+
 def run_block(cfg, zb, p, record_all=False):
     """One block: zb [K, L] complex. Returns per-filter cumulated costs [M],
     the estimate sequences of every filter: f, c, local, dcost, each [M, K], and
@@ -214,7 +260,11 @@ def run_block(cfg, zb, p, record_all=False):
 
 
 def run(cfg, z):
-    """Process one window z (complex, P*K*L samples) like crpfb_process."""
+    """Process one window z (complex, P*K*L samples) like crpfb_process.
+
+    With evaluation == EVAL_GRID (N = 1) the costs, and so the winners, are the
+    grid costs (grid_costs); track, local metrics and metric are the exact ones
+    of the winners' trajectories."""
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
     z = np.asarray(z, dtype=np.complex128).reshape(P, K, L)
@@ -223,6 +273,8 @@ def run(cfg, z):
     freq, chirp, local, dcost, energy = (np.empty(P * K) for _ in range(5))
     for p in range(P):
         Ccum, ef, ec, el, ed, en = run_block(cfg, z[p], p)
+        if cfg.evaluation == EVAL_GRID:
+            Ccum = grid_costs(cfg, z[p], p)
         costs[p] = Ccum
         mw = int(np.argmin(Ccum))  # lowest m on ties
         winner[p] = mw
@@ -230,6 +282,9 @@ def run(cfg, z):
         freq[sl], chirp[sl], local[sl], dcost[sl] = ef[mw], ec[mw], el[mw], ed[mw]
         energy[sl] = en
     metric = float(np.sum(local))
+    if cfg.followup_candidates > 0:
+        metric = float(sum(followup(cfg, z[p], costs[p], p) for p in range(P))
+                       + cfg.followup_bank_weight * metric)
     tau = np.arange(L) / cfg.sample_rate
     if_curve = (freq[:, None] + chirp[:, None] * tau).ravel()
     return RefResult(metric=metric, winner=winner, freq=freq, chirp=chirp,
@@ -252,3 +307,46 @@ def trajectory(cfg, p, m):
             c = c + v
         fs[k], cs[k] = f, c
     return fs, cs
+
+
+def followup(cfg, zb, costs, p):
+    """Follow-up statistic of block p (crpfb_config's followup_* fields).
+
+    The R filters of least cumulated cost (lowest index on ties); for each,
+    at every level l < J (J = followup_levels, 0 meaning 1) the block is cut
+    into S 2^l spans (S = followup_spans); in each span the trajectory's
+    per-sample IF is fitted by a least-squares quadratic, the span is
+    multiplied by exp(-j 2 pi phi), phi the fit's integral from the span's
+    start, and correlated with the unit atoms of IF df + dc (t - T_s/2) on
+    the grid df = i / (2 T_s), dc = j / T_s^2, |i| <= freq_cells,
+    |j| <= chirp_cells. The span's largest power is kept; a candidate's
+    score is the sum over spans and levels; the statistic is the best
+    candidate's score (the bank's weighted Psi is added by run()).
+    """
+    K, L = cfg.subs_per_block, cfg.samples_per_sub
+    fs = float(cfg.sample_rate)
+    z = zb.reshape(-1)
+    order = np.argsort(costs, kind="stable")[:cfg.followup_candidates]
+    i = np.arange(-cfg.followup_freq_cells, cfg.followup_freq_cells + 1)
+    j = np.arange(-cfg.followup_chirp_cells, cfg.followup_chirp_cells + 1)
+    best = 0.0
+    for m in order:
+        fk, ck = trajectory(cfg, p, int(m))
+        ifreq = (fk[:, None] + ck[:, None] * (np.arange(L) / fs)).ravel()
+        total = 0.0
+        for level in range(max(cfg.followup_levels, 1)):  # spans S, 2S, 4S, ...
+            S = cfg.followup_spans << level
+            Ls = K // S * L
+            Ts = Ls / fs
+            dc, df = np.meshgrid(j / Ts ** 2, i * 0.5 / Ts, indexing="ij")
+            fa, ca = (df - 0.5 * dc * Ts).ravel(), dc.ravel()
+            u = np.arange(Ls) / fs - 0.5 * (Ls - 1) / fs
+            design = np.stack([np.ones(Ls), u, u * u], axis=1)
+            for s_ in range(S):
+                seg = ifreq[s_ * Ls:(s_ + 1) * Ls]
+                anti = np.polynomial.Polynomial(np.linalg.lstsq(design, seg, rcond=None)[0]).integ()
+                phi = anti(u) - anti(u[0])
+                y = z[s_ * Ls:(s_ + 1) * Ls] * np.exp(-2j * np.pi * phi)
+                total += float(np.max(correlate(y, fa, ca, fs)))
+        best = max(best, total)
+    return best
