@@ -83,12 +83,13 @@ endif()
 # The library's sources, one line per layer of src/ (mk/sources.mk lists the
 # same files for the Makefile build).
 set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c)
-set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c)
+set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/crpf.c src/algo/resample.c src/algo/crpf_fb.c
+                      src/algo/chirplet_chain.c src/algo/track_tv.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c)
 set(CRPFB_SRC_KERNELS src/kernels/lfm.c)
 set(CRPFB_SRC_RNG     src/rng/rng.c)
 set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
-                      src/stats/calibrate.c)
+                      src/stats/calibrate.c src/stats/hull.c)
 set(CRPFB_SRC_EVAL    src/eval/noise.c)
 set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}
                   ${CRPFB_SRC_RNG} ${CRPFB_SRC_STATS} ${CRPFB_SRC_EVAL})

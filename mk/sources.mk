@@ -3,12 +3,13 @@
 # (tests/install/check.sh compares them).
 
 CRPFB_SRC_CORE    := src/core/config.c src/core/detector.c src/core/status.c
-CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/crpf.c
+CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/crpf.c src/algo/resample.c src/algo/crpf_fb.c \
+                     src/algo/chirplet_chain.c src/algo/track_tv.c
 CRPFB_SRC_MODEL   := src/model/prior.c src/model/dynamics.c
 CRPFB_SRC_KERNELS := src/kernels/lfm.c
 CRPFB_SRC_RNG     := src/rng/rng.c
 CRPFB_SRC_STATS   := src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c \
-                     src/stats/calibrate.c
+                     src/stats/calibrate.c src/stats/hull.c
 CRPFB_SRC_EVAL    := src/eval/noise.c
 
 CRPFB_SOURCES := $(CRPFB_SRC_CORE) $(CRPFB_SRC_ALGO) $(CRPFB_SRC_MODEL) $(CRPFB_SRC_KERNELS) \

@@ -12,5 +12,6 @@
 #include "crpfb_gev.h"
 #include "crpfb_threshold.h"
 #include "crpfb_calibrate.h"
+#include "crpfb_hull.h"
 
 #endif /* CRPFB_H */

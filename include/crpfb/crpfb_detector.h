@@ -22,6 +22,7 @@
 
 #include "crpfb_types.h"
 #include "crpfb_rng.h"
+#include "crpfb_algo.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -48,6 +49,18 @@ typedef struct crpfb_config {
     double sigma_v;            /* Hz/s, std of the chirp increment per subinterval */
     uint32_t q;                /* resampling exponent, mu ~ C^-q (N > 1) */
     uint64_t seed;             /* generator key */
+    /* which detector, and its options (crpfb_algo.h); 0 selects each default */
+    int32_t algorithm;         /* a crpfb_algorithm */
+    int32_t resampler;         /* a crpfb_resampler (N > 1) */
+    uint32_t groups;           /* resampling groups, <= N; 0: the resampler's default */
+    uint32_t imh_steps;        /* B, burn-in steps of an IMH sampler; 0: CRPFB_IMH_STEPS_DEFAULT */
+    double rna_exchange;       /* rho in [0, 1]; 0: CRPFB_RNA_EXCHANGE_DEFAULT */
+    int32_t backward;          /* a crpfb_backward (FB-CRPF) */
+    int32_t tv_kind;           /* a crpfb_tv: crpfb_result.tv */
+    double chain_df;           /* Hz, frequency step of the chain grid; 0: 1 / (2 dT) */
+    double chain_dc;           /* Hz/s, chirp step of the chain grid; 0: 1 / (2 dT^2) */
+    uint32_t chain_jump_f;     /* chain continuity |f_{k+1} - f_k - c_k dT| <= jump_f grid steps; 0: 2 */
+    uint32_t chain_jump_c;     /* |c_{k+1} - c_k| <= jump_c grid steps; 0: 2 */
 } crpfb_config;
 
 /* The paper's experiments (SPEC section 8); default == sim2. */
@@ -88,8 +101,28 @@ size_t crpfb_window_length(const crpfb_config *cfg);
      CRPFB__RUP((size_t)CRPFB_MAX_THREADS * CRPFB__LANES_FOR(M, N) *                \
                 CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)))
 
-/* Same number at run time; 0 when the configuration is invalid. */
+/*
+ * The chirplet chain (algorithm CRPFB_ALGO_CHIRPLET_CHAIN) ignores filters and
+ * particles; G = nf * nc grid nodes (crpfb_chain_grid). On top of the layout
+ * above with M = 1, N = G:
+ *   K x G reals        node scores |<z_k, h(f, c)>|^2 of the block, G padded to CRPFB_LANES
+ *   K x G uint32       back-pointers of the dynamic programme
+ * The FB-CRPF needs no more than CRPFB_WORKSPACE_BYTES(M, N, K, P).
+ */
+#define CRPFB_WORKSPACE_BYTES_CHAIN(G, K, P)                                        \
+    (CRPFB_WORKSPACE_BYTES(1, G, K, P) +                                            \
+     CRPFB__RUP((size_t)(K) * CRPFB__PAD(G) * sizeof(crpfb_real)) +                 \
+     CRPFB__RUP((size_t)(K) * (size_t)(G) * sizeof(uint32_t)))
+#define CRPFB_WORKSPACE_BYTES_FB_CRPF(M, N, K, P) CRPFB_WORKSPACE_BYTES(M, N, K, P)
+
+/* Same number at run time, for the configuration's algorithm; 0 when the
+ * configuration is invalid. */
 size_t crpfb_workspace_size(const crpfb_config *cfg);
+
+/* Grid of the chirplet chain: nf frequencies f_min .. f_max and nc chirp
+ * rates c_min .. c_max, evenly spaced, the steps at most chain_df, chain_dc
+ * (or their defaults). Any crpfb_config_check status. */
+crpfb_status crpfb_chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc);
 
 /* ---- detector ----------------------------------------------------------- */
 
@@ -122,6 +155,8 @@ typedef struct crpfb_result {
     const crpfb_real *chirp;    /* [P*K] c_k of the track, Hz/s */
     const crpfb_real *local;    /* [P*K] |<z_k, h(f_k, c_k)>|^2 */
     const crpfb_real *dcost;    /* [P*K] winner's incremental cost Delta C_k */
+    double tv;                  /* total variation of the track (cfg.tv_kind): the FB-CRPF's
+                                   second feature beside metric */
 } crpfb_result;
 
 /*

@@ -81,7 +81,20 @@ typedef enum crpfb_status {
     CRPFB_E_GEV_NO_CONVERGENCE = -56, /* fit stopped before converging; best estimate flagged */
     CRPFB_E_GEV_SUPPORT = -57,    /* x outside the support (pdf/nll) -- reported, not fatal */
     CRPFB_E_NO_TABLE_ENTRY = -58, /* no precomputed threshold for this configuration */
-    CRPFB_E_CALLBACK = -59        /* a user callback asked to stop or failed */
+    CRPFB_E_CALLBACK = -59,       /* a user callback asked to stop or failed */
+
+    /* detector choice and its options (crpfb_algo.h) */
+    CRPFB_E_ALGORITHM = -70,      /* unknown algorithm */
+    CRPFB_E_RESAMPLER = -71,      /* unknown resampler */
+    CRPFB_E_GROUPS = -72,         /* groups above particles */
+    CRPFB_E_IMH_STEPS = -73,      /* imh_steps so large the sampler's draws overflow 32-bit counters */
+    CRPFB_E_RNA_EXCHANGE = -74,   /* rna_exchange not finite or outside [0, 1] */
+    CRPFB_E_BACKWARD = -75,       /* unknown backward initialisation */
+    CRPFB_E_TV_KIND = -76,        /* unknown total-variation feature */
+    CRPFB_E_CHAIN_GRID = -77,     /* chain grid step not finite or < 0, jump too large, or too many nodes */
+
+    /* convex hull (crpfb_hull.h) */
+    CRPFB_E_HULL_WORK_SMALL = -80 /* work buffer smaller than crpfb_hull_work_bytes */
 } crpfb_status;
 
 /* Name of a status ("CRPFB_E_NULL", ...); "CRPFB_E_UNKNOWN" for a value not listed. */

@@ -1,119 +1,57 @@
 /*
  * crpf.c - one cost-reference particle filter with N > 1 particles
- * (the CRPF-detector baseline, and banks of small filters).
+ * (the CRPF-detector baseline, the parallel-resampling CRPFs, and banks of
+ * small filters).
  *
- * Per step: resample by mu(C) ~ C^-q, propagate, add the incremental cost,
- * take the least-cost particle as the estimate; the filter's cumulated cost
- * is the sum of the estimates' incremental costs (paper eqs. 10-13).
+ * Per step: resample by mu(C) ~ C^-q (resample.c, the configured scheme),
+ * propagate, add the incremental cost, take the least-cost particle as the
+ * estimate; the filter's cumulated cost is the sum of the estimates'
+ * incremental costs (paper eqs. 10-13).
  */
-#include "core/internal.h"
-#include "rng/rng_map.h"
-
-static crpfb_real pow_uint(crpfb_real x, uint32_t q)
-{
-    crpfb_real r = 1;
-    while (q) {
-        if (q & 1u)
-            r *= x;
-        x *= x;
-        q >>= 1;
-    }
-    return r;
-}
-
-/*
- * Multinomial resampling with weights ((C'min + d) / (C' + d))^q, C' the
- * cost clamped at 0 and d = 1e-6 max(C'max, 1e-30): the paper's C^-q guarded
- * against C = 0, relative to the best particle so nothing overflows (the best
- * weight is 1). Draw j takes the first i whose cumulated weight exceeds u_j
- * times the total.
- */
-static void resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N, crpfb_real *f,
-                     crpfb_real *c, crpfb_real *C, crpfb_real *nf, crpfb_real *nc,
-                     crpfb_real *nC, crpfb_real *cw)
-{
-    const crpfb_detector *det = r->det;
-    crpfb_real cmin, cmax, delta, base, total = 0;
-    uint32_t i, j;
-    cmin = cmax = C[0] > 0 ? C[0] : 0;
-    for (i = 1; i < N; i++) {
-        crpfb_real x = C[i] > 0 ? C[i] : 0;
-        cmin = x < cmin ? x : cmin;
-        cmax = x > cmax ? x : cmax;
-    }
-    delta = (crpfb_real)1e-6 * (cmax > (crpfb_real)1e-30 ? cmax : (crpfb_real)1e-30);
-    base = cmin + delta;
-    for (i = 0; i < N; i++) {
-        crpfb_real x = C[i] > 0 ? C[i] : 0;
-        total += pow_uint(base / (x + delta), det->cfg.q);
-        cw[i] = total;
-    }
-    for (j = 0; j < N; j++) {
-        uint32_t w[4], lo = 0, hi = N - 1;
-        crpfb_real target;
-        crpfb_rng_draw(&det->rng, det->cfg.seed, j, m, k, r->p, CRPFB_STREAM_RESAMPLE, w);
-        target = crpfb__uniform(w[0]) * total;
-        while (lo < hi) { /* first i with cw[i] > target; N - 1 if none */
-            uint32_t mid = lo + (hi - lo) / 2;
-            if (cw[mid] > target)
-                hi = mid;
-            else
-                lo = mid + 1;
-        }
-        nf[j] = f[lo];
-        nc[j] = c[lo];
-        nC[j] = C[lo];
-    }
-    for (j = 0; j < N; j++) {
-        f[j] = nf[j];
-        c[j] = nc[j];
-        C[j] = nC[j];
-    }
-}
+#include "algo/algo.h"
 
 crpfb_real crpfb__crpf_run(const crpfb__run *r, uint32_t m)
 {
     const crpfb_detector *det = r->det;
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block;
     const uint32_t N = det->cfg.particles;
-    const size_t lanes = CRPFB__PAD(N);
-    crpfb_real *f = r->scratch, *c = f + lanes, *C = c + lanes, *loc = C + lanes;
-    crpfb_real *nf = loc + 7 * lanes, *nc = nf + lanes, *nC = nc + lanes, *cw = nC + lanes;
     crpfb_real ccum = 0;
-    crpfb__lfm_scratch ks;
+    crpfb__cloud cl;
     crpfb__lanes ln;
     size_t j;
     uint32_t k;
 
-    crpfb__lfm_scratch_at(loc + lanes, lanes, &ks);
+    crpfb__cloud_at(r->scratch, N, &cl);
     ln.m0 = m;
     ln.dm = 0;
     ln.i0 = 0;
     ln.di = 1;
     ln.count = N;
-    for (j = 0; j < lanes; j++)
-        f[j] = c[j] = C[j] = 0;
-    crpfb__prior_draw(det, r->p, &ln, f, c);
+    for (j = 0; j < cl.lanes; j++)
+        cl.f[j] = cl.c[j] = cl.C[j] = 0;
+    crpfb__prior_draw(det, r->p, &ln, cl.f, cl.c);
 
     for (k = 0; k < K; k++) {
         const crpfb_real E = r->energy[k];
         uint32_t best = 0, i;
         if (k > 0) {
-            resample(r, m, k, N, f, c, C, nf, nc, nC, cw);
-            crpfb__propagate(det, r->p, k, &ln, f, c);
+            if (N > 1)
+                crpfb__resample(r, m, k, N, &cl);
+            crpfb__propagate(det, r->p, k, &ln, cl.f, cl.c);
         }
-        crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, loc, lanes, &ks);
+        crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, cl.f, cl.c, cl.loc, cl.lanes,
+                             &cl.ks);
         for (i = 0; i < N; i++) {
-            C[i] += E - loc[i];
-            if (C[i] < C[best])
+            cl.C[i] += E - cl.loc[i];
+            if (cl.C[i] < cl.C[best])
                 best = i;
         }
-        ccum += E - loc[best];
+        ccum += E - cl.loc[best];
         if (r->freq != NULL) {
-            r->freq[k] = f[best];
-            r->chirp[k] = c[best];
-            r->local[k] = loc[best];
-            r->dcost[k] = E - loc[best];
+            r->freq[k] = cl.f[best];
+            r->chirp[k] = cl.c[best];
+            r->local[k] = cl.loc[best];
+            r->dcost[k] = E - cl.loc[best];
         }
     }
     return ccum;

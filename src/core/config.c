@@ -72,15 +72,107 @@ static uint64_t rup64(uint64_t x)
     return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
 }
 
-/* CRPFB_WORKSPACE_BYTES evaluated without size_t overflow */
-static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
+static uint64_t pad64(uint64_t x)
 {
-    uint64_t r = sizeof(crpfb_real), m = cfg->filters, n = cfg->particles;
+    return (x + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
+}
+
+/* CRPFB_WORKSPACE_BYTES(m, n, K, P) evaluated without size_t overflow */
+static uint64_t bank_bytes_u64(const crpfb_config *cfg, uint64_t m, uint64_t n)
+{
+    uint64_t r = sizeof(crpfb_real);
     uint64_t pk = (uint64_t)cfg->blocks * cfg->subs_per_block;
-    uint64_t lanes = n == 1 ? (m < CRPFB_CHUNK ? m : CRPFB_CHUNK) : n;
-    lanes = (lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
+    uint64_t lanes = pad64(n == 1 ? (m < CRPFB_CHUNK ? m : CRPFB_CHUNK) : n);
     return rup64(m * cfg->blocks * r) + 5u * rup64(pk * r) + rup64((uint64_t)cfg->blocks * 4u) +
            rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r);
+}
+
+/* Largest chirplet-chain grid (nodes per subinterval). */
+#define CRPFB__CHAIN_MAX_NODES (1u << 20)
+
+/* Grid points of [lo, hi] at a step of at most `step` (ends included). */
+static uint32_t grid_points(double lo, double hi, double step)
+{
+    double n = (hi - lo) / step;
+    if (hi <= lo)
+        return 1;
+    if (!(n <= (double)CRPFB__CHAIN_MAX_NODES))
+        return 0; /* too many (or NaN) */
+    return (uint32_t)ceil(n - 1e-9) + 1u;
+}
+
+/* nf x nc of the chain grid; 0 when a step is bad or the grid too large. */
+static uint32_t chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
+{
+    const double dT = (double)cfg->samples_per_sub / cfg->sample_rate;
+    double df = cfg->chain_df, dc = cfg->chain_dc;
+    if (!finite(df) || !finite(dc) || df < 0.0 || dc < 0.0)
+        return 0;
+    if (df == 0.0)
+        df = 0.5 / dT;
+    if (dc == 0.0)
+        dc = 0.5 / (dT * dT);
+    *nf = grid_points(cfg->f_min, cfg->f_max, df);
+    *nc = grid_points(cfg->c_min, cfg->c_max, dc);
+    if (*nf == 0 || *nc == 0 || (uint64_t)*nf * *nc > CRPFB__CHAIN_MAX_NODES)
+        return 0;
+    return *nf * *nc;
+}
+
+/* Workspace of the configuration's algorithm, without size_t overflow. */
+static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
+{
+    uint32_t nf, nc;
+    uint64_t g, K = cfg->subs_per_block;
+    if (cfg->algorithm != CRPFB_ALGO_CHIRPLET_CHAIN)
+        return bank_bytes_u64(cfg, cfg->filters, cfg->particles);
+    g = chain_grid(cfg, &nf, &nc);
+    return bank_bytes_u64(cfg, 1, g) + rup64(K * pad64(g) * sizeof(crpfb_real)) +
+           rup64(K * g * sizeof(uint32_t));
+}
+
+/* Groups the resampler uses when cfg->groups is 0. */
+static uint64_t groups_of(const crpfb_config *cfg)
+{
+    uint64_t n = cfg->particles;
+    if (cfg->groups != 0)
+        return cfg->groups;
+    if (cfg->resampler == CRPFB_RESAMPLE_LOCAL)
+        return n;
+    if (cfg->resampler == CRPFB_RESAMPLE_RNA)
+        return n / 4 > 0 ? n / 4 : 1;
+    if (cfg->resampler == CRPFB_RESAMPLE_IMH)
+        return n / 2 > 0 ? n / 2 : 1;
+    return 1;
+}
+
+/* The detector's choice and its options (crpfb_algo.h). */
+static crpfb_status check_algorithm(const crpfb_config *cfg)
+{
+    uint32_t nf, nc;
+    uint64_t steps = cfg->imh_steps != 0 ? cfg->imh_steps : CRPFB_IMH_STEPS_DEFAULT;
+    if (cfg->algorithm < CRPFB_ALGO_BANK || cfg->algorithm > CRPFB_ALGO_CHIRPLET_CHAIN)
+        return CRPFB_E_ALGORITHM;
+    if (cfg->resampler < CRPFB_RESAMPLE_MULTINOMIAL || cfg->resampler > CRPFB_RESAMPLE_IMH)
+        return CRPFB_E_RESAMPLER;
+    if (cfg->groups > cfg->particles)
+        return CRPFB_E_GROUPS;
+    /* sampler s draws with counters s B + slot .. : all below 2^31 */
+    if (groups_of(cfg) * steps + cfg->particles > CRPFB__INDEX_MAX)
+        return CRPFB_E_IMH_STEPS;
+    if (!finite(cfg->rna_exchange) || cfg->rna_exchange < 0.0 || cfg->rna_exchange > 1.0)
+        return CRPFB_E_RNA_EXCHANGE;
+    if (cfg->backward < CRPFB_BACKWARD_COPY || cfg->backward > CRPFB_BACKWARD_GAUSS)
+        return CRPFB_E_BACKWARD;
+    if (cfg->tv_kind < CRPFB_TV_CURVE || cfg->tv_kind > CRPFB_TV_CHIRP)
+        return CRPFB_E_TV_KIND;
+    if (cfg->chain_jump_f > CRPFB__CHAIN_MAX_NODES || cfg->chain_jump_c > CRPFB__CHAIN_MAX_NODES)
+        return CRPFB_E_CHAIN_GRID;
+    if (cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN &&
+        (chain_grid(cfg, &nf, &nc) == 0 ||
+         (uint64_t)nf * nc * cfg->subs_per_block > CRPFB__INDEX_MAX))
+        return CRPFB_E_CHAIN_GRID;
+    return CRPFB_OK;
 }
 
 static int positive_real(double x)
@@ -124,6 +216,7 @@ static crpfb_status check_ranges(const crpfb_config *cfg)
 
 crpfb_status crpfb_config_check(const crpfb_config *cfg)
 {
+    crpfb_status st;
     uint64_t samples;
     if (cfg == NULL)
         return CRPFB_E_NULL;
@@ -153,6 +246,9 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;
+    st = check_algorithm(cfg);
+    if (st != CRPFB_OK)
+        return st;
     samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block; /* (each factor < 2^32) */
     if (samples > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
@@ -178,5 +274,31 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
 {
     if (crpfb_config_check(cfg) != CRPFB_OK)
         return 0;
+    if (cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN) {
+        uint32_t nf = 0, nc = 0;
+        (void)chain_grid(cfg, &nf, &nc);
+        return CRPFB_WORKSPACE_BYTES_CHAIN((size_t)nf * nc, cfg->subs_per_block, cfg->blocks);
+    }
     return CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block, cfg->blocks);
+}
+
+crpfb_status crpfb_chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
+{
+    crpfb_status st;
+    uint32_t a, b;
+    if (cfg == NULL || nf == NULL || nc == NULL)
+        return CRPFB_E_NULL;
+    st = crpfb_config_check(cfg);
+    if (st != CRPFB_OK)
+        return st;
+    if (chain_grid(cfg, &a, &b) == 0)
+        return CRPFB_E_CHAIN_GRID;
+    *nf = a;
+    *nc = b;
+    return CRPFB_OK;
+}
+
+uint32_t crpfb__groups(const crpfb_config *cfg)
+{
+    return (uint32_t)groups_of(cfg);
 }

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/internal.h"
+#include "algo/algo.h"
 
 #ifdef CRPFB_OPENMP
 #include <omp.h>
@@ -45,12 +45,12 @@ crpfb_status crpfb_init(crpfb_detector *det, const crpfb_config *cfg, void *ws,
     d.ts = (crpfb_real)(1.0 / cfg->sample_rate);
     d.dT = (crpfb_real)((double)cfg->samples_per_sub / cfg->sample_rate);
     d.T_block = (crpfb_real)((double)cfg->samples_per_sub * cfg->subs_per_block / cfg->sample_rate);
-    d.lanes = CRPFB__LANES_FOR(cfg->filters, cfg->particles);
+    d.lanes = crpfb__lanes_of(cfg);
 
     /* carve the workspace in the order of CRPFB_WORKSPACE_BYTES */
     pk = (size_t)cfg->blocks * cfg->subs_per_block;
     d.cost = (crpfb_real *)(void *)(base + off);
-    off += rup((size_t)cfg->filters * cfg->blocks * sizeof(crpfb_real));
+    off += rup((size_t)crpfb__filters(cfg) * cfg->blocks * sizeof(crpfb_real));
     d.energy = (crpfb_real *)(void *)(base + off);
     off += rup(pk * sizeof(crpfb_real));
     d.freq = (crpfb_real *)(void *)(base + off);
@@ -125,7 +125,7 @@ static crpfb_real *thread_scratch(const crpfb_detector *det, unsigned t)
 static void run_bank(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const uint32_t M = det->cfg.filters;
-    const int one = det->cfg.particles == 1;
+    const int one = det->cfg.particles == 1 && det->cfg.algorithm == CRPFB_ALGO_BANK;
     const uint32_t chunk = one ? (uint32_t)det->lanes : 1u;
     const long nchunks = (long)((M + chunk - 1) / chunk);
     crpfb_real *cost = det->cost + (size_t)p * M;
@@ -150,16 +150,16 @@ static void run_bank(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
         if (one)
             crpfb__bank_run(&r, m0, M - m0 < chunk ? M - m0 : chunk, cost + m0);
         else
-            cost[m0] = crpfb__crpf_run(&r, m0);
+            cost[m0] = crpfb__algo_run(&r, m0);
     }
 }
 
-/* Re-run the winner of block p, recording its estimates. */
-static void replay(crpfb_detector *det, const crpfb_real *zb, uint32_t p, uint32_t m)
+/* Re-run the winner of block p, recording its estimates; returns its cost. */
+static crpfb_real replay(crpfb_detector *det, const crpfb_real *zb, uint32_t p, uint32_t m)
 {
     const size_t K = det->cfg.subs_per_block;
     crpfb__run r;
-    crpfb_real unused;
+    crpfb_real cost;
     r.det = det;
     r.z = zb;
     r.energy = det->energy + p * K;
@@ -169,10 +169,11 @@ static void replay(crpfb_detector *det, const crpfb_real *zb, uint32_t p, uint32
     r.chirp = det->chirp + p * K;
     r.local = det->local + p * K;
     r.dcost = det->dcost + p * K;
-    if (det->cfg.particles == 1)
-        crpfb__bank_run(&r, m, 1, &unused);
+    if (det->cfg.particles == 1 && det->cfg.algorithm == CRPFB_ALGO_BANK)
+        crpfb__bank_run(&r, m, 1, &cost);
     else
-        (void)crpfb__crpf_run(&r, m);
+        cost = crpfb__algo_run(&r, m);
+    return cost;
 }
 
 static void fill_result(const crpfb_detector *det, crpfb_result *out)
@@ -192,6 +193,8 @@ static void fill_result(const crpfb_detector *det, crpfb_result *out)
     out->chirp = det->chirp;
     out->local = det->local;
     out->dcost = det->dcost;
+    out->tv = crpfb__track_tv(det->cfg.tv_kind, det->freq, det->chirp, PK,
+                              det->cfg.samples_per_sub, (double)det->ts);
 }
 
 crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
@@ -214,7 +217,7 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
 
     L = cfg->samples_per_sub;
     K = cfg->subs_per_block;
-    M = cfg->filters;
+    M = crpfb__filters(cfg);
     for (p = 0; p < cfg->blocks; p++) {
         const crpfb_real *zb = z + 2 * (size_t)p * K * L;
         const crpfb_real *cost = det->cost + (size_t)p * M;
@@ -226,12 +229,17 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                 e += zk[i] * zk[i];
             det->energy[p * K + k] = e;
         }
+        if (M == 1 && !(cfg->particles == 1 && cfg->algorithm == CRPFB_ALGO_BANK)) {
+            det->cost[p] = replay(det, zb, p, 0); /* one filter: no bank to choose from */
+            det->winner[p] = 0;
+            continue;
+        }
         run_bank(det, zb, p);
         for (i = 1; i < M; i++) /* least cumulated cost, lowest index on ties */
             if (cost[i] < cost[best])
                 best = (uint32_t)i;
         det->winner[p] = best;
-        replay(det, zb, p, best);
+        (void)replay(det, zb, p, best);
     }
     det->has_result = 1;
     fill_result(det, out);
@@ -249,7 +257,7 @@ crpfb_status crpfb_filter_costs(const crpfb_detector *det, uint32_t block,
         return CRPFB_E_NO_RESULT;
     if (block >= det->cfg.blocks)
         return CRPFB_E_ARGUMENT;
-    *costs = det->cost + (size_t)block * det->cfg.filters;
+    *costs = det->cost + (size_t)block * crpfb__filters(&det->cfg);
     return CRPFB_OK;
 }
 
@@ -264,7 +272,8 @@ crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
         return CRPFB_E_NULL;
     if (!ready(det))
         return CRPFB_E_NOT_INIT;
-    if (det->cfg.particles != 1 || block >= det->cfg.blocks || filter >= det->cfg.filters)
+    if (det->cfg.particles != 1 || det->cfg.algorithm != CRPFB_ALGO_BANK ||
+        block >= det->cfg.blocks || filter >= det->cfg.filters)
         return CRPFB_E_ARGUMENT;
     ln.m0 = filter;
     ln.dm = 1;

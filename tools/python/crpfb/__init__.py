@@ -21,6 +21,24 @@ PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
 
+# crpfb_algo.h: the detector (Config.algorithm) and the resampler (Config.resampler)
+ALGO_BANK = 0
+ALGO_FB_CRPF = 1
+ALGO_CHIRPLET_CHAIN = 2
+RESAMPLE_MULTINOMIAL = 0
+RESAMPLE_SYSTEMATIC = 1
+RESAMPLE_LOCAL = 2
+RESAMPLE_RNA = 3
+RESAMPLE_IMH = 4
+BACKWARD_COPY = 0
+BACKWARD_GAUSS = 1
+TV_CURVE = 0
+TV_FREQ = 1
+TV_CHIRP = 2
+_ALGO_NAMES = ["ALGO_BANK", "ALGO_FB_CRPF", "ALGO_CHIRPLET_CHAIN", "RESAMPLE_MULTINOMIAL",
+               "RESAMPLE_SYSTEMATIC", "RESAMPLE_LOCAL", "RESAMPLE_RNA", "RESAMPLE_IMH",
+               "BACKWARD_COPY", "BACKWARD_GAUSS", "TV_CURVE", "TV_FREQ", "TV_CHIRP"]
+
 _BINDING_NAMES = {
     "Config", "Detector", "Result", "Library", "CrpfbError", "CrpfbAbiError",
     "library", "load", "default_library_path", "STATUS_NAMES", "CONFIG_FIELDS",
@@ -28,9 +46,11 @@ _BINDING_NAMES = {
 _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_available",
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
+_HULL_NAMES = {"Hull", "hull_learn", "hull_peel_count"}
 
 __all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
-                  "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES))
+                  "signals", "reference", "philox"] + _ALGO_NAMES +
+                 list(_BINDING_NAMES | _GEV_NAMES | _HULL_NAMES))
 
 
 def __getattr__(name):
@@ -40,6 +60,9 @@ def __getattr__(name):
     if name in _GEV_NAMES:
         from . import gev
         return getattr(gev, name)
+    if name in _HULL_NAMES:
+        from . import hull
+        return getattr(hull, name)
     if name in _NOISE_NAMES:
         from . import noise
         return getattr(noise, name)

@@ -31,6 +31,21 @@ PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
 
+# crpfb_algo.h
+ALGO_BANK = 0
+ALGO_FB_CRPF = 1
+ALGO_CHIRPLET_CHAIN = 2
+RESAMPLE_MULTINOMIAL = 0
+RESAMPLE_SYSTEMATIC = 1
+RESAMPLE_LOCAL = 2
+RESAMPLE_RNA = 3
+RESAMPLE_IMH = 4
+BACKWARD_COPY = 0
+BACKWARD_GAUSS = 1
+TV_CURVE = 0
+TV_FREQ = 1
+TV_CHIRP = 2
+
 STATUS_NAMES = {
     0: "CRPFB_OK", -1: "CRPFB_E_NULL", -2: "CRPFB_E_ARGUMENT", -3: "CRPFB_E_NOT_INIT",
     -10: "CRPFB_E_SAMPLE_RATE", -11: "CRPFB_E_SAMPLES_PER_SUB", -12: "CRPFB_E_SUBS_PER_BLOCK",
@@ -44,6 +59,9 @@ STATUS_NAMES = {
     -53: "CRPFB_E_GEV_PARAM", -54: "CRPFB_E_GEV_PFA", -55: "CRPFB_E_GEV_WORK_SMALL",
     -56: "CRPFB_E_GEV_NO_CONVERGENCE", -57: "CRPFB_E_GEV_SUPPORT",
     -58: "CRPFB_E_NO_TABLE_ENTRY", -59: "CRPFB_E_CALLBACK",
+    -70: "CRPFB_E_ALGORITHM", -71: "CRPFB_E_RESAMPLER", -72: "CRPFB_E_GROUPS",
+    -73: "CRPFB_E_IMH_STEPS", -74: "CRPFB_E_RNA_EXCHANGE", -75: "CRPFB_E_BACKWARD",
+    -76: "CRPFB_E_TV_KIND", -77: "CRPFB_E_CHAIN_GRID", -80: "CRPFB_E_HULL_WORK_SMALL",
 }
 
 
@@ -77,6 +95,17 @@ class _ConfigStruct(Structure):
         ("sigma_v", c_double),
         ("q", c_uint32),
         ("seed", c_uint64),
+        ("algorithm", c_int32),
+        ("resampler", c_int32),
+        ("groups", c_uint32),
+        ("imh_steps", c_uint32),
+        ("rna_exchange", c_double),
+        ("backward", c_int32),
+        ("tv_kind", c_int32),
+        ("chain_df", c_double),
+        ("chain_dc", c_double),
+        ("chain_jump_f", c_uint32),
+        ("chain_jump_c", c_uint32),
     ]
 
 
@@ -128,6 +157,7 @@ def _structs_for(real):
             ("chirp", POINTER(real)),
             ("local", POINTER(real)),
             ("dcost", POINTER(real)),
+            ("tv", c_double),
         ]
 
     return DetectorStruct, ResultStruct
@@ -377,8 +407,10 @@ class Config:
 class Result:
     """Output of one window, copied out of the workspace."""
 
-    def __init__(self, metric, threshold, detected, winner, freq, chirp, local, dcost, if_curve):
+    def __init__(self, metric, threshold, detected, winner, freq, chirp, local, dcost, if_curve,
+                 tv=0.0):
         self.metric = metric
+        self.tv = tv
         self.threshold = threshold
         self.detected = detected
         self.winner = winner
@@ -421,7 +453,7 @@ class Detector:
         self.window_length = int(lib.dll.crpfb_window_length(byref(cfg_s)))
         self.P = cfg_s.blocks
         self.K = cfg_s.subs_per_block
-        self.M = cfg_s.filters
+        self.M = 1 if cfg_s.algorithm == ALGO_CHIRPLET_CHAIN else cfg_s.filters
         self.N = cfg_s.particles
         self.workspace_bytes = nbytes
         if threshold is not None:
@@ -469,7 +501,7 @@ class Detector:
             metric=float(res.metric), threshold=float(res.threshold),
             detected=bool(res.detected), winner=arr(res.winner, P).astype(np.int64),
             freq=arr(res.freq, PK), chirp=arr(res.chirp, PK), local=arr(res.local, PK),
-            dcost=arr(res.dcost, PK), if_curve=None)
+            dcost=arr(res.dcost, PK), if_curve=None, tv=float(res.tv))
         if if_curve:
             curve = np.empty(self.window_length, dtype=self.lib.dtype)
             self.lib.check(self.lib.dll.crpfb_track_ifreq(
@@ -481,6 +513,11 @@ class Detector:
     def metric(self, z):
         """Psi only (fast path for Monte Carlo)."""
         return float(self.process_raw(z).metric)
+
+    def features(self, z):
+        """(Psi, TV) of one window (fast path for the FB-CRPF's hull)."""
+        res = self.process_raw(z)
+        return float(res.metric), float(res.tv)
 
     def filter_costs(self, block=0):
         ptr = POINTER(self.lib.real)()

@@ -1,0 +1,53 @@
+/*
+ * crpfb_hull.h - the FB-CRPF's H0 region: a convex hull of noise-only
+ * feature points (Psi, TV) at a given false-alarm rate (BASELINES 1.7).
+ *
+ * Learning peels R = floor(pfa n) points greedily, each time the hull vertex
+ * whose removal shrinks the hull's area the most, and returns the hull of
+ * the rest (counter-clockwise). Only points of the first R + 1 convex layers
+ * can ever become vertices, so the peeling runs on those (exact). The areas
+ * scale alike when an axis is rescaled, so the features need no
+ * normalisation. A test point strictly outside the hull is a detection.
+ *
+ * Memory: the caller's work buffer of crpfb_hull_work_bytes(n) bytes (any
+ * alignment) and the output vertex arrays; nothing is allocated.
+ */
+#ifndef CRPFB_HULL_H
+#define CRPFB_HULL_H
+
+#include "crpfb_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Work bytes for n points; 0 when n is so large the size overflows. */
+size_t crpfb_hull_work_bytes(size_t n);
+
+/* R = floor(pfa n) for pfa in [0, 1) (0 for a bad pfa). */
+size_t crpfb_hull_peel_count(size_t n, double pfa);
+
+/*
+ * Hull of the n points (x[i], y[i]) after peeling `peel` of them. The
+ * vertices go counter-clockwise (from the lowest-x, then lowest-y vertex)
+ * into vx, vy of capacity cap; their number into *count.
+ * Errors (nothing written): CRPFB_E_NULL; CRPFB_E_NONFINITE_INPUT (a NaN or
+ * infinite coordinate); CRPFB_E_ARGUMENT (n < 3, peel > n - 3, or cap below
+ * the number of vertices); CRPFB_E_HULL_WORK_SMALL.
+ */
+crpfb_status crpfb_hull_learn(const double *x, const double *y, size_t n, size_t peel,
+                              void *work, size_t work_bytes, double *vx, double *vy,
+                              size_t cap, size_t *count);
+
+/* 1 when (px, py) lies strictly outside the counter-clockwise polygon of
+ * count vertices (or a coordinate is not finite), 0 inside or on it. */
+int crpfb_hull_outside(const double *vx, const double *vy, size_t count, double px, double py);
+
+/* Area of the counter-clockwise polygon (shoelace). */
+double crpfb_hull_area(const double *vx, const double *vy, size_t count);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CRPFB_HULL_H */

@@ -1,0 +1,329 @@
+/*
+ * hull.c - convex-hull H0 region by greedy area peeling (crpfb_hull.h).
+ *
+ * Points are sorted once by (x, y); every hull is Andrew's monotone chain
+ * over a sorted subset (collinear points are not vertices). The first R + 1
+ * convex layers are the candidates. Removing hull vertex v, with neighbours
+ * u and x, only changes the hull inside the triangle u-v-x: the new chain is
+ * the hull of u, x and the points left inside that triangle, so the area
+ * lost is area(u, v, x) - area(that hull). Every vertex keeps its loss; a
+ * removal changes only the losses of u, x and the new chain between them.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "crpfb/crpfb_hull.h"
+
+typedef struct pt {
+    double x, y;
+} pt;
+
+enum { ALIVE = 0, VERTEX = 1, GONE = 2 };
+
+/* The work buffer; arrays are n long, stk n + 2. Candidates are addressed by
+ * their position in cand (sorted order). */
+typedef struct hull_work {
+    pt *p;                 /* the points, sorted */
+    double *loss;          /* area lost by removing candidate vertex i */
+    uint32_t *cand;        /* candidate position -> point */
+    uint32_t *next, *prev; /* the hull as a counter-clockwise ring of candidates */
+    uint32_t *ids, *pos;   /* a subset: its points and their candidate positions */
+    uint32_t *stk;         /* hull of a subset: positions into ids */
+    unsigned char *state;  /* ALIVE, VERTEX, GONE */
+    uint32_t m;            /* candidates */
+} hull_work;
+
+size_t crpfb_hull_work_bytes(size_t n)
+{
+    if (n > (SIZE_MAX - 64) / 64)
+        return 0;
+    /* 16 (point) + 8 (loss) + 4 x 6 (index arrays) + 1 (state), + stack tail and alignment */
+    return 49 * n + 64;
+}
+
+size_t crpfb_hull_peel_count(size_t n, double pfa)
+{
+    if (!(pfa >= 0.0 && pfa < 1.0))
+        return 0;
+    return (size_t)(pfa * (double)n);
+}
+
+static void carve(void *work, size_t n, hull_work *w)
+{
+    unsigned char *b = (unsigned char *)work;
+    b += (8u - ((uintptr_t)b & 7u)) & 7u;
+    w->p = (pt *)(void *)b;
+    w->loss = (double *)(void *)(b + 16 * n);
+    w->cand = (uint32_t *)(void *)(b + 24 * n);
+    w->next = w->cand + n;
+    w->prev = w->next + n;
+    w->ids = w->prev + n;
+    w->pos = w->ids + n;
+    w->stk = w->pos + n;
+    w->state = (unsigned char *)(w->stk + n + 2);
+}
+
+static int by_xy(const void *a, const void *b)
+{
+    const pt *p = (const pt *)a, *q = (const pt *)b;
+    if (p->x != q->x)
+        return p->x < q->x ? -1 : 1;
+    if (p->y != q->y)
+        return p->y < q->y ? -1 : 1;
+    return 0;
+}
+
+/* > 0 when a, b, c turn counter-clockwise (twice the signed area). */
+static double cross(pt a, pt b, pt c)
+{
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+/* Hull of p[ids[0..k)], ids in sorted order: positions into ids,
+ * counter-clockwise from the first, into out; returns the vertex count. */
+static uint32_t chain(const pt *p, const uint32_t *ids, uint32_t k, uint32_t *out)
+{
+    uint32_t h = 0, t, i;
+    if (k < 2) {
+        out[0] = 0;
+        return k;
+    }
+    for (i = 0; i < k; i++) {
+        while (h >= 2 && cross(p[ids[out[h - 2]]], p[ids[out[h - 1]]], p[ids[i]]) <= 0)
+            h--;
+        out[h++] = i;
+    }
+    for (t = h + 1, i = k - 1; i-- > 0;) {
+        while (h >= t && cross(p[ids[out[h - 2]]], p[ids[out[h - 1]]], p[ids[i]]) <= 0)
+            h--;
+        out[h++] = i;
+    }
+    return h - 1; /* the last repeats the first */
+}
+
+/* The first `layers` convex layers of the n sorted points become the candidates. */
+static void onion(hull_work *w, uint32_t n, size_t layers)
+{
+    uint32_t i, k, h;
+    size_t l;
+    memset(w->state, ALIVE, n);
+    for (l = 0; l < layers; l++) {
+        for (i = k = 0; i < n; i++)
+            if (w->state[i] == ALIVE)
+                w->ids[k++] = i;
+        if (k == 0)
+            break;
+        h = chain(w->p, w->ids, k, w->stk);
+        if (h < 3) /* the rest is collinear: all of it lies on this layer */
+            for (i = 0; i < k; i++)
+                w->state[w->ids[i]] = VERTEX;
+        for (i = 0; i < h; i++)
+            w->state[w->ids[w->stk[i]]] = VERTEX;
+    }
+    for (i = w->m = 0; i < n; i++)
+        if (w->state[i] == VERTEX)
+            w->cand[w->m++] = i;
+    memset(w->state, ALIVE, w->m);
+}
+
+static pt cpt(const hull_work *w, uint32_t c)
+{
+    return w->p[w->cand[c]];
+}
+
+/* Hull of the candidates u, x and those ALIVE inside the closed triangle
+ * u-v-x, in sorted order, into ids/pos; its hull into stk. Returns the hull's
+ * vertex count; *area its area. */
+static uint32_t triangle_hull(hull_work *w, uint32_t u, uint32_t v, uint32_t x, double *area)
+{
+    const pt a = cpt(w, u), b = cpt(w, v), c = cpt(w, x);
+    double xmin = a.x < b.x ? a.x : b.x, xmax = a.x > b.x ? a.x : b.x;
+    uint32_t lo = 0, hi = w->m, i, k = 0, h;
+    xmin = c.x < xmin ? c.x : xmin;
+    xmax = c.x > xmax ? c.x : xmax;
+    while (lo < hi) { /* first candidate with x >= xmin */
+        uint32_t mid = lo + (hi - lo) / 2;
+        if (cpt(w, mid).x < xmin)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    for (i = lo; i < w->m && cpt(w, i).x <= xmax; i++) {
+        pt q = cpt(w, i);
+        if (i == u || i == x ||
+            (w->state[i] == ALIVE && cross(a, b, q) >= 0 && cross(b, c, q) >= 0 &&
+             cross(c, a, q) >= 0)) {
+            w->pos[k] = i;
+            w->ids[k++] = w->cand[i];
+        }
+    }
+    h = chain(w->p, w->ids, k, w->stk);
+    *area = 0;
+    if (h >= 3)
+        for (i = 0; i < h; i++) {
+            pt s = w->p[w->ids[w->stk[i]]], e = w->p[w->ids[w->stk[(i + 1) % h]]];
+            *area += 0.5 * (s.x * e.y - e.x * s.y);
+        }
+    return h;
+}
+
+static double loss_of(hull_work *w, uint32_t v)
+{
+    double small;
+    (void)triangle_hull(w, w->prev[v], v, w->next[v], &small);
+    return 0.5 * cross(cpt(w, w->prev[v]), cpt(w, v), cpt(w, w->next[v])) - small;
+}
+
+/* Remove vertex v, link the new chain from u to x and refresh the losses
+ * that changed; returns the change of the vertex count. */
+static long remove_vertex(hull_work *w, uint32_t v)
+{
+    const uint32_t u = w->prev[v], x = w->next[v];
+    double small;
+    uint32_t h = triangle_hull(w, u, v, x, &small), s, i, a;
+    long added = -1;
+    w->state[v] = GONE;
+    for (s = 0; s < h && w->pos[w->stk[s]] != u; s++)
+        ;
+    for (i = 0; i < h; i++) { /* counter-clockwise from u to x */
+        uint32_t b;
+        a = w->pos[w->stk[(s + i) % h]];
+        b = w->pos[w->stk[(s + i + 1) % h]];
+        w->state[b] = VERTEX;
+        w->next[a] = b;
+        w->prev[b] = a;
+        if (b == x)
+            break;
+        added++;
+    }
+    for (a = u;; a = w->next[a]) {
+        w->loss[a] = loss_of(w, a);
+        if (a == x)
+            break;
+    }
+    return added;
+}
+
+/* Hull of the candidates not GONE as the ring; every vertex's loss. */
+static uint32_t rebuild(hull_work *w)
+{
+    uint32_t i, k, h;
+    for (i = k = 0; i < w->m; i++)
+        if (w->state[i] != GONE) {
+            w->state[i] = ALIVE;
+            w->pos[k] = i;
+            w->ids[k++] = w->cand[i];
+        }
+    h = chain(w->p, w->ids, k, w->stk);
+    for (i = 0; i < h; i++) /* stk to candidate positions, in place */
+        w->stk[i] = w->pos[w->stk[i]];
+    for (i = 0; i < h; i++) {
+        uint32_t v = w->stk[i];
+        w->state[v] = VERTEX;
+        w->next[v] = w->stk[(i + 1) % h];
+        w->prev[v] = w->stk[(i + h - 1) % h];
+    }
+    if (h >= 3)
+        for (i = 0; i < w->m; i++)
+            if (w->state[i] == VERTEX)
+                w->loss[i] = loss_of(w, i);
+    return h;
+}
+
+static uint32_t first_vertex(const hull_work *w)
+{
+    uint32_t v = 0;
+    while (w->state[v] != VERTEX)
+        v++;
+    return v;
+}
+
+crpfb_status crpfb_hull_learn(const double *x, const double *y, size_t n, size_t peel,
+                              void *work, size_t work_bytes, double *vx, double *vy,
+                              size_t cap, size_t *count)
+{
+    hull_work w;
+    size_t i, r, need = crpfb_hull_work_bytes(n);
+    uint32_t h, v;
+    if (x == NULL || y == NULL || work == NULL || vx == NULL || vy == NULL || count == NULL)
+        return CRPFB_E_NULL;
+    for (i = 0; i < n; i++)
+        if (!(x[i] - x[i] == 0) || !(y[i] - y[i] == 0))
+            return CRPFB_E_NONFINITE_INPUT;
+    if (n < 3 || n > 0x7fffffffu || peel > n - 3)
+        return CRPFB_E_ARGUMENT;
+    if (need == 0 || work_bytes < need)
+        return CRPFB_E_HULL_WORK_SMALL;
+    carve(work, n, &w);
+    for (i = 0; i < n; i++) {
+        w.p[i].x = x[i];
+        w.p[i].y = y[i];
+    }
+    qsort(w.p, n, sizeof(pt), by_xy);
+    onion(&w, (uint32_t)n, peel + 1);
+    h = rebuild(&w);
+    for (r = 0; r < peel; r++) {
+        uint32_t best = UINT32_MAX;
+        if (h < 3) { /* collinear hull: no area to lose; drop its first vertex */
+            w.state[first_vertex(&w)] = GONE;
+            h = rebuild(&w);
+            continue;
+        }
+        for (v = 0; v < w.m; v++) /* largest loss, lowest (x, y) on ties */
+            if (w.state[v] == VERTEX && (best == UINT32_MAX || w.loss[v] > w.loss[best]))
+                best = v;
+        h = (uint32_t)((long)h + remove_vertex(&w, best));
+    }
+    if (cap < h)
+        return CRPFB_E_ARGUMENT;
+    v = first_vertex(&w);
+    for (i = 0; i < h; i++, v = w.next[v]) {
+        vx[i] = cpt(&w, v).x;
+        vy[i] = cpt(&w, v).y;
+    }
+    *count = h;
+    return CRPFB_OK;
+}
+
+int crpfb_hull_outside(const double *vx, const double *vy, size_t count, double px, double py)
+{
+    size_t i;
+    pt q;
+    q.x = px;
+    q.y = py;
+    if (vx == NULL || vy == NULL || count == 0 || !(px - px == 0) || !(py - py == 0))
+        return 1;
+    if (count < 3) { /* a point or a segment: inside only on it */
+        pt a, b;
+        a.x = vx[0];
+        a.y = vy[0];
+        b.x = vx[count - 1];
+        b.y = vy[count - 1];
+        if (cross(a, b, q) != 0)
+            return 1;
+        return !((q.x - a.x) * (q.x - b.x) <= 0 && (q.y - a.y) * (q.y - b.y) <= 0);
+    }
+    for (i = 0; i < count; i++) {
+        pt a, b;
+        a.x = vx[i];
+        a.y = vy[i];
+        b.x = vx[(i + 1) % count];
+        b.y = vy[(i + 1) % count];
+        if (cross(a, b, q) < 0)
+            return 1;
+    }
+    return 0;
+}
+
+double crpfb_hull_area(const double *vx, const double *vy, size_t count)
+{
+    double a = 0;
+    size_t i;
+    if (vx == NULL || vy == NULL)
+        return 0;
+    for (i = 0; i < count; i++) {
+        size_t j = (i + 1) % count;
+        a += vx[i] * vy[j] - vx[j] * vy[i];
+    }
+    return 0.5 * a;
+}
