@@ -42,6 +42,18 @@ class RefConfig:
     sigma_v: float = 5.0
     q: int = 5
     seed: int = 0
+    # crpfb_algo.h: which detector and its options; 0 selects each default
+    algorithm: int = 0        # ALGO_BANK, ALGO_FB_CRPF, ALGO_CHIRPLET_CHAIN
+    resampler: int = 0        # RESAMPLE_*
+    groups: int = 0
+    imh_steps: int = 0
+    rna_exchange: float = 0.0
+    backward: int = 0
+    tv_kind: int = 0
+    chain_df: float = 0.0
+    chain_dc: float = 0.0
+    chain_jump_f: int = 0
+    chain_jump_c: int = 0
 
     # The paper's experiments, SPEC section 8.
     @classmethod
@@ -85,6 +97,7 @@ class RefResult:
     costs: np.ndarray    # [P, M]
     energy: np.ndarray   # [P*K]
     if_curve: np.ndarray = field(default=None)  # [P*K*L]
+    tv: float = 0.0
 
 
 def window_length(cfg):
@@ -165,11 +178,111 @@ def resample_indices(cost, u, q):
     return np.minimum(idx, N - 1)
 
 
-def run_block(cfg, zb, p, record_all=False):
-    """One block: zb [K, L] complex. Returns per-filter cumulated costs [M],
-    the estimate sequences of every filter: f, c, local, dcost, each [M, K], and
-    the energies ||z_k||^2 [K]. With record_all, a seventh item: a dict of every
-    particle's f, c, cumulated cost C, local and dcost after each step, [M, N, K]."""
+ALGO_BANK, ALGO_FB_CRPF, ALGO_CHIRPLET_CHAIN = 0, 1, 2
+RESAMPLE_MULTINOMIAL, RESAMPLE_SYSTEMATIC, RESAMPLE_LOCAL, RESAMPLE_RNA, RESAMPLE_IMH = range(5)
+TV_CURVE, TV_FREQ, TV_CHIRP = 0, 1, 2
+BACKWARD_COPY, BACKWARD_GAUSS = 0, 1
+
+
+def _weights(cost, q):
+    """mu weights of one set of costs, relative to its best (BASELINES 0.4)."""
+    cost = np.maximum(cost, 0.0)
+    delta = 1e-6 * max(cost.max(), 1e-30)
+    return ((cost.min() + delta) / (cost + delta)) ** int(q)
+
+
+def _first_above(cw, target):
+    """Index of the first cw > target (len(cw) - 1 if none), per target."""
+    return np.minimum(np.searchsorted(cw, target, side="right"), cw.size - 1)
+
+
+def groups_of(cfg):
+    """Resampling groups: cfg.groups, or the scheme's default."""
+    N = cfg.particles
+    if cfg.groups:
+        return cfg.groups
+    return {RESAMPLE_LOCAL: N, RESAMPLE_RNA: max(N // 4, 1),
+            RESAMPLE_IMH: max(N // 2, 1)}.get(cfg.resampler, 1)
+
+
+def _group_bounds(N, G):
+    return [(g * N // G, (g + 1) * N // G) for g in range(G)]
+
+
+def _u(cfg, i, m, k, p, word=0):
+    return philox.uniform(philox.draw(cfg.seed, np.uint32(i), np.uint32(m), k, p,
+                                      STREAM_RESAMPLE)[word])
+
+
+def resample_one(cfg, C, m, k, p):
+    """Ancestor of every slot of filter m before step counter k (one row of costs)."""
+    N = C.size
+    scheme = cfg.resampler
+    if scheme == RESAMPLE_MULTINOMIAL:
+        return resample_indices(C[None, :], _u(cfg, np.arange(N), m, k, p)[None, :], cfg.q)[0]
+    if scheme == RESAMPLE_IMH:
+        return _imh(cfg, C, m, k, p)
+    G = 1 if scheme == RESAMPLE_SYSTEMATIC else groups_of(cfg)
+    idx = np.empty(N, dtype=np.int64)
+    for g, (a, b) in enumerate(_group_bounds(N, G)):
+        cw = np.cumsum(_weights(C[a:b], cfg.q))
+        u = float(_u(cfg, g, m, k, p))
+        idx[a:b] = a + _first_above(cw, (np.arange(b - a) + u) / (b - a) * cw[-1])
+    if scheme == RESAMPLE_RNA and G > 1:
+        idx = _ring_exchange(cfg, idx, G, m, k, p)
+    return idx
+
+
+def _ring_exchange(cfg, idx, G, m, k, p):
+    """Group g passes its E slots of least key to the E sent slots of g + 1."""
+    N = idx.size
+    gmin = N // G
+    rho = cfg.rna_exchange or 0.25
+    E = min(max(int(rho * gmin + 0.5), 1), gmin)
+    keys = _u(cfg, N + np.arange(N), m, k, p)
+    sent = []
+    for a, b in _group_bounds(N, G):
+        order = np.argsort(keys[a:b], kind="stable")[:E]
+        sent.append(np.sort(a + order))
+    out = idx.copy()
+    for g in range(G):
+        out[sent[(g + 1) % G]] = idx[sent[g]]
+    return out
+
+
+def _imh(cfg, C, m, k, p):
+    """Independent Metropolis-Hastings per sampler: B burn-in steps from its first slot."""
+    N = C.size
+    B = cfg.imh_steps or 10
+    Cc = np.maximum(C, 0.0)
+    delta = 1e-6 * max(Cc.max(), 1e-30)
+    idx = np.empty(N, dtype=np.int64)
+    for s, (a, b) in enumerate(_group_bounds(N, groups_of(cfg))):
+        cur = a
+        for t in range(B + b - a):
+            w = philox.draw(cfg.seed, np.uint32(s * B + a + t), np.uint32(m), k, p,
+                            STREAM_RESAMPLE)
+            prop = min(int(philox.uniform(w[0]) * N), N - 1)
+            cc, cp = Cc[cur] + delta, Cc[prop] + delta
+            if cp <= cc or philox.uniform(w[1]) < (cc / cp) ** int(cfg.q):
+                cur = prop
+            if t >= B:
+                idx[a + t - B] = cur
+    return idx
+
+
+def _resample_rows(cfg, C, k, p):
+    M, N = C.shape
+    if cfg.resampler == RESAMPLE_MULTINOMIAL:
+        i_idx = np.arange(N, dtype=np.uint32)[None, :]
+        m_idx = np.arange(M, dtype=np.uint32)[:, None]
+        wr = philox.draw(cfg.seed, i_idx, m_idx, k, p, STREAM_RESAMPLE)
+        return resample_indices(C, philox.uniform(wr[0]), cfg.q)
+    return np.stack([resample_one(cfg, C[m], m, k, p) for m in range(M)])
+
+
+def _forward(cfg, zb, p, record_all=False):
+    """The bank / CRPF pass over a block; also returns the final particles."""
     M, N, K = cfg.filters, cfg.particles, cfg.subs_per_block
     fs = float(cfg.sample_rate)
     dT = cfg.samples_per_sub / fs
@@ -184,13 +297,11 @@ def run_block(cfg, zb, p, record_all=False):
     m_idx = np.arange(M, dtype=np.uint32)[:, None]
     i_idx = np.arange(N, dtype=np.uint32)[None, :]
     rows = np.arange(M)[:, None]
-    if record_all:
-        rec = {n: np.empty((M, N, K)) for n in ("f", "c", "C", "local", "dcost")}
+    rec = {n: np.empty((M, N, K)) for n in ("f", "c", "C", "local", "dcost")} if record_all else None
     for k in range(K):
         if k >= 1:
             if N > 1:
-                wr = philox.draw(cfg.seed, i_idx, m_idx, k, p, STREAM_RESAMPLE)
-                idx = resample_indices(C, philox.uniform(wr[0]), cfg.q)
+                idx = _resample_rows(cfg, C, k, p)
                 f, c, C = f[rows, idx], c[rows, idx], C[rows, idx]
             v = cfg.sigma_v * propagation_normal(cfg.seed, i_idx, m_idx, k, p)
             f = f + dT * c + (dT / 2) * v
@@ -208,9 +319,128 @@ def run_block(cfg, zb, p, record_all=False):
         est_c[:, k] = c[r, best]
         est_l[:, k] = loc[r, best]
         est_d[:, k] = dc[r, best]
-    if record_all:
-        return Ccum, est_f, est_c, est_l, est_d, energy, rec
-    return Ccum, est_f, est_c, est_l, est_d, energy
+    return (Ccum, est_f, est_c, est_l, est_d, energy, rec), (f, c, C)
+
+
+def _backward(cfg, zb, p, f, c, Cf, energy, record_all=False):
+    """The FB-CRPF's backward CRPF from the forward particles (f, c, Cf) [M, N]."""
+    M, N, K = cfg.filters, cfg.particles, cfg.subs_per_block
+    fs = float(cfg.sample_rate)
+    dT = cfg.samples_per_sub / fs
+    m_idx = np.arange(M, dtype=np.uint32)[:, None]
+    i_idx = np.arange(N, dtype=np.uint32)[None, :]
+    rows = np.arange(M)[:, None]
+    r = np.arange(M)
+    if cfg.backward == BACKWARD_GAUSS:
+        fb = np.argmin(Cf, axis=1)
+        w = philox.draw(cfg.seed, i_idx, m_idx, 1, p, STREAM_INIT)
+        rad = np.sqrt(-2.0 * np.log(philox.uniform(w[0])))
+        t = 2.0 * np.pi * philox.uniform(w[1])
+        f = f[r, fb][:, None] + (dT / 2) * cfg.sigma_v * rad * np.cos(t)
+        c = c[r, fb][:, None] + cfg.sigma_v * rad * np.sin(t)
+    out = [np.zeros(M)] + [np.empty((M, K)) for _ in range(4)]
+    rec = {n: np.empty((M, N, K)) for n in ("f", "c", "C", "local", "dcost")} if record_all else None
+    C = np.zeros((M, N))
+    for k in range(K - 1, -1, -1):
+        if k < K - 1:
+            kk = 2 * K - 1 - k
+            if N > 1:
+                idx = _resample_rows(cfg, C, kk, p)
+                f, c, C = f[rows, idx], c[rows, idx], C[rows, idx]
+            v = cfg.sigma_v * propagation_normal(cfg.seed, i_idx, m_idx, kk, p)
+            f = f - dT * c - (dT / 2) * v
+            c = c + v
+        loc = correlate(zb[k], f, c, fs)
+        dc = energy[k] - loc
+        C = C + dc
+        if record_all:
+            for n, v in (("f", f), ("c", c), ("C", C), ("local", loc), ("dcost", dc)):
+                rec[n][:, :, k] = v
+        best = np.argmin(C, axis=1)
+        out[0] += dc[r, best]
+        out[1][:, k], out[2][:, k] = f[r, best], c[r, best]
+        out[3][:, k], out[4][:, k] = loc[r, best], dc[r, best]
+    return tuple(out) + (energy, rec)
+
+
+def chain_grid(cfg):
+    """(f values, c values) of the chirplet chain's grid."""
+    dT = cfg.samples_per_sub / cfg.sample_rate
+    df = cfg.chain_df or 0.5 / dT
+    dc = cfg.chain_dc or 0.5 / dT ** 2
+
+    def points(lo, hi, step):
+        if hi <= lo:
+            return np.array([float(lo)])
+        n = int(np.ceil((hi - lo) / step - 1e-9)) + 1
+        return lo + np.arange(n) * ((hi - lo) / (n - 1))
+    return points(cfg.f_min, cfg.f_max, df), points(cfg.c_min, cfg.c_max, dc)
+
+
+def chain_block(cfg, zb):
+    """Best admissible chain of grid nodes over a block (Viterbi). Returns its
+    cost, f, c, local, dcost [K] and energies [K]."""
+    K = cfg.subs_per_block
+    dT = cfg.samples_per_sub / cfg.sample_rate
+    fg, cg = chain_grid(cfg)
+    nf, nc = fg.size, cg.size
+    F = np.repeat(fg, nc)
+    Cc = np.tile(cg, nf)
+    J = np.tile(np.arange(nc), nf)
+    energy = np.sum(zb.real ** 2 + zb.imag ** 2, axis=1)
+    S = np.stack([correlate(zb[k], F, Cc, float(cfg.sample_rate)) for k in range(K)])
+    jf = cfg.chain_jump_f or 2
+    jc = cfg.chain_jump_c or 2
+    sf = (fg[-1] - fg[0]) / (nf - 1) if nf > 1 else cfg.f_max - cfg.f_min
+    tol = jf * sf * (1 + 1e-9)
+    ok = ((np.abs(F[None, :] - (F + Cc * dT)[:, None]) <= tol) &
+          (np.abs(J[None, :] - J[:, None]) <= jc))          # [source, target]
+    V = S[0].copy()
+    back = np.zeros((K, F.size), dtype=np.int64)
+    for k in range(1, K):
+        cand = np.where(ok, V[:, None], -np.inf)
+        back[k] = np.argmax(cand, axis=0)
+        best = cand[back[k], np.arange(F.size)]
+        V = np.where(np.isfinite(best), best + S[k], -np.inf)
+    node = int(np.argmax(V))
+    path = np.empty(K, dtype=np.int64)
+    if np.isfinite(V[node]):
+        for k in range(K - 1, -1, -1):
+            path[k] = node
+            node = back[k, node]
+    else:
+        path = np.argmax(S, axis=1)
+    loc = S[np.arange(K), path]
+    return float(np.sum(energy - loc)), F[path], Cc[path], loc, energy - loc, energy
+
+
+def track_tv(kind, f, c, L, ts):
+    """Total variation of the piecewise-LFM track (crpfb_result.tv)."""
+    f = np.asarray(f, dtype=np.float64)
+    c = np.asarray(c, dtype=np.float64)
+    if kind == TV_FREQ:
+        return float(np.sum(np.abs(np.diff(f))))
+    if kind == TV_CHIRP:
+        return float(np.sum(np.abs(np.diff(c))))
+    span = (L - 1) * ts
+    return float(span * np.sum(np.abs(c)) + np.sum(np.abs(f[1:] - f[:-1] - c[:-1] * span)))
+
+
+def run_block(cfg, zb, p, record_all=False):
+    """One block: zb [K, L] complex. Returns per-filter cumulated costs [M],
+    the estimate sequences of every filter: f, c, local, dcost, each [M, K], and
+    the energies ||z_k||^2 [K]. With record_all, a seventh item: a dict of every
+    particle's f, c, cumulated cost C, local and dcost after each step, [M, N, K]
+    (for the FB-CRPF those of the backward pass, whose estimates are returned)."""
+    cfg = RefConfig.from_any(cfg)
+    if cfg.algorithm == ALGO_CHIRPLET_CHAIN:
+        cost, f, c, loc, dc, energy = chain_block(cfg, zb)
+        out = (np.array([cost]), f[None], c[None], loc[None], dc[None], energy)
+        return out + (None,) if record_all else out
+    fwd, (f, c, C) = _forward(cfg, zb, p, record_all and cfg.algorithm == ALGO_BANK)
+    if cfg.algorithm == ALGO_FB_CRPF:
+        fwd = _backward(cfg, zb, p, f, c, C, fwd[5], record_all)
+    return fwd if record_all else fwd[:6]
 
 
 def run(cfg, z):
@@ -218,7 +448,8 @@ def run(cfg, z):
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
     z = np.asarray(z, dtype=np.complex128).reshape(P, K, L)
-    costs = np.empty((P, cfg.filters))
+    M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
+    costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)
     freq, chirp, local, dcost, energy = (np.empty(P * K) for _ in range(5))
     for p in range(P):
@@ -234,7 +465,29 @@ def run(cfg, z):
     if_curve = (freq[:, None] + chirp[:, None] * tau).ravel()
     return RefResult(metric=metric, winner=winner, freq=freq, chirp=chirp,
                      local=local, dcost=dcost, costs=costs, energy=energy,
-                     if_curve=if_curve)
+                     if_curve=if_curve,
+                     tv=track_tv(cfg.tv_kind, freq, chirp, L, 1.0 / cfg.sample_rate))
+
+
+def hull_peel(x, y, peel):
+    """Greedy area peeling by brute force (scipy's hull of every candidate set):
+    the vertices, counter-clockwise, of the hull after removing `peel` points."""
+    from scipy.spatial import ConvexHull
+    pts = np.column_stack([np.asarray(x, float), np.asarray(y, float)])
+    keep = np.ones(len(pts), dtype=bool)
+    for _ in range(peel):
+        idx = np.nonzero(keep)[0]
+        h = ConvexHull(pts[idx])
+        best, best_loss = None, -np.inf
+        for v in sorted(idx[h.vertices], key=lambda i: (pts[i, 0], pts[i, 1])):
+            keep[v] = False
+            loss = h.volume - ConvexHull(pts[keep]).volume
+            keep[v] = True
+            if loss > best_loss * (1 + 1e-12) + 1e-300 if best_loss > 0 else loss > best_loss:
+                best, best_loss = v, loss
+        keep[best] = False
+    h = ConvexHull(pts[keep])
+    return pts[keep][h.vertices]
 
 
 def trajectory(cfg, p, m):
