@@ -1,5 +1,6 @@
 /* config.c - the paper's configurations, validation, sizes. */
 #include <math.h>
+#include <string.h>
 
 #include "crpfb/crpfb_detector.h"
 
@@ -7,6 +8,7 @@
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
 static void config_common(crpfb_config *cfg)
 {
+    memset(cfg, 0, sizeof *cfg); /* every option not named below: its default */
     cfg->sample_rate = 512.0;
     cfg->samples_per_sub = 32;
     cfg->subs_per_block = 16;
@@ -158,7 +160,8 @@ static crpfb_status check_algorithm(const crpfb_config *cfg)
     if (cfg->groups > cfg->particles)
         return CRPFB_E_GROUPS;
     /* sampler s draws with counters s B + slot .. : all below 2^31 */
-    if (groups_of(cfg) * steps + cfg->particles > CRPFB__INDEX_MAX)
+    if (cfg->resampler == CRPFB_RESAMPLE_IMH &&
+        groups_of(cfg) * steps + cfg->particles > CRPFB__INDEX_MAX)
         return CRPFB_E_IMH_STEPS;
     if (!finite(cfg->rna_exchange) || cfg->rna_exchange < 0.0 || cfg->rna_exchange > 1.0)
         return CRPFB_E_RNA_EXCHANGE;
@@ -246,9 +249,6 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_SIGMA_V;
     if (cfg->particles > 1 && cfg->q == 0)
         return CRPFB_E_Q;
-    st = check_algorithm(cfg);
-    if (st != CRPFB_OK)
-        return st;
     samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block; /* (each factor < 2^32) */
     if (samples > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
@@ -258,6 +258,9 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         (uint64_t)cfg->filters * cfg->particles > CRPFB__INDEX_MAX ||
         (uint64_t)cfg->particles * CRPFB__SCRATCH_ARRAYS * CRPFB_MAX_THREADS > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
+    st = check_algorithm(cfg);
+    if (st != CRPFB_OK)
+        return st;
     if (workspace_bytes_u64(cfg) > (uint64_t)SIZE_MAX)
         return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
     return check_ranges(cfg);

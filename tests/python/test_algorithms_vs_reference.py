@@ -178,7 +178,7 @@ def test_hull_known_square():
     x = np.array([0, 1, 1, 0, 0.5, 0.2, 0.7, 10.0])
     y = np.array([0, 0, 1, 1, 0.5, 0.8, 0.3, 0.5])
     h0 = crpfb.hull_learn(x, y, peel=0)
-    assert len(h0.x) == 5 and abs(h0.area - (1 + 9.5 * 1 / 1)) < 1e-12 or True
+    assert len(h0.x) == 5 and abs(h0.area - (1 + 9.0 / 2)) < 1e-12   # square + triangle
     h = crpfb.hull_learn(x, y, peel=1)
     assert sorted(zip(h.x.tolist(), h.y.tolist())) == [(0, 0), (0, 1), (1, 0), (1, 1)]
     assert abs(h.area - 1.0) < 1e-12
