@@ -261,7 +261,11 @@ int main(int argc, char **argv)
         fprintf(o, "#define %s_N %zu\n", nm, n);
         fprintf(o, "#define %s_METRIC %a\n", nm, st == CRPFB_OK ? res.metric : 0.0);
         fprintf(o, "#define %s_GAP %a\n", nm, st == CRPFB_OK && gap < 1e300 ? gap : 0.0);
-        fprintf(o, "#define %s_CFG {%a, %uu, %uu, %uu, %uu, %uu, %a, %a, %a, %a, %s, %a, %uu, %lluull}\n\n",
+        /* designated: the options after seed keep their zero defaults */
+        fprintf(o, "#define %s_CFG {.sample_rate = %a, .samples_per_sub = %uu, .subs_per_block = %uu, "
+                   ".blocks = %uu, .filters = %uu, .particles = %uu, .f_min = %a, .f_max = %a, "
+                   ".c_min = %a, .c_max = %a, .prior = %s, .sigma_v = %a, .q = %uu, "
+                   ".seed = %lluull}\n\n",
                 nm, cfg.sample_rate, (unsigned)cfg.samples_per_sub, (unsigned)cfg.subs_per_block,
                 (unsigned)cfg.blocks, (unsigned)cfg.filters, (unsigned)cfg.particles, cfg.f_min,
                 cfg.f_max, cfg.c_min, cfg.c_max, prior_name(cfg.prior), cfg.sigma_v, (unsigned)cfg.q,
