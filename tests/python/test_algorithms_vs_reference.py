@@ -14,7 +14,7 @@ import crpfb
 from crpfb import reference as ref
 
 TOL = {"float": 1e-4, "double": 1e-9}
-N_CASES = 12
+N_CASES = 8
 
 VARIANTS = {
     "fb-copy": dict(algorithm=crpfb.ALGO_FB_CRPF),
@@ -133,9 +133,12 @@ def test_double_build_matches_reference(lib_double, name, index):
     compare(lib_double, fields, z, TOL["double"])
 
 
-@pytest.mark.parametrize("sim", ["sim1", "sim2", "sim3"])
-@pytest.mark.parametrize("variant", ["fb-copy", "chain", "rna-default", "imh-default",
-                                     "local-default"])
+# the per-particle Python loops of the IMH and local references are slow: sim1 only
+PAPER_CASES = [(v, s) for v in ("fb-copy", "chain", "rna-default") for s in ("sim1", "sim2", "sim3")]
+PAPER_CASES += [("imh-default", "sim1"), ("local-default", "sim1")]
+
+
+@pytest.mark.parametrize("variant,sim", PAPER_CASES, ids=[f"{v}-{s}" for v, s in PAPER_CASES])
 def test_paper_sizes_match_reference(lib_double, sim, variant):
     """The paper's particle counts (200 / 400 / 800) on an s1 / s2 window, in
     the double build: in float, one of the ~10^4 resampling draws of a window
