@@ -4,38 +4,13 @@
 
 #include "core/internal.h"
 
-/* A CRPF's particle arrays inside one thread's scratch (N lanes padded to
- * CRPFB_LANES): state, cost, the kernel's output and scratch, and the
- * resampler's buffers. */
-typedef struct crpfb__cloud {
-    size_t lanes;
-    crpfb_real *f, *c, *C, *loc;
-    crpfb_real *nf, *nc, *nC, *cw; /* resampling: new states, then weights/keys */
-    crpfb__lfm_scratch ks;
-} crpfb__cloud;
-
-static inline void crpfb__cloud_at(crpfb_real *scratch, uint32_t N, crpfb__cloud *cl)
-{
-    const size_t lanes = CRPFB__PAD(N);
-    cl->lanes = lanes;
-    cl->f = scratch;
-    cl->c = cl->f + lanes;
-    cl->C = cl->c + lanes;
-    cl->loc = cl->C + lanes;
-    crpfb__lfm_scratch_at(cl->loc + lanes, lanes, &cl->ks);
-    cl->nf = cl->loc + 7 * lanes;
-    cl->nc = cl->nf + lanes;
-    cl->nC = cl->nc + lanes;
-    cl->cw = cl->nC + lanes;
-}
-
 /* Groups of the resampler (config.c): cfg->groups or the scheme's default. */
 uint32_t crpfb__groups(const crpfb_config *cfg);
 
 /* Resample the N particles of filter m before step k (resample.c); k is the
  * counter of the step (the backward pass of the FB-CRPF uses k >= K). */
 void crpfb__resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
-                     const crpfb__cloud *cl);
+                     const crpfb__scratch *s);
 
 /* FB-CRPF filter m: forward CRPF, backward CRPF from its final cloud; records
  * the backward estimates; returns their cumulated cost (crpf_fb.c). */
@@ -52,15 +27,8 @@ static inline uint32_t crpfb__filters(const crpfb_config *cfg)
     return cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN ? 1u : cfg->filters;
 }
 
-/* Scratch lanes per thread. */
-static inline size_t crpfb__lanes_of(const crpfb_config *cfg)
-{
-    uint32_t nf = 0, nc = 0;
-    if (cfg->algorithm != CRPFB_ALGO_CHIRPLET_CHAIN)
-        return CRPFB__LANES_FOR(cfg->filters, cfg->particles);
-    (void)crpfb_chain_grid(cfg, &nf, &nc);
-    return CRPFB__LANES_FOR(1, (size_t)nf * nc);
-}
+/* Nodes nf x nc of the chirplet chain's grid; 0 for bad steps (config.c). */
+uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc);
 
 /* Algorithm dispatch for the detector (one block, one filter / the replay). */
 static inline crpfb_real crpfb__algo_run(const crpfb__run *r, uint32_t m)
@@ -69,7 +37,7 @@ static inline crpfb_real crpfb__algo_run(const crpfb__run *r, uint32_t m)
         return crpfb__fb_run(r, m);
     if (r->det->cfg.algorithm == CRPFB_ALGO_CHIRPLET_CHAIN)
         return crpfb__chain_run(r);
-    return crpfb__crpf_run(r, m);
+    return crpfb__run_crpf(r, m);
 }
 
 /* Total variation of a track of S segments (f_s, c_s), L samples each. */

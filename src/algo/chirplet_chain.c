@@ -29,7 +29,7 @@ static void grid_of(const crpfb_detector *det, chain_grid *g)
 {
     const crpfb_config *cfg = &det->cfg;
     uint32_t jf = cfg->chain_jump_f != 0 ? cfg->chain_jump_f : CRPFB_CHAIN_JUMP_DEFAULT;
-    (void)crpfb_chain_grid(cfg, &g->nf, &g->nc); /* checked at crpfb_init */
+    (void)crpfb__chain_nodes(cfg, &g->nf, &g->nc); /* checked at crpfb_init */
     g->G = g->nf * g->nc;
     g->f0 = cfg->f_min;
     g->c0 = cfg->c_min;
@@ -40,16 +40,14 @@ static void grid_of(const crpfb_detector *det, chain_grid *g)
     g->jump_c = cfg->chain_jump_c != 0 ? cfg->chain_jump_c : CRPFB_CHAIN_JUMP_DEFAULT;
 }
 
-/* The chain segments after the scratch (CRPFB_WORKSPACE_BYTES_CHAIN). */
+/* The chain's segments of the workspace (its base is the first segment's). */
 static void segments(const crpfb_detector *det, crpfb_real **score, uint32_t **back)
 {
-    const size_t K = det->cfg.subs_per_block;
-    unsigned char *s = (unsigned char *)det->scratch;
-    s += CRPFB__RUP((size_t)CRPFB_MAX_THREADS * det->lanes * CRPFB__SCRATCH_ARRAYS *
-                    sizeof(crpfb_real));
-    *score = (crpfb_real *)(void *)s;
-    s += CRPFB__RUP(K * det->lanes * sizeof(crpfb_real));
-    *back = (uint32_t *)(void *)s;
+    uint64_t off[CRPFB_SEG_COUNT];
+    unsigned char *base = (unsigned char *)det->cost;
+    (void)crpfb__workspace_carve(&det->cfg, off, NULL);
+    *score = (crpfb_real *)(void *)(base + off[CRPFB_SEG_NODE_SCORE]);
+    *back = (uint32_t *)(void *)(base + off[CRPFB_SEG_NODE_BACK]);
 }
 
 /* One DP step: V1[t] = S[t] + max over admissible sources s of V0[s]. */
@@ -97,15 +95,18 @@ crpfb_real crpfb__chain_run(const crpfb__run *r)
     const crpfb_detector *det = r->det;
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block;
     const size_t lanes = det->lanes;
-    crpfb_real *f = r->scratch, *c = f + lanes, *V0 = c + 8 * lanes, *V1 = V0 + lanes;
-    crpfb_real *score, ccum = 0;
+    crpfb__scratch s;
+    crpfb_real *f, *c, *V0, *V1, *score, ccum = 0;
     uint32_t *back, n, k, best = 0;
-    crpfb__lfm_scratch ks;
     chain_grid g;
 
     grid_of(det, &g);
     segments(det, &score, &back);
-    crpfb__lfm_scratch_at(c + lanes, lanes, &ks);
+    crpfb__scratch_at(r->scratch, lanes, &s);
+    f = s.f;
+    c = s.c;
+    V0 = s.extra[0];
+    V1 = s.extra[1];
     for (n = 0; n < lanes; n++)
         f[n] = c[n] = 0;
     for (n = 0; n < g.G; n++) {
@@ -113,8 +114,8 @@ crpfb_real crpfb__chain_run(const crpfb__run *r)
         c[n] = (crpfb_real)(g.c0 + (n % g.nc) * g.sc);
     }
     for (k = 0; k < K; k++)
-        crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, score + k * lanes, lanes,
-                             &ks);
+        det->kernels->lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, score + k * lanes,
+                                    lanes, &s.lfm);
     for (n = 0; n < g.G; n++)
         V0[n] = score[n];
     for (k = 1; k < K; k++) {

@@ -29,7 +29,7 @@ static crpfb_real step_normal(const crpfb__run *r, uint32_t i, uint32_t m, uint3
 
 /* Backward start around the forward estimate (fe, ce). */
 static void gauss_start(const crpfb__run *r, uint32_t m, uint32_t N, crpfb_real fe, crpfb_real ce,
-                        const crpfb__cloud *cl)
+                        const crpfb__scratch *cl)
 {
     const crpfb_real sigma = (crpfb_real)r->det->cfg.sigma_v;
     uint32_t i;
@@ -44,13 +44,13 @@ static void gauss_start(const crpfb__run *r, uint32_t m, uint32_t N, crpfb_real 
 }
 
 /* Costs C = Delta C(x; z_k) (add = 0) or C += Delta C; returns the best particle. */
-static uint32_t score(const crpfb__run *r, uint32_t k, uint32_t N, int add, const crpfb__cloud *cl)
+static uint32_t score(const crpfb__run *r, uint32_t k, uint32_t N, int add, const crpfb__scratch *cl)
 {
     const uint32_t L = r->det->cfg.samples_per_sub;
     const crpfb_real E = r->energy[k];
     uint32_t i, best = 0;
-    crpfb__lfm_correlate(r->z + (size_t)2 * k * L, L, r->det->ts, cl->f, cl->c, cl->loc,
-                         cl->lanes, &cl->ks);
+    r->det->kernels->lfm_correlate(r->z + (size_t)2 * k * L, L, r->det->ts, cl->f, cl->c, cl->loc,
+                                   CRPFB__PAD(N), &cl->lfm);
     for (i = 0; i < N; i++) {
         cl->C[i] = (add ? cl->C[i] : 0) + (E - cl->loc[i]);
         if (cl->C[i] < cl->C[best])
@@ -59,7 +59,7 @@ static uint32_t score(const crpfb__run *r, uint32_t k, uint32_t N, int add, cons
     return best;
 }
 
-static void record(const crpfb__run *r, uint32_t k, uint32_t best, const crpfb__cloud *cl)
+static void record(const crpfb__run *r, uint32_t k, uint32_t best, const crpfb__scratch *cl)
 {
     if (r->freq == NULL)
         return;
@@ -76,13 +76,13 @@ crpfb_real crpfb__fb_run(const crpfb__run *r, uint32_t m)
     const crpfb_real dT = det->dT, half = det->dT * (crpfb_real)0.5;
     const crpfb_real sigma = (crpfb_real)det->cfg.sigma_v;
     crpfb__run fwd = *r;
-    crpfb__cloud cl;
+    crpfb__scratch cl;
     crpfb_real ccum;
     uint32_t i, best, k;
 
     fwd.freq = fwd.chirp = fwd.local = fwd.dcost = NULL; /* the forward pass only starts the backward one */
-    (void)crpfb__crpf_run(&fwd, m);
-    crpfb__cloud_at(r->scratch, N, &cl);
+    (void)crpfb__run_crpf(&fwd, m);
+    crpfb__scratch_at(r->scratch, CRPFB__PAD(N), &cl);
     if (det->cfg.backward == CRPFB_BACKWARD_GAUSS) {
         uint32_t fbest = 0;
         for (i = 1; i < N; i++)

@@ -62,24 +62,24 @@ static uint32_t word0(const crpfb__run *r, uint32_t i, uint32_t m, uint32_t k)
     return w[0];
 }
 
-static void take(const crpfb__cloud *cl, uint32_t to, uint32_t from)
+static void take(const crpfb__scratch *cl, uint32_t to, uint32_t from)
 {
-    cl->nf[to] = cl->f[from];
-    cl->nc[to] = cl->c[from];
-    cl->nC[to] = cl->C[from];
+    cl->extra[0][to] = cl->f[from];
+    cl->extra[1][to] = cl->c[from];
+    cl->extra[2][to] = cl->C[from];
 }
 
 static void multinomial(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
-                        const crpfb__cloud *cl)
+                        const crpfb__scratch *cl)
 {
-    const crpfb_real total = cumulate(cl->C, 0, N, r->det->cfg.q, cl->cw);
+    const crpfb_real total = cumulate(cl->C, 0, N, r->det->cfg.q, cl->extra[3]);
     uint32_t j;
     for (j = 0; j < N; j++) {
         crpfb_real target = crpfb__uniform(word0(r, j, m, k)) * total;
         uint32_t lo = 0, hi = N - 1;
         while (lo < hi) { /* first i with cw[i] > target; N - 1 if none */
             uint32_t mid = lo + (hi - lo) / 2;
-            if (cl->cw[mid] > target)
+            if (cl->extra[3][mid] > target)
                 hi = mid;
             else
                 lo = mid + 1;
@@ -91,15 +91,15 @@ static void multinomial(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
 /* Systematic resampling of slots [a, b) onto themselves with the uniform of
  * counter i = g: targets (j + u) / n of the total, j < n = b - a. */
 static void systematic(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t g, uint32_t a,
-                       uint32_t b, const crpfb__cloud *cl)
+                       uint32_t b, const crpfb__scratch *cl)
 {
-    const crpfb_real total = cumulate(cl->C, a, b, r->det->cfg.q, cl->cw);
+    const crpfb_real total = cumulate(cl->C, a, b, r->det->cfg.q, cl->extra[3]);
     const crpfb_real u = crpfb__uniform(word0(r, g, m, k));
     const crpfb_real n = (crpfb_real)(b - a);
     uint32_t j, i = a;
     for (j = 0; j < b - a; j++) {
         crpfb_real target = ((crpfb_real)j + u) / n * total;
-        while (i < b - 1 && !(cl->cw[i] > target))
+        while (i < b - 1 && !(cl->extra[3][i] > target))
             i++;
         take(cl, a + j, i);
     }
@@ -115,7 +115,7 @@ static uint32_t group_start(uint32_t g, uint32_t groups, uint32_t N)
  * its slots) to group g + 1 (mod groups), which puts them in the slots it
  * passed on itself; the i-th sent slot of g goes to the i-th sent slot of g + 1. */
 static void ring_exchange(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
-                          uint32_t groups, const crpfb__cloud *cl)
+                          uint32_t groups, const crpfb__scratch *cl)
 {
     const uint32_t gmin = N / groups;
     const double rho = r->det->cfg.rna_exchange != 0.0 ? r->det->cfg.rna_exchange
@@ -126,33 +126,33 @@ static void ring_exchange(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t 
     if (E > gmin)
         E = gmin;
     for (j = 0; j < N; j++)
-        cl->cw[j] = crpfb__uniform(word0(r, N + j, m, k));
+        cl->extra[3][j] = crpfb__uniform(word0(r, N + j, m, k));
     for (g = 0; g < groups; g++) { /* mark the E least keys of each group with -1 */
         const uint32_t a = group_start(g, groups, N), b = group_start(g + 1, groups, N);
         for (e = 0; e < E; e++) {
             uint32_t best = b;
             for (j = a; j < b; j++)
-                if (cl->cw[j] >= 0 && (best == b || cl->cw[j] < cl->cw[best]))
+                if (cl->extra[3][j] >= 0 && (best == b || cl->extra[3][j] < cl->extra[3][best]))
                     best = j;
-            cl->cw[best] = -1;
+            cl->extra[3][best] = -1;
         }
     }
     for (g = 0; g < groups; g++) { /* sent slots of g, in order, into those of g + 1 */
         const uint32_t h = g + 1 == groups ? 0 : g + 1;
         uint32_t s = group_start(g, groups, N), t = group_start(h, groups, N);
         for (e = 0; e < E; e++, s++, t++) {
-            while (cl->cw[s] >= 0)
+            while (cl->extra[3][s] >= 0)
                 s++;
-            while (cl->cw[t] >= 0)
+            while (cl->extra[3][t] >= 0)
                 t++;
             take(cl, t, s);
         }
     }
     for (j = 0; j < N; j++)
-        if (cl->cw[j] < 0) {
-            cl->f[j] = cl->nf[j];
-            cl->c[j] = cl->nc[j];
-            cl->C[j] = cl->nC[j];
+        if (cl->extra[3][j] < 0) {
+            cl->f[j] = cl->extra[0][j];
+            cl->c[j] = cl->extra[1][j];
+            cl->C[j] = cl->extra[2][j];
         }
 }
 
@@ -161,7 +161,7 @@ static void ring_exchange(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t 
  * uniformly among all N and accepts it with probability
  * min(1, mu(C_prop) / mu(C_cur)): no sum over the particles is needed. */
 static void imh(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N, uint32_t groups,
-                const crpfb__cloud *cl)
+                const crpfb__scratch *cl)
 {
     const uint32_t B = r->det->cfg.imh_steps != 0 ? r->det->cfg.imh_steps : CRPFB_IMH_STEPS_DEFAULT;
     const uint32_t q = r->det->cfg.q;
@@ -191,7 +191,7 @@ static void imh(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N, uint32_
 }
 
 void crpfb__resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
-                     const crpfb__cloud *cl)
+                     const crpfb__scratch *cl)
 {
     const int scheme = r->det->cfg.resampler;
     const uint32_t groups = crpfb__groups(&r->det->cfg);
@@ -206,9 +206,9 @@ void crpfb__resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
         for (g = 0; g < groups; g++)
             systematic(r, m, k, g, group_start(g, groups, N), group_start(g + 1, groups, N), cl);
     for (j = 0; j < N; j++) {
-        cl->f[j] = cl->nf[j];
-        cl->c[j] = cl->nc[j];
-        cl->C[j] = cl->nC[j];
+        cl->f[j] = cl->extra[0][j];
+        cl->c[j] = cl->extra[1][j];
+        cl->C[j] = cl->extra[2][j];
     }
     if (scheme == CRPFB_RESAMPLE_RNA && groups > 1)
         ring_exchange(r, m, k, N, groups, cl);

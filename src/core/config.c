@@ -2,9 +2,9 @@
 #include <math.h>
 #include <string.h>
 
-#include "crpfb/crpfb_detector.h"
+#include "core/internal.h"
 
-/* Common to the paper's experiments (SPEC section 8): ts = 1/512 s, L = 32
+/* Common to the paper's experiments (docs/spec.md §8): ts = 1/512 s, L = 32
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
 static void config_common(crpfb_config *cfg)
 {
@@ -69,25 +69,6 @@ static int finite(double x)
 #define CRPFB__INDEX_MAX 0x7fffffffull
 #define CRPFB__BLOCK_MAX 0x3fffffffull /* block p shares a counter word with the stream */
 
-static uint64_t rup64(uint64_t x)
-{
-    return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
-}
-
-static uint64_t pad64(uint64_t x)
-{
-    return (x + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
-}
-
-/* CRPFB_WORKSPACE_BYTES(m, n, K, P) evaluated without size_t overflow */
-static uint64_t bank_bytes_u64(const crpfb_config *cfg, uint64_t m, uint64_t n)
-{
-    uint64_t r = sizeof(crpfb_real);
-    uint64_t pk = (uint64_t)cfg->blocks * cfg->subs_per_block;
-    uint64_t lanes = pad64(n == 1 ? (m < CRPFB_CHUNK ? m : CRPFB_CHUNK) : n);
-    return rup64(m * cfg->blocks * r) + 5u * rup64(pk * r) + rup64((uint64_t)cfg->blocks * 4u) +
-           rup64((uint64_t)CRPFB_MAX_THREADS * lanes * CRPFB__SCRATCH_ARRAYS * r);
-}
 
 /* Largest chirplet-chain grid (nodes per subinterval). */
 #define CRPFB__CHAIN_MAX_NODES (1u << 20)
@@ -104,7 +85,7 @@ static uint32_t grid_points(double lo, double hi, double step)
 }
 
 /* nf x nc of the chain grid; 0 when a step is bad or the grid too large. */
-static uint32_t chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
+uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
 {
     const double dT = (double)cfg->samples_per_sub / cfg->sample_rate;
     double df = cfg->chain_df, dc = cfg->chain_dc;
@@ -119,18 +100,6 @@ static uint32_t chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
     if (*nf == 0 || *nc == 0 || (uint64_t)*nf * *nc > CRPFB__CHAIN_MAX_NODES)
         return 0;
     return *nf * *nc;
-}
-
-/* Workspace of the configuration's algorithm, without size_t overflow. */
-static uint64_t workspace_bytes_u64(const crpfb_config *cfg)
-{
-    uint32_t nf, nc;
-    uint64_t g, K = cfg->subs_per_block;
-    if (cfg->algorithm != CRPFB_ALGO_CHIRPLET_CHAIN)
-        return bank_bytes_u64(cfg, cfg->filters, cfg->particles);
-    g = chain_grid(cfg, &nf, &nc);
-    return bank_bytes_u64(cfg, 1, g) + rup64(K * pad64(g) * sizeof(crpfb_real)) +
-           rup64(K * g * sizeof(uint32_t));
 }
 
 /* Groups the resampler uses when cfg->groups is 0. */
@@ -172,7 +141,7 @@ static crpfb_status check_algorithm(const crpfb_config *cfg)
     if (cfg->chain_jump_f > CRPFB__CHAIN_MAX_NODES || cfg->chain_jump_c > CRPFB__CHAIN_MAX_NODES)
         return CRPFB_E_CHAIN_GRID;
     if (cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN &&
-        (chain_grid(cfg, &nf, &nc) == 0 ||
+        (crpfb__chain_nodes(cfg, &nf, &nc) == 0 ||
          (uint64_t)nf * nc * cfg->subs_per_block > CRPFB__INDEX_MAX))
         return CRPFB_E_CHAIN_GRID;
     return CRPFB_OK;
@@ -261,7 +230,7 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
     st = check_algorithm(cfg);
     if (st != CRPFB_OK)
         return st;
-    if (workspace_bytes_u64(cfg) > (uint64_t)SIZE_MAX)
+    if (crpfb__workspace_carve(cfg, NULL, NULL) > (uint64_t)SIZE_MAX)
         return CRPFB_E_SIZE_OVERFLOW; /* a 32-bit size_t cannot hold the workspace */
     return check_ranges(cfg);
 }
@@ -277,12 +246,7 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
 {
     if (crpfb_config_check(cfg) != CRPFB_OK)
         return 0;
-    if (cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN) {
-        uint32_t nf = 0, nc = 0;
-        (void)chain_grid(cfg, &nf, &nc);
-        return CRPFB_WORKSPACE_BYTES_CHAIN((size_t)nf * nc, cfg->subs_per_block, cfg->blocks);
-    }
-    return CRPFB_WORKSPACE_BYTES(cfg->filters, cfg->particles, cfg->subs_per_block, cfg->blocks);
+    return (size_t)crpfb__workspace_carve(cfg, NULL, NULL);
 }
 
 crpfb_status crpfb_chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
@@ -294,7 +258,7 @@ crpfb_status crpfb_chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *n
     st = crpfb_config_check(cfg);
     if (st != CRPFB_OK)
         return st;
-    if (chain_grid(cfg, &a, &b) == 0)
+    if (crpfb__chain_nodes(cfg, &a, &b) == 0)
         return CRPFB_E_CHAIN_GRID;
     *nf = a;
     *nc = b;

@@ -29,9 +29,12 @@ def test_abi_mismatch_refused(lib, monkeypatch):
 def test_struct_mismatch_refused(lib, monkeypatch):
     real_structs = binding._structs_for
 
-    def wrong(real):  # a binding whose detector mirror uses the other real type
-        other = ctypes.c_double if real is ctypes.c_float else ctypes.c_float
-        return real_structs(other)
+    def wrong(real, detector_size):  # a binding whose result mirror lacks a field
+        det_s, res_s = real_structs(real, detector_size)
+
+        class Short(ctypes.Structure):
+            _fields_ = res_s._fields_[:-1]
+        return det_s, Short
 
     monkeypatch.setattr(binding, "_structs_for", wrong)
     with pytest.raises(crpfb.CrpfbAbiError, match="struct layout"):
@@ -45,7 +48,7 @@ def test_missing_library(tmp_path):
 
 @pytest.mark.parametrize("preset", ["sim1", "sim2", "sim3"])
 def test_presets_are_the_papers(lib, preset):
-    """C presets against the reference's presets written from SPEC section 8."""
+    """C presets against the reference's presets written from docs/spec.md §8."""
     c = getattr(crpfb.Config, preset)(lib=lib).as_dict()
     r = getattr(ref.RefConfig, preset)()
     for k in ("sample_rate", "samples_per_sub", "subs_per_block", "blocks", "filters",
