@@ -11,4 +11,10 @@ for s in detection sweeps rmse_nm gev_thresholds timing; do
   echo "== tools/paper/$s.py $*"
   python3 tools/paper/$s.py "$@" > /dev/null
 done
+# the comparison detectors (FB-CRPF, chirplet chain, parallel-resampling CRPFs), which
+# add their rows to the results of detection.py and sweeps.py
+for part in detect sweeps parallel timing; do
+  echo "== tools/paper/baselines.py $part $*"
+  python3 tools/paper/baselines.py $part "$@" > /dev/null
+done
 echo "results in docs/results/"
