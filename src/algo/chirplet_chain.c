@@ -110,8 +110,9 @@ crpfb_real crpfb__chain_run(const crpfb__run *r)
     for (n = 0; n < lanes; n++)
         f[n] = c[n] = 0;
     for (n = 0; n < g.G; n++) {
-        f[n] = (crpfb_real)(g.f0 + (n / g.nc) * g.sf);
-        c[n] = (crpfb_real)(g.c0 + (n % g.nc) * g.sc);
+        const uint32_t i = n / g.nc, j = n % g.nc; /* node n = i nc + j */
+        f[n] = (crpfb_real)(g.f0 + i * g.sf);
+        c[n] = (crpfb_real)(g.c0 + j * g.sc);
     }
     for (k = 0; k < K; k++)
         det->kernels->lfm_correlate(r->z + (size_t)2 * k * L, L, det->ts, f, c, score + k * lanes,
