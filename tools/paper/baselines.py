@@ -495,17 +495,24 @@ def run_timing(a):
         dets = {n: crpfb.Detector(config(sim, n)) for n in TIMED}
         t_det = {n: [] for n in TIMED}
         t_est = {n: [] for n in TIMED}
+        wall = {n: [] for n in TIMED}
         for rep in range(reps):   # interleaved: every method sees the same load
             for n in TIMED:
-                t0 = time.perf_counter()
+                # CPU time of this thread: on a loaded machine a call longer than a
+                # scheduler slice waits for the CPU, which the wall clock would count
+                w0 = time.perf_counter()
+                t0 = time.thread_time()
                 dets[n].process_raw(z)
-                t1 = time.perf_counter()
+                t1 = time.thread_time()
+                w1 = time.perf_counter()
                 dets[n].process(z)
-                t2 = time.perf_counter()
+                t2 = time.thread_time()
                 t_det[n].append(t1 - t0)
                 t_est[n].append(t2 - t1)
+                wall[n].append(w1 - w0)
         out["sims"][sim] = {n: dict(detect=float(np.median(t_det[n])),
                                     estimate=float(np.median(t_est[n])),
+                                    detect_wall=float(np.median(wall[n])),
                                     units=groups(sim, n)) for n in TIMED}
     out["load"] = os.getloadavg()
     out["machine"] = f"{platform.machine()}, python {platform.python_version()}"
@@ -519,7 +526,9 @@ def fmt(t):
 
 def write_timing(out):
     sims = list(out["sims"])
-    lines = [f"medians of {out['reps']} windows per entry, methods interleaved window by window "
+    lines = [f"medians of {out['reps']} windows per entry of the calling thread's CPU time "
+             "(time.thread_time: a wall clock on this loaded machine counts the waits for a CPU, "
+             "which grow with the call's length), methods interleaved window by window "
              "(SNR -11 dB signal plus noise), one thread, build/libcrpfb.so (-O3, float)",
              f"machine: {out['machine']}, 2 cores shared with other jobs; load average at the end "
              f"{out['load'][0]:.2f} / {out['load'][1]:.2f} / {out['load'][2]:.2f}",
@@ -547,6 +556,9 @@ def write_timing(out):
                        [[k] + [f"{v:g} s" for v in vs] for k, vs in PAPER_T2.items()]) + "\n"
     body += "\n## Fig. 11: estimation time of the parallel-resampling CRPFs\n\n"
     body += table("estimate", ("CRPF", "CRPF-LR", "CRPF-RNA", "CRPF-IMH", "CRPFB"))
+    body += "\n## Wall-clock medians of the detection (for reference)\n\n"
+    body += C.md_table(["method"] + sims, [[n] + [fmt(out["sims"][s][n]["detect_wall"]) for s in sims]
+                                           for n in TIMED]) + "\n"
     ratio = [out["sims"][s][FB]["detect"] / out["sims"][s]["CRPF"]["detect"] for s in sims]
     body += ("\nFB-CRPF / CRPF detection time: " + ", ".join(f"{s} {r:.2f}" for s, r in zip(sims, ratio))
              + " (paper: 1.9-2.0).\n")
