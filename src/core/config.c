@@ -85,7 +85,7 @@ uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
 {
     const double dT = (double)cfg->samples_per_sub / cfg->sample_rate;
     double df = cfg->chain_df, dc = cfg->chain_dc;
-    if (!finite(df) || !finite(dc) || df < 0.0 || dc < 0.0)
+    if (!crpfb__finite(df) || !crpfb__finite(dc) || df < 0.0 || dc < 0.0)
         return 0;
     if (df == 0.0)
         df = 0.5 / dT;
@@ -128,7 +128,7 @@ static crpfb_status check_algorithm(const crpfb_config *cfg)
     if (cfg->resampler == CRPFB_RESAMPLE_IMH &&
         groups_of(cfg) * steps + cfg->particles > CRPFB__INDEX_MAX)
         return CRPFB_E_IMH_STEPS;
-    if (!finite(cfg->rna_exchange) || cfg->rna_exchange < 0.0 || cfg->rna_exchange > 1.0)
+    if (!crpfb__finite(cfg->rna_exchange) || cfg->rna_exchange < 0.0 || cfg->rna_exchange > 1.0)
         return CRPFB_E_RNA_EXCHANGE;
     if (cfg->backward < CRPFB_BACKWARD_COPY || cfg->backward > CRPFB_BACKWARD_GAUSS)
         return CRPFB_E_BACKWARD;
