@@ -8,6 +8,7 @@
 # Options: CRPFB_DOUBLE (real type double), CRPFB_OPENMP (host threads),
 #          CRPFB_BUILD_TESTS (CMocka unit tests and the install check),
 #          CRPFB_BUILD_SHARED (libcrpfb.so; off on bare-metal targets),
+#          CRPFB_BUILD_CLI (the crpfb-detect tool; off when cross-compiling),
 #          CRPFB_STACK_USAGE (gcc -Wstack-usage limit, 0 for sanitizer builds),
 #          CRPFB_DEFINES (other crpfb_config.h options, e.g. "CRPFB_MAX_THREADS=8";
 #          like CRPFB_DOUBLE and CRPFB_OPENMP they reach consumers through
@@ -64,6 +65,13 @@ else()
   set(_crpfb_shared_default OFF)
 endif()
 option(CRPFB_BUILD_SHARED "Build libcrpfb.so besides libcrpfb.a" ${_crpfb_shared_default})
+# The command-line detector crpfb-detect (tools/cli), on hosts.
+if(CMAKE_CROSSCOMPILING)
+  set(_crpfb_cli_default OFF)
+else()
+  set(_crpfb_cli_default ON)
+endif()
+option(CRPFB_BUILD_CLI "Build and install crpfb-detect (needs cJSON and libsndfile)" ${_crpfb_cli_default})
 
 if(CMAKE_BINARY_DIR STREQUAL "${CMAKE_SOURCE_DIR}/build")
   message(FATAL_ERROR "build/ belongs to the Makefile; use another directory, e.g. build-cmake/")
@@ -97,8 +105,9 @@ set(CRPFB_SRC_RNG     src/rng/rng.c)
 set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
                       src/stats/calibrate.c src/stats/hull.c)
 set(CRPFB_SRC_EVAL    src/eval/noise.c)
+set(CRPFB_SRC_STREAM  src/stream/stream.c src/stream/channels.c src/stream/normalise.c)
 set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}
-                  ${CRPFB_SRC_RNG} ${CRPFB_SRC_STATS} ${CRPFB_SRC_EVAL})
+                  ${CRPFB_SRC_RNG} ${CRPFB_SRC_STATS} ${CRPFB_SRC_EVAL} ${CRPFB_SRC_STREAM})
 string(TOLOWER "${CMAKE_SYSTEM_PROCESSOR}" _crpfb_cpu)
 if(_crpfb_cpu MATCHES "^(x86_64|amd64)$")
   list(APPEND CRPFB_SOURCES ${CRPFB_SRC_KERNELS_X86})
@@ -180,6 +189,10 @@ if(CRPFB_BUILD_SHARED)
     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   add_library(crpfb::shared ALIAS crpfb_shared)
   list(APPEND CRPFB_INSTALL_TARGETS crpfb_shared)
+endif()
+
+if(CRPFB_BUILD_CLI)
+  add_subdirectory(tools/cli)
 endif()
 
 # ---- install -------------------------------------------------------------------

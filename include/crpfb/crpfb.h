@@ -14,5 +14,6 @@
 #include "crpfb_threshold.h"
 #include "crpfb_calibrate.h"
 #include "crpfb_hull.h"
+#include "crpfb_stream.h"
 
 #endif /* CRPFB_H */

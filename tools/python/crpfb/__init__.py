@@ -48,10 +48,11 @@ _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_availa
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
 _HULL_NAMES = {"Hull", "hull_learn", "hull_peel_count"}
+_STREAM_NAMES = {"Stream", "threshold_lookup", "read_sigmf"}
 
 __all__ = sorted(["PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
                   "signals", "reference", "philox"] + _ALGO_NAMES +
-                 list(_BINDING_NAMES | _GEV_NAMES | _HULL_NAMES))
+                 list(_BINDING_NAMES | _GEV_NAMES | _HULL_NAMES | _STREAM_NAMES))
 
 
 def __getattr__(name):
@@ -64,6 +65,9 @@ def __getattr__(name):
     if name in _HULL_NAMES:
         from . import hull
         return getattr(hull, name)
+    if name in _STREAM_NAMES:
+        from . import stream
+        return getattr(stream, name)
     if name in _NOISE_NAMES:
         from . import noise
         return getattr(noise, name)
