@@ -94,7 +94,8 @@ endif()
 # is probed at crpfb_init), AArch64 the NEON file, other targets (Cortex-M)
 # only the scalar one.
 set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c)
-set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c)
+set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c
+                      src/algo/resample.c src/algo/crpf_fb.c src/algo/chirplet_chain.c src/algo/track_tv.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c)
 set(CRPFB_SRC_KERNELS src/kernels/dispatch.c src/kernels/kernels_scalar.c src/kernels/powermap.c)
 set(CRPFB_SRC_KERNELS_X86  src/kernels/cpu_x86.c src/kernels/kernels_sse2.c
@@ -102,7 +103,7 @@ set(CRPFB_SRC_KERNELS_X86  src/kernels/cpu_x86.c src/kernels/kernels_sse2.c
 set(CRPFB_SRC_KERNELS_NEON src/kernels/kernels_neon.c)
 set(CRPFB_SRC_RNG     src/rng/rng.c)
 set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
-                      src/stats/calibrate.c)
+                      src/stats/calibrate.c src/stats/hull.c)
 set(CRPFB_SRC_EVAL    src/eval/noise.c)
 set(CRPFB_SRC_STREAM  src/stream/stream.c src/stream/channels.c src/stream/normalise.c)
 set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}

@@ -40,6 +40,8 @@ typedef enum crpfb_segment_id {
     CRPFB_SEG_GRID,     /* CRPFB_EVAL_GRID only (else empty): the filters' states, one
                            subinterval's power map, FFT tables and buffers, the map
                            indices of every filter and step (src/algo/bank_grid.c) */
+    CRPFB_SEG_NODE_SCORE, /* chirplet chain only (else empty): K x padded G reals, node scores */
+    CRPFB_SEG_NODE_BACK,  /* chirplet chain only (else empty): K x G uint32, DP back-pointers */
     CRPFB_SEG_COUNT
 } crpfb_segment_id;
 
@@ -62,6 +64,17 @@ typedef enum crpfb_segment_id {
               : CRPFB__RUP((2u * (size_t)(R) + 2u * (size_t)(K) +                   \
                             2u * (size_t)(K) * (size_t)(L) / (size_t)(S)) *         \
                            sizeof(crpfb_real)))
+/*
+ * The chirplet chain (algorithm CRPFB_ALGO_CHIRPLET_CHAIN) ignores filters and
+ * particles: its layout is the one above with M = 1 and N = G, the nodes of
+ * its grid (crpfb_chain_grid), plus the two node segments. The FB-CRPF needs
+ * no more than the CRPF bank.
+ */
+#define CRPFB_WORKSPACE_BYTES_CHAIN(G, K, P)                                        \
+    (CRPFB_WORKSPACE_BYTES(1, G, K, P) +                                            \
+     CRPFB__RUP((size_t)(K) * CRPFB__PAD(G) * sizeof(crpfb_real)) +                 \
+     CRPFB__RUP((size_t)(K) * (size_t)(G) * sizeof(uint32_t)))
+#define CRPFB_WORKSPACE_BYTES_FB_CRPF(M, N, K, P) CRPFB_WORKSPACE_BYTES(M, N, K, P)
 
 typedef struct crpfb_segment {
     const char *name; /* "cost", "energy", ... */

@@ -1,75 +1,14 @@
 /*
  * crpf.c - one cost-reference particle filter with N > 1 particles
- * (the CRPF-detector baseline, and banks of small filters).
+ * (the CRPF-detector baseline, the parallel-resampling CRPFs, and banks of
+ * small filters).
  *
- * Per step: resample by mu(C) ~ C^-q, propagate, add the incremental cost,
- * take the least-cost particle as the estimate; the filter's cumulated cost
- * is the sum of the estimates' incremental costs (paper eqs. 10-13).
+ * Per step: resample by mu(C) ~ C^-q (resample.c, the configured scheme),
+ * propagate, add the incremental cost, take the least-cost particle as the
+ * estimate; the filter's cumulated cost is the sum of the estimates'
+ * incremental costs (paper eqs. 10-13).
  */
-#include "core/internal.h"
-#include "rng/rng_map.h"
-
-static crpfb_real pow_uint(crpfb_real x, uint32_t q)
-{
-    crpfb_real r = 1;
-    while (q) {
-        if (q & 1u)
-            r *= x;
-        x *= x;
-        q >>= 1;
-    }
-    return r;
-}
-
-/*
- * Multinomial resampling with weights ((C'min + d) / (C' + d))^q, C' the
- * cost clamped at 0 and d = 1e-6 max(C'max, 1e-30): the paper's C^-q guarded
- * against C = 0, relative to the best particle so nothing overflows (the best
- * weight is 1). Draw j takes the first i whose cumulated weight exceeds u_j
- * times the total.
- */
-static void resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N, crpfb_real *f,
-                     crpfb_real *c, crpfb_real *C, crpfb_real *nf, crpfb_real *nc,
-                     crpfb_real *nC, crpfb_real *cw)
-{
-    const crpfb_detector *det = r->det;
-    crpfb_real cmin, cmax, delta, base, total = 0;
-    uint32_t i, j;
-    cmin = cmax = C[0] > 0 ? C[0] : 0;
-    for (i = 1; i < N; i++) {
-        crpfb_real x = C[i] > 0 ? C[i] : 0;
-        cmin = x < cmin ? x : cmin;
-        cmax = x > cmax ? x : cmax;
-    }
-    delta = (crpfb_real)1e-6 * (cmax > (crpfb_real)1e-30 ? cmax : (crpfb_real)1e-30);
-    base = cmin + delta;
-    for (i = 0; i < N; i++) {
-        crpfb_real x = C[i] > 0 ? C[i] : 0;
-        total += pow_uint(base / (x + delta), det->cfg.q);
-        cw[i] = total;
-    }
-    for (j = 0; j < N; j++) {
-        uint32_t w[4], lo = 0, hi = N - 1;
-        crpfb_real target;
-        crpfb_rng_draw(&det->rng, det->cfg.seed, j, m, k, r->p, CRPFB_STREAM_RESAMPLE, w);
-        target = crpfb__uniform(w[0]) * total;
-        while (lo < hi) { /* first i with cw[i] > target; N - 1 if none */
-            uint32_t mid = lo + (hi - lo) / 2;
-            if (cw[mid] > target)
-                hi = mid;
-            else
-                lo = mid + 1;
-        }
-        nf[j] = f[lo];
-        nc[j] = c[lo];
-        nC[j] = C[lo];
-    }
-    for (j = 0; j < N; j++) {
-        f[j] = nf[j];
-        c[j] = nc[j];
-        C[j] = nC[j];
-    }
-}
+#include "algo/algo.h"
 
 crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m)
 {
@@ -100,7 +39,8 @@ crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m)
         if (k > 0) {
             /* the extra arrays hold the resampler's copies, then the normals
              * of steps 4g+1 .. 4g+4 (of which this step takes one) */
-            resample(r, m, k, N, s.f, s.c, s.C, s.extra[0], s.extra[1], s.extra[2], s.extra[3]);
+            if (N > 1)
+                crpfb__resample(r, m, k, N, &s);
             crpfb__normals4(det, r->p, (k - 1) >> 2, &ln, s.extra);
             crpfb__step_with(det, N, s.extra[(k - 1) & 3u], s.f, s.c);
         }

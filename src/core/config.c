@@ -1,5 +1,6 @@
 /* config.c - the paper's configurations, validation, sizes. */
 #include <math.h>
+#include <string.h>
 
 #include "core/internal.h"
 #include "algo/bank_grid.h"
@@ -9,6 +10,7 @@
  * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
 static void config_common(crpfb_config *cfg)
 {
+    memset(cfg, 0, sizeof *cfg); /* every option not named below: its default */
     cfg->sample_rate = 512.0;
     cfg->samples_per_sub = 32;
     cfg->subs_per_block = 16;
@@ -98,6 +100,83 @@ static crpfb_status check_followup(const crpfb_config *cfg)
         cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
         cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u)
         return CRPFB_E_FOLLOWUP;
+    return CRPFB_OK;
+}
+
+/* Largest chirplet-chain grid (nodes per subinterval). */
+#define CRPFB__CHAIN_MAX_NODES (1u << 20)
+
+/* Grid points of [lo, hi] at a step of at most `step` (ends included). */
+static uint32_t grid_points(double lo, double hi, double step)
+{
+    double n = (hi - lo) / step;
+    if (hi <= lo)
+        return 1;
+    if (!(n <= (double)CRPFB__CHAIN_MAX_NODES))
+        return 0; /* too many (or NaN) */
+    return (uint32_t)ceil(n - 1e-9) + 1u;
+}
+
+/* nf x nc of the chain grid; 0 when a step is bad or the grid too large. */
+uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
+{
+    const double dT = (double)cfg->samples_per_sub / cfg->sample_rate;
+    double df = cfg->chain_df, dc = cfg->chain_dc;
+    if (!crpfb__finite(df) || !crpfb__finite(dc) || df < 0.0 || dc < 0.0)
+        return 0;
+    if (df == 0.0)
+        df = 0.5 / dT;
+    if (dc == 0.0)
+        dc = 0.5 / (dT * dT);
+    *nf = grid_points(cfg->f_min, cfg->f_max, df);
+    *nc = grid_points(cfg->c_min, cfg->c_max, dc);
+    if (*nf == 0 || *nc == 0 || (uint64_t)*nf * *nc > CRPFB__CHAIN_MAX_NODES)
+        return 0;
+    return *nf * *nc;
+}
+
+/* Groups the resampler uses when cfg->groups is 0. */
+static uint64_t groups_of(const crpfb_config *cfg)
+{
+    uint64_t n = cfg->particles;
+    if (cfg->groups != 0)
+        return cfg->groups;
+    if (cfg->resampler == CRPFB_RESAMPLE_LOCAL)
+        return n;
+    if (cfg->resampler == CRPFB_RESAMPLE_RNA)
+        return n / 4 > 0 ? n / 4 : 1;
+    if (cfg->resampler == CRPFB_RESAMPLE_IMH)
+        return n / 2 > 0 ? n / 2 : 1;
+    return 1;
+}
+
+/* The detector's choice and its options (crpfb_algo.h). */
+static crpfb_status check_algorithm(const crpfb_config *cfg)
+{
+    uint32_t nf, nc;
+    uint64_t steps = cfg->imh_steps != 0 ? cfg->imh_steps : CRPFB_IMH_STEPS_DEFAULT;
+    if (cfg->algorithm < CRPFB_ALGO_BANK || cfg->algorithm > CRPFB_ALGO_CHIRPLET_CHAIN)
+        return CRPFB_E_ALGORITHM;
+    if (cfg->resampler < CRPFB_RESAMPLE_MULTINOMIAL || cfg->resampler > CRPFB_RESAMPLE_IMH)
+        return CRPFB_E_RESAMPLER;
+    if (cfg->groups > cfg->particles)
+        return CRPFB_E_GROUPS;
+    /* sampler s draws with counters s B + slot .. : all below 2^31 */
+    if (cfg->resampler == CRPFB_RESAMPLE_IMH &&
+        groups_of(cfg) * steps + cfg->particles > CRPFB__INDEX_MAX)
+        return CRPFB_E_IMH_STEPS;
+    if (!crpfb__finite(cfg->rna_exchange) || cfg->rna_exchange < 0.0 || cfg->rna_exchange > 1.0)
+        return CRPFB_E_RNA_EXCHANGE;
+    if (cfg->backward < CRPFB_BACKWARD_COPY || cfg->backward > CRPFB_BACKWARD_GAUSS)
+        return CRPFB_E_BACKWARD;
+    if (cfg->tv_kind < CRPFB_TV_CURVE || cfg->tv_kind > CRPFB_TV_CHIRP)
+        return CRPFB_E_TV_KIND;
+    if (cfg->chain_jump_f > CRPFB__CHAIN_MAX_NODES || cfg->chain_jump_c > CRPFB__CHAIN_MAX_NODES)
+        return CRPFB_E_CHAIN_GRID;
+    if (cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN &&
+        (crpfb__chain_nodes(cfg, &nf, &nc) == 0 ||
+         (uint64_t)nf * nc * cfg->subs_per_block > CRPFB__INDEX_MAX))
+        return CRPFB_E_CHAIN_GRID;
     return CRPFB_OK;
 }
 
@@ -193,9 +272,15 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         (uint64_t)cfg->filters * cfg->particles > CRPFB__INDEX_MAX ||
         (uint64_t)cfg->particles * CRPFB__SCRATCH_ARRAYS * CRPFB_MAX_THREADS > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;
+    st = check_algorithm(cfg);
+    if (st != CRPFB_OK)
+        return st;
+    /* the follow-up and the grid evaluation are options of the bank */
+    if (cfg->algorithm != CRPFB_ALGO_BANK && cfg->followup_candidates != 0)
+        return CRPFB_E_FOLLOWUP;
     if (cfg->evaluation != CRPFB_EVAL_EXACT && cfg->evaluation != CRPFB_EVAL_GRID)
         return CRPFB_E_EVALUATION;
-    if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->particles != 1)
+    if (cfg->evaluation == CRPFB_EVAL_GRID && (cfg->particles != 1 || cfg->algorithm != CRPFB_ALGO_BANK))
         return CRPFB_E_EVALUATION; /* only one-particle trajectories are data-independent */
     if (!crpfb__finite(cfg->grid_df) || cfg->grid_df < 0.0 || !crpfb__finite(cfg->grid_dc) || cfg->grid_dc < 0.0)
         return CRPFB_E_GRID_STEP;
@@ -222,4 +307,25 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
     if (crpfb_config_check(cfg) != CRPFB_OK)
         return 0;
     return (size_t)crpfb__workspace_carve(cfg, NULL, NULL);
+}
+
+crpfb_status crpfb_chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
+{
+    crpfb_status st;
+    uint32_t a, b;
+    if (cfg == NULL || nf == NULL || nc == NULL)
+        return CRPFB_E_NULL;
+    st = crpfb_config_check(cfg);
+    if (st != CRPFB_OK)
+        return st;
+    if (crpfb__chain_nodes(cfg, &a, &b) == 0)
+        return CRPFB_E_CHAIN_GRID;
+    *nf = a;
+    *nc = b;
+    return CRPFB_OK;
+}
+
+uint32_t crpfb__groups(const crpfb_config *cfg)
+{
+    return (uint32_t)groups_of(cfg);
 }
