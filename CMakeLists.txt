@@ -9,6 +9,7 @@
 #          CRPFB_BUILD_TESTS (CMocka unit tests and the install check),
 #          CRPFB_BUILD_SHARED (libcrpfb.so; off on bare-metal targets),
 #          CRPFB_STACK_USAGE (gcc -Wstack-usage limit, 0 for sanitizer builds),
+#          CRPFB_PYTHON_INSTALL_DIR (the pip build: where libcrpfb.so goes),
 #          CRPFB_DEFINES (other crpfb_config.h options, e.g. "CRPFB_MAX_THREADS=8";
 #          like CRPFB_DOUBLE and CRPFB_OPENMP they reach consumers through
 #          crpfb::crpfb and crpfb.pc).
@@ -181,6 +182,17 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/crpfbConfigVersion
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfigVersion.cmake"
         DESTINATION "${CRPFB_CMAKE_DIR}")
+
+# Python package build (pip, scikit-build-core): libcrpfb.so alone, as
+# <dir>/libcrpfb.so, in the install component "python".
+set(CRPFB_PYTHON_INSTALL_DIR "" CACHE STRING "Install libcrpfb.so into this directory as component python (the pip build)")
+if(CRPFB_PYTHON_INSTALL_DIR)
+  if(NOT CRPFB_BUILD_SHARED)
+    message(FATAL_ERROR "CRPFB_PYTHON_INSTALL_DIR needs CRPFB_BUILD_SHARED=ON")
+  endif()
+  install(FILES $<TARGET_FILE:crpfb_shared> DESTINATION "${CRPFB_PYTHON_INSTALL_DIR}"
+          RENAME libcrpfb.so COMPONENT python)
+endif()
 
 # pkg-config: relocatable (prefix found from the .pc file's own place).
 set(CRPFB_PC_DIR "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

@@ -1,6 +1,7 @@
 """pytest fixtures of the Python bench.
 
-`lib`: the float (default) build, $CRPFB_LIB or build/libcrpfb.so; tests that
+`lib`: the float (default) build, $CRPFB_LIB, the library inside the installed
+package, or build/libcrpfb.so; tests that
 need it fail (not skip) when it cannot be loaded, so a broken build cannot pass.
 `lib_double`: the double build, made here with `make DOUBLE=1 BUILD=build-double`
 (or $CRPFB_LIB_DOUBLE); skipped with the reason when it cannot be built.
@@ -14,10 +15,16 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "tools" / "python"))
+# CRPFB_TEST_INSTALLED=1: test the pip-installed package, not the checkout's.
+INSTALLED = os.environ.get("CRPFB_TEST_INSTALLED") == "1"
+if not INSTALLED:
+    sys.path.insert(0, str(REPO / "tools" / "python"))
 
 import crpfb  # noqa: E402
 from crpfb import binding  # noqa: E402
+
+if INSTALLED and Path(crpfb.__file__).resolve().is_relative_to(REPO / "tools"):
+    raise ImportError(f"CRPFB_TEST_INSTALLED=1 but crpfb comes from the checkout: {crpfb.__file__}")
 
 
 @pytest.fixture(scope="session")

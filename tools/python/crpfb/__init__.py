@@ -10,11 +10,36 @@ Submodules that do not need the shared library:
     crpfb.reference  numpy reference model of the detector (SPEC sections 2-6)
     crpfb.philox     numpy Philox4x32-10 with the library's counter mapping
 
+    crpfb.archive    detection over many recordings on a Dask cluster
+
 The C binding (Config, Detector, gev_fit, ...) loads libcrpfb on first use:
-$CRPFB_LIB or build/libcrpfb.so of the repository.
+$CRPFB_LIB, else the library installed inside the package (pip install),
+else build/libcrpfb.so of the repository.
 """
 
+from pathlib import Path as _Path
+
 from . import philox, reference, signals  # noqa: F401
+
+
+def _version():
+    """The version of include/crpfb/crpfb_types.h (a checkout), else of the
+    installed distribution (whose build read the same header)."""
+    header = _Path(__file__).resolve().parents[3] / "include" / "crpfb" / "crpfb_types.h"
+    if header.is_file():
+        import re
+        parts = dict(re.findall(r"#define CRPFB_VERSION_(MAJOR|MINOR|PATCH) (\d+)",
+                                header.read_text()))
+        if len(parts) == 3:
+            return f"{parts['MAJOR']}.{parts['MINOR']}.{parts['PATCH']}"
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("crpfb")
+    except PackageNotFoundError:
+        return "unknown"
+
+
+__version__ = _version()
 
 PRIOR_FULL = 0
 PRIOR_COND1 = 1

@@ -138,9 +138,14 @@ def _repo_root():
 
 
 def default_library_path():
+    """$CRPFB_LIB, else the library installed inside the package (pip), else
+    build/libcrpfb.so of the repository checkout."""
     env = os.environ.get("CRPFB_LIB")
     if env:
         return Path(env)
+    packaged = Path(__file__).resolve().parent / "libcrpfb.so"
+    if packaged.exists():
+        return packaged
     return _repo_root() / "build" / "libcrpfb.so"
 
 
