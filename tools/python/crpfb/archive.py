@@ -225,7 +225,8 @@ def detect(paths, preset="sim2", *, hop=None, threshold=math.inf, normalise="flo
         return pd.DataFrame({c: [] for c in COLUMNS})
     cl, own = _client(client, workers)
     try:
-        shipped = cl.scatter(spec, broadcast=True, hash=False)
+        # the settings travel once to every worker; tasks refer to them
+        [shipped] = cl.scatter([spec], broadcast=True, hash=False)
         parts = cl.gather(cl.map(run_task, tasks, spec=shipped, pure=False))
     finally:
         if own is not None:
