@@ -7,9 +7,12 @@ SUDO=""
 [ "$(id -u)" = 0 ] || SUDO=sudo
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends \
-    build-essential make cmake pkg-config libcmocka-dev python3-pip \
+    build-essential make cmake pkg-config libcmocka-dev python3-pip python3-venv \
     clang llvm lld libclang-rt-14-dev valgrind cppcheck clang-tidy \
     gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 PY=${PYTHON:-python3}
-$PY -m pip install -q numpy scipy matplotlib pytest 2>/dev/null ||
-    $PY -m pip install -q --break-system-packages numpy scipy matplotlib pytest
+# the archive runs (dask, distributed, pandas, pyarrow), the recordings they
+# read (sigmf, soundfile) and the package build (scikit-build-core)
+PIP_PKGS="numpy scipy matplotlib pytest dask distributed pandas pyarrow sigmf soundfile scikit-build-core"
+$PY -m pip install -q $PIP_PKGS 2>/dev/null ||
+    $PY -m pip install -q --break-system-packages $PIP_PKGS
