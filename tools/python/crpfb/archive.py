@@ -13,13 +13,16 @@ its first sample, and a range reads from its first window's start to its
 last window's end, one window beyond its own bytes: no window is lost or
 counted twice at a boundary. The last window that crpfb-detect adds at the
 end of a file (ending at the last sample) belongs to the file's last range.
-The table has one row per window and channel, with crpfb-detect's JSON Lines
-fields (start, channel, metric, threshold, detected, freq, error) and the
-file.
+Each task runs its samples through the library's stream layer
+(crpfb.Stream), with crpfb-detect's options and arithmetic (reading, --mix,
+--rate), so the table holds what crpfb-detect prints: one row per window
+and channel with its JSON Lines fields (start, time, channel, metric, psi,
+noise_power, threshold, detected, freq, chirp, error) and the file.
 
-The threshold is resolved once on the client (given, or from the table
-for a false-alarm probability) and shipped to the workers with the rest of
-the run's settings; each worker process keeps one detector per settings.
+The threshold is resolved once on the client (given, from the table for a
+false-alarm probability, or calibrated on noise-only windows as
+crpfb-detect --calibrate does) and shipped to the workers with the rest of
+the run's settings; each worker thread keeps one stream per settings.
 Workers read the files themselves: on a cluster the paths must name the
 same files on every machine (a shared file system). Nothing here depends on
 the kind of cluster: a Client of a LocalCluster, of dask-jobqueue's
@@ -36,10 +39,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .recordings import RecordingError, open_recording
+from .recordings import RecordingError, mix_down, open_recording
 
 NORMALISE = ("floor", "energy", "none")
-COLUMNS = ["file", "start", "channel", "metric", "threshold", "detected", "freq", "error"]
+COLUMNS = ["file", "start", "time", "channel", "metric", "psi", "noise_power", "threshold",
+           "detected", "freq", "chirp", "error"]
+CALIBRATION_SEED = 0x5EEDC0DE   # crpfb-detect --calibrate's noise
+READ_FRAMES = 1 << 18           # frames per read inside a task (bounds its memory)
 
 
 @dataclass(frozen=True)
@@ -48,7 +54,6 @@ class Task:
     plus the file's end window when tail is set."""
 
     path: str
-    mix: float
     first: int
     stop: int
     tail: bool
@@ -58,7 +63,7 @@ class Task:
 def window_starts(samples, window, hop):
     """(number of regular windows, start of the end window or None): windows
     start every hop samples while they fit; when samples remain after the
-    last one, one more window ends at the last sample."""
+    last one, one more window ends at the last sample (the stream's flush)."""
     if samples < window:
         return 0, None
     count = (samples - window) // hop + 1
@@ -68,7 +73,8 @@ def window_starts(samples, window, hop):
 
 def plan_file(rec, window, hop, cuts=()):
     """Tasks for one Recording: cuts are byte offsets in its data file where
-    a new range starts (empty: one task for the whole file)."""
+    a new range starts (empty: one task for the whole file). A window
+    belongs to the range that holds its first byte."""
     count, end_start = window_starts(rec.samples, window, hop)
     if count == 0:
         return []
@@ -79,21 +85,20 @@ def plan_file(rec, window, hop, cuts=()):
         j = -(-(int(cut) - rec.data_offset) // step) if step else 0
         bounds.add(min(max(j, 0), count))
     bounds = sorted(bounds)
-    tasks = [Task(rec.path, rec.mix, a, b, False) for a, b in zip(bounds, bounds[1:]) if b > a]
+    tasks = [Task(rec.path, a, b, False) for a, b in zip(bounds, bounds[1:]) if b > a]
     last = tasks[-1]
-    tasks[-1] = Task(last.path, last.mix, last.first, last.stop, end_start is not None)
+    tasks[-1] = Task(last.path, last.first, last.stop, end_start is not None)
     return tasks
 
 
-def plan(paths, window, hop, range_bytes=None, cuts=None, mix=0.0):
-    """Tasks for every file. range_bytes: cut every range_bytes bytes of the
-    data; cuts: {path: [byte offsets]} for explicit cuts."""
+def plan(recordings, window, hop, range_bytes=None, cuts=None):
+    """Tasks for every Recording. range_bytes: cut every range_bytes bytes of
+    the data; cuts: {path: [byte offsets]} for explicit cuts."""
     if range_bytes is not None and int(range_bytes) < 1:
         raise ValueError(f"range_bytes must be >= 1, not {range_bytes}")
     tasks = []
-    for path in paths:
-        rec = open_recording(path, mix=mix)
-        these = list((cuts or {}).get(str(path), ()))
+    for rec in recordings:
+        these = list((cuts or {}).get(rec.path, ()))
         if range_bytes:
             size = rec.samples * rec.frame_bytes
             these += list(range(rec.data_offset + int(range_bytes),
@@ -103,90 +108,145 @@ def plan(paths, window, hop, range_bytes=None, cuts=None, mix=0.0):
 
 
 # -- the run's settings -----------------------------------------------------------
-def settings(preset="sim2", hop=None, threshold=math.inf, normalise="floor", channel=None,
-             threads=1, **config):
-    """The settings every task runs with (a plain dict, shipped to the workers)."""
+def _config(preset, filters=None, **fields):
     from .binding import CONFIG_FIELDS, Config
 
-    if preset not in ("sim1", "sim2", "sim3", "default"):
-        raise ValueError(f"preset must be sim1, sim2, sim3 or default, not {preset!r}")
-    if normalise not in NORMALISE:
-        raise ValueError(f"normalise must be one of {NORMALISE}, not {normalise!r}")
-    bad = set(config) - set(CONFIG_FIELDS)
+    if preset not in ("sim1", "sim2", "sim3"):
+        raise ValueError(f"preset must be sim1, sim2 or sim3, not {preset!r}")
+    bad = set(fields) - set(CONFIG_FIELDS)
     if bad:
         raise TypeError(f"crpfb_config has no field(s) {sorted(bad)}")
-    cfg = getattr(Config, preset)(**config).check()
+    if filters is not None:
+        fields["filters"] = int(filters)
+    return getattr(Config, preset)(**fields).check()
+
+
+def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0):
+    """The threshold of crpfb-detect --calibrate N: a GEV fit to Psi of
+    windows 0..N-1 of crpfb_noise_cgg(0x5eedc0de, w, noise_shape), at pfa."""
+    from .binding import Detector
+    from .gev import gev_fit, gev_threshold
+    from .noise import cgg
+
+    if int(windows) < 100:
+        raise ValueError(f"calibrate needs at least 100 windows, not {windows}")
+    det = Detector(cfg)
+    W = cfg.window_length
+    psi = np.array([det.metric(cgg(CALIBRATION_SEED, w, noise_shape, W))
+                    for w in range(int(windows))], dtype=det.lib.dtype)
+    # as crpfb_calibrate: a fit that stopped short of convergence still serves
+    return float(gev_threshold(gev_fit(psi, allow_no_convergence=True), pfa))
+
+
+def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1.0,
+             calibrate_windows=None, normalise="floor", channel=None, rate=None, mix=0.0,
+             threads=1, filters=None, **fields):
+    """The settings every task runs with, as crpfb-detect's options: a plain
+    dict, shipped to the workers. The threshold is resolved here, once:
+    threshold, else calibrated on calibrate_windows noise windows, else the
+    table's for (pfa, noise_shape)."""
+    from .stream import threshold_lookup
+
+    cfg = _config(preset, filters, **fields)
     window = cfg.window_length
     hop = window // 4 if hop is None else int(hop)
     if not 1 <= hop <= window:
         raise ValueError(f"hop must be in 1..{window} (the window length), not {hop}")
-    threshold = float(threshold)
-    if math.isnan(threshold):
-        raise ValueError("threshold is NaN")
+    if normalise not in NORMALISE:
+        raise ValueError(f"normalise must be one of {NORMALISE}, not {normalise!r}")
     if channel is not None and int(channel) < 0:
         raise ValueError(f"channel must be >= 0, not {channel}")
+    if rate is not None and not (0 < float(rate) < math.inf):
+        raise ValueError(f"rate must be a positive rate in Hz, not {rate}")
+    if not math.isfinite(float(mix)):
+        raise ValueError(f"mix must be a finite frequency in Hz, not {mix}")
+    if not 0 < float(pfa) < 1:
+        raise ValueError(f"pfa must be in (0, 1), not {pfa}")
+    if threshold is not None:
+        threshold = float(threshold)
+        if math.isnan(threshold):
+            raise ValueError("threshold is NaN")
+    elif calibrate_windows:
+        threshold = calibrate(cfg, calibrate_windows, pfa, noise_shape)
+    else:
+        threshold = threshold_lookup(cfg, pfa, noise_shape)
     return {"config": cfg.as_dict(), "window": window, "hop": hop, "threshold": threshold,
             "normalise": normalise, "channel": None if channel is None else int(channel),
+            "rate": None if rate is None else float(rate), "mix": float(mix),
             "threads": int(threads)}
 
 
+def file_rate(rec, spec):
+    """The rate of the file's own time (crpfb-detect: the file's, else --rate,
+    else the preset's); refuses a file the detector would read at another rate."""
+    det_rate = spec["config"]["sample_rate"]
+    own = rec.sample_rate if rec.sample_rate > 0 else (spec["rate"] or det_rate)
+    if (spec["rate"] or own) != det_rate:
+        raise RecordingError(f"{rec.path} is at {own:g} Hz and the detector at {det_rate:g} Hz: "
+                             f"give rate={det_rate:g} to read the samples as taken at "
+                             f"{det_rate:g} Hz")
+    if spec["channel"] is not None and spec["channel"] >= rec.channels:
+        raise RecordingError(f"{rec.path}: channel {spec['channel']}: the file has "
+                             f"{rec.channels} channel(s)")
+    return own
+
+
 # -- one task (runs on a worker) ----------------------------------------------------
-# One detector per settings in each worker thread (a worker may run tasks
-# on several threads; a detector serves one window at a time).
+# One stream per settings and channel count in each worker thread (a worker
+# may run tasks on several threads; a stream serves one task at a time).
 _local = threading.local()
 
 
-def _detector(spec):
-    from .binding import Config, Detector
+def _stream(spec, channels):
+    from .binding import Config
+    from .stream import Stream
 
-    cache = _local.__dict__.setdefault("detectors", {})
-    key = (tuple(sorted(spec["config"].items())), spec["threads"])
-    det = cache.get(key)
-    if det is None:
-        det = Detector(Config.default(**spec["config"]), threads=spec["threads"])
-        det.set_threshold(math.inf)  # decisions are made on the normalised metric below
-        cache[key] = det
-    return det
+    cache = _local.__dict__.setdefault("streams", {})
+    key = (tuple(sorted(spec["config"].items())), spec["hop"], spec["normalise"],
+           spec["threshold"], spec["threads"], channels)
+    s = cache.get(key)
+    if s is None:
+        s = Stream(Config.default(**spec["config"]), channels=channels, hop=spec["hop"],
+                   normalise=spec["normalise"], threshold=spec["threshold"],
+                   threads=spec["threads"])
+        cache[key] = s
+    return s
 
 
-def _window_rows(det, spec, file, z, start, rows):
-    """One window of every channel (z: samples x channels), as crpfb-detect reports it."""
-    from .binding import CrpfbError
-
-    channels = range(z.shape[1]) if spec["channel"] is None else [spec["channel"]]
-    thr = spec["threshold"]
-    for c in channels:
-        w = z[:, c]
-        try:
-            res = det.process(w, if_curve=False)
-        except CrpfbError as e:
-            rows.append((file, start, c, math.nan, thr, False, None, e.name))
-            continue
-        power = 1.0
-        if spec["normalise"] == "energy":
-            power = float(np.vdot(w, w).real) / w.size
-        metric = res.metric / power if power > 0 else math.inf
-        rows.append((file, start, c, metric, thr, bool(metric > thr), res.freq.tolist(), None))
+def _rows(windows, file, offset, rate, channels, rows):
+    for w in windows:
+        start = w.start + offset
+        if w.error:
+            rows.append((file, start, start / rate, channels[w.channel], math.nan, math.nan,
+                         math.nan, w.threshold, False, None, None, w.error))
+        else:
+            rows.append((file, start, start / rate, channels[w.channel], w.metric, w.psi,
+                         w.noise_power, w.threshold, w.detected, w.freq.tolist(),
+                         w.chirp.tolist(), None))
 
 
 def run_task(task, spec):
     """The rows of one task as a pandas DataFrame (COLUMNS)."""
     import pandas as pd
 
-    rec = open_recording(task.path, mix=task.mix)
-    if spec["channel"] is not None and spec["channel"] >= rec.channels:
-        raise RecordingError(f"{task.path}: channel {spec['channel']} of {rec.channels}")
+    rec = open_recording(task.path)
+    rate = file_rate(rec, spec)
+    step = spec["mix"] / rate
+    channels = list(range(rec.channels)) if spec["channel"] is None else [spec["channel"]]
     W, H = spec["window"], spec["hop"]
-    det = _detector(spec)
+    s = _stream(spec, len(channels))
     s0 = task.first * H
-    z = rec.read(s0, (task.stop - 1) * H + W)
+    end = rec.samples if task.tail else (task.stop - 1) * H + W
     rows = []
-    for j in range(task.first, task.stop):
-        a = j * H - s0
-        _window_rows(det, spec, task.path, z[a:a + W], j * H, rows)
-    if task.tail:
-        _, end_start = window_starts(rec.samples, W, H)
-        _window_rows(det, spec, task.path, rec.read(end_start, end_start + W), end_start, rows)
+    try:
+        for a in range(s0, end, READ_FRAMES):
+            b = min(a + READ_FRAMES, end)
+            z = mix_down(rec.read(a, b)[:, channels], a, step)
+            _rows(s.push(z.T), task.path, s0, rate, channels, rows)
+    finally:
+        # the end window of the file (tail), or nothing: the range ends with
+        # its last window; the stream starts again at 0 for the next task
+        _rows(s.flush(), task.path, s0, rate, channels, rows)
     return pd.DataFrame.from_records(rows, columns=COLUMNS)
 
 
@@ -201,28 +261,36 @@ def _client(client, workers):
         return default_client(), None
     except ValueError:
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
+                               dashboard_address=":0")
         return Client(cluster), cluster
 
 
-def detect(paths, preset="sim2", *, hop=None, threshold=math.inf, normalise="floor",
-           channel=None, mix=0.0, range_bytes=None, cuts=None, client=None, workers=2,
-           threads=1, **config):
+def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, workers=2,
+           **options):
     """Run the detector over every file; a pandas DataFrame of COLUMNS, rows in
-    file order, then by start and channel."""
+    file order, then by start and channel.
+
+    options are crpfb-detect's, by name: hop, threshold, pfa, noise_shape,
+    calibrate_windows, normalise ("floor", "energy", "none"), channel, rate,
+    mix, threads, filters (and other crpfb_config fields). range_bytes or
+    cuts ({path: [byte offsets]}) split files into ranges (needs normalise
+    "energy" or "none"). client: a dask.distributed Client (default: the
+    current one, else a LocalCluster of `workers` processes for this call)."""
     import pandas as pd
 
-    paths = [str(p) for p in paths]
-    spec = settings(preset, hop=hop, threshold=threshold, normalise=normalise,
-                    channel=channel, threads=threads, **config)
-    if (range_bytes or cuts) and normalise == "floor":
+    if (range_bytes or cuts) and options.get("normalise", "floor") == "floor":
         raise ValueError("byte ranges need normalise='energy' or 'none': the running noise "
                          "floor carries state across windows, so a file normalised with it "
                          "is one task")
-    tasks = plan(paths, spec["window"], spec["hop"], range_bytes=range_bytes, cuts=cuts,
-                 mix=mix)
-    if not tasks:
-        return pd.DataFrame({c: [] for c in COLUMNS})
+    spec = settings(preset, **options)
+    recs = [open_recording(p) for p in paths]
+    for rec in recs:
+        file_rate(rec, spec)
+        if rec.samples < spec["window"]:
+            raise RecordingError(f"{rec.path}: {rec.samples} samples, fewer than one window "
+                                 f"({spec['window']})")
+    cuts = {str(open_recording(p).path): c for p, c in (cuts or {}).items()}
+    tasks = plan(recs, spec["window"], spec["hop"], range_bytes=range_bytes, cuts=cuts)
     cl, own = _client(client, workers)
     try:
         # the settings travel once to every worker; tasks refer to them
@@ -232,13 +300,14 @@ def detect(paths, preset="sim2", *, hop=None, threshold=math.inf, normalise="flo
         if own is not None:
             cl.close()
             own.close()
-    order = {p: i for i, p in enumerate(paths)}
+    order = {rec.path: i for i, rec in enumerate(recs)}
     table = pd.concat(parts, ignore_index=True)
+    table["error"] = table["error"].astype(object).where(table["error"].notna(), None)
     table["_order"] = table["file"].map(order)
     table = table.sort_values(["_order", "start", "channel"], kind="stable")
     return table.drop(columns="_order").reset_index(drop=True)
 
 
 def to_parquet(table, path):
-    """Write the table with pyarrow (freq as a list column)."""
+    """Write the table with pyarrow (freq and chirp as list columns)."""
     table.to_parquet(path, engine="pyarrow", index=False)

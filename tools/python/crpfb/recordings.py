@@ -1,14 +1,15 @@
 """Recordings on disk as complex baseband samples: SigMF, WAV and raw cf32.
 
-    rec = open_recording("day1.sigmf-meta")      # or .wav, .cf32 / .raw / .bin
-    rec.samples, rec.channels, rec.frame_bytes, rec.data_offset
+    rec = open_recording("day1.sigmf-meta")      # or .wav, .cf32 / .raw
+    rec.samples, rec.channels, rec.frame_bytes, rec.data_offset, rec.sample_rate
     z = rec.read(start, stop)                    # complex64, shape (stop - start, channels)
+    z = mix_down(z, start, mix / rate)           # as crpfb-detect --mix
 
-Formats, as crpfb-detect reads them:
+Formats, read as crpfb-detect reads them:
 - SigMF: the `.sigmf-meta` (parsed by the `sigmf` package) names a `cf32_le`
-  or `ci16_le` data file (ci16 scaled by 2^-15), channels interleaved;
-- WAV (libsndfile through `soundfile`): real audio, channels mixed down to
-  one by the mean, shifted down by `mix` Hz to complex baseband;
+  or `ci16_le` data file (ci16 divided by 32768), channels interleaved;
+- audio (WAV, FLAC, ...; libsndfile through `soundfile`): real samples as
+  libsndfile's floats, each channel its own, imaginary part 0;
 - raw cf32: interleaved little-endian float32 pairs, one channel.
 
 Only the frames asked for are read, so a task can take a byte range of a
@@ -17,13 +18,14 @@ data_offset + i * frame_bytes (used to split files at byte boundaries).
 """
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 SIGMF_TYPES = {"cf32_le": 8, "ci16_le": 4}   # bytes per complex sample, per channel
-RAW_SUFFIXES = {".cf32", ".raw", ".bin", ".iq"}
+AUDIO_SUFFIXES = (".wav", ".flac", ".aif", ".aiff", ".ogg")
+RAW_SUFFIXES = (".cf32", ".raw")
 
 
 class RecordingError(ValueError):
@@ -33,16 +35,14 @@ class RecordingError(ValueError):
 @dataclass(frozen=True)
 class Recording:
     path: str                 # the file the user named (the .sigmf-meta for SigMF)
-    format: str               # "sigmf", "wav" or "cf32"
+    format: str               # "sigmf", "audio" or "cf32"
     samples: int              # frames (samples per channel)
     channels: int
     frame_bytes: int          # bytes of one frame in the data file
     data_offset: int = 0      # bytes before frame 0 in the data file
-    sample_rate: float = math.nan
+    sample_rate: float = math.nan   # NaN: the file does not say (raw cf32)
     data_path: str = ""
     datatype: str = "cf32_le"
-    mix: float = 0.0          # WAV: Hz shifted down to baseband
-    _extra: dict = field(default_factory=dict, compare=False, repr=False)
 
     def read(self, start, stop):
         """Frames start..stop-1 as complex64 of shape (stop - start, channels)."""
@@ -55,28 +55,48 @@ class Recording:
             return _read_cf32(self, start, stop)
         if self.format == "sigmf":
             return _read_sigmf(self, start, stop)
-        return _read_wav(self, start, stop)
+        return _read_audio(self, start, stop)
 
 
-def open_recording(path, mix=0.0):
-    """A Recording for path (format from the name: .sigmf-meta/.sigmf-data,
-    .wav, else raw cf32). Raises RecordingError for a bad file."""
+def open_recording(path):
+    """A Recording for path, its format told by the name as crpfb-detect tells
+    it (.sigmf-meta/.sigmf-data, .wav/.flac/..., .cf32/.raw). Raises
+    RecordingError for a missing, malformed or unsupported file."""
     p = Path(path)
     if not p.is_file():
         raise RecordingError(f"{path}: no such file")
-    name = p.name.lower()
+    name = p.name
     if name.endswith(".sigmf-meta") or name.endswith(".sigmf-data"):
         return _open_sigmf(p)
-    if name.endswith(".wav"):
-        return _open_wav(p, mix)
-    return _open_cf32(p)
+    if name.endswith(AUDIO_SUFFIXES) or name.endswith(tuple(x.upper() for x in AUDIO_SUFFIXES)):
+        return _open_audio(p)
+    if name.endswith(RAW_SUFFIXES):
+        return _open_cf32(p)
+    raise RecordingError(f"{path}: cannot tell the format from the name "
+                         "(.sigmf-meta, .wav, .cf32, ...)")
+
+
+def mix_down(z, start, step):
+    """Shift z (frames start.. of a recording) down by step cycles per sample,
+    the phase taken from the absolute frame index, with crpfb-detect's
+    arithmetic (double, then rounded to float32)."""
+    if step == 0:
+        return z
+    cyc = step * np.arange(start, start + z.shape[0], dtype=np.float64)
+    ph = -6.283185307179586 * (cyc - np.floor(cyc))
+    cs, sn = np.cos(ph)[:, None], np.sin(ph)[:, None]
+    re, im = z.real.astype(np.float64), z.imag.astype(np.float64)
+    out = np.empty(z.shape, np.complex64)
+    out.real = re * cs - im * sn
+    out.imag = re * sn + im * cs
+    return out
 
 
 # -- raw cf32 ------------------------------------------------------------------
 def _open_cf32(p):
     size = p.stat().st_size
     if size % 8:
-        raise RecordingError(f"{p}: {size} bytes is not a whole number of cf32 samples")
+        raise RecordingError(f"{p}: truncated: {size} bytes is not a whole number of frames")
     return Recording(path=str(p), format="cf32", samples=size // 8, channels=1,
                      frame_bytes=8, data_path=str(p))
 
@@ -106,6 +126,10 @@ def _open_sigmf(p):
     if sf.data_file is None:
         raise RecordingError(f"{meta}: no data file beside the metadata")
     channels = int(sf.get_global_field("core:num_channels", 1))
+    size = Path(sf.data_file).stat().st_size
+    if size % (SIGMF_TYPES[datatype] * channels):
+        raise RecordingError(f"{sf.data_file}: truncated: {size} bytes is not a whole number "
+                             "of frames")
     rate = sf.get_global_field("core:sample_rate")
     return Recording(path=str(meta), format="sigmf", samples=int(sf.sample_count),
                      channels=channels, frame_bytes=SIGMF_TYPES[datatype] * channels,
@@ -130,31 +154,32 @@ def _read_sigmf(rec, start, stop):
     return z.reshape(n, rec.channels)
 
 
-# -- WAV -----------------------------------------------------------------------
-def _open_wav(p, mix):
+# -- audio ---------------------------------------------------------------------
+def _open_audio(p):
     import soundfile
 
     try:
         info = soundfile.info(str(p))
     except RuntimeError as e:
-        raise RecordingError(f"{p}: not a readable WAV file ({e})") from e
+        raise RecordingError(f"{p}: not a readable audio file ({e})") from e
+    if info.channels < 1 or info.samplerate <= 0:
+        raise RecordingError(f"{p}: no channels or no sample rate")
     # frame_bytes: the PCM frame size (for splitting at byte offsets; the
     # header before the data is not counted)
     width = {"PCM_U8": 1, "PCM_S8": 1, "PCM_16": 2, "PCM_24": 3, "PCM_32": 4,
              "FLOAT": 4, "DOUBLE": 8}.get(info.subtype, 4)
-    return Recording(path=str(p), format="wav", samples=int(info.frames), channels=1,
-                     frame_bytes=width * int(info.channels), sample_rate=float(info.samplerate), data_path=str(p),
-                     datatype=info.subtype, mix=float(mix),
-                     _extra={"wav_channels": int(info.channels)})
+    return Recording(path=str(p), format="audio", samples=int(info.frames),
+                     channels=int(info.channels), frame_bytes=width * int(info.channels),
+                     sample_rate=float(info.samplerate), data_path=str(p),
+                     datatype=info.subtype)
 
 
-def _read_wav(rec, start, stop):
+def _read_audio(rec, start, stop):
     import soundfile
 
-    x = soundfile.read(rec.data_path, start=start, stop=stop, dtype="float64",
-                       always_2d=True)[0].mean(axis=1)
-    n = np.arange(start, stop, dtype=np.float64)
-    # mixing phase from the absolute sample index, so a range reads the same
-    # samples as the whole file
-    z = x * np.exp(-2j * np.pi * (rec.mix / rec.sample_rate) * n) if rec.mix else x + 0j
-    return z.astype(np.complex64).reshape(-1, 1)
+    # float32: libsndfile's own float conversion, as crpfb-detect reads it
+    x = soundfile.read(rec.data_path, start=start, stop=stop, dtype="float32",
+                       always_2d=True)[0]
+    if x.shape[0] != stop - start:
+        raise RecordingError(f"{rec.path}: short read at sample {start}")
+    return x.astype(np.complex64)
