@@ -1,12 +1,13 @@
 """Archive runs on Dask: windows per second with 1 and 2 workers, and the
 overhead of the archive path over the bare stream on one process.
 
-    python3 tools/bench/archive_bench.py [--mb 200] [--files 16] [--filters 500]
+    make bench-archive          (python3 tools/bench/archive_bench.py [--mb 200]
+                                 [--files 16] [--filters 500] [--hop 512] [--repeat 1])
 
 Generates --mb MB of cf32 noise (--files files, into --dir, kept for the
 next run; never in the repository's tracked files), then runs side by side,
 --repeat times in turn:
-  stream   one process, each file read in chunks and run through the stream;
+  stream   one process, each file read in chunks and pushed through crpfb.Stream;
   w1, w2   crpfb.archive.detect on a LocalCluster of 1 and 2 worker
            processes of one thread each (one task per file).
 Prints key=value lines: archive.windows_per_s.w1 (median), archive.speedup.w2
@@ -28,8 +29,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools" / "python")
 
 import crpfb  # noqa: E402
 from crpfb import archive  # noqa: E402
+from crpfb.recordings import open_recording  # noqa: E402
 
-CHUNK = 1 << 16   # samples per read in the stream baseline
+CHUNK = archive.READ_FRAMES   # samples per read, as in an archive task
 
 
 def generate(directory, mb, files):
@@ -48,22 +50,17 @@ def generate(directory, mb, files):
 
 
 def run_stream(paths, spec):
-    """The bare stream: each file in chunks through one detector, window by window."""
-    det = crpfb.Detector(crpfb.Config.default(**spec["config"]), threads=1)
-    W, H = spec["window"], spec["hop"]
+    """The bare stream API in this process: each file read in chunks and pushed
+    through one crpfb.Stream, its windows collected."""
+    cfg = crpfb.Config.default(**spec["config"])
+    stream = crpfb.Stream(cfg, channels=1, hop=spec["hop"], normalise=spec["normalise"],
+                          threshold=spec["threshold"], threads=1)
     windows = 0
     for p in paths:
-        rec = crpfb.recordings.open_recording(p)
-        buf = np.zeros(0, np.complex64)
-        pos = 0
-        while pos < rec.samples:
-            stop = min(pos + CHUNK, rec.samples)
-            buf = np.concatenate([buf, rec.read(pos, stop)[:, 0]])
-            pos = stop
-            while buf.size >= W:
-                det.process(buf[:W], if_curve=False)
-                windows += 1
-                buf = buf[H:]
+        rec = open_recording(p)
+        for a in range(0, rec.samples, CHUNK):
+            windows += len(stream.push(rec.read(a, min(a + CHUNK, rec.samples))[:, 0]))
+        windows += len(stream.flush())
     return windows
 
 
@@ -77,6 +74,7 @@ def main():
     ap.add_argument("--mb", type=int, default=200)
     ap.add_argument("--files", type=int, default=16)
     ap.add_argument("--filters", type=int, default=500)
+    ap.add_argument("--hop", type=int, default=512)
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--dir", default=str(Path(__file__).resolve().parents[2] / "build"
                                          / "archive-bench"))
@@ -85,8 +83,8 @@ def main():
     from dask.distributed import Client, LocalCluster
 
     paths = generate(Path(a.dir), a.mb, a.files)
-    spec_kw = dict(preset="sim2", filters=a.filters, hop=512, threshold=40.0,
-                   normalise="none")
+    spec_kw = dict(preset="sim2", filters=a.filters, hop=a.hop, threshold=40.0,
+                   normalise="floor", rate=512.0)
     spec = archive.settings(**spec_kw)
     clusters = {}
     for w in (1, 2):
@@ -118,7 +116,7 @@ def main():
     print(f"archive.mb={a.mb}")
     print(f"archive.files={a.files}")
     print(f"archive.windows={windows}")
-    print(f"archive.config=sim2,M={a.filters},hop=512")
+    print(f"archive.config=sim2,M={a.filters},hop={a.hop},normalise=floor,one_task_per_file")
     print(f"archive.windows_per_s.stream={windows / med['stream']:.1f}")
     print(f"archive.windows_per_s.w1={windows / med['w1']:.1f}")
     print(f"archive.windows_per_s.w2={windows / med['w2']:.1f}")

@@ -18,6 +18,10 @@ VENV=${VENV:-$WORK/venv}
 # The package (its build compiles libcrpfb.so with CMake) and the test needs.
 "$VENV/bin/python" -m pip install -q "$REPO/tools/python[test]"
 
+# The archive tests compare with crpfb-detect, built by the Makefile.
+make -C "$REPO" -s cli
+export CRPFB_DETECT="$REPO/build/bin/crpfb-detect"
+
 cd "$WORK"
 env -u CRPFB_LIB -u PYTHONPATH CRPFB_TEST_INSTALLED=1 \
     "$VENV/bin/python" -c 'import crpfb; print("crpfb", crpfb.__version__, "from", crpfb.__file__, "library", crpfb.library().path)'
