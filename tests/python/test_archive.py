@@ -72,7 +72,8 @@ def recordings(tmp_path_factory):
     raw = with_chirp(rng, noise(rng, 4133), 1000)
     raw.tofile(d / "a.cf32")
 
-    two = with_chirp(rng, noise(rng, 3001, 2), 2100) * np.linspace(0.1, 0.3, 3001)[:, None]
+    two = (with_chirp(rng, noise(rng, 3001, 2), 2100)
+           * np.linspace(0.1, 0.3, 3001)[:, None]).astype(np.complex64)
     iq = np.clip(np.round(two.view(np.float32) * 32768), -32768, 32767).astype("<i2")
     iq.tofile(d / "b.sigmf-data")
     meta = SigMFFile(data_file=str(d / "b.sigmf-data"), global_info={
