@@ -12,6 +12,7 @@
 
 # the archive tests in tests/python compare with crpfb-detect (mk/cli.mk)
 python-test: $(BUILD)/bin/crpfb-detect
+python-test: export CRPFB_DETECT = $(abspath $(BUILD)/bin/crpfb-detect)
 
 python-package-test:
 	PYTHON=$(PYTHON) bash tools/python/ci_venv_test.sh
