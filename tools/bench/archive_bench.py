@@ -2,7 +2,7 @@
 overhead of the archive path over the bare stream on one process.
 
     make bench-archive          (python3 tools/bench/archive_bench.py [--mb 200]
-                                 [--files 16] [--filters 500] [--hop 512] [--repeat 1])
+                                 [--files 16] [--filters 2000] [--hop 128] [--repeat 1])
 
 Generates --mb MB of cf32 noise (--files files, into --dir, kept for the
 next run; never in the repository's tracked files), then runs side by side,
@@ -12,7 +12,9 @@ next run; never in the repository's tracked files), then runs side by side,
            processes of one thread each (one task per file).
 Prints key=value lines: archive.windows_per_s.w1 (median), archive.speedup.w2
 (median of the paired w1/w2 ratios), archive.overhead_vs_stream (median of
-the paired w1/stream ratios), with the sizes and the machine's load.
+the paired w1/stream ratios of wall time; .cpu: of CPU seconds, this
+process's and the workers'), with the sizes and the machine's load (the
+ratios need otherwise idle cores).
 """
 
 import argparse
@@ -69,18 +71,30 @@ def run_archive(paths, spec_kw, client):
     return len(table)
 
 
+def cpu_seconds(client=None):
+    """CPU seconds used so far by this process, plus the workers' if client."""
+    own = time.process_time()
+    if client is None:
+        return own
+    return own + sum(client.run(time.process_time).values())
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mb", type=int, default=200)
     ap.add_argument("--files", type=int, default=16)
-    ap.add_argument("--filters", type=int, default=500)
-    ap.add_argument("--hop", type=int, default=512)
+    ap.add_argument("--filters", type=int, default=2000)
+    ap.add_argument("--hop", type=int, default=128)
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--dir", default=str(Path(__file__).resolve().parents[2] / "build"
                                          / "archive-bench"))
     a = ap.parse_args()
 
+    import dask
     from dask.distributed import Client, LocalCluster
+
+    # the workers' sampling profiler costs CPU for nothing here
+    dask.config.set({"distributed.worker.profile.enabled": False})
 
     paths = generate(Path(a.dir), a.mb, a.files)
     spec_kw = dict(preset="sim2", filters=a.filters, hop=a.hop, threshold=40.0,
@@ -96,15 +110,21 @@ def main():
         run_archive(paths[:1], dict(spec_kw), c)
 
     t = {"stream": [], "w1": [], "w2": []}
+    cpu = {"stream": [], "w1": []}
     windows = None
     for _ in range(a.repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu_seconds()
         n_stream = run_stream(paths, spec)
         t["stream"].append(time.perf_counter() - t0)
+        cpu["stream"].append(cpu_seconds() - c0)
         for w in (1, 2):
+            client = clusters[w][1]
+            c0 = cpu_seconds(client)
             t0 = time.perf_counter()
-            n = run_archive(paths, dict(spec_kw), clusters[w][1])
+            n = run_archive(paths, dict(spec_kw), client)
             t[f"w{w}"].append(time.perf_counter() - t0)
+            if w == 1:
+                cpu["w1"].append(cpu_seconds(client) - c0)
             if n != n_stream:
                 raise SystemExit(f"archive gave {n} windows, the stream {n_stream}")
         windows = n_stream
@@ -123,6 +143,10 @@ def main():
     print(f"archive.speedup.w2={statistics.median(x / y for x, y in zip(t['w1'], t['w2'])):.3f}")
     print(f"archive.overhead_vs_stream="
           f"{statistics.median(x / y for x, y in zip(t['w1'], t['stream'])):.3f}")
+    # CPU seconds (this process and the workers): the overhead where other
+    # processes share the cores
+    print(f"archive.overhead_vs_stream.cpu="
+          f"{statistics.median(x / y for x, y in zip(cpu['w1'], cpu['stream'])):.3f}")
     print(f"archive.loadavg={os.getloadavg()[0]:.2f}")
 
 

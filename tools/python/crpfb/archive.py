@@ -3,9 +3,11 @@
     from dask.distributed import Client, LocalCluster
     from crpfb import archive
     client = Client(LocalCluster(n_workers=2, threads_per_worker=1))
-    table = archive.detect(["a.sigmf-meta", "b.wav", "c.cf32"], preset="sim2",
-                           threshold=37.2, client=client, range_bytes=64 << 20)
+    table = archive.detect(["a.sigmf-meta", "b.sigmf-meta"], preset="sim2", pfa=1e-3,
+                           client=client)                       # one task per file
     archive.to_parquet(table, "detections.parquet")
+    table = archive.detect(["long.cf32"], normalise="energy", threshold=41.0,
+                           range_bytes=64 << 20, client=client)  # 64 MB ranges
 
 One task per file, or per byte range of a large file (range_bytes, or
 explicit cut offsets). A window belongs to the range that holds the byte of
@@ -213,22 +215,43 @@ def _stream(spec, channels):
     return s
 
 
-def _rows(windows, file, offset, rate, channels, rows):
-    for w in windows:
-        start = w.start + offset
-        if w.error:
-            rows.append((file, start, start / rate, channels[w.channel], math.nan, math.nan,
-                         math.nan, w.threshold, False, None, None, w.error))
-        else:
-            rows.append((file, start, start / rate, channels[w.channel], w.metric, w.psi,
-                         w.noise_power, w.threshold, w.detected, w.freq.tolist(),
-                         w.chirp.tolist(), None))
+def _table(windows, file, offset, rate, channels, track_len):
+    """The windows as a DataFrame of COLUMNS; freq and chirp as Arrow list
+    columns (null for a refused window), cheap to ship and to write."""
+    import pandas as pd
+    import pyarrow as pa
+
+    n = len(windows)
+    ok = np.array([w.error is None for w in windows], dtype=bool)
+    nan = math.nan
+    start = np.array([w.start for w in windows], dtype=np.int64) + offset
+    offsets = np.zeros(n + 1, dtype=np.int32)
+    np.cumsum(np.where(ok, track_len, 0), out=offsets[1:])
+
+    def track(name):
+        parts = [getattr(w, name) for w in windows if w.error is None]
+        values = np.concatenate(parts) if parts else np.zeros(0, np.float32)
+        return pd.arrays.ArrowExtensionArray(pa.ListArray.from_arrays(
+            pa.array(offsets), pa.array(values), mask=pa.array(~ok)))
+
+    return pd.DataFrame({
+        "file": [file] * n,
+        "start": start,
+        "time": start / rate,
+        "channel": np.array([channels[w.channel] for w in windows], dtype=np.int64),
+        "metric": np.array([w.metric if w.error is None else nan for w in windows]),
+        "psi": np.array([w.psi if w.error is None else nan for w in windows]),
+        "noise_power": np.array([w.noise_power if w.error is None else nan for w in windows]),
+        "threshold": np.array([w.threshold for w in windows]),
+        "detected": np.array([w.detected for w in windows], dtype=bool),
+        "freq": track("freq"),
+        "chirp": track("chirp"),
+        "error": pd.array([w.error for w in windows], dtype=object),
+    }, columns=COLUMNS)
 
 
 def run_task(task, spec):
     """The rows of one task as a pandas DataFrame (COLUMNS)."""
-    import pandas as pd
-
     rec = open_recording(task.path)
     rate = file_rate(rec, spec)
     step = spec["mix"] / rate
@@ -237,17 +260,18 @@ def run_task(task, spec):
     s = _stream(spec, len(channels))
     s0 = task.first * H
     end = rec.samples if task.tail else (task.stop - 1) * H + W
-    rows = []
+    windows = []
     try:
         for a in range(s0, end, READ_FRAMES):
-            b = min(a + READ_FRAMES, end)
-            z = mix_down(rec.read(a, b)[:, channels], a, step)
-            _rows(s.push(z.T), task.path, s0, rate, channels, rows)
+            z = rec.read(a, min(a + READ_FRAMES, end))
+            z = z[:, channels[0]] if len(channels) == 1 else z[:, channels].T
+            windows += s.push(mix_down(z, a, step))
     finally:
         # the end window of the file (tail), or nothing: the range ends with
         # its last window; the stream starts again at 0 for the next task
-        _rows(s.flush(), task.path, s0, rate, channels, rows)
-    return pd.DataFrame.from_records(rows, columns=COLUMNS)
+        windows += s.flush()
+    track_len = spec["config"]["subs_per_block"] * spec["config"]["blocks"]
+    return _table(windows, task.path, s0, rate, channels, track_len)
 
 
 # -- the run -----------------------------------------------------------------------
@@ -309,5 +333,10 @@ def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, wo
 
 
 def to_parquet(table, path):
-    """Write the table with pyarrow (freq and chirp as list columns)."""
-    table.to_parquet(path, engine="pyarrow", index=False)
+    """Write the table with pyarrow (freq and chirp as list columns). Plain
+    Arrow schema: pandas.read_parquet gives the tracks back as arrays."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    arrow = pa.Table.from_pandas(table, preserve_index=False)
+    pq.write_table(arrow.replace_schema_metadata(None), path)

@@ -3,7 +3,7 @@
     rec = open_recording("day1.sigmf-meta")      # or .wav, .cf32 / .raw
     rec.samples, rec.channels, rec.frame_bytes, rec.data_offset, rec.sample_rate
     z = rec.read(start, stop)                    # complex64, shape (stop - start, channels)
-    z = mix_down(z, start, mix / rate)           # as crpfb-detect --mix
+    z = mix_down(z.T, start, mix / rate)         # as crpfb-detect --mix
 
 Formats, read as crpfb-detect reads them:
 - SigMF: the `.sigmf-meta` (parsed by the `sigmf` package) names a `cf32_le`
@@ -77,14 +77,15 @@ def open_recording(path):
 
 
 def mix_down(z, start, step):
-    """Shift z (frames start.. of a recording) down by step cycles per sample,
-    the phase taken from the absolute frame index, with crpfb-detect's
-    arithmetic (double, then rounded to float32)."""
+    """Shift z (frames start.. of a recording along its last axis: (n,) or
+    (channels, n)) down by step cycles per sample, the phase taken from the
+    absolute frame index, with crpfb-detect's arithmetic (double, then
+    rounded to float32)."""
     if step == 0:
         return z
-    cyc = step * np.arange(start, start + z.shape[0], dtype=np.float64)
+    cyc = step * np.arange(start, start + z.shape[-1], dtype=np.float64)
     ph = -6.283185307179586 * (cyc - np.floor(cyc))
-    cs, sn = np.cos(ph)[:, None], np.sin(ph)[:, None]
+    cs, sn = np.cos(ph), np.sin(ph)
     re, im = z.real.astype(np.float64), z.imag.astype(np.float64)
     out = np.empty(z.shape, np.complex64)
     out.real = re * cs - im * sn
