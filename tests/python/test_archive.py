@@ -295,3 +295,17 @@ def test_bad_arguments(recordings, tmp_path):
         archive.settings("sim2", filters=77)
     with pytest.raises(ValueError, match="range_bytes"):
         archive.plan([open_recording(recordings[0])], WINDOW, 128, range_bytes=0)
+
+
+def test_parts_on_the_workers_equal_the_table(client, recordings, tmp_path):
+    """detect_to_parquet: each task writes its part; read back, the parts are the table."""
+    import pandas
+
+    kw = dict(hop=128, threshold=20.0, normalise="energy", range_bytes=2000, **OPTIONS)
+    table = archive.detect(recordings, client=client, **kw)
+    parts = archive.detect_to_parquet(recordings, tmp_path / "out", client=client, **kw)
+    assert parts == sorted(parts) and len(parts) > len(recordings)
+    back = pandas.concat([pandas.read_parquet(p) for p in parts], ignore_index=True)
+    assert len(back) == len(table)
+    for a, b in zip(back.itertuples(), table.itertuples()):
+        assert a[1:9] == b[1:9] and list(a.freq) == b.freq and list(a.chirp) == b.chirp

@@ -38,6 +38,7 @@ file normalised that way is one task.
 import math
 import threading
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -289,10 +290,40 @@ def _client(client, workers):
         return Client(cluster), cluster
 
 
+def _prepare(paths, range_bytes, cuts, options):
+    """Settings (threshold resolved) and tasks; every file checked here, before
+    any task runs."""
+    if (range_bytes or cuts) and options.get("normalise", "floor") == "floor":
+        raise ValueError("byte ranges need normalise='energy' or 'none': the running noise "
+                         "floor carries state across windows, so a file normalised with it "
+                         "is one task")
+    spec = settings(**options)
+    recs = [open_recording(p) for p in paths]
+    for rec in recs:
+        file_rate(rec, spec)
+        if rec.samples < spec["window"]:
+            raise RecordingError(f"{rec.path}: {rec.samples} samples, fewer than one window "
+                                 f"({spec['window']})")
+    cuts = {open_recording(p).path: c for p, c in (cuts or {}).items()}
+    return spec, plan(recs, spec["window"], spec["hop"], range_bytes=range_bytes, cuts=cuts)
+
+
+def _run(fn, tasks, spec, client, workers):
+    cl, own = _client(client, workers)
+    try:
+        # the settings travel once to every worker; tasks refer to them
+        [shipped] = cl.scatter([spec], broadcast=True, hash=False)
+        return cl.gather(cl.map(fn, tasks, spec=shipped, pure=False))
+    finally:
+        if own is not None:
+            cl.close()
+            own.close()
+
+
 def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, workers=2,
            **options):
     """Run the detector over every file; a pandas DataFrame of COLUMNS, rows in
-    file order, then by start and channel.
+    file order, then by start and channel (the order of crpfb-detect's lines).
 
     options are crpfb-detect's, by name: hop, threshold, pfa, noise_shape,
     calibrate_windows, normalise ("floor", "energy", "none"), channel, rate,
@@ -302,34 +333,34 @@ def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, wo
     current one, else a LocalCluster of `workers` processes for this call)."""
     import pandas as pd
 
-    if (range_bytes or cuts) and options.get("normalise", "floor") == "floor":
-        raise ValueError("byte ranges need normalise='energy' or 'none': the running noise "
-                         "floor carries state across windows, so a file normalised with it "
-                         "is one task")
-    spec = settings(preset, **options)
-    recs = [open_recording(p) for p in paths]
-    for rec in recs:
-        file_rate(rec, spec)
-        if rec.samples < spec["window"]:
-            raise RecordingError(f"{rec.path}: {rec.samples} samples, fewer than one window "
-                                 f"({spec['window']})")
-    cuts = {str(open_recording(p).path): c for p, c in (cuts or {}).items()}
-    tasks = plan(recs, spec["window"], spec["hop"], range_bytes=range_bytes, cuts=cuts)
-    cl, own = _client(client, workers)
-    try:
-        # the settings travel once to every worker; tasks refer to them
-        [shipped] = cl.scatter([spec], broadcast=True, hash=False)
-        parts = cl.gather(cl.map(run_task, tasks, spec=shipped, pure=False))
-    finally:
-        if own is not None:
-            cl.close()
-            own.close()
-    order = {rec.path: i for i, rec in enumerate(recs)}
-    table = pd.concat(parts, ignore_index=True)
+    spec, tasks = _prepare(paths, range_bytes, cuts, dict(options, preset=preset))
+    if not tasks:
+        return pd.DataFrame({c: [] for c in COLUMNS})
+    # tasks are in file order and each holds its windows in order
+    table = pd.concat(_run(run_task, tasks, spec, client, workers), ignore_index=True)
     table["error"] = table["error"].astype(object).where(table["error"].notna(), None)
-    table["_order"] = table["file"].map(order)
-    table = table.sort_values(["_order", "start", "channel"], kind="stable")
-    return table.drop(columns="_order").reset_index(drop=True)
+    return table
+
+
+def _part_to_parquet(job, spec):
+    """One task whose rows go to a Parquet file on the worker: job is
+    (task, out_dir, index)."""
+    task, out_dir, index = job
+    path = str(Path(out_dir) / f"part-{index:06d}.parquet")
+    to_parquet(run_task(task, spec), path)
+    return path
+
+
+def detect_to_parquet(paths, out_dir, preset="sim2", *, range_bytes=None, cuts=None,
+                      client=None, workers=2, **options):
+    """As detect, but each task writes its rows to out_dir/part-NNNNNN.parquet
+    on the worker (out_dir on a file system every worker sees), so no table
+    gathers on the client; returns the part files in order.
+    pandas.read_parquet(out_dir) reads them as one table."""
+    spec, tasks = _prepare(paths, range_bytes, cuts, dict(options, preset=preset))
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
+    jobs = [(t, str(out_dir), i) for i, t in enumerate(tasks)]
+    return _run(_part_to_parquet, jobs, spec, client, workers)
 
 
 def to_parquet(table, path):
