@@ -110,7 +110,7 @@ def main():
         run_archive(paths[:1], dict(spec_kw), c)
 
     t = {"stream": [], "w1": [], "w2": []}
-    cpu = {"stream": [], "w1": []}
+    cpu = {"stream": [], "w1": [], "w2": []}
     windows = None
     for _ in range(a.repeat):
         t0, c0 = time.perf_counter(), cpu_seconds()
@@ -123,8 +123,7 @@ def main():
             t0 = time.perf_counter()
             n = run_archive(paths, dict(spec_kw), client)
             t[f"w{w}"].append(time.perf_counter() - t0)
-            if w == 1:
-                cpu["w1"].append(cpu_seconds(client) - c0)
+            cpu[f"w{w}"].append(cpu_seconds(client) - c0)
             if n != n_stream:
                 raise SystemExit(f"archive gave {n} windows, the stream {n_stream}")
         windows = n_stream
@@ -147,6 +146,11 @@ def main():
     # processes share the cores
     print(f"archive.overhead_vs_stream.cpu="
           f"{statistics.median(x / y for x, y in zip(cpu['w1'], cpu['stream'])):.3f}")
+    # cores the run got: CPU seconds per wall second (2 workers on 2 free
+    # cores: close to 2; less when other processes hold the cores)
+    for w in ("w1", "w2"):
+        print(f"archive.cores_used.{w}="
+              f"{statistics.median(c / x for c, x in zip(cpu[w], t[w])):.2f}")
     print(f"archive.loadavg={os.getloadavg()[0]:.2f}")
 
 
