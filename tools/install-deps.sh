@@ -11,11 +11,14 @@ if [ "$(dpkg --print-architecture)" != arm64 ]; then
 fi
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends \
-    build-essential make cmake pkg-config libcmocka-dev python3-pip \
+    build-essential make cmake pkg-config libcmocka-dev python3-pip python3-venv \
     libcjson-dev libsndfile1-dev \
     clang llvm lld libclang-rt-14-dev libomp-dev valgrind cppcheck clang-tidy \
     gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm \
     gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user libcmocka-dev:arm64
 PY=${PYTHON:-python3}
-$PY -m pip install -q numpy scipy matplotlib pytest sigmf 2>/dev/null ||
-    $PY -m pip install -q --break-system-packages numpy scipy matplotlib pytest sigmf
+# the archive runs (dask, distributed, pandas, pyarrow), the recordings they
+# read (sigmf, soundfile) and the package build (scikit-build-core)
+PIP_PKGS="numpy scipy matplotlib pytest dask distributed pandas pyarrow sigmf soundfile scikit-build-core"
+$PY -m pip install -q $PIP_PKGS 2>/dev/null ||
+    $PY -m pip install -q --break-system-packages $PIP_PKGS

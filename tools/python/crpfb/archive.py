@@ -1,0 +1,373 @@
+"""Detection over an archive of recordings on a Dask cluster.
+
+    from dask.distributed import Client, LocalCluster
+    from crpfb import archive
+    client = Client(LocalCluster(n_workers=2, threads_per_worker=1))
+    table = archive.detect(["a.sigmf-meta", "b.sigmf-meta"], preset="sim2", pfa=1e-3,
+                           client=client)                       # one task per file
+    archive.to_parquet(table, "detections.parquet")
+    table = archive.detect(["long.cf32"], normalise="energy", threshold=41.0,
+                           range_bytes=64 << 20, client=client)  # 64 MB ranges
+
+One task per file, or per byte range of a large file (range_bytes, or
+explicit cut offsets). A window belongs to the range that holds the byte of
+its first sample, and a range reads from its first window's start to its
+last window's end, one window beyond its own bytes: no window is lost or
+counted twice at a boundary. The last window that crpfb-detect adds at the
+end of a file (ending at the last sample) belongs to the file's last range.
+Each task runs its samples through the library's stream layer
+(crpfb.Stream), with crpfb-detect's options and arithmetic (reading, --mix,
+--rate), so the table holds what crpfb-detect prints: one row per window
+and channel with its JSON Lines fields (start, time, channel, metric, psi,
+noise_power, threshold, detected, freq, chirp, error) and the file.
+
+The threshold is resolved once on the client (given, from the table for a
+false-alarm probability, or calibrated on noise-only windows as
+crpfb-detect --calibrate does) and shipped to the workers with the rest of
+the run's settings; each worker thread keeps one stream per settings.
+Workers read the files themselves: on a cluster the paths must name the
+same files on every machine (a shared file system). Nothing here depends on
+the kind of cluster: a Client of a LocalCluster, of dask-jobqueue's
+SLURMCluster or of any scheduler address runs the same code.
+
+Byte ranges need a normalisation without state ("energy" or "none"): the
+running noise floor ("floor") carries state from window to window, so a
+file normalised that way is one task.
+"""
+
+import math
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .recordings import RecordingError, mix_down, open_recording
+
+NORMALISE = ("floor", "energy", "none")
+COLUMNS = ["file", "start", "time", "channel", "metric", "psi", "noise_power", "threshold",
+           "detected", "freq", "chirp", "error"]
+CALIBRATION_SEED = 0x5EEDC0DE   # crpfb-detect --calibrate's noise
+READ_FRAMES = 1 << 18           # frames per read inside a task (bounds its memory)
+
+
+@dataclass(frozen=True)
+class Task:
+    """Windows first..stop-1 (regular windows at start = j * hop) of one file,
+    plus the file's end window when tail is set."""
+
+    path: str
+    first: int
+    stop: int
+    tail: bool
+
+
+# -- planning --------------------------------------------------------------------
+def window_starts(samples, window, hop):
+    """(number of regular windows, start of the end window or None): windows
+    start every hop samples while they fit; when samples remain after the
+    last one, one more window ends at the last sample (the stream's flush)."""
+    if samples < window:
+        return 0, None
+    count = (samples - window) // hop + 1
+    last_end = (count - 1) * hop + window
+    return count, (samples - window if last_end < samples else None)
+
+
+def plan_file(rec, window, hop, cuts=()):
+    """Tasks for one Recording: cuts are byte offsets in its data file where
+    a new range starts (empty: one task for the whole file). A window
+    belongs to the range that holds its first byte."""
+    count, end_start = window_starts(rec.samples, window, hop)
+    if count == 0:
+        return []
+    bounds = {0, count}
+    step = hop * rec.frame_bytes
+    for cut in cuts:
+        # first window whose first byte is at or after the cut
+        j = -(-(int(cut) - rec.data_offset) // step) if step else 0
+        bounds.add(min(max(j, 0), count))
+    bounds = sorted(bounds)
+    tasks = [Task(rec.path, a, b, False) for a, b in zip(bounds, bounds[1:]) if b > a]
+    last = tasks[-1]
+    tasks[-1] = Task(last.path, last.first, last.stop, end_start is not None)
+    return tasks
+
+
+def plan(recordings, window, hop, range_bytes=None, cuts=None):
+    """Tasks for every Recording. range_bytes: cut every range_bytes bytes of
+    the data; cuts: {path: [byte offsets]} for explicit cuts."""
+    if range_bytes is not None and int(range_bytes) < 1:
+        raise ValueError(f"range_bytes must be >= 1, not {range_bytes}")
+    tasks = []
+    for rec in recordings:
+        these = list((cuts or {}).get(rec.path, ()))
+        if range_bytes:
+            size = rec.samples * rec.frame_bytes
+            these += list(range(rec.data_offset + int(range_bytes),
+                                rec.data_offset + size, int(range_bytes)))
+        tasks += plan_file(rec, window, hop, these)
+    return tasks
+
+
+# -- the run's settings -----------------------------------------------------------
+def _config(preset, filters=None, **fields):
+    from .binding import CONFIG_FIELDS, Config
+
+    if preset not in ("sim1", "sim2", "sim3"):
+        raise ValueError(f"preset must be sim1, sim2 or sim3, not {preset!r}")
+    bad = set(fields) - set(CONFIG_FIELDS)
+    if bad:
+        raise TypeError(f"crpfb_config has no field(s) {sorted(bad)}")
+    if filters is not None:
+        fields["filters"] = int(filters)
+    return getattr(Config, preset)(**fields).check()
+
+
+def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0):
+    """The threshold of crpfb-detect --calibrate N: a GEV fit to Psi of
+    windows 0..N-1 of crpfb_noise_cgg(0x5eedc0de, w, noise_shape), at pfa."""
+    from .binding import Detector
+    from .gev import gev_fit, gev_threshold
+    from .noise import cgg
+
+    if int(windows) < 100:
+        raise ValueError(f"calibrate needs at least 100 windows, not {windows}")
+    det = Detector(cfg)
+    W = cfg.window_length
+    psi = np.array([det.metric(cgg(CALIBRATION_SEED, w, noise_shape, W))
+                    for w in range(int(windows))], dtype=det.lib.dtype)
+    # as crpfb_calibrate: a fit that stopped short of convergence still serves
+    return float(gev_threshold(gev_fit(psi, allow_no_convergence=True), pfa))
+
+
+def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1.0,
+             calibrate_windows=None, normalise="floor", channel=None, rate=None, mix=0.0,
+             threads=1, filters=None, **fields):
+    """The settings every task runs with, as crpfb-detect's options: a plain
+    dict, shipped to the workers. The threshold is resolved here, once:
+    threshold, else calibrated on calibrate_windows noise windows, else the
+    table's for (pfa, noise_shape)."""
+    from .stream import threshold_lookup
+
+    cfg = _config(preset, filters, **fields)
+    window = cfg.window_length
+    hop = window // 4 if hop is None else int(hop)
+    if not 1 <= hop <= window:
+        raise ValueError(f"hop must be in 1..{window} (the window length), not {hop}")
+    if normalise not in NORMALISE:
+        raise ValueError(f"normalise must be one of {NORMALISE}, not {normalise!r}")
+    if channel is not None and int(channel) < 0:
+        raise ValueError(f"channel must be >= 0, not {channel}")
+    if rate is not None and not (0 < float(rate) < math.inf):
+        raise ValueError(f"rate must be a positive rate in Hz, not {rate}")
+    if not math.isfinite(float(mix)):
+        raise ValueError(f"mix must be a finite frequency in Hz, not {mix}")
+    if not 0 < float(pfa) < 1:
+        raise ValueError(f"pfa must be in (0, 1), not {pfa}")
+    if threshold is not None:
+        threshold = float(threshold)
+        if math.isnan(threshold):
+            raise ValueError("threshold is NaN")
+    elif calibrate_windows:
+        threshold = calibrate(cfg, calibrate_windows, pfa, noise_shape)
+    else:
+        threshold = threshold_lookup(cfg, pfa, noise_shape)
+    return {"config": cfg.as_dict(), "window": window, "hop": hop, "threshold": threshold,
+            "normalise": normalise, "channel": None if channel is None else int(channel),
+            "rate": None if rate is None else float(rate), "mix": float(mix),
+            "threads": int(threads)}
+
+
+def file_rate(rec, spec):
+    """The rate of the file's own time (crpfb-detect: the file's, else --rate,
+    else the preset's); refuses a file the detector would read at another rate."""
+    det_rate = spec["config"]["sample_rate"]
+    own = rec.sample_rate if rec.sample_rate > 0 else (spec["rate"] or det_rate)
+    if (spec["rate"] or own) != det_rate:
+        raise RecordingError(f"{rec.path} is at {own:g} Hz and the detector at {det_rate:g} Hz: "
+                             f"give rate={det_rate:g} to read the samples as taken at "
+                             f"{det_rate:g} Hz")
+    if spec["channel"] is not None and spec["channel"] >= rec.channels:
+        raise RecordingError(f"{rec.path}: channel {spec['channel']}: the file has "
+                             f"{rec.channels} channel(s)")
+    return own
+
+
+# -- one task (runs on a worker) ----------------------------------------------------
+# One stream per settings and channel count in each worker thread (a worker
+# may run tasks on several threads; a stream serves one task at a time).
+_local = threading.local()
+
+
+def _stream(spec, channels):
+    from .binding import Config
+    from .stream import Stream
+
+    cache = _local.__dict__.setdefault("streams", {})
+    key = (tuple(sorted(spec["config"].items())), spec["hop"], spec["normalise"],
+           spec["threshold"], spec["threads"], channels)
+    s = cache.get(key)
+    if s is None:
+        s = Stream(Config.default(**spec["config"]), channels=channels, hop=spec["hop"],
+                   normalise=spec["normalise"], threshold=spec["threshold"],
+                   threads=spec["threads"])
+        cache[key] = s
+    return s
+
+
+def _table(windows, file, offset, rate, channels, track_len):
+    """The windows as a DataFrame of COLUMNS; freq and chirp as Arrow list
+    columns (null for a refused window), cheap to ship and to write."""
+    import pandas as pd
+    import pyarrow as pa
+
+    n = len(windows)
+    ok = np.array([w.error is None for w in windows], dtype=bool)
+    nan = math.nan
+    start = np.array([w.start for w in windows], dtype=np.int64) + offset
+    offsets = np.zeros(n + 1, dtype=np.int32)
+    np.cumsum(np.where(ok, track_len, 0), out=offsets[1:])
+
+    def track(name):
+        parts = [getattr(w, name) for w in windows if w.error is None]
+        values = np.concatenate(parts) if parts else np.zeros(0, np.float32)
+        return pd.arrays.ArrowExtensionArray(pa.ListArray.from_arrays(
+            pa.array(offsets), pa.array(values), mask=pa.array(~ok)))
+
+    return pd.DataFrame({
+        "file": [file] * n,
+        "start": start,
+        "time": start / rate,
+        "channel": np.array([channels[w.channel] for w in windows], dtype=np.int64),
+        "metric": np.array([w.metric if w.error is None else nan for w in windows]),
+        "psi": np.array([w.psi if w.error is None else nan for w in windows]),
+        "noise_power": np.array([w.noise_power if w.error is None else nan for w in windows]),
+        "threshold": np.array([w.threshold for w in windows]),
+        "detected": np.array([w.detected for w in windows], dtype=bool),
+        "freq": track("freq"),
+        "chirp": track("chirp"),
+        "error": pd.array([w.error for w in windows], dtype=object),
+    }, columns=COLUMNS)
+
+
+def run_task(task, spec):
+    """The rows of one task as a pandas DataFrame (COLUMNS)."""
+    rec = open_recording(task.path)
+    rate = file_rate(rec, spec)
+    step = spec["mix"] / rate
+    channels = list(range(rec.channels)) if spec["channel"] is None else [spec["channel"]]
+    W, H = spec["window"], spec["hop"]
+    s = _stream(spec, len(channels))
+    s0 = task.first * H
+    end = rec.samples if task.tail else (task.stop - 1) * H + W
+    windows = []
+    try:
+        for a in range(s0, end, READ_FRAMES):
+            z = rec.read(a, min(a + READ_FRAMES, end))
+            z = z[:, channels[0]] if len(channels) == 1 else z[:, channels].T
+            windows += s.push(mix_down(z, a, step))
+    finally:
+        # the end window of the file (tail), or nothing: the range ends with
+        # its last window; the stream starts again at 0 for the next task
+        windows += s.flush()
+    track_len = spec["config"]["subs_per_block"] * spec["config"]["blocks"]
+    return _table(windows, task.path, s0, rate, channels, track_len)
+
+
+# -- the run -----------------------------------------------------------------------
+def _client(client, workers):
+    """The given client, the current default client, or a new LocalCluster's."""
+    from dask.distributed import Client, LocalCluster, default_client
+
+    if client is not None:
+        return client, None
+    try:
+        return default_client(), None
+    except ValueError:
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=":0")
+        return Client(cluster), cluster
+
+
+def _prepare(paths, range_bytes, cuts, options):
+    """Settings (threshold resolved) and tasks; every file checked here, before
+    any task runs."""
+    if (range_bytes or cuts) and options.get("normalise", "floor") == "floor":
+        raise ValueError("byte ranges need normalise='energy' or 'none': the running noise "
+                         "floor carries state across windows, so a file normalised with it "
+                         "is one task")
+    spec = settings(**options)
+    recs = [open_recording(p) for p in paths]
+    for rec in recs:
+        file_rate(rec, spec)
+        if rec.samples < spec["window"]:
+            raise RecordingError(f"{rec.path}: {rec.samples} samples, fewer than one window "
+                                 f"({spec['window']})")
+    cuts = {open_recording(p).path: c for p, c in (cuts or {}).items()}
+    return spec, plan(recs, spec["window"], spec["hop"], range_bytes=range_bytes, cuts=cuts)
+
+
+def _run(fn, tasks, spec, client, workers):
+    cl, own = _client(client, workers)
+    try:
+        # the settings travel once to every worker; tasks refer to them
+        [shipped] = cl.scatter([spec], broadcast=True, hash=False)
+        return cl.gather(cl.map(fn, tasks, spec=shipped, pure=False))
+    finally:
+        if own is not None:
+            cl.close()
+            own.close()
+
+
+def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, workers=2,
+           **options):
+    """Run the detector over every file; a pandas DataFrame of COLUMNS, rows in
+    file order, then by start and channel (the order of crpfb-detect's lines).
+
+    options are crpfb-detect's, by name: hop, threshold, pfa, noise_shape,
+    calibrate_windows, normalise ("floor", "energy", "none"), channel, rate,
+    mix, threads, filters (and other crpfb_config fields). range_bytes or
+    cuts ({path: [byte offsets]}) split files into ranges (needs normalise
+    "energy" or "none"). client: a dask.distributed Client (default: the
+    current one, else a LocalCluster of `workers` processes for this call)."""
+    import pandas as pd
+
+    spec, tasks = _prepare(paths, range_bytes, cuts, dict(options, preset=preset))
+    if not tasks:
+        return pd.DataFrame({c: [] for c in COLUMNS})
+    # tasks are in file order and each holds its windows in order
+    table = pd.concat(_run(run_task, tasks, spec, client, workers), ignore_index=True)
+    table["error"] = table["error"].astype(object).where(table["error"].notna(), None)
+    return table
+
+
+def _part_to_parquet(job, spec):
+    """One task whose rows go to a Parquet file on the worker: job is
+    (task, out_dir, index)."""
+    task, out_dir, index = job
+    path = str(Path(out_dir) / f"part-{index:06d}.parquet")
+    to_parquet(run_task(task, spec), path)
+    return path
+
+
+def detect_to_parquet(paths, out_dir, preset="sim2", *, range_bytes=None, cuts=None,
+                      client=None, workers=2, **options):
+    """As detect, but each task writes its rows to out_dir/part-NNNNNN.parquet
+    on the worker (out_dir on a file system every worker sees), so no table
+    gathers on the client; returns the part files in order.
+    pandas.read_parquet(out_dir) reads them as one table."""
+    spec, tasks = _prepare(paths, range_bytes, cuts, dict(options, preset=preset))
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
+    jobs = [(t, str(out_dir), i) for i, t in enumerate(tasks)]
+    return _run(_part_to_parquet, jobs, spec, client, workers)
+
+
+def to_parquet(table, path):
+    """Write the table with pyarrow (freq and chirp as list columns). Plain
+    Arrow schema: pandas.read_parquet gives the tracks back as arrays."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    arrow = pa.Table.from_pandas(table, preserve_index=False)
+    pq.write_table(arrow.replace_schema_metadata(None), path)
