@@ -14,7 +14,7 @@ AARCH64_PREFIX  ?= aarch64-linux-gnu-
 QEMU_AARCH64    ?= qemu-aarch64
 AARCH64_SYSROOT ?= /usr/aarch64-linux-gnu
 AARCH64_BUILD   := $(BUILD)/aarch64
-AARCH64_TESTS   := test_kernels test_lfm test_bank test_rng test_config test_workspace test_input
+AARCH64_TESTS   := test_kernels test_lfm test_bank test_grid test_rng test_config test_workspace test_input
 
 .PHONY: aarch64-test
 
