@@ -10,6 +10,7 @@
 #          CRPFB_BUILD_SHARED (libcrpfb.so; off on bare-metal targets),
 #          CRPFB_BUILD_CLI (the crpfb-detect tool; off when cross-compiling),
 #          CRPFB_STACK_USAGE (gcc -Wstack-usage limit, 0 for sanitizer builds),
+#          CRPFB_PYTHON_INSTALL_DIR (the pip build: where libcrpfb.so goes),
 #          CRPFB_DEFINES (other crpfb_config.h options, e.g. "CRPFB_MAX_THREADS=8";
 #          like CRPFB_DOUBLE and CRPFB_OPENMP they reach consumers through
 #          crpfb::crpfb and crpfb.pc).
@@ -94,7 +95,8 @@ endif()
 # is probed at crpfb_init), AArch64 the NEON file, other targets (Cortex-M)
 # only the scalar one.
 set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c)
-set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c)
+set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c
+                      src/algo/resample.c src/algo/crpf_fb.c src/algo/chirplet_chain.c src/algo/track_tv.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c)
 set(CRPFB_SRC_KERNELS src/kernels/dispatch.c src/kernels/kernels_scalar.c src/kernels/powermap.c)
 set(CRPFB_SRC_KERNELS_X86  src/kernels/cpu_x86.c src/kernels/kernels_sse2.c
@@ -102,7 +104,7 @@ set(CRPFB_SRC_KERNELS_X86  src/kernels/cpu_x86.c src/kernels/kernels_sse2.c
 set(CRPFB_SRC_KERNELS_NEON src/kernels/kernels_neon.c)
 set(CRPFB_SRC_RNG     src/rng/rng.c)
 set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
-                      src/stats/calibrate.c)
+                      src/stats/calibrate.c src/stats/hull.c)
 set(CRPFB_SRC_EVAL    src/eval/noise.c)
 set(CRPFB_SRC_STREAM  src/stream/stream.c src/stream/channels.c src/stream/normalise.c)
 set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}
@@ -215,6 +217,17 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/crpfbConfigVersion
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfigVersion.cmake"
         DESTINATION "${CRPFB_CMAKE_DIR}")
+
+# Python package build (pip, scikit-build-core): libcrpfb.so alone, as
+# <dir>/libcrpfb.so, in the install component "python".
+set(CRPFB_PYTHON_INSTALL_DIR "" CACHE STRING "Install libcrpfb.so into this directory as component python (the pip build)")
+if(CRPFB_PYTHON_INSTALL_DIR)
+  if(NOT CRPFB_BUILD_SHARED)
+    message(FATAL_ERROR "CRPFB_PYTHON_INSTALL_DIR needs CRPFB_BUILD_SHARED=ON")
+  endif()
+  install(FILES $<TARGET_FILE:crpfb_shared> DESTINATION "${CRPFB_PYTHON_INSTALL_DIR}"
+          RENAME libcrpfb.so COMPONENT python)
+endif()
 
 # pkg-config: relocatable (prefix found from the .pc file's own place).
 set(CRPFB_PC_DIR "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

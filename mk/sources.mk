@@ -8,7 +8,8 @@
 # only the scalar one. CRPFB_TARGET_ARCH picks the list (from $(CC)).
 
 CRPFB_SRC_CORE    := src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c
-CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c
+CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c \
+                     src/algo/resample.c src/algo/crpf_fb.c src/algo/chirplet_chain.c src/algo/track_tv.c
 CRPFB_SRC_MODEL   := src/model/prior.c src/model/dynamics.c
 CRPFB_SRC_KERNELS := src/kernels/dispatch.c src/kernels/kernels_scalar.c src/kernels/powermap.c
 CRPFB_SRC_KERNELS_X86   := src/kernels/cpu_x86.c src/kernels/kernels_sse2.c \
@@ -16,7 +17,7 @@ CRPFB_SRC_KERNELS_X86   := src/kernels/cpu_x86.c src/kernels/kernels_sse2.c \
 CRPFB_SRC_KERNELS_NEON  := src/kernels/kernels_neon.c
 CRPFB_SRC_RNG     := src/rng/rng.c
 CRPFB_SRC_STATS   := src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c \
-                     src/stats/calibrate.c
+                     src/stats/calibrate.c src/stats/hull.c
 CRPFB_SRC_EVAL    := src/eval/noise.c
 CRPFB_SRC_STREAM  := src/stream/stream.c src/stream/channels.c src/stream/normalise.c
 

@@ -22,6 +22,7 @@
 
 #include "crpfb_types.h"
 #include "crpfb_rng.h"
+#include "crpfb_algo.h"
 #include "crpfb_workspace.h"
 
 #ifdef __cplusplus
@@ -95,6 +96,18 @@ typedef struct crpfb_config {
                                   Must be sample_rate / (R L) for an integer R in 1..64 */
     double grid_dc;            /* Hz/s, grid step of c (CRPFB_EVAL_GRID); 0: sample_rate^2 / (2 R L^2),
                                   R from grid_df (4 by default: sample_rate^2 / (8 L^2)) */
+    /* which detector, and its options (crpfb_algo.h); 0 selects each default */
+    int32_t algorithm;         /* a crpfb_algorithm */
+    int32_t resampler;         /* a crpfb_resampler (N > 1) */
+    uint32_t groups;           /* resampling groups, <= N; 0: the resampler's default */
+    uint32_t imh_steps;        /* B, burn-in steps of an IMH sampler; 0: CRPFB_IMH_STEPS_DEFAULT */
+    double rna_exchange;       /* rho in [0, 1]; 0: CRPFB_RNA_EXCHANGE_DEFAULT */
+    int32_t backward;          /* a crpfb_backward (FB-CRPF) */
+    int32_t tv_kind;           /* a crpfb_tv: crpfb_result.tv */
+    double chain_df;           /* Hz, frequency step of the chain grid; 0: 1 / (2 dT) */
+    double chain_dc;           /* Hz/s, chirp step of the chain grid; 0: 1 / (2 dT^2) */
+    uint32_t chain_jump_f;     /* chain continuity |f_{k+1} - f_k - c_k dT| <= jump_f grid steps; 0: 2 */
+    uint32_t chain_jump_c;     /* |c_{k+1} - c_k| <= jump_c grid steps; 0: 2 */
 } crpfb_config;
 
 /* Most candidates the follow-up re-scores. */
@@ -118,12 +131,17 @@ size_t crpfb_window_length(const crpfb_config *cfg);
 /* ---- workspace ----------------------------------------------------------
  * CRPFB_WORKSPACE_BYTES(M, N, K, P) and the layout query: crpfb_workspace.h. */
 
-/* Same number at run time; 0 when the configuration is invalid. It adds what
- * CRPFB_WORKSPACE_BYTES does not count: CRPFB_FOLLOWUP_BYTES with a
- * follow-up, and with evaluation == CRPFB_EVAL_GRID the grid's arrays (the
- * filters' states, one subinterval's power map, the FFT buffers): size such a
- * workspace with this. */
+/* Same number at run time, for the configuration's algorithm; 0 when the
+ * configuration is invalid. It adds what CRPFB_WORKSPACE_BYTES does not count:
+ * CRPFB_FOLLOWUP_BYTES with a follow-up, and with evaluation ==
+ * CRPFB_EVAL_GRID the grid's arrays (the filters' states, one subinterval's
+ * power map, the FFT buffers): size such a workspace with this. */
 size_t crpfb_workspace_size(const crpfb_config *cfg);
+
+/* Grid of the chirplet chain: nf frequencies f_min .. f_max and nc chirp
+ * rates c_min .. c_max, evenly spaced, the steps at most chain_df, chain_dc
+ * (or their defaults). Any crpfb_config_check status. */
+crpfb_status crpfb_chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc);
 
 /* ---- detector ----------------------------------------------------------- */
 
@@ -173,6 +191,8 @@ typedef struct crpfb_result {
     const crpfb_real *chirp;    /* [P*K] c_k of the track, Hz/s */
     const crpfb_real *local;    /* [P*K] |<z_k, h(f_k, c_k)>|^2 */
     const crpfb_real *dcost;    /* [P*K] winner's incremental cost Delta C_k */
+    double tv;                  /* total variation of the track (cfg.tv_kind): the FB-CRPF's
+                                   second feature beside metric */
 } crpfb_result;
 
 /*

@@ -4,12 +4,14 @@
  * and the test of CRPFB_WORKSPACE_BYTES compares the macro with it.
  */
 #include "core/internal.h"
+#include "algo/algo.h"
 #include "algo/bank_grid.h"
 
 /* The sizes a segment's length depends on, in 64 bits (no overflow for any
  * configuration crpfb_config_check's index limits admit). */
 typedef struct sizes {
     uint64_t M, P, PK, lanes, followup, grid;
+    uint64_t K, G; /* chirplet chain: subintervals, grid nodes (G = 0 otherwise) */
 } sizes;
 
 static uint64_t n_filters(const sizes *s) { return s->M * s->P; }
@@ -21,6 +23,12 @@ static uint64_t n_scratch(const sizes *s)
 {
     return (uint64_t)CRPFB_MAX_THREADS * s->lanes * CRPFB__SCRATCH_ARRAYS;
 }
+
+static uint64_t n_node_scores(const sizes *s)
+{
+    return s->K * ((s->G + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES);
+}
+static uint64_t n_node_backs(const sizes *s) { return s->K * s->G; }
 
 typedef struct segment_spec {
     const char *name;
@@ -36,6 +44,8 @@ static const segment_spec layout[CRPFB_SEG_COUNT] = {
     {"winner", sizeof(uint32_t), n_blocks},   {"scratch", sizeof(crpfb_real), n_scratch},
     {"followup", sizeof(crpfb_real), n_followup},
     {"grid", 1, n_grid},
+    {"node_score", sizeof(crpfb_real), n_node_scores},
+    {"node_back", sizeof(uint32_t), n_node_backs},
 };
 
 static uint64_t rup64(uint64_t x)
@@ -43,9 +53,20 @@ static uint64_t rup64(uint64_t x)
     return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
 }
 
+/* Grid nodes of the chirplet chain, 0 for the other algorithms. */
+static uint64_t chain_nodes(const crpfb_config *cfg)
+{
+    uint32_t nf, nc;
+    return cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN ? crpfb__chain_nodes(cfg, &nf, &nc) : 0;
+}
+
 uint64_t crpfb__scratch_lanes(const crpfb_config *cfg)
 {
-    uint64_t n = cfg->particles == 1 ? (cfg->filters < CRPFB_CHUNK ? cfg->filters : CRPFB_CHUNK)
+    const uint64_t g = chain_nodes(cfg);
+    uint64_t n;
+    if (g > 0) /* the chain: one lane per grid node */
+        return (g + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
+    n = cfg->particles == 1 ? (cfg->filters < CRPFB_CHUNK ? cfg->filters : CRPFB_CHUNK)
                                      : cfg->particles;
     return (n + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
 }
@@ -56,7 +77,9 @@ uint64_t crpfb__workspace_carve(const crpfb_config *cfg, uint64_t off[CRPFB_SEG_
     sizes s;
     uint64_t at = 0;
     int i;
-    s.M = cfg->filters;
+    s.M = crpfb__filters(cfg);
+    s.K = cfg->subs_per_block;
+    s.G = chain_nodes(cfg);
     s.P = cfg->blocks;
     s.PK = (uint64_t)cfg->blocks * cfg->subs_per_block;
     s.lanes = crpfb__scratch_lanes(cfg);

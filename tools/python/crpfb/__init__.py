@@ -10,9 +10,14 @@ Submodules that do not need the shared library:
     crpfb.reference  numpy reference model of the detector (docs/spec.md §2–6)
     crpfb.philox     numpy Philox4x32-10 with the library's counter mapping
 
+    crpfb.archive    detection over many recordings on a Dask cluster
+
 The C binding (Config, Detector, gev_fit, ...) loads libcrpfb on first use:
-$CRPFB_LIB or build/libcrpfb.so of the repository.
+$CRPFB_LIB, else the library installed inside the package (pip install),
+else build/libcrpfb.so of the repository.
 """
+
+from pathlib import Path as _Path
 
 from . import philox, reference, signals  # noqa: F401
 
@@ -22,12 +27,49 @@ from . import philox, reference, signals  # noqa: F401
 BEYOND_PAPER = dict(followup_candidates=8, followup_spans=2, followup_freq_cells=4,
                     followup_chirp_cells=4, followup_levels=2)
 
+def _version():
+    """The version of include/crpfb/crpfb_types.h (a checkout), else of the
+    installed distribution (whose build read the same header)."""
+    header = _Path(__file__).resolve().parents[3] / "include" / "crpfb" / "crpfb_types.h"
+    if header.is_file():
+        import re
+        parts = dict(re.findall(r"#define CRPFB_VERSION_(MAJOR|MINOR|PATCH) (\d+)",
+                                header.read_text()))
+        if len(parts) == 3:
+            return f"{parts['MAJOR']}.{parts['MINOR']}.{parts['PATCH']}"
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("crpfb")
+    except PackageNotFoundError:
+        return "unknown"
+
+
+__version__ = _version()
+
 PRIOR_FULL = 0
 PRIOR_COND1 = 1
 PRIOR_COND2 = 2
 PRIOR_COND3 = 3
 EVAL_EXACT = 0
 EVAL_GRID = 1
+
+# crpfb_algo.h: the detector (Config.algorithm) and the resampler (Config.resampler)
+ALGO_BANK = 0
+ALGO_FB_CRPF = 1
+ALGO_CHIRPLET_CHAIN = 2
+RESAMPLE_MULTINOMIAL = 0
+RESAMPLE_SYSTEMATIC = 1
+RESAMPLE_LOCAL = 2
+RESAMPLE_RNA = 3
+RESAMPLE_IMH = 4
+BACKWARD_COPY = 0
+BACKWARD_GAUSS = 1
+TV_CURVE = 0
+TV_FREQ = 1
+TV_CHIRP = 2
+_ALGO_NAMES = ["ALGO_BANK", "ALGO_FB_CRPF", "ALGO_CHIRPLET_CHAIN", "RESAMPLE_MULTINOMIAL",
+               "RESAMPLE_SYSTEMATIC", "RESAMPLE_LOCAL", "RESAMPLE_RNA", "RESAMPLE_IMH",
+               "BACKWARD_COPY", "BACKWARD_GAUSS", "TV_CURVE", "TV_FREQ", "TV_CHIRP"]
 
 _BINDING_NAMES = {
     "Config", "Detector", "Result", "BatchResult", "Library", "CrpfbError", "CrpfbAbiError",
@@ -37,11 +79,13 @@ _BINDING_NAMES = {
 _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_available",
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
+_HULL_NAMES = {"Hull", "hull_learn", "hull_peel_count"}
 _STREAM_NAMES = {"Stream", "threshold_lookup", "read_sigmf"}
 
 __all__ = sorted(["BEYOND_PAPER", "PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
                   "EVAL_EXACT", "EVAL_GRID",
-                  "signals", "reference", "philox"] + list(_BINDING_NAMES | _GEV_NAMES | _STREAM_NAMES))
+                  "signals", "reference", "philox"] + _ALGO_NAMES +
+                 list(_BINDING_NAMES | _GEV_NAMES | _HULL_NAMES | _STREAM_NAMES))
 
 
 def __getattr__(name):
@@ -51,6 +95,9 @@ def __getattr__(name):
     if name in _GEV_NAMES:
         from . import gev
         return getattr(gev, name)
+    if name in _HULL_NAMES:
+        from . import hull
+        return getattr(hull, name)
     if name in _STREAM_NAMES:
         from . import stream
         return getattr(stream, name)

@@ -53,6 +53,20 @@ PRIOR_COND3 = 3
 # crpfb_evaluation: exact correlations (the reference) or power maps on a grid
 EVAL_EXACT = 0
 EVAL_GRID = 1
+# crpfb_algo.h
+ALGO_BANK = 0
+ALGO_FB_CRPF = 1
+ALGO_CHIRPLET_CHAIN = 2
+RESAMPLE_MULTINOMIAL = 0
+RESAMPLE_SYSTEMATIC = 1
+RESAMPLE_LOCAL = 2
+RESAMPLE_RNA = 3
+RESAMPLE_IMH = 4
+BACKWARD_COPY = 0
+BACKWARD_GAUSS = 1
+TV_CURVE = 0
+TV_FREQ = 1
+TV_CHIRP = 2
 
 STATUS_NAMES = {
     0: "CRPFB_OK", -1: "CRPFB_E_NULL", -2: "CRPFB_E_ARGUMENT", -3: "CRPFB_E_NOT_INIT",
@@ -115,6 +129,17 @@ class _ConfigStruct(Structure):
         ("evaluation", c_int32),
         ("grid_df", c_double),
         ("grid_dc", c_double),
+        ("algorithm", c_int32),
+        ("resampler", c_int32),
+        ("groups", c_uint32),
+        ("imh_steps", c_uint32),
+        ("rna_exchange", c_double),
+        ("backward", c_int32),
+        ("tv_kind", c_int32),
+        ("chain_df", c_double),
+        ("chain_dc", c_double),
+        ("chain_jump_f", c_uint32),
+        ("chain_jump_c", c_uint32),
     ]
 
 
@@ -189,9 +214,14 @@ def _repo_root():
 
 
 def default_library_path():
+    """$CRPFB_LIB, else the library installed inside the package (pip), else
+    build/libcrpfb.so of the repository checkout."""
     env = os.environ.get("CRPFB_LIB")
     if env:
         return Path(env)
+    packaged = Path(__file__).resolve().parent / "libcrpfb.so"
+    if packaged.exists():
+        return packaged
     return _repo_root() / "build" / "libcrpfb.so"
 
 
