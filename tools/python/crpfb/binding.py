@@ -38,6 +38,12 @@ from ctypes import (POINTER, Structure, byref, c_char_p, c_double, c_int, c_int3
 from pathlib import Path
 
 import numpy as np
+from .constants import (  # noqa: F401 (re-exported)
+    PRIOR_FULL, PRIOR_COND1, PRIOR_COND2, PRIOR_COND3,
+    EVAL_EXACT, EVAL_GRID, ALGO_BANK, ALGO_FB_CRPF,
+    ALGO_CHIRPLET_CHAIN, RESAMPLE_MULTINOMIAL, RESAMPLE_SYSTEMATIC, RESAMPLE_LOCAL,
+    RESAMPLE_RNA, RESAMPLE_IMH, BACKWARD_COPY, BACKWARD_GAUSS,
+    TV_CURVE, TV_FREQ, TV_CHIRP)
 
 # Mirrors of include/crpfb/crpfb_types.h and crpfb_detector.h
 ABI_VERSION = (0 << 16) | (1 << 8) | 0   # CRPFB_VERSION 0.1.0
@@ -45,28 +51,6 @@ ABI_VERSION = (0 << 16) | (1 << 8) | 0   # CRPFB_VERSION 0.1.0
 # CRPFB_SAMPLE_MAX: largest accepted |re|, |im| of a sample, by real size
 SAMPLE_MAX = {4: 1e14, 8: 1e148}  # CRPFB_SAMPLE_MAX of crpfb_types.h
 
-PRIOR_FULL = 0
-PRIOR_COND1 = 1
-PRIOR_COND2 = 2
-PRIOR_COND3 = 3
-
-# crpfb_evaluation: exact correlations (the reference) or power maps on a grid
-EVAL_EXACT = 0
-EVAL_GRID = 1
-# crpfb_algo.h
-ALGO_BANK = 0
-ALGO_FB_CRPF = 1
-ALGO_CHIRPLET_CHAIN = 2
-RESAMPLE_MULTINOMIAL = 0
-RESAMPLE_SYSTEMATIC = 1
-RESAMPLE_LOCAL = 2
-RESAMPLE_RNA = 3
-RESAMPLE_IMH = 4
-BACKWARD_COPY = 0
-BACKWARD_GAUSS = 1
-TV_CURVE = 0
-TV_FREQ = 1
-TV_CHIRP = 2
 
 STATUS_NAMES = {
     0: "CRPFB_OK", -1: "CRPFB_E_NULL", -2: "CRPFB_E_ARGUMENT", -3: "CRPFB_E_NOT_INIT",

@@ -18,14 +18,12 @@ import numpy as np
 
 from . import philox
 from .philox import STREAM_INIT, STREAM_PROPAGATE, STREAM_RESAMPLE
-
-PRIOR_FULL = 0
-PRIOR_COND1 = 1
-PRIOR_COND2 = 2
-PRIOR_COND3 = 3
-
-EVAL_EXACT = 0
-EVAL_GRID = 1
+from .constants import (  # noqa: F401 (re-exported)
+    PRIOR_FULL, PRIOR_COND1, PRIOR_COND2, PRIOR_COND3,
+    EVAL_EXACT, EVAL_GRID, ALGO_BANK, ALGO_FB_CRPF,
+    ALGO_CHIRPLET_CHAIN, RESAMPLE_MULTINOMIAL, RESAMPLE_SYSTEMATIC, RESAMPLE_LOCAL,
+    RESAMPLE_RNA, RESAMPLE_IMH, BACKWARD_COPY, BACKWARD_GAUSS,
+    TV_CURVE, TV_FREQ, TV_CHIRP)
 
 
 @dataclass
@@ -222,12 +220,6 @@ def grid_costs(cfg, zb, p):
             c = c + v
         cost += energy[k] - correlate(zb[k], np.round(f / df) * df, np.round(c / dc) * dc, fs)
     return cost
-
-
-ALGO_BANK, ALGO_FB_CRPF, ALGO_CHIRPLET_CHAIN = 0, 1, 2
-RESAMPLE_MULTINOMIAL, RESAMPLE_SYSTEMATIC, RESAMPLE_LOCAL, RESAMPLE_RNA, RESAMPLE_IMH = range(5)
-TV_CURVE, TV_FREQ, TV_CHIRP = 0, 1, 2
-BACKWARD_COPY, BACKWARD_GAUSS = 0, 1
 
 
 def _weights(cost, q):
