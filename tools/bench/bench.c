@@ -18,30 +18,13 @@
 #include "crpfb/crpfb.h"
 #include "crpfb/crpfb_noise.h"
 
+#include "bench_common.h"
+
 #define REPS 21
 #define MAX_LEN 4096
 
 static double ws[(1u << 20) / sizeof(double)]; /* 1 MiB, enough for every setting below */
 static crpfb_real win[2 * MAX_LEN];
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof v[0], cmp);
-    return v[n / 2];
-}
 
 static void die(const char *what, crpfb_status st)
 {

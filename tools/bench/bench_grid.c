@@ -28,6 +28,8 @@
 #include "crpfb/crpfb_noise.h"
 #include "crpfb/crpfb_threshold.h"
 
+#include "bench_common.h"
+
 #define REPS 15
 #define MAX_LEN 1024
 #define H0_WINDOWS 10000
@@ -42,25 +44,6 @@ static double ws_exact[(1u << 19) / sizeof(double)];
 static double ws_grid[(1u << 19) / sizeof(double)];
 static crpfb_real win[2 * MAX_LEN], sig[2 * MAX_LEN];
 static crpfb_real h0[2][H0_WINDOWS];
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof v[0], cmp);
-    return v[n / 2];
-}
 
 static void check(crpfb_status st, const char *what)
 {

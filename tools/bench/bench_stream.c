@@ -24,28 +24,11 @@
 #include "crpfb/crpfb_noise.h"
 #include "crpfb/crpfb_stream.h"
 
+#include "bench_common.h"
+
 #define REPS 11
 #define CHANNELS 64
 #define SECONDS 16 /* of signal per single-channel run */
-
-static double clock_of(clockid_t id)
-{
-    struct timespec t;
-    clock_gettime(id, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof v[0], cmp);
-    return v[n / 2];
-}
 
 static void check(const char *what, crpfb_status st)
 {

@@ -38,6 +38,7 @@ from ctypes import (POINTER, Structure, byref, c_char_p, c_double, c_int, c_int3
 from pathlib import Path
 
 import numpy as np
+
 from .constants import (  # noqa: F401 (re-exported)
     PRIOR_FULL, PRIOR_COND1, PRIOR_COND2, PRIOR_COND3,
     EVAL_EXACT, EVAL_GRID, ALGO_BANK, ALGO_FB_CRPF,
