@@ -485,6 +485,8 @@ static void test_normalise_pfa(void **state)
     size_t windows, fa;
     (void)state;
     small_config(&cfg);
+    if (sizeof(crpfb_real) != 4) /* the table's entries are the float build's */
+        skip();
     assert_int_equal(crpfb_threshold_lookup(&cfg, 1.0, 1e-2, CRPFB_THRESHOLD_GEV, &thr), CRPFB_OK);
     crpfb_stream_config_default(&sc, &cfg);
     sc.hop = 512;
