@@ -115,6 +115,25 @@ static const crpfb_threshold_entry *entry_named(const char *name)
     return NULL;
 }
 
+/* The double build: every entry is the float build's, and refused. */
+static int table_is_other_real(void)
+{
+    size_t i;
+    crpfb_real v;
+    const crpfb_threshold_entry *e;
+    if (sizeof(crpfb_real) == 4)
+        return 0;
+    for (i = 0; i < crpfb_threshold_table_size(); i++) {
+        const crpfb_threshold_entry *t = crpfb_threshold_table_entry(i);
+        assert_int_equal(t->real_size, 4);
+        assert_int_equal(crpfb_threshold_find(&t->cfg, t->noise_shape, &e), CRPFB_E_NO_TABLE_ENTRY);
+        assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, t->pfa[0],
+                                                CRPFB_THRESHOLD_GEV, &v),
+                         CRPFB_E_NO_TABLE_ENTRY);
+    }
+    return 1;
+}
+
 static void test_table_lookup(void **state)
 {
     size_t i, j;
@@ -122,6 +141,8 @@ static void test_table_lookup(void **state)
     crpfb_real v;
     const crpfb_threshold_entry *e;
     (void)state;
+    if (table_is_other_real())
+        skip();
     assert_true(crpfb_threshold_table_size() >= 1);
     assert_null(crpfb_threshold_table_entry(crpfb_threshold_table_size()));
     for (i = 0; i < crpfb_threshold_table_size(); i++) {
@@ -205,6 +226,8 @@ static void test_table_has_paper_entries(void **state)
     crpfb_config cfg;
     const crpfb_threshold_entry *e;
     (void)state;
+    if (table_is_other_real())
+        skip();
     for (i = 0; i < 6; i++) {
         e = entry_named(names[i]);
         if (e == NULL) fail_msg("no table entry %s", names[i]);
