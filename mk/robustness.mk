@@ -30,7 +30,9 @@ MEMCHECK_BUILD := $(BUILD)/memcheck
 VALGRIND       ?= valgrind
 VALGRIND_FLAGS := --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible \
                   --show-leak-kinds=definite,indirect,possible --track-origins=yes -q
-MEMCHECK_BIN   := $(patsubst tests/unit/%.c,$(MEMCHECK_BUILD)/tests/%,$(TEST_SRC))
+# (not test_fpenv: valgrind runs every program with its own FP mode and
+# ignores FTZ/DAZ in MXCSR, so the flush that test checks does not happen)
+MEMCHECK_BIN   := $(patsubst tests/unit/%.c,$(MEMCHECK_BUILD)/tests/%,$(filter-out tests/unit/test_fpenv.c,$(TEST_SRC)))
 
 FUZZ_CC          ?= clang
 FUZZ_BUILD       := $(BUILD)/fuzz
