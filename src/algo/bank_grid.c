@@ -25,6 +25,12 @@
 #define GRID_R_MAX 64u
 #define GRID_ROWS_MAX 1024u
 #define GRID_INDEX_MAX 2097152.0 /* 2^21: state / step stays an exact integer in float */
+/* turns still wrapped exactly in the real type (the bound of config.c) */
+#ifdef CRPFB_DOUBLE
+#define GRID_PHASE_MAX 281474976710656.0 /* 2^48 */
+#else
+#define GRID_PHASE_MAX 1048576.0         /* 2^20 */
+#endif
 #define GRID_BINS_MAX (1u << 24)  /* R L */
 
 static uint64_t rup64(uint64_t x)
@@ -61,6 +67,12 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
      * of the frequency grid's phase error over the subinterval */
     pl->dc = cfg->grid_dc > 0 ? cfg->grid_dc : fs * fs / (2.0 * pl->R * L * L);
     crpfb__state_bounds(cfg, &c_abs, &f_abs);
+    /* the map's tables hold chirp phases of up to CRPFB__PM_BATCH dc (L ts)^2 / 2
+     * turns (and dc itself in crpfb_real): finite and wrapped exactly */
+    if (cfg->evaluation == CRPFB_EVAL_GRID &&
+        (!crpfb__finite((double)(crpfb_real)pl->dc) ||
+         !(CRPFB__PM_BATCH * pl->dc * (L / fs) * (L / fs) <= GRID_PHASE_MAX)))
+        return CRPFB_E_GRID_STEP;
     /* the states' rows and bins stay exact integers in float, and their map
      * indices (rows spanned x R L) fit 31 bits */
     if (cfg->evaluation == CRPFB_EVAL_GRID &&
