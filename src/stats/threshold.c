@@ -69,7 +69,6 @@ static uint64_t thr_count(uint64_t n, double pfa)
         d.hi = top - rem.hi - (rem.lo != 0 ? 1u : 0u);
         d.lo = (uint64_t)0 - rem.lo;
     } else {
-        rem.hi = 0;
         rem.lo = p.lo & ((UINT64_C(1) << s) - 1u);
         d.hi = 0;
         d.lo = (UINT64_C(1) << s) - rem.lo;
