@@ -307,7 +307,11 @@ static void test_table_regenerate_small_entry(void **state)
     assert_true(t->windows <= NMAX && crpfb_window_length(&t->cfg) <= 512);
     assert_int_equal(crpfb_init(&det, &t->cfg, ws, sizeof ws, NULL), CRPFB_OK);
     assert_int_equal(crpfb_set_threads(&det, 1), CRPFB_OK); /* (the result does not depend on it) */
-    assert_int_equal(crpfb_set_kernel(&det, CRPFB_KERNEL_SCALAR), CRPFB_OK); /* the generator's */
+    /* the generator's arithmetic: scalar, or SSE2, which gives the same bits faster */
+    assert_int_equal(crpfb_set_kernel(&det, crpfb_kernel_available(CRPFB_KERNEL_SSE2)
+                                                ? CRPFB_KERNEL_SSE2
+                                                : CRPFB_KERNEL_SCALAR),
+                     CRPFB_OK);
     noise.seed = t->noise_seed;
     noise.shape = t->noise_shape;
     memset(&cal, 0, sizeof cal);
