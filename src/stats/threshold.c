@@ -60,6 +60,7 @@ static uint64_t thr_count(uint64_t n, double pfa)
     m = (uint64_t)ldexp(frexp(pfa, &ex), 53); /* pfa = m 2^(ex - 53), ex <= 0 */
     s = (unsigned)(53 - ex);
     if (s >= 128) return 0; /* n m < 2^117: n pfa < 2^-11, far from 1 */
+    if (s < 53) return 0;   /* (pfa >= 1: the caller refuses it) */
     p = thr_mul(n, m);
     k = thr_shr(p, s);
     if (s >= 64) { /* rem = p mod 2^s, d = 2^s - rem */
