@@ -31,10 +31,10 @@ for s in sim1 sim2 sim3; do
     grep "^$s.workspace_bytes=" "$LOG" | tr -d '\r'
 done
 # .su lines: file:line:col:function<TAB>bytes<TAB>static|dynamic[,bounded]
-cat "$B"/O2/obj/*.su "$B"/Os/obj/*.su | sort -t '	' -k2,2n | tail -1 | awk -F '	' '{
+cat "$B"/O2/obj/*/*.su "$B"/Os/obj/*/*.su | sort -t '	' -k2,2n | tail -1 | awk -F '	' '{
     n = split($1, a, ":"); printf "max_stack_bytes=%d\nmax_stack_function=%s (%s)\n", $2, a[n], $3 }'
-if grep -q '[	 ]dynamic' "$B"/O2/obj/*.su "$B"/Os/obj/*.su; then
-    echo "max_stack_dynamic_frames=$(grep -h '[	 ]dynamic' "$B"/O2/obj/*.su "$B"/Os/obj/*.su | cut -f1 | tr '\n' ' ')"
+if grep -q '[	 ]dynamic' "$B"/O2/obj/*/*.su "$B"/Os/obj/*/*.su; then
+    echo "max_stack_dynamic_frames=$(grep -h '[	 ]dynamic' "$B"/O2/obj/*/*.su "$B"/Os/obj/*/*.su | cut -f1 | tr '\n' ' ')"
 fi
 ipt=$(grep '^m4.timer_instructions_per_tick=' "$LOG" | cut -d= -f2 | tr -d '\r')
 echo "# instructions: QEMU -icount shift=0 (1 ns per guest instruction), CMSDK timer 0 at 25 MHz around crpfb_process"
