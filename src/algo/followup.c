@@ -66,26 +66,6 @@ static uint32_t select_candidates(const crpfb_real *cost, uint32_t M, uint32_t R
     return n;
 }
 
-static void trajectory(const crpfb_detector *det, uint32_t p, uint32_t m, crpfb_real *f,
-                       crpfb_real *c)
-{
-    crpfb__lanes ln;
-    crpfb_real fk, ck;
-    uint32_t k;
-    ln.m0 = m;
-    ln.dm = 1;
-    ln.i0 = 0;
-    ln.di = 0;
-    ln.count = 1;
-    crpfb__prior_draw(det, p, &ln, &fk, &ck);
-    for (k = 0; k < det->cfg.subs_per_block; k++) {
-        if (k > 0)
-            crpfb__step_draw(det, p, k, &ln, &fk, &ck);
-        f[k] = fk;
-        c[k] = ck;
-    }
-}
-
 /*
  * Least-squares quadratic IF(u) = b0 + b1 u + b2 u^2 of the trajectory's
  * per-sample IF over subintervals k0 .. k0+Ks-1, u the time from the span's
@@ -185,7 +165,7 @@ crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint
     uint32_t r, l;
     for (r = 0; r < n; r++) {
         crpfb_real sum = 0;
-        trajectory(det, p, mem.idx[r], mem.f, mem.c);
+        crpfb__trajectory(det, p, mem.idx[r], mem.f, mem.c);
         for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
             sum += level_score(det, zb, &mem, cfg->followup_spans << l);
         if (sum > top)

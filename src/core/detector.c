@@ -300,9 +300,6 @@ crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
                                      uint32_t filter, crpfb_real *freq,
                                      crpfb_real *chirp)
 {
-    crpfb__lanes ln;
-    crpfb_real f, c;
-    uint32_t k;
     if (det == NULL || freq == NULL || chirp == NULL)
         return CRPFB_E_NULL;
     if (!ready(det))
@@ -310,19 +307,7 @@ crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
     if (det->cfg.particles != 1 || det->cfg.algorithm != CRPFB_ALGO_BANK ||
         block >= det->cfg.blocks || filter >= det->cfg.filters)
         return CRPFB_E_ARGUMENT;
-    ln.m0 = filter;
-    ln.dm = 1;
-    ln.i0 = 0;
-    ln.di = 0;
-    ln.count = 1;
-    crpfb__prior_draw(det, block, &ln, &f, &c);
-    /* one lane: the per-step draw gives the same normals as the bank's batches */
-    for (k = 0; k < det->cfg.subs_per_block; k++) {
-        if (k > 0)
-            crpfb__step_draw(det, block, k, &ln, &f, &c);
-        freq[k] = f;
-        chirp[k] = c;
-    }
+    crpfb__trajectory(det, block, filter, freq, chirp);
     return CRPFB_OK;
 }
 

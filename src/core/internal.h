@@ -81,6 +81,9 @@ void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const cr
                      crpfb_real *const v[4]);
 void crpfb__step_with(const crpfb_detector *det, uint32_t count, const crpfb_real *v,
                       crpfb_real *f, crpfb_real *c);
+/* The K states (f_k, c_k) of one-particle filter m of block p (dynamics.c). */
+void crpfb__trajectory(const crpfb_detector *det, uint32_t p, uint32_t m, crpfb_real *f,
+                       crpfb_real *c);
 void crpfb__step_draw(const crpfb_detector *det, uint32_t p, uint32_t k, const crpfb__lanes *ln,
                       crpfb_real *f, crpfb_real *c);
 

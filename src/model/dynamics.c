@@ -88,3 +88,24 @@ void crpfb__step_draw(const crpfb_detector *det, uint32_t p, uint32_t k, const c
         crpfb__step_with(det, 1, v[(k - 1) & 3u], f + j, c + j);
     }
 }
+
+void crpfb__trajectory(const crpfb_detector *det, uint32_t p, uint32_t m, crpfb_real *f,
+                       crpfb_real *c)
+{
+    crpfb__lanes ln;
+    crpfb_real fk, ck;
+    uint32_t k;
+    ln.m0 = m;
+    ln.dm = 1;
+    ln.i0 = 0;
+    ln.di = 0;
+    ln.count = 1;
+    crpfb__prior_draw(det, p, &ln, &fk, &ck);
+    /* one lane: the per-step draw gives the same normals as the bank's batches */
+    for (k = 0; k < det->cfg.subs_per_block; k++) {
+        if (k > 0)
+            crpfb__step_draw(det, p, k, &ln, &fk, &ck);
+        f[k] = fk;
+        c[k] = ck;
+    }
+}
