@@ -108,6 +108,18 @@ typedef struct crpfb_config {
     double chain_dc;           /* Hz/s, chirp step of the chain grid; 0: 1 / (2 dT^2) */
     uint32_t chain_jump_f;     /* chain continuity |f_{k+1} - f_k - c_k dT| <= jump_f grid steps; 0: 2 */
     uint32_t chain_jump_c;     /* |c_{k+1} - c_k| <= jump_c grid steps; 0: 2 */
+    /* Front end matched to the noise (docs/algorithm.md "Front end"): 0 (or
+     * 1) keeps the samples as they are, the paper's detector, which is the
+     * locally optimal front end for Gaussian noise. s in [0.5, 1) is the
+     * locally optimal one for circular CGG noise of shape s (crpfb_noise.h):
+     * every sample z becomes z |z|^(2s-2), then the window is scaled to unit
+     * mean power, before anything else sees it (every algorithm, the grid,
+     * the follow-up, the energies). s = 0.5, sim2's noise, is z / |z|: the
+     * phase alone, so the noise-only metric is the same for any circular
+     * i.i.d. noise of any power. Gains 1.8 dB in CGG(0.5) noise and loses
+     * 1 dB in Gaussian noise: match it to the noise. Costs 2*P*K*L reals of
+     * workspace (CRPFB_FRONT_END_BYTES). */
+    double front_end_shape;
 } crpfb_config;
 
 /* Most candidates the follow-up re-scores. */
@@ -174,6 +186,7 @@ typedef struct crpfb_detector {
     crpfb_real *CRPFB_PRIVATE(local), *CRPFB_PRIVATE(dcost); /* P*K */
     uint32_t *CRPFB_PRIVATE(winner);           /* P */
     crpfb_real *CRPFB_PRIVATE(scratch);        /* T x lanes x CRPFB__SCRATCH_ARRAYS */
+    crpfb_real *CRPFB_PRIVATE(front);          /* 2*P*K*L: the window after the front end */
     unsigned char *CRPFB_PRIVATE(ws);          /* the workspace */
     size_t CRPFB_PRIVATE(ws_used);             /* its bytes in use, crpfb_workspace_size */
 } crpfb_detector;

@@ -65,6 +65,7 @@ typedef enum crpfb_status {
     CRPFB_E_GRID_STEP = -24,      /* grid_df or grid_dc negative or not finite, grid_df not
                                      sample_rate / (R L) for an integer R in 1..64, or a grid
                                      too fine for 32-bit indices */
+    CRPFB_E_FRONT_END = -26,      /* front_end_shape neither 0 nor in [0.5, 1] */
     CRPFB_E_REAL_RANGE = -25,     /* a field, or a quantity the bank derives from the fields
                                      (range widths, (f_max - f_min)/T, sigma_v times the largest
                                      normal, the state's excursion over K steps, dT c, dT^2), is

@@ -37,6 +37,8 @@ typedef enum crpfb_segment_id {
     CRPFB_SEG_WINNER,   /* P uint32: winner per block */
     CRPFB_SEG_SCRATCH,  /* CRPFB_MAX_THREADS x lanes x CRPFB__SCRATCH_ARRAYS reals */
     CRPFB_SEG_FOLLOWUP, /* the follow-up's (CRPFB_FOLLOWUP_BYTES; empty when it is off) */
+    CRPFB_SEG_FRONT_END, /* front_end_shape in (0, 1) only (else empty): 2*P*K*L reals, the
+                            window after the front end */
     CRPFB_SEG_GRID,     /* CRPFB_EVAL_GRID only (else empty): the filters' states, one
                            subinterval's power map, FFT tables and buffers, the map
                            indices of every filter and step (src/algo/bank_grid.c) */
@@ -64,6 +66,11 @@ typedef enum crpfb_segment_id {
               : CRPFB__RUP((2u * (size_t)(R) + 2u * (size_t)(K) +                   \
                             2u * (size_t)(K) * (size_t)(L) / (size_t)(S)) *         \
                            sizeof(crpfb_real)))
+/* Bytes of the front end's segment, added to CRPFB_WORKSPACE_BYTES for a
+ * configuration with front_end_shape in (0, 1): the window after the front
+ * end, 2*P*K*L reals. */
+#define CRPFB_FRONT_END_BYTES(K, L, P)                                              \
+    CRPFB__RUP(2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real))
 /*
  * The chirplet chain (algorithm CRPFB_ALGO_CHIRPLET_CHAIN) ignores filters and
  * particles: its layout is the one above with M = 1 and N = G, the nodes of

@@ -77,6 +77,7 @@ void crpfb_config_beyond_paper(crpfb_config *cfg)
     cfg->followup_freq_cells = 4;
     cfg->followup_chirp_cells = 4;
     cfg->followup_levels = 2; /* spans of 0.5 s and of 0.25 s */
+    cfg->front_end_shape = 0.5; /* sim2's noise is CGG(0.5) */
 }
 
 void crpfb_config_default(crpfb_config *cfg)
@@ -302,6 +303,9 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_Q;
     if (check_followup(cfg) != CRPFB_OK)
         return CRPFB_E_FOLLOWUP;
+    if (!(cfg->front_end_shape == 0.0 ||
+          (cfg->front_end_shape >= 0.5 && cfg->front_end_shape <= 1.0))) /* (NaN fails) */
+        return CRPFB_E_FRONT_END;
     samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block; /* (each factor < 2^32) */
     if (samples > CRPFB__INDEX_MAX)
         return CRPFB_E_SIZE_OVERFLOW;

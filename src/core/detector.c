@@ -64,6 +64,7 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     d.dcost = (crpfb_real *)(void *)(base + off[CRPFB_SEG_DCOST]);
     d.winner = (uint32_t *)(void *)(base + off[CRPFB_SEG_WINNER]);
     d.scratch = (crpfb_real *)(void *)(base + off[CRPFB_SEG_SCRATCH]);
+    d.front = (crpfb_real *)(void *)(base + off[CRPFB_SEG_FRONT_END]);
     d.ws = base;
     d.ws_used = (size_t)need;
     if (cfg->evaluation == CRPFB_EVAL_GRID)
@@ -247,6 +248,10 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     st = check_samples(z, 2 * n);
     if (st != CRPFB_OK)
         return st;
+    if (crpfb__front_end_active(cfg)) { /* everything below sees the front end's output */
+        crpfb__front_end(cfg, z, n, det->front);
+        z = det->front;
+    }
 
     L = cfg->samples_per_sub;
     K = cfg->subs_per_block;

@@ -103,4 +103,9 @@ crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m);
  * candidate's score over the spans and levels. */
 crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p);
 
+/* Whether cfg has a front end to apply (front_end_shape in (0, 1)), and the
+ * front end itself: n complex samples z into out (front_end.c). */
+int crpfb__front_end_active(const crpfb_config *cfg);
+void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out);
+
 #endif /* CRPFB_INTERNAL_H */

@@ -10,7 +10,7 @@
 /* The sizes a segment's length depends on, in 64 bits (no overflow for any
  * configuration crpfb_config_check's index limits admit). */
 typedef struct sizes {
-    uint64_t M, P, PK, lanes, followup, grid;
+    uint64_t M, P, PK, lanes, followup, front_end, grid;
     uint64_t K, G; /* chirplet chain: subintervals, grid nodes (G = 0 otherwise) */
 } sizes;
 
@@ -18,6 +18,7 @@ static uint64_t n_filters(const sizes *s) { return s->M * s->P; }
 static uint64_t n_steps(const sizes *s) { return s->PK; }
 static uint64_t n_blocks(const sizes *s) { return s->P; }
 static uint64_t n_followup(const sizes *s) { return s->followup; }
+static uint64_t n_front_end(const sizes *s) { return s->front_end; }
 static uint64_t n_grid(const sizes *s) { return s->grid; }
 static uint64_t n_scratch(const sizes *s)
 {
@@ -43,6 +44,7 @@ static const segment_spec layout[CRPFB_SEG_COUNT] = {
     {"local", sizeof(crpfb_real), n_steps},   {"dcost", sizeof(crpfb_real), n_steps},
     {"winner", sizeof(uint32_t), n_blocks},   {"scratch", sizeof(crpfb_real), n_scratch},
     {"followup", sizeof(crpfb_real), n_followup},
+    {"front_end", sizeof(crpfb_real), n_front_end},
     {"grid", 1, n_grid},
     {"node_score", sizeof(crpfb_real), n_node_scores},
     {"node_back", sizeof(uint32_t), n_node_backs},
@@ -89,6 +91,10 @@ uint64_t crpfb__workspace_carve(const crpfb_config *cfg, uint64_t off[CRPFB_SEG_
                      : 2u * (uint64_t)cfg->followup_candidates + 2u * (uint64_t)cfg->subs_per_block +
                            2u * (uint64_t)cfg->subs_per_block * cfg->samples_per_sub /
                                cfg->followup_spans;
+    /* CRPFB_FRONT_END_BYTES: the window after the front end */
+    s.front_end = crpfb__front_end_active(cfg)
+                      ? 2u * s.PK * cfg->samples_per_sub
+                      : 0;
     s.grid = 0;
     if (cfg->evaluation == CRPFB_EVAL_GRID) {
         crpfb__grid_plan pl;

@@ -3,7 +3,9 @@
  * tests/python/test_followup.py). */
 #include "test_common.h"
 
-#define BP_BYTES (CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1) + CRPFB_FOLLOWUP_BYTES(8, 16, 32, 2))
+#define BP_BYTES                                                                   \
+    (CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1) + CRPFB_FOLLOWUP_BYTES(8, 16, 32, 2) +   \
+     CRPFB_FRONT_END_BYTES(16, 32, 1))
 static unsigned char ws[BP_BYTES] __attribute__((aligned(64)));
 static crpfb_real z[2 * 512];
 
@@ -22,7 +24,8 @@ static void test_preset_and_workspace(void **state)
     assert_int_equal(crpfb_workspace_size(&s2), CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1));
     assert_int_equal(crpfb_workspace_size(&cfg),
                      CRPFB_WORKSPACE_BYTES(cfg.filters, 1, 16, 1) +
-                         CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, 16, 32, cfg.followup_spans));
+                         CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, 16, 32, cfg.followup_spans) +
+                         CRPFB_FRONT_END_BYTES(16, 32, 1));
     assert_true(crpfb_workspace_size(&cfg) <= sizeof ws);
     assert_int_equal(crpfb_init(&det, &cfg, ws, crpfb_workspace_size(&cfg) - 1, NULL),
                      CRPFB_E_WORKSPACE_SMALL);

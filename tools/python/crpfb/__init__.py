@@ -23,9 +23,11 @@ from . import philox, reference, signals  # noqa: F401
 
 # The library's best detector for sim2's geometry, as Config overrides:
 # crpfb.Config.sim2(**crpfb.BEYOND_PAPER) (C: crpfb_config_beyond_paper).
-# A coherent follow-up of the bank's best filters; docs/results/beyond/.
+# The front end matched to sim2's CGG(0.5) noise and a coherent follow-up of
+# the bank's best filters; docs/results/beyond/. In Gaussian noise use
+# dict(BEYOND_PAPER, front_end_shape=0) (the Gaussian's front end is linear).
 BEYOND_PAPER = dict(followup_candidates=8, followup_spans=2, followup_freq_cells=4,
-                    followup_chirp_cells=4, followup_levels=2)
+                    followup_chirp_cells=4, followup_levels=2, front_end_shape=0.5)
 
 def _version():
     """The version of include/crpfb/crpfb_types.h (a checkout), else of the

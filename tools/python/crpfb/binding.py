@@ -60,6 +60,7 @@ STATUS_NAMES = {
     -16: "CRPFB_E_FREQ_RANGE", -17: "CRPFB_E_CHIRP_RANGE", -18: "CRPFB_E_PRIOR",
     -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
     -23: "CRPFB_E_EVALUATION", -24: "CRPFB_E_GRID_STEP", -25: "CRPFB_E_REAL_RANGE",
+    -26: "CRPFB_E_FRONT_END",
     -29: "CRPFB_E_FOLLOWUP",
     -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
     -33: "CRPFB_E_KERNEL", -34: "CRPFB_E_ABI",
@@ -125,6 +126,7 @@ class _ConfigStruct(Structure):
         ("chain_dc", c_double),
         ("chain_jump_f", c_uint32),
         ("chain_jump_c", c_uint32),
+        ("front_end_shape", c_double),
     ]
 
 
@@ -406,7 +408,8 @@ class Config:
 
     @classmethod
     def beyond_paper(cls, lib=None, **kw):
-        """crpfb_config_beyond_paper: sim2 with the follow-up (== sim2(**BEYOND_PAPER))."""
+        """crpfb_config_beyond_paper: sim2 with the follow-up and the front end
+        for CGG(0.5) noise (== sim2(**BEYOND_PAPER))."""
         return cls._preset("crpfb_config_beyond_paper", lib, kw)
 
     def update(self, **kw):

@@ -64,6 +64,7 @@ class RefConfig:
     chain_dc: float = 0.0
     chain_jump_f: int = 0
     chain_jump_c: int = 0
+    front_end_shape: float = 0.0  # 0 or 1: linear; [0.5, 1): CGG(s) front end
 
     # The paper's experiments, docs/spec.md §8.
     @classmethod
@@ -481,6 +482,20 @@ def run_block(cfg, zb, p, record_all=False):
     return fwd if record_all else fwd[:6]
 
 
+def front_end(z, shape):
+    """The front end matched to circular CGG noise of this shape
+    (crpfb_config.front_end_shape): z |z|^(2 shape - 2), 0 where z = 0,
+    scaled to unit mean power over the window; z itself for shape 0 or 1."""
+    z = np.asarray(z, dtype=np.complex128)
+    if not 0.0 < shape < 1.0:
+        return z
+    a = np.abs(z)
+    safe = np.where(a > 0, a, 1.0)
+    g = np.where(a > 0, z / safe * safe ** (2.0 * shape - 1.0), 0.0)
+    power = np.sum(np.abs(g) ** 2)
+    return g if power == 0 else g * np.sqrt(z.size / power)
+
+
 def run(cfg, z):
     """Process one window z (complex, P*K*L samples) like crpfb_process.
 
@@ -489,7 +504,7 @@ def run(cfg, z):
     of the winners' trajectories."""
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
-    z = np.asarray(z, dtype=np.complex128).reshape(P, K, L)
+    z = front_end(z, cfg.front_end_shape).reshape(P, K, L)
     M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
     costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)

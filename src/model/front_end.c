@@ -1,0 +1,51 @@
+/*
+ * front_end.c - the front end matched to the noise (crpfb_config.front_end_shape).
+ *
+ * For weak signals the locally optimal detector in i.i.d. noise of density
+ * p(z) correlates the atoms with g(z) = -grad log p(z) instead of z. Circular
+ * CGG noise of shape s has p(z) ~ exp(-(alpha |z|^2)^s), so g(z) is
+ * proportional to z |z|^(2s-2): linear for the Gaussian (s = 1), the phase
+ * alone for s = 0.5. Its efficacy over the linear detector is the ratio of
+ * the noises' Fisher informations (6/4, +1.8 dB, for CGG(0.5);
+ * docs/algorithm.md). The output is scaled to unit mean power over the
+ * window, so the metric does not depend on the noise power.
+ */
+#include <math.h>
+
+#include "core/internal.h"
+
+int crpfb__front_end_active(const crpfb_config *cfg)
+{
+    return cfg->front_end_shape > 0.0 && cfg->front_end_shape < 1.0;
+}
+
+void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out)
+{
+    const double e = 2.0 * cfg->front_end_shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1) */
+    double power = 0.0, scale;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        const double re = (double)z[2 * i], im = (double)z[2 * i + 1];
+        const double m = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
+        double a, r, u, v;
+        if (!(m > 0.0)) { /* z = 0 (or flushed to 0): no phase, no contribution */
+            out[2 * i] = 0;
+            out[2 * i + 1] = 0;
+            continue;
+        }
+        u = re / m; /* scaled so that the square cannot under- or overflow */
+        v = im / m;
+        a = sqrt(u * u + v * v);
+        r = e == 0.0 ? 1.0 : pow(m * a, e);
+        out[2 * i] = (crpfb_real)(r * u / a);
+        out[2 * i + 1] = (crpfb_real)(r * v / a);
+        power += r * r;
+    }
+    if (!(power > 0.0))
+        return; /* an all-zero window stays zero */
+    scale = sqrt((double)n / power);
+    if (scale == 1.0)
+        return; /* unit mean power already (s = 0.5 without zeros) */
+    for (i = 0; i < 2 * n; i++)
+        out[i] = (crpfb_real)((double)out[i] * scale);
+}

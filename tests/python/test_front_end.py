@@ -1,0 +1,127 @@
+"""The front end matched to the noise (crpfb_config.front_end_shape): its
+formula against the CGG density's score, its efficacy against the Fisher
+information, the C detector against the numpy reference model, the
+invariances that make s = 0.5 CFAR, and the refusals."""
+
+import math
+
+import numpy as np
+import pytest
+
+import crpfb
+from crpfb import reference as ref
+from crpfb import signals
+
+
+def test_formula_is_the_cgg_score():
+    """g(z) is parallel to -grad log p(z) for p ~ exp(-(alpha |z|^2)^s),
+    differentiated numerically (independent of the closed form)."""
+    rng = np.random.default_rng(1)
+    for s in (0.5, 0.6, 0.8, 0.95):
+        alpha = signals.cgg_alpha(s)
+        z = signals.cgg_noise(rng, 64, s)
+        g = ref.front_end(z, s)
+        h = 1e-6
+        logp = lambda w: -(alpha * np.abs(w) ** 2) ** s  # noqa: E731
+        score = -((logp(z + h) - logp(z - h)) + 1j * (logp(z + 1j * h) - logp(z - 1j * h))) / (2 * h)
+        ratio = score / g
+        assert np.allclose(ratio.imag, 0, atol=1e-5 * np.abs(ratio).max())
+        assert np.all(ratio.real > 0)
+        assert np.std(ratio.real) < 1e-5 * np.mean(ratio.real)  # one constant for every sample
+        assert np.mean(np.abs(g) ** 2) == pytest.approx(1.0)
+
+
+def test_efficacy_is_the_fisher_information_ratio():
+    """Deflection of a known-signal correlator after the front end over the
+    linear one, in CGG(0.5) noise: the Fisher information ratio 6 / 4 (the
+    score of exp(-sqrt(6)|z|) has E|.|^2 = 6, the unit Gaussian's 4)."""
+    rng = np.random.default_rng(2)
+    n, trials, a = 512, 4000, 0.05
+    s = np.exp(2j * np.pi * rng.random(n))
+    defl = {}
+    for shape in (0.0, 0.5):
+        h0 = np.empty(trials)
+        h1 = np.empty(trials)
+        for i in range(trials):
+            w = signals.cgg_noise(rng, n, 0.5)
+            h0[i] = np.real(np.vdot(s, ref.front_end(w, shape)))
+            h1[i] = np.real(np.vdot(s, ref.front_end(w + a * s, shape)))
+        defl[shape] = (h1.mean() - h0.mean()) ** 2 / h0.var()
+    assert defl[0.5] / defl[0.0] == pytest.approx(1.5, rel=0.12)
+
+
+def random_case(index):
+    rng = np.random.default_rng([index, 20261217])
+    shape = float(rng.choice([0.5, 0.5, 0.65, 0.8, 0.95]))
+    kind = index % 4
+    cfg = dict(filters=int(rng.integers(8, 80)), seed=int(rng.integers(0, 2 ** 40)),
+               sigma_v=float(rng.uniform(1.0, 8.0)), front_end_shape=shape)
+    if kind == 1:
+        cfg.update(evaluation=crpfb.EVAL_GRID)
+    elif kind == 2:
+        cfg.update(followup_candidates=4, followup_spans=2, followup_freq_cells=2,
+                   followup_chirp_cells=2, followup_levels=2)
+    elif kind == 3:
+        cfg.update(algorithm=crpfb.ALGO_FB_CRPF, filters=4, particles=16)
+    s, _ = signals.s1(rng, 1.0, -6.0)
+    z = s + signals.cgg_noise(rng, 512, 0.5)
+    z[rng.integers(0, 512, 3)] = 0  # zeros have no phase: they stay 0
+    return cfg, z
+
+
+@pytest.mark.parametrize("index", range(12))
+def test_matches_reference(lib, index):
+    cfg, z = random_case(index)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg), lib=lib)
+    got = det.process(z, if_curve=False)
+    want = ref.run(ref.RefConfig.sim2(**cfg), z)
+    tol = 2e-4 if lib.dtype == np.float32 else 1e-9
+    assert got.metric == pytest.approx(want.metric, rel=tol)
+    assert list(got.winner) == list(want.winner)
+    np.testing.assert_allclose(got.local, want.local, rtol=50 * tol, atol=1e-3 if tol > 1e-6 else 1e-8)
+
+
+def test_phase_only_is_cfar(lib):
+    """s = 0.5 keeps only the phase: any positive per-sample gain (any noise
+    power, any amplitude distribution) leaves the metric unchanged."""
+    rng = np.random.default_rng(7)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=256, front_end_shape=0.5), lib=lib)
+    z = signals.cgg_noise(rng, 512, 0.5)
+    base = det.metric(z)
+    gain = np.exp(rng.normal(0.0, 3.0, 512)) * 1e3
+    tol = 1e-5 if lib.dtype == np.float32 else 1e-12
+    assert det.metric(z * gain) == pytest.approx(base, rel=tol)
+    lin = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=256), lib=lib)
+    assert lin.metric(z * gain) != pytest.approx(lin.metric(z), rel=1e-2)  # the linear one moves
+
+
+def test_other_shapes_are_scale_free(lib):
+    rng = np.random.default_rng(8)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=128, front_end_shape=0.7), lib=lib)
+    z = signals.cgg_noise(rng, 512, 0.7)
+    tol = 1e-4 if lib.dtype == np.float32 else 1e-10
+    for c in (1e-6, 37.0, 1e8):
+        assert det.metric(c * z) == pytest.approx(det.metric(z), rel=tol)
+
+
+def test_shape_one_is_linear(lib):
+    rng = np.random.default_rng(9)
+    z = signals.cgg_noise(rng, 512, 1.0)
+    one = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64, front_end_shape=1.0), lib=lib)
+    off = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64), lib=lib)
+    assert one.metric(z) == off.metric(z)
+    assert crpfb.Config.sim2(lib=lib, front_end_shape=1.0).workspace_size == \
+        crpfb.Config.sim2(lib=lib).workspace_size
+
+
+def test_beyond_paper_has_the_front_end(lib):
+    assert crpfb.Config.beyond_paper(lib=lib).front_end_shape == 0.5
+    assert crpfb.BEYOND_PAPER["front_end_shape"] == 0.5
+
+
+@pytest.mark.parametrize("bad", [-0.5, 0.25, 0.4999, 1.0000001, 2.0, math.nan, math.inf])
+def test_bad_shape_refused(lib, bad):
+    cfg = crpfb.Config.sim2(lib=lib, front_end_shape=bad)
+    with pytest.raises(crpfb.CrpfbError) as e:
+        cfg.check()
+    assert e.value.name == "CRPFB_E_FRONT_END"

@@ -1,0 +1,131 @@
+/* test_front_end.c - the front end (crpfb_config.front_end_shape): its
+ * refusals, its workspace segment, and known answers of the detector it
+ * feeds (the formula itself is checked against the numpy reference model and
+ * the CGG density in tests/python/test_front_end.py). */
+#include "test_common.h"
+
+#define FE_BYTES (CRPFB_WORKSPACE_BYTES(64, 1, 16, 1) + CRPFB_FRONT_END_BYTES(16, 32, 1))
+static unsigned char ws_a[FE_BYTES] __attribute__((aligned(64)));
+static unsigned char ws_b[FE_BYTES] __attribute__((aligned(64)));
+static crpfb_real z[2 * 512], zs[2 * 512];
+
+static void small_sim2(crpfb_config *cfg, double shape)
+{
+    crpfb_config_sim2(cfg);
+    cfg->filters = 64;
+    cfg->front_end_shape = shape;
+}
+
+static void test_refusals(void **state)
+{
+    const double bad[] = {-0.5, 0.25, 0.4999, 1.0000001, 3.0, NAN, INFINITY};
+    const double good[] = {0.0, 0.5, 0.75, 1.0};
+    crpfb_config cfg;
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        small_sim2(&cfg, bad[i]);
+        assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FRONT_END);
+        assert_int_equal(crpfb_workspace_size(&cfg), 0);
+    }
+    for (i = 0; i < sizeof good / sizeof good[0]; i++) {
+        small_sim2(&cfg, good[i]);
+        assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    }
+    assert_string_equal(crpfb_status_str(CRPFB_E_FRONT_END), "CRPFB_E_FRONT_END");
+}
+
+static void test_workspace(void **state)
+{
+    crpfb_config cfg;
+    crpfb_segment seg[CRPFB_SEG_COUNT];
+    (void)state;
+    small_sim2(&cfg, 0.0);
+    assert_int_equal(crpfb_workspace_size(&cfg), CRPFB_WORKSPACE_BYTES(64, 1, 16, 1));
+    small_sim2(&cfg, 1.0); /* the Gaussian's front end is linear: nothing to store */
+    assert_int_equal(crpfb_workspace_size(&cfg), CRPFB_WORKSPACE_BYTES(64, 1, 16, 1));
+    small_sim2(&cfg, 0.5);
+    assert_int_equal(crpfb_workspace_size(&cfg), FE_BYTES);
+    assert_int_equal(crpfb_workspace_layout(&cfg, seg), CRPFB_OK);
+    assert_string_equal(seg[CRPFB_SEG_FRONT_END].name, "front_end");
+    assert_int_equal(seg[CRPFB_SEG_FRONT_END].bytes, 2 * 512 * sizeof(crpfb_real));
+}
+
+/* Pseudo-random samples of a chirp in noise, with per-sample gains far apart. */
+static void fill(crpfb_real *out, crpfb_real *scaled)
+{
+    uint32_t x = 12345u;
+    size_t i;
+    for (i = 0; i < 512; i++) {
+        double t = (double)i / 512.0, ph = 6.2831853 * (12.0 * t + 20.0 * t * t), u, v, g;
+        x = x * 1664525u + 1013904223u;
+        u = (double)(x >> 8) / 16777216.0 - 0.5;
+        x = x * 1664525u + 1013904223u;
+        v = (double)(x >> 8) / 16777216.0 - 0.5;
+        g = exp(6.0 * ((double)((x >> 4) & 0xffu) / 255.0 - 0.5)); /* 0.05 .. 20 */
+        out[2 * i] = (crpfb_real)(0.5 * cos(ph) + u);
+        out[2 * i + 1] = (crpfb_real)(0.5 * sin(ph) + v);
+        scaled[2 * i] = (crpfb_real)(g * out[2 * i]);
+        scaled[2 * i + 1] = (crpfb_real)(g * out[2 * i + 1]);
+    }
+}
+
+static double rel(double a, double b) { return fabs(a - b) / fabs(b); }
+
+static void test_known_answers(void **state)
+{
+    const double eps = sizeof(crpfb_real) == 4 ? 2e-5 : 1e-12;
+    crpfb_config cfg;
+    crpfb_detector a, b;
+    crpfb_result ra, rb;
+    size_t i;
+    (void)state;
+    fill(z, zs);
+    /* s = 0.5 keeps the phase alone: per-sample gains change nothing */
+    small_sim2(&cfg, 0.5);
+    assert_int_equal(crpfb_test_init(&a, &cfg, ws_a, sizeof ws_a, NULL), CRPFB_OK);
+    assert_int_equal(crpfb_process(&a, z, 512, &ra), CRPFB_OK);
+    assert_int_equal(crpfb_process(&a, zs, 512, &rb), CRPFB_OK);
+    assert_true(rel(rb.metric, ra.metric) < eps);
+    assert_int_equal(ra.winner[0], rb.winner[0]);
+    /* on unit-modulus samples s = 0.5 is the identity: the paper's metric */
+    for (i = 0; i < 512; i++) {
+        double m = sqrt((double)z[2 * i] * z[2 * i] + (double)z[2 * i + 1] * z[2 * i + 1]);
+        zs[2 * i] = (crpfb_real)(z[2 * i] / m);
+        zs[2 * i + 1] = (crpfb_real)(z[2 * i + 1] / m);
+    }
+    small_sim2(&cfg, 0.0);
+    assert_int_equal(crpfb_test_init(&b, &cfg, ws_b, sizeof ws_b, NULL), CRPFB_OK);
+    assert_int_equal(crpfb_process(&a, zs, 512, &ra), CRPFB_OK);
+    assert_int_equal(crpfb_process(&b, zs, 512, &rb), CRPFB_OK);
+    assert_true(rel(ra.metric, rb.metric) < eps);
+    /* the window is not written; a global scale leaves s = 0.75 unchanged */
+    small_sim2(&cfg, 0.75);
+    assert_int_equal(crpfb_test_init(&a, &cfg, ws_a, sizeof ws_a, NULL), CRPFB_OK);
+    fill(z, zs);
+    for (i = 0; i < 1024; i++)
+        zs[i] = z[i];
+    assert_int_equal(crpfb_process(&a, z, 512, &ra), CRPFB_OK);
+    assert_memory_equal(z, zs, sizeof z);
+    for (i = 0; i < 1024; i++)
+        zs[i] = (crpfb_real)(1e4 * (double)z[i]);
+    assert_int_equal(crpfb_process(&a, zs, 512, &rb), CRPFB_OK);
+    assert_true(rel(rb.metric, ra.metric) < 10 * eps);
+    /* an all-zero window: no phase anywhere, metric 0 */
+    memset(z, 0, sizeof z);
+    assert_int_equal(crpfb_process(&a, z, 512, &ra), CRPFB_OK);
+    assert_true(ra.metric == 0.0);
+    /* bad samples are refused before the front end sees them */
+    z[7] = (crpfb_real)NAN;
+    assert_int_equal(crpfb_process(&a, z, 512, &ra), CRPFB_E_NONFINITE_INPUT);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_workspace),
+        cmocka_unit_test(test_known_answers),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
