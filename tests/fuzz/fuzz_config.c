@@ -84,6 +84,8 @@ static void make_config(fz_reader *r, crpfb_config *c)
         if (mask & (1u << 14)) c->evaluation = (int32_t)(fz_u8(r) % 4u) - 1; /* -1 .. 2 */
         if (mask & (1u << 15)) c->grid_df = fz_double(r);
         if (mask & (1u << 16)) c->grid_dc = fz_double(r);
+        if (mask & (1u << 17)) /* half the time a valid shape, else any double */
+            c->front_end_shape = (fz_u8(r) & 1u) ? 0.5 + fz_u8(r) / 510.0 : fz_double(r);
     }
 }
 

@@ -9,7 +9,7 @@ false-alarm rate is counted on --h0-check *other* noise-only windows. All
 detectors see the same windows (paired comparison). Time per window is the
 median over the batches of (batch time / batch size), 1 thread.
 
-    python3 tools/research/bench.py --detectors crpfb,beyond,soap --h1 300
+    python3 tools/research/bench.py --detectors crpfb,beyond,followup,soap,soap-fe --h1 300
     python3 tools/research/bench.py --families s1 --noises cgg0.5 --snrs=-12 --no-write \
         --detectors "crpfb,lib:followup_candidates=8/followup_spans=2/followup_freq_cells=4"
 
@@ -138,11 +138,44 @@ class SoapPeer:
         return dp.max(axis=1)
 
 
+class NoiseMatched:
+    """A detector whose front end is matched to the noise of the rows it
+    runs on (front_end_shape = the CGG shape, 1 = linear for the Gaussian):
+    run() calls set_noise(shape) before each noise. `inner(shape)` makes the
+    detector for a shape; the front end is applied to the samples unless
+    `inner` takes it itself (library configurations do)."""
+
+    def __init__(self, inner, in_library=False):
+        self.inner, self.in_library, self.made, self.shape = inner, in_library, {}, None
+
+    def set_noise(self, shape):
+        self.shape = shape
+        if shape not in self.made:
+            self.made[shape] = self.inner(shape if self.in_library else None)
+
+    def __call__(self, z):
+        det = self.made[self.shape]
+        if self.in_library or self.shape >= 1.0:
+            return det(z)
+        return det(np.stack([crpfb.reference.front_end(w, self.shape) for w in z]))
+
+
+def _matched_library(**overrides):
+    return NoiseMatched(lambda shape: LibraryDetector(**dict(overrides, front_end_shape=shape)),
+                        in_library=True)
+
+
 def make_detector(name):
     if name == "crpfb":
         return "CRPFB (paper)", LibraryDetector()
-    if name == "beyond":
-        return "CRPFB + follow-up", LibraryDetector(**crpfb.BEYOND_PAPER)
+    if name == "beyond":  # crpfb.BEYOND_PAPER with its front end matched to the noise
+        return "best: front end + CRPFB + follow-up", _matched_library(**crpfb.BEYOND_PAPER)
+    if name == "followup":  # the follow-up alone (linear front end)
+        return "CRPFB + follow-up", LibraryDetector(**dict(crpfb.BEYOND_PAPER, front_end_shape=0))
+    if name == "crpfb-fe":  # the paper's CRPFB behind the matched front end
+        return "front end + CRPFB", _matched_library()
+    if name == "soap-fe":  # the peer behind the same front end
+        return "front end + spectrogram-Viterbi", NoiseMatched(lambda _: SoapPeer())
     if name == "soap":
         return "spectrogram-Viterbi", SoapPeer()
     if name.startswith("soap:"):  # soap:seg/nfft/jump
@@ -205,6 +238,9 @@ def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):
     for nz in noises:
         shape = NOISES[nz]
         stat = {k: dict(cal=[], chk=[], times=[]) for k in dets}
+        for _, det in dets.values():
+            if hasattr(det, "set_noise"):
+                det.set_noise(shape)
         for part, count, sd in (("cal", h0_cal, 1), ("chk", h0_check, 2)):
             for z in windows(seed_of(nz, sd), count, shape):
                 for k, (_, det) in dets.items():
@@ -298,7 +334,7 @@ def write(out, tag):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--detectors", default="crpfb,beyond,soap")
+    ap.add_argument("--detectors", default="crpfb,beyond,followup,soap,soap-fe")
     ap.add_argument("--families", default=",".join(FAMILIES))
     ap.add_argument("--noises", default="cgg0.5,gauss")
     ap.add_argument("--snrs", default="-14,-13,-12,-11,-10")
