@@ -131,6 +131,22 @@ def _whole_windows(lib, z, hop=128, **cfg):
     return [(s, det.process(z[s:s + W], if_curve=False)) for s in starts]
 
 
+def test_beyond_preset_equals_library(tmp_path, run, lib):
+    z = _noise(5, 1400, amp=0.6)
+    (tmp_path / "b.cf32").write_bytes(z.tobytes())
+    r = run("--preset", "beyond", "--no-normalise", "--filters", 64, "--threshold", 60,
+            tmp_path / "b.cf32")
+    assert r.returncode == 0, r.stderr
+    got = _lines(r)
+    det = crpfb.Detector(crpfb.Config.beyond_paper(lib=lib, filters=64))
+    assert len(got) == len(range(0, z.size - W + 1, 128)) + 1
+    for g in got:
+        s = g["start"]
+        assert g["metric"] == pytest.approx(det.metric(z[s:s + W]), rel=1e-6)
+    r = run("--preset", "beyond", tmp_path / "b.cf32")  # no table entry: told what to give
+    assert r.returncode == 2 and b"--threshold" in r.stderr
+
+
 def test_equals_library_and_refused_windows(tmp_path, run, lib):
     z = _noise(2, 3000, amp=0.6)
     (tmp_path / "z.cf32").write_bytes(z.tobytes())
@@ -181,7 +197,7 @@ def test_sigmf_ci16_and_channels(tmp_path, run, lib):
     one = _lines(run("--no-normalise", "--filters", 64, "--threshold", 35, "--channel", 1,
                      tmp_path / "two.sigmf-data"))
     assert [g["metric"] for g in one] == [g["metric"] for g in got if g["channel"] == 1]
-    assert {g["channel"] for g in one} == {0}
+    assert {g["channel"] for g in one} == {1}  # the input's channel number
 
 
 def test_annotations_and_sigmf_package(tmp_path, run, lib):

@@ -50,7 +50,10 @@ static void usage(FILE *f)
         "       an audio file (.wav, .flac, ...: real samples, mixed to complex baseband),\n"
         "       raw interleaved complex float32 (.cf32, .raw), or - for raw cf32 on stdin\n"
         "\n"
-        "  --preset sim1|sim2|sim3  detector configuration (default sim2)\n"
+        "  --preset sim1|sim2|sim3|beyond  detector configuration (default sim2; beyond:\n"
+        "                       crpfb_config_beyond_paper, sim2 with the front end for\n"
+        "                       CGG(0.5) noise and the follow-up: give --threshold or\n"
+        "                       --calibrate, the table has no entry for it)\n"
         "  --rate HZ            read the samples as if taken at HZ (time stretching of\n"
         "                       ultrasonic or RF recordings); must then equal the preset's\n"
         "                       rate (512 Hz). Default: the file's rate (raw: the preset's)\n"
@@ -146,8 +149,9 @@ static int parse(int argc, char **argv, options *o)
             usage(stdout);
             exit(0);
         case O_PRESET:
-            if (strcmp(optarg, "sim1") && strcmp(optarg, "sim2") && strcmp(optarg, "sim3"))
-                return bad_option("--preset must be sim1, sim2 or sim3", optarg);
+            if (strcmp(optarg, "sim1") && strcmp(optarg, "sim2") && strcmp(optarg, "sim3") &&
+                strcmp(optarg, "beyond"))
+                return bad_option("--preset must be sim1, sim2, sim3 or beyond", optarg);
             o->preset = optarg;
             break;
         case O_RATE:
@@ -232,6 +236,8 @@ static void preset(const char *name, crpfb_config *cfg)
         crpfb_config_sim1(cfg);
     else if (strcmp(name, "sim3") == 0)
         crpfb_config_sim3(cfg);
+    else if (strcmp(name, "beyond") == 0)
+        crpfb_config_beyond_paper(cfg);
     else
         crpfb_config_sim2(cfg);
 }
@@ -396,6 +402,7 @@ int main(int argc, char **argv)
         }
     memset(&r, 0, sizeof r);
     output_init(&r.out, stdout, &cfg, file_rate, o.mix, crpfb_window_length(&cfg));
+    r.out.first_channel = first; /* the stream numbers its channels from 0 */
     st = crpfb_stream_init(&s, &cfg, &sc, ws, bytes, on_window, &r);
     if (st != CRPFB_OK) {
         fprintf(stderr, "crpfb-detect: %s\n", crpfb_status_str(st));

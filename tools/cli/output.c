@@ -53,7 +53,7 @@ static void annotate(output *o, const crpfb_window_result *w)
         lo = f < lo ? f : lo;
         hi = f > hi ? f : hi;
     }
-    snprintf(label, sizeof label, "crpfb channel %u", w->channel);
+    snprintf(label, sizeof label, "crpfb channel %u", o->first_channel + w->channel);
     snprintf(comment, sizeof comment, "metric %.6g threshold %.6g", w->metric, w->threshold);
     cJSON_AddNumberToObject(a, "core:sample_start", (double)w->start);
     cJSON_AddNumberToObject(a, "core:sample_count", (double)o->window);
@@ -69,7 +69,7 @@ int output_window(output *o, const crpfb_window_result *w)
     FILE *f = o->f;
     fprintf(f, "{\"start\":%llu", (unsigned long long)w->start);
     number(f, "time", (double)w->start / o->rate_file);
-    fprintf(f, ",\"channel\":%u", w->channel);
+    fprintf(f, ",\"channel\":%u", o->first_channel + w->channel);
     if (w->status != CRPFB_OK) {
         fprintf(f, ",\"error\":\"%s\"}\n", crpfb_status_str(w->status));
     } else {

@@ -14,6 +14,7 @@ typedef struct output {
     double rate_file; /* the input's own rate */
     double mix;       /* Hz in the input's frequencies */
     size_t window;
+    unsigned first_channel; /* the input's channel of the stream's channel 0 */
     cJSON *annotations;
 } output;
 
