@@ -79,7 +79,8 @@ typedef struct crpfb_window_result {
     crpfb_status status;       /* CRPFB_OK, or why the detector refused the window */
     double metric;             /* Psi / noise_power (0 when refused) */
     double psi;                /* Psi of the samples as given */
-    double noise_power;        /* the normaliser used (1 with CRPFB_NORM_NONE) */
+    double noise_power;        /* the normaliser used (1 with CRPFB_NORM_NONE, and with a
+                                  front end, which scales each window to unit power) */
     double threshold;
     int detected;              /* metric > threshold */
     const crpfb_result *res;   /* the track (freq, chirp, ...), NULL when refused; valid

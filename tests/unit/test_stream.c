@@ -473,6 +473,48 @@ static void test_normalise_scaling(void **state)
     free(y);
 }
 
+/* A front end scales each window to unit power itself: whatever the
+ * normalisation mode and the input's power, the stream's metric is the
+ * detector's own, with noise_power 1. */
+static void test_front_end_not_renormalised(void **state)
+{
+    const size_t n = 4 * 512;
+    static const int modes[] = {CRPFB_NORM_NONE, CRPFB_NORM_ENERGY, CRPFB_NORM_FLOOR};
+    crpfb_config cfg;
+    crpfb_stream_config sc;
+    crpfb_real *z = recording(n, 23, 10.0, 0.6);
+    ref_window a[64];
+    size_t i, m, bytes;
+    void *ws;
+    crpfb_detector det;
+    (void)state;
+    small_config(&cfg);
+    cfg.front_end_shape = 0.5;
+    for (i = 0; i < 2 * n; i++)
+        z[i] = (crpfb_real)(z[i] * 1e3); /* 60 dB above unit power */
+    bytes = crpfb_workspace_size(&cfg);
+    ws = malloc(bytes);
+    assert_non_null(ws);
+    assert_int_equal(crpfb_test_init(&det, &cfg, ws, bytes, NULL), CRPFB_OK);
+    for (m = 0; m < 3; m++) {
+        const crpfb_real *zp[1];
+        collected ca = {a, 0, 64, 0};
+        default_sc(&cfg, &sc, modes[m]);
+        zp[0] = z;
+        run_stream(&cfg, &sc, zp, n, 700, &ca);
+        assert_true(ca.count > 4);
+        for (i = 0; i < ca.count; i++) {
+            crpfb_result res;
+            assert_int_equal(crpfb_process(&det, z + 2 * a[i].start, 512, &res), CRPFB_OK);
+            assert_true(a[i].noise_power == 1.0);
+            assert_true(a[i].metric == res.metric && a[i].psi == res.metric);
+            assert_int_equal(a[i].detected, res.metric > sc.threshold);
+        }
+    }
+    free(ws);
+    free(z);
+}
+
 /* H0 streams at the table's threshold for P_fa = 1e-2: scaled by 10^+-3 and
  * drifting by 10 dB, the normalised streams keep the false-alarm rate near
  * 1e-2 while the unnormalised one does not. */
@@ -621,6 +663,7 @@ int main(void)
         cmocka_unit_test(test_channels_equal_single),
         cmocka_unit_test(test_refused_mid_stream),
         cmocka_unit_test(test_normalise_scaling),
+        cmocka_unit_test(test_front_end_not_renormalised),
         cmocka_unit_test(test_normalise_pfa),
         cmocka_unit_test(test_bad_arguments),
         cmocka_unit_test(test_callback_stops),
