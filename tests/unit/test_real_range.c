@@ -21,7 +21,7 @@
 #define MAX_K 5u
 #define MAX_L 8u
 #define MAX_P 2u
-#define WS_BYTES CRPFB_WORKSPACE_BYTES(MAX_M, MAX_N, MAX_K, MAX_P)
+#define WS_BYTES (CRPFB_WORKSPACE_BYTES(MAX_M, MAX_N, MAX_K, MAX_P) + CRPFB__RUP(2u * MAX_WINDOW * sizeof(crpfb_real)))
 #define MAX_WINDOW 1024u /* complex samples, of the fixed cases too */
 
 static double ws[(1u << 16) / sizeof(double)];
@@ -109,6 +109,7 @@ static void random_config(uint64_t *s, crpfb_config *c)
     interval(s, fa, 0, &c->f_min, &c->f_max);
     interval(s, ca, c->prior >= CRPFB_PRIOR_COND2 || below(s, 2) == 0, &c->c_min, &c->c_max);
     c->sigma_v = sv;
+    c->front_end_shape = below(s, 4) == 0 ? 0.5 + 0.5 * unit(s) : 0.0; /* (1: linear) */
 }
 
 /* A window the detector accepts: zeros, unit noise, or samples up to
@@ -135,10 +136,10 @@ static void describe(const crpfb_config *c, char *buf, size_t n)
 {
     snprintf(buf, n,
              "fs=%.17g L=%u K=%u P=%u M=%u N=%u f=[%.17g, %.17g] c=[%.17g, %.17g] prior=%d "
-             "sigma_v=%.17g q=%u",
+             "sigma_v=%.17g q=%u front_end_shape=%.17g",
              c->sample_rate, (unsigned)c->samples_per_sub, (unsigned)c->subs_per_block,
              (unsigned)c->blocks, (unsigned)c->filters, (unsigned)c->particles, c->f_min, c->f_max,
-             c->c_min, c->c_max, (int)c->prior, c->sigma_v, (unsigned)c->q);
+             c->c_min, c->c_max, (int)c->prior, c->sigma_v, (unsigned)c->q, c->front_end_shape);
 }
 
 /* 1 when cfg processes the current window to a finite metric and track */
