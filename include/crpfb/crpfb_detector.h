@@ -120,6 +120,14 @@ typedef struct crpfb_config {
      * 1 dB in Gaussian noise: match it to the noise. Costs 2*P*K*L reals of
      * workspace (CRPFB_FRONT_END_BYTES). */
     double front_end_shape;
+    /* 1: one more follow-up level, the whole block as one span (needs
+     * followup_candidates > 0): the candidate's IF is the cubic fitted to
+     * the first level's refined span centres (their IF and chirp after the
+     * grid search; with one span, a straight line), the block is dechirped
+     * by its integral and the same grid (steps 1/(2T), 1/T^2, T the block)
+     * is searched coherently; its best power is added to the score.
+     * docs/algorithm.md. 0: off. */
+    uint32_t followup_whole;
 } crpfb_config;
 
 /* Most candidates the follow-up re-scores. */

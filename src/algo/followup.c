@@ -21,7 +21,8 @@ typedef struct followup_mem {
     uint32_t *idx;       /* R candidates, least cost first */
     crpfb_real *best;    /* their costs */
     crpfb_real *f, *c;   /* one candidate's trajectory, K each */
-    crpfb_real *y;       /* one dechirped span, 2 Ls reals */
+    crpfb_real *fc, *cc; /* the first level's refined IF and chirp at its span centres, K each */
+    crpfb_real *y;       /* one dechirped span, 2 Ls reals (the whole block with followup_whole) */
 } followup_mem;
 
 /* The segment's place by the layout table (workspace.c), from the
@@ -41,7 +42,9 @@ static followup_mem followup_carve(const crpfb_detector *det)
     m.best = a + R;
     m.f = a + 2 * R;
     m.c = m.f + K;
-    m.y = m.c + K;
+    m.fc = m.c + K;
+    m.cc = m.fc + K;
+    m.y = m.cc + K;
     return m;
 }
 
@@ -73,7 +76,8 @@ static uint32_t select_candidates(const crpfb_real *cost, uint32_t M, uint32_t R
  * phi(t) = integral_0^t IF, t the time from the span's start.
  */
 static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_real *f,
-                    const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y)
+                    const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y, double *if_c,
+                    double *slope_c)
 {
     const uint32_t L = det->cfg.samples_per_sub, Ls = Ks * L;
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(Ls - 1) * ts;
@@ -94,6 +98,8 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
     b1 = T1 / S2;
     b0 = (T0 * S4 - S2 * T2) / d;
     b2 = (S0 * T2 - S2 * T0) / d;
+    *if_c = b0; /* the fit's IF and slope at the span's centre */
+    *slope_c = b1;
     for (n = 0; n < Ls; n++) {
         const double t = (double)n * ts, u = t - tc;
         const double turns = b0 * t + 0.5 * b1 * (u * u - tc * tc) + b2 * (u * u * u + tc * tc * tc) / 3.0;
@@ -106,8 +112,10 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
 }
 
 /* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid, in chunks of the
- * thread scratch's lanes. */
-static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint32_t Ls)
+ * thread scratch's lanes; the best cell's IF offset at the span's centre
+ * sample, df - dc ts/2, and its dc go to *df_c, *dc_c. */
+static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint32_t Ls,
+                           double *df_c, double *dc_c)
 {
     const crpfb_config *cfg = &det->cfg;
     const size_t lanes = det->lanes;
@@ -118,7 +126,7 @@ static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint3
     const uint32_t cells = (uint32_t)(2 * nf + 1) * (uint32_t)(2 * nc + 1);
     crpfb__scratch sc; /* thread 0's: the follow-up runs after the bank */
     crpfb_real *fa, *ca, *loc, best = 0;
-    uint32_t i0;
+    uint32_t i0, arg = (uint32_t)(nc * (2 * nf + 1) + nf); /* the centre cell */
     crpfb__scratch_at(det->scratch, lanes, &sc);
     fa = sc.f;
     ca = sc.c;
@@ -133,25 +141,119 @@ static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint3
             ca[j] = (crpfb_real)dc;
         }
         det->kernels->lfm_correlate(y, Ls, ts, fa, ca, loc, lanes, &sc.lfm);
-        for (j = 0; j < lanes; j++)
-            if (loc[j] > best)
+        for (j = 0; j < lanes && i0 + (uint32_t)j < cells; j++)
+            if (loc[j] > best) {
                 best = loc[j];
+                arg = i0 + (uint32_t)j;
+            }
     }
+    *dc_c = step_c * (double)((int32_t)(arg / (uint32_t)(2 * nf + 1)) - nc);
+    *df_c = step_f * (double)((int32_t)(arg % (uint32_t)(2 * nf + 1)) - nf) - 0.5 * *dc_c * (double)ts;
     return best;
 }
 
-/* One candidate's score at one level: the sum over S spans of the span's best power. */
+/* One candidate's score at one level: the sum over S spans of the span's
+ * best power. With record, each span's refined IF and chirp at its centre
+ * (the fit's plus the best cell's offsets) go to mem->fc, mem->cc. */
 static crpfb_real level_score(const crpfb_detector *det, const crpfb_real *zb,
-                              const followup_mem *mem, uint32_t S)
+                              const followup_mem *mem, uint32_t S, int record)
 {
     const uint32_t Ks = det->cfg.subs_per_block / S, Ls = Ks * det->cfg.samples_per_sub;
     crpfb_real sum = 0;
     uint32_t s;
     for (s = 0; s < S; s++) {
-        dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y);
-        sum += grid_max(det, mem->y, Ls);
+        double f0, c0, df, dc;
+        dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y, &f0, &c0);
+        sum += grid_max(det, mem->y, Ls, &df, &dc);
+        if (record) {
+            mem->fc[s] = (crpfb_real)(f0 + df);
+            mem->cc[s] = (crpfb_real)(c0 + dc);
+        }
     }
     return sum;
+}
+
+/* Solves the n x n system a x = b (n <= 4) by elimination with partial
+ * pivoting; returns 0 when it is singular. */
+static int solve(double a[4][4], double b[4], int n)
+{
+    int i, j, k;
+    for (k = 0; k < n; k++) {
+        int piv = k;
+        for (i = k + 1; i < n; i++)
+            if (fabs(a[i][k]) > fabs(a[piv][k]))
+                piv = i;
+        if (!(fabs(a[piv][k]) > 0.0))
+            return 0;
+        for (j = 0; j < n; j++) {
+            double t = a[k][j];
+            a[k][j] = a[piv][j];
+            a[piv][j] = t;
+        }
+        {
+            double t = b[k];
+            b[k] = b[piv];
+            b[piv] = t;
+        }
+        for (i = k + 1; i < n; i++) {
+            const double m = a[i][k] / a[k][k];
+            for (j = k; j < n; j++)
+                a[i][j] -= m * a[k][j];
+            b[i] -= m * b[k];
+        }
+    }
+    for (k = n - 1; k >= 0; k--) {
+        for (j = k + 1; j < n; j++)
+            b[k] -= a[k][j] * b[j];
+        b[k] /= a[k][k];
+    }
+    return 1;
+}
+
+/*
+ * The whole-block level (followup_whole): the cubic IF a0 + a1 x + a2 x^2 +
+ * a3 x^3, x the time from the block's centre, fitted by least squares to the
+ * S spans' refined IF values fc and slopes cc at their centres (slopes
+ * weighted by half a span, so both are in Hz; S = 2 is Hermite
+ * interpolation, S = 1 a straight line), the block dechirped by its
+ * integral, and the same grid searched coherently over the whole block.
+ */
+static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
+                              const followup_mem *mem, uint32_t S)
+{
+    const uint32_t N = det->cfg.subs_per_block * det->cfg.samples_per_sub, Ls = N / S;
+    const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(N - 1) * ts;
+    const double w = 0.5 * (double)Ls * ts;
+    const int np = S == 1 ? 2 : 4;
+    double a[4][4] = {{0}}, b[4] = {0}, x0, phi0, df, dc;
+    uint32_t s, n;
+    int i, j;
+    for (s = 0; s < S; s++) {
+        const double x = ((double)s * Ls + 0.5 * (double)(Ls - 1)) * ts - tc;
+        const double v[4] = {1.0, x, x * x, x * x * x};
+        const double d[4] = {0.0, w, 2.0 * w * x, 3.0 * w * x * x};
+        for (i = 0; i < np; i++) {
+            for (j = 0; j < np; j++)
+                a[i][j] += v[i] * v[j] + d[i] * d[j];
+            b[i] += v[i] * (double)mem->fc[s] + d[i] * w * (double)mem->cc[s];
+        }
+    }
+    if (!solve(a, b, np))
+        return 0;
+    if (np == 2)
+        b[2] = b[3] = 0.0;
+    x0 = -tc;
+    phi0 = x0 * (b[0] + x0 * (b[1] / 2 + x0 * (b[2] / 3 + x0 * b[3] / 4)));
+    for (n = 0; n < N; n++) {
+        const double x = (double)n * ts - tc;
+        const double turns = x * (b[0] + x * (b[1] / 2 + x * (b[2] / 3 + x * b[3] / 4))) - phi0;
+        const crpfb_real zr = zb[2 * n], zi = zb[2 * n + 1];
+        crpfb_real sn, co;
+        crpfb__sincos_turns((crpfb_real)(turns - floor(turns + 0.5)), &sn, &co);
+        mem->y[2 * n] = zr * co + zi * sn; /* z * exp(-j 2 pi phi) */
+        mem->y[2 * n + 1] = zi * co - zr * sn;
+    }
+    return grid_max(det, mem->y, N, &df, &dc);
 }
 
 crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
@@ -167,7 +269,9 @@ crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint
         crpfb_real sum = 0;
         crpfb__trajectory(det, p, mem.idx[r], mem.f, mem.c);
         for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
-            sum += level_score(det, zb, &mem, cfg->followup_spans << l);
+            sum += level_score(det, zb, &mem, cfg->followup_spans << l, l == 0);
+        if (cfg->followup_whole)
+            sum += whole_score(det, zb, &mem, cfg->followup_spans);
         if (sum > top)
             top = sum;
     }

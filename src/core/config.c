@@ -100,7 +100,8 @@ static crpfb_status check_followup(const crpfb_config *cfg)
         !crpfb__finite(cfg->followup_bank_weight) || cfg->followup_bank_weight < 0.0 ||
         cfg->followup_candidates > cfg->filters ||
         cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
-        cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u)
+        cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u ||
+        cfg->followup_whole > 1u)
         return CRPFB_E_FOLLOWUP;
     return CRPFB_OK;
 }

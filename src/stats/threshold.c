@@ -210,7 +210,7 @@ static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
            a->followup_levels == b->followup_levels &&
            a->followup_bank_weight == b->followup_bank_weight &&
            a->evaluation == b->evaluation && a->grid_df == b->grid_df && a->grid_dc == b->grid_dc &&
-           a->front_end_shape == b->front_end_shape;
+           a->front_end_shape == b->front_end_shape && a->followup_whole == b->followup_whole;
 }
 
 crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,

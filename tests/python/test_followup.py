@@ -27,7 +27,8 @@ def random_case(index):
                followup_candidates=int(rng.integers(1, min(M, 8) + 1)), followup_spans=S,
                followup_freq_cells=int(rng.integers(0, 5)),
                followup_chirp_cells=int(rng.integers(0, 5)), followup_levels=levels,
-               followup_bank_weight=float(rng.choice([0.0, 0.5, 1.25])))
+               followup_bank_weight=float(rng.choice([0.0, 0.5, 1.25])),
+               followup_whole=int(rng.integers(0, 2)))
     n = P * K * L
     t = np.arange(n) / fs
     z = (rng.normal(size=n) + 1j * rng.normal(size=n)) / np.sqrt(2)
@@ -74,6 +75,7 @@ def test_beyond_paper_preset(lib):
     dict(followup_spans=16, followup_levels=2),  # 32 spans of a 16-subinterval block
     dict(followup_bank_weight=-1.0),
     dict(followup_bank_weight=float("nan")),
+    dict(followup_whole=2),
 ])
 def test_bad_followup_refused(lib, bad):
     cfg = crpfb.Config.sim2(lib=lib, **crpfb.BEYOND_PAPER)

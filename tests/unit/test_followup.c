@@ -75,6 +75,15 @@ static void test_refusals(void **state)
     cfg.followup_chirp_cells = 1025;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     assert_int_equal(crpfb_workspace_size(&cfg), 0);
+    crpfb_config_beyond_paper(&cfg);
+    cfg.followup_whole = 2;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    cfg.followup_whole = 1; /* the span buffer holds the whole block */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    cfg.front_end_shape = 0.0;
+    assert_int_equal(crpfb_workspace_size(&cfg),
+                     CRPFB_WORKSPACE_BYTES(cfg.filters, 1, 16, 1) +
+                         CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, 16, 32, 1));
     /* off: the other fields are not looked at */
     cfg.followup_candidates = 0;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);

@@ -181,6 +181,10 @@ def make_detector(name):
     if name.startswith("soap:"):  # soap:seg/nfft/jump
         seg, nfft, jump = (int(v) for v in name[5:].split("/"))
         return f"spectrogram-Viterbi {seg}/{nfft}/{jump}", SoapPeer(seg, nfft, jump)
+    if name.startswith("best:"):  # best:field=value/...: BEYOND_PAPER overrides, front end matched
+        kw = {k: float(v) if "." in v else int(v)
+              for k, v in (p.split("=") for p in name[5:].split("/"))}
+        return "best + " + name[5:], _matched_library(**dict(crpfb.BEYOND_PAPER, **kw))
     if name.startswith("lib:"):   # lib:field=value/field=value
         kw = {k: float(v) if "." in v else int(v)
               for k, v in (p.split("=") for p in name[4:].split("/"))}

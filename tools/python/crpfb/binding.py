@@ -127,6 +127,7 @@ class _ConfigStruct(Structure):
         ("chain_jump_f", c_uint32),
         ("chain_jump_c", c_uint32),
         ("front_end_shape", c_double),
+        ("followup_whole", c_uint32),
     ]
 
 

@@ -65,6 +65,7 @@ class RefConfig:
     chain_jump_f: int = 0
     chain_jump_c: int = 0
     front_end_shape: float = 0.0  # 0 or 1: linear; [0.5, 1): CGG(s) front end
+    followup_whole: int = 0       # 1: the follow-up's whole-block level
 
     # The paper's experiments, docs/spec.md §8.
     @classmethod
@@ -569,6 +570,32 @@ def trajectory(cfg, p, m):
     return fs, cs
 
 
+def _whole_level(cfg, z, fc, cc, i, j):
+    """followup_whole: the cubic IF fitted by least squares to the first
+    level's refined span centres (values fc, slopes cc weighted by half a
+    span; one span: a straight line), the block dechirped by its integral and
+    the grid searched over the whole block."""
+    fs = float(cfg.sample_rate)
+    N = z.size
+    S = len(fc)
+    Ls = N // S
+    ts, tc, w = 1.0 / fs, 0.5 * (N - 1) / fs, 0.5 * Ls / fs
+    rows, rhs = [], []
+    for s_ in range(S):
+        x = (s_ * Ls + 0.5 * (Ls - 1)) * ts - tc
+        rows += [[1.0, x, x * x, x ** 3], [0.0, w, 2 * w * x, 3 * w * x * x]]
+        rhs += [fc[s_], w * cc[s_]]
+    n_par = 2 if S == 1 else 4
+    a = np.zeros(4)
+    a[:n_par] = np.linalg.lstsq(np.array(rows)[:, :n_par], np.array(rhs), rcond=None)[0]
+    big_phi = lambda x: x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4)))  # noqa: E731
+    x = np.arange(N) * ts - tc
+    y = z * np.exp(-2j * np.pi * (big_phi(x) - big_phi(-tc)))
+    T = N / fs
+    dc, df = np.meshgrid(j / T ** 2, i * 0.5 / T, indexing="ij")
+    return float(np.max(correlate(y, (df - 0.5 * dc * T).ravel(), dc.ravel(), fs)))
+
+
 def followup(cfg, zb, costs, p):
     """Follow-up statistic of block p (crpfb_config's followup_* fields).
 
@@ -594,6 +621,7 @@ def followup(cfg, zb, costs, p):
         fk, ck = trajectory(cfg, p, int(m))
         ifreq = (fk[:, None] + ck[:, None] * (np.arange(L) / fs)).ravel()
         total = 0.0
+        fc, cc = [], []  # the first level's refined IF and chirp at its span centres
         for level in range(max(cfg.followup_levels, 1)):  # spans S, 2S, 4S, ...
             S = cfg.followup_spans << level
             Ls = K // S * L
@@ -604,9 +632,17 @@ def followup(cfg, zb, costs, p):
             design = np.stack([np.ones(Ls), u, u * u], axis=1)
             for s_ in range(S):
                 seg = ifreq[s_ * Ls:(s_ + 1) * Ls]
-                anti = np.polynomial.Polynomial(np.linalg.lstsq(design, seg, rcond=None)[0]).integ()
+                coef = np.linalg.lstsq(design, seg, rcond=None)[0]
+                anti = np.polynomial.Polynomial(coef).integ()
                 phi = anti(u) - anti(u[0])
                 y = z[s_ * Ls:(s_ + 1) * Ls] * np.exp(-2j * np.pi * phi)
-                total += float(np.max(correlate(y, fa, ca, fs)))
+                power = correlate(y, fa, ca, fs)
+                b = int(np.argmax(power))
+                total += float(power[b])
+                if level == 0:
+                    fc.append(coef[0] + df.ravel()[b] - 0.5 * dc.ravel()[b] / fs)
+                    cc.append(coef[1] + dc.ravel()[b])
+        if cfg.followup_whole:
+            total += _whole_level(cfg, z, fc, cc, i, j)
         best = max(best, total)
     return best
