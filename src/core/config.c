@@ -76,7 +76,9 @@ void crpfb_config_beyond_paper(crpfb_config *cfg)
     cfg->followup_spans = 2;
     cfg->followup_freq_cells = 4;
     cfg->followup_chirp_cells = 4;
-    cfg->followup_levels = 2; /* spans of 0.5 s and of 0.25 s */
+    cfg->followup_levels = 3;   /* spans of 0.5 s, 0.25 s and 0.125 s */
+    cfg->followup_whole = 1;    /* and the whole second along a cubic IF */
+    cfg->followup_bank_weight = 1.0; /* plus the bank's own Psi */
     cfg->front_end_shape = 0.5; /* sim2's noise is CGG(0.5) */
 }
 

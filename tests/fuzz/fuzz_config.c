@@ -86,6 +86,17 @@ static void make_config(fz_reader *r, crpfb_config *c)
         if (mask & (1u << 16)) c->grid_dc = fz_double(r);
         if (mask & (1u << 17)) /* half the time a valid shape, else any double */
             c->front_end_shape = (fz_u8(r) & 1u) ? 0.5 + fz_u8(r) / 510.0 : fz_double(r);
+        if (mask & (1u << 18)) { /* the follow-up, mostly small valid settings */
+            const uint8_t k = fz_u8(r);
+            c->followup_candidates = 1u + (k & 7u);
+            c->followup_spans = 1u + ((k >> 3) & 3u);
+            c->followup_levels = (k >> 5) & 3u;
+            c->followup_whole = (k >> 7) & 1u;
+            c->followup_freq_cells = fz_u8(r) & 7u;
+            c->followup_chirp_cells = fz_u8(r) & 7u;
+            if (mask & (1u << 19)) c->followup_bank_weight = fz_double(r);
+            if (mask & (1u << 20)) c->followup_whole = fz_u32(r);
+        }
     }
 }
 

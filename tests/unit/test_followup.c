@@ -4,7 +4,7 @@
 #include "test_common.h"
 
 #define BP_BYTES                                                                   \
-    (CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1) + CRPFB_FOLLOWUP_BYTES(8, 16, 32, 2) +   \
+    (CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1) + CRPFB_FOLLOWUP_BYTES(8, 16, 32, 1) +   \
      CRPFB_FRONT_END_BYTES(16, 32, 1))
 static unsigned char ws[BP_BYTES] __attribute__((aligned(64)));
 static crpfb_real z[2 * 512];
@@ -24,7 +24,7 @@ static void test_preset_and_workspace(void **state)
     assert_int_equal(crpfb_workspace_size(&s2), CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1));
     assert_int_equal(crpfb_workspace_size(&cfg),
                      CRPFB_WORKSPACE_BYTES(cfg.filters, 1, 16, 1) +
-                         CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, 16, 32, cfg.followup_spans) +
+                         CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, 16, 32, 1) + /* whole: S = 1 */
                          CRPFB_FRONT_END_BYTES(16, 32, 1));
     assert_true(crpfb_workspace_size(&cfg) <= sizeof ws);
     assert_int_equal(crpfb_init(&det, &cfg, ws, crpfb_workspace_size(&cfg) - 1, NULL),
@@ -38,9 +38,11 @@ static void test_preset_and_workspace(void **state)
     assert_int_equal(crpfb_process(&det, z, 512, &a), CRPFB_OK);
     assert_int_equal(crpfb_process(&det, z, 512, &b), CRPFB_OK);
     assert_true(a.metric == b.metric);
-    /* a noiseless chirp, two levels of coherent spans (2 x 256 and 4 x 128
-     * samples): close to twice its energy (2 x 512) */
-    assert_true(a.metric > 900.0 && a.metric <= 1025.0);
+    /* a noiseless chirp: three levels of coherent spans (2 x 256, 4 x 128 and
+     * 8 x 64 samples) and the whole block, each at most the chirp's energy
+     * 512, plus the bank's Psi (at most 512 too) */
+    assert_true(cfg.followup_whole == 1 && cfg.followup_levels == 3 && cfg.followup_bank_weight == 1.0);
+    assert_true(a.metric > 2200.0 && a.metric <= 5.0 * 512.0 + 1.0);
 }
 
 static void test_refusals(void **state)

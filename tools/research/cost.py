@@ -25,6 +25,7 @@ def main():
     ap.add_argument("--windows", type=int, default=400)
     a = ap.parse_args()
     dets = {"crpfb_sim2": crpfb.Detector(crpfb.Config.sim2()),
+            "crpfb_front_end": crpfb.Detector(crpfb.Config.sim2(front_end_shape=0.5)),
             "beyond_paper": crpfb.Detector(crpfb.Config.sim2(**crpfb.BEYOND_PAPER))}
     for d in dets.values():
         d.set_threads(1)
@@ -39,6 +40,7 @@ def main():
     med = {k: float(np.median(v)) for k, v in t.items()}
     for k, v in med.items():
         print(f"{k}_ms_per_window={1e3 * v:.3f}")
+    print(f"front_end_over_crpfb={med['crpfb_front_end'] / med['crpfb_sim2']:.3f}")
     print(f"beyond_over_crpfb={med['beyond_paper'] / med['crpfb_sim2']:.2f}")
     print(f"windows={a.windows} threads=1 load={os.getloadavg()[0]:.2f}")
 

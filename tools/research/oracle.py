@@ -48,7 +48,8 @@ def main():
     ap.add_argument("--signals", type=int, default=150)
     ap.add_argument("--threshold", type=float, default=22.7)
     a = ap.parse_args()
-    det = crpfb.Detector(crpfb.Config.sim2(**dict(crpfb.BEYOND_PAPER, followup_levels=1)))
+    det = crpfb.Detector(crpfb.Config.sim2(**dict(crpfb.BEYOND_PAPER, followup_levels=1, front_end_shape=0,
+                                                  followup_whole=0, followup_bank_weight=0.0)))
     rng = np.random.default_rng(5)
     orc, got = [], []
     for _ in range(a.signals):

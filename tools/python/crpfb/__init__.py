@@ -27,7 +27,8 @@ from . import philox, reference, signals  # noqa: F401
 # the bank's best filters; docs/results/beyond/. In Gaussian noise use
 # dict(BEYOND_PAPER, front_end_shape=0) (the Gaussian's front end is linear).
 BEYOND_PAPER = dict(followup_candidates=8, followup_spans=2, followup_freq_cells=4,
-                    followup_chirp_cells=4, followup_levels=2, front_end_shape=0.5)
+                    followup_chirp_cells=4, followup_levels=3, followup_whole=1,
+                    followup_bank_weight=1.0, front_end_shape=0.5)
 
 def _version():
     """The version of include/crpfb/crpfb_types.h (a checkout), else of the
