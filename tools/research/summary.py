@@ -1,31 +1,39 @@
-"""Margins of the best detector over the paper's CRPFB and the
-spectrogram-Viterbi peer, from a bench's json (markdown on stdout).
+"""Margins of the best detector over the paper's CRPFB, the
+spectrogram-Viterbi peer and (when the bench ran it) the peer behind the
+same front end, from a bench's json (markdown on stdout).
 
     python3 tools/research/summary.py docs/results/beyond/bench_main.json
+
+A cell is Pd(best) - Pd(other) at one SNR. "smallest" is the least margin
+over the SNRs where the other detector's Pd is at most 0.90, where a lead of
+0.05 has room below Pd = 0.95 (above it every detector saturates).
 """
 
 import json
 import sys
+
+ROOM = 0.90
 
 
 def main():
     d = json.load(open(sys.argv[1]))
     dets = d["detectors"]
     snrs = d["snrs"]
+    others = [k for k in ("crpfb", "soap", "soap-fe") if k in dets]
     for nz in d["noises"]:
-        print(f"\n**{nz}**: Pd of the best detector − Pd of the CRPFB / − Pd of the peer, "
-              f"{d['h1']} signals per point\n")
+        names = " / ".join(dets[k]["label"] for k in others)
+        print(f"\n**{nz}**: Pd of the best detector − Pd of: {names}; {d['h1']} signals per point\n")
         print("| family | " + " | ".join(f"{s:+d} dB" for s in snrs) + " | smallest |")
         print("|---|" + "---|" * (len(snrs) + 1))
         for fam in d["families"]:
             b = dets["beyond"]["noise"][nz]["pd"][fam]
-            c = dets["crpfb"]["noise"][nz]["pd"][fam]
-            s = dets["soap"]["noise"][nz]["pd"][fam]
-            cells = [f"{x - y:+.2f} / {x - z:+.2f}" for x, y, z in zip(b, c, s)]
-            # where every detector is above 0.95 the margin cannot be 0.05
-            live = [i for i in range(len(snrs)) if min(b[i], c[i], s[i]) < 0.95]
-            small = min(min(b[i] - c[i], b[i] - s[i]) for i in live) if live else float("nan")
-            print(f"| {fam} | " + " | ".join(cells) + f" | {small:+.2f} |")
+            pds = [dets[k]["noise"][nz]["pd"][fam] for k in others]
+            cells = [" / ".join(f"{b[i] - p[i]:+.2f}" for p in pds) for i in range(len(snrs))]
+            small = []
+            for p in pds:
+                live = [b[i] - p[i] for i in range(len(snrs)) if p[i] <= ROOM]
+                small.append(f"{min(live):+.2f}" if live else "n/a")
+            print(f"| {fam} | " + " | ".join(cells) + " | " + " / ".join(small) + " |")
 
 
 if __name__ == "__main__":
