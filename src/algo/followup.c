@@ -95,9 +95,14 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
         T2 += fi * u2;
     }
     d = S0 * S4 - S2 * S2;
-    b1 = T1 / S2;
-    b0 = (T0 * S4 - S2 * T2) / d;
-    b2 = (S0 * T2 - S2 * T0) / d;
+    b1 = S2 > 0.0 ? T1 / S2 : 0.0; /* spans of 1 or 2 samples fit a line or a constant */
+    if (d > 0.0) {
+        b0 = (T0 * S4 - S2 * T2) / d;
+        b2 = (S0 * T2 - S2 * T0) / d;
+    } else {
+        b0 = T0 / S0;
+        b2 = 0.0;
+    }
     *if_c = b0; /* the fit's IF and slope at the span's centre */
     *slope_c = b1;
     for (n = 0; n < Ls; n++) {

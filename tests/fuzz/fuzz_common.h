@@ -122,6 +122,13 @@ static inline void fz_print_config(const crpfb_config *c)
             (unsigned)c->blocks, (unsigned)c->filters, (unsigned)c->particles, c->f_min, c->f_max,
             c->c_min, c->c_max, (int)c->prior, c->sigma_v, (unsigned)c->q,
             (unsigned long long)c->seed);
+    fprintf(stderr,
+            "     followup R=%u S=%u cells=%ux%u levels=%u whole=%u weight=%.17g "
+            "front_end_shape=%.17g evaluation=%d\n",
+            (unsigned)c->followup_candidates, (unsigned)c->followup_spans,
+            (unsigned)c->followup_freq_cells, (unsigned)c->followup_chirp_cells,
+            (unsigned)c->followup_levels, (unsigned)c->followup_whole, c->followup_bank_weight,
+            c->front_end_shape, (int)c->evaluation);
 }
 
 /*

@@ -142,10 +142,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     FZ_CHECK(ws_bytes > 0, "accepted config with workspace 0");
     FZ_CHECK(wl == (size_t)cfg.samples_per_sub * cfg.subs_per_block * cfg.blocks, "window length %zu", wl);
-    /* the macro counts the exact evaluation; the grid adds its segment */
+    /* the macros count the exact evaluation, the front end and the follow-up;
+     * the grid adds its segment */
     if (cfg.evaluation == CRPFB_EVAL_EXACT)
-        FZ_CHECK(ws_bytes == CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks),
-                 "crpfb_workspace_size %zu != CRPFB_WORKSPACE_BYTES", ws_bytes);
+        FZ_CHECK(ws_bytes == CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks) +
+                                 (cfg.front_end_shape > 0 && cfg.front_end_shape < 1
+                                      ? CRPFB_FRONT_END_BYTES(cfg.subs_per_block, cfg.samples_per_sub, cfg.blocks)
+                                      : 0) +
+                                 CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, cfg.subs_per_block,
+                                                      cfg.samples_per_sub,
+                                                      cfg.followup_whole ? 1u : cfg.followup_spans),
+                 "crpfb_workspace_size %zu != the macros' sum", ws_bytes);
     else
         FZ_CHECK(ws_bytes > CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks),
                  "grid workspace %zu not above CRPFB_WORKSPACE_BYTES", ws_bytes);

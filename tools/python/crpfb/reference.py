@@ -632,7 +632,10 @@ def followup(cfg, zb, costs, p):
             design = np.stack([np.ones(Ls), u, u * u], axis=1)
             for s_ in range(S):
                 seg = ifreq[s_ * Ls:(s_ + 1) * Ls]
-                coef = np.linalg.lstsq(design, seg, rcond=None)[0]
+                # spans of 1 or 2 samples: a constant or a line (C's rule for a singular fit)
+                coef = np.zeros(3)
+                width = 1 if Ls == 1 else (2 if Ls == 2 else 3)
+                coef[:width] = np.linalg.lstsq(design[:, :width], seg, rcond=None)[0]
                 anti = np.polynomial.Polynomial(coef).integ()
                 phi = anti(u) - anti(u[0])
                 y = z[s_ * Ls:(s_ + 1) * Ls] * np.exp(-2j * np.pi * phi)
