@@ -233,14 +233,19 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
     double a[4][4] = {{0}}, b[4] = {0}, x0, phi0, df, dc;
     uint32_t s, n;
     int i, j;
-    for (s = 0; s < S; s++) {
+    for (s = 0; s < S; s++) { /* rows x^i (the value) and w i x^(i-1) (the slope) */
         const double x = ((double)s * Ls + 0.5 * (double)(Ls - 1)) * ts - tc;
-        const double v[4] = {1.0, x, x * x, x * x * x};
-        const double d[4] = {0.0, w, 2.0 * w * x, 3.0 * w * x * x};
+        double vi = 1.0, di = 0.0;
         for (i = 0; i < np; i++) {
-            for (j = 0; j < np; j++)
-                a[i][j] += v[i] * v[j] + d[i] * d[j];
-            b[i] += v[i] * (double)mem->fc[s] + d[i] * w * (double)mem->cc[s];
+            double vj = 1.0, dj = 0.0;
+            for (j = 0; j < np; j++) {
+                a[i][j] += vi * vj + di * dj;
+                dj = (double)(j + 1) * w * vj;
+                vj *= x;
+            }
+            b[i] += vi * (double)mem->fc[s] + di * w * (double)mem->cc[s];
+            di = (double)(i + 1) * w * vi;
+            vi *= x;
         }
     }
     if (!solve(a, b, np))
