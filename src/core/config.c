@@ -268,6 +268,17 @@ static crpfb_status check_ranges(const crpfb_config *cfg)
         return CRPFB_E_PHASE_RANGE;
     if (!derived_hold(cfg, fa, ca, dT, V, C, F, T))
         return CRPFB_E_REAL_RANGE;
+    if (cfg->followup_candidates > 0) {
+        /* the follow-up's grid offsets on its shortest span T_s: chirps up to
+         * cells / T_s^2, frequencies up to cells / T_s (crpfb_real atoms) */
+        const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
+        const double spans = (double)cfg->followup_spans * (double)(1u << (levels - 1u));
+        const double rate = spans / T; /* 1 / T_s */
+        const double nf = cfg->followup_freq_cells + 1.0, nc = cfg->followup_chirp_cells + 1.0;
+        if (!real_holds(nc * rate * rate) || !real_holds((nf + nc) * rate) ||
+            !real_holds(C + nc * rate * rate))
+            return CRPFB_E_REAL_RANGE;
+    }
     return CRPFB_OK;
 }
 

@@ -92,11 +92,54 @@ static void test_refusals(void **state)
     assert_string_equal(crpfb_status_str(CRPFB_E_FOLLOWUP), "CRPFB_E_FOLLOWUP");
 }
 
+/* Spans of one or two samples (K7: the quadratic fit was singular, NaN
+ * phases) and grid steps beyond the real type (K8: refused). */
+static void test_degenerate_spans(void **state)
+{
+    static unsigned char small[1u << 16] __attribute__((aligned(64)));
+    crpfb_config cfg;
+    crpfb_detector det;
+    crpfb_result res;
+    uint32_t L;
+    size_t i;
+    (void)state;
+    for (L = 1; L <= 2; L++) {
+        crpfb_config_sim2(&cfg);
+        cfg.samples_per_sub = L;
+        cfg.subs_per_block = 2;
+        cfg.filters = 8;
+        cfg.followup_candidates = 2;
+        cfg.followup_spans = 1; /* one span of 2 L samples, then 2 spans of L */
+        cfg.followup_levels = 2;
+        cfg.followup_whole = 1;
+        assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+        assert_true(crpfb_workspace_size(&cfg) <= sizeof small);
+        assert_int_equal(crpfb_init(&det, &cfg, small, sizeof small, NULL), CRPFB_OK);
+        for (i = 0; i < 4 * L; i++)
+            z[i] = (crpfb_real)(0.3 * (double)i - 0.7);
+        assert_int_equal(crpfb_process(&det, z, 2 * L, &res), CRPFB_OK);
+        assert_true(isfinite(res.metric));
+    }
+    if (sizeof(crpfb_real) != 4)
+        return; /* the double build holds these steps */
+    crpfb_config_beyond_paper(&cfg);
+    cfg.sample_rate = 1e22; /* 1/8 s of it is 6.4e-20 s: chirp steps of 2.4e38 Hz/s */
+    cfg.f_min = -1.0;
+    cfg.f_max = 1.0;
+    cfg.c_min = -1.0;
+    cfg.c_max = 1.0;
+    cfg.sigma_v = 0.0;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_REAL_RANGE);
+    cfg.followup_candidates = 0; /* the bank alone holds */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_preset_and_workspace),
         cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_degenerate_spans),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
