@@ -137,16 +137,19 @@ static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint3
     ca = sc.c;
     loc = sc.loc;
     for (i0 = 0; i0 < cells; i0 += (uint32_t)lanes) {
+        /* the last chunk: only the lanes its cells need, in whole CRPFB_LANES */
+        const size_t n = cells - i0 < lanes ? (cells - i0 + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES
+                                            : lanes;
         size_t j;
-        for (j = 0; j < lanes; j++) {
+        for (j = 0; j < n; j++) {
             const uint32_t i = i0 + (uint32_t)j < cells ? i0 + (uint32_t)j : cells - 1;
             const double dc = step_c * (double)((int32_t)(i / (uint32_t)(2 * nf + 1)) - nc);
             const double df = step_f * (double)((int32_t)(i % (uint32_t)(2 * nf + 1)) - nf);
             fa[j] = (crpfb_real)(df - 0.5 * dc * Ts);
             ca[j] = (crpfb_real)dc;
         }
-        det->kernels->lfm_correlate(y, Ls, ts, fa, ca, loc, lanes, &sc.lfm);
-        for (j = 0; j < lanes && i0 + (uint32_t)j < cells; j++)
+        det->kernels->lfm_correlate(y, Ls, ts, fa, ca, loc, n, &sc.lfm);
+        for (j = 0; j < n && i0 + (uint32_t)j < cells; j++)
             if (loc[j] > best) {
                 best = loc[j];
                 arg = i0 + (uint32_t)j;
