@@ -37,7 +37,8 @@ def random_case(index):
 
 
 @pytest.mark.parametrize("index", range(N_CASES))
-def test_followup_matches_reference(lib, index):
+def test_followup_matches_reference(any_lib, index):
+    lib = any_lib
     cfg, z = random_case(index)
     det = crpfb.Detector(crpfb.Config(lib=lib, **cfg), lib=lib)
     got = det.process(z, if_curve=False).metric

@@ -70,7 +70,8 @@ def random_case(index):
 
 
 @pytest.mark.parametrize("index", range(12))
-def test_matches_reference(lib, index):
+def test_matches_reference(any_lib, index):
+    lib = any_lib
     cfg, z = random_case(index)
     det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg), lib=lib)
     got = det.process(z, if_curve=False)
@@ -81,7 +82,8 @@ def test_matches_reference(lib, index):
     np.testing.assert_allclose(got.local, want.local, rtol=50 * tol, atol=1e-3 if tol > 1e-6 else 1e-8)
 
 
-def test_phase_only_is_cfar(lib):
+def test_phase_only_is_cfar(any_lib):
+    lib = any_lib
     """s = 0.5 keeps only the phase: any positive per-sample gain (any noise
     power, any amplitude distribution) leaves the metric unchanged."""
     rng = np.random.default_rng(7)
