@@ -135,8 +135,11 @@ typedef struct crpfb_config {
 
 /* The paper's experiments (docs/spec.md §8); default == sim2. */
 void crpfb_config_default(crpfb_config *cfg);
-/* The library's best detector for sim2's geometry: sim2 with the follow-up
- * (docs/results/beyond/README.md). */
+/* The library's best detector for sim2's geometry and noise: sim2 behind the
+ * front end for CGG(0.5) noise (front_end_shape 0.5; set it to 0 for
+ * Gaussian noise), with the follow-up's three span levels, the whole-window
+ * level and the bank's Psi (docs/results/beyond/README.md). No table entry:
+ * calibrate its threshold (crpfb_calibrate). */
 void crpfb_config_beyond_paper(crpfb_config *cfg);
 void crpfb_config_sim1(crpfb_config *cfg);
 void crpfb_config_sim2(crpfb_config *cfg);
