@@ -58,15 +58,17 @@ typedef enum crpfb_segment_id {
                 CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)))
 
 /* Bytes of the follow-up's segment, added to CRPFB_WORKSPACE_BYTES for a
- * configuration with followup_candidates = R > 0 (0 when R is 0): 2R + 4K +
- * 2KL/S reals, for the candidates' indices and costs, one trajectory (f, c),
- * the first level's refined span centres and one dechirped span of the
- * longest span length KL/S. S is followup_spans, or 1 with followup_whole
- * (its span is the whole block). */
+ * configuration with followup_candidates = R > 0 (0 when R is 0): 2R + T (4K
+ * + 2KL/S) reals, T = CRPFB_MAX_THREADS, for the candidates' indices and
+ * costs, and per thread one trajectory (f, c), the first level's refined
+ * span centres and one dechirped span of the longest span length KL/S. S is
+ * followup_spans, or 1 with followup_whole (its span is the whole block). */
 #define CRPFB_FOLLOWUP_BYTES(R, K, L, S)                                            \
     ((R) == 0 ? (size_t)0                                                           \
-              : CRPFB__RUP((2u * (size_t)(R) + 4u * (size_t)(K) +                   \
-                            2u * (size_t)(K) * (size_t)(L) / (size_t)(S)) *         \
+              : CRPFB__RUP((2u * (size_t)(R) +                                      \
+                            (size_t)CRPFB_MAX_THREADS *                             \
+                                (4u * (size_t)(K) +                                 \
+                                 2u * (size_t)(K) * (size_t)(L) / (size_t)(S))) *   \
                            sizeof(crpfb_real)))
 /* Bytes of the front end's segment, added to CRPFB_WORKSPACE_BYTES for a
  * configuration with front_end_shape in (0, 1): the window after the front

@@ -9,42 +9,55 @@
  * coherently over the whole span: the span's power integrates the signal
  * coherently over K/S subintervals instead of one, while the small grid (a
  * few hundred cells per span instead of the bank's whole (f, c) plane) keeps
- * the look-elsewhere cost of the noise-only maximum low.
+ * the look-elsewhere cost of the noise-only maximum low. Candidates are
+ * independent, so threads take whole candidates, each with its own buffers
+ * and scratch; the statistic does not depend on the thread count.
  */
 #include <math.h>
 
 #include "core/internal.h"
+#include "kernels/fpenv.h"
 #include "math/mathx.h"
 
-/* The follow-up's segment: after the per-thread scratch (CRPFB_FOLLOWUP_BYTES). */
+#ifdef CRPFB_OPENMP
+#include <omp.h>
+#endif
+
+/* The follow-up's segment (CRPFB_FOLLOWUP_BYTES): the candidates' indices
+ * and costs (then scores), and per thread one trajectory, the refined span
+ * centres and one dechirped span. */
 typedef struct followup_mem {
     uint32_t *idx;       /* R candidates, least cost first */
-    crpfb_real *best;    /* their costs */
+    crpfb_real *best;    /* their costs, then their scores */
     crpfb_real *f, *c;   /* one candidate's trajectory, K each */
     crpfb_real *fc, *cc; /* the first level's refined IF and chirp at its span centres, K each */
     crpfb_real *y;       /* one dechirped span, 2 Ls reals (the whole block with followup_whole) */
+    crpfb_real *scratch; /* the thread's bank scratch (the grid's atoms) */
 } followup_mem;
 
-/* The segment's place by the layout table (workspace.c), from the
- * workspace's base (the cost segment, at offset 0). R reals hold the R
- * uint32 indices (a real has at least 4 bytes). */
-static followup_mem followup_carve(const crpfb_detector *det)
+/* Thread t's view of the segment, placed by the layout table (workspace.c)
+ * from the workspace's base (the cost segment, at offset 0). R reals hold
+ * the R uint32 indices (a real has at least 4 bytes). */
+static followup_mem followup_carve(const crpfb_detector *det, unsigned t)
 {
-    const size_t R = det->cfg.followup_candidates, K = det->cfg.subs_per_block;
+    const crpfb_config *cfg = &det->cfg;
+    const size_t R = cfg->followup_candidates, K = cfg->subs_per_block;
+    const size_t span = (size_t)K * cfg->samples_per_sub / (cfg->followup_whole ? 1u : cfg->followup_spans);
     uint64_t off[CRPFB_SEG_COUNT];
     unsigned char *base;
     crpfb_real *a;
     followup_mem m;
-    (void)crpfb__workspace_carve(&det->cfg, off, NULL);
+    (void)crpfb__workspace_carve(cfg, off, NULL);
     base = (unsigned char *)det->cost - off[CRPFB_SEG_COST];
     a = (crpfb_real *)(void *)(base + off[CRPFB_SEG_FOLLOWUP]);
     m.idx = (uint32_t *)(void *)a;
     m.best = a + R;
-    m.f = a + 2 * R;
+    m.f = a + 2 * R + (size_t)t * (4 * K + 2 * span);
     m.c = m.f + K;
     m.fc = m.c + K;
     m.cc = m.fc + K;
     m.y = m.cc + K;
+    m.scratch = det->scratch + (size_t)t * det->lanes * CRPFB__SCRATCH_ARRAYS;
     return m;
 }
 
@@ -119,8 +132,8 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
 /* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid, in chunks of the
  * thread scratch's lanes; the best cell's IF offset at the span's centre
  * sample, df - dc ts/2, and its dc go to *df_c, *dc_c. */
-static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint32_t Ls,
-                           double *df_c, double *dc_c)
+static crpfb_real grid_max(const crpfb_detector *det, crpfb_real *scratch, const crpfb_real *y,
+                           uint32_t Ls, double *df_c, double *dc_c)
 {
     const crpfb_config *cfg = &det->cfg;
     const size_t lanes = det->lanes;
@@ -129,10 +142,10 @@ static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *y, uint3
     const double step_f = 0.5 / Ts, step_c = 1.0 / (Ts * Ts);
     const int32_t nf = (int32_t)cfg->followup_freq_cells, nc = (int32_t)cfg->followup_chirp_cells;
     const uint32_t cells = (uint32_t)(2 * nf + 1) * (uint32_t)(2 * nc + 1);
-    crpfb__scratch sc; /* thread 0's: the follow-up runs after the bank */
+    crpfb__scratch sc; /* the thread's: the follow-up runs after the bank */
     crpfb_real *fa, *ca, *loc, best = 0;
     uint32_t i0, arg = (uint32_t)(nc * (2 * nf + 1) + nf); /* the centre cell */
-    crpfb__scratch_at(det->scratch, lanes, &sc);
+    crpfb__scratch_at(scratch, lanes, &sc);
     fa = sc.f;
     ca = sc.c;
     loc = sc.loc;
@@ -172,7 +185,7 @@ static crpfb_real level_score(const crpfb_detector *det, const crpfb_real *zb,
     for (s = 0; s < S; s++) {
         double f0, c0, df, dc;
         dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y, &f0, &c0);
-        sum += grid_max(det, mem->y, Ls, &df, &dc);
+        sum += grid_max(det, mem->scratch, mem->y, Ls, &df, &dc);
         if (record) {
             mem->fc[s] = (crpfb_real)(f0 + df);
             mem->cc[s] = (crpfb_real)(c0 + dc);
@@ -266,27 +279,51 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
         mem->y[2 * n] = zr * co + zi * sn; /* z * exp(-j 2 pi phi) */
         mem->y[2 * n + 1] = zi * co - zr * sn;
     }
-    return grid_max(det, mem->y, N, &df, &dc);
+    return grid_max(det, mem->scratch, mem->y, N, &df, &dc);
+}
+
+/* One candidate's score: its levels, and the whole block with followup_whole. */
+static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
+                                  uint32_t m, const followup_mem *mem)
+{
+    const crpfb_config *cfg = &det->cfg;
+    const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
+    crpfb_real sum = 0;
+    uint32_t l;
+    crpfb__trajectory(det, p, m, mem->f, mem->c);
+    for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
+        sum += level_score(det, zb, mem, cfg->followup_spans << l, l == 0);
+    if (cfg->followup_whole)
+        sum += whole_score(det, zb, mem, cfg->followup_spans);
+    return sum;
 }
 
 crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
-    const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
-    followup_mem mem = followup_carve(det);
-    uint32_t n = select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
-                                   cfg->followup_candidates, mem.idx, mem.best);
+    const followup_mem shared = followup_carve(det, 0);
+    const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
+                                           cfg->followup_candidates, shared.idx, shared.best);
     crpfb_real top = 0;
-    uint32_t r, l;
-    for (r = 0; r < n; r++) {
-        crpfb_real sum = 0;
-        crpfb__trajectory(det, p, mem.idx[r], mem.f, mem.c);
-        for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
-            sum += level_score(det, zb, &mem, cfg->followup_spans << l, l == 0);
-        if (cfg->followup_whole)
-            sum += whole_score(det, zb, &mem, cfg->followup_spans);
-        if (sum > top)
-            top = sum;
+    long r;
+#ifdef CRPFB_OPENMP
+#pragma omp parallel num_threads(det->threads)
+    {
+        /* every thread flushes subnormals, like the bank's (the mode is per thread) */
+        const crpfb__fpenv env = crpfb__fpenv_enter();
+        const followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
+        long i;
+#pragma omp for schedule(dynamic, 1)
+        for (i = 0; i < n; i++) /* the candidate's cost is no longer needed: its score goes there */
+            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own);
+        crpfb__fpenv_leave(env);
     }
+#else
+    for (r = 0; r < n; r++) /* (crpfb_process set this thread's mode) */
+        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared);
+#endif
+    for (r = 0; r < n; r++)
+        if (shared.best[r] > top)
+            top = shared.best[r];
     return top;
 }

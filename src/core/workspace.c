@@ -85,13 +85,16 @@ uint64_t crpfb__workspace_carve(const crpfb_config *cfg, uint64_t off[CRPFB_SEG_
     s.P = cfg->blocks;
     s.PK = (uint64_t)cfg->blocks * cfg->subs_per_block;
     s.lanes = crpfb__scratch_lanes(cfg);
-    /* CRPFB_FOLLOWUP_BYTES: indices and costs of R candidates, a trajectory,
-     * the refined span centres, the longest span (the block with followup_whole) */
+    /* CRPFB_FOLLOWUP_BYTES: indices and costs of R candidates, and per thread
+     * a trajectory, the refined span centres and the longest span (the block
+     * with followup_whole) */
     s.followup = cfg->followup_candidates == 0 || cfg->followup_spans == 0
                      ? 0
-                     : 2u * (uint64_t)cfg->followup_candidates + 4u * (uint64_t)cfg->subs_per_block +
-                           2u * (uint64_t)cfg->subs_per_block * cfg->samples_per_sub /
-                               (cfg->followup_whole ? 1u : cfg->followup_spans);
+                     : 2u * (uint64_t)cfg->followup_candidates +
+                           (uint64_t)CRPFB_MAX_THREADS *
+                               (4u * (uint64_t)cfg->subs_per_block +
+                                2u * (uint64_t)cfg->subs_per_block * cfg->samples_per_sub /
+                                    (cfg->followup_whole ? 1u : cfg->followup_spans));
     /* CRPFB_FRONT_END_BYTES: the window after the front end */
     s.front_end = crpfb__front_end_active(cfg)
                       ? 2u * s.PK * cfg->samples_per_sub

@@ -92,6 +92,36 @@ static void test_refusals(void **state)
     assert_string_equal(crpfb_status_str(CRPFB_E_FOLLOWUP), "CRPFB_E_FOLLOWUP");
 }
 
+/* Threads take whole candidates: the statistic does not depend on their count. */
+static void test_threads_same_bits(void **state)
+{
+    crpfb_config cfg;
+    crpfb_detector det;
+    crpfb_result res;
+    double first = 0;
+    uint32_t x = 777u;
+    unsigned t;
+    size_t i;
+    (void)state;
+    crpfb_config_beyond_paper(&cfg);
+    assert_int_equal(crpfb_test_init(&det, &cfg, ws, sizeof ws, NULL), CRPFB_OK);
+    for (i = 0; i < 512; i++) { /* a weak chirp in uniform noise */
+        double ph = 6.2831853 * (-20.0 * i / 512.0 + 30.0 * (i / 512.0) * (i / 512.0));
+        x = x * 1664525u + 1013904223u;
+        z[2 * i] = (crpfb_real)(0.4 * cos(ph) + (double)(x >> 8) / 8388608.0 - 1.0);
+        x = x * 1664525u + 1013904223u;
+        z[2 * i + 1] = (crpfb_real)(0.4 * sin(ph) + (double)(x >> 8) / 8388608.0 - 1.0);
+    }
+    for (t = 1; t <= CRPFB_MAX_THREADS; t++) {
+        assert_int_equal(crpfb_set_threads(&det, t), CRPFB_OK);
+        assert_int_equal(crpfb_process(&det, z, 512, &res), CRPFB_OK);
+        if (t == 1)
+            first = res.metric;
+        assert_true(res.metric == first);
+    }
+    assert_true(first > 0.0);
+}
+
 /* Spans of one or two samples (K7: the quadratic fit was singular, NaN
  * phases) and grid steps beyond the real type (K8: refused). */
 static void test_degenerate_spans(void **state)
@@ -140,6 +170,7 @@ int main(void)
         cmocka_unit_test(test_preset_and_workspace),
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_degenerate_spans),
+        cmocka_unit_test(test_threads_same_bits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
