@@ -1,6 +1,7 @@
 """Cost per window of the paper's CRPFB and the exported best detector,
-measured side by side (interleaved, one thread, the same windows): prints
-key=value lines (medians over --windows windows and their ratio).
+measured side by side (interleaved, the same windows; one thread, and the
+best detector on two as well): prints key=value lines (medians over
+--windows windows and their ratios).
 
     python3 tools/research/cost.py [--windows 400]
 """
@@ -29,6 +30,12 @@ def main():
             "beyond_paper": crpfb.Detector(crpfb.Config.sim2(**crpfb.BEYOND_PAPER))}
     for d in dets.values():
         d.set_threads(1)
+    try:  # the follow-up's candidates on two threads (OpenMP builds)
+        two = crpfb.Detector(crpfb.Config.sim2(**crpfb.BEYOND_PAPER))
+        two.set_threads(2)
+        dets["beyond_paper_t2"] = two
+    except crpfb.CrpfbError:
+        pass
     rng = np.random.default_rng(1)
     t = {k: [] for k in dets}
     for _ in range(a.windows):
@@ -42,6 +49,8 @@ def main():
         print(f"{k}_ms_per_window={1e3 * v:.3f}")
     print(f"front_end_over_crpfb={med['crpfb_front_end'] / med['crpfb_sim2']:.3f}")
     print(f"beyond_over_crpfb={med['beyond_paper'] / med['crpfb_sim2']:.2f}")
+    if "beyond_paper_t2" in med:
+        print(f"beyond_paper_speedup_t2={med['beyond_paper'] / med['beyond_paper_t2']:.2f}")
     print(f"windows={a.windows} threads=1 load={os.getloadavg()[0]:.2f}")
 
 
