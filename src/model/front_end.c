@@ -22,8 +22,13 @@ int crpfb__front_end_active(const crpfb_config *cfg)
 void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out)
 {
     const double e = 2.0 * cfg->front_end_shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1) */
-    double power = 0.0, scale;
+    double power = 0.0, peak = 0.0, scale;
     size_t i;
+    /* |z| relative to the window's largest component, so that |g| stays near
+     * 1 before the final scaling: a tiny |z|^e would lose its digits as a
+     * subnormal real (the result is scale-free anyway) */
+    for (i = 0; i < 2 * n; i++)
+        peak = fabs((double)z[i]) > peak ? fabs((double)z[i]) : peak;
     for (i = 0; i < n; i++) {
         const double re = (double)z[2 * i], im = (double)z[2 * i + 1];
         const double m = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
@@ -36,7 +41,7 @@ void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, cr
         u = re / m; /* scaled so that the square cannot under- or overflow */
         v = im / m;
         a = sqrt(u * u + v * v);
-        r = e == 0.0 ? 1.0 : pow(m * a, e);
+        r = e == 0.0 ? 1.0 : pow(m / peak * a, e);
         out[2 * i] = (crpfb_real)(r * u / a);
         out[2 * i + 1] = (crpfb_real)(r * v / a);
         power += r * r;

@@ -120,12 +120,39 @@ static void test_known_answers(void **state)
     assert_int_equal(crpfb_process(&a, z, 512, &ra), CRPFB_E_NONFINITE_INPUT);
 }
 
+/* The smallest subnormal as the only sample (found by fuzz_process): its
+ * |z|^(2s-2) z was stored as a subnormal real before the scaling and lost
+ * its digits, so the window's power came out 0.6 % off. One sample of unit
+ * power after the front end: the metric is 1. */
+static void test_subnormal_sample(void **state)
+{
+    static unsigned char ws_one[1u << 14] __attribute__((aligned(64)));
+    crpfb_config cfg;
+    crpfb_detector det;
+    crpfb_result res;
+    crpfb_real one[2];
+    (void)state;
+    crpfb_config_sim2(&cfg);
+    cfg.samples_per_sub = 1;
+    cfg.subs_per_block = 1;
+    cfg.filters = 4;
+    cfg.front_end_shape = 0.9765625;
+    assert_true(crpfb_workspace_size(&cfg) <= sizeof ws_one);
+    assert_int_equal(crpfb_test_init(&det, &cfg, ws_one, sizeof ws_one, NULL), CRPFB_OK);
+    one[0] = sizeof(crpfb_real) == 4 ? (crpfb_real)-0x1p-149 : (crpfb_real)-0x1p-1074;
+    one[1] = 0;
+    assert_true(one[0] != 0);
+    assert_int_equal(crpfb_process(&det, one, 1, &res), CRPFB_OK);
+    assert_true(fabs(res.metric - 1.0) < 1e-5);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_workspace),
         cmocka_unit_test(test_known_answers),
+        cmocka_unit_test(test_subnormal_sample),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
