@@ -57,7 +57,7 @@ static followup_mem followup_carve(const crpfb_detector *det, unsigned t)
     m.fc = m.c + K;
     m.cc = m.fc + K;
     m.y = m.cc + K;
-    m.scratch = det->scratch + (size_t)t * det->lanes * CRPFB__SCRATCH_ARRAYS;
+    m.scratch = crpfb__thread_scratch(det, t);
     return m;
 }
 
@@ -80,6 +80,27 @@ static uint32_t select_candidates(const crpfb_real *cost, uint32_t M, uint32_t R
         idx[j] = m;
     }
     return n;
+}
+
+/*
+ * y = z exp(-j 2 pi phi) over n samples: phi(t) = the integral from the first
+ * sample of the IF a0 + a1 x + a2 x^2 + a3 x^3, x the time from the centre
+ * sample (turns, in double, wrapped before the real type sees them).
+ */
+static void rotate(const crpfb_real *z, uint32_t n, double ts, const double a[4], crpfb_real *y)
+{
+    const double tc = 0.5 * (double)(n - 1) * ts, x0 = -tc;
+    const double phi0 = x0 * (a[0] + x0 * (a[1] / 2 + x0 * (a[2] / 3 + x0 * a[3] / 4)));
+    uint32_t i;
+    for (i = 0; i < n; i++) {
+        const double x = (double)i * ts - tc;
+        const double turns = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
+        const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
+        crpfb_real sn, co;
+        crpfb__sincos_turns((crpfb_real)(turns - floor(turns + 0.5)), &sn, &co);
+        y[2 * i] = zr * co + zi * sn;
+        y[2 * i + 1] = zi * co - zr * sn;
+    }
 }
 
 /*
@@ -118,14 +139,9 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
     }
     *if_c = b0; /* the fit's IF and slope at the span's centre */
     *slope_c = b1;
-    for (n = 0; n < Ls; n++) {
-        const double t = (double)n * ts, u = t - tc;
-        const double turns = b0 * t + 0.5 * b1 * (u * u - tc * tc) + b2 * (u * u * u + tc * tc * tc) / 3.0;
-        const crpfb_real zr = z[2 * n], zi = z[2 * n + 1];
-        crpfb_real s, co;
-        crpfb__sincos_turns((crpfb_real)(turns - floor(turns + 0.5)), &s, &co);
-        y[2 * n] = zr * co + zi * s; /* z * exp(-j 2 pi phi) */
-        y[2 * n + 1] = zi * co - zr * s;
+    {
+        const double ifc[4] = {b0, b1, b2, 0.0};
+        rotate(z, Ls, ts, ifc, y);
     }
 }
 
@@ -246,8 +262,8 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(N - 1) * ts;
     const double w = 0.5 * (double)Ls * ts;
     const int np = S == 1 ? 2 : 4;
-    double a[4][4] = {{0}}, b[4] = {0}, x0, phi0, df, dc;
-    uint32_t s, n;
+    double a[4][4] = {{0}}, b[4] = {0}, df, dc;
+    uint32_t s;
     int i, j;
     for (s = 0; s < S; s++) { /* rows x^i (the value) and w i x^(i-1) (the slope) */
         const double x = ((double)s * Ls + 0.5 * (double)(Ls - 1)) * ts - tc;
@@ -268,17 +284,7 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
         return 0;
     if (np == 2)
         b[2] = b[3] = 0.0;
-    x0 = -tc;
-    phi0 = x0 * (b[0] + x0 * (b[1] / 2 + x0 * (b[2] / 3 + x0 * b[3] / 4)));
-    for (n = 0; n < N; n++) {
-        const double x = (double)n * ts - tc;
-        const double turns = x * (b[0] + x * (b[1] / 2 + x * (b[2] / 3 + x * b[3] / 4))) - phi0;
-        const crpfb_real zr = zb[2 * n], zi = zb[2 * n + 1];
-        crpfb_real sn, co;
-        crpfb__sincos_turns((crpfb_real)(turns - floor(turns + 0.5)), &sn, &co);
-        mem->y[2 * n] = zr * co + zi * sn; /* z * exp(-j 2 pi phi) */
-        mem->y[2 * n + 1] = zi * co - zr * sn;
-    }
+    rotate(zb, N, ts, b, mem->y);
     return grid_max(det, mem->scratch, mem->y, N, &df, &dc);
 }
 

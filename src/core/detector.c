@@ -127,7 +127,7 @@ static int overlaps_workspace(const crpfb_detector *det, const crpfb_real *z, si
     return z0 < w1 && w0 < z1;
 }
 
-static crpfb_real *thread_scratch(const crpfb_detector *det, unsigned t)
+crpfb_real *crpfb__thread_scratch(const crpfb_detector *det, unsigned t)
 {
     return det->scratch + (size_t)t * det->lanes * CRPFB__SCRATCH_ARRAYS;
 }
@@ -174,7 +174,7 @@ static void run_block(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
             r.z = zb;
             r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
             r.p = p;
-            r.scratch = thread_scratch(det, t);
+            r.scratch = crpfb__thread_scratch(det, t);
             if (one)
                 crpfb__run_chunk_n1(&r, m0, M - m0 < chunk ? M - m0 : chunk, cost + m0);
             else
@@ -194,7 +194,7 @@ static crpfb_real replay(crpfb_detector *det, const crpfb_real *zb, uint32_t p, 
     r.z = zb;
     r.energy = det->energy + p * K;
     r.p = p;
-    r.scratch = thread_scratch(det, 0);
+    r.scratch = crpfb__thread_scratch(det, 0);
     r.freq = det->freq + p * K;
     r.chirp = det->chirp + p * K;
     r.local = det->local + p * K;

@@ -99,6 +99,9 @@ void crpfb__run_grid(const crpfb__run *r, crpfb_real *cost);
 /* N > 1: filter m with resampling; returns its cumulated cost (crpf.c). */
 crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m);
 
+/* Thread t's part of the scratch segment (detector.c). */
+crpfb_real *crpfb__thread_scratch(const crpfb_detector *det, unsigned t);
+
 /* Follow-up statistic of block p after its bank run (followup.c): the best
  * candidate's score over the spans and levels. */
 crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p);
