@@ -95,6 +95,7 @@ endif()
 # is probed at crpfb_init), AArch64 the NEON file, other targets (Cortex-M)
 # only the scalar one.
 set(CRPFB_SRC_CORE    src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c)
+set(CRPFB_SRC_DETECTOR src/detector/fields.c)
 set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c
                       src/algo/resample.c src/algo/crpf_fb.c src/algo/chirplet_chain.c src/algo/track_tv.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c src/model/front_end.c)
@@ -107,7 +108,7 @@ set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_
                       src/stats/calibrate.c src/stats/hull.c)
 set(CRPFB_SRC_EVAL    src/eval/noise.c)
 set(CRPFB_SRC_STREAM  src/stream/stream.c src/stream/channels.c src/stream/normalise.c)
-set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}
+set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_DETECTOR} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}
                   ${CRPFB_SRC_RNG} ${CRPFB_SRC_STATS} ${CRPFB_SRC_EVAL} ${CRPFB_SRC_STREAM})
 string(TOLOWER "${CMAKE_SYSTEM_PROCESSOR}" _crpfb_cpu)
 if(_crpfb_cpu MATCHES "^(x86_64|amd64)$")

@@ -8,6 +8,7 @@
 # only the scalar one. CRPFB_TARGET_ARCH picks the list (from $(CC)).
 
 CRPFB_SRC_CORE    := src/core/config.c src/core/detector.c src/core/status.c src/core/workspace.c
+CRPFB_SRC_DETECTOR := src/detector/fields.c
 CRPFB_SRC_ALGO    := src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c \
                      src/algo/resample.c src/algo/crpf_fb.c src/algo/chirplet_chain.c src/algo/track_tv.c
 CRPFB_SRC_MODEL   := src/model/prior.c src/model/dynamics.c src/model/front_end.c
@@ -30,7 +31,7 @@ CRPFB_ISA_FLAGS_src/kernels/kernels_avx512.c := -mavx512f -mfma $(CRPFB_WIDE_STA
 
 # The portable part (every target) and the kernels of one target:
 #   crpfb_sources_for = $(call crpfb_sources_for,x86_64|aarch64|other)
-CRPFB_SOURCES_PORTABLE := $(CRPFB_SRC_CORE) $(CRPFB_SRC_ALGO) $(CRPFB_SRC_MODEL) \
+CRPFB_SOURCES_PORTABLE := $(CRPFB_SRC_CORE) $(CRPFB_SRC_DETECTOR) $(CRPFB_SRC_ALGO) $(CRPFB_SRC_MODEL) \
                           $(CRPFB_SRC_KERNELS) $(CRPFB_SRC_RNG) $(CRPFB_SRC_STATS) $(CRPFB_SRC_EVAL) \
                           $(CRPFB_SRC_STREAM)
 crpfb_sources_for = $(CRPFB_SOURCES_PORTABLE) \

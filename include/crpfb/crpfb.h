@@ -15,5 +15,6 @@
 #include "crpfb_calibrate.h"
 #include "crpfb_hull.h"
 #include "crpfb_stream.h"
+#include "crpfb_fields.h"
 
 #endif /* CRPFB_H */

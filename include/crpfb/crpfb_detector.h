@@ -57,7 +57,86 @@ typedef enum crpfb_evaluation {
     CRPFB_EVAL_GRID = 1
 } crpfb_evaluation;
 
+/* Options of each feature, one small struct per feature (a zero field
+ * selects its default; fields are never left out of a build, only code, so
+ * sizeof(crpfb_config) is the same in every build). */
+
+/* Front end matched to the noise (docs/algorithm.md "Front end"). shape 0
+ * (or 1) keeps the samples as they are, the paper's detector, which is the
+ * locally optimal front end for Gaussian noise. shape in [0.5, 1) is the
+ * locally optimal one for circular CGG noise of that shape (crpfb_noise.h):
+ * every sample z becomes z |z|^(2s-2), then the window is scaled to unit
+ * mean power, before anything else sees it (every algorithm, the grid, the
+ * follow-up, the energies). 0.5, sim2's noise, is z / |z|: the phase alone,
+ * so the noise-only metric is the same for any circular i.i.d. noise of any
+ * power. Gains 1.8 dB in CGG(0.5) noise and loses 1 dB in Gaussian noise:
+ * match it to the noise. Costs CRPFB_FRONT_END_BYTES of workspace. Needs
+ * CRPFB_WITH_FRONT_END; shapes other than 0.5 also CRPFB_FRONT_END_ANY_SHAPE. */
+typedef struct crpfb_front_end_options {
+    double shape;
+} crpfb_front_end_options;
+
+/* Grid evaluation (evaluation == CRPFB_EVAL_GRID; needs CRPFB_WITH_GRID). */
+typedef struct crpfb_grid_options {
+    double df; /* Hz, grid step of f; 0: sample_rate / (4 L). Must be sample_rate / (R L)
+                  for an integer R in 1..64 */
+    double dc; /* Hz/s, grid step of c; 0: sample_rate^2 / (2 R L^2), R from df
+                  (4 by default: sample_rate^2 / (8 L^2)) */
+} crpfb_grid_options;
+
+/* Coherent follow-up of the bank's best filters (N = 1, CRPFB_ALGO_BANK;
+ * needs CRPFB_WITH_FOLLOWUP; candidates 0: off, the paper's detector). Per
+ * block, the `candidates` filters of least cost are re-scored: the block is
+ * cut into S = spans spans; in each, the candidate's IF is fitted by a
+ * quadratic, the span is dechirped by its phase and a grid of
+ * (2 freq_cells + 1) x (2 chirp_cells + 1) LFM offsets around it (steps
+ * 1/(2 T_s) Hz and 1/T_s^2 Hz/s, T_s the span) is correlated coherently over
+ * the span; the span's best power is kept and the spans are summed. With
+ * levels = J > 1 the same is done with 2S, 4S, ... 2^(J-1) S spans and the J
+ * sums are added (short spans follow a strongly bending IF, long ones
+ * integrate more). whole = 1 adds one more level, the whole block as one
+ * span: the candidate's IF is the cubic fitted to the first level's refined
+ * span centres (one span: a straight line), the block is dechirped by its
+ * integral and the same grid (steps 1/(2T), 1/T^2, T the block) is searched.
+ * Psi is the best candidate's score plus bank_weight times the bank's Psi
+ * (summed over blocks); the track stays the bank's winner. Limits:
+ * candidates <= CRPFB_FOLLOWUP_MAX and <= filters, cells <= 1024 each side,
+ * levels <= 8 (0 means 1), 2^(levels-1) spans divides subs_per_block,
+ * bank_weight in [0, CRPFB_FOLLOWUP_WEIGHT_MAX]. docs/results/beyond/. */
+typedef struct crpfb_followup_options {
+    uint32_t candidates;
+    uint32_t spans;
+    uint32_t freq_cells;
+    uint32_t chirp_cells;
+    uint32_t levels;
+    uint32_t whole;
+    double bank_weight;
+} crpfb_followup_options;
+
+/* CRPFs with resampling (particles N > 1; needs CRPFB_WITH_CRPF). */
+typedef struct crpfb_crpf_options {
+    int32_t resampler;   /* a crpfb_resampler */
+    uint32_t groups;     /* resampling groups, <= N; 0: the resampler's default */
+    uint32_t imh_steps;  /* B, burn-in steps of an IMH sampler; 0: CRPFB_IMH_STEPS_DEFAULT */
+    double rna_exchange; /* rho in [0, 1]; 0: CRPFB_RNA_EXCHANGE_DEFAULT */
+} crpfb_crpf_options;
+
+/* FB-CRPF (algorithm CRPFB_ALGO_FB_CRPF; needs CRPFB_WITH_FB_CRPF). */
+typedef struct crpfb_fb_options {
+    int32_t backward; /* a crpfb_backward */
+    int32_t tv_kind;  /* a crpfb_tv: crpfb_result.tv */
+} crpfb_fb_options;
+
+/* Chirplet chain (algorithm CRPFB_ALGO_CHIRPLET_CHAIN; needs CRPFB_WITH_CHAIN). */
+typedef struct crpfb_chain_options {
+    double df;       /* Hz, frequency step of the chain grid; 0: 1 / (2 dT) */
+    double dc;       /* Hz/s, chirp step of the chain grid; 0: 1 / (2 dT^2) */
+    uint32_t jump_f; /* continuity |f_{k+1} - f_k - c_k dT| <= jump_f grid steps; 0: 2 */
+    uint32_t jump_c; /* |c_{k+1} - c_k| <= jump_c grid steps; 0: 2 */
+} crpfb_chain_options;
+
 typedef struct crpfb_config {
+    /* the paper's detector */
     double sample_rate;        /* Hz, 1/ts */
     uint32_t samples_per_sub;  /* L */
     uint32_t subs_per_block;   /* K */
@@ -70,68 +149,23 @@ typedef struct crpfb_config {
     double sigma_v;            /* Hz/s, std of the chirp increment per subinterval */
     uint32_t q;                /* resampling exponent, mu ~ C^-q (N > 1) */
     uint64_t seed;             /* generator key */
-    /* Coherent follow-up of the bank's best filters (N = 1; 0 candidates: off,
-     * the paper's detector). Per block, the followup_candidates filters of
-     * least cost are re-scored: the block is cut into S = followup_spans
-     * spans; in each, the candidate's IF is fitted by a quadratic, the span
-     * is dechirped by its phase and a grid of (2 followup_freq_cells + 1) x
-     * (2 followup_chirp_cells + 1) LFM offsets around it (steps 1/(2 T_s) Hz
-     * and 1/T_s^2 Hz/s, T_s the span) is correlated coherently over the
-     * span; the span's best power is kept and the spans are summed. With
-     * followup_levels = J > 1 the same is done with 2S, 4S, ... 2^(J-1) S
-     * spans and the J sums are added (short spans follow a strongly bending
-     * IF, long ones integrate more). Psi is the best candidate's score plus
-     * followup_bank_weight times the bank's Psi (summed over blocks); the
-     * track stays the bank's winner. Cells at most 1024 each side, J at most
-     * 8 (0 means 1), 2^(J-1) S must divide subs_per_block.
-     * docs/results/beyond/README.md. */
-    uint32_t followup_candidates;
-    uint32_t followup_spans;
-    uint32_t followup_freq_cells;
-    uint32_t followup_chirp_cells;
-    uint32_t followup_levels;
-    double followup_bank_weight;
+    /* which detector (crpfb_algo.h) and how the bank's costs are evaluated */
+    int32_t algorithm;         /* a crpfb_algorithm (0: the bank) */
     int32_t evaluation;        /* a crpfb_evaluation (0: exact) */
-    double grid_df;            /* Hz, grid step of f (CRPFB_EVAL_GRID); 0: sample_rate / (4 L).
-                                  Must be sample_rate / (R L) for an integer R in 1..64 */
-    double grid_dc;            /* Hz/s, grid step of c (CRPFB_EVAL_GRID); 0: sample_rate^2 / (2 R L^2),
-                                  R from grid_df (4 by default: sample_rate^2 / (8 L^2)) */
-    /* which detector, and its options (crpfb_algo.h); 0 selects each default */
-    int32_t algorithm;         /* a crpfb_algorithm */
-    int32_t resampler;         /* a crpfb_resampler (N > 1) */
-    uint32_t groups;           /* resampling groups, <= N; 0: the resampler's default */
-    uint32_t imh_steps;        /* B, burn-in steps of an IMH sampler; 0: CRPFB_IMH_STEPS_DEFAULT */
-    double rna_exchange;       /* rho in [0, 1]; 0: CRPFB_RNA_EXCHANGE_DEFAULT */
-    int32_t backward;          /* a crpfb_backward (FB-CRPF) */
-    int32_t tv_kind;           /* a crpfb_tv: crpfb_result.tv */
-    double chain_df;           /* Hz, frequency step of the chain grid; 0: 1 / (2 dT) */
-    double chain_dc;           /* Hz/s, chirp step of the chain grid; 0: 1 / (2 dT^2) */
-    uint32_t chain_jump_f;     /* chain continuity |f_{k+1} - f_k - c_k dT| <= jump_f grid steps; 0: 2 */
-    uint32_t chain_jump_c;     /* |c_{k+1} - c_k| <= jump_c grid steps; 0: 2 */
-    /* Front end matched to the noise (docs/algorithm.md "Front end"): 0 (or
-     * 1) keeps the samples as they are, the paper's detector, which is the
-     * locally optimal front end for Gaussian noise. s in [0.5, 1) is the
-     * locally optimal one for circular CGG noise of shape s (crpfb_noise.h):
-     * every sample z becomes z |z|^(2s-2), then the window is scaled to unit
-     * mean power, before anything else sees it (every algorithm, the grid,
-     * the follow-up, the energies). s = 0.5, sim2's noise, is z / |z|: the
-     * phase alone, so the noise-only metric is the same for any circular
-     * i.i.d. noise of any power. Gains 1.8 dB in CGG(0.5) noise and loses
-     * 1 dB in Gaussian noise: match it to the noise. Costs 2*P*K*L reals of
-     * workspace (CRPFB_FRONT_END_BYTES). */
-    double front_end_shape;
-    /* 1: one more follow-up level, the whole block as one span (needs
-     * followup_candidates > 0): the candidate's IF is the cubic fitted to
-     * the first level's refined span centres (their IF and chirp after the
-     * grid search; with one span, a straight line), the block is dechirped
-     * by its integral and the same grid (steps 1/(2T), 1/T^2, T the block)
-     * is searched coherently; its best power is added to the score.
-     * docs/algorithm.md. 0: off. */
-    uint32_t followup_whole;
+    /* each feature's options */
+    crpfb_front_end_options front_end; /* before the bank */
+    crpfb_grid_options grid;
+    crpfb_followup_options followup;   /* after the bank */
+    crpfb_crpf_options crpf;
+    crpfb_fb_options fb;
+    crpfb_chain_options chain;
 } crpfb_config;
 
-/* Most candidates the follow-up re-scores. */
+/* Most candidates the follow-up re-scores, and the largest weight of the
+ * bank's Psi in its statistic (Psi <= P K L CRPFB_SAMPLE_MAX^2 times it must
+ * stay finite in double). */
 #define CRPFB_FOLLOWUP_MAX 64u
+#define CRPFB_FOLLOWUP_WEIGHT_MAX 1e6
 
 /* The paper's experiments (docs/spec.md §8); default == sim2. */
 void crpfb_config_default(crpfb_config *cfg);
@@ -179,25 +213,32 @@ crpfb_status crpfb_chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *n
 #endif
 
 struct crpfb__kernels;
+struct crpfb__algo;
+struct crpfb__stage;
 
 typedef struct crpfb_detector {
     uint32_t CRPFB_PRIVATE(magic);             /* set by crpfb_init */
     crpfb_config CRPFB_PRIVATE(cfg);           /* copy of the configuration */
     crpfb_rng CRPFB_PRIVATE(rng);              /* generate == NULL: built-in Philox */
     const struct crpfb__kernels *CRPFB_PRIVATE(kernels); /* chosen at crpfb_init */
+    const struct crpfb__algo *CRPFB_PRIVATE(algo);       /* the configuration's algorithm */
+    const struct crpfb__stage *CRPFB_PRIVATE(front_end); /* before the bank, or NULL */
+    const struct crpfb__stage *CRPFB_PRIVATE(followup);  /* after the bank, or NULL */
     double CRPFB_PRIVATE(threshold);           /* see crpfb_set_threshold */
     unsigned CRPFB_PRIVATE(threads);
     int CRPFB_PRIVATE(has_result);
     size_t CRPFB_PRIVATE(window_len);          /* P*K*L complex samples */
+    uint32_t CRPFB_PRIVATE(filters);           /* costs kept per block (the chain: 1) */
     crpfb_real CRPFB_PRIVATE(ts), CRPFB_PRIVATE(dT), CRPFB_PRIVATE(T_block); /* derived times */
     size_t CRPFB_PRIVATE(lanes);               /* scratch lanes per thread */
+    /* the workspace's segments (crpfb_segment_id), placed once by crpfb_init */
     crpfb_real *CRPFB_PRIVATE(cost);           /* M*P cumulated costs */
     crpfb_real *CRPFB_PRIVATE(energy);         /* P*K */
     crpfb_real *CRPFB_PRIVATE(freq), *CRPFB_PRIVATE(chirp); /* P*K track */
     crpfb_real *CRPFB_PRIVATE(local), *CRPFB_PRIVATE(dcost); /* P*K */
     uint32_t *CRPFB_PRIVATE(winner);           /* P */
     crpfb_real *CRPFB_PRIVATE(scratch);        /* T x lanes x CRPFB__SCRATCH_ARRAYS */
-    crpfb_real *CRPFB_PRIVATE(front);          /* 2*P*K*L: the window after the front end */
+    void *CRPFB_PRIVATE(seg)[CRPFB_SEG_COUNT]; /* every segment's base, the above included */
     unsigned char *CRPFB_PRIVATE(ws);          /* the workspace */
     size_t CRPFB_PRIVATE(ws_used);             /* its bytes in use, crpfb_workspace_size */
 } crpfb_detector;

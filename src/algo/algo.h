@@ -4,7 +4,7 @@
 
 #include "core/internal.h"
 
-/* Groups of the resampler (config.c): cfg->groups or the scheme's default. */
+/* Groups of the resampler (config.c): cfg->crpf.groups or the scheme's default. */
 uint32_t crpfb__groups(const crpfb_config *cfg);
 
 /* Resample the N particles of filter m before step k (resample.c); k is the

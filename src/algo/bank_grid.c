@@ -45,13 +45,13 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
     double c_abs, f_abs, spread, want, reach;
     uint64_t rows, r = sizeof(crpfb_real);
     memset(pl, 0, sizeof *pl);
-    if (!crpfb__finite(cfg->grid_df) || cfg->grid_df < 0 || !crpfb__finite(cfg->grid_dc) ||
-        cfg->grid_dc < 0)
+    if (!crpfb__finite(cfg->grid.df) || cfg->grid.df < 0 || !crpfb__finite(cfg->grid.dc) ||
+        cfg->grid.dc < 0)
         return CRPFB_E_GRID_STEP;
-    if (cfg->grid_df == 0) {
+    if (cfg->grid.df == 0) {
         pl->R = GRID_R_DEFAULT;
     } else {
-        double R = fs / (cfg->grid_df * L), Ri = floor(R + 0.5);
+        double R = fs / (cfg->grid.df * L), Ri = floor(R + 0.5);
         if (!(Ri >= 1 && Ri <= GRID_R_MAX) || fabs(R - Ri) > 1e-9 * Ri)
             return CRPFB_E_GRID_STEP;
         pl->R = (uint32_t)Ri;
@@ -65,7 +65,7 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
     pl->df = fs / ((double)pl->R * L);
     /* derived chirp step: a rounding error of dc / 2 adds at most a quarter
      * of the frequency grid's phase error over the subinterval */
-    pl->dc = cfg->grid_dc > 0 ? cfg->grid_dc : fs * fs / (2.0 * pl->R * L * L);
+    pl->dc = cfg->grid.dc > 0 ? cfg->grid.dc : fs * fs / (2.0 * pl->R * L * L);
     crpfb__state_bounds(cfg, &c_abs, &f_abs);
     /* the map's tables hold chirp phases of up to CRPFB__PM_BATCH dc (L ts)^2 / 2
      * turns (and dc itself in crpfb_real): finite and wrapped exactly */

@@ -28,7 +28,7 @@ typedef struct chain_grid {
 static void grid_of(const crpfb_detector *det, chain_grid *g)
 {
     const crpfb_config *cfg = &det->cfg;
-    uint32_t jf = cfg->chain_jump_f != 0 ? cfg->chain_jump_f : CRPFB_CHAIN_JUMP_DEFAULT;
+    uint32_t jf = cfg->chain.jump_f != 0 ? cfg->chain.jump_f : CRPFB_CHAIN_JUMP_DEFAULT;
     (void)crpfb__chain_nodes(cfg, &g->nf, &g->nc); /* checked at crpfb_init */
     g->G = g->nf * g->nc;
     g->f0 = cfg->f_min;
@@ -37,7 +37,7 @@ static void grid_of(const crpfb_detector *det, chain_grid *g)
     g->sc = g->nc > 1 ? (cfg->c_max - cfg->c_min) / (g->nc - 1) : 0.0;
     /* one frequency: any jump within the field of view */
     g->tol_f = jf * (g->nf > 1 ? g->sf : cfg->f_max - cfg->f_min) * (1.0 + 1e-9);
-    g->jump_c = cfg->chain_jump_c != 0 ? cfg->chain_jump_c : CRPFB_CHAIN_JUMP_DEFAULT;
+    g->jump_c = cfg->chain.jump_c != 0 ? cfg->chain.jump_c : CRPFB_CHAIN_JUMP_DEFAULT;
 }
 
 /* The chain's segments of the workspace (its base is the first segment's). */

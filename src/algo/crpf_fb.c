@@ -83,7 +83,7 @@ crpfb_real crpfb__fb_run(const crpfb__run *r, uint32_t m)
     fwd.freq = fwd.chirp = fwd.local = fwd.dcost = NULL; /* the forward pass only starts the backward one */
     (void)crpfb__run_crpf(&fwd, m);
     crpfb__scratch_at(r->scratch, CRPFB__PAD(N), &cl);
-    if (det->cfg.backward == CRPFB_BACKWARD_GAUSS) {
+    if (det->cfg.fb.backward == CRPFB_BACKWARD_GAUSS) {
         uint32_t fbest = 0;
         for (i = 1; i < N; i++)
             if (cl.C[i] < cl.C[fbest])

@@ -41,8 +41,8 @@ typedef struct followup_mem {
 static followup_mem followup_carve(const crpfb_detector *det, unsigned t)
 {
     const crpfb_config *cfg = &det->cfg;
-    const size_t R = cfg->followup_candidates, K = cfg->subs_per_block;
-    const size_t span = (size_t)K * cfg->samples_per_sub / (cfg->followup_whole ? 1u : cfg->followup_spans);
+    const size_t R = cfg->followup.candidates, K = cfg->subs_per_block;
+    const size_t span = (size_t)K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans);
     uint64_t off[CRPFB_SEG_COUNT];
     unsigned char *base;
     crpfb_real *a;
@@ -156,7 +156,7 @@ static crpfb_real grid_max(const crpfb_detector *det, crpfb_real *scratch, const
     const crpfb_real ts = det->ts;
     const double Ts = (double)Ls / cfg->sample_rate;
     const double step_f = 0.5 / Ts, step_c = 1.0 / (Ts * Ts);
-    const int32_t nf = (int32_t)cfg->followup_freq_cells, nc = (int32_t)cfg->followup_chirp_cells;
+    const int32_t nf = (int32_t)cfg->followup.freq_cells, nc = (int32_t)cfg->followup.chirp_cells;
     const uint32_t cells = (uint32_t)(2 * nf + 1) * (uint32_t)(2 * nc + 1);
     crpfb__scratch sc; /* the thread's: the follow-up runs after the bank */
     crpfb_real *fa, *ca, *loc, best = 0;
@@ -293,14 +293,14 @@ static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *z
                                   uint32_t m, const followup_mem *mem)
 {
     const crpfb_config *cfg = &det->cfg;
-    const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
+    const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels;
     crpfb_real sum = 0;
     uint32_t l;
     crpfb__trajectory(det, p, m, mem->f, mem->c);
     for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
-        sum += level_score(det, zb, mem, cfg->followup_spans << l, l == 0);
-    if (cfg->followup_whole)
-        sum += whole_score(det, zb, mem, cfg->followup_spans);
+        sum += level_score(det, zb, mem, cfg->followup.spans << l, l == 0);
+    if (cfg->followup.whole)
+        sum += whole_score(det, zb, mem, cfg->followup.spans);
     return sum;
 }
 
@@ -309,7 +309,7 @@ crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint
     const crpfb_config *cfg = &det->cfg;
     const followup_mem shared = followup_carve(det, 0);
     const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
-                                           cfg->followup_candidates, shared.idx, shared.best);
+                                           cfg->followup.candidates, shared.idx, shared.best);
     crpfb_real top = 0;
     long r;
 #ifdef CRPFB_OPENMP

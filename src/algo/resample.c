@@ -118,7 +118,7 @@ static void ring_exchange(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t 
                           uint32_t groups, const crpfb__scratch *cl)
 {
     const uint32_t gmin = N / groups;
-    const double rho = r->det->cfg.rna_exchange != 0.0 ? r->det->cfg.rna_exchange
+    const double rho = r->det->cfg.crpf.rna_exchange != 0.0 ? r->det->cfg.crpf.rna_exchange
                                                        : CRPFB_RNA_EXCHANGE_DEFAULT;
     uint32_t E = (uint32_t)(rho * gmin + 0.5), g, j, e;
     if (E < 1)
@@ -163,7 +163,7 @@ static void ring_exchange(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t 
 static void imh(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N, uint32_t groups,
                 const crpfb__scratch *cl)
 {
-    const uint32_t B = r->det->cfg.imh_steps != 0 ? r->det->cfg.imh_steps : CRPFB_IMH_STEPS_DEFAULT;
+    const uint32_t B = r->det->cfg.crpf.imh_steps != 0 ? r->det->cfg.crpf.imh_steps : CRPFB_IMH_STEPS_DEFAULT;
     const uint32_t q = r->det->cfg.q;
     crpfb_real cmax = 0, delta;
     uint32_t s, j;
@@ -193,7 +193,7 @@ static void imh(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N, uint32_
 void crpfb__resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
                      const crpfb__scratch *cl)
 {
-    const int scheme = r->det->cfg.resampler;
+    const int scheme = r->det->cfg.crpf.resampler;
     const uint32_t groups = crpfb__groups(&r->det->cfg);
     uint32_t g, j;
     if (scheme == CRPFB_RESAMPLE_MULTINOMIAL)

@@ -26,15 +26,15 @@ static void config_common(crpfb_config *cfg)
     cfg->sigma_v = 5.0;
     cfg->q = 5;
     cfg->seed = 1;
-    cfg->followup_candidates = 0; /* the paper's detector: no follow-up */
-    cfg->followup_spans = 0;
-    cfg->followup_freq_cells = 0;
-    cfg->followup_chirp_cells = 0;
-    cfg->followup_levels = 0;
-    cfg->followup_bank_weight = 0.0;
+    cfg->followup.candidates = 0; /* the paper's detector: no follow-up */
+    cfg->followup.spans = 0;
+    cfg->followup.freq_cells = 0;
+    cfg->followup.chirp_cells = 0;
+    cfg->followup.levels = 0;
+    cfg->followup.bank_weight = 0.0;
     cfg->evaluation = CRPFB_EVAL_EXACT;
-    cfg->grid_df = 0.0; /* derived (CRPFB_EVAL_GRID) */
-    cfg->grid_dc = 0.0;
+    cfg->grid.df = 0.0; /* derived (CRPFB_EVAL_GRID) */
+    cfg->grid.dc = 0.0;
 }
 
 void crpfb_config_sim1(crpfb_config *cfg)
@@ -72,14 +72,14 @@ void crpfb_config_beyond_paper(crpfb_config *cfg)
     if (cfg == NULL)
         return;
     crpfb_config_sim2(cfg);
-    cfg->followup_candidates = 8;
-    cfg->followup_spans = 2;
-    cfg->followup_freq_cells = 4;
-    cfg->followup_chirp_cells = 4;
-    cfg->followup_levels = 3;   /* spans of 0.5 s, 0.25 s and 0.125 s */
-    cfg->followup_whole = 1;    /* and the whole second along a cubic IF */
-    cfg->followup_bank_weight = 1.0; /* plus the bank's own Psi */
-    cfg->front_end_shape = 0.5; /* sim2's noise is CGG(0.5) */
+    cfg->followup.candidates = 8;
+    cfg->followup.spans = 2;
+    cfg->followup.freq_cells = 4;
+    cfg->followup.chirp_cells = 4;
+    cfg->followup.levels = 3;   /* spans of 0.5 s, 0.25 s and 0.125 s */
+    cfg->followup.whole = 1;    /* and the whole second along a cubic IF */
+    cfg->followup.bank_weight = 1.0; /* plus the bank's own Psi */
+    cfg->front_end.shape = 0.5; /* sim2's noise is CGG(0.5) */
 }
 
 void crpfb_config_default(crpfb_config *cfg)
@@ -93,17 +93,17 @@ void crpfb_config_default(crpfb_config *cfg)
 
 static crpfb_status check_followup(const crpfb_config *cfg)
 {
-    const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
-    const uint64_t finest = (uint64_t)cfg->followup_spans << (levels > 8u ? 0u : levels - 1u);
-    if (cfg->followup_candidates == 0)
+    const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels;
+    const uint64_t finest = (uint64_t)cfg->followup.spans << (levels > 8u ? 0u : levels - 1u);
+    if (cfg->followup.candidates == 0)
         return CRPFB_OK;
-    if (levels > 8u || cfg->followup_spans == 0 || finest > cfg->subs_per_block ||
+    if (levels > 8u || cfg->followup.spans == 0 || finest > cfg->subs_per_block ||
         cfg->subs_per_block % finest != 0 ||
-        !crpfb__finite(cfg->followup_bank_weight) || cfg->followup_bank_weight < 0.0 ||
-        cfg->followup_candidates > cfg->filters ||
-        cfg->followup_candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
-        cfg->followup_freq_cells > 1024u || cfg->followup_chirp_cells > 1024u ||
-        cfg->followup_whole > 1u)
+        !crpfb__finite(cfg->followup.bank_weight) || cfg->followup.bank_weight < 0.0 ||
+        cfg->followup.candidates > cfg->filters ||
+        cfg->followup.candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
+        cfg->followup.freq_cells > 1024u || cfg->followup.chirp_cells > 1024u ||
+        cfg->followup.whole > 1u)
         return CRPFB_E_FOLLOWUP;
     return CRPFB_OK;
 }
@@ -126,7 +126,7 @@ static uint32_t grid_points(double lo, double hi, double step)
 uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
 {
     const double dT = (double)cfg->samples_per_sub / cfg->sample_rate;
-    double df = cfg->chain_df, dc = cfg->chain_dc;
+    double df = cfg->chain.df, dc = cfg->chain.dc;
     if (!crpfb__finite(df) || !crpfb__finite(dc) || df < 0.0 || dc < 0.0)
         return 0;
     if (df == 0.0)
@@ -140,17 +140,17 @@ uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
     return *nf * *nc;
 }
 
-/* Groups the resampler uses when cfg->groups is 0. */
+/* Groups the resampler uses when cfg->crpf.groups is 0. */
 static uint64_t groups_of(const crpfb_config *cfg)
 {
     uint64_t n = cfg->particles;
-    if (cfg->groups != 0)
-        return cfg->groups;
-    if (cfg->resampler == CRPFB_RESAMPLE_LOCAL)
+    if (cfg->crpf.groups != 0)
+        return cfg->crpf.groups;
+    if (cfg->crpf.resampler == CRPFB_RESAMPLE_LOCAL)
         return n;
-    if (cfg->resampler == CRPFB_RESAMPLE_RNA)
+    if (cfg->crpf.resampler == CRPFB_RESAMPLE_RNA)
         return n / 4 > 0 ? n / 4 : 1;
-    if (cfg->resampler == CRPFB_RESAMPLE_IMH)
+    if (cfg->crpf.resampler == CRPFB_RESAMPLE_IMH)
         return n / 2 > 0 ? n / 2 : 1;
     return 1;
 }
@@ -159,24 +159,24 @@ static uint64_t groups_of(const crpfb_config *cfg)
 static crpfb_status check_algorithm(const crpfb_config *cfg)
 {
     uint32_t nf, nc;
-    uint64_t steps = cfg->imh_steps != 0 ? cfg->imh_steps : CRPFB_IMH_STEPS_DEFAULT;
+    uint64_t steps = cfg->crpf.imh_steps != 0 ? cfg->crpf.imh_steps : CRPFB_IMH_STEPS_DEFAULT;
     if (cfg->algorithm < CRPFB_ALGO_BANK || cfg->algorithm > CRPFB_ALGO_CHIRPLET_CHAIN)
         return CRPFB_E_ALGORITHM;
-    if (cfg->resampler < CRPFB_RESAMPLE_MULTINOMIAL || cfg->resampler > CRPFB_RESAMPLE_IMH)
+    if (cfg->crpf.resampler < CRPFB_RESAMPLE_MULTINOMIAL || cfg->crpf.resampler > CRPFB_RESAMPLE_IMH)
         return CRPFB_E_RESAMPLER;
-    if (cfg->groups > cfg->particles)
+    if (cfg->crpf.groups > cfg->particles)
         return CRPFB_E_GROUPS;
     /* sampler s draws with counters s B + slot .. : all below 2^31 */
-    if (cfg->resampler == CRPFB_RESAMPLE_IMH &&
+    if (cfg->crpf.resampler == CRPFB_RESAMPLE_IMH &&
         groups_of(cfg) * steps + cfg->particles > CRPFB__INDEX_MAX)
         return CRPFB_E_IMH_STEPS;
-    if (!crpfb__finite(cfg->rna_exchange) || cfg->rna_exchange < 0.0 || cfg->rna_exchange > 1.0)
+    if (!crpfb__finite(cfg->crpf.rna_exchange) || cfg->crpf.rna_exchange < 0.0 || cfg->crpf.rna_exchange > 1.0)
         return CRPFB_E_RNA_EXCHANGE;
-    if (cfg->backward < CRPFB_BACKWARD_COPY || cfg->backward > CRPFB_BACKWARD_GAUSS)
+    if (cfg->fb.backward < CRPFB_BACKWARD_COPY || cfg->fb.backward > CRPFB_BACKWARD_GAUSS)
         return CRPFB_E_BACKWARD;
-    if (cfg->tv_kind < CRPFB_TV_CURVE || cfg->tv_kind > CRPFB_TV_CHIRP)
+    if (cfg->fb.tv_kind < CRPFB_TV_CURVE || cfg->fb.tv_kind > CRPFB_TV_CHIRP)
         return CRPFB_E_TV_KIND;
-    if (cfg->chain_jump_f > CRPFB__CHAIN_MAX_NODES || cfg->chain_jump_c > CRPFB__CHAIN_MAX_NODES)
+    if (cfg->chain.jump_f > CRPFB__CHAIN_MAX_NODES || cfg->chain.jump_c > CRPFB__CHAIN_MAX_NODES)
         return CRPFB_E_CHAIN_GRID;
     if (cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN &&
         (crpfb__chain_nodes(cfg, &nf, &nc) == 0 ||
@@ -261,20 +261,20 @@ static crpfb_status check_ranges(const crpfb_config *cfg)
         !positive_real(1.0 / T) || !(T >= CRPFB__REAL_TINY))
         return CRPFB_E_SAMPLE_RATE;
     crpfb__state_bounds(cfg, &C, &F);
-    if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->grid_dc > 0)
-        C += 0.5 * cfg->grid_dc; /* the map's chirp rows lie up to dc / 2 beyond the states */
+    if (cfg->evaluation == CRPFB_EVAL_GRID && cfg->grid.dc > 0)
+        C += 0.5 * cfg->grid.dc; /* the map's chirp rows lie up to dc / 2 beyond the states */
     phase = F * dT + C * dT * dT;
     if (!(phase <= CRPFB__PHASE_MAX)) /* (false for NaN or Inf too) */
         return CRPFB_E_PHASE_RANGE;
     if (!derived_hold(cfg, fa, ca, dT, V, C, F, T))
         return CRPFB_E_REAL_RANGE;
-    if (cfg->followup_candidates > 0) {
+    if (cfg->followup.candidates > 0) {
         /* the follow-up's grid offsets on its shortest span T_s: chirps up to
          * cells / T_s^2, frequencies up to cells / T_s (crpfb_real atoms) */
-        const uint32_t levels = cfg->followup_levels == 0 ? 1u : cfg->followup_levels;
-        const double spans = (double)cfg->followup_spans * (double)(1u << (levels - 1u));
+        const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels;
+        const double spans = (double)cfg->followup.spans * (double)(1u << (levels - 1u));
         const double rate = spans / T; /* 1 / T_s */
-        const double nf = cfg->followup_freq_cells + 1.0, nc = cfg->followup_chirp_cells + 1.0;
+        const double nf = cfg->followup.freq_cells + 1.0, nc = cfg->followup.chirp_cells + 1.0;
         if (!real_holds(nc * rate * rate) || !real_holds((nf + nc) * rate) ||
             !real_holds(C + nc * rate * rate))
             return CRPFB_E_REAL_RANGE;
@@ -317,8 +317,8 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
         return CRPFB_E_Q;
     if (check_followup(cfg) != CRPFB_OK)
         return CRPFB_E_FOLLOWUP;
-    if (!(cfg->front_end_shape == 0.0 ||
-          (cfg->front_end_shape >= 0.5 && cfg->front_end_shape <= 1.0))) /* (NaN fails) */
+    if (!(cfg->front_end.shape == 0.0 ||
+          (cfg->front_end.shape >= 0.5 && cfg->front_end.shape <= 1.0))) /* (NaN fails) */
         return CRPFB_E_FRONT_END;
     samples = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block; /* (each factor < 2^32) */
     if (samples > CRPFB__INDEX_MAX)
@@ -333,13 +333,13 @@ crpfb_status crpfb_config_check(const crpfb_config *cfg)
     if (st != CRPFB_OK)
         return st;
     /* the follow-up and the grid evaluation are options of the bank */
-    if (cfg->algorithm != CRPFB_ALGO_BANK && cfg->followup_candidates != 0)
+    if (cfg->algorithm != CRPFB_ALGO_BANK && cfg->followup.candidates != 0)
         return CRPFB_E_FOLLOWUP;
     if (cfg->evaluation != CRPFB_EVAL_EXACT && cfg->evaluation != CRPFB_EVAL_GRID)
         return CRPFB_E_EVALUATION;
     if (cfg->evaluation == CRPFB_EVAL_GRID && (cfg->particles != 1 || cfg->algorithm != CRPFB_ALGO_BANK))
         return CRPFB_E_EVALUATION; /* only one-particle trajectories are data-independent */
-    if (!crpfb__finite(cfg->grid_df) || cfg->grid_df < 0.0 || !crpfb__finite(cfg->grid_dc) || cfg->grid_dc < 0.0)
+    if (!crpfb__finite(cfg->grid.df) || cfg->grid.df < 0.0 || !crpfb__finite(cfg->grid.dc) || cfg->grid.dc < 0.0)
         return CRPFB_E_GRID_STEP;
     st = check_ranges(cfg);
     if (st != CRPFB_OK)

@@ -64,7 +64,7 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     d.dcost = (crpfb_real *)(void *)(base + off[CRPFB_SEG_DCOST]);
     d.winner = (uint32_t *)(void *)(base + off[CRPFB_SEG_WINNER]);
     d.scratch = (crpfb_real *)(void *)(base + off[CRPFB_SEG_SCRATCH]);
-    d.front = (crpfb_real *)(void *)(base + off[CRPFB_SEG_FRONT_END]);
+    d.seg[CRPFB_SEG_FRONT_END] = base + off[CRPFB_SEG_FRONT_END];
     d.ws = base;
     d.ws_used = (size_t)need;
     if (cfg->evaluation == CRPFB_EVAL_GRID)
@@ -223,7 +223,7 @@ static void fill_result(const crpfb_detector *det, crpfb_result *out)
     out->chirp = det->chirp;
     out->local = det->local;
     out->dcost = det->dcost;
-    out->tv = crpfb__track_tv(det->cfg.tv_kind, det->freq, det->chirp, PK,
+    out->tv = crpfb__track_tv(det->cfg.fb.tv_kind, det->freq, det->chirp, PK,
                               det->cfg.samples_per_sub, (double)det->ts);
 }
 
@@ -249,8 +249,8 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     if (st != CRPFB_OK)
         return st;
     if (crpfb__front_end_active(cfg)) { /* everything below sees the front end's output */
-        crpfb__front_end(cfg, z, n, det->front);
-        z = det->front;
+        crpfb__front_end(cfg, z, n, (crpfb_real *)det->seg[CRPFB_SEG_FRONT_END]);
+        z = (const crpfb_real *)det->seg[CRPFB_SEG_FRONT_END];
     }
 
     L = cfg->samples_per_sub;
@@ -273,14 +273,14 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                 best = (uint32_t)i;
         det->winner[p] = best;
         (void)replay(det, zb, p, best);
-        if (cfg->followup_candidates > 0)
+        if (cfg->followup.candidates > 0)
             followup += crpfb__followup(det, zb, p);
     }
     crpfb__fpenv_leave(env);
     det->has_result = 1;
     fill_result(det, out);
-    if (cfg->followup_candidates > 0) { /* the follow-up's statistic replaces Psi */
-        out->metric = followup + cfg->followup_bank_weight * out->metric;
+    if (cfg->followup.candidates > 0) { /* the follow-up's statistic replaces Psi */
+        out->metric = followup + cfg->followup.bank_weight * out->metric;
         out->detected = out->metric > det->threshold;
     }
     return CRPFB_OK;

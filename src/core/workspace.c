@@ -88,13 +88,13 @@ uint64_t crpfb__workspace_carve(const crpfb_config *cfg, uint64_t off[CRPFB_SEG_
     /* CRPFB_FOLLOWUP_BYTES: indices and costs of R candidates, and per thread
      * a trajectory, the refined span centres and the longest span (the block
      * with followup_whole) */
-    s.followup = cfg->followup_candidates == 0 || cfg->followup_spans == 0
+    s.followup = cfg->followup.candidates == 0 || cfg->followup.spans == 0
                      ? 0
-                     : 2u * (uint64_t)cfg->followup_candidates +
+                     : 2u * (uint64_t)cfg->followup.candidates +
                            (uint64_t)CRPFB_MAX_THREADS *
                                (4u * (uint64_t)cfg->subs_per_block +
                                 2u * (uint64_t)cfg->subs_per_block * cfg->samples_per_sub /
-                                    (cfg->followup_whole ? 1u : cfg->followup_spans));
+                                    (cfg->followup.whole ? 1u : cfg->followup.spans));
     /* CRPFB_FRONT_END_BYTES: the window after the front end */
     s.front_end = crpfb__front_end_active(cfg)
                       ? 2u * s.PK * cfg->samples_per_sub

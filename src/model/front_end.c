@@ -1,5 +1,5 @@
 /*
- * front_end.c - the front end matched to the noise (crpfb_config.front_end_shape).
+ * front_end.c - the front end matched to the noise (crpfb_config.front_end.shape).
  *
  * For weak signals the locally optimal detector in i.i.d. noise of density
  * p(z) correlates the atoms with g(z) = -grad log p(z) instead of z. Circular
@@ -16,12 +16,12 @@
 
 int crpfb__front_end_active(const crpfb_config *cfg)
 {
-    return cfg->front_end_shape > 0.0 && cfg->front_end_shape < 1.0;
+    return cfg->front_end.shape > 0.0 && cfg->front_end.shape < 1.0;
 }
 
 void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out)
 {
-    const double e = 2.0 * cfg->front_end_shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1) */
+    const double e = 2.0 * cfg->front_end.shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1) */
     double power = 0.0, peak = 0.0, scale;
     size_t i;
     /* |z| relative to the window's largest component, so that |g| stays near

@@ -203,14 +203,14 @@ static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
            a->filters == b->filters && a->particles == b->particles && a->f_min == b->f_min &&
            a->f_max == b->f_max && a->c_min == b->c_min && a->c_max == b->c_max &&
            a->prior == b->prior && a->sigma_v == b->sigma_v && a->q == b->q &&
-           a->seed == b->seed && a->followup_candidates == b->followup_candidates &&
-           a->followup_spans == b->followup_spans &&
-           a->followup_freq_cells == b->followup_freq_cells &&
-           a->followup_chirp_cells == b->followup_chirp_cells &&
-           a->followup_levels == b->followup_levels &&
-           a->followup_bank_weight == b->followup_bank_weight &&
-           a->evaluation == b->evaluation && a->grid_df == b->grid_df && a->grid_dc == b->grid_dc &&
-           a->front_end_shape == b->front_end_shape && a->followup_whole == b->followup_whole;
+           a->seed == b->seed && a->followup.candidates == b->followup.candidates &&
+           a->followup.spans == b->followup.spans &&
+           a->followup.freq_cells == b->followup.freq_cells &&
+           a->followup.chirp_cells == b->followup.chirp_cells &&
+           a->followup.levels == b->followup.levels &&
+           a->followup.bank_weight == b->followup.bank_weight &&
+           a->evaluation == b->evaluation && a->grid.df == b->grid.df && a->grid.dc == b->grid.dc &&
+           a->front_end.shape == b->front_end.shape && a->followup.whole == b->followup.whole;
 }
 
 crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,

@@ -151,7 +151,7 @@ const crpfb_threshold_entry crpfb__threshold_table[13] = {
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
       .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
      /* mu 15.65625 sigma 2.241274 xi -0.1028593 nll 232260.8567 */
      0x1.f50006p+3f, 0x1.1ee214p+1f, -0x1.a54fd8p-4f, 0x1.c5a26da984c71p+17,
@@ -169,7 +169,7 @@ const crpfb_threshold_entry crpfb__threshold_table[13] = {
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
       .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
      /* mu 15.48231 sigma 2.468324 xi -0.1038476 nll 241822.5122 */
      0x1.ef6f1cp+3f, 0x1.3bf20ap+1f, -0x1.a95c1cp-4f, 0x1.d84f419065d88p+17,
@@ -187,7 +187,7 @@ const crpfb_threshold_entry crpfb__threshold_table[13] = {
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
       .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
      /* mu 26.88894 sigma 2.959229 xi -0.1304155 nll 258338.4278 */
      0x1.ae3914p+4f, 0x1.7ac8p+1f, -0x1.0b1744p-3f, 0x1.f89136c358fb5p+17,
@@ -205,7 +205,7 @@ const crpfb_threshold_entry crpfb__threshold_table[13] = {
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
       .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
      /* mu 26.7214 sigma 3.231085 xi -0.1327383 nll 266930.7284 */
      0x1.ab8ad6p+4f, 0x1.9d943p+1f, -0x1.0fd91cp-3f, 0x1.04acae9dbed2cp+18,
@@ -223,7 +223,7 @@ const crpfb_threshold_entry crpfb__threshold_table[13] = {
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
       .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
      /* mu 33.00465 sigma 4.146492 xi -0.1610121 nll 290116.2559 */
      0x1.080984p+5f, 0x1.096022p+2f, -0x1.49c0b8p-3f, 0x1.1b51105ffb43ap+18,
@@ -241,7 +241,7 @@ const crpfb_threshold_entry crpfb__threshold_table[13] = {
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
       .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u, .evaluation = 1, .grid_df = 0x0p+0, .grid_dc = 0x0p+0},
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
      /* mu 32.60601 sigma 4.354668 xi -0.1273532 nll 296350.8331 */
      0x1.04d91ap+5f, 0x1.16b2ep+2f, -0x1.04d1c2p-3f, 0x1.2167b5515e94bp+18,

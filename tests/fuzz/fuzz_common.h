@@ -125,10 +125,10 @@ static inline void fz_print_config(const crpfb_config *c)
     fprintf(stderr,
             "     followup R=%u S=%u cells=%ux%u levels=%u whole=%u weight=%.17g "
             "front_end_shape=%.17g evaluation=%d\n",
-            (unsigned)c->followup_candidates, (unsigned)c->followup_spans,
-            (unsigned)c->followup_freq_cells, (unsigned)c->followup_chirp_cells,
-            (unsigned)c->followup_levels, (unsigned)c->followup_whole, c->followup_bank_weight,
-            c->front_end_shape, (int)c->evaluation);
+            (unsigned)c->followup.candidates, (unsigned)c->followup.spans,
+            (unsigned)c->followup.freq_cells, (unsigned)c->followup.chirp_cells,
+            (unsigned)c->followup.levels, (unsigned)c->followup.whole, c->followup.bank_weight,
+            c->front_end.shape, (int)c->evaluation);
 }
 
 /*

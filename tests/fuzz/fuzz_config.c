@@ -82,20 +82,20 @@ static void make_config(fz_reader *r, crpfb_config *c)
         if (mask & (1u << 12)) c->q = small_u32(r);
         if (mask & (1u << 13)) c->seed = fz_u64(r);
         if (mask & (1u << 14)) c->evaluation = (int32_t)(fz_u8(r) % 4u) - 1; /* -1 .. 2 */
-        if (mask & (1u << 15)) c->grid_df = fz_double(r);
-        if (mask & (1u << 16)) c->grid_dc = fz_double(r);
+        if (mask & (1u << 15)) c->grid.df = fz_double(r);
+        if (mask & (1u << 16)) c->grid.dc = fz_double(r);
         if (mask & (1u << 17)) /* half the time a valid shape, else any double */
-            c->front_end_shape = (fz_u8(r) & 1u) ? 0.5 + fz_u8(r) / 510.0 : fz_double(r);
+            c->front_end.shape = (fz_u8(r) & 1u) ? 0.5 + fz_u8(r) / 510.0 : fz_double(r);
         if (mask & (1u << 18)) { /* the follow-up, mostly small valid settings */
             const uint8_t k = fz_u8(r);
-            c->followup_candidates = 1u + (k & 7u);
-            c->followup_spans = 1u + ((k >> 3) & 3u);
-            c->followup_levels = (k >> 5) & 3u;
-            c->followup_whole = (k >> 7) & 1u;
-            c->followup_freq_cells = fz_u8(r) & 7u;
-            c->followup_chirp_cells = fz_u8(r) & 7u;
-            if (mask & (1u << 19)) c->followup_bank_weight = fz_double(r);
-            if (mask & (1u << 20)) c->followup_whole = fz_u32(r);
+            c->followup.candidates = 1u + (k & 7u);
+            c->followup.spans = 1u + ((k >> 3) & 3u);
+            c->followup.levels = (k >> 5) & 3u;
+            c->followup.whole = (k >> 7) & 1u;
+            c->followup.freq_cells = fz_u8(r) & 7u;
+            c->followup.chirp_cells = fz_u8(r) & 7u;
+            if (mask & (1u << 19)) c->followup.bank_weight = fz_double(r);
+            if (mask & (1u << 20)) c->followup.whole = fz_u32(r);
         }
     }
 }
@@ -146,12 +146,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
      * the grid adds its segment */
     if (cfg.evaluation == CRPFB_EVAL_EXACT)
         FZ_CHECK(ws_bytes == CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks) +
-                                 (cfg.front_end_shape > 0 && cfg.front_end_shape < 1
+                                 (cfg.front_end.shape > 0 && cfg.front_end.shape < 1
                                       ? CRPFB_FRONT_END_BYTES(cfg.subs_per_block, cfg.samples_per_sub, cfg.blocks)
                                       : 0) +
-                                 CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, cfg.subs_per_block,
+                                 CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, cfg.subs_per_block,
                                                       cfg.samples_per_sub,
-                                                      cfg.followup_whole ? 1u : cfg.followup_spans),
+                                                      cfg.followup.whole ? 1u : cfg.followup.spans),
                  "crpfb_workspace_size %zu != the macros' sum", ws_bytes);
     else
         FZ_CHECK(ws_bytes > CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks),

@@ -54,15 +54,15 @@ static void make_config(fz_reader *r, crpfb_config *c)
     {
         const uint8_t e = fz_u8(r); /* the front end and the follow-up */
         if (e & 1u)
-            c->front_end_shape = (e & 2u) ? 0.5 : 0.5 + (double)(e >> 2) / 128.0;
+            c->front_end.shape = (e & 2u) ? 0.5 : 0.5 + (double)(e >> 2) / 128.0;
         if ((e & 0x80u) && c->particles == 1) {
-            c->followup_candidates = 1u + ((e >> 3) & 1u) < c->filters ? 1u + ((e >> 3) & 1u) : c->filters;
-            c->followup_spans = 1;
-            c->followup_levels = 1u + (c->subs_per_block % 2u == 0 ? (e >> 4) & 1u : 0u);
-            c->followup_whole = (e >> 5) & 1u;
-            c->followup_freq_cells = 2;
-            c->followup_chirp_cells = 1;
-            c->followup_bank_weight = (e & 0x40u) ? 1.0 : 0.0;
+            c->followup.candidates = 1u + ((e >> 3) & 1u) < c->filters ? 1u + ((e >> 3) & 1u) : c->filters;
+            c->followup.spans = 1;
+            c->followup.levels = 1u + (c->subs_per_block % 2u == 0 ? (e >> 4) & 1u : 0u);
+            c->followup.whole = (e >> 5) & 1u;
+            c->followup.freq_cells = 2;
+            c->followup.chirp_cells = 1;
+            c->followup.bank_weight = (e & 0x40u) ? 1.0 : 0.0;
         }
     }
 }
@@ -217,13 +217,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             size_t L = cfg.samples_per_sub, k, j;
             /* a front end scales the window to unit mean power: a subinterval
              * then holds at most the window's n */
-            const int front = cfg.front_end_shape > 0.0 && cfg.front_end_shape < 1.0;
+            const int front = cfg.front_end.shape > 0.0 && cfg.front_end.shape < 1.0;
             FZ_CHECK(isfinite(res.metric), "metric %g for bounded input", res.metric);
-            if (cfg.followup_candidates == 0)
+            if (cfg.followup.candidates == 0)
                 FZ_CHECK(fabs(sum - res.metric) <= 1e-4 * (fabs(res.metric) + 1e-30) + 1e-30,
                          "metric %.9g != sum of local %.9g", res.metric, sum);
             else /* the follow-up's score is a sum of powers, >= 0, plus the weighted Psi */
-                FZ_CHECK(res.metric >= cfg.followup_bank_weight * sum * (1.0 - 1e-4) - 1e-30,
+                FZ_CHECK(res.metric >= cfg.followup.bank_weight * sum * (1.0 - 1e-4) - 1e-30,
                          "metric %.9g below the weighted Psi %.9g", res.metric, sum);
             for (k = 0; k < P * K; k++) {
                 double e = 0.0;

@@ -56,17 +56,17 @@ static void test_one_group_is_systematic(void **state)
     size_t s;
     (void)state;
     crpf_config(&cfg, 64);
-    cfg.resampler = CRPFB_RESAMPLE_SYSTEMATIC;
+    cfg.crpf.resampler = CRPFB_RESAMPLE_SYSTEMATIC;
     run(&cfg, ws_a, &da, &ra);
     for (s = 0; s < 2; s++) {
-        cfg.resampler = schemes[s];
-        cfg.groups = 1;
+        cfg.crpf.resampler = schemes[s];
+        cfg.crpf.groups = 1;
         run(&cfg, ws_b, &db, &rb);
         assert_same_result(&ra, &rb);
     }
     /* and every scheme differs from multinomial (the draws are not the same) */
-    cfg.resampler = CRPFB_RESAMPLE_MULTINOMIAL;
-    cfg.groups = 0;
+    cfg.crpf.resampler = CRPFB_RESAMPLE_MULTINOMIAL;
+    cfg.crpf.groups = 0;
     run(&cfg, ws_b, &db, &rb);
     assert_true(ra.metric != rb.metric);
 }
@@ -81,11 +81,11 @@ static void test_zero_options_are_defaults(void **state)
     (void)state;
     crpf_config(&cfg, 32);
     run(&cfg, ws_a, &da, &ra);
-    cfg.resampler = CRPFB_RESAMPLE_MULTINOMIAL;
-    cfg.imh_steps = 17;     /* options of other schemes change nothing */
-    cfg.rna_exchange = 0.5;
-    cfg.backward = CRPFB_BACKWARD_GAUSS;
-    cfg.chain_df = 3;
+    cfg.crpf.resampler = CRPFB_RESAMPLE_MULTINOMIAL;
+    cfg.crpf.imh_steps = 17;     /* options of other schemes change nothing */
+    cfg.crpf.rna_exchange = 0.5;
+    cfg.fb.backward = CRPFB_BACKWARD_GAUSS;
+    cfg.chain.df = 3;
     run(&cfg, ws_b, &db, &rb);
     assert_same_result(&ra, &rb);
 }
@@ -99,13 +99,13 @@ static void test_local_one_particle_groups_ignore_q(void **state)
     crpfb_result ra, rb;
     (void)state;
     crpf_config(&cfg, 40);
-    cfg.resampler = CRPFB_RESAMPLE_LOCAL; /* default: 40 groups of one */
+    cfg.crpf.resampler = CRPFB_RESAMPLE_LOCAL; /* default: 40 groups of one */
     cfg.q = 1;
     run(&cfg, ws_a, &da, &ra);
     cfg.q = 9;
     run(&cfg, ws_b, &db, &rb);
     assert_same_result(&ra, &rb);
-    cfg.groups = 4; /* groups of 10 do resample, and q matters */
+    cfg.crpf.groups = 4; /* groups of 10 do resample, and q matters */
     run(&cfg, ws_b, &db, &rb);
     assert_true(ra.metric != rb.metric);
 }
@@ -142,7 +142,7 @@ static void test_fb_tv_and_backward_track(void **state)
     cfg.algorithm = CRPFB_ALGO_FB_CRPF;
     for (t = 0; t < 3; t++) {
         double ts = 1.0 / cfg.sample_rate, span = (cfg.samples_per_sub - 1) * ts, tv = 0;
-        cfg.tv_kind = kinds[t];
+        cfg.fb.tv_kind = kinds[t];
         run(&cfg, ws_b, &db, &rb);
         for (k = 0; k < K; k++) {
             double f = rb.freq[k], c = rb.chirp[k];
@@ -191,8 +191,8 @@ static void test_chain_vacuous_constraint(void **state)
     (void)state;
     crpfb_config_sim2(&cfg);
     cfg.algorithm = CRPFB_ALGO_CHIRPLET_CHAIN;
-    cfg.chain_jump_f = 1000;
-    cfg.chain_jump_c = 1000;
+    cfg.chain.jump_f = 1000;
+    cfg.chain.jump_c = 1000;
     run(&cfg, ws_a, &det, &res);
     assert_int_equal(crpfb_chain_grid(&cfg, &nf, &nc), CRPFB_OK);
     assert_int_equal(nf, 21); /* 160 Hz at 8 Hz */
@@ -259,8 +259,8 @@ static void test_workspace_sizes(void **state)
             crpfb_config_sim2(&cfg);
             cfg.algorithm = CRPFB_ALGO_CHIRPLET_CHAIN;
             cfg.subs_per_block = (uint32_t)K;
-            cfg.chain_df = dfs[a];
-            cfg.chain_dc = dfs[a] * 10;
+            cfg.chain.df = dfs[a];
+            cfg.chain.dc = dfs[a] * 10;
             assert_int_equal(crpfb_chain_grid(&cfg, &nf, &nc), CRPFB_OK);
             G = (size_t)nf * nc;
             lanes = (G + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
@@ -295,26 +295,26 @@ static void test_statuses(void **state)
     } while (0)
     EXPECT(algorithm, 3, CRPFB_E_ALGORITHM);
     EXPECT(algorithm, -1, CRPFB_E_ALGORITHM);
-    EXPECT(resampler, 5, CRPFB_E_RESAMPLER);
-    EXPECT(groups, 9, CRPFB_E_GROUPS);
+    EXPECT(crpf.resampler, 5, CRPFB_E_RESAMPLER);
+    EXPECT(crpf.groups, 9, CRPFB_E_GROUPS);
     crpf_config(&cfg, 8);
-    cfg.resampler = CRPFB_RESAMPLE_IMH;
-    cfg.imh_steps = 0x7fffffffu;
+    cfg.crpf.resampler = CRPFB_RESAMPLE_IMH;
+    cfg.crpf.imh_steps = 0x7fffffffu;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_IMH_STEPS);
-    EXPECT(imh_steps, 0x7fffffffu, CRPFB_OK); /* unused by other schemes */
-    EXPECT(rna_exchange, 1.01, CRPFB_E_RNA_EXCHANGE);
-    EXPECT(rna_exchange, -0.1, CRPFB_E_RNA_EXCHANGE);
-    EXPECT(rna_exchange, NAN, CRPFB_E_RNA_EXCHANGE);
-    EXPECT(backward, 2, CRPFB_E_BACKWARD);
-    EXPECT(tv_kind, 3, CRPFB_E_TV_KIND);
-    EXPECT(chain_jump_f, 0xffffffffu, CRPFB_E_CHAIN_GRID);
+    EXPECT(crpf.imh_steps, 0x7fffffffu, CRPFB_OK); /* unused by other schemes */
+    EXPECT(crpf.rna_exchange, 1.01, CRPFB_E_RNA_EXCHANGE);
+    EXPECT(crpf.rna_exchange, -0.1, CRPFB_E_RNA_EXCHANGE);
+    EXPECT(crpf.rna_exchange, NAN, CRPFB_E_RNA_EXCHANGE);
+    EXPECT(fb.backward, 2, CRPFB_E_BACKWARD);
+    EXPECT(fb.tv_kind, 3, CRPFB_E_TV_KIND);
+    EXPECT(chain.jump_f, 0xffffffffu, CRPFB_E_CHAIN_GRID);
     crpf_config(&cfg, 8);
     cfg.algorithm = CRPFB_ALGO_CHIRPLET_CHAIN;
-    cfg.chain_df = -1;
+    cfg.chain.df = -1;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_CHAIN_GRID);
-    cfg.chain_df = 1e-6; /* 1.6e8 frequencies */
+    cfg.chain.df = 1e-6; /* 1.6e8 frequencies */
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_CHAIN_GRID);
-    cfg.chain_df = INFINITY;
+    cfg.chain.df = INFINITY;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_CHAIN_GRID);
     assert_string_equal(crpfb_status_str(CRPFB_E_GROUPS), "CRPFB_E_GROUPS");
     assert_string_equal(crpfb_status_str(CRPFB_E_CHAIN_GRID), "CRPFB_E_CHAIN_GRID");

@@ -19,12 +19,12 @@ static void test_preset_and_workspace(void **state)
     crpfb_config_beyond_paper(&cfg);
     crpfb_config_sim2(&s2);
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
-    assert_int_equal(s2.followup_candidates, 0);
-    assert_true(cfg.followup_candidates > 0 && cfg.filters == s2.filters);
+    assert_int_equal(s2.followup.candidates, 0);
+    assert_true(cfg.followup.candidates > 0 && cfg.filters == s2.filters);
     assert_int_equal(crpfb_workspace_size(&s2), CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1));
     assert_int_equal(crpfb_workspace_size(&cfg),
                      CRPFB_WORKSPACE_BYTES(cfg.filters, 1, 16, 1) +
-                         CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, 16, 32, 1) + /* whole: S = 1 */
+                         CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, 16, 32, 1) + /* whole: S = 1 */
                          CRPFB_FRONT_END_BYTES(16, 32, 1));
     assert_true(crpfb_workspace_size(&cfg) <= sizeof ws);
     assert_int_equal(crpfb_init(&det, &cfg, ws, crpfb_workspace_size(&cfg) - 1, NULL),
@@ -41,7 +41,7 @@ static void test_preset_and_workspace(void **state)
     /* a noiseless chirp: three levels of coherent spans (2 x 256, 4 x 128 and
      * 8 x 64 samples) and the whole block, each at most the chirp's energy
      * 512, plus the bank's Psi (at most 512 too) */
-    assert_true(cfg.followup_whole == 1 && cfg.followup_levels == 3 && cfg.followup_bank_weight == 1.0);
+    assert_true(cfg.followup.whole == 1 && cfg.followup.levels == 3 && cfg.followup.bank_weight == 1.0);
     assert_true(a.metric > 2200.0 && a.metric <= 5.0 * 512.0 + 1.0);
 }
 
@@ -50,22 +50,22 @@ static void test_refusals(void **state)
     crpfb_config cfg;
     (void)state;
     crpfb_config_beyond_paper(&cfg);
-    cfg.followup_spans = 0;
+    cfg.followup.spans = 0;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
-    cfg.followup_spans = 5; /* does not divide 16 */
+    cfg.followup.spans = 5; /* does not divide 16 */
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
-    cfg.followup_spans = 1u << 25; /* 2^25 << 7 must not wrap to a divisor 0 */
-    cfg.followup_levels = 8;
+    cfg.followup.spans = 1u << 25; /* 2^25 << 7 must not wrap to a divisor 0 */
+    cfg.followup.levels = 8;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
-    cfg.followup_spans = 2;
-    cfg.followup_levels = 9;
+    cfg.followup.spans = 2;
+    cfg.followup.levels = 9;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
-    cfg.followup_levels = 4; /* 2, 4, 8, 16 spans of a 16-subinterval block */
+    cfg.followup.levels = 4; /* 2, 4, 8, 16 spans of a 16-subinterval block */
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
-    cfg.followup_levels = 5;
+    cfg.followup.levels = 5;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     crpfb_config_beyond_paper(&cfg);
-    cfg.followup_candidates = CRPFB_FOLLOWUP_MAX + 1;
+    cfg.followup.candidates = CRPFB_FOLLOWUP_MAX + 1;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     crpfb_config_beyond_paper(&cfg);
     cfg.filters = 3;
@@ -74,20 +74,20 @@ static void test_refusals(void **state)
     cfg.particles = 2;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     crpfb_config_beyond_paper(&cfg);
-    cfg.followup_chirp_cells = 1025;
+    cfg.followup.chirp_cells = 1025;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     assert_int_equal(crpfb_workspace_size(&cfg), 0);
     crpfb_config_beyond_paper(&cfg);
-    cfg.followup_whole = 2;
+    cfg.followup.whole = 2;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
-    cfg.followup_whole = 1; /* the span buffer holds the whole block */
+    cfg.followup.whole = 1; /* the span buffer holds the whole block */
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
-    cfg.front_end_shape = 0.0;
+    cfg.front_end.shape = 0.0;
     assert_int_equal(crpfb_workspace_size(&cfg),
                      CRPFB_WORKSPACE_BYTES(cfg.filters, 1, 16, 1) +
-                         CRPFB_FOLLOWUP_BYTES(cfg.followup_candidates, 16, 32, 1));
+                         CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, 16, 32, 1));
     /* off: the other fields are not looked at */
-    cfg.followup_candidates = 0;
+    cfg.followup.candidates = 0;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
     assert_string_equal(crpfb_status_str(CRPFB_E_FOLLOWUP), "CRPFB_E_FOLLOWUP");
 }
@@ -138,10 +138,10 @@ static void test_degenerate_spans(void **state)
         cfg.samples_per_sub = L;
         cfg.subs_per_block = 2;
         cfg.filters = 8;
-        cfg.followup_candidates = 2;
-        cfg.followup_spans = 1; /* one span of 2 L samples, then 2 spans of L */
-        cfg.followup_levels = 2;
-        cfg.followup_whole = 1;
+        cfg.followup.candidates = 2;
+        cfg.followup.spans = 1; /* one span of 2 L samples, then 2 spans of L */
+        cfg.followup.levels = 2;
+        cfg.followup.whole = 1;
         assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
         assert_true(crpfb_workspace_size(&cfg) <= sizeof small);
         assert_int_equal(crpfb_init(&det, &cfg, small, sizeof small, NULL), CRPFB_OK);
@@ -160,7 +160,7 @@ static void test_degenerate_spans(void **state)
     cfg.c_max = 1.0;
     cfg.sigma_v = 0.0;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_REAL_RANGE);
-    cfg.followup_candidates = 0; /* the bank alone holds */
+    cfg.followup.candidates = 0; /* the bank alone holds */
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
 }
 

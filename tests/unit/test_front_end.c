@@ -1,4 +1,4 @@
-/* test_front_end.c - the front end (crpfb_config.front_end_shape): its
+/* test_front_end.c - the front end (crpfb_config.front_end.shape): its
  * refusals, its workspace segment, and known answers of the detector it
  * feeds (the formula itself is checked against the numpy reference model and
  * the CGG density in tests/python/test_front_end.py). */
@@ -13,7 +13,7 @@ static void small_sim2(crpfb_config *cfg, double shape)
 {
     crpfb_config_sim2(cfg);
     cfg->filters = 64;
-    cfg->front_end_shape = shape;
+    cfg->front_end.shape = shape;
 }
 
 static void test_refusals(void **state)
@@ -136,7 +136,7 @@ static void test_subnormal_sample(void **state)
     cfg.samples_per_sub = 1;
     cfg.subs_per_block = 1;
     cfg.filters = 4;
-    cfg.front_end_shape = 0.9765625;
+    cfg.front_end.shape = 0.9765625;
     assert_true(crpfb_workspace_size(&cfg) <= sizeof ws_one);
     assert_int_equal(crpfb_test_init(&det, &cfg, ws_one, sizeof ws_one, NULL), CRPFB_OK);
     one[0] = sizeof(crpfb_real) == 4 ? (crpfb_real)-0x1p-149 : (crpfb_real)-0x1p-1074;

@@ -139,8 +139,8 @@ static void test_grid_costs_given_steps_and_blocks(void **state)
     crpfb_config_sim3(&cfg);
     cfg.filters = 200;
     cfg.evaluation = CRPFB_EVAL_GRID;
-    cfg.grid_df = 8.0; /* R = 2 */
-    cfg.grid_dc = 20.0;
+    cfg.grid.df = 8.0; /* R = 2 */
+    cfg.grid.dc = 20.0;
     check_grid_costs(&cfg, 8.0, 20.0);
 }
 
@@ -163,7 +163,7 @@ static void test_grid_costs_in_tiles(void **state)
     crpfb_config_sim2(&cfg);
     cfg.filters = 300;
     cfg.evaluation = CRPFB_EVAL_GRID;
-    cfg.grid_dc = 0.25; /* about 1,600 chirp rows: more than the map holds at once */
+    cfg.grid.dc = 0.25; /* about 1,600 chirp rows: more than the map holds at once */
     check_grid_costs(&cfg, 4.0, 0.25);
 }
 
@@ -345,10 +345,10 @@ static void test_grid_refusals(void **state)
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
     for (i = 0; i < sizeof bad_steps / sizeof bad_steps[0]; i++) {
         cfg = good;
-        cfg.grid_df = bad_steps[i].df;
-        cfg.grid_dc = bad_steps[i].dc;
+        cfg.grid.df = bad_steps[i].df;
+        cfg.grid.dc = bad_steps[i].dc;
         if (crpfb_config_check(&cfg) != CRPFB_E_GRID_STEP)
-            fail_msg("grid_df %g grid_dc %g: %s", cfg.grid_df, cfg.grid_dc,
+            fail_msg("grid_df %g grid_dc %g: %s", cfg.grid.df, cfg.grid.dc,
                      crpfb_status_str(crpfb_config_check(&cfg)));
         assert_int_equal(crpfb_workspace_size(&cfg), 0);
         cfg.evaluation = CRPFB_EVAL_EXACT;
@@ -359,7 +359,7 @@ static void test_grid_refusals(void **state)
 
     /* a grid step that lets the map's chirp rows leave the phase range */
     cfg = good;
-    cfg.grid_dc = 1e200; /* beyond the phase bound of float and double alike */
+    cfg.grid.dc = 1e200; /* beyond the phase bound of float and double alike */
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_PHASE_RANGE);
 
     /* the grid's workspace is larger; the exact size is refused, det unchanged */
@@ -372,7 +372,7 @@ static void test_grid_refusals(void **state)
                      CRPFB_E_WORKSPACE_SMALL);
     assert_memory_equal(&det, &before, sizeof det);
     cfg = good;
-    cfg.grid_df = 5.0;
+    cfg.grid.df = 5.0;
     assert_int_equal(crpfb_init(&det, &cfg, ws, crpfb_workspace_size(&good), NULL),
                      CRPFB_E_GRID_STEP);
     assert_memory_equal(&det, &before, sizeof det);

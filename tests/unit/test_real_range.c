@@ -109,15 +109,15 @@ static void random_config(uint64_t *s, crpfb_config *c)
     interval(s, fa, 0, &c->f_min, &c->f_max);
     interval(s, ca, c->prior >= CRPFB_PRIOR_COND2 || below(s, 2) == 0, &c->c_min, &c->c_max);
     c->sigma_v = sv;
-    c->front_end_shape = below(s, 4) == 0 ? 0.5 + 0.5 * unit(s) : 0.0; /* (1: linear) */
+    c->front_end.shape = below(s, 4) == 0 ? 0.5 + 0.5 * unit(s) : 0.0; /* (1: linear) */
     if (c->particles == 1 && below(s, 4) == 0) { /* a follow-up that fits the block */
-        c->followup_candidates = 1 + below(s, c->filters);
-        c->followup_spans = 1;
-        c->followup_levels = 1 + (c->subs_per_block % 2 == 0 ? below(s, 2) : 0);
-        c->followup_whole = below(s, 2);
-        c->followup_freq_cells = below(s, 4);
-        c->followup_chirp_cells = below(s, 4);
-        c->followup_bank_weight = unit(s);
+        c->followup.candidates = 1 + below(s, c->filters);
+        c->followup.spans = 1;
+        c->followup.levels = 1 + (c->subs_per_block % 2 == 0 ? below(s, 2) : 0);
+        c->followup.whole = below(s, 2);
+        c->followup.freq_cells = below(s, 4);
+        c->followup.chirp_cells = below(s, 4);
+        c->followup.bank_weight = unit(s);
     }
 }
 
@@ -148,9 +148,9 @@ static void describe(const crpfb_config *c, char *buf, size_t n)
              "sigma_v=%.17g q=%u front_end_shape=%.17g followup R=%u levels=%u whole=%u",
              c->sample_rate, (unsigned)c->samples_per_sub, (unsigned)c->subs_per_block,
              (unsigned)c->blocks, (unsigned)c->filters, (unsigned)c->particles, c->f_min, c->f_max,
-             c->c_min, c->c_max, (int)c->prior, c->sigma_v, (unsigned)c->q, c->front_end_shape,
-             (unsigned)c->followup_candidates, (unsigned)c->followup_levels,
-             (unsigned)c->followup_whole);
+             c->c_min, c->c_max, (int)c->prior, c->sigma_v, (unsigned)c->q, c->front_end.shape,
+             (unsigned)c->followup.candidates, (unsigned)c->followup.levels,
+             (unsigned)c->followup.whole);
 }
 
 /* 1 when cfg processes the current window to a finite metric and track */

@@ -489,7 +489,7 @@ static void test_front_end_not_renormalised(void **state)
     crpfb_detector det;
     (void)state;
     small_config(&cfg);
-    cfg.front_end_shape = 0.5;
+    cfg.front_end.shape = 0.5;
     for (i = 0; i < 2 * n; i++)
         z[i] = (crpfb_real)(z[i] * 1e3); /* 60 dB above unit power */
     bytes = crpfb_workspace_size(&cfg);

@@ -272,17 +272,17 @@ int main(int argc, char **argv)
         fprintf(o, "#define %s_CFG {.sample_rate = %a, .samples_per_sub = %uu, .subs_per_block = %uu, "
                    ".blocks = %uu, .filters = %uu, .particles = %uu, .f_min = %a, .f_max = %a, "
                    ".c_min = %a, .c_max = %a, .prior = %s, .sigma_v = %a, .q = %uu, "
-                   ".seed = %lluull, .followup_candidates = %uu, .followup_spans = %uu, "
-                   ".followup_freq_cells = %uu, .followup_chirp_cells = %uu, "
-                   ".followup_levels = %uu, .followup_bank_weight = %a, .evaluation = %d, "
-                   ".grid_df = %a, .grid_dc = %a}\n\n",
+                   ".seed = %lluull, .followup.candidates = %uu, .followup.spans = %uu, "
+                   ".followup.freq_cells = %uu, .followup.chirp_cells = %uu, "
+                   ".followup.levels = %uu, .followup.bank_weight = %a, .evaluation = %d, "
+                   ".grid.df = %a, .grid.dc = %a}\n\n",
                 nm, cfg.sample_rate, (unsigned)cfg.samples_per_sub, (unsigned)cfg.subs_per_block,
                 (unsigned)cfg.blocks, (unsigned)cfg.filters, (unsigned)cfg.particles, cfg.f_min,
                 cfg.f_max, cfg.c_min, cfg.c_max, prior_name(cfg.prior), cfg.sigma_v, (unsigned)cfg.q,
-                (unsigned long long)cfg.seed, (unsigned)cfg.followup_candidates,
-                (unsigned)cfg.followup_spans, (unsigned)cfg.followup_freq_cells,
-                (unsigned)cfg.followup_chirp_cells, (unsigned)cfg.followup_levels,
-                cfg.followup_bank_weight, (int)cfg.evaluation, cfg.grid_df, cfg.grid_dc);
+                (unsigned long long)cfg.seed, (unsigned)cfg.followup.candidates,
+                (unsigned)cfg.followup.spans, (unsigned)cfg.followup.freq_cells,
+                (unsigned)cfg.followup.chirp_cells, (unsigned)cfg.followup.levels,
+                cfg.followup.bank_weight, (int)cfg.evaluation, cfg.grid.df, cfg.grid.dc);
         free(z);
     }
 

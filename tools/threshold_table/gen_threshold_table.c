@@ -287,11 +287,11 @@ static void write_entry(FILE *f, const crpfb_threshold_entry *e)
     fprintf(f, "      .c_min = %a, .c_max = %a, .prior = %d, .sigma_v = %a, .q = %u,\n", c->c_min,
             c->c_max, (int)c->prior, c->sigma_v, c->q);
     fprintf(f, "      .seed = %lluu", (unsigned long long)c->seed);
-    if (c->evaluation != CRPFB_EVAL_EXACT || c->grid_df != 0 || c->grid_dc != 0)
-        fprintf(f, ", .evaluation = %d, .grid_df = %a, .grid_dc = %a", (int)c->evaluation,
-                c->grid_df, c->grid_dc);
-    if (c->front_end_shape != 0)
-        fprintf(f, ", .front_end_shape = %a", c->front_end_shape);
+    if (c->evaluation != CRPFB_EVAL_EXACT || c->grid.df != 0 || c->grid.dc != 0)
+        fprintf(f, ", .evaluation = %d, .grid.df = %a, .grid.dc = %a", (int)c->evaluation,
+                c->grid.df, c->grid.dc);
+    if (c->front_end.shape != 0)
+        fprintf(f, ", .front_end.shape = %a", c->front_end.shape);
     fputs("},\n", f);
     fprintf(f, "     %a, 0x%llxu, %lluu, %uu, %uu, %uu,\n", e->noise_shape,
             (unsigned long long)e->noise_seed, (unsigned long long)e->first_window, e->windows,
