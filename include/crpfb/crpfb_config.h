@@ -24,6 +24,25 @@
  *                       intrinsics or vector types (crpfb_kernels.h); the
  *                       kernel files of other instruction sets compile empty
  *
+ *   CRPFB_GRID_TABLE    1 (default): crpfb_init stores the grid map index of
+ *                       every filter and step (P K M uint32 more workspace),
+ *                       so a window costs only the power maps and look-ups;
+ *                       0: the trajectories are drawn again every window
+ *
+ * Features a build carries (each 1 by default; 0 leaves its code out of the
+ * image, and a configuration asking for it is refused by
+ * crpfb_config_check with CRPFB_E_NOT_BUILT, nothing written; the structs
+ * keep every field, so sizes do not change):
+ *   CRPFB_WITH_GRID        the grid evaluation (evaluation CRPFB_EVAL_GRID)
+ *   CRPFB_WITH_CRPF        CRPFs with resampling (particles > 1)
+ *   CRPFB_WITH_FB_CRPF     the FB-CRPF (algorithm CRPFB_ALGO_FB_CRPF)
+ *   CRPFB_WITH_CHAIN       the chirplet chain (CRPFB_ALGO_CHIRPLET_CHAIN)
+ *   CRPFB_WITH_FOLLOWUP    the coherent follow-up (followup.candidates > 0)
+ *   CRPFB_WITH_FRONT_END   the front end (front_end.shape in (0, 1))
+ *   CRPFB_FRONT_END_ANY_SHAPE  1: every shape in [0.5, 1) (libm's pow);
+ *                       0: only 0.5, the phase (no pow in the image)
+ * The exact one-particle bank, the paper's detector, is always built.
+ *
  * CRPFB_MAX_THREADS, CRPFB_CHUNK and CRPFB_LANES are (ABI) too. On x86-64
  * CRPFB_LANES must be a multiple of 32 (two AVX-512 vectors of float: the
  * scratch is padded for the widest kernel, so its size does not depend on
@@ -58,6 +77,28 @@
 
 #ifndef CRPFB_ALIGN
 #define CRPFB_ALIGN 8
+#endif
+
+#ifndef CRPFB_WITH_GRID
+#define CRPFB_WITH_GRID 1
+#endif
+#ifndef CRPFB_WITH_CRPF
+#define CRPFB_WITH_CRPF 1
+#endif
+#ifndef CRPFB_WITH_FB_CRPF
+#define CRPFB_WITH_FB_CRPF 1
+#endif
+#ifndef CRPFB_WITH_CHAIN
+#define CRPFB_WITH_CHAIN 1
+#endif
+#ifndef CRPFB_WITH_FOLLOWUP
+#define CRPFB_WITH_FOLLOWUP 1
+#endif
+#ifndef CRPFB_WITH_FRONT_END
+#define CRPFB_WITH_FRONT_END 1
+#endif
+#ifndef CRPFB_FRONT_END_ANY_SHAPE
+#define CRPFB_FRONT_END_ANY_SHAPE 1
 #endif
 
 /* Segments inside the workspace start on this boundary (relative to its base). */

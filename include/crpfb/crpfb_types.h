@@ -59,13 +59,14 @@ typedef enum crpfb_status {
     CRPFB_E_SIZE_OVERFLOW = -21,  /* a product of sizes overflows 32-bit indices */
     CRPFB_E_PHASE_RANGE = -22,    /* f, c, sigma_v and the subinterval length let an atom's
                                      phase leave the range the real type wraps exactly */
-    CRPFB_E_FOLLOWUP = -29,       /* followup_* fields out of range (crpfb_config in
-                                     crpfb_detector.h), or a follow-up with particles > 1 */
+    CRPFB_E_FOLLOWUP = -29,       /* followup options out of range (crpfb_config in
+                                     crpfb_detector.h), or a follow-up on an algorithm
+                                     without one-particle trajectories */
     CRPFB_E_EVALUATION = -23,     /* unknown evaluation, or CRPFB_EVAL_GRID with particles > 1 */
-    CRPFB_E_GRID_STEP = -24,      /* grid_df or grid_dc negative or not finite, grid_df not
+    CRPFB_E_GRID_STEP = -24,      /* grid.df or grid.dc negative or not finite, grid.df not
                                      sample_rate / (R L) for an integer R in 1..64, or a grid
                                      too fine for 32-bit indices */
-    CRPFB_E_FRONT_END = -26,      /* front_end_shape neither 0 nor in [0.5, 1] */
+    CRPFB_E_FRONT_END = -26,      /* front_end.shape neither 0 nor in [0.5, 1] */
     CRPFB_E_REAL_RANGE = -25,     /* a field, or a quantity the bank derives from the fields
                                      (range widths, (f_max - f_min)/T, sigma_v times the largest
                                      normal, the state's excursion over K steps, dT c, dT^2), is
@@ -107,6 +108,8 @@ typedef enum crpfb_status {
     CRPFB_E_BACKWARD = -75,       /* unknown backward initialisation */
     CRPFB_E_TV_KIND = -76,        /* unknown total-variation feature */
     CRPFB_E_CHAIN_GRID = -77,     /* chain grid step not finite or < 0, jump too large, or too many nodes */
+    CRPFB_E_NOT_BUILT = -78,      /* the configuration asks for a feature this build left out
+                                     (CRPFB_WITH_*, CRPFB_FRONT_END_ANY_SHAPE: crpfb_config.h) */
 
     /* convex hull (crpfb_hull.h) */
     CRPFB_E_HULL_WORK_SMALL = -80 /* work buffer smaller than crpfb_hull_work_bytes */

@@ -2,9 +2,22 @@
 #ifndef CRPFB_ALGO_INTERNAL_H
 #define CRPFB_ALGO_INTERNAL_H
 
-#include "core/internal.h"
+#include "core/descriptor.h"
+#include "model/model.h"
 
-/* Groups of the resampler (config.c): cfg->crpf.groups or the scheme's default. */
+/* N == 1: filters m0 .. m0+count-1, count <= det->lanes; their cumulated
+ * costs go to cost[0 .. count-1] (bank.c). With recording, lane 0's
+ * trajectory is recorded. */
+void crpfb__run_chunk_n1(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost);
+/* The exact bank's replay of filter m (bank.c; the grid bank's too). */
+crpfb_real crpfb__replay_n1(const crpfb__run *r, uint32_t m);
+
+/* N > 1: filter m with resampling; returns its cumulated cost (crpf.c). */
+crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m);
+/* The CRPF's own options: resampler, groups, IMH steps, RNA exchange (crpf.c). */
+crpfb_status crpfb__crpf_check(const crpfb_config *cfg);
+
+/* Groups of the resampler: cfg->crpf.groups or the scheme's default (resample.c). */
 uint32_t crpfb__groups(const crpfb_config *cfg);
 
 /* Resample the N particles of filter m before step k (resample.c); k is the
@@ -12,35 +25,10 @@ uint32_t crpfb__groups(const crpfb_config *cfg);
 void crpfb__resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
                      const crpfb__scratch *s);
 
-/* FB-CRPF filter m: forward CRPF, backward CRPF from its final cloud; records
- * the backward estimates; returns their cumulated cost (crpf_fb.c). */
-crpfb_real crpfb__fb_run(const crpfb__run *r, uint32_t m);
-
-/* Chirplet chain over the block of r: records the best chain and returns its
- * cost Sum_k (||z_k||^2 - score) (chirplet_chain.c). Uses the detector's
- * chain segments after the scratch. */
-crpfb_real crpfb__chain_run(const crpfb__run *r);
-
-/* Filters per block the detector keeps costs for (the chain ignores cfg->filters). */
-static inline uint32_t crpfb__filters(const crpfb_config *cfg)
-{
-    return cfg->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN ? 1u : cfg->filters;
-}
-
-/* Nodes nf x nc of the chirplet chain's grid; 0 for bad steps (config.c). */
+/* Nodes nf x nc of the chirplet chain's grid; 0 for bad steps (chirplet_chain.c). */
 uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc);
 
-/* Algorithm dispatch for the detector (one block, one filter / the replay). */
-static inline crpfb_real crpfb__algo_run(const crpfb__run *r, uint32_t m)
-{
-    if (r->det->cfg.algorithm == CRPFB_ALGO_FB_CRPF)
-        return crpfb__fb_run(r, m);
-    if (r->det->cfg.algorithm == CRPFB_ALGO_CHIRPLET_CHAIN)
-        return crpfb__chain_run(r);
-    return crpfb__run_crpf(r, m);
-}
-
-/* Total variation of a track of S segments (f_s, c_s), L samples each. */
+/* Total variation of a track of S segments (f_s, c_s), L samples each (track_tv.c). */
 double crpfb__track_tv(int kind, const crpfb_real *f, const crpfb_real *c, size_t S, uint32_t L,
                        double ts);
 

@@ -5,7 +5,7 @@
  * random trajectory, independent of the data, and its cumulated cost is the
  * sum over the subintervals of ||z_k||^2 - |<z_k, h(f_k, c_k)>|^2.
  */
-#include "core/internal.h"
+#include "algo/algo.h"
 
 void crpfb__run_chunk_n1(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
 {
@@ -48,3 +48,23 @@ void crpfb__run_chunk_n1(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb
     for (j = 0; j < count; j++)
         cost[j] = s.C[j];
 }
+
+crpfb_real crpfb__replay_n1(const crpfb__run *r, uint32_t m)
+{
+    crpfb_real cost;
+    crpfb__run_chunk_n1(r, m, 1, &cost);
+    return cost;
+}
+
+static uint32_t chunk_lanes(const crpfb_detector *det)
+{
+    return (uint32_t)det->lanes;
+}
+
+/* The paper's detector: M one-particle filters evaluated exactly. Its
+ * options are the geometry's, checked by the detector. */
+const crpfb__algo crpfb__algo_bank = {
+    "bank", CRPFB_ALGO_BANK, CRPFB_EVAL_EXACT, 1, CRPFB__ALGO_TRAJECTORIES,
+    NULL, crpfb__bank_filters, crpfb__bank_lanes, NULL, NULL,
+    chunk_lanes, crpfb__run_chunk_n1, crpfb__replay_n1, NULL,
+};

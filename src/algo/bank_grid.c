@@ -16,27 +16,27 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/internal.h"
+#include "algo/algo.h"
 #include "algo/bank_grid.h"
+#include "core/limits.h"
 #include "kernels/powermap.h"
 #include "math/mathx.h"
-
-#define GRID_R_DEFAULT 4u
-#define GRID_R_MAX 64u
-#define GRID_ROWS_MAX 1024u
-#define GRID_INDEX_MAX 2097152.0 /* 2^21: state / step stays an exact integer in float */
-/* turns still wrapped exactly in the real type (the bound of config.c) */
-#ifdef CRPFB_DOUBLE
-#define GRID_PHASE_MAX 281474976710656.0 /* 2^48 */
-#else
-#define GRID_PHASE_MAX 1048576.0         /* 2^20 */
-#endif
-#define GRID_BINS_MAX (1u << 24)  /* R L */
 
 static uint64_t rup64(uint64_t x)
 {
     return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
 }
+
+/* The grid's arrays, placed once by crpfb_init at the start of the grid
+ * segment (the exact bank's scratch, which the winner's replay uses, is a
+ * segment of its own). */
+typedef struct grid_arrays {
+    crpfb__grid_plan pl;
+    crpfb_real *f, *c, *v[4], *map, *work, *tab;
+    uint32_t *idx;   /* map index of every filter, one step */
+    uint32_t *table; /* CRPFB_GRID_TABLE: [P*K][lanes] map indices */
+    int32_t *span;   /* CRPFB_GRID_TABLE: [P*K][2] lowest and highest chirp row */
+} grid_arrays;
 
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl)
 {
@@ -49,14 +49,14 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
         cfg->grid.dc < 0)
         return CRPFB_E_GRID_STEP;
     if (cfg->grid.df == 0) {
-        pl->R = GRID_R_DEFAULT;
+        pl->R = CRPFB__GRID_R_DEFAULT;
     } else {
         double R = fs / (cfg->grid.df * L), Ri = floor(R + 0.5);
-        if (!(Ri >= 1 && Ri <= GRID_R_MAX) || fabs(R - Ri) > 1e-9 * Ri)
+        if (!(Ri >= 1 && Ri <= CRPFB__GRID_R_MAX) || fabs(R - Ri) > 1e-9 * Ri)
             return CRPFB_E_GRID_STEP;
         pl->R = (uint32_t)Ri;
     }
-    if ((uint64_t)pl->R * cfg->samples_per_sub > GRID_BINS_MAX) {
+    if ((uint64_t)pl->R * cfg->samples_per_sub > CRPFB__GRID_BINS_MAX) {
         if (cfg->evaluation == CRPFB_EVAL_GRID)
             return CRPFB_E_GRID_STEP;
         return CRPFB_OK; /* (the exact evaluation never uses the grid) */
@@ -71,12 +71,12 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
      * turns (and dc itself in crpfb_real): finite and wrapped exactly */
     if (cfg->evaluation == CRPFB_EVAL_GRID &&
         (!crpfb__finite((double)(crpfb_real)pl->dc) ||
-         !(CRPFB__PM_BATCH * pl->dc * (L / fs) * (L / fs) <= GRID_PHASE_MAX)))
+         !(CRPFB__PM_BATCH * pl->dc * (L / fs) * (L / fs) <= CRPFB__PHASE_MAX)))
         return CRPFB_E_GRID_STEP;
     /* the states' rows and bins stay exact integers in float, and their map
      * indices (rows spanned x R L) fit 31 bits */
     if (cfg->evaluation == CRPFB_EVAL_GRID &&
-        (!(c_abs / pl->dc + 1 < GRID_INDEX_MAX) || !(f_abs / pl->df + 1 < GRID_INDEX_MAX) ||
+        (!(c_abs / pl->dc + 1 < CRPFB__GRID_INDEX_MAX) || !(f_abs / pl->df + 1 < CRPFB__GRID_INDEX_MAX) ||
          !((2 * c_abs / pl->dc + 2 + CRPFB__PM_BATCH) * pl->nf < 2147483648.0)))
         return CRPFB_E_GRID_STEP;
     /* rows held at once: the prior's chirp range widened by 4 standard
@@ -85,17 +85,17 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
     want = ceil(spread / pl->dc) + 2;
     reach = floor(2 * c_abs / pl->dc) + 2; /* never more than the states can reach */
     want = want < reach ? want : reach;
-    rows = want < GRID_ROWS_MAX ? (uint64_t)want : GRID_ROWS_MAX; /* (NaN: the cap) */
+    rows = want < CRPFB__GRID_ROWS_MAX ? (uint64_t)want : CRPFB__GRID_ROWS_MAX; /* (NaN: the cap) */
     rows = (rows + CRPFB__PM_BATCH - 1) / CRPFB__PM_BATCH * CRPFB__PM_BATCH;
-    if (rows > GRID_ROWS_MAX)
-        rows = GRID_ROWS_MAX;
+    if (rows > CRPFB__GRID_ROWS_MAX)
+        rows = CRPFB__GRID_ROWS_MAX;
     pl->rows = (uint32_t)rows;
     pl->lanes = CRPFB__PAD(cfg->filters);
     pl->steps = (uint64_t)cfg->blocks * cfg->subs_per_block;
     /* f, c, four steps of normals, the map indices of one step (uint32), the
      * map, the FFT work; with CRPFB_GRID_TABLE the indices of every step and
      * the rows spanned by each step */
-    pl->bytes = 7 * rup64((uint64_t)pl->lanes * r) + rup64(rows * pl->nf * r) +
+    pl->bytes = rup64(sizeof(struct grid_arrays)) + 7 * rup64((uint64_t)pl->lanes * r) + rup64(rows * pl->nf * r) +
                 rup64((uint64_t)CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) * r) +
                 rup64((uint64_t)CRPFB__PM_TABLE_REALS(cfg->samples_per_sub, pl->R) * r);
 #if CRPFB_GRID_TABLE
@@ -104,25 +104,15 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
     return CRPFB_OK;
 }
 
-/* The grid's arrays in an initialised detector's workspace (the grid
- * segment of the layout table, after the exact bank's scratch, which the
- * winner's replay uses). */
-typedef struct grid_arrays {
-    crpfb__grid_plan pl;
-    crpfb_real *f, *c, *v[4], *map, *work, *tab;
-    uint32_t *idx;   /* map index of every filter, one step */
-    uint32_t *table; /* CRPFB_GRID_TABLE: [P*K][lanes] map indices */
-    int32_t *span;   /* CRPFB_GRID_TABLE: [P*K][2] lowest and highest chirp row */
-} grid_arrays;
 
-static void grid_arrays_of(const crpfb_detector *det, grid_arrays *g)
+/* Place the arrays in the grid segment, after the grid_arrays struct itself
+ * (crpfb_init, once). */
+static grid_arrays *grid_arrays_place(crpfb_detector *det)
 {
-    uint64_t off[CRPFB_SEG_COUNT];
-    unsigned char *base;
+    unsigned char *base = (unsigned char *)det->seg[CRPFB_SEG_GRID];
+    grid_arrays *g = (grid_arrays *)(void *)base;
     size_t seg, i;
-    (void)crpfb__workspace_carve(&det->cfg, off, NULL);
-    /* the cost segment is the first: the workspace's base */
-    base = (unsigned char *)det->cost + off[CRPFB_SEG_GRID];
+    base += CRPFB__RUP(sizeof(grid_arrays));
     (void)crpfb__grid_plan_make(&det->cfg, &g->pl); /* valid: crpfb_init checked it */
     seg = CRPFB__RUP(g->pl.lanes * sizeof(crpfb_real));
     g->f = (crpfb_real *)(void *)base;
@@ -140,6 +130,7 @@ static void grid_arrays_of(const crpfb_detector *det, grid_arrays *g)
     g->table = (uint32_t *)(void *)base;
     base += CRPFB__RUP((size_t)g->pl.steps * g->pl.lanes * 4u);
     g->span = (int32_t *)(void *)base;
+    return g;
 }
 
 /* Lowest and highest chirp row round(c / dc) of the states. */
@@ -217,34 +208,35 @@ static void look_up(const crpfb_detector *det, const uint32_t *restrict idx, siz
     }
 }
 
-void crpfb__grid_prepare(const crpfb_detector *det)
+static void grid_prepare(crpfb_detector *det)
 {
     const crpfb_config *cfg = &det->cfg;
-    grid_arrays g;
+    grid_arrays *g = grid_arrays_place(det);
 #if CRPFB_GRID_TABLE
     uint32_t p, k;
 #endif
-    grid_arrays_of(det, &g);
-    crpfb__powermap_tables(cfg->samples_per_sub, g.pl.R, det->ts, (crpfb_real)g.pl.dc, g.tab);
+    crpfb__powermap_tables(cfg->samples_per_sub, g->pl.R, det->ts, (crpfb_real)g->pl.dc, g->tab);
 #if CRPFB_GRID_TABLE
     for (p = 0; p < cfg->blocks; p++)
         for (k = 0; k < cfg->subs_per_block; k++) {
             const size_t s = (size_t)p * cfg->subs_per_block + k;
-            grid_step(det, &g, p, k, &g.span[2 * s], &g.span[2 * s + 1]);
-            memcpy(g.table + s * g.pl.lanes, g.idx, (size_t)cfg->filters * sizeof(uint32_t));
+            grid_step(det, g, p, k, &g->span[2 * s], &g->span[2 * s + 1]);
+            memcpy(g->table + s * g->pl.lanes, g->idx, (size_t)cfg->filters * sizeof(uint32_t));
         }
 #endif
 }
 
-void crpfb__run_grid(const crpfb__run *r, crpfb_real *cost)
+static void run_grid(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
 {
     const crpfb_detector *det = r->det;
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block, M = det->cfg.filters;
-    grid_arrays g;
+    grid_arrays *const gp = (grid_arrays *)det->seg[CRPFB_SEG_GRID];
+    grid_arrays g = *gp; /* (a copy: the arrays' pointers, read-only here) */
     size_t j;
     uint32_t k;
 
-    grid_arrays_of(det, &g);
+    (void)m0;
+    (void)count; /* all M filters at once */
     for (j = 0; j < M; j++)
         cost[j] = 0;
     for (k = 0; k < K; k++) {
@@ -271,3 +263,43 @@ void crpfb__run_grid(const crpfb__run *r, crpfb_real *cost)
         }
     }
 }
+
+/* Its own options: the steps, the map's phases and indices (the plan), and
+ * the chirp rows of the map, up to dc / 2 beyond the states. */
+static crpfb_status grid_check(const crpfb_config *cfg)
+{
+    crpfb__grid_plan pl;
+    double C, F, dT = (double)cfg->samples_per_sub / cfg->sample_rate;
+    crpfb_status st = crpfb__grid_plan_make(cfg, &pl);
+    if (st != CRPFB_OK)
+        return st;
+    crpfb__state_bounds(cfg, &C, &F);
+    if (cfg->grid.dc > 0)
+        C += 0.5 * cfg->grid.dc;
+    if (!(F * dT + C * dT * dT <= CRPFB__PHASE_MAX))
+        return CRPFB_E_PHASE_RANGE;
+    if (!crpfb__real_holds(C) || !crpfb__real_holds(dT * C))
+        return CRPFB_E_REAL_RANGE;
+    return CRPFB_OK;
+}
+
+static void grid_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
+{
+    crpfb__grid_plan pl;
+    (void)crpfb__grid_plan_make(cfg, &pl); /* (checked) */
+    bytes[CRPFB_SEG_GRID] = pl.bytes;
+}
+
+static uint32_t whole_bank(const crpfb_detector *det)
+{
+    (void)det;
+    return 0;
+}
+
+/* The bank on the grid evaluation: the winner is chosen on the power maps
+ * and replayed by the exact bank. */
+const crpfb__algo crpfb__algo_grid = {
+    "grid-bank", CRPFB_ALGO_BANK, CRPFB_EVAL_GRID, 1, CRPFB__ALGO_TRAJECTORIES,
+    grid_check, crpfb__bank_filters, crpfb__bank_lanes, grid_segments, grid_prepare,
+    whole_bank, run_grid, crpfb__replay_n1, NULL,
+};

@@ -25,9 +25,6 @@ typedef struct crpfb__grid_plan {
     uint64_t bytes; /* workspace bytes of the grid's arrays */
 } crpfb__grid_plan;
 
-/* Bounds on |c_k| and |f_k| of every trajectory of cfg (config.c). */
-void crpfb__state_bounds(const crpfb_config *cfg, double *c_abs, double *f_abs);
-
 /*
  * The plan of cfg (whose other fields are already valid): CRPFB_OK, or
  * CRPFB_E_GRID_STEP for a bad grid_df or grid_dc (checked whatever the
@@ -35,9 +32,5 @@ void crpfb__state_bounds(const crpfb_config *cfg, double *c_abs, double *f_abs);
  * crpfb__state_bounds) do not fit 2^21.
  */
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl);
-
-/* CRPFB_GRID_TABLE: the map indices of every filter and step, computed once
- * by crpfb_init (the trajectories do not depend on the data). */
-void crpfb__grid_prepare(const crpfb_detector *det);
 
 #endif /* CRPFB_BANK_GRID_H */

@@ -14,6 +14,36 @@
 #include <math.h>
 
 #include "algo/algo.h"
+#include "core/limits.h"
+#include "math/mathx.h"
+
+/* Grid points of [lo, hi] at a step of at most `step` (ends included). */
+static uint32_t grid_points(double lo, double hi, double step)
+{
+    double n = (hi - lo) / step;
+    if (hi <= lo)
+        return 1;
+    if (!(n <= (double)CRPFB__CHAIN_MAX_NODES))
+        return 0; /* too many (or NaN) */
+    return (uint32_t)ceil(n - 1e-9) + 1u;
+}
+
+uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
+{
+    const double dT = (double)cfg->samples_per_sub / cfg->sample_rate;
+    double df = cfg->chain.df, dc = cfg->chain.dc;
+    if (!crpfb__finite(df) || !crpfb__finite(dc) || df < 0.0 || dc < 0.0)
+        return 0;
+    if (df == 0.0)
+        df = 0.5 / dT;
+    if (dc == 0.0)
+        dc = 0.5 / (dT * dT);
+    *nf = grid_points(cfg->f_min, cfg->f_max, df);
+    *nc = grid_points(cfg->c_min, cfg->c_max, dc);
+    if (*nf == 0 || *nc == 0 || (uint64_t)*nf * *nc > CRPFB__CHAIN_MAX_NODES)
+        return 0;
+    return *nf * *nc;
+}
 
 /* Unreachable node (scores are >= 0). */
 #define UNREACHED ((crpfb_real)-1)
@@ -38,16 +68,6 @@ static void grid_of(const crpfb_detector *det, chain_grid *g)
     /* one frequency: any jump within the field of view */
     g->tol_f = jf * (g->nf > 1 ? g->sf : cfg->f_max - cfg->f_min) * (1.0 + 1e-9);
     g->jump_c = cfg->chain.jump_c != 0 ? cfg->chain.jump_c : CRPFB_CHAIN_JUMP_DEFAULT;
-}
-
-/* The chain's segments of the workspace (its base is the first segment's). */
-static void segments(const crpfb_detector *det, crpfb_real **score, uint32_t **back)
-{
-    uint64_t off[CRPFB_SEG_COUNT];
-    unsigned char *base = (unsigned char *)det->cost;
-    (void)crpfb__workspace_carve(&det->cfg, off, NULL);
-    *score = (crpfb_real *)(void *)(base + off[CRPFB_SEG_NODE_SCORE]);
-    *back = (uint32_t *)(void *)(base + off[CRPFB_SEG_NODE_BACK]);
 }
 
 /* One DP step: V1[t] = S[t] + max over admissible sources s of V0[s]. */
@@ -90,7 +110,7 @@ static void dp_step(const chain_grid *g, double dT, const crpfb_real *V0, const 
             V1[t] += S[t];
 }
 
-crpfb_real crpfb__chain_run(const crpfb__run *r)
+static crpfb_real chain_run(const crpfb__run *r)
 {
     const crpfb_detector *det = r->det;
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block;
@@ -101,7 +121,8 @@ crpfb_real crpfb__chain_run(const crpfb__run *r)
     chain_grid g;
 
     grid_of(det, &g);
-    segments(det, &score, &back);
+    score = (crpfb_real *)det->seg[CRPFB_SEG_NODE_SCORE];
+    back = (uint32_t *)det->seg[CRPFB_SEG_NODE_BACK];
     crpfb__scratch_at(r->scratch, lanes, &s);
     f = s.f;
     c = s.c;
@@ -150,3 +171,63 @@ crpfb_real crpfb__chain_run(const crpfb__run *r)
     }
     return ccum;
 }
+
+static crpfb_status chain_check(const crpfb_config *cfg)
+{
+    uint32_t nf, nc;
+    if (cfg->chain.jump_f > CRPFB__CHAIN_MAX_NODES || cfg->chain.jump_c > CRPFB__CHAIN_MAX_NODES)
+        return CRPFB_E_CHAIN_GRID;
+    if (crpfb__chain_nodes(cfg, &nf, &nc) == 0 ||
+        (uint64_t)nf * nc * cfg->subs_per_block > CRPFB__INDEX_MAX)
+        return CRPFB_E_CHAIN_GRID;
+    return CRPFB_OK;
+}
+
+/* One chain per block: one cost kept, one lane per grid node. */
+static uint32_t chain_filters(const crpfb_config *cfg)
+{
+    (void)cfg;
+    return 1;
+}
+
+static uint64_t chain_lanes(const crpfb_config *cfg)
+{
+    uint32_t nf, nc;
+    const uint64_t g = crpfb__chain_nodes(cfg, &nf, &nc);
+    return (g + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
+}
+
+/* K x padded G node scores and K x G back-pointers */
+static void chain_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
+{
+    uint32_t nf, nc;
+    const uint64_t g = crpfb__chain_nodes(cfg, &nf, &nc), K = cfg->subs_per_block;
+    bytes[CRPFB_SEG_NODE_SCORE] = K * ((g + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES) *
+                                  sizeof(crpfb_real);
+    bytes[CRPFB_SEG_NODE_BACK] = K * g * sizeof(uint32_t);
+}
+
+static uint32_t whole_block(const crpfb_detector *det)
+{
+    (void)det;
+    return 0;
+}
+
+static void run_block(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
+{
+    (void)m0;
+    (void)count;
+    cost[0] = chain_run(r);
+}
+
+static crpfb_real replay(const crpfb__run *r, uint32_t m)
+{
+    (void)m;
+    return chain_run(r);
+}
+
+const crpfb__algo crpfb__algo_chain = {
+    "chirplet-chain", CRPFB_ALGO_CHIRPLET_CHAIN, CRPFB_EVAL_EXACT, 0, CRPFB__ALGO_REPLAY_ALONE,
+    chain_check, chain_filters, chain_lanes, chain_segments, NULL,
+    whole_block, run_block, replay, NULL,
+};

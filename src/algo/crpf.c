@@ -9,6 +9,8 @@
  * incremental costs (paper eqs. 10-13).
  */
 #include "algo/algo.h"
+#include "core/limits.h"
+#include "math/mathx.h"
 
 crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m)
 {
@@ -60,3 +62,40 @@ crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m)
     }
     return ccum;
 }
+
+/* The resampler's options; the FB-CRPF resamples the same way. */
+crpfb_status crpfb__crpf_check(const crpfb_config *cfg)
+{
+    const uint64_t steps = cfg->crpf.imh_steps != 0 ? cfg->crpf.imh_steps : CRPFB_IMH_STEPS_DEFAULT;
+    if (cfg->crpf.resampler < CRPFB_RESAMPLE_MULTINOMIAL || cfg->crpf.resampler > CRPFB_RESAMPLE_IMH)
+        return CRPFB_E_RESAMPLER;
+    if (cfg->crpf.groups > cfg->particles)
+        return CRPFB_E_GROUPS;
+    /* sampler s draws with counters s B + slot .. : all below 2^31 */
+    if (cfg->crpf.resampler == CRPFB_RESAMPLE_IMH &&
+        (uint64_t)crpfb__groups(cfg) * steps + cfg->particles > CRPFB__INDEX_MAX)
+        return CRPFB_E_IMH_STEPS;
+    if (!crpfb__finite(cfg->crpf.rna_exchange) || cfg->crpf.rna_exchange < 0.0 ||
+        cfg->crpf.rna_exchange > 1.0)
+        return CRPFB_E_RNA_EXCHANGE;
+    return CRPFB_OK;
+}
+
+static uint32_t one_filter(const crpfb_detector *det)
+{
+    (void)det;
+    return 1;
+}
+
+static void run_filter(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
+{
+    (void)count; /* chunks of one filter */
+    cost[0] = crpfb__run_crpf(r, m0);
+}
+
+/* M filters of N > 1 particles with resampling (the CRPF-detector: M = 1). */
+const crpfb__algo crpfb__algo_crpf = {
+    "crpf", CRPFB_ALGO_BANK, CRPFB_EVAL_EXACT, 2, CRPFB__ALGO_REPLAY_ALONE,
+    crpfb__crpf_check, crpfb__bank_filters, crpfb__bank_lanes, NULL, NULL,
+    one_filter, run_filter, crpfb__run_crpf, NULL,
+};

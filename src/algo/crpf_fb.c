@@ -69,7 +69,9 @@ static void record(const crpfb__run *r, uint32_t k, uint32_t best, const crpfb__
     r->dcost[k] = r->energy[k] - cl->loc[best];
 }
 
-crpfb_real crpfb__fb_run(const crpfb__run *r, uint32_t m)
+/* Filter m: forward CRPF, backward CRPF from its final cloud; records the
+ * backward estimates; returns their cumulated cost. */
+static crpfb_real crpfb__fb_run(const crpfb__run *r, uint32_t m)
 {
     const crpfb_detector *det = r->det;
     const uint32_t K = det->cfg.subs_per_block, N = det->cfg.particles;
@@ -109,3 +111,38 @@ crpfb_real crpfb__fb_run(const crpfb__run *r, uint32_t m)
     }
     return ccum;
 }
+
+static crpfb_status fb_check(const crpfb_config *cfg)
+{
+    if (cfg->fb.backward < CRPFB_BACKWARD_COPY || cfg->fb.backward > CRPFB_BACKWARD_GAUSS)
+        return CRPFB_E_BACKWARD;
+    if (cfg->fb.tv_kind < CRPFB_TV_CURVE || cfg->fb.tv_kind > CRPFB_TV_CHIRP)
+        return CRPFB_E_TV_KIND;
+    return crpfb__crpf_check(cfg);
+}
+
+static uint32_t one_filter(const crpfb_detector *det)
+{
+    (void)det;
+    return 1;
+}
+
+static void run_filter(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
+{
+    (void)count; /* chunks of one filter */
+    cost[0] = crpfb__fb_run(r, m0);
+}
+
+/* The FB-CRPF's second feature: the total variation of its (backward) track. */
+static double fb_tv(const crpfb_detector *det)
+{
+    return crpfb__track_tv(det->cfg.fb.tv_kind, det->freq, det->chirp,
+                           (size_t)det->cfg.blocks * det->cfg.subs_per_block,
+                           det->cfg.samples_per_sub, (double)det->ts);
+}
+
+const crpfb__algo crpfb__algo_fb_crpf = {
+    "fb-crpf", CRPFB_ALGO_FB_CRPF, CRPFB_EVAL_EXACT, 0, CRPFB__ALGO_REPLAY_ALONE,
+    fb_check, crpfb__bank_filters, crpfb__bank_lanes, NULL, NULL,
+    one_filter, run_filter, crpfb__fb_run, fb_tv,
+};

@@ -13,9 +13,11 @@
  * independent, so threads take whole candidates, each with its own buffers
  * and scratch; the statistic does not depend on the thread count.
  */
+#include <float.h>
 #include <math.h>
 
-#include "core/internal.h"
+#include "algo/algo.h"
+#include "core/limits.h"
 #include "kernels/fpenv.h"
 #include "math/mathx.h"
 
@@ -35,21 +37,15 @@ typedef struct followup_mem {
     crpfb_real *scratch; /* the thread's bank scratch (the grid's atoms) */
 } followup_mem;
 
-/* Thread t's view of the segment, placed by the layout table (workspace.c)
- * from the workspace's base (the cost segment, at offset 0). R reals hold
- * the R uint32 indices (a real has at least 4 bytes). */
+/* Thread t's view of the segment (placed by crpfb_init). R reals hold the
+ * R uint32 indices (a real has at least 4 bytes). */
 static followup_mem followup_carve(const crpfb_detector *det, unsigned t)
 {
     const crpfb_config *cfg = &det->cfg;
     const size_t R = cfg->followup.candidates, K = cfg->subs_per_block;
     const size_t span = (size_t)K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans);
-    uint64_t off[CRPFB_SEG_COUNT];
-    unsigned char *base;
-    crpfb_real *a;
+    crpfb_real *const a = (crpfb_real *)det->seg[CRPFB_SEG_FOLLOWUP];
     followup_mem m;
-    (void)crpfb__workspace_carve(cfg, off, NULL);
-    base = (unsigned char *)det->cost - off[CRPFB_SEG_COST];
-    a = (crpfb_real *)(void *)(base + off[CRPFB_SEG_FOLLOWUP]);
     m.idx = (uint32_t *)(void *)a;
     m.best = a + R;
     m.f = a + 2 * R + (size_t)t * (4 * K + 2 * span);
@@ -304,7 +300,8 @@ static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *z
     return sum;
 }
 
-crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+/* Block p's statistic: the best candidate's score over the spans and levels. */
+static double followup_block(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
     const followup_mem shared = followup_carve(det, 0);
@@ -333,3 +330,67 @@ crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint
             top = shared.best[r];
     return top;
 }
+
+static int followup_active(const crpfb_config *cfg)
+{
+    return cfg->followup.candidates > 0;
+}
+
+/* Its own options, on an algorithm whose one-particle trajectories it can
+ * redraw; its grid offsets on its shortest span T_s (chirps up to
+ * cells / T_s^2, frequencies up to cells / T_s) and its statistic (the bank's
+ * Psi, at most P K L CRPFB_SAMPLE_MAX^2, times bank_weight) must hold in
+ * the real type and in double. */
+static crpfb_status followup_check(const crpfb_config *cfg, const crpfb__algo *algo)
+{
+    const crpfb_followup_options *o = &cfg->followup;
+    const uint32_t levels = o->levels == 0 ? 1u : o->levels;
+    const uint64_t finest = (uint64_t)o->spans << (levels > CRPFB__FOLLOWUP_LEVELS_MAX ? 0u : levels - 1u);
+    const double T = (double)cfg->samples_per_sub * cfg->subs_per_block / cfg->sample_rate;
+    const double smax = CRPFB_SAMPLE_MAX < CRPFB__REAL_MAX ? CRPFB_SAMPLE_MAX : CRPFB__REAL_MAX;
+    const double psi_max = 2.0 * smax * smax * (double)cfg->samples_per_sub *
+                           (double)cfg->subs_per_block * (double)cfg->blocks;
+    double rate, nf, nc, C, F;
+    if (!followup_active(cfg))
+        return CRPFB_OK;
+    if (levels > CRPFB__FOLLOWUP_LEVELS_MAX || o->spans == 0 || finest > cfg->subs_per_block ||
+        cfg->subs_per_block % finest != 0 || !crpfb__finite(o->bank_weight) ||
+        o->bank_weight < 0.0 || o->bank_weight > CRPFB_FOLLOWUP_WEIGHT_MAX ||
+        !(o->bank_weight * psi_max <= DBL_MAX / 16) || o->candidates > cfg->filters ||
+        o->candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
+        o->freq_cells > CRPFB__FOLLOWUP_CELLS_MAX || o->chirp_cells > CRPFB__FOLLOWUP_CELLS_MAX ||
+        o->whole > 1u || algo == NULL || !(algo->flags & CRPFB__ALGO_TRAJECTORIES))
+        return CRPFB_E_FOLLOWUP;
+    rate = (double)o->spans * (double)(1u << (levels - 1u)) / T; /* 1 / T_s */
+    nf = o->freq_cells + 1.0;
+    nc = o->chirp_cells + 1.0;
+    crpfb__state_bounds(cfg, &C, &F);
+    if (!crpfb__real_holds(nc * rate * rate) || !crpfb__real_holds((nf + nc) * rate) ||
+        !crpfb__real_holds(C + nc * rate * rate))
+        return CRPFB_E_REAL_RANGE;
+    return CRPFB_OK;
+}
+
+/* CRPFB_FOLLOWUP_BYTES: indices and costs of R candidates, and per thread a
+ * trajectory, the refined span centres and the longest span (the block with
+ * whole) */
+static void followup_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
+{
+    const uint64_t K = cfg->subs_per_block;
+    bytes[CRPFB_SEG_FOLLOWUP] =
+        (2u * (uint64_t)cfg->followup.candidates +
+         (uint64_t)CRPFB_MAX_THREADS *
+             (4u * K + 2u * K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans))) *
+        sizeof(crpfb_real);
+}
+
+/* The follow-up's statistic replaces Psi. */
+static double followup_metric(const crpfb_config *cfg, double stage_sum, double psi)
+{
+    return stage_sum + cfg->followup.bank_weight * psi;
+}
+
+const crpfb__stage crpfb__stage_followup = {
+    "followup", followup_active, followup_check, followup_segments,
+    NULL, followup_block, followup_metric,
+};

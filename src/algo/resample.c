@@ -213,3 +213,17 @@ void crpfb__resample(const crpfb__run *r, uint32_t m, uint32_t k, uint32_t N,
     if (scheme == CRPFB_RESAMPLE_RNA && groups > 1)
         ring_exchange(r, m, k, N, groups, cl);
 }
+
+uint32_t crpfb__groups(const crpfb_config *cfg)
+{
+    const uint32_t n = cfg->particles;
+    if (cfg->crpf.groups != 0)
+        return cfg->crpf.groups;
+    if (cfg->crpf.resampler == CRPFB_RESAMPLE_LOCAL)
+        return n;
+    if (cfg->crpf.resampler == CRPFB_RESAMPLE_RNA)
+        return n / 4 > 0 ? n / 4 : 1;
+    if (cfg->crpf.resampler == CRPFB_RESAMPLE_IMH)
+        return n / 2 > 0 ? n / 2 : 1;
+    return 1;
+}

@@ -1,6 +1,8 @@
-/* internal.h - what the detector's parts share; not installed. Every file of
- * src/ that reads the detector includes it first (it opens the private
- * fields of crpfb_detector to the library). */
+/* internal.h - what the detector's parts share: the private fields, one
+ * block's run, one thread's scratch, the workspace's layout table; not
+ * installed. Every file of src/ that reads the detector includes it first
+ * (it opens the private fields of crpfb_detector to the library). The
+ * bottom of the detector: nothing here calls the folders above it. */
 #ifndef CRPFB_INTERNAL_H
 #define CRPFB_INTERNAL_H
 
@@ -62,53 +64,20 @@ static inline void crpfb__scratch_at(crpfb_real *base, size_t lanes, crpfb__scra
     s->extra[3] = a[13];
 }
 
-/* The layout table (workspace.c): offsets and used bytes of every segment
- * (either may be NULL); returns the total. */
-uint64_t crpfb__workspace_carve(const crpfb_config *cfg, uint64_t off[CRPFB_SEG_COUNT],
-                                uint64_t bytes[CRPFB_SEG_COUNT]);
-uint64_t crpfb__scratch_lanes(const crpfb_config *cfg);
+/* Thread t's part of the scratch segment. */
+static inline crpfb_real *crpfb__thread_scratch(const crpfb_detector *det, unsigned t)
+{
+    return det->scratch + (size_t)t * det->lanes * CRPFB__SCRATCH_ARRAYS;
+}
 
-/* Initial states of the lanes (prior.c). */
-void crpfb__prior_draw(const crpfb_detector *det, uint32_t p, const crpfb__lanes *ln,
-                       crpfb_real *f, crpfb_real *c);
-
-/* Dynamics (dynamics.c). The normals of steps k = 4g+1 .. 4g+4 of the lanes
- * into v[0..3] (each count long, padded to CRPFB_LANES, sigma_v applied); one
- * step of every lane with normals v; or one step k >= 1 drawing its own
- * normals lane by lane (for filters whose lanes change between steps, and
- * for replaying one trajectory: the same numbers as the batched draw). */
-void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const crpfb__lanes *ln,
-                     crpfb_real *const v[4]);
-void crpfb__step_with(const crpfb_detector *det, uint32_t count, const crpfb_real *v,
-                      crpfb_real *f, crpfb_real *c);
-/* The K states (f_k, c_k) of one-particle filter m of block p (dynamics.c). */
-void crpfb__trajectory(const crpfb_detector *det, uint32_t p, uint32_t m, crpfb_real *f,
-                       crpfb_real *c);
-void crpfb__step_draw(const crpfb_detector *det, uint32_t p, uint32_t k, const crpfb__lanes *ln,
-                      crpfb_real *f, crpfb_real *c);
-
-/* N == 1: filters m0 .. m0+count-1, count <= det->lanes; their cumulated
- * costs go to cost[0 .. count-1] (bank.c). With recording, lane 0's
- * trajectory is recorded. */
-void crpfb__run_chunk_n1(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost);
-
-/* N == 1, CRPFB_EVAL_GRID: the cumulated grid costs of all M filters of
- * the block into cost[0 .. M-1] (bank_grid.c). */
-void crpfb__run_grid(const crpfb__run *r, crpfb_real *cost);
-
-/* N > 1: filter m with resampling; returns its cumulated cost (crpf.c). */
-crpfb_real crpfb__run_crpf(const crpfb__run *r, uint32_t m);
-
-/* Thread t's part of the scratch segment (detector.c). */
-crpfb_real *crpfb__thread_scratch(const crpfb_detector *det, unsigned t);
-
-/* Follow-up statistic of block p after its bank run (followup.c): the best
- * candidate's score over the spans and levels. */
-crpfb_real crpfb__followup(const crpfb_detector *det, const crpfb_real *zb, uint32_t p);
-
-/* Whether cfg has a front end to apply (front_end_shape in (0, 1)), and the
- * front end itself: n complex samples z into out (front_end.c). */
-int crpfb__front_end_active(const crpfb_config *cfg);
-void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out);
+/* The layout table (workspace.c). The core segments' bytes for M costs kept
+ * per block and `lanes` scratch lanes per thread (every other entry of
+ * bytes set to 0); the offsets of all segments in address order from their
+ * bytes (either array may be the caller's), and the total. */
+void crpfb__core_segments(const crpfb_config *cfg, uint64_t M, uint64_t lanes,
+                          uint64_t bytes[CRPFB_SEG_COUNT]);
+uint64_t crpfb__workspace_place(const uint64_t bytes[CRPFB_SEG_COUNT],
+                                uint64_t off[CRPFB_SEG_COUNT]);
+const char *crpfb__segment_name(int id);
 
 #endif /* CRPFB_INTERNAL_H */

@@ -3,7 +3,6 @@
  * a caller forces (crpfb_set_kernel). Mbed TLS's AES-NI ladder in spirit:
  * try the hardware paths in order, fall back to portable C.
  */
-#include "core/internal.h"
 #include "kernels/kernels.h"
 
 const crpfb__kernels *crpfb__kernels_get(crpfb_kernel k)
@@ -52,25 +51,4 @@ const char *crpfb_kernel_name(crpfb_kernel k)
     if ((unsigned)k >= CRPFB_KERNEL_COUNT)
         return "unknown";
     return names[k];
-}
-
-crpfb_status crpfb_set_kernel(crpfb_detector *det, crpfb_kernel k)
-{
-    const crpfb__kernels *t;
-    if (det == NULL)
-        return CRPFB_E_NULL;
-    if (det->magic != CRPFB__MAGIC)
-        return CRPFB_E_NOT_INIT;
-    t = crpfb__kernels_get(k);
-    if (t == NULL)
-        return CRPFB_E_KERNEL;
-    det->kernels = t;
-    return CRPFB_OK;
-}
-
-crpfb_kernel crpfb_get_kernel(const crpfb_detector *det)
-{
-    if (det == NULL || det->magic != CRPFB__MAGIC || det->kernels == NULL)
-        return CRPFB_KERNEL_AUTO;
-    return det->kernels->id;
 }

@@ -6,7 +6,7 @@
  * branches), so it serves four consecutive steps (crpfb_rng.h). The built-in
  * generator's normals come from the detector's kernel table.
  */
-#include "core/internal.h"
+#include "model/model.h"
 #include "rng/rng_map.h"
 
 /* The four normals of lane j for group g, through the pluggable generator. */

@@ -12,7 +12,8 @@
  */
 #include <math.h>
 
-#include "core/internal.h"
+#include "core/descriptor.h"
+#include "model/model.h"
 
 int crpfb__front_end_active(const crpfb_config *cfg)
 {
@@ -41,7 +42,13 @@ void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, cr
         u = re / m; /* scaled so that the square cannot under- or overflow */
         v = im / m;
         a = sqrt(u * u + v * v);
+#if CRPFB_FRONT_END_ANY_SHAPE
         r = e == 0.0 ? 1.0 : pow(m / peak * a, e);
+#else
+        r = 1.0; /* shape 0.5 only (the check refuses the others): no pow in the image */
+        (void)e;
+        (void)peak;
+#endif
         out[2 * i] = (crpfb_real)(r * u / a);
         out[2 * i + 1] = (crpfb_real)(r * v / a);
         power += r * r;
@@ -54,3 +61,35 @@ void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, cr
     for (i = 0; i < 2 * n; i++)
         out[i] = (crpfb_real)((double)out[i] * scale);
 }
+
+/* shape 0 or 1: none (the paper's detector); [0.5, 1): the front end.
+ * Without CRPFB_FRONT_END_ANY_SHAPE only 0.5, the phase. */
+static crpfb_status front_end_check(const crpfb_config *cfg, const crpfb__algo *algo)
+{
+    const double s = cfg->front_end.shape;
+    (void)algo;
+    if (!(s == 0.0 || (s >= 0.5 && s <= 1.0))) /* (NaN fails) */
+        return CRPFB_E_FRONT_END;
+    if (!CRPFB_FRONT_END_ANY_SHAPE && crpfb__front_end_active(cfg) && s != 0.5)
+        return CRPFB_E_NOT_BUILT;
+    return CRPFB_OK;
+}
+
+/* CRPFB_FRONT_END_BYTES: the window after the front end */
+static void front_end_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
+{
+    bytes[CRPFB_SEG_FRONT_END] = 2u * (uint64_t)cfg->blocks * cfg->subs_per_block *
+                                 cfg->samples_per_sub * sizeof(crpfb_real);
+}
+
+static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real *z, size_t n)
+{
+    crpfb_real *out = (crpfb_real *)det->seg[CRPFB_SEG_FRONT_END];
+    crpfb__front_end(&det->cfg, z, n, out);
+    return out;
+}
+
+const crpfb__stage crpfb__stage_front_end = {
+    "front_end", crpfb__front_end_active, front_end_check, front_end_segments,
+    front_end_before, NULL, NULL,
+};

@@ -1,5 +1,5 @@
 /* prior.c - initial state of every particle (docs/spec.md §3). */
-#include "core/internal.h"
+#include "model/model.h"
 #include "rng/philox.h"
 #include "rng/rng_map.h"
 

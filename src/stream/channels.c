@@ -19,7 +19,7 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     const crpfb_real *z = c->ring + 2 * (size_t)(start % W);
     const double e = crpfb__energy_per_sample(z, W);
     /* a front end scales every window to unit power itself: Psi needs no normaliser */
-    const double np = crpfb__front_end_active(&s->cfg) ? 1.0 : crpfb__noise_power(&s->sc, &c->floor, e);
+    const double np = c->det.front_end != NULL ? 1.0 : crpfb__noise_power(&s->sc, &c->floor, e);
     crpfb_window_result *w = &c->out;
     crpfb_status st;
 

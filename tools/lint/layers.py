@@ -16,7 +16,7 @@ import re
 import sys
 
 # bottom to top; the README's source tree lists them in this order
-LAYERS = ["math", "rng", "core", "kernels", "model", "algo", "detector", "stats", "eval",
+LAYERS = ["math", "rng", "kernels", "core", "model", "algo", "detector", "stats", "eval",
           "stream"]
 
 SRC = pathlib.Path(__file__).resolve().parents[2] / "src"

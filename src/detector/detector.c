@@ -1,14 +1,16 @@
 /*
- * detector.c - the track-before-detect detector over one window:
- * per block, run the bank, pick the least-cost filter, replay it for the
- * track; sum the metric over the blocks and decide (docs/algorithm.md).
+ * detector.c - the track-before-detect detector over one window: the stages
+ * before the bank, then per block the configuration's algorithm (its
+ * descriptor: core/descriptor.h) gives every filter's cost, the least-cost
+ * filter is replayed for the track and the stages after the bank score the
+ * block; the metric sums over the blocks and decides (docs/algorithm.md).
  */
 #include <math.h>
 #include <string.h>
 
-#include "algo/algo.h"
+#include "detector/detector.h"
 #include "kernels/fpenv.h"
-#include "algo/bank_grid.h"
+#include "model/model.h"
 #include "math/mathx.h"
 
 #ifdef CRPFB_OPENMP
@@ -27,18 +29,18 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
                           size_t ws_bytes, const crpfb_rng *rng)
 {
     crpfb_detector d;
+    crpfb__plan plan;
     crpfb_status st;
-    uint64_t off[CRPFB_SEG_COUNT], need;
     unsigned char *base = (unsigned char *)ws;
+    int i;
     if (det == NULL || cfg == NULL || ws == NULL)
         return CRPFB_E_NULL;
-    st = crpfb_config_check(cfg);
+    st = crpfb__config_plan(cfg, &plan);
     if (st != CRPFB_OK)
         return st;
-    need = crpfb__workspace_carve(cfg, off, NULL);
     if (((uintptr_t)ws & (CRPFB_ALIGN - 1)) != 0)
         return CRPFB_E_WORKSPACE_ALIGN;
-    if ((uint64_t)ws_bytes < need)
+    if ((uint64_t)ws_bytes < plan.total)
         return CRPFB_E_WORKSPACE_SMALL;
 
     memset(&d, 0, sizeof d);
@@ -47,28 +49,33 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     if (rng != NULL)
         d.rng = *rng;
     d.kernels = crpfb__kernels_get(CRPFB_KERNEL_AUTO);
+    d.algo = plan.algo;
+    d.front_end = plan.stage[CRPFB__STAGE_FRONT_END];
+    d.followup = plan.stage[CRPFB__STAGE_FOLLOWUP];
     d.threshold = HUGE_VAL; /* +inf: never detect until a threshold is set */
     d.threads = 1; /* more only when asked (crpfb_set_threads): the caller owns the cores */
     d.window_len = (size_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
+    d.filters = plan.filters;
     d.ts = (crpfb_real)(1.0 / cfg->sample_rate);
     d.dT = (crpfb_real)((double)cfg->samples_per_sub / cfg->sample_rate);
     d.T_block = (crpfb_real)((double)cfg->samples_per_sub * cfg->subs_per_block / cfg->sample_rate);
-    d.lanes = (size_t)crpfb__scratch_lanes(cfg);
+    d.lanes = (size_t)plan.lanes;
 
-    /* carve the workspace by the layout table (workspace.c) */
-    d.cost = (crpfb_real *)(void *)(base + off[CRPFB_SEG_COST]);
-    d.energy = (crpfb_real *)(void *)(base + off[CRPFB_SEG_ENERGY]);
-    d.freq = (crpfb_real *)(void *)(base + off[CRPFB_SEG_FREQ]);
-    d.chirp = (crpfb_real *)(void *)(base + off[CRPFB_SEG_CHIRP]);
-    d.local = (crpfb_real *)(void *)(base + off[CRPFB_SEG_LOCAL]);
-    d.dcost = (crpfb_real *)(void *)(base + off[CRPFB_SEG_DCOST]);
-    d.winner = (uint32_t *)(void *)(base + off[CRPFB_SEG_WINNER]);
-    d.scratch = (crpfb_real *)(void *)(base + off[CRPFB_SEG_SCRATCH]);
-    d.seg[CRPFB_SEG_FRONT_END] = base + off[CRPFB_SEG_FRONT_END];
+    /* every segment placed once, by the layout table (core/workspace.c) */
+    for (i = 0; i < CRPFB_SEG_COUNT; i++)
+        d.seg[i] = plan.bytes[i] > 0 ? (void *)(base + plan.off[i]) : NULL;
+    d.cost = (crpfb_real *)d.seg[CRPFB_SEG_COST];
+    d.energy = (crpfb_real *)d.seg[CRPFB_SEG_ENERGY];
+    d.freq = (crpfb_real *)d.seg[CRPFB_SEG_FREQ];
+    d.chirp = (crpfb_real *)d.seg[CRPFB_SEG_CHIRP];
+    d.local = (crpfb_real *)d.seg[CRPFB_SEG_LOCAL];
+    d.dcost = (crpfb_real *)d.seg[CRPFB_SEG_DCOST];
+    d.winner = (uint32_t *)d.seg[CRPFB_SEG_WINNER];
+    d.scratch = (crpfb_real *)d.seg[CRPFB_SEG_SCRATCH];
     d.ws = base;
-    d.ws_used = (size_t)need;
-    if (cfg->evaluation == CRPFB_EVAL_GRID)
-        crpfb__grid_prepare(&d);
+    d.ws_used = (size_t)plan.total;
+    if (d.algo->prepare != NULL)
+        d.algo->prepare(&d);
     *det = d;
     return CRPFB_OK;
 }
@@ -127,32 +134,34 @@ static int overlaps_workspace(const crpfb_detector *det, const crpfb_real *z, si
     return z0 < w1 && w0 < z1;
 }
 
-crpfb_real *crpfb__thread_scratch(const crpfb_detector *det, unsigned t)
+static void run_at(const crpfb_detector *det, const crpfb_real *zb, uint32_t p, crpfb__run *r)
 {
-    return det->scratch + (size_t)t * det->lanes * CRPFB__SCRATCH_ARRAYS;
+    memset(r, 0, sizeof *r);
+    r->det = det;
+    r->z = zb;
+    r->energy = det->energy + (size_t)p * det->cfg.subs_per_block;
+    r->p = p;
 }
 
 /* Every filter of block p: cumulated costs into det->cost + p*M. Chunks of
  * filters are independent, so threads take whole chunks (dynamically: a
  * thread slowed by other load takes fewer) and the result does not depend on
- * the thread count or the order. */
-static void run_block(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+ * the thread count or the order. An algorithm with chunks of 0 runs the
+ * whole bank in one call on this thread. */
+static void run_block(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
-    const uint32_t M = det->cfg.filters;
-    const int one = det->cfg.particles == 1 && det->cfg.algorithm == CRPFB_ALGO_BANK;
-    const uint32_t chunk = one ? (uint32_t)det->lanes : 1u;
-    const long nchunks = (long)((M + chunk - 1) / chunk);
+    const crpfb__algo *a = det->algo;
+    const uint32_t M = det->filters, chunk = a->chunk(det);
     crpfb_real *cost = det->cost + (size_t)p * M;
-    if (det->cfg.evaluation == CRPFB_EVAL_GRID) { /* all filters at once, one thread */
+    long nchunks;
+    if (chunk == 0) {
         crpfb__run r;
-        memset(&r, 0, sizeof r);
-        r.det = det;
-        r.z = zb;
-        r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
-        r.p = p;
-        crpfb__run_grid(&r, cost);
+        run_at(det, zb, p, &r);
+        r.scratch = crpfb__thread_scratch(det, 0);
+        a->run(&r, 0, M, cost);
         return;
     }
+    nchunks = (long)((M + chunk - 1) / chunk);
 #ifdef CRPFB_OPENMP
 #pragma omp parallel num_threads(det->threads)
 #endif
@@ -169,53 +178,38 @@ static void run_block(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
         for (ch = 0; ch < nchunks; ch++) {
             crpfb__run r;
             const uint32_t m0 = (uint32_t)ch * chunk;
-            memset(&r, 0, sizeof r);
-            r.det = det;
-            r.z = zb;
-            r.energy = det->energy + (size_t)p * det->cfg.subs_per_block;
-            r.p = p;
+            run_at(det, zb, p, &r);
             r.scratch = crpfb__thread_scratch(det, t);
-            if (one)
-                crpfb__run_chunk_n1(&r, m0, M - m0 < chunk ? M - m0 : chunk, cost + m0);
-            else
-                cost[m0] = crpfb__algo_run(&r, m0);
+            a->run(&r, m0, M - m0 < chunk ? M - m0 : chunk, cost + m0);
         }
         crpfb__fpenv_leave(env);
     }
 }
 
-/* Re-run the winner of block p, recording its estimates; returns its cost. */
-static crpfb_real replay(crpfb_detector *det, const crpfb_real *zb, uint32_t p, uint32_t m)
+/* Re-run filter m of block p, recording its estimates; returns its cost. */
+static crpfb_real replay(const crpfb_detector *det, const crpfb_real *zb, uint32_t p, uint32_t m)
 {
     const size_t K = det->cfg.subs_per_block;
     crpfb__run r;
-    crpfb_real cost;
-    r.det = det;
-    r.z = zb;
-    r.energy = det->energy + p * K;
-    r.p = p;
+    run_at(det, zb, p, &r);
     r.scratch = crpfb__thread_scratch(det, 0);
     r.freq = det->freq + p * K;
     r.chirp = det->chirp + p * K;
     r.local = det->local + p * K;
     r.dcost = det->dcost + p * K;
-    if (det->cfg.particles == 1 && det->cfg.algorithm == CRPFB_ALGO_BANK)
-        crpfb__run_chunk_n1(&r, m, 1, &cost);
-    else
-        cost = crpfb__algo_run(&r, m);
-    return cost;
+    return det->algo->replay(&r, m);
 }
 
-static void fill_result(const crpfb_detector *det, crpfb_result *out)
+static void fill_result(const crpfb_detector *det, double stage_sum, crpfb_result *out)
 {
     const size_t PK = (size_t)det->cfg.blocks * det->cfg.subs_per_block;
     double psi = 0;
     size_t i;
     for (i = 0; i < PK; i++)
         psi += det->local[i];
-    out->metric = psi;
+    out->metric = det->followup != NULL ? det->followup->metric(&det->cfg, stage_sum, psi) : psi;
     out->threshold = det->threshold;
-    out->detected = psi > det->threshold;
+    out->detected = out->metric > det->threshold;
     out->blocks = det->cfg.blocks;
     out->subs_per_block = det->cfg.subs_per_block;
     out->winner = det->winner;
@@ -223,8 +217,7 @@ static void fill_result(const crpfb_detector *det, crpfb_result *out)
     out->chirp = det->chirp;
     out->local = det->local;
     out->dcost = det->dcost;
-    out->tv = crpfb__track_tv(det->cfg.fb.tv_kind, det->freq, det->chirp, PK,
-                              det->cfg.samples_per_sub, (double)det->ts);
+    out->tv = det->algo->feature != NULL ? det->algo->feature(det) : 0.0;
 }
 
 crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
@@ -235,7 +228,7 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     crpfb_status st;
     size_t L, K, M, i;
     uint32_t p;
-    double followup = 0;
+    double stage_sum = 0;
     if (det == NULL || z == NULL || out == NULL)
         return CRPFB_E_NULL;
     if (!ready(det))
@@ -248,21 +241,19 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     st = check_samples(z, 2 * n);
     if (st != CRPFB_OK)
         return st;
-    if (crpfb__front_end_active(cfg)) { /* everything below sees the front end's output */
-        crpfb__front_end(cfg, z, n, (crpfb_real *)det->seg[CRPFB_SEG_FRONT_END]);
-        z = (const crpfb_real *)det->seg[CRPFB_SEG_FRONT_END];
-    }
+    if (det->front_end != NULL) /* everything below sees the front end's output */
+        z = det->front_end->before(det, z, n);
 
     L = cfg->samples_per_sub;
     K = cfg->subs_per_block;
-    M = crpfb__filters(cfg);
+    M = det->filters;
     env = crpfb__fpenv_enter();
     for (p = 0; p < cfg->blocks; p++) {
         const crpfb_real *zb = z + 2 * (size_t)p * K * L;
         const crpfb_real *cost = det->cost + (size_t)p * M;
         uint32_t best = 0;
         det->kernels->energies(zb, (uint32_t)L, (uint32_t)K, det->energy + p * K);
-        if (M == 1 && !(cfg->particles == 1 && cfg->algorithm == CRPFB_ALGO_BANK)) {
+        if (M == 1 && (det->algo->flags & CRPFB__ALGO_REPLAY_ALONE)) {
             det->cost[p] = replay(det, zb, p, 0); /* one filter: no bank to choose from */
             det->winner[p] = 0;
             continue;
@@ -273,16 +264,12 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                 best = (uint32_t)i;
         det->winner[p] = best;
         (void)replay(det, zb, p, best);
-        if (cfg->followup.candidates > 0)
-            followup += crpfb__followup(det, zb, p);
+        if (det->followup != NULL)
+            stage_sum += det->followup->after_block(det, zb, p);
     }
     crpfb__fpenv_leave(env);
     det->has_result = 1;
-    fill_result(det, out);
-    if (cfg->followup.candidates > 0) { /* the follow-up's statistic replaces Psi */
-        out->metric = followup + cfg->followup.bank_weight * out->metric;
-        out->detected = out->metric > det->threshold;
-    }
+    fill_result(det, stage_sum, out);
     return CRPFB_OK;
 }
 
@@ -297,7 +284,7 @@ crpfb_status crpfb_filter_costs(const crpfb_detector *det, uint32_t block,
         return CRPFB_E_NO_RESULT;
     if (block >= det->cfg.blocks)
         return CRPFB_E_ARGUMENT;
-    *costs = det->cost + (size_t)block * crpfb__filters(&det->cfg);
+    *costs = det->cost + (size_t)block * det->filters;
     return CRPFB_OK;
 }
 
@@ -309,8 +296,8 @@ crpfb_status crpfb_filter_trajectory(const crpfb_detector *det, uint32_t block,
         return CRPFB_E_NULL;
     if (!ready(det))
         return CRPFB_E_NOT_INIT;
-    if (det->cfg.particles != 1 || det->cfg.algorithm != CRPFB_ALGO_BANK ||
-        block >= det->cfg.blocks || filter >= det->cfg.filters)
+    if (!(det->algo->flags & CRPFB__ALGO_TRAJECTORIES) || block >= det->cfg.blocks ||
+        filter >= det->cfg.filters)
         return CRPFB_E_ARGUMENT;
     crpfb__trajectory(det, block, filter, freq, chirp);
     return CRPFB_OK;

@@ -1,0 +1,20 @@
+/* detector.h - the top of the detector: a configuration's plan; not installed. */
+#ifndef CRPFB_DETECTOR_INTERNAL_H
+#define CRPFB_DETECTOR_INTERNAL_H
+
+#include "detector/registry.h"
+
+/* What crpfb_config_check finds: the descriptors a configuration runs and
+ * its workspace's layout. */
+typedef struct crpfb__plan {
+    const crpfb__algo *algo;
+    const crpfb__stage *stage[CRPFB__STAGE_COUNT]; /* NULL: not asked for */
+    uint32_t filters;                              /* costs kept per block */
+    uint64_t lanes;                                /* scratch lanes per thread */
+    uint64_t bytes[CRPFB_SEG_COUNT], off[CRPFB_SEG_COUNT], total;
+} crpfb__plan;
+
+/* Check cfg and fill plan: CRPFB_OK or the status of the first bad field. */
+crpfb_status crpfb__config_plan(const crpfb_config *cfg, crpfb__plan *plan);
+
+#endif /* CRPFB_DETECTOR_INTERNAL_H */

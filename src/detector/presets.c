@@ -1,0 +1,77 @@
+/* presets.c - the paper's configurations (docs/spec.md §8) and the best detector's. */
+#include <string.h>
+
+#include "crpfb/crpfb_detector.h"
+
+/* Common to the paper's experiments (docs/spec.md §8): ts = 1/512 s, L = 32
+ * (subinterval 1/16 s), M = 2000 one-particle filters, q = 5. */
+static void config_common(crpfb_config *cfg)
+{
+    memset(cfg, 0, sizeof *cfg); /* every option not named below: its default */
+    cfg->sample_rate = 512.0;
+    cfg->samples_per_sub = 32;
+    cfg->subs_per_block = 16;
+    cfg->blocks = 1;
+    cfg->filters = 2000;
+    cfg->particles = 1;
+    cfg->f_min = -80.0;
+    cfg->f_max = 80.0;
+    cfg->c_min = -120.0;
+    cfg->c_max = 120.0;
+    cfg->prior = CRPFB_PRIOR_COND2;
+    cfg->sigma_v = 5.0;
+    cfg->q = 5;
+    cfg->seed = 1;
+    cfg->algorithm = CRPFB_ALGO_BANK; /* the paper's detector: no front end, no follow-up */
+    cfg->evaluation = CRPFB_EVAL_EXACT;
+}
+
+void crpfb_config_sim1(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    config_common(cfg);
+    cfg->subs_per_block = 8; /* T = 0.5 s */
+    cfg->prior = CRPFB_PRIOR_COND1;
+}
+
+void crpfb_config_sim2(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    config_common(cfg); /* T = 1 s, condition 2 */
+}
+
+void crpfb_config_sim3(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    config_common(cfg);
+    cfg->subs_per_block = 4; /* 4 blocks x 4 subintervals, T = 1 s */
+    cfg->blocks = 4;
+    cfg->f_min = -40.0;
+    cfg->f_max = 40.0;
+    cfg->c_min = -260.0;
+    cfg->c_max = 260.0;
+    cfg->prior = CRPFB_PRIOR_COND3;
+}
+
+void crpfb_config_beyond_paper(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    crpfb_config_sim2(cfg);
+    cfg->followup.candidates = 8;
+    cfg->followup.spans = 2;
+    cfg->followup.freq_cells = 4;
+    cfg->followup.chirp_cells = 4;
+    cfg->followup.levels = 3;   /* spans of 0.5 s, 0.25 s and 0.125 s */
+    cfg->followup.whole = 1;    /* and the whole second along a cubic IF */
+    cfg->followup.bank_weight = 1.0; /* plus the bank's own Psi */
+    cfg->front_end.shape = 0.5; /* sim2's noise is CGG(0.5) */
+}
+
+void crpfb_config_default(crpfb_config *cfg)
+{
+    crpfb_config_sim2(cfg);
+}

@@ -1,0 +1,39 @@
+/* model.h - the state-space model: the prior, the piecewise-LFM dynamics,
+ * the front end, and the bounds they keep in the real type; not installed. */
+#ifndef CRPFB_MODEL_H
+#define CRPFB_MODEL_H
+
+#include "core/internal.h"
+
+/* Initial states of the lanes (prior.c). */
+void crpfb__prior_draw(const crpfb_detector *det, uint32_t p, const crpfb__lanes *ln,
+                       crpfb_real *f, crpfb_real *c);
+
+/* Dynamics (dynamics.c). The normals of steps k = 4g+1 .. 4g+4 of the lanes
+ * into v[0..3] (each count long, padded to CRPFB_LANES, sigma_v applied); one
+ * step of every lane with normals v; or one step k >= 1 drawing its own
+ * normals lane by lane (for filters whose lanes change between steps, and
+ * for replaying one trajectory: the same numbers as the batched draw). */
+void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const crpfb__lanes *ln,
+                     crpfb_real *const v[4]);
+void crpfb__step_with(const crpfb_detector *det, uint32_t count, const crpfb_real *v,
+                      crpfb_real *f, crpfb_real *c);
+/* The K states (f_k, c_k) of one-particle filter m of block p (dynamics.c). */
+void crpfb__trajectory(const crpfb_detector *det, uint32_t p, uint32_t m, crpfb_real *f,
+                       crpfb_real *c);
+void crpfb__step_draw(const crpfb_detector *det, uint32_t p, uint32_t k, const crpfb__lanes *ln,
+                      crpfb_real *f, crpfb_real *c);
+
+/* Bounds (bounds.c). |c_k| <= *c_abs and |f_k| <= *f_abs for every
+ * trajectory of cfg; x within the real type's range with a margin (false
+ * for NaN); and the check that the model's quantities hold in the real type
+ * (CRPFB_E_SAMPLE_RATE, CRPFB_E_PHASE_RANGE or CRPFB_E_REAL_RANGE). */
+void crpfb__state_bounds(const crpfb_config *cfg, double *c_abs, double *f_abs);
+int crpfb__real_holds(double x);
+crpfb_status crpfb__model_check(const crpfb_config *cfg);
+
+/* The front end (front_end.c): n complex samples z into out. */
+int crpfb__front_end_active(const crpfb_config *cfg);
+void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out);
+
+#endif /* CRPFB_MODEL_H */
