@@ -270,17 +270,14 @@ static crpfb_status grid_check(const crpfb_config *cfg)
 {
     crpfb__grid_plan pl;
     double C, F, dT = (double)cfg->samples_per_sub / cfg->sample_rate;
-    crpfb_status st = crpfb__grid_plan_make(cfg, &pl);
-    if (st != CRPFB_OK)
-        return st;
     crpfb__state_bounds(cfg, &C, &F);
-    if (cfg->grid.dc > 0)
+    if (cfg->grid.dc > 0 && crpfb__finite(cfg->grid.dc))
         C += 0.5 * cfg->grid.dc;
     if (!(F * dT + C * dT * dT <= CRPFB__PHASE_MAX))
         return CRPFB_E_PHASE_RANGE;
     if (!crpfb__real_holds(C) || !crpfb__real_holds(dT * C))
         return CRPFB_E_REAL_RANGE;
-    return CRPFB_OK;
+    return crpfb__grid_plan_make(cfg, &pl);
 }
 
 static void grid_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])

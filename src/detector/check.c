@@ -70,14 +70,14 @@ crpfb_status crpfb__config_plan(const crpfb_config *cfg, crpfb__plan *plan)
         if (st != CRPFB_OK)
             return st;
     }
+    st = crpfb__model_check(cfg);
+    if (st != CRPFB_OK)
+        return st;
     if (plan->algo->check != NULL) {
         st = plan->algo->check(cfg);
         if (st != CRPFB_OK)
             return st;
     }
-    st = crpfb__model_check(cfg);
-    if (st != CRPFB_OK)
-        return st;
     /* the layout: the core segments, then each descriptor's own */
     plan->filters = plan->algo->filters(cfg);
     plan->lanes = plan->algo->lanes(cfg);

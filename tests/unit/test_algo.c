@@ -305,9 +305,26 @@ static void test_statuses(void **state)
     EXPECT(crpf.rna_exchange, 1.01, CRPFB_E_RNA_EXCHANGE);
     EXPECT(crpf.rna_exchange, -0.1, CRPFB_E_RNA_EXCHANGE);
     EXPECT(crpf.rna_exchange, NAN, CRPFB_E_RNA_EXCHANGE);
-    EXPECT(fb.backward, 2, CRPFB_E_BACKWARD);
-    EXPECT(fb.tv_kind, 3, CRPFB_E_TV_KIND);
-    EXPECT(chain.jump_f, 0xffffffffu, CRPFB_E_CHAIN_GRID);
+    /* each algorithm checks its own options; another's are not read */
+    EXPECT(fb.backward, 2, CRPFB_OK);
+    EXPECT(fb.tv_kind, 3, CRPFB_OK);
+    EXPECT(chain.jump_f, 0xffffffffu, CRPFB_OK);
+    EXPECT(chain.df, -1, CRPFB_OK);
+#define EXPECT_ALGO(algo, field, value, status)                                     \
+    do {                                                                            \
+        crpf_config(&cfg, 8);                                                       \
+        cfg.algorithm = algo;                                                       \
+        cfg.field = value;                                                          \
+        assert_int_equal(crpfb_config_check(&cfg), status);                         \
+        assert_int_equal(crpfb_workspace_size(&cfg), 0);                            \
+    } while (0)
+    EXPECT_ALGO(CRPFB_ALGO_FB_CRPF, fb.backward, 2, CRPFB_E_BACKWARD);
+    EXPECT_ALGO(CRPFB_ALGO_FB_CRPF, fb.backward, -1, CRPFB_E_BACKWARD);
+    EXPECT_ALGO(CRPFB_ALGO_FB_CRPF, fb.tv_kind, 3, CRPFB_E_TV_KIND);
+    EXPECT_ALGO(CRPFB_ALGO_FB_CRPF, crpf.resampler, 5, CRPFB_E_RESAMPLER);
+    EXPECT_ALGO(CRPFB_ALGO_CHIRPLET_CHAIN, chain.jump_f, 0xffffffffu, CRPFB_E_CHAIN_GRID);
+    EXPECT_ALGO(CRPFB_ALGO_CHIRPLET_CHAIN, chain.jump_c, 0xffffffffu, CRPFB_E_CHAIN_GRID);
+#undef EXPECT_ALGO
     crpf_config(&cfg, 8);
     cfg.algorithm = CRPFB_ALGO_CHIRPLET_CHAIN;
     cfg.chain.df = -1;

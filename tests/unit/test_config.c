@@ -521,6 +521,7 @@ static const struct {
     S(CRPFB_E_BACKWARD),
     S(CRPFB_E_TV_KIND),
     S(CRPFB_E_CHAIN_GRID),
+    S(CRPFB_E_NOT_BUILT),
     S(CRPFB_E_HULL_WORK_SMALL),
 };
 #undef S

@@ -351,8 +351,8 @@ static void test_grid_refusals(void **state)
             fail_msg("grid_df %g grid_dc %g: %s", cfg.grid.df, cfg.grid.dc,
                      crpfb_status_str(crpfb_config_check(&cfg)));
         assert_int_equal(crpfb_workspace_size(&cfg), 0);
-        cfg.evaluation = CRPFB_EVAL_EXACT;
-        assert_int_equal(crpfb_config_check(&cfg), bad_steps[i].any ? CRPFB_E_GRID_STEP : CRPFB_OK);
+        cfg.evaluation = CRPFB_EVAL_EXACT; /* the exact bank does not read the grid's options */
+        assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
     }
     assert_string_equal(crpfb_status_str(CRPFB_E_GRID_STEP), "CRPFB_E_GRID_STEP");
     assert_string_equal(crpfb_status_str(CRPFB_E_EVALUATION), "CRPFB_E_EVALUATION");
