@@ -109,7 +109,9 @@ def compare(lib, fields, z, tol):
     assert np.allclose(res.chirp, c_ref, rtol=0, atol=tol * (np.abs(c_ref) + span_c))
     assert np.allclose(res.local, l_ref, rtol=0, atol=tol * energy), ("local", res.local, l_ref)
     assert abs(res.metric - np.sum(l_ref)) <= tol * max(energy, 1e-3), ("Psi", res.metric)
-    tv = ref.track_tv(cfg.tv_kind, f_ref, c_ref, L, 1.0 / cfg.sample_rate)
+    # the TV is the FB-CRPF's second feature; the other algorithms report 0
+    tv = (ref.track_tv(cfg.tv_kind, f_ref, c_ref, L, 1.0 / cfg.sample_rate)
+          if cfg.algorithm == crpfb.ALGO_FB_CRPF else 0.0)
     assert abs(res.tv - tv) <= tol * (abs(tv) + span_f + span_c) * K * P, ("TV", res.tv, tv)
     # and the whole-window reference run agrees when no tie intervened
     r = ref.run(cfg, zb.ravel())
@@ -220,9 +222,11 @@ def test_hull_pfa_and_errors(lib):
 
 
 def test_config_statuses(lib):
-    bad = [dict(algorithm=3), dict(resampler=5), dict(particles=4, groups=5),
-           dict(rna_exchange=1.5), dict(rna_exchange=float("nan")), dict(backward=2),
-           dict(tv_kind=3), dict(algorithm=2, chain_df=-1.0), dict(algorithm=2, chain_df=1e-9),
+    # each algorithm checks its own options (the CRPF's with particles > 1)
+    bad = [dict(algorithm=3), dict(particles=4, resampler=5), dict(particles=4, groups=5),
+           dict(particles=4, rna_exchange=1.5), dict(particles=4, rna_exchange=float("nan")),
+           dict(algorithm=1, backward=2), dict(algorithm=1, tv_kind=3),
+           dict(algorithm=2, chain_df=-1.0), dict(algorithm=2, chain_df=1e-9),
            dict(particles=4, resampler=4, imh_steps=2 ** 31)]
     names = ["ALGORITHM", "RESAMPLER", "GROUPS", "RNA_EXCHANGE", "RNA_EXCHANGE", "BACKWARD",
              "TV_KIND", "CHAIN_GRID", "CHAIN_GRID", "IMH_STEPS"]

@@ -78,7 +78,7 @@ def test_grid_never_beats_exact(lib):
     (dict(evaluation=crpfb.EVAL_GRID, particles=4), "CRPFB_E_EVALUATION"),
     (dict(evaluation=crpfb.EVAL_GRID, grid_df=5.0), "CRPFB_E_GRID_STEP"),
     (dict(evaluation=crpfb.EVAL_GRID, grid_dc=-1.0), "CRPFB_E_GRID_STEP"),
-    (dict(grid_dc=float("nan")), "CRPFB_E_GRID_STEP"),
+    (dict(evaluation=crpfb.EVAL_GRID, grid_dc=float("nan")), "CRPFB_E_GRID_STEP"),
 ])
 def test_grid_refusals(lib, fields, name):
     with pytest.raises(crpfb.CrpfbError) as e:

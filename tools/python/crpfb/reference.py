@@ -529,7 +529,8 @@ def run(cfg, z):
     return RefResult(metric=metric, winner=winner, freq=freq, chirp=chirp,
                      local=local, dcost=dcost, costs=costs, energy=energy,
                      if_curve=if_curve,
-                     tv=track_tv(cfg.tv_kind, freq, chirp, L, 1.0 / cfg.sample_rate))
+                     tv=(track_tv(cfg.tv_kind, freq, chirp, L, 1.0 / cfg.sample_rate)
+                         if cfg.algorithm == ALGO_FB_CRPF else 0.0))
 
 
 def hull_peel(x, y, peel):
