@@ -1,6 +1,6 @@
 /*
  * crpfb_hull.h - the FB-CRPF's H0 region: a convex hull of noise-only
- * feature points (Psi, TV) at a given false-alarm rate (BASELINES 1.7).
+ * feature points (Psi, TV) at a given false-alarm rate (docs/baselines.md §1).
  *
  * Learning peels R = floor(pfa n) points greedily, each time the hull vertex
  * whose removal shrinks the hull's area the most, and returns the hull of

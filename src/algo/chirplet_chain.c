@@ -1,5 +1,5 @@
 /*
- * chirplet_chain.c - the chirplet-chain detector (BASELINES section 3; the
+ * chirplet_chain.c - the chirplet-chain detector (docs/baselines.md §3; the
  * assumed reading of the paper's "CCM-detector").
  *
  * Per block: every node (f_i, c_j) of an evenly spaced grid over

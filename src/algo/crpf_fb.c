@@ -1,5 +1,5 @@
 /*
- * crpf_fb.c - the FB-CRPF (BASELINES section 1): a forward CRPF over the
+ * crpf_fb.c - the FB-CRPF (docs/baselines.md §1): a forward CRPF over the
  * block, then a backward CRPF over k = K-1 .. 0 started from the forward
  * output; the backward estimates are the track, so the detector's metric is
  * their GLR Psi and crpfb_result.tv their total variation.

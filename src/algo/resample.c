@@ -1,6 +1,6 @@
 /*
  * resample.c - the selection step of a CRPF with N > 1 particles
- * (BASELINES sections 0.4 and 2): multinomial, systematic, local (per
+ * (docs/baselines.md §0 and §2): multinomial, systematic, local (per
  * group), RNA (local, then a ring exchange) and IMH (a Metropolis chain per
  * group).
  *

@@ -1,6 +1,6 @@
 /*
  * track_tv.c - total variation of a piecewise-LFM track, the FB-CRPF's
- * second feature (BASELINES section 1.6). Under H0 the estimates jump around
+ * second feature (docs/baselines.md §1). Under H0 the estimates jump around
  * the (f, c) box, so the TV is large; a real, smooth IF gives a small one.
  *
  * CRPFB_TV_CURVE: TV of the per-sample IF f[(s L) + n] = f_s + c_s n ts,

@@ -225,7 +225,7 @@ def grid_costs(cfg, zb, p):
 
 
 def _weights(cost, q):
-    """mu weights of one set of costs, relative to its best (BASELINES 0.4)."""
+    """mu weights of one set of costs, relative to its best (docs/baselines.md §0)."""
     cost = np.maximum(cost, 0.0)
     delta = 1e-6 * max(cost.max(), 1e-30)
     return ((cost.min() + delta) / (cost + delta)) ** int(q)
