@@ -79,7 +79,7 @@ endif
 # may add targets to TEST_EXTRA (run by make test after the Python bench).
 .DEFAULT_GOAL := all
 TEST_EXTRA :=
--include $(filter-out mk/sources.mk,$(wildcard mk/*.mk))
+include $(filter-out mk/sources.mk,$(wildcard mk/*.mk))
 
 .PHONY: all lib test unit unit-kernels unit-kernels-c demo bench clean python-test deps examples
 
@@ -107,8 +107,10 @@ $(BUILD)/tests/%: tests/unit/%.c tests/unit/test_common.h $(STATIC) $(FLAGS_STAM
 
 # TEST_RUNNER runs a test binary of another architecture (qemu-aarch64 ...).
 TEST_RUNNER ?=
-unit: $(TEST_BIN)
-	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $(TEST_RUNNER) $$t; done
+# make unit T=test_grid: one test binary (T names a file of tests/unit/)
+UNIT_BIN := $(if $(T),$(BUILD)/tests/$(T),$(TEST_BIN))
+unit: $(UNIT_BIN)
+	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $(TEST_RUNNER) $$t; done
 
 # The unit tests and the reference-model checks once per kernel this CPU
 # runs besides the default one (test_kernels --list names them).
@@ -129,7 +131,12 @@ unit-kernels-c: $(TEST_BIN)
 python-test: $(SHARED)
 	CRPFB_LIB=$(abspath $(SHARED)) PYTHONPATH=tools/python $(PYTHON) -m pytest -q tests/python
 
-test: unit unit-kernels examples python-test $(TEST_EXTRA)
+test: layers-check unit unit-kernels examples python-test $(TEST_EXTRA)
+
+# the folders of src/ form layers (tools/lint/layers.py)
+.PHONY: layers-check
+layers-check:
+	$(PYTHON) tools/lint/layers.py
 
 # ---- demo -----------------------------------------------------------------------
 

@@ -8,6 +8,8 @@
 
 CONFIG_NAMES := host_default host_double host_scalar host_no_openmp
 CONFIG_ARGS_host_no_openmp := OPENMP=0
+# firmware: all features, the paper's detector only, the best detector
+M4_CONFIG_NAMES := m4f m4_paper m4_best
 
 .PHONY: configs
 
@@ -19,9 +21,16 @@ configs:
 	    > $(BUILD)/configs-$$c.log 2>&1 || { tail -30 $(BUILD)/configs-$$c.log; echo "configs: $$c failed"; exit 1; }; \
 	  grep -c '^\[  PASSED  \]' $(BUILD)/configs-$$c.log | sed "s/^/   test binaries passed: /"; \
 	done
+	@echo "== configuration host_minimal (every optional feature left out)"
+	@$(MAKE) --no-print-directory BUILD=$(BUILD)/configs/host_minimal CONFIG=tests/configs/host_minimal.h \
+	  unit T=test_features > $(BUILD)/configs-host_minimal.log 2>&1 || \
+	  { tail -30 $(BUILD)/configs-host_minimal.log; echo "configs: host_minimal failed"; exit 1; }
+	@grep '^\[  PASSED  \]' $(BUILD)/configs-host_minimal.log
 	@if command -v $(M4_CC) >/dev/null 2>&1 && command -v $(QEMU_ARM) >/dev/null 2>&1; then \
-	  echo "== configuration m4f"; \
-	  $(MAKE) --no-print-directory BUILD=$(BUILD)/configs/m4f M4_CONFIG=tests/configs/m4f.h firmware-test \
-	    > $(BUILD)/configs-m4f.log 2>&1 || { tail -30 $(BUILD)/configs-m4f.log; echo "configs: m4f failed"; exit 1; }; \
-	  grep 'PASSED' $(BUILD)/configs-m4f.log; \
-	else echo "== configuration m4f: skipped (no $(M4_CC) or $(QEMU_ARM))"; fi
+	  for c in $(M4_CONFIG_NAMES); do \
+	    echo "== configuration $$c"; \
+	    $(MAKE) --no-print-directory BUILD=$(BUILD)/configs/$$c M4_CONFIG=tests/configs/$$c.h firmware-test \
+	      > $(BUILD)/configs-$$c.log 2>&1 || { tail -30 $(BUILD)/configs-$$c.log; echo "configs: $$c failed"; exit 1; }; \
+	    grep 'PASSED' $(BUILD)/configs-$$c.log; \
+	  done; \
+	else echo "== configurations $(M4_CONFIG_NAMES): skipped (no $(M4_CC) or $(QEMU_ARM))"; fi

@@ -143,7 +143,27 @@ footprint: firmware $(M4_BUILD)/golden-O2plain.elf $(M4_BUILD)/empty.elf $(M4_BU
 	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
 	  -kernel $(M4_BUILD)/golden-O2plain.elf > $(M4_BUILD)/footprint-run-O2plain.txt || \
 	  { cat $(M4_BUILD)/footprint-run-O2plain.txt; echo "footprint: the golden run (plain -O2) failed"; exit 1; }
-	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt $(M4_BUILD)/footprint-run-O2plain.txt
+	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt $(M4_BUILD)/footprint-run-O2plain.txt | \
+	  grep -v '^m4.detector_image_text_bytes'
+	@$(MAKE) --no-print-directory footprint-images
+
+# The detector path's code in each feature set (CRPFB_WITH_*): the
+# paper-only firmware, the best detector's, and this build with every
+# feature (each in its own build folder).
+M4_IMAGE_KEY ?= m4.full
+.PHONY: m4-image-sizes footprint-images
+m4-image-sizes: $(M4_BUILD)/empty.elf $(M4_BUILD)/detector-O2.elf $(M4_BUILD)/detector-Os.elf
+	@for v in O2 Os; do \
+	  e=$$($(M4_SIZE) $(M4_BUILD)/empty.elf | awk 'NR == 2 { print $$1 }'); \
+	  d=$$($(M4_SIZE) $(M4_BUILD)/detector-$$v.elf | awk 'NR == 2 { print $$1 }'); \
+	  echo "$(M4_IMAGE_KEY).detector_image_text_bytes.$$v=$$((d - e))"; \
+	done
+footprint-images:
+	@$(MAKE) --no-print-directory -s BUILD=$(BUILD)/configs/m4_paper M4_CONFIG=tests/configs/m4_paper.h \
+	  M4_IMAGE_KEY=m4 m4-image-sizes 2>/dev/null | grep detector_image
+	@$(MAKE) --no-print-directory -s BUILD=$(BUILD)/configs/m4_best M4_CONFIG=tests/configs/m4_best.h \
+	  M4_IMAGE_KEY=m4.best m4-image-sizes 2>/dev/null | grep detector_image
+	@$(MAKE) --no-print-directory -s M4_IMAGE_KEY=m4.full m4-image-sizes 2>/dev/null | grep detector_image
 
 # Where the instructions of a sim2 window go, per function (TCG plugin; the
 # image processes the two `measure` windows, hence the divisor 2).

@@ -9,6 +9,9 @@
 #                                      on the sim2 configuration (M = 2000),
 #                                      QEMU -icount shift=0 + CMSDK timer 0
 #   m4.sim2.grid.instructions_per_window  the same with evaluation = CRPFB_EVAL_GRID
+#   m4.best.sim2.instructions_per_window  the best detector's preset (crpfb_config_beyond_paper)
+#   m4.detector_image_text_bytes.{O2,Os}, m4.best..., m4.full...  (make footprint-images:
+#                                      the paper-only, best-detector and full builds)
 set -eu
 SIZE=$1
 B=$2
@@ -47,6 +50,9 @@ grep -E '^m4\.sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= 
 grep -E '^m4\.grid_sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
     awk '{ printf "m4.sim2.grid.instructions_per_window=%d\n", $1 }'
 grep "^sim2.grid.workspace_bytes=" "$LOG" | tr -d '\r'
+# the best detector's windows (front end, bank, follow-up)
+grep -E '^m4\.best_sim2_M2000_N1_[^.]*\.instructions=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
+    awk '{ printf "m4.best.sim2.instructions_per_window=%d\n", $1 }'
 grep -E '^m4\.sim2_M2000_N1_[^.]*\.stack_used_bytes=' "$LOG" | tr -d '\r' | cut -d= -f2 | sort -n | tail -1 |
     awk '{ printf "m4.sim2.stack_used_bytes=%d\n", $1 }'
 grep -E '^m4\.sizeof_detector=' "$LOG" | tr -d '\r'

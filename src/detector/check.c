@@ -87,7 +87,7 @@ crpfb_status crpfb__config_plan(const crpfb_config *cfg, crpfb__plan *plan)
     for (s = 0; s < CRPFB__STAGE_COUNT; s++)
         if (plan->stage[s] != NULL && plan->stage[s]->segments != NULL)
             plan->stage[s]->segments(cfg, plan->bytes);
-    plan->total = crpfb__workspace_place(plan->bytes, plan->off);
+    plan->total = crpfb__workspace_place(plan->bytes, NULL);
     for (i = 0; i < CRPFB_SEG_COUNT; i++)
         if (plan->bytes[i] > (uint64_t)SIZE_MAX)
             return CRPFB_E_SIZE_OVERFLOW;
@@ -120,6 +120,7 @@ size_t crpfb_workspace_size(const crpfb_config *cfg)
 crpfb_status crpfb_workspace_layout(const crpfb_config *cfg, crpfb_segment out[CRPFB_SEG_COUNT])
 {
     crpfb__plan plan;
+    uint64_t off[CRPFB_SEG_COUNT];
     crpfb_status st;
     int i;
     if (cfg == NULL || out == NULL)
@@ -127,9 +128,10 @@ crpfb_status crpfb_workspace_layout(const crpfb_config *cfg, crpfb_segment out[C
     st = crpfb__config_plan(cfg, &plan);
     if (st != CRPFB_OK)
         return st;
+    (void)crpfb__workspace_place(plan.bytes, off);
     for (i = 0; i < CRPFB_SEG_COUNT; i++) { /* (the check keeps the total within size_t) */
         out[i].name = crpfb__segment_name(i);
-        out[i].offset = (size_t)plan.off[i];
+        out[i].offset = (size_t)off[i];
         out[i].bytes = (size_t)plan.bytes[i];
     }
     return CRPFB_OK;

@@ -28,10 +28,10 @@ crpfb_status crpfb_init_abi(crpfb_detector *det, const crpfb_config *cfg, void *
 crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws,
                           size_t ws_bytes, const crpfb_rng *rng)
 {
-    crpfb_detector d;
     crpfb__plan plan;
     crpfb_status st;
     unsigned char *base = (unsigned char *)ws;
+    uint64_t at = 0;
     int i;
     if (det == NULL || cfg == NULL || ws == NULL)
         return CRPFB_E_NULL;
@@ -43,40 +43,42 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     if ((uint64_t)ws_bytes < plan.total)
         return CRPFB_E_WORKSPACE_SMALL;
 
-    memset(&d, 0, sizeof d);
-    d.magic = CRPFB__MAGIC;
-    d.cfg = *cfg;
+    /* nothing fails from here on: det is written only now */
+    memset(det, 0, sizeof *det);
+    det->magic = CRPFB__MAGIC;
+    det->cfg = *cfg;
     if (rng != NULL)
-        d.rng = *rng;
-    d.kernels = crpfb__kernels_get(CRPFB_KERNEL_AUTO);
-    d.algo = plan.algo;
-    d.front_end = plan.stage[CRPFB__STAGE_FRONT_END];
-    d.followup = plan.stage[CRPFB__STAGE_FOLLOWUP];
-    d.threshold = HUGE_VAL; /* +inf: never detect until a threshold is set */
-    d.threads = 1; /* more only when asked (crpfb_set_threads): the caller owns the cores */
-    d.window_len = (size_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
-    d.filters = plan.filters;
-    d.ts = (crpfb_real)(1.0 / cfg->sample_rate);
-    d.dT = (crpfb_real)((double)cfg->samples_per_sub / cfg->sample_rate);
-    d.T_block = (crpfb_real)((double)cfg->samples_per_sub * cfg->subs_per_block / cfg->sample_rate);
-    d.lanes = (size_t)plan.lanes;
+        det->rng = *rng;
+    det->kernels = crpfb__kernels_get(CRPFB_KERNEL_AUTO);
+    det->algo = plan.algo;
+    det->front_end = plan.stage[CRPFB__STAGE_FRONT_END];
+    det->followup = plan.stage[CRPFB__STAGE_FOLLOWUP];
+    det->threshold = HUGE_VAL; /* +inf: never detect until a threshold is set */
+    det->threads = 1; /* more only when asked (crpfb_set_threads): the caller owns the cores */
+    det->window_len = (size_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
+    det->filters = plan.filters;
+    det->ts = (crpfb_real)(1.0 / cfg->sample_rate);
+    det->dT = (crpfb_real)((double)cfg->samples_per_sub / cfg->sample_rate);
+    det->T_block = (crpfb_real)((double)cfg->samples_per_sub * cfg->subs_per_block / cfg->sample_rate);
+    det->lanes = (size_t)plan.lanes;
 
-    /* every segment placed once, by the layout table (core/workspace.c) */
-    for (i = 0; i < CRPFB_SEG_COUNT; i++)
-        d.seg[i] = plan.bytes[i] > 0 ? (void *)(base + plan.off[i]) : NULL;
-    d.cost = (crpfb_real *)d.seg[CRPFB_SEG_COST];
-    d.energy = (crpfb_real *)d.seg[CRPFB_SEG_ENERGY];
-    d.freq = (crpfb_real *)d.seg[CRPFB_SEG_FREQ];
-    d.chirp = (crpfb_real *)d.seg[CRPFB_SEG_CHIRP];
-    d.local = (crpfb_real *)d.seg[CRPFB_SEG_LOCAL];
-    d.dcost = (crpfb_real *)d.seg[CRPFB_SEG_DCOST];
-    d.winner = (uint32_t *)d.seg[CRPFB_SEG_WINNER];
-    d.scratch = (crpfb_real *)d.seg[CRPFB_SEG_SCRATCH];
-    d.ws = base;
-    d.ws_used = (size_t)plan.total;
-    if (d.algo->prepare != NULL)
-        d.algo->prepare(&d);
-    *det = d;
+    /* every segment placed once, in the layout table's order (core/workspace.c) */
+    for (i = 0; i < CRPFB_SEG_COUNT; i++) {
+        det->seg[i] = plan.bytes[i] > 0 ? (void *)(base + at) : NULL;
+        at += CRPFB__RUP(plan.bytes[i]);
+    }
+    det->cost = (crpfb_real *)det->seg[CRPFB_SEG_COST];
+    det->energy = (crpfb_real *)det->seg[CRPFB_SEG_ENERGY];
+    det->freq = (crpfb_real *)det->seg[CRPFB_SEG_FREQ];
+    det->chirp = (crpfb_real *)det->seg[CRPFB_SEG_CHIRP];
+    det->local = (crpfb_real *)det->seg[CRPFB_SEG_LOCAL];
+    det->dcost = (crpfb_real *)det->seg[CRPFB_SEG_DCOST];
+    det->winner = (uint32_t *)det->seg[CRPFB_SEG_WINNER];
+    det->scratch = (crpfb_real *)det->seg[CRPFB_SEG_SCRATCH];
+    det->ws = base;
+    det->ws_used = (size_t)plan.total;
+    if (det->algo->prepare != NULL)
+        det->algo->prepare(det);
     return CRPFB_OK;
 }
 

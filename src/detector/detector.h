@@ -11,7 +11,7 @@ typedef struct crpfb__plan {
     const crpfb__stage *stage[CRPFB__STAGE_COUNT]; /* NULL: not asked for */
     uint32_t filters;                              /* costs kept per block */
     uint64_t lanes;                                /* scratch lanes per thread */
-    uint64_t bytes[CRPFB_SEG_COUNT], off[CRPFB_SEG_COUNT], total;
+    uint64_t bytes[CRPFB_SEG_COUNT], total;           /* placed in order (core/workspace.c) */
 } crpfb__plan;
 
 /* Check cfg and fill plan: CRPFB_OK or the status of the first bad field. */

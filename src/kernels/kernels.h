@@ -12,6 +12,14 @@
 #include "crpfb/crpfb_kernels.h"
 #include "crpfb/crpfb_types.h"
 
+/* The grid's kernels are in a table only when the build carries the grid
+ * evaluation (CRPFB_WITH_GRID): else the image leaves them out. */
+#if CRPFB_WITH_GRID
+#define CRPFB__GRID_KERNELS(powermap, map_costs) powermap, map_costs
+#else
+#define CRPFB__GRID_KERNELS(powermap, map_costs) NULL, NULL
+#endif
+
 /* Which tables this target compiles. x86-64 builds list every x86 file
  * (each with its own -m flags: mk/sources.mk, CMakeLists.txt), AArch64 the
  * NEON one; every build has the scalar one. CRPFB_NO_SIMD keeps only it. */

@@ -42,6 +42,21 @@ static int close_rel(double a, double b, double rtol, double atol)
     return dabs(a - b) <= rtol * s + atol;
 }
 
+/* Whether the case asks for a feature this build left out (CRPFB_WITH_*):
+ * such a case must be refused with CRPFB_E_NOT_BUILT, nothing written. */
+static int left_out(const crpfb_config *c)
+{
+    const int fe = c->front_end.shape > 0.0 && c->front_end.shape < 1.0;
+    return (c->evaluation == CRPFB_EVAL_GRID && !CRPFB_WITH_GRID) ||
+           (c->algorithm == CRPFB_ALGO_BANK && c->particles > 1 && !CRPFB_WITH_CRPF) ||
+           (c->algorithm == CRPFB_ALGO_FB_CRPF && !CRPFB_WITH_FB_CRPF) ||
+           (c->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN && !CRPFB_WITH_CHAIN) ||
+           (c->followup.candidates > 0 && !CRPFB_WITH_FOLLOWUP) || (fe && !CRPFB_WITH_FRONT_END) ||
+           (fe && c->front_end.shape != 0.5 && !CRPFB_FRONT_END_ANY_SHAPE);
+}
+
+static int skipped;
+
 static int run_case(const golden_case *g, double ipt)
 {
     crpfb_result res, res_before;
@@ -51,6 +66,20 @@ static int run_case(const golden_case *g, double ipt)
     uint32_t ticks;
     int bad = 0;
 
+    if (left_out(&g->cfg)) {
+        crpfb_detector untouched;
+        memset(&det, 0x5a, sizeof det);
+        memcpy(&untouched, &det, sizeof det);
+        st = crpfb_init(&det, &g->cfg, ws, WS_CAP, NULL);
+        if (st != CRPFB_E_NOT_BUILT || need != 0 || memcmp(&untouched, &det, sizeof det) != 0) {
+            m4_printf("FAIL %s: left out of this build, but init gave %s\n", g->name,
+                      crpfb_status_str(st));
+            return 1;
+        }
+        m4_printf("ok   %-28s not built: CRPFB_E_NOT_BUILT, state unchanged\n", g->name);
+        skipped++;
+        return 0;
+    }
     if (need == 0 || need > WS_CAP) {
         m4_printf("FAIL %s: workspace %zu bytes (cap %u)\n", g->name, need, WS_CAP);
         return 1;
@@ -165,7 +194,7 @@ int main(void)
         failures += run_case(&golden_cases[i], ipt);
     }
 
-    m4_printf("%s: %d of %u vectors failed\n", failures ? "FAILED" : "PASSED", failures,
-              (unsigned)golden_case_count);
+    m4_printf("%s: %d of %u vectors failed (%d of them left out of this build and refused)\n",
+              failures ? "FAILED" : "PASSED", failures, (unsigned)golden_case_count, skipped);
     return failures ? 1 : 0;
 }

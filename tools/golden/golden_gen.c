@@ -35,9 +35,12 @@ typedef struct spec {
     int signal;
     double snr_db;
     int poison;
-    int measure;    /* 1: instructions of the exact sim2 window, 2: of the grid one */
-    int evaluation; /* crpfb_evaluation */
+    int measure;    /* instructions of the sim2 window: 1 exact, 2 grid, 3 the best detector */
+    int evaluation; /* crpfb_evaluation, or SPEC_BEST: the best detector's preset */
 } spec;
+
+/* crpfb_config_beyond_paper: the front end and the follow-up */
+#define SPEC_BEST 9
 
 static const spec specs[] = {
     /* the paper's configurations, full bank */
@@ -71,6 +74,10 @@ static const spec specs[] = {
     {"sim2", 0, 0, -1, SIG_S1, -10.0, POISON_NONE, 2, CRPFB_EVAL_GRID},
     {"sim2", 0, 0, -1, SIG_S1, -7.0, POISON_NONE, 0, CRPFB_EVAL_GRID},
     {"sim3", 0, 0, -1, SIG_S2, -4.0, POISON_NONE, 0, CRPFB_EVAL_GRID},
+    /* the best detector (front end, bank, follow-up) */
+    {"sim2", 0, 0, -1, SIG_NONE, 0.0, POISON_NONE, 3, SPEC_BEST},
+    {"sim2", 0, 0, -1, SIG_S1, -13.0, POISON_NONE, 3, SPEC_BEST},
+    {"sim2", 0, 0, -1, SIG_S1, -10.0, POISON_NONE, 0, SPEC_BEST},
 };
 
 /* uniform in [lo, hi) from the tool's own Philox stream */
@@ -202,7 +209,11 @@ int main(int argc, char **argv)
         if (sp->particles) cfg.particles = sp->particles;
         if (sp->prior >= 0) cfg.prior = sp->prior;
         cfg.seed = 1000u + i;
-        cfg.evaluation = sp->evaluation;
+        if (sp->evaluation == SPEC_BEST) {
+            crpfb_config_beyond_paper(&cfg);
+            cfg.seed = 1000u + i;
+        } else
+            cfg.evaluation = sp->evaluation;
         check(crpfb_config_check(&cfg), "config");
 
         nwin = crpfb_window_length(&cfg);
@@ -275,14 +286,15 @@ int main(int argc, char **argv)
                    ".seed = %lluull, .followup.candidates = %uu, .followup.spans = %uu, "
                    ".followup.freq_cells = %uu, .followup.chirp_cells = %uu, "
                    ".followup.levels = %uu, .followup.bank_weight = %a, .evaluation = %d, "
-                   ".grid.df = %a, .grid.dc = %a}\n\n",
+                   ".grid.df = %a, .grid.dc = %a, .front_end.shape = %a, .followup.whole = %uu}\n\n",
                 nm, cfg.sample_rate, (unsigned)cfg.samples_per_sub, (unsigned)cfg.subs_per_block,
                 (unsigned)cfg.blocks, (unsigned)cfg.filters, (unsigned)cfg.particles, cfg.f_min,
                 cfg.f_max, cfg.c_min, cfg.c_max, prior_name(cfg.prior), cfg.sigma_v, (unsigned)cfg.q,
                 (unsigned long long)cfg.seed, (unsigned)cfg.followup.candidates,
                 (unsigned)cfg.followup.spans, (unsigned)cfg.followup.freq_cells,
                 (unsigned)cfg.followup.chirp_cells, (unsigned)cfg.followup.levels,
-                cfg.followup.bank_weight, (int)cfg.evaluation, cfg.grid.df, cfg.grid.dc);
+                cfg.followup.bank_weight, (int)cfg.evaluation, cfg.grid.df, cfg.grid.dc,
+                cfg.front_end.shape, (unsigned)cfg.followup.whole);
         free(z);
     }
 
@@ -291,7 +303,7 @@ int main(int argc, char **argv)
         const spec *sp = &specs[i];
         int ok = sp->poison == POISON_NONE;
         char name[48];
-        const char *ev = sp->evaluation == CRPFB_EVAL_GRID ? "grid_" : "";
+        const char *ev = sp->evaluation == CRPFB_EVAL_GRID ? "grid_" : sp->evaluation == SPEC_BEST ? "best_" : "";
         if (sp->poison != POISON_NONE) {
             static const char *const pn[] = {"", "nan", "+inf", "-inf", "short", "long"};
             snprintf(name, sizeof name, "%s_M%u_%s", sp->shape, sp->filters, pn[sp->poison]);
