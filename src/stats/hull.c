@@ -79,21 +79,34 @@ static double cross(pt a, pt b, pt c)
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
+static int same(pt a, pt b)
+{
+    return a.x == b.x && a.y == b.y;
+}
+
 /* Hull of p[ids[0..k)], ids in sorted order: positions into ids,
- * counter-clockwise from the first, into out; returns the vertex count. */
+ * counter-clockwise from the first, into out; returns the vertex count.
+ * Of equal points only the first (adjacent, being sorted) can be a vertex. */
 static uint32_t chain(const pt *p, const uint32_t *ids, uint32_t k, uint32_t *out)
 {
-    uint32_t h = 0, t, i;
+    uint32_t h = 0, t, i, last = 0;
     if (k < 2) {
         out[0] = 0;
         return k;
     }
     for (i = 0; i < k; i++) {
+        if (i > 0 && same(p[ids[i]], p[ids[i - 1]]))
+            continue;
         while (h >= 2 && cross(p[ids[out[h - 2]]], p[ids[out[h - 1]]], p[ids[i]]) <= 0)
             h--;
         out[h++] = i;
+        last = i;
     }
-    for (t = h + 1, i = k - 1; i-- > 0;) {
+    if (last == 0) /* one point, repeated */
+        return 1;
+    for (t = h + 1, i = last; i-- > 0;) {
+        if (i > 0 && same(p[ids[i]], p[ids[i - 1]]))
+            continue;
         while (h >= t && cross(p[ids[out[h - 2]]], p[ids[out[h - 1]]], p[ids[i]]) <= 0)
             h--;
         out[h++] = i;
@@ -133,7 +146,8 @@ static pt cpt(const hull_work *w, uint32_t c)
 
 /* Hull of the candidates u, x and those ALIVE inside the closed triangle
  * u-v-x, in sorted order, into ids/pos; its hull into stk. Returns the hull's
- * vertex count; *area its area. */
+ * vertex count; *area its area. Copies of u and x are left out so that u and
+ * x themselves are the hull's vertices there. */
 static uint32_t triangle_hull(hull_work *w, uint32_t u, uint32_t v, uint32_t x, double *area)
 {
     const pt a = cpt(w, u), b = cpt(w, v), c = cpt(w, x);
@@ -151,8 +165,8 @@ static uint32_t triangle_hull(hull_work *w, uint32_t u, uint32_t v, uint32_t x, 
     for (i = lo; i < w->m && cpt(w, i).x <= xmax; i++) {
         pt q = cpt(w, i);
         if (i == u || i == x ||
-            (w->state[i] == ALIVE && cross(a, b, q) >= 0 && cross(b, c, q) >= 0 &&
-             cross(c, a, q) >= 0)) {
+            (w->state[i] == ALIVE && !same(q, a) && !same(q, c) && cross(a, b, q) >= 0 &&
+             cross(b, c, q) >= 0 && cross(c, a, q) >= 0)) {
             w->pos[k] = i;
             w->ids[k++] = w->cand[i];
         }
@@ -174,34 +188,65 @@ static double loss_of(hull_work *w, uint32_t v)
     return 0.5 * cross(cpt(w, w->prev[v]), cpt(w, v), cpt(w, w->next[v])) - small;
 }
 
-/* Remove vertex v, link the new chain from u to x and refresh the losses
- * that changed; returns the change of the vertex count. */
-static long remove_vertex(hull_work *w, uint32_t v)
+/* Ring vertex a when it no longer turns (the new chain left it on a straight
+ * edge): it stays a point, not a vertex. Returns 1 when dropped. */
+static int straighten(hull_work *w, uint32_t a)
 {
-    const uint32_t u = w->prev[v], x = w->next[v];
+    const uint32_t u = w->prev[a], x = w->next[a];
+    if (cross(cpt(w, u), cpt(w, a), cpt(w, x)) > 0)
+        return 0;
+    w->state[a] = ALIVE;
+    w->next[u] = x;
+    w->prev[x] = u;
+    return 1;
+}
+
+/* Remove vertex v of a ring of h >= 3, link the new chain from u to x and
+ * refresh the losses that changed; returns the new vertex count, or 0 when
+ * the chain does not run from u to x (rounding on nearly collinear points):
+ * the caller then rebuilds the ring from scratch. */
+static uint32_t remove_vertex(hull_work *w, uint32_t v, uint32_t h)
+{
+    uint32_t u = w->prev[v], x = w->next[v];
     double small;
-    uint32_t h = triangle_hull(w, u, v, x, &small), s, i, a;
-    long added = -1;
+    uint32_t k = triangle_hull(w, u, v, x, &small), s, i, a, steps;
     w->state[v] = GONE;
-    for (s = 0; s < h && w->pos[w->stk[s]] != u; s++)
+    for (s = 0; s < k && w->pos[w->stk[s]] != u; s++)
         ;
-    for (i = 0; i < h; i++) { /* counter-clockwise from u to x */
+    for (i = 0; i < k && s < k; i++) /* the chain must reach x */
+        if (w->pos[w->stk[(s + i) % k]] == x)
+            break;
+    if (s == k || i == k)
+        return 0;
+    h = h - 1 + (i - 1);
+    for (i = 0; i < k; i++) { /* counter-clockwise from u to x */
         uint32_t b;
-        a = w->pos[w->stk[(s + i) % h]];
-        b = w->pos[w->stk[(s + i + 1) % h]];
+        a = w->pos[w->stk[(s + i) % k]];
+        b = w->pos[w->stk[(s + i + 1) % k]];
         w->state[b] = VERTEX;
         w->next[a] = b;
         w->prev[b] = a;
         if (b == x)
             break;
-        added++;
     }
-    for (a = u;; a = w->next[a]) {
+    if (h < 3)
+        return h;
+    if (straighten(w, u)) {
+        u = w->prev[u];
+        h--;
+    }
+    if (h >= 3 && straighten(w, x)) {
+        x = w->next[x];
+        h--;
+    }
+    if (h < 3)
+        return h;
+    for (a = u, steps = 0; steps <= h; a = w->next[a], steps++) {
         w->loss[a] = loss_of(w, a);
         if (a == x)
             break;
     }
-    return added;
+    return steps <= h ? h : 0;
 }
 
 /* Hull of the candidates not GONE as the ring; every vertex's loss. */
@@ -272,7 +317,9 @@ crpfb_status crpfb_hull_learn(const double *x, const double *y, size_t n, size_t
         for (v = 0; v < w.m; v++) /* largest loss, lowest (x, y) on ties */
             if (w.state[v] == VERTEX && (best == UINT32_MAX || w.loss[v] > w.loss[best]))
                 best = v;
-        h = (uint32_t)((long)h + remove_vertex(&w, best));
+        h = remove_vertex(&w, best, h);
+        if (h == 0)
+            h = rebuild(&w);
     }
     if (cap < h)
         return CRPFB_E_ARGUMENT;
