@@ -8,6 +8,10 @@
  * can ever become vertices, so the peeling runs on those (exact). The areas
  * scale alike when an axis is rescaled, so the features need no
  * normalisation. A test point strictly outside the hull is a detection.
+ * R = floor(pfa n) is a nominal depth only: the realised rate is higher
+ * (crpfb_hull_calibrate chooses the depth on held-out points instead).
+ * Repeated points: one copy is a vertex, the others lie on it (removing a
+ * copy loses no area); collinear boundary points are not vertices.
  *
  * Memory: the caller's work buffer of crpfb_hull_work_bytes(n) bytes (any
  * alignment) and the output vertex arrays; nothing is allocated.
@@ -38,6 +42,29 @@ size_t crpfb_hull_peel_count(size_t n, double pfa);
 crpfb_status crpfb_hull_learn(const double *x, const double *y, size_t n, size_t peel,
                               void *work, size_t work_bytes, double *vx, double *vy,
                               size_t cap, size_t *count);
+
+/*
+ * The hull of the n training points whose peel depth is chosen on nh
+ * held-out H0 points (hx[i], hy[i]) from the same distribution, so that the
+ * realised false-alarm rate meets pfa. Peeling floor(pfa n) points does
+ * not: the hull's own vertices already lie on its boundary, so a fresh H0
+ * point leaves it more often than pfa (about 2.5-3.3x at pfa = 1e-3).
+ * The hulls of growing depth are nested, so the held-out fraction outside
+ * grows with the depth; the depth returned (*peel) is the one whose fraction
+ * is nearest pfa, of the two around it (the shallower on a tie); *held_out
+ * is its count of held-out points outside. The held-out points resolve the
+ * rate to about 1/sqrt(pfa nh) relative: use nh >= 100 / pfa for ~10%.
+ * Vertices, cap, count and work as crpfb_hull_learn (work for n points).
+ * Errors: those of crpfb_hull_learn; CRPFB_E_PFA (pfa not in (0, 1));
+ * CRPFB_E_NONFINITE_INPUT (a held-out coordinate); CRPFB_E_ARGUMENT also
+ * when pfa nh < 1; CRPFB_E_HULL_PFA when even the unpeeled hull lets more
+ * than pfa nh held-out points out (too few training points for this pfa:
+ * a hull of n Gaussian-like points lets out ~ 2 sqrt(2 pi ln n) / n).
+ */
+crpfb_status crpfb_hull_calibrate(const double *x, const double *y, size_t n, const double *hx,
+                                  const double *hy, size_t nh, double pfa, void *work,
+                                  size_t work_bytes, double *vx, double *vy, size_t cap,
+                                  size_t *count, size_t *peel, size_t *held_out);
 
 /* 1 when (px, py) lies strictly outside the counter-clockwise polygon of
  * count vertices (or a coordinate is not finite), 0 inside or on it. */

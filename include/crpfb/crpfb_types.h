@@ -109,7 +109,9 @@ typedef enum crpfb_status {
     CRPFB_E_CHAIN_GRID = -77,     /* chain grid step not finite or < 0, jump too large, or too many nodes */
 
     /* convex hull (crpfb_hull.h) */
-    CRPFB_E_HULL_WORK_SMALL = -80 /* work buffer smaller than crpfb_hull_work_bytes */
+    CRPFB_E_HULL_WORK_SMALL = -80,/* work buffer smaller than crpfb_hull_work_bytes */
+    CRPFB_E_HULL_PFA = -81        /* even the unpeeled hull lets more than pfa of the held-out
+                                     points out: more training points are needed */
 } crpfb_status;
 
 /* The names these codes had when only the GEV fit returned them. */

@@ -56,6 +56,7 @@ const char *crpfb_status_str(crpfb_status s)
     CRPFB__NAME(CRPFB_E_TV_KIND)
     CRPFB__NAME(CRPFB_E_CHAIN_GRID)
     CRPFB__NAME(CRPFB_E_HULL_WORK_SMALL)
+    CRPFB__NAME(CRPFB_E_HULL_PFA)
 #undef CRPFB__NAME
     }
     return "CRPFB_E_UNKNOWN";

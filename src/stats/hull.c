@@ -332,6 +332,91 @@ crpfb_status crpfb_hull_learn(const double *x, const double *y, size_t n, size_t
     return CRPFB_OK;
 }
 
+/* Held-out points outside the hull of x, y after `peel`: the hull into vx, vy. */
+static crpfb_status outside_count(const double *x, const double *y, size_t n, const double *hx,
+                                  const double *hy, size_t nh, size_t peel, void *work,
+                                  size_t work_bytes, double *vx, double *vy, size_t cap,
+                                  size_t *count, size_t *out)
+{
+    size_t i, k = 0;
+    crpfb_status st = crpfb_hull_learn(x, y, n, peel, work, work_bytes, vx, vy, cap, count);
+    if (st != CRPFB_OK)
+        return st;
+    for (i = 0; i < nh; i++)
+        k += (size_t)crpfb_hull_outside(vx, vy, *count, hx[i], hy[i]);
+    *out = k;
+    return CRPFB_OK;
+}
+
+crpfb_status crpfb_hull_calibrate(const double *x, const double *y, size_t n, const double *hx,
+                                  const double *hy, size_t nh, double pfa, void *work,
+                                  size_t work_bytes, double *vx, double *vy, size_t cap,
+                                  size_t *count, size_t *peel, size_t *held_out)
+{
+    /* The greedy hulls are nested (each is the hull of a subset of the last),
+     * so the held-out count grows with the depth: search for the deepest
+     * depth lo whose count is <= pfa nh, doubling then bisecting. */
+    size_t lo, hi, i, k, klo, khi = 0, c = 0;
+    const size_t top = n >= 3 ? n - 3 : 0;
+    double limit;
+    crpfb_status st;
+    if (x == NULL || y == NULL || hx == NULL || hy == NULL || work == NULL || vx == NULL ||
+        vy == NULL || count == NULL || peel == NULL || held_out == NULL)
+        return CRPFB_E_NULL;
+    if (!(pfa > 0.0 && pfa < 1.0))
+        return CRPFB_E_PFA;
+    for (i = 0; i < nh; i++)
+        if (!(hx[i] - hx[i] == 0) || !(hy[i] - hy[i] == 0))
+            return CRPFB_E_NONFINITE_INPUT;
+    if (nh == 0 || pfa * (double)nh < 1.0) /* no held-out point may leave: no rate to meet */
+        return CRPFB_E_ARGUMENT;
+    limit = pfa * (double)nh;
+    st = outside_count(x, y, n, hx, hy, nh, 0, work, work_bytes, vx, vy, cap, &c, &klo);
+    if (st != CRPFB_OK)
+        return st;
+    if ((double)klo > limit)
+        return CRPFB_E_HULL_PFA;
+    lo = 0;
+    hi = top + 1; /* count(hi) > limit, or hi past the last depth */
+    for (k = crpfb_hull_peel_count(n, pfa) + 1; k <= top; k *= 2) {
+        st = outside_count(x, y, n, hx, hy, nh, k, work, work_bytes, vx, vy, cap, &c, &i);
+        if (st != CRPFB_OK)
+            return st;
+        if ((double)i > limit) {
+            hi = k;
+            khi = i;
+            break;
+        }
+        lo = k;
+        klo = i;
+    }
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        st = outside_count(x, y, n, hx, hy, nh, mid, work, work_bytes, vx, vy, cap, &c, &i);
+        if (st != CRPFB_OK)
+            return st;
+        if ((double)i > limit) {
+            hi = mid;
+            khi = i;
+        } else {
+            lo = mid;
+            klo = i;
+        }
+    }
+    /* the nearer of the two depths around the rate (the shallower on a tie) */
+    if (hi <= top && (double)khi - limit < limit - (double)klo) {
+        lo = hi;
+        klo = khi;
+    }
+    st = outside_count(x, y, n, hx, hy, nh, lo, work, work_bytes, vx, vy, cap, &c, &i);
+    if (st != CRPFB_OK)
+        return st;
+    *count = c;
+    *peel = lo;
+    *held_out = klo;
+    return CRPFB_OK;
+}
+
 int crpfb_hull_outside(const double *vx, const double *vy, size_t count, double px, double py)
 {
     size_t i;

@@ -3,6 +3,13 @@ false-alarm rate, learned by the library (crpfb_hull.h).
 
     h0 = crpfb.hull_learn(glr_h0, tv_h0, pfa=1e-3)
     h0.detect(glr, tv)     # True strictly outside the hull (scalars or arrays)
+
+R = floor(pfa n) is a nominal depth: a fresh H0 point leaves that hull more
+often than pfa (the hull's vertices are themselves H0 points on its edge).
+To meet the rate, give held-out H0 points from the same distribution:
+
+    h0 = crpfb.hull_learn(glr_h0, tv_h0, pfa=1e-3, holdout=(glr_ho, tv_ho))
+    h0.peeled, h0.holdout_pfa   # the depth chosen, its held-out rate
 """
 
 import ctypes
@@ -23,6 +30,10 @@ def _declare(lib):
             ("crpfb_hull_peel_count", c_size_t, [c_size_t, c_double]),
             ("crpfb_hull_learn", c_int, [dp, dp, c_size_t, c_size_t, c_void_p, c_size_t, dp, dp,
                                          c_size_t, POINTER(c_size_t)]),
+            ("crpfb_hull_calibrate", c_int, [dp, dp, c_size_t, dp, dp, c_size_t, c_double,
+                                             c_void_p, c_size_t, dp, dp, c_size_t,
+                                             POINTER(c_size_t), POINTER(c_size_t),
+                                             POINTER(c_size_t)]),
             ("crpfb_hull_outside", c_int, [dp, dp, c_size_t, c_double, c_double]),
             ("crpfb_hull_area", c_double, [dp, dp, c_size_t])):
         fn = getattr(d, name)
@@ -39,10 +50,12 @@ def _ptr(a):
 class Hull:
     """A counter-clockwise convex polygon (the H0 region)."""
 
-    def __init__(self, x, y, peeled, lib=None):
+    def __init__(self, x, y, peeled, lib=None, holdout_pfa=None, holdout_n=None):
         self.x = np.ascontiguousarray(x, dtype=np.float64)
         self.y = np.ascontiguousarray(y, dtype=np.float64)
         self.peeled = int(peeled)
+        self.holdout_pfa = holdout_pfa  # the held-out rate outside (calibrated hulls)
+        self.holdout_n = holdout_n
         self._lib = _lib(lib)
 
     @property
@@ -73,27 +86,60 @@ def hull_peel_count(n, pfa, lib=None):
     return int(_declare(_lib(lib)).crpfb_hull_peel_count(int(n), float(pfa)))
 
 
-def hull_learn(glr, tv, pfa=None, peel=None, lib=None):
-    """Hull of the H0 points (glr[i], tv[i]) after greedy area peeling of
-    floor(pfa n) of them (or `peel` points)."""
-    lib = _lib(lib)
-    d = _declare(lib)
+def _points(glr, tv, what):
     x = np.ascontiguousarray(np.ravel(glr), dtype=np.float64)
     y = np.ascontiguousarray(np.ravel(tv), dtype=np.float64)
     if x.size != y.size:
-        raise ValueError("hull_learn: glr and tv differ in length")
+        raise ValueError(f"hull_learn: {what} glr and tv differ in length ({x.size}, {y.size})")
+    return x, y
+
+
+def hull_learn(glr, tv, pfa=None, peel=None, holdout=None, lib=None):
+    """Hull of the H0 points (glr[i], tv[i]) after greedy area peeling of
+    floor(pfa n) of them (or `peel` points). With holdout=(glr_h, tv_h), H0
+    points not used for learning, the depth is the one whose fraction of
+    held-out points outside is nearest pfa (crpfb_hull_calibrate)."""
+    from ._checks import as_int
+    lib = _lib(lib)
+    d = _declare(lib)
+    x, y = _points(glr, tv, "training")
     if (pfa is None) == (peel is None):
         raise ValueError("hull_learn: give exactly one of pfa, peel")
-    if peel is None:
-        if not 0.0 <= float(pfa) < 1.0:
+    if holdout is not None and pfa is None:
+        raise ValueError("hull_learn: holdout needs pfa (the rate to meet)")
+    if pfa is not None:
+        pfa = float(pfa)
+        if not 0.0 <= pfa < 1.0:
             raise ValueError(f"hull_learn: pfa {pfa} outside [0, 1)")
-        peel = hull_peel_count(x.size, pfa, lib)
     n = x.size
     work = np.zeros(max(int(d.crpfb_hull_work_bytes(n)), 1), dtype=np.uint8)
     vx = np.empty(max(n, 1))
     vy = np.empty(max(n, 1))
     count = c_size_t()
-    lib.check(d.crpfb_hull_learn(_ptr(x), _ptr(y), n, int(peel), work.ctypes.data, work.size,
+    if holdout is not None:
+        try:
+            hg, ht = holdout
+        except (TypeError, ValueError):
+            raise TypeError("hull_learn: holdout must be a pair (glr, tv) of arrays") from None
+        hx, hy = _points(hg, ht, "holdout")
+        if not 0.0 < pfa:
+            raise ValueError(f"hull_learn: pfa {pfa} must be > 0 with a holdout")
+        if pfa * hx.size < 1.0:
+            raise ValueError(f"hull_learn: {hx.size} held-out points cannot resolve pfa {pfa} "
+                             f"(need at least 1 / pfa, better 100 / pfa)")
+        got, out = c_size_t(), c_size_t()
+        lib.check(d.crpfb_hull_calibrate(_ptr(x), _ptr(y), n, _ptr(hx), _ptr(hy), hx.size, pfa,
+                                         work.ctypes.data, work.size, _ptr(vx), _ptr(vy),
+                                         vx.size, ctypes.byref(count), ctypes.byref(got),
+                                         ctypes.byref(out)),
+                  "crpfb_hull_calibrate")
+        h = count.value
+        return Hull(vx[:h].copy(), vy[:h].copy(), got.value, lib,
+                    holdout_pfa=out.value / hx.size, holdout_n=hx.size)
+    if peel is None:
+        peel = hull_peel_count(n, pfa, lib)
+    peel = as_int(peel, "peel")  # the range (n - 3) is the C status
+    lib.check(d.crpfb_hull_learn(_ptr(x), _ptr(y), n, peel, work.ctypes.data, work.size,
                                  _ptr(vx), _ptr(vy), vx.size, ctypes.byref(count)),
               "crpfb_hull_learn")
     h = count.value
