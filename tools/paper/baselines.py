@@ -7,12 +7,19 @@ parallel-resampling CRPFs, Tables I and II with every row.
     PYTHONPATH=tools/python python3 tools/paper/baselines.py sweeps   [--h0 N --h1 N]
     PYTHONPATH=tools/python python3 tools/paper/baselines.py parallel [--h1 N]
     PYTHONPATH=tools/python python3 tools/paper/baselines.py timing
+    PYTHONPATH=tools/python python3 tools/paper/baselines.py equal-pfa [--h0 N --h1 N --sims sim2]
 
 `detect` draws the CRPFB and CRPF-detector rows from docs/results/detection.json
 (tools/paper/detection.py) and computes the FB-CRPF and chain rows; `sweeps` adds the
 FB-CRPF to docs/results/fig6_sweeps.json. The FB-CRPF decides by the convex hull of its H0
 (Psi, TV) points (greedy area peeling, R = floor(Pfa n), crpfb.hull_learn); the other
 detectors by the empirical (1 - Pfa) quantile of their H0 metrics.
+
+`equal-pfa` compares the FB-CRPF with the CRPF-detector at equal *realised* false-alarm
+rates, each measured on fresh H0 windows: the FB-CRPF's hull with its peel depth chosen on
+held-out H0 windows (crpfb.hull_learn(..., holdout=)) beside the floor(Pfa n) hull, the
+CRPF-detector's threshold at the same nominal Pfa and at the hull's realised one. It adds
+"equal_pfa" to docs/results/baselines_detection.json and rewrites baselines_detection.md.
 
 "CCM" is not defined in the paper; the chain is our reading of it and is labelled
 "CCM (assumed: chirplet chain)" everywhere.
@@ -115,6 +122,9 @@ def run_detect(a):
     out = {"scale": a.scale, "h0": a.h0, "h1": a.h1, "snr": C.SNRS, "sims": {},
            "previous": {"h0": prev["h0"], "h1": prev["h1"], "scale": prev["scale"]}}
     pfas_hull = [1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 1e-1]
+    old = C.RESULTS / "baselines_detection.json"
+    if old.exists() and "equal_pfa" in json.loads(old.read_text()):
+        out["equal_pfa"] = json.loads(old.read_text())["equal_pfa"]  # an independent run
     for sim in C.SIMS:
         res = {d: prev["sims"][sim][d] for d in ("CRPFB", "CRPF-detector")}
         fb = crpfb.Detector(config(sim, FB))
@@ -273,8 +283,112 @@ def write_detect(out):
     body += C.md_table(["sim", "points peeled", "hull vertices", "Pfa on fresh H0",
                         "fresh H0 windows", "H0 mean Psi", "H0 mean TV (Hz)",
                         "chain V_T", "chain grid f x c"], rows) + "\n"
+    if "equal_pfa" in out:
+        body += write_equal_pfa(out["equal_pfa"])
     C.write_md("baselines_detection", "Figs. 4, 5, 7 with every detector", lines, body)
     C.save_json("baselines_detection", out)
+
+
+# ---- FB-CRPF and CRPF-detector at equal realised false-alarm rates ---------------
+
+EQ_PFAS = (1e-3, 1e-2)
+
+
+def paired(a, b):
+    """Mean of a - b over the same signals and its 95% half-width."""
+    d = np.asarray(a, float) - np.asarray(b, float)
+    return float(d.mean()), float(1.96 * d.std(ddof=1) / np.sqrt(d.size))
+
+
+def run_equal_pfa(a):
+    """Per simulation: three disjoint sets of a.h0 FB-CRPF H0 windows (training,
+    held-out, check), 2 a.h0 CRPF-detector H0 windows for its threshold and a.h0
+    for its check, a.h1 signals per SNR processed by both detectors."""
+    path = C.RESULTS / "baselines_detection.json"
+    out = json.loads(path.read_text())
+    snrs = [int(v) for v in a.snrs.split(",")]
+    eq = {"h0": a.h0, "h1": a.h1, "snr": snrs, "seed": a.seed, "pfas": list(EQ_PFAS), "sims": {}}
+    for sim in a.sims.split(","):
+        fb = crpfb.Detector(config(sim, FB))
+        cr = crpfb.Detector(C.config(sim, "CRPF-detector"))
+        t0 = time.time()
+        train = cached(f"{sim}_fb", fb, a.h0, a.seed, features, a.quiet)
+        held = cached(f"{sim}_fb_holdout", fb, a.h0, a.seed + 2, features, a.quiet)
+        check = cached(f"{sim}_fb_check", fb, a.h0, a.seed + 1, features, a.quiet)
+        m_thr = cached(f"{sim}_crpf_thr", cr, 2 * a.h0, a.seed + 3, metric, a.quiet)
+        m_check = cached(f"{sim}_crpf_check", cr, a.h0, a.seed + 4, metric, a.quiet)
+        t_h0 = time.time() - t0
+        f1, m1 = {}, {}
+        prog = C.Progress(len(snrs) * a.h1, f"H1 {sim} FB-CRPF + CRPF-detector", a.quiet)
+        t0 = time.time()
+        for j, snr in enumerate(snrs):
+            rng = np.random.default_rng([a.seed, 43, j, list(C.SIMS).index(sim)])
+            f1[snr] = np.empty((a.h1, 2))
+            m1[snr] = np.empty(a.h1)
+            for i in range(a.h1):
+                s, _ = C.signal(sim, rng, snr)
+                z = s + C.noise(rng, s.size)
+                f1[snr][i] = fb.features(z)
+                m1[snr][i] = cr.metric(z)
+                prog.update()
+        t_h1 = time.time() - t0
+        res = {"seconds_h0": t_h0, "seconds_h1": t_h1, "rows": []}
+        print(f"{sim}: H0 windows {t_h0:.0f} s, signals {t_h1:.0f} s", file=sys.stderr)
+        for pfa in EQ_PFAS:
+            hulls = {"floor(Pfa n)": crpfb.hull_learn(train[:, 0], train[:, 1], pfa=pfa)}
+            try:
+                hulls["held-out"] = crpfb.hull_learn(train[:, 0], train[:, 1], pfa=pfa,
+                                                     holdout=(held[:, 0], held[:, 1]))
+            except crpfb.CrpfbError as e:  # too few training windows for this Pfa
+                res.setdefault("refused", []).append(f"Pfa {pfa:g}: {e}")
+            for how, hull in hulls.items():
+                realised = float(np.mean(hull.detect(check[:, 0], check[:, 1])))
+                d_fb = {snr: hull.detect(f1[snr][:, 0], f1[snr][:, 1]) for snr in snrs}
+                for target, label in ((pfa, "nominal Pfa"), (realised, "hull's realised Pfa")):
+                    thr = C.empirical_threshold(m_thr, target)
+                    d_cr = {snr: m1[snr] > thr for snr in snrs}
+                    res["rows"].append(dict(
+                        pfa=pfa, hull=how, peeled=hull.peeled, vertices=len(hull.x),
+                        holdout_pfa=hull.holdout_pfa, fb_realised=realised, crpf_target=label,
+                        crpf_threshold=thr, crpf_realised=float(np.mean(m_check > thr)),
+                        fb_pd=[float(d_fb[v].mean()) for v in snrs],
+                        crpf_pd=[float(d_cr[v].mean()) for v in snrs],
+                        diff=[paired(d_fb[v], d_cr[v]) for v in snrs]))
+        eq["sims"][sim] = res
+        out["equal_pfa"] = eq
+        C.save_json("baselines_detection", out)
+    return out
+
+
+def write_equal_pfa(eq):
+    """The section of baselines_detection.md on equal realised false-alarm rates."""
+    h0, h1 = eq["h0"], eq["h1"]
+    body = ("\n## FB-CRPF and CRPF-detector at equal realised false-alarm rates\n\n"
+            f"Per simulation: {h0} FB-CRPF H0 windows learn the hull, {h0} more (held out) choose "
+            f"its peel depth, {h0} fresh ones measure its realised Pfa; the CRPF-detector's "
+            f"threshold is the empirical quantile of {2 * h0} H0 metrics, its realised Pfa "
+            f"measured on {h0} fresh ones; {h1} signals per SNR, the same signals for both "
+            "detectors. \"floor(Pfa n)\" is the hull of the tables above (peel depth floor(Pfa n)); "
+            "\"held-out\" the hull whose depth is chosen on the held-out windows "
+            "(`crpfb.hull_learn(..., holdout=)`, crpfb_hull_calibrate). The CRPF-detector runs "
+            "at the nominal Pfa and at the hull's realised one. Pd difference: FB-CRPF minus "
+            "CRPF-detector on the same signals, with its 95% half-width "
+            "(`tools/paper/baselines.py equal-pfa`).\n\n")
+    rows = []
+    for sim, res in eq["sims"].items():
+        for r in res["rows"]:
+            for k, snr in enumerate(eq["snr"]):
+                d, w = r["diff"][k]
+                rows.append([sim, f"{r['pfa']:.0e}", r["hull"], r["peeled"],
+                             f"{r['fb_realised']:.2e}", r["crpf_target"],
+                             f"{r['crpf_realised']:.2e}", snr, f"{r['fb_pd'][k]:.3f}",
+                             f"{r['crpf_pd'][k]:.3f}", f"{d:+.3f} +- {w:.3f}"])
+        rows += [[sim, "", "refused", "", "", note, "", "", "", "", ""]
+                 for note in res.get("refused", [])]
+    body += C.md_table(["sim", "nominal Pfa", "hull", "peeled", "FB-CRPF realised Pfa",
+                        "CRPF-detector at", "CRPF-detector realised Pfa", "SNR (dB)",
+                        "Pd FB-CRPF", "Pd CRPF-detector", "Pd difference"], rows) + "\n"
+    return body
 
 
 # ---- Fig. 6 for the FB-CRPF -------------------------------------------------------
@@ -590,8 +704,12 @@ def main():
 
     def extra(p):
         p.add_argument("--reps", type=int, default=200, help="timing: windows per entry")
-    a = C.parse_args(__doc__, default_h0={"detect": 20_000, "sweeps": 20_000}.get(what, 0),
-                     default_h1={"detect": 200, "sweeps": 500, "parallel": 200}.get(what, 0),
+        p.add_argument("--sims", default="sim2", help="equal-pfa: simulations, comma-separated")
+        p.add_argument("--snrs", default="-13,-11,-9", help="equal-pfa: SNRs (dB)")
+    a = C.parse_args(__doc__, default_h0={"detect": 20_000, "sweeps": 20_000,
+                                          "equal-pfa": 40_000}.get(what, 0),
+                     default_h1={"detect": 200, "sweeps": 500, "parallel": 200,
+                                 "equal-pfa": 1000}.get(what, 0),
                      extra=extra)
     C.RESULTS.mkdir(parents=True, exist_ok=True)
     if what == "detect":
@@ -609,11 +727,14 @@ def main():
         plot_parallel(out)
         write_parallel(out)
         print((C.RESULTS / "fig8_10_parallel.md").read_text())
+    elif what == "equal-pfa":
+        write_detect(run_equal_pfa(a))
+        print((C.RESULTS / "baselines_detection.md").read_text())
     elif what == "timing":
         write_timing(run_timing(a))
         print((C.RESULTS / "tables_timing.md").read_text())
     else:
-        raise SystemExit(f"unknown part {what!r}: detect, sweeps, parallel, timing")
+        raise SystemExit(f"unknown part {what!r}: detect, sweeps, parallel, timing, equal-pfa")
 
 
 if __name__ == "__main__":
