@@ -90,7 +90,10 @@ size_t crpfb_calibrate_work_bytes(size_t n);
  * status of crpfb_process (CRPFB_E_WINDOW_LENGTH when window_len is not
  * the detector's window length), and the status of crpfb_gev_fit (with
  * CRPFB_E_GEV_NO_CONVERGENCE every output is still filled, from the best
- * estimate, flagged by gev->converged == 0).
+ * estimate, flagged by gev->converged == 0), CRPFB_E_THRESHOLD_RANGE (a
+ * GEV or tail threshold at some pfa is not finite in crpfb_real: that one
+ * is NaN, every other output is filled). A CRPFB_OK never comes with a NaN
+ * threshold except the documented too-few ones.
  */
 crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
                              crpfb_real *window, size_t window_len, crpfb_real *metrics,

@@ -70,9 +70,13 @@ crpfb_status crpfb_threshold_empirical(crpfb_real *x, size_t n, double pfa, crpf
  * top 5 % delivers 0.95 x (docs/results/beyond/calibration.md). For
  * pfa >= k / n the empirical threshold (crpfb_threshold_empirical) is given.
  * frac == 0 means CRPFB_TAIL_FRACTION. x is reordered (partitioned).
+ * Any pfa in (0, 1) works, down to the smallest subnormal: the logarithm
+ * is formed as ln(k / n) - ln(pfa). Equal top metrics (no excess) give u.
  * Errors: CRPFB_E_NULL, CRPFB_E_PFA, CRPFB_E_ARGUMENT (frac not in
  * [0, 1)), CRPFB_E_TOO_FEW (fewer than CRPFB_TAIL_MIN exceedances, or
- * n * pfa < 1 when pfa >= k / n), CRPFB_E_NONFINITE_DATA (x unchanged).
+ * n * pfa < 1 when pfa >= k / n), CRPFB_E_NONFINITE_DATA (x unchanged),
+ * CRPFB_E_THRESHOLD_RANGE (V_T exceeds the largest crpfb_real; *out
+ * unchanged, x reordered).
  */
 crpfb_status crpfb_threshold_tail(crpfb_real *x, size_t n, double pfa, double frac,
                                   crpfb_real *out);
@@ -142,7 +146,9 @@ enum {
  * crpfb_gev_threshold of the entry's fit) or CRPFB_THRESHOLD_EMPIRICAL.
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_PFA,
  * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg, shape and this build's real
- * type -- crpfb_threshold_find --, or no empirical value for this pfa).
+ * type -- crpfb_threshold_find --, or no empirical value for this pfa),
+ * CRPFB_E_THRESHOLD_RANGE (the GEV quantile at this pfa is not finite in
+ * crpfb_real; *out unchanged). Every CRPFB_OK comes with a finite *out.
  */
 crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape, double pfa,
                                     int method, crpfb_real *out);

@@ -97,6 +97,8 @@ typedef enum crpfb_status {
     CRPFB_E_GEV_SUPPORT = -57,    /* x outside the support (pdf/nll) -- reported, not fatal */
     CRPFB_E_NO_TABLE_ENTRY = -58, /* no precomputed threshold for this configuration */
     CRPFB_E_CALLBACK = -59,       /* a user callback asked to stop or failed */
+    CRPFB_E_THRESHOLD_RANGE = -60,/* the threshold for this pfa is not finite in crpfb_real
+                                     (the tail model's quantile overflows) */
 
     /* detector choice and its options (crpfb_algo.h) */
     CRPFB_E_ALGORITHM = -70,      /* unknown algorithm */

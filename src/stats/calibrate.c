@@ -33,7 +33,7 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
                              crpfb_real *gev_thr, crpfb_real *emp_thr)
 {
     size_t n, i, nfit, need;
-    crpfb_status st, fit_st = CRPFB_OK;
+    crpfb_status st, fit_st = CRPFB_OK, range_st = CRPFB_OK;
     crpfb_real *copy;
 
     if (det == NULL || cal == NULL || window == NULL || metrics == NULL || cal->noise == NULL)
@@ -71,6 +71,10 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
             for (i = 0; i < cal->n_pfa; i++) {
                 st = crpfb_gev_threshold(gev, cal->pfa[i], &gev_thr[i]);
                 if (st != CRPFB_OK) return st;
+                if (!(gev_thr[i] - gev_thr[i] == 0)) { /* overflowed: said by status */
+                    gev_thr[i] = (crpfb_real)NAN;
+                    range_st = CRPFB_E_THRESHOLD_RANGE;
+                }
             }
     }
 
@@ -91,11 +95,15 @@ crpfb_status crpfb_calibrate(crpfb_detector *det, const crpfb_calibration *cal,
         }
         for (i = 0; cal->tail_thr != NULL && i < cal->n_pfa; i++) {
             st = crpfb_threshold_tail(copy, n, cal->pfa[i], cal->tail_fraction, &cal->tail_thr[i]);
-            if (st == CRPFB_E_TOO_FEW)
+            if (st == CRPFB_E_TOO_FEW) {
                 cal->tail_thr[i] = (crpfb_real)NAN;
-            else if (st != CRPFB_OK)
+            } else if (st == CRPFB_E_THRESHOLD_RANGE) {
+                cal->tail_thr[i] = (crpfb_real)NAN;
+                range_st = st;
+            } else if (st != CRPFB_OK) {
                 return st;
+            }
         }
     }
-    return fit_st;
+    return range_st != CRPFB_OK ? range_st : fit_st;
 }

@@ -1,11 +1,23 @@
 /* threshold.c - empirical thresholds by selection, and the lookup in the
  * precomputed table (see crpfb_threshold.h). */
+#include <float.h>
 #include <math.h>
 
 #include "crpfb/crpfb_threshold.h"
 #include "math/heap.h"
 #include "math/mathx.h"
 #include "stats/threshold_table.h"
+
+/* 1 when v is a finite crpfb_real (tested in double, before the conversion,
+ * which is undefined past the type's range). */
+static int thr_real_ok(double v)
+{
+#ifdef CRPFB_DOUBLE
+    return fabs(v) <= DBL_MAX;
+#else
+    return fabs(v) <= FLT_MAX;
+#endif
+}
 
 /* ---- empirical ------------------------------------------------------------- */
 
@@ -166,7 +178,7 @@ crpfb_status crpfb_threshold_tail(crpfb_real *x, size_t n, double pfa, double fr
                                   crpfb_real *out)
 {
     size_t k, i;
-    double u, excess = 0.0, share;
+    double u, v, excess = 0.0, share;
     if (x == NULL || out == NULL) return CRPFB_E_NULL;
     if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
     if (!(frac >= 0.0 && frac < 1.0)) return CRPFB_E_ARGUMENT;
@@ -180,7 +192,11 @@ crpfb_status crpfb_threshold_tail(crpfb_real *x, size_t n, double pfa, double fr
     thr_select(x, n, n - k - 1); /* the k largest after u */
     u = (double)x[n - k - 1];
     for (i = n - k; i < n; i++) excess += (double)x[i] - u;
-    *out = (crpfb_real)(u + excess / (double)k * log(share / pfa));
+    /* ln share - ln pfa, not ln(share / pfa): the ratio overflows for a
+     * subnormal pfa, and 0 excess (equal metrics) times inf is NaN */
+    v = u + excess / (double)k * (log(share) - log(pfa));
+    if (!thr_real_ok(v)) return CRPFB_E_THRESHOLD_RANGE;
+    *out = (crpfb_real)v;
     return CRPFB_OK;
 }
 
@@ -276,7 +292,12 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
     if (method == CRPFB_THRESHOLD_EMPIRICAL) return CRPFB_E_NO_TABLE_ENTRY;
     {
         crpfb_gev g;
+        crpfb_real v;
         crpfb_threshold_entry_gev(e, &g);
-        return crpfb_gev_threshold(&g, pfa, out);
+        st = crpfb_gev_threshold(&g, pfa, &v);
+        if (st != CRPFB_OK) return st;
+        if (!crpfb__finite((double)v)) return CRPFB_E_THRESHOLD_RANGE;
+        *out = v;
+        return CRPFB_OK;
     }
 }

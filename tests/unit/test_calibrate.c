@@ -276,6 +276,33 @@ static void test_degenerate_metrics(void **state)
                      CRPFB_E_GEV_DEGENERATE);
 }
 
+/* Equal metrics (all-zero windows) at pfas down to the smallest subnormal:
+ * every tail threshold is the common metric (no excess above it), finite,
+ * never a NaN with CRPFB_OK. */
+static void test_tail_tiny_pfa(void **state)
+{
+    static const double tiny[4] = {1e-3, 1e-300, 1e-310, 4.9e-324};
+    crpfb_detector det;
+    crpfb_calibration cal;
+    crpfb_real tail[4], emp[4];
+    size_t i, n = small_detector(&det);
+    (void)state;
+    base_cal(&cal, NULL, NW);
+    cal.noise = zero_noise;
+    cal.pfa = tiny;
+    cal.n_pfa = 4;
+    cal.tail_thr = tail;
+    assert_int_equal(crpfb_calibrate(&det, &cal, window, n, metrics, work, sizeof work, NULL, NULL,
+                                     emp),
+                     CRPFB_OK);
+    for (i = 1; i < NW; i++)
+        assert_true(metrics[i] == metrics[0]);
+    for (i = 0; i < 4; i++) {
+        assert_true(tail[i] == metrics[0]);
+        assert_true(isnan((double)emp[i]) == (i > 0)); /* n pfa < 1: documented NaN */
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -285,6 +312,7 @@ int main(void)
         cmocka_unit_test(test_progress),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_degenerate_metrics),
+        cmocka_unit_test(test_tail_tiny_pfa),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

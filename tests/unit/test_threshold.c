@@ -107,6 +107,66 @@ static void test_empirical_errors(void **state)
     assert_true(v == 89);
 }
 
+/* The tail threshold at pfas down to the smallest subnormal: equal metrics
+ * give their common value; spread metrics give u + mean excess * (ln(k/n) -
+ * ln pfa) (the formula, in long double here), or CRPFB_E_THRESHOLD_RANGE
+ * when that exceeds the real type. Never CRPFB_OK with a non-finite value. */
+static void test_tail_tiny_pfa(void **state)
+{
+    static const double tiny[] = {1e-3, 1e-100, 1e-300, 1e-310, 4.9e-324};
+    const size_t n = 1500, k = 75; /* frac 0.05 */
+    crpfb_real v;
+    size_t i, j;
+    (void)state;
+    for (j = 0; j < sizeof tiny / sizeof tiny[0]; j++) {
+        for (i = 0; i < n; i++)
+            a[i] = (crpfb_real)28.375;
+        v = -1;
+        assert_int_equal(crpfb_threshold_tail(a, n, tiny[j], 0.0, &v), CRPFB_OK);
+        assert_true(v == (crpfb_real)28.375);
+    }
+    for (j = 0; j < sizeof tiny / sizeof tiny[0]; j++) {
+        long double u = n - k - 1, ex = 0, want;
+        for (i = 0; i < n; i++)
+            a[i] = (crpfb_real)(double)((n - 1 - i)); /* 0 .. n-1, exact */
+        for (i = n - k; i < n; i++)
+            ex += (long double)i - u;
+        want = u + ex / k * (logl((long double)k / n) - logl((long double)tiny[j]));
+        assert_int_equal(crpfb_threshold_tail(a, n, tiny[j], 0.05, &v), CRPFB_OK);
+        assert_close((double)v, (double)want, 1e-6 * (double)want);
+    }
+    /* near the top of the real type: the quantile overflows at small pfa */
+    for (i = 0; i < n; i++)
+        a[i] = (crpfb_real)((double)i / (double)n *
+                            (sizeof(crpfb_real) == 4 ? 3.0e38 : 1.7e308) * 0.5);
+    v = -1;
+    assert_int_equal(crpfb_threshold_tail(a, n, 1e-300, 0.05, &v), CRPFB_E_THRESHOLD_RANGE);
+    assert_true(v == -1);
+    assert_int_equal(crpfb_threshold_tail(a, n, 0.049, 0.05, &v), CRPFB_OK); /* near u: finite */
+    assert_true(isfinite((double)v));
+    assert_string_equal(crpfb_status_str(CRPFB_E_THRESHOLD_RANGE), "CRPFB_E_THRESHOLD_RANGE");
+}
+
+/* The table's GEV at any pfa in (0, 1): OK only with a finite value. */
+static void test_lookup_tiny_pfa(void **state)
+{
+    static const double tiny[] = {1e-12, 1e-300, 1e-310, 4.9e-324};
+    size_t i, j;
+    (void)state;
+    for (i = 0; i < crpfb_threshold_table_size(); i++) {
+        const crpfb_threshold_entry *t = crpfb_threshold_table_entry(i);
+        for (j = 0; j < sizeof tiny / sizeof tiny[0]; j++) {
+            crpfb_real v = 0;
+            crpfb_status st = crpfb_threshold_lookup(&t->cfg, t->noise_shape, tiny[j],
+                                                     CRPFB_THRESHOLD_GEV, &v);
+            assert_true(st == CRPFB_OK || st == CRPFB_E_THRESHOLD_RANGE ||
+                        st == CRPFB_E_NO_TABLE_ENTRY);
+            if (st == CRPFB_OK)
+                assert_true(isfinite((double)v));
+        }
+    }
+}
+
 static const crpfb_threshold_entry *entry_named(const char *name)
 {
     size_t i;
@@ -349,6 +409,8 @@ int main(void)
         cmocka_unit_test(test_table_has_paper_entries),
         cmocka_unit_test(test_table_check_metrics),
         cmocka_unit_test(test_table_regenerate_small_entry),
+        cmocka_unit_test(test_tail_tiny_pfa),
+        cmocka_unit_test(test_lookup_tiny_pfa),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
