@@ -29,6 +29,15 @@
  *   CRPFB_NORM_ENERGY  noise_power is the window's own energy per sample
  *                      (a scale-invariant statistic, no state).
  *   CRPFB_NORM_NONE    noise_power = 1.
+ * Scale invariance holds down to the smallest normal sample of crpfb_real
+ * (float: ~1.2e-38, double: ~2.2e-308): a window whose largest component is
+ * below 2^-32 runs rescaled by an exact power of two 2^s (largest component
+ * in [0.5, 1)), so the detector's sums of squares never reach subnormals;
+ * metric is that of the rescaled window, psi and noise_power are given in
+ * the samples' own units (they may underflow to 0 in double below ~1e-154;
+ * metric does not), and res (metric, threshold, local, dcost) is the
+ * rescaled window's, 2^2s times the samples' own. Subnormal samples keep
+ * only the bits they have.
  *
  * A window the detector refuses (a NaN or Inf, a sample beyond
  * CRPFB_SAMPLE_MAX) is reported with its status and the stream goes on.
@@ -77,8 +86,8 @@ typedef struct crpfb_window_result {
     uint64_t start;            /* index of the window's first sample in the stream */
     uint32_t channel;
     crpfb_status status;       /* CRPFB_OK, or why the detector refused the window */
-    double metric;             /* Psi / noise_power (0 when refused) */
-    double psi;                /* Psi of the samples as given */
+    double metric;             /* Psi / noise_power (0 when refused), scale-invariant */
+    double psi;                /* Psi of the samples as given (see the rescale above) */
     double noise_power;        /* the normaliser used (1 with CRPFB_NORM_NONE, and with a
                                   front end, which scales each window to unit power) */
     double threshold;

@@ -16,20 +16,29 @@
 static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index, uint64_t start)
 {
     const size_t W = s->window;
-    const crpfb_real *z = c->ring + 2 * (size_t)(start % W);
-    const double e = crpfb__energy_per_sample(z, W);
+    crpfb_real *z = c->ring + 2 * (size_t)(start % W);
     /* a front end scales every window to unit power itself: Psi needs no normaliser */
-    const double np = crpfb__front_end_active(&s->cfg) ? 1.0 : crpfb__noise_power(&s->sc, &c->floor, e);
+    const int fe = crpfb__front_end_active(&s->cfg);
+    /* tiny samples run at 2^shift times their value (in place in the ring,
+     * undone exactly below), so Psi and np are formed at a normal scale */
+    const int shift = fe ? 0 : crpfb__window_shift(z, W);
+    double e, np;
     crpfb_window_result *w = &c->out;
     crpfb_status st;
 
+    if (shift != 0)
+        crpfb__scale_window(z, W, shift);
+    e = crpfb__energy_per_sample(z, W);
+    np = fe ? 1.0 : crpfb__noise_power(&s->sc, &c->floor, e, shift);
     w->start = start;
     w->channel = index;
-    w->noise_power = np;
+    w->noise_power = ldexp(np, -2 * shift);
     w->threshold = s->sc.threshold;
     /* Psi / np > V_T as the detector's own decision: Psi > V_T np */
     (void)crpfb_set_threshold(&c->det, s->sc.threshold * np);
     st = crpfb_process(&c->det, z, W, &c->res);
+    if (shift != 0)
+        crpfb__scale_window(z, W, -shift);
     w->status = st;
     if (st != CRPFB_OK) {
         w->metric = 0;
@@ -38,12 +47,12 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
         w->res = NULL;
         return;
     }
-    w->psi = c->res.metric;
+    w->psi = ldexp(c->res.metric, -2 * shift);
     w->metric = c->res.metric / np;
     w->detected = c->res.detected;
     w->res = &c->res;
     if (s->sc.normalise == CRPFB_NORM_FLOOR)
-        crpfb__floor_update(&s->sc, &c->floor, e, w->detected);
+        crpfb__floor_update(&s->sc, &c->floor, e, shift, w->detected);
 }
 
 void crpfb__stream_run_window(crpfb_stream *s, uint64_t start)

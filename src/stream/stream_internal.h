@@ -10,7 +10,8 @@
 
 /* The running noise floor of one channel (CRPFB_NORM_FLOOR). */
 typedef struct crpfb__floor {
-    double power;  /* current floor, energy per complex sample */
+    double power;  /* current floor, energy per complex sample, times 2^-exp2 */
+    int exp2;      /* the floor is power 2^exp2 (a level below double's range) */
     uint32_t run;  /* detections in a row */
     int set;       /* power holds a value */
 } crpfb__floor;
@@ -28,11 +29,27 @@ struct crpfb_stream_channel {
  * when a sample is not. */
 double crpfb__energy_per_sample(const crpfb_real *z, size_t n);
 
-/* The normaliser of a window of energy per sample e under the stream's mode. */
-double crpfb__noise_power(const crpfb_stream_config *sc, const crpfb__floor *fl, double e);
+/* Samples below this magnitude are rescaled before the detector runs. */
+#define CRPFB__SHIFT_BELOW 0x1p-32
 
-/* Update the floor with an accepted window of energy per sample e. */
-void crpfb__floor_update(const crpfb_stream_config *sc, crpfb__floor *fl, double e, int detected);
+/* The shift s >= 0 that brings a window of n samples whose largest
+ * component is below CRPFB__SHIFT_BELOW to [0.5, 1) by a factor 2^s; 0 for
+ * any other window (larger, all zero, or holding a NaN or Inf). */
+int crpfb__window_shift(const crpfb_real *z, size_t n);
+
+/* z times 2^shift, in place: exact both ways (a power of two only moves the
+ * exponent, and scaling back returns to values the type holds). */
+void crpfb__scale_window(crpfb_real *z, size_t n, int shift);
+
+/* The normaliser of a window run at 2^shift times its samples, of energy
+ * per sample e at that scale, in the same scale, under the stream's mode. */
+double crpfb__noise_power(const crpfb_stream_config *sc, const crpfb__floor *fl, double e,
+                          int shift);
+
+/* Update the floor with an accepted window (energy per sample e at 2^shift
+ * times its samples). */
+void crpfb__floor_update(const crpfb_stream_config *sc, crpfb__floor *fl, double e, int shift,
+                         int detected);
 
 /* Run the window starting at stream index start on every channel (threads
  * across channels); fills each channel's out (channels.c). */

@@ -10,6 +10,7 @@
  * past windows the detector refuses. The normalisers are checked under a
  * noise power scaled by 10^-3 .. 10^3 and under a 10 dB drift.
  */
+#include <float.h>
 #include <stdio.h>
 
 #include "test_common.h"
@@ -473,6 +474,66 @@ static void test_normalise_scaling(void **state)
     free(y);
 }
 
+/* Unit noise scaled down to the smallest normal sample of the real type: the
+ * normalised metric, the winner and the decision stay those at scale 1 (the
+ * window runs rescaled by a power of two); psi and noise_power scale as
+ * g^2. */
+static void test_normalise_tiny_scales(void **state)
+{
+    const size_t n = 4 * 512;
+    static const double scales[] = {
+        1e-15, 1e-19, 1e-20, 1e-30, 16 * FLT_MIN, 0x1p-70,
+#ifdef CRPFB_DOUBLE
+        1e-160, 1e-300, 16 * DBL_MIN, 0x1p-1000,
+#endif
+    };
+    static const int modes[] = {CRPFB_NORM_ENERGY, CRPFB_NORM_FLOOR};
+    crpfb_config cfg;
+    crpfb_stream_config sc;
+    crpfb_real *z = recording(n, 33, 10.0, 0.0), *y = recording(n, 33, 10.0, 0.0);
+    ref_window a[64], b[64];
+    size_t i, j, m, na, nb;
+    double worst = 0;
+    (void)state;
+    small_config(&cfg);
+    for (m = 0; m < 2; m++) {
+        const crpfb_real *zp[1] = {z};
+        collected ca = {a, 0, 64, 0};
+        default_sc(&cfg, &sc, modes[m]);
+        run_stream(&cfg, &sc, zp, n, 4096, &ca);
+        na = ca.count;
+        assert_true(na >= 10);
+        for (j = 0; j < sizeof scales / sizeof scales[0]; j++) {
+            const double g = scales[j];
+            const crpfb_real *yp[1] = {y};
+            collected cb = {b, 0, 64, 0};
+            /* subnormal samples (16 x the smallest normal) keep fewer bits */
+            const double tol = g < 1e3 * FLT_MIN && sizeof(crpfb_real) == 4 ? 1e-3
+                               : g < 1e3 * DBL_MIN ? 1e-3 : 1e-4;
+            for (i = 0; i < 2 * n; i++)
+                y[i] = (crpfb_real)(z[i] * g);
+            run_stream(&cfg, &sc, yp, n, 4096, &cb);
+            nb = cb.count;
+            assert_int_equal(na, nb);
+            for (i = 0; i < na; i++) {
+                assert_int_equal(b[i].status, CRPFB_OK);
+                worst = fmax(worst, fabs(b[i].metric / a[i].metric - 1));
+                assert_close(b[i].metric, a[i].metric, tol * a[i].metric);
+                assert_int_equal(b[i].winner, a[i].winner);
+                assert_int_equal(b[i].detected, a[i].detected);
+                if (g * g > 1e3 * DBL_MIN) { /* in the samples' units, where double holds them */
+                    assert_close(b[i].noise_power / (g * g), a[i].noise_power,
+                                 1e-4 * a[i].noise_power);
+                    assert_close(b[i].psi / (g * g), a[i].psi, 1e-3 * a[i].psi);
+                }
+            }
+        }
+    }
+    print_message("largest relative change of the metric: %.2e\n", worst);
+    free(z);
+    free(y);
+}
+
 /* A front end scales each window to unit power itself: whatever the
  * normalisation mode and the input's power, the stream's metric is the
  * detector's own, with noise_power 1. */
@@ -663,6 +724,7 @@ int main(void)
         cmocka_unit_test(test_channels_equal_single),
         cmocka_unit_test(test_refused_mid_stream),
         cmocka_unit_test(test_normalise_scaling),
+        cmocka_unit_test(test_normalise_tiny_scales),
         cmocka_unit_test(test_front_end_not_renormalised),
         cmocka_unit_test(test_normalise_pfa),
         cmocka_unit_test(test_bad_arguments),
