@@ -243,7 +243,11 @@ def write_detect(out):
              "multinomial resampling (as the CRPF-detector), q = 5, backward pass started from "
              "the forward cloud with costs reset; features Psi and TV (whole-curve total "
              "variation of the backward IF); decision: outside the convex hull of the H0 "
-             "(Psi, TV) points after greedy area peeling of floor(Pfa n) points",
+             "(Psi, TV) points after greedy area peeling of floor(Pfa n) points. That depth is "
+             "nominal only: on fresh H0 windows the hull's realised Pfa is 2.5-3.3 x Pfa (the "
+             "hull table below), so the FB-CRPF rows of the Pd tables run at a higher false-alarm "
+             "rate than the CRPF-detector's; the last section compares the two at equal realised "
+             "rates",
              "FB-CRPF (Psi only): the same backward track with an empirical Psi threshold (not the "
              "paper's detector; shows what the TV feature adds)",
              f"{CCM}: best chain on an (f, c) grid per subinterval, steps 1/(2 dT) = 8 Hz and "
@@ -355,6 +359,11 @@ def run_equal_pfa(a):
                         crpf_pd=[float(d_cr[v].mean()) for v in snrs],
                         diff=[paired(d_fb[v], d_cr[v]) for v in snrs]))
         eq["sims"][sim] = res
+        # merge with the simulations another run of the same sizes saved meanwhile
+        out = json.loads(path.read_text())
+        prev = out.get("equal_pfa", {})
+        if all(prev.get(k) == eq[k] for k in ("h0", "h1", "snr", "seed")):
+            eq["sims"] = {**prev["sims"], **eq["sims"]}
         out["equal_pfa"] = eq
         C.save_json("baselines_detection", out)
     return out
