@@ -98,6 +98,8 @@ typedef enum crpfb_status {
     CRPFB_E_GEV_SUPPORT = -57,    /* x outside the support (pdf/nll) -- reported, not fatal */
     CRPFB_E_NO_TABLE_ENTRY = -58, /* no precomputed threshold for this configuration */
     CRPFB_E_CALLBACK = -59,       /* a user callback asked to stop or failed */
+    CRPFB_E_THRESHOLD_RANGE = -60,/* the threshold for this pfa is not finite in crpfb_real
+                                     (the tail model's quantile overflows) */
 
     /* detector choice and its options (crpfb_algo.h) */
     CRPFB_E_ALGORITHM = -70,      /* unknown algorithm */
@@ -112,7 +114,9 @@ typedef enum crpfb_status {
                                      (CRPFB_WITH_*, CRPFB_FRONT_END_ANY_SHAPE: crpfb_config.h) */
 
     /* convex hull (crpfb_hull.h) */
-    CRPFB_E_HULL_WORK_SMALL = -80 /* work buffer smaller than crpfb_hull_work_bytes */
+    CRPFB_E_HULL_WORK_SMALL = -80,/* work buffer smaller than crpfb_hull_work_bytes */
+    CRPFB_E_HULL_PFA = -81        /* even the unpeeled hull lets more than pfa of the held-out
+                                     points out: more training points are needed */
 } crpfb_status;
 
 /* The names these codes had when only the GEV fit returned them. */
