@@ -5,8 +5,8 @@
 #                   recording (in make test)
 #   make bench-stream  stream and channel throughput (key=value lines; in make bench)
 
-CLI_SRC  := tools/cli/main.c tools/cli/input.c tools/cli/output.c
-CLI_HDR  := tools/cli/input.h tools/cli/output.h
+CLI_SRC  := tools/cli/main.c tools/cli/options.c tools/cli/input.c tools/cli/output.c
+CLI_HDR  := tools/cli/input.h tools/cli/options.h tools/cli/output.h
 CLI_BIN  := $(BUILD)/bin/crpfb-detect
 CLI_PKGS := libcjson sndfile
 CLI_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Werror -O2 \

@@ -91,7 +91,8 @@ def test_bad_files(tmp_path, run):
     _refused(run(tmp_path / "list.sigmf-meta"), 1, 'no "global"')
     wavfile.write(tmp_path / "fast.wav", 300000, np.zeros(4000, np.int16))
     _refused(run(tmp_path / "fast.wav"), 2, "300000 Hz", "--rate 512")
-    _refused(run("--rate", 1000, tmp_path / "fast.wav"), 2, "--rate 512")
+    _refused(run("--rate", 1000, tmp_path / "fast.wav"), 2, "--rate 1000", "512 Hz",
+             "give --rate 512")
 
 
 @pytest.mark.parametrize("args, words", [
@@ -165,7 +166,10 @@ def test_equals_library_and_refused_windows(tmp_path, run, lib):
     bad[1100] = np.nan
     bad[2000] = np.inf
     r = run("--no-normalise", "--filters", 64, "--threshold", 35, "-", stdin=bad.tobytes())
-    assert r.returncode == 0, r.stderr
+    # done, but not every window processed: exit 3 and one line saying so
+    assert r.returncode == 3, r.stderr
+    assert r.stderr.decode() == ("crpfb-detect: 8 of 21 windows refused (the first at sample "
+                                 "640: CRPFB_E_NONFINITE_INPUT); their lines carry \"error\"\n")
     got2 = _lines(r)
     assert [g["start"] for g in got2] == [g["start"] for g in got]
     for g, h in zip(got2, got):

@@ -10,7 +10,7 @@ if(NOT TARGET PkgConfig::CRPFB_CLI_DEPS)
   return()
 endif()
 
-add_executable(crpfb-detect main.c input.c output.c)
+add_executable(crpfb-detect main.c options.c input.c output.c)
 set_target_properties(crpfb-detect PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_definitions(crpfb-detect PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
 target_compile_options(crpfb-detect PRIVATE -Wall -Wextra -Werror)

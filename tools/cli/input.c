@@ -7,6 +7,7 @@
 #include "input.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -136,9 +137,11 @@ static int open_sigmf(input *in, const char *path, char *err, size_t errlen)
     }
     item = cJSON_GetObjectItemCaseSensitive(global, "core:sample_rate");
     if (item != NULL) {
-        if (!cJSON_IsNumber(item) || !(item->valuedouble > 0)) {
+        /* (cJSON reads 1e999 as inf) */
+        if (!cJSON_IsNumber(item) || !(item->valuedouble > 0) || !isfinite(item->valuedouble)) {
             cJSON_Delete(root);
-            return fail(err, errlen, "%s: core:sample_rate is not a positive number%s", meta, "");
+            return fail(err, errlen, "%s: core:sample_rate is not a positive finite number%s",
+                        meta, "");
         }
         in->rate = item->valuedouble;
     }

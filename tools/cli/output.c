@@ -85,7 +85,11 @@ int output_window(output *o, const crpfb_window_result *w)
         if (w->detected)
             annotate(o, w);
     }
-    return ferror(f) ? 1 : 0;
+    if (ferror(f) && !o->failed) {
+        o->failed = 1;
+        o->err = errno != 0 ? errno : EIO;
+    }
+    return o->failed;
 }
 
 int output_annotations(const output *o, const char *path, const char *datatype, char *err,

@@ -16,13 +16,15 @@ typedef struct output {
     size_t window;
     unsigned first_channel; /* the input's channel of the stream's channel 0 */
     cJSON *annotations;
+    int failed;             /* a write to f failed ... */
+    int err;                /* ... with this errno */
 } output;
 
 void output_init(output *o, FILE *f, const crpfb_config *cfg, double rate_file, double mix,
                  size_t window);
 
 /* One window as a JSON line; detections are kept for the annotations.
- * Returns nonzero when stdout fails (the stream stops). */
+ * Returns nonzero when f fails (the stream stops; failed and err say why). */
 int output_window(output *o, const crpfb_window_result *w);
 
 /* The detections as a SigMF metadata file. */
