@@ -59,12 +59,13 @@ void options_usage(FILE *f)
         "Output fields: start (index of the window's first sample in the input), time (s),\n"
         "channel, metric (Psi / noise_power), psi, noise_power, threshold, detected, freq\n"
         "and chirp (the track per subinterval, Hz and Hz/s at the detector's rate); a\n"
-        "window the library refuses (a NaN or Inf sample, one beyond 1e148) gives\n"
+        "window the library refuses (a NaN or Inf sample, one beyond %g) gives\n"
         "{start, time, channel, error} and no result. Exit status: 0 done, every window\n"
         "processed; 1 unreadable or malformed input, or the output cannot be written;\n"
         "2 bad options; 3 done, but some windows were refused (their lines carry \"error\";\n"
         "stderr says how many).\n",
-        CRPFB_STREAM_MAX_CHANNELS - 1u, OPTIONS_CALIBRATE_MAX, CRPFB_MAX_THREADS);
+        CRPFB_STREAM_MAX_CHANNELS - 1u, OPTIONS_CALIBRATE_MAX, CRPFB_MAX_THREADS,
+        (double)CRPFB_SAMPLE_MAX);
 }
 
 static int bad(char *err, size_t errlen, const char *fmt, ...)
