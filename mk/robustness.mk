@@ -85,6 +85,22 @@ $(FUZZ_BUILD)/%: tests/fuzz/%.c tests/fuzz/fuzz_common.h $(FUZZ_LIB)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_LIB) -lm -o $@
 
+# crpfb-detect's option parser and input readers, with the CLI's sources
+# and libraries (cJSON, libsndfile: not instrumented, only the CLI's code is)
+FUZZ_CLI_FLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Itools/cli \
+                 $(shell pkg-config --cflags libcjson sndfile 2>/dev/null)
+FUZZ_CLI_LIBS  = $(shell pkg-config --libs libcjson sndfile 2>/dev/null || echo -lcjson -lsndfile)
+
+$(FUZZ_BUILD)/fuzz_cli_options: tests/fuzz/fuzz_cli_options.c tests/fuzz/fuzz_common.h \
+                                tools/cli/options.c tools/cli/options.h tools/cli/input.h $(FUZZ_LIB)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(FUZZ_CLI_FLAGS) $< $(FUZZ_LIB) -lm -o $@
+
+$(FUZZ_BUILD)/fuzz_cli_input: tests/fuzz/fuzz_cli_input.c tests/fuzz/fuzz_common.h \
+                              tools/cli/input.c tools/cli/input.h $(FUZZ_LIB)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(FUZZ_CLI_FLAGS) $< tools/cli/input.c $(FUZZ_LIB) $(FUZZ_CLI_LIBS) -lm -o $@
+
 fuzz-build: $(FUZZ_BIN)
 
 # New inputs go to a scratch corpus so the committed one stays minimal.

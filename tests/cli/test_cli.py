@@ -59,6 +59,7 @@ GOOD = _noise(1, 3 * W).tobytes()
     ("noglobal", {"captures": []}, GOOD, ['no "global"']),
     ("nodatatype", _meta(**{"core:datatype": None}), GOOD, ["core:datatype"]),
     ("ri8", _meta(**{"core:datatype": "ri8"}), GOOD, ['unsupported core:datatype "ri8"']),
+    ("newline", _meta(**{"core:datatype": "ri8\nx\r"}), GOOD, ['unsupported core:datatype "ri8?x?"']),
     ("badrate", _meta(**{"core:sample_rate": -5}), GOOD, ["core:sample_rate"]),
     ("badchannels", _meta(**{"core:num_channels": 1.5}), GOOD, ["core:num_channels"]),
     ("nodata", _meta(), None, ["nodata.sigmf-data", "No such file"]),

@@ -14,9 +14,15 @@
 
 #include <cJSON.h>
 
+/* One line in err: control characters of names from the file (a JSON
+ * "\n" in core:datatype) or of paths shown as '?'. */
 static int fail(char *err, size_t errlen, const char *fmt, const char *a, const char *b)
 {
+    char *p;
     snprintf(err, errlen, fmt, a, b);
+    for (p = err; errlen > 0 && *p; p++)
+        if ((unsigned char)*p < 0x20 || *p == 0x7f)
+            *p = '?';
     return -1;
 }
 

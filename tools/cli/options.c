@@ -68,12 +68,17 @@ void options_usage(FILE *f)
         (double)CRPFB_SAMPLE_MAX);
 }
 
+/* One line in err; control characters of the values shown as '?'. */
 static int bad(char *err, size_t errlen, const char *fmt, ...)
 {
     va_list ap;
+    char *p;
     va_start(ap, fmt);
     vsnprintf(err, errlen, fmt, ap);
     va_end(ap);
+    for (p = err; errlen > 0 && *p; p++)
+        if ((unsigned char)*p < 0x20 || *p == 0x7f)
+            *p = '?';
     return OPTIONS_BAD;
 }
 
