@@ -91,6 +91,13 @@ def test_plain_numbers_accepted(run, ok, args):
     assert r.stderr == b""
 
 
+@pytest.mark.parametrize("shape", ["1e300", "1e-300", "0.09", "10.5"])
+def test_noise_shape_beyond_the_generator_refused(run, ok, shape):
+    # (the calibration's noise source refuses them: it used to fail with exit 1)
+    _one_line(run("--noise-shape", shape, "--calibrate", 100, "--filters", 16, ok), 2,
+              f"--noise-shape '{shape}'", "--noise-shape is 0.1..10")
+
+
 def test_filters_the_preset_refuses(run, ok):
     # the beyond preset follows up 8 candidates: fewer filters are refused by name
     _one_line(run("--preset", "beyond", "--filters", 1, "--threshold", 30, ok), 2,

@@ -14,7 +14,8 @@
  *     of the preset (or 0), channel -1..65535, threads 1..CRPFB_MAX_THREADS,
  *     calibrate 0 or 100..OPTIONS_CALIBRATE_MAX, a configuration the library
  *     accepts, rate 0 or the preset's, mix and threshold finite (or unset),
- *     pfa in (0, 1), noise shape finite > 0, INPUT one of the arguments;
+ *     pfa in (0, 1), noise shape in the noise generator's range, INPUT one
+ *     of the arguments;
  *   - whole() accepts exactly the digit strings whose value (compared as
  *     digit strings, no conversion) lies in the range, and returns it;
  *   - decimal() accepts only strings that start with a digit, '.' or an
@@ -142,7 +143,8 @@ static void check_accepted(const options *o, int argc, char **argv)
     FZ_CHECK(isfinite(o->mix), "mix %.17g", o->mix);
     FZ_CHECK(isnan(o->threshold) || isfinite(o->threshold), "threshold %.17g", o->threshold);
     FZ_CHECK(o->pfa > 0 && o->pfa < 1, "pfa %.17g", o->pfa);
-    FZ_CHECK(isfinite(o->noise_shape) && o->noise_shape > 0, "shape %.17g", o->noise_shape);
+    FZ_CHECK(o->noise_shape >= CRPFB_NOISE_SHAPE_MIN && o->noise_shape <= CRPFB_NOISE_SHAPE_MAX,
+             "shape %.17g", o->noise_shape);
     FZ_CHECK(o->normalise >= CRPFB_NORM_NONE && o->normalise <= CRPFB_NORM_FLOOR, "normalise");
     FZ_CHECK(o->format >= FORMAT_AUTO && o->format <= FORMAT_CF32, "format");
     for (i = 1; i < argc; i++)

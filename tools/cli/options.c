@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "crpfb/crpfb_noise.h"
 #include "crpfb/crpfb_stream.h"
 
 void options_usage(FILE *f)
@@ -39,7 +40,8 @@ void options_usage(FILE *f)
         "  --channel N          only channel N, 0..%u (default every channel)\n"
         "  --pfa P              threshold for false-alarm probability P in (0, 1) from the\n"
         "                       table (default 1e-3)\n"
-        "  --noise-shape S      noise of the table entry: 1 Gaussian (default), 0.5 CGG\n"
+        "  --noise-shape S      noise of the table entry or the calibration, %g..%g:\n"
+        "                       1 Gaussian (default), 0.5 CGG\n"
         "  --threshold V        threshold V on the normalised metric (instead of --pfa)\n"
         "  --calibrate N        threshold from N noise-only windows of the noise shape,\n"
         "                       100..%u (GEV fit; for configurations without a table entry)\n"
@@ -64,7 +66,8 @@ void options_usage(FILE *f)
         "processed; 1 unreadable or malformed input, or the output cannot be written;\n"
         "2 bad options; 3 done, but some windows were refused (their lines carry \"error\";\n"
         "stderr says how many).\n",
-        CRPFB_STREAM_MAX_CHANNELS - 1u, OPTIONS_CALIBRATE_MAX, CRPFB_MAX_THREADS,
+        CRPFB_STREAM_MAX_CHANNELS - 1u, CRPFB_NOISE_SHAPE_MIN, CRPFB_NOISE_SHAPE_MAX,
+        OPTIONS_CALIBRATE_MAX, CRPFB_MAX_THREADS,
         (double)CRPFB_SAMPLE_MAX);
 }
 
@@ -224,8 +227,10 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
                 return bad(err, errlen, "--pfa '%s': needs a probability in (0, 1)", optarg);
             break;
         case O_SHAPE:
-            if (decimal(optarg, 0, &o->noise_shape) || !(o->noise_shape > 0))
-                return bad(err, errlen, "--noise-shape '%s': needs a positive shape", optarg);
+            if (decimal(optarg, 0, &o->noise_shape) ||
+                !(o->noise_shape >= CRPFB_NOISE_SHAPE_MIN && o->noise_shape <= CRPFB_NOISE_SHAPE_MAX))
+                return bad(err, errlen, "--noise-shape '%s': needs a shape, --noise-shape is %g..%g",
+                           optarg, CRPFB_NOISE_SHAPE_MIN, CRPFB_NOISE_SHAPE_MAX);
             break;
         case O_THRESHOLD:
             if (decimal(optarg, 1, &o->threshold))
