@@ -62,7 +62,8 @@ def test_integers_out_of_range(run, ok, opt, value, limit):
 @pytest.mark.parametrize("value", [" 5", "5 ", "+5", "-5", "-0", "5.0", "0x10", "5e2", "", "1 2",
                                    "\t5", "５"])
 def test_integers_plain_digits_only(run, ok, opt, value):
-    _one_line(run(opt, value, "--threshold", 30, ok), 2, f"{opt} '{value}'",
+    shown = value.replace("\t", "?")  # control characters shown as '?': one line
+    _one_line(run(opt, value, "--threshold", 30, ok), 2, f"{opt} '{shown}'",
               "not a whole number", f"{opt} is ")
 
 
