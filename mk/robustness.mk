@@ -38,7 +38,7 @@ FUZZ_CC          ?= clang
 FUZZ_BUILD       := $(BUILD)/fuzz
 FUZZ_TIME        ?= 60
 FUZZ_REPLAY_TIME ?= 20
-FUZZ_TARGETS     := fuzz_config fuzz_process fuzz_gev
+FUZZ_TARGETS     := fuzz_config fuzz_process fuzz_gev fuzz_stream fuzz_cli_options fuzz_cli_input
 FUZZ_FLAGS       := -std=c99 -Wall -Wextra -Werror -g -O2 -fsanitize=fuzzer,address,undefined \
                     -fno-sanitize-recover=all -Iinclude $(FUZZ_EXTRA_CFLAGS)
 FUZZ_BIN         := $(addprefix $(FUZZ_BUILD)/,$(FUZZ_TARGETS))
@@ -84,6 +84,22 @@ $(FUZZ_LIB): $(LIB_SRC) $(HEADERS)
 $(FUZZ_BUILD)/%: tests/fuzz/%.c tests/fuzz/fuzz_common.h $(FUZZ_LIB)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $< $(FUZZ_LIB) -lm -o $@
+
+# crpfb-detect's option parser and input readers, with the CLI's sources
+# and libraries (cJSON, libsndfile: not instrumented, only the CLI's code is)
+FUZZ_CLI_FLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Itools/cli \
+                 $(shell pkg-config --cflags libcjson sndfile 2>/dev/null)
+FUZZ_CLI_LIBS  = $(shell pkg-config --libs libcjson sndfile 2>/dev/null || echo -lcjson -lsndfile)
+
+$(FUZZ_BUILD)/fuzz_cli_options: tests/fuzz/fuzz_cli_options.c tests/fuzz/fuzz_common.h \
+                                tools/cli/options.c tools/cli/options.h tools/cli/input.h $(FUZZ_LIB)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(FUZZ_CLI_FLAGS) $< $(FUZZ_LIB) -lm -o $@
+
+$(FUZZ_BUILD)/fuzz_cli_input: tests/fuzz/fuzz_cli_input.c tests/fuzz/fuzz_common.h \
+                              tools/cli/input.c tools/cli/input.h $(FUZZ_LIB)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(FUZZ_CLI_FLAGS) $< tools/cli/input.c $(FUZZ_LIB) $(FUZZ_CLI_LIBS) -lm -o $@
 
 fuzz-build: $(FUZZ_BIN)
 

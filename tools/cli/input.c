@@ -7,15 +7,22 @@
 #include "input.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include <cJSON.h>
 
+/* One line in err: control characters of names from the file (a JSON
+ * "\n" in core:datatype) or of paths shown as '?'. */
 static int fail(char *err, size_t errlen, const char *fmt, const char *a, const char *b)
 {
+    char *p;
     snprintf(err, errlen, fmt, a, b);
+    for (p = err; errlen > 0 && *p; p++)
+        if ((unsigned char)*p < 0x20 || *p == 0x7f)
+            *p = '?';
     return -1;
 }
 
@@ -136,9 +143,11 @@ static int open_sigmf(input *in, const char *path, char *err, size_t errlen)
     }
     item = cJSON_GetObjectItemCaseSensitive(global, "core:sample_rate");
     if (item != NULL) {
-        if (!cJSON_IsNumber(item) || !(item->valuedouble > 0)) {
+        /* (cJSON reads 1e999 as inf) */
+        if (!cJSON_IsNumber(item) || !(item->valuedouble > 0) || !isfinite(item->valuedouble)) {
             cJSON_Delete(root);
-            return fail(err, errlen, "%s: core:sample_rate is not a positive number%s", meta, "");
+            return fail(err, errlen, "%s: core:sample_rate is not a positive finite number%s",
+                        meta, "");
         }
         in->rate = item->valuedouble;
     }
