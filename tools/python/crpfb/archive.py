@@ -33,33 +33,59 @@ SLURMCluster or of any scheduler address runs the same code.
 Byte ranges need a normalisation without state ("energy" or "none"): the
 running noise floor ("floor") carries state from window to window, so a
 file normalised that way is one task.
+
+Faults: a worker that dies in a task (killed, out of memory) costs only the
+task, which the scheduler runs again elsewhere (the settings travel inside
+each task, so nothing is lost with the worker); a task is a pure function
+of its file, so the table holds every window once. A file that cannot be
+read (missing, malformed, or deleted, truncated or replaced after the run
+was planned) stops the run with a RecordingError naming it, or with
+on_error="skip" is left out whole and reported in the table's
+attrs["failures"].
 """
 
 import math
+import os
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
-from .recordings import RecordingError, mix_down, open_recording
+from ._checks import as_int, as_real
+from .recordings import Recording, RecordingError, mix_down, open_recording
 
 NORMALISE = ("floor", "energy", "none")
 COLUMNS = ["file", "start", "time", "channel", "metric", "psi", "noise_power", "threshold",
            "detected", "freq", "chirp", "error"]
 CALIBRATION_SEED = 0x5EEDC0DE   # crpfb-detect --calibrate's noise
 READ_FRAMES = 1 << 18           # frames per read inside a task (bounds its memory)
+PRESETS = ("sim1", "sim2", "sim3", "beyond")   # crpfb-detect --preset
+ON_ERROR = ("raise", "skip")
+OFFSET = (0, 2**63 - 1)         # byte offsets and sizes (off_t)
+MAX_WORKERS = 4096              # processes of the LocalCluster detect starts itself
+MAX_CALIBRATE = 2**32 - 1       # calibration windows
 
 
 @dataclass(frozen=True)
 class Task:
     """Windows first..stop-1 (regular windows at start = j * hop) of one file,
-    plus the file's end window when tail is set."""
+    plus the file's end window when tail is set. recording: the file as it
+    was planned (a task refuses a file that changed since)."""
 
     path: str
     first: int
     stop: int
     tail: bool
+    recording: Recording = None
+
+
+@dataclass(frozen=True)
+class Failure:
+    """A file left out of a run (on_error="skip"): the path and why."""
+
+    file: str
+    error: str
 
 
 # -- planning --------------------------------------------------------------------
@@ -67,6 +93,9 @@ def window_starts(samples, window, hop):
     """(number of regular windows, start of the end window or None): windows
     start every hop samples while they fit; when samples remain after the
     last one, one more window ends at the last sample (the stream's flush)."""
+    samples = as_int(samples, "samples", *OFFSET)
+    window = as_int(window, "window", 1, OFFSET[1])
+    hop = as_int(hop, "hop", 1, window)
     if samples < window:
         return 0, None
     count = (samples - window) // hop + 1
@@ -79,49 +108,53 @@ def plan_file(rec, window, hop, cuts=()):
     a new range starts (empty: one task for the whole file). A window
     belongs to the range that holds its first byte."""
     count, end_start = window_starts(rec.samples, window, hop)
+    cuts = [as_int(c, "cuts", *OFFSET) for c in cuts]
     if count == 0:
         return []
     bounds = {0, count}
     step = hop * rec.frame_bytes
     for cut in cuts:
         # first window whose first byte is at or after the cut
-        j = -(-(int(cut) - rec.data_offset) // step) if step else 0
+        j = -(-(cut - rec.data_offset) // step) if step else 0
         bounds.add(min(max(j, 0), count))
     bounds = sorted(bounds)
-    tasks = [Task(rec.path, a, b, False) for a, b in zip(bounds, bounds[1:]) if b > a]
-    last = tasks[-1]
-    tasks[-1] = Task(last.path, last.first, last.stop, end_start is not None)
+    own = rec if isinstance(rec, Recording) else None
+    tasks = [Task(rec.path, a, b, False, own) for a, b in zip(bounds, bounds[1:]) if b > a]
+    tasks[-1] = replace(tasks[-1], tail=end_start is not None)
     return tasks
 
 
 def plan(recordings, window, hop, range_bytes=None, cuts=None):
     """Tasks for every Recording. range_bytes: cut every range_bytes bytes of
     the data; cuts: {path: [byte offsets]} for explicit cuts."""
-    if range_bytes is not None and int(range_bytes) < 1:
-        raise ValueError(f"range_bytes must be >= 1, not {range_bytes}")
+    if range_bytes is not None:
+        range_bytes = as_int(range_bytes, "range_bytes", 1, OFFSET[1])
     tasks = []
     for rec in recordings:
         these = list((cuts or {}).get(rec.path, ()))
         if range_bytes:
             size = rec.samples * rec.frame_bytes
-            these += list(range(rec.data_offset + int(range_bytes),
-                                rec.data_offset + size, int(range_bytes)))
+            these += list(range(rec.data_offset + range_bytes, rec.data_offset + size,
+                                range_bytes))
         tasks += plan_file(rec, window, hop, these)
     return tasks
 
 
 # -- the run's settings -----------------------------------------------------------
 def _config(preset, filters=None, **fields):
+    """crpfb-detect's configuration: the preset by its --preset name, then the
+    fields given (filters as --filters)."""
     from .binding import CONFIG_FIELDS, Config
 
-    if preset not in ("sim1", "sim2", "sim3"):
-        raise ValueError(f"preset must be sim1, sim2 or sim3, not {preset!r}")
+    if not isinstance(preset, str) or preset not in PRESETS:
+        raise ValueError(f"preset must be one of {', '.join(PRESETS)}, not {preset!r}")
     bad = set(fields) - set(CONFIG_FIELDS)
     if bad:
         raise TypeError(f"crpfb_config has no field(s) {sorted(bad)}")
     if filters is not None:
-        fields["filters"] = int(filters)
-    return getattr(Config, preset)(**fields).check()
+        fields["filters"] = as_int(filters, "filters", 1, 2**32 - 1)
+    make = Config.beyond_paper if preset == "beyond" else getattr(Config, preset)
+    return make(**fields).check()
 
 
 def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0):
@@ -131,12 +164,11 @@ def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0):
     from .gev import gev_fit, gev_threshold
     from .noise import cgg
 
-    if int(windows) < 100:
-        raise ValueError(f"calibrate needs at least 100 windows, not {windows}")
+    windows = as_int(windows, "calibrate_windows", 100, MAX_CALIBRATE)
     det = Detector(cfg)
     W = cfg.window_length
     psi = np.array([det.metric(cgg(CALIBRATION_SEED, w, noise_shape, W))
-                    for w in range(int(windows))], dtype=det.lib.dtype)
+                    for w in range(windows)], dtype=det.lib.dtype)
     # as crpfb_calibrate: a fit that stopped short of convergence still serves
     return float(gev_threshold(gev_fit(psi, allow_no_convergence=True), pfa))
 
@@ -147,36 +179,44 @@ def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1
     """The settings every task runs with, as crpfb-detect's options: a plain
     dict, shipped to the workers. The threshold is resolved here, once:
     threshold, else calibrated on calibrate_windows noise windows, else the
-    table's for (pfa, noise_shape)."""
+    table's for (pfa, noise_shape). preset: crpfb-detect's --preset names
+    (sim1, sim2, sim3, beyond; beyond has no table entry: give threshold or
+    calibrate_windows). Integers: hop 1..window, channel 0..65535, threads
+    1..the library's CRPFB_MAX_THREADS, filters 1..2**32-1, calibrate_windows
+    100..2**32-1."""
+    from .binding import library
     from .stream import threshold_lookup
 
     cfg = _config(preset, filters, **fields)
     window = cfg.window_length
-    hop = window // 4 if hop is None else int(hop)
-    if not 1 <= hop <= window:
-        raise ValueError(f"hop must be in 1..{window} (the window length), not {hop}")
+    hop = window // 4 if hop is None else as_int(hop, "hop", 1, window)
     if normalise not in NORMALISE:
         raise ValueError(f"normalise must be one of {NORMALISE}, not {normalise!r}")
-    if channel is not None and int(channel) < 0:
-        raise ValueError(f"channel must be >= 0, not {channel}")
-    if rate is not None and not (0 < float(rate) < math.inf):
+    if channel is not None:
+        channel = as_int(channel, "channel", 0, 65535)
+    threads = as_int(threads, "threads", 1, library().max_threads)
+    if calibrate_windows is not None:
+        calibrate_windows = as_int(calibrate_windows, "calibrate_windows", 100, MAX_CALIBRATE)
+    if rate is not None and not (0 < as_real(rate, "rate") < math.inf):
         raise ValueError(f"rate must be a positive rate in Hz, not {rate}")
-    if not math.isfinite(float(mix)):
+    if not math.isfinite(as_real(mix, "mix")):
         raise ValueError(f"mix must be a finite frequency in Hz, not {mix}")
-    if not 0 < float(pfa) < 1:
+    if not 0 < as_real(pfa, "pfa") < 1:
         raise ValueError(f"pfa must be in (0, 1), not {pfa}")
+    if not 0 < as_real(noise_shape, "noise_shape") < math.inf:
+        raise ValueError(f"noise_shape must be a positive shape, not {noise_shape}")
     if threshold is not None:
-        threshold = float(threshold)
+        threshold = as_real(threshold, "threshold")
         if math.isnan(threshold):
             raise ValueError("threshold is NaN")
-    elif calibrate_windows:
+    elif calibrate_windows is not None:
         threshold = calibrate(cfg, calibrate_windows, pfa, noise_shape)
     else:
         threshold = threshold_lookup(cfg, pfa, noise_shape)
     return {"config": cfg.as_dict(), "window": window, "hop": hop, "threshold": threshold,
-            "normalise": normalise, "channel": None if channel is None else int(channel),
+            "normalise": normalise, "channel": channel,
             "rate": None if rate is None else float(rate), "mix": float(mix),
-            "threads": int(threads)}
+            "threads": threads}
 
 
 def file_rate(rec, spec):
@@ -251,9 +291,27 @@ def _table(windows, file, offset, rate, channels, track_len):
     }, columns=COLUMNS)
 
 
+def _reopen(task):
+    """The task's file, checked against the file as planned: it may have grown
+    (the task reads the planned frames), not shrunk or changed its layout."""
+    rec = open_recording(task.path)
+    was = task.recording
+    if was is None:
+        return rec
+    def layout(r):  # NaN == NaN for a rate the file does not give
+        return (r.path, r.format, r.channels, r.frame_bytes, r.data_offset, r.data_path,
+                r.datatype, repr(r.sample_rate))
+
+    if layout(rec) != layout(was) or rec.samples < was.samples:
+        raise RecordingError(f"{rec.data_path}: changed since the run was planned "
+                             f"({was.samples} frames of {was.frame_bytes} bytes then, "
+                             f"{rec.samples} of {rec.frame_bytes} now)")
+    return was
+
+
 def run_task(task, spec):
     """The rows of one task as a pandas DataFrame (COLUMNS)."""
-    rec = open_recording(task.path)
+    rec = _reopen(task)
     rate = file_rate(rec, spec)
     step = spec["mix"] / rate
     channels = list(range(rec.channels)) if spec["channel"] is None else [spec["channel"]]
@@ -275,6 +333,18 @@ def run_task(task, spec):
     return _table(windows, task.path, s0, rate, channels, track_len)
 
 
+def _call(job, fn, spec, skip):
+    """fn(job, spec) on a worker; with skip, a file that cannot be read gives
+    its Failure instead of stopping the run."""
+    try:
+        return fn(job, spec)
+    except RecordingError as e:
+        if not skip:
+            raise
+        task = job[0] if isinstance(job, tuple) else job
+        return Failure(task.path, str(e))
+
+
 # -- the run -----------------------------------------------------------------------
 def _client(client, workers):
     """The given client, the current default client, or a new LocalCluster's."""
@@ -290,77 +360,156 @@ def _client(client, workers):
         return Client(cluster), cluster
 
 
-def _prepare(paths, range_bytes, cuts, options):
-    """Settings (threshold resolved) and tasks; every file checked here, before
-    any task runs."""
+def _paths(paths):
+    if isinstance(paths, (str, bytes, os.PathLike)):
+        raise TypeError(f"paths must be a list of paths, not one path {paths!r}")
+    return list(paths)
+
+
+def _prepare(paths, range_bytes, cuts, options, skip):
+    """Settings (threshold resolved), tasks and the files refused (with skip;
+    else the first refusal is raised): every file checked here, before any
+    task runs."""
     if (range_bytes or cuts) and options.get("normalise", "floor") == "floor":
         raise ValueError("byte ranges need normalise='energy' or 'none': the running noise "
                          "floor carries state across windows, so a file normalised with it "
                          "is one task")
     spec = settings(**options)
-    recs = [open_recording(p) for p in paths]
-    for rec in recs:
-        file_rate(rec, spec)
-        if rec.samples < spec["window"]:
-            raise RecordingError(f"{rec.path}: {rec.samples} samples, fewer than one window "
-                                 f"({spec['window']})")
-    cuts = {open_recording(p).path: c for p, c in (cuts or {}).items()}
-    return spec, plan(recs, spec["window"], spec["hop"], range_bytes=range_bytes, cuts=cuts)
+    recs, failures = [], []
+    for p in _paths(paths):
+        try:
+            rec = open_recording(p)
+            file_rate(rec, spec)
+            if rec.samples < spec["window"]:
+                raise RecordingError(f"{rec.path}: {rec.samples} samples, fewer than one "
+                                     f"window ({spec['window']})")
+        except RecordingError as e:
+            if not skip:
+                raise
+            failures.append(Failure(str(p), str(e)))
+            continue
+        recs.append(rec)
+    by_name = {}
+    for p, c in (cuts or {}).items():
+        try:
+            by_name[open_recording(p).path] = c
+        except RecordingError:
+            if not skip:
+                raise                 # a skipped file is reported above
+    return spec, plan(recs, spec["window"], spec["hop"], range_bytes=range_bytes,
+                      cuts=by_name), failures
 
 
-def _run(fn, tasks, spec, client, workers):
+def _run(fn, jobs, spec, client, workers, skip):
     cl, own = _client(client, workers)
     try:
-        # the settings travel once to every worker; tasks refer to them
-        [shipped] = cl.scatter([spec], broadcast=True, hash=False)
-        return cl.gather(cl.map(fn, tasks, spec=shipped, pure=False))
+        # the settings travel inside each task (a few hundred bytes): a task
+        # that a dying worker takes with it runs again anywhere
+        return cl.gather(cl.map(_call, jobs, fn=fn, spec=spec, skip=skip, pure=False))
     finally:
         if own is not None:
             cl.close()
             own.close()
 
 
+def _on_error(on_error):
+    if on_error not in ON_ERROR:
+        raise ValueError(f"on_error must be one of {ON_ERROR}, not {on_error!r}")
+    return on_error == "skip"
+
+
+def _failed(failures, results, tasks):
+    """Every file refused, once, in the order of the run."""
+    out = {f.file: f for f in failures}
+    for r in results:
+        if isinstance(r, Failure):
+            out.setdefault(r.file, r)
+    return list(out.values())
+
+
 def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, workers=2,
-           **options):
+           on_error="raise", **options):
     """Run the detector over every file; a pandas DataFrame of COLUMNS, rows in
     file order, then by start and channel (the order of crpfb-detect's lines).
 
-    options are crpfb-detect's, by name: hop, threshold, pfa, noise_shape,
-    calibrate_windows, normalise ("floor", "energy", "none"), channel, rate,
-    mix, threads, filters (and other crpfb_config fields). range_bytes or
-    cuts ({path: [byte offsets]}) split files into ranges (needs normalise
-    "energy" or "none"). client: a dask.distributed Client (default: the
-    current one, else a LocalCluster of `workers` processes for this call)."""
+    preset and options are crpfb-detect's, by name: preset ("sim1", "sim2",
+    "sim3", "beyond"), hop, threshold, pfa, noise_shape, calibrate_windows,
+    normalise ("floor", "energy", "none"), channel, rate, mix, threads,
+    filters (and other crpfb_config fields). range_bytes or cuts ({path:
+    [byte offsets]}) split files into ranges (needs normalise "energy" or
+    "none"). client: a dask.distributed Client (default: the current one,
+    else a LocalCluster of `workers` processes, 1..4096, for this call).
+
+    on_error: what a file that cannot be read does (missing, malformed, at
+    another rate, shorter than a window, or deleted, truncated or replaced
+    between planning and reading). "raise" (default): the run stops with its
+    RecordingError, which names the file. "skip": the file is left out
+    whole (no rows, even of ranges read before the fault) and the run goes
+    on; table.attrs["failures"] lists the files left out, as Failure(file,
+    error) in file order (empty when none). Bad arguments always raise."""
     import pandas as pd
 
-    spec, tasks = _prepare(paths, range_bytes, cuts, dict(options, preset=preset))
-    if not tasks:
-        return pd.DataFrame({c: [] for c in COLUMNS})
+    skip = _on_error(on_error)
+    as_int(workers, "workers", 1, MAX_WORKERS)
+    spec, tasks, failures = _prepare(paths, range_bytes, cuts, dict(options, preset=preset),
+                                     skip)
+    results = _run(run_task, tasks, spec, client, workers, skip) if tasks else []
+    failures = _failed(failures, results, tasks)
+    bad = {f.file for f in failures}
     # tasks are in file order and each holds its windows in order
-    table = pd.concat(_run(run_task, tasks, spec, client, workers), ignore_index=True)
-    table["error"] = table["error"].astype(object).where(table["error"].notna(), None)
+    parts = [r for r, t in zip(results, tasks) if t.path not in bad]
+    if parts:
+        table = pd.concat(parts, ignore_index=True)
+        table["error"] = table["error"].astype(object).where(table["error"].notna(), None)
+    else:
+        table = pd.DataFrame({c: [] for c in COLUMNS})
+    table.attrs["failures"] = failures
     return table
+
+
+class Parts(list):
+    """The part files of detect_to_parquet, in order; .failures: the files
+    left out with on_error="skip"."""
+
+    failures = ()
 
 
 def _part_to_parquet(job, spec):
     """One task whose rows go to a Parquet file on the worker: job is
-    (task, out_dir, index)."""
+    (task, out_dir, index). Written beside and renamed, so a part is whole
+    or absent."""
     task, out_dir, index = job
-    path = str(Path(out_dir) / f"part-{index:06d}.parquet")
-    to_parquet(run_task(task, spec), path)
-    return path
+    path = Path(out_dir) / f"part-{index:06d}.parquet"
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    to_parquet(run_task(task, spec), str(tmp))
+    os.replace(tmp, path)
+    return str(path)
 
 
 def detect_to_parquet(paths, out_dir, preset="sim2", *, range_bytes=None, cuts=None,
-                      client=None, workers=2, **options):
+                      client=None, workers=2, on_error="raise", **options):
     """As detect, but each task writes its rows to out_dir/part-NNNNNN.parquet
-    on the worker (out_dir on a file system every worker sees), so no table
-    gathers on the client; returns the part files in order.
+    on the worker (out_dir on a file system every worker and the client see),
+    so no table gathers on the client; returns the part files in order (a
+    list, with .failures as detect's attrs["failures"]; with on_error="skip"
+    the parts a left-out file had written are removed).
     pandas.read_parquet(out_dir) reads them as one table."""
-    spec, tasks = _prepare(paths, range_bytes, cuts, dict(options, preset=preset))
+    skip = _on_error(on_error)
+    as_int(workers, "workers", 1, MAX_WORKERS)
+    spec, tasks, failures = _prepare(paths, range_bytes, cuts, dict(options, preset=preset),
+                                     skip)
     Path(out_dir).mkdir(parents=True, exist_ok=True)
     jobs = [(t, str(out_dir), i) for i, t in enumerate(tasks)]
-    return _run(_part_to_parquet, jobs, spec, client, workers)
+    results = _run(_part_to_parquet, jobs, spec, client, workers, skip) if jobs else []
+    out = Parts()
+    out.failures = _failed(failures, results, tasks)
+    bad = {f.file for f in out.failures}
+    for r, t in zip(results, tasks):
+        if t.path not in bad:
+            out.append(r)
+        elif not isinstance(r, Failure):
+            Path(r).unlink(missing_ok=True)
+    return out
 
 
 def to_parquet(table, path):

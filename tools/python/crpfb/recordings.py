@@ -1,29 +1,45 @@
 """Recordings on disk as complex baseband samples: SigMF, WAV and raw cf32.
+The package's one reader of recordings (the archive and the paper's scripts
+read through it).
 
     rec = open_recording("day1.sigmf-meta")      # or .wav, .cf32 / .raw
     rec.samples, rec.channels, rec.frame_bytes, rec.data_offset, rec.sample_rate
     z = rec.read(start, stop)                    # complex64, shape (stop - start, channels)
     z = mix_down(z.T, start, mix / rate)         # as crpfb-detect --mix
+    z, rate = read_samples("day1.sigmf-meta")    # every frame: (n,) or (channels, n)
 
-Formats, read as crpfb-detect reads them:
-- SigMF: the `.sigmf-meta` (parsed by the `sigmf` package) names a `cf32_le`
-  or `ci16_le` data file (ci16 divided by 32768), channels interleaved;
+Formats, read as crpfb-detect reads them (tools/cli/input.c):
+- SigMF: the `.sigmf-meta` (JSON) names in its "global" object a
+  `core:datatype` of `cf32_le` or `ci16_le` (ci16 divided by 32768), a
+  `core:sample_rate` (a positive finite number; absent: the file does not
+  say) and a `core:num_channels` (a whole number in 1..65536, default 1);
+  the `.sigmf-data` beside it holds whole frames, channels interleaved, from
+  byte 0;
 - audio (WAV, FLAC, ...; libsndfile through `soundfile`): real samples as
   libsndfile's floats, each channel its own, imaginary part 0;
 - raw cf32: interleaved little-endian float32 pairs, one channel.
 
-Only the frames asked for are read, so a task can take a byte range of a
-large file. The byte offset of frame i in the data file is
-data_offset + i * frame_bytes (used to split files at byte boundaries).
+Every malformed, missing or unreadable file raises RecordingError (a
+ValueError) whose message names the file, when it is opened and when a read
+finds it changed (deleted, truncated, replaced). Only the frames asked for
+are read, so a task can take a byte range of a large file. The byte offset of
+frame i in the data file is data_offset + i * frame_bytes (used to split
+files at byte boundaries).
 """
 
+import json
 import math
+import numbers
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from ._checks import as_int
+
 SIGMF_TYPES = {"cf32_le": 8, "ci16_le": 4}   # bytes per complex sample, per channel
+MAX_CHANNELS = 65536                        # crpfb-detect's bound on core:num_channels
 AUDIO_SUFFIXES = (".wav", ".flac", ".aif", ".aiff", ".ogg")
 RAW_SUFFIXES = (".cf32", ".raw")
 
@@ -40,34 +56,37 @@ class Recording:
     channels: int
     frame_bytes: int          # bytes of one frame in the data file
     data_offset: int = 0      # bytes before frame 0 in the data file
-    sample_rate: float = math.nan   # NaN: the file does not say (raw cf32)
+    sample_rate: float = math.nan   # NaN: the file does not say (raw cf32, SigMF without it)
     data_path: str = ""
     datatype: str = "cf32_le"
 
     def read(self, start, stop):
-        """Frames start..stop-1 as complex64 of shape (stop - start, channels)."""
-        start, stop = int(start), int(stop)
-        if not 0 <= start <= stop <= self.samples:
-            raise RecordingError(f"{self.path}: frames {start}..{stop} outside 0..{self.samples}")
+        """Frames start..stop-1 (0 <= start <= stop <= samples) as complex64 of
+        shape (stop - start, channels)."""
+        start = as_int(start, "start", 0, self.samples)
+        stop = as_int(stop, "stop", start, self.samples)
         if stop == start:
             return np.zeros((0, self.channels), np.complex64)
-        if self.format == "cf32":
-            return _read_cf32(self, start, stop)
-        if self.format == "sigmf":
-            return _read_sigmf(self, start, stop)
-        return _read_audio(self, start, stop)
+        try:
+            if self.format == "audio":
+                return _read_audio(self, start, stop)
+            return _read_binary(self, start, stop)
+        except OSError as e:
+            raise RecordingError(f"{self.data_path}: cannot read: "
+                                 f"{e.strerror or e}") from e
 
 
 def open_recording(path):
     """A Recording for path, its format told by the name as crpfb-detect tells
     it (.sigmf-meta/.sigmf-data, .wav/.flac/..., .cf32/.raw). Raises
     RecordingError for a missing, malformed or unsupported file."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a str or os.PathLike, not {type(path).__name__} {path!r}")
     p = Path(path)
-    if not p.is_file():
-        raise RecordingError(f"{path}: no such file")
     name = p.name
     if name.endswith(".sigmf-meta") or name.endswith(".sigmf-data"):
         return _open_sigmf(p)
+    _regular(p)
     if name.endswith(AUDIO_SUFFIXES) or name.endswith(tuple(x.upper() for x in AUDIO_SUFFIXES)):
         return _open_audio(p)
     if name.endswith(RAW_SUFFIXES):
@@ -76,11 +95,21 @@ def open_recording(path):
                          "(.sigmf-meta, .wav, .cf32, ...)")
 
 
+def read_samples(path):
+    """Every frame of a recording and its sample rate (NaN when the file does
+    not say): (n,) complex64 for one channel, (channels, n) for more."""
+    rec = open_recording(path)
+    z = rec.read(0, rec.samples)
+    z = z[:, 0].copy() if rec.channels == 1 else np.ascontiguousarray(z.T)
+    return z, rec.sample_rate
+
+
 def mix_down(z, start, step):
     """Shift z (frames start.. of a recording along its last axis: (n,) or
     (channels, n)) down by step cycles per sample, the phase taken from the
     absolute frame index, with crpfb-detect's arithmetic (double, then
     rounded to float32)."""
+    start = as_int(start, "start", 0, 2**63 - 1)
     if step == 0:
         return z
     cyc = step * np.arange(start, start + z.shape[-1], dtype=np.float64)
@@ -93,66 +122,116 @@ def mix_down(z, start, step):
     return out
 
 
-# -- raw cf32 ------------------------------------------------------------------
-def _open_cf32(p):
-    size = p.stat().st_size
-    if size % 8:
+def _regular(p):
+    """The size of p, a regular file; RecordingError naming it otherwise."""
+    try:
+        st = p.stat()
+    except OSError as e:
+        if isinstance(e, FileNotFoundError):
+            raise RecordingError(f"{p}: no such file") from e
+        raise RecordingError(f"{p}: cannot read: {e.strerror or e}") from e
+    if not p.is_file():
+        raise RecordingError(f"{p}: not a regular file")
+    return st.st_size
+
+
+def _whole_frames(p, frame_bytes):
+    size = _regular(p)
+    if size % frame_bytes:
         raise RecordingError(f"{p}: truncated: {size} bytes is not a whole number of frames")
-    return Recording(path=str(p), format="cf32", samples=size // 8, channels=1,
+    return size // frame_bytes
+
+
+# -- raw cf32 and SigMF data: frames at data_offset + i * frame_bytes -----------
+def _open_cf32(p):
+    return Recording(path=str(p), format="cf32", samples=_whole_frames(p, 8), channels=1,
                      frame_bytes=8, data_path=str(p))
 
 
-def _read_cf32(rec, start, stop):
-    with open(rec.data_path, "rb") as f:
-        f.seek(rec.data_offset + start * 8)
-        z = np.fromfile(f, dtype="<c8", count=stop - start)
-    if z.size != stop - start:
-        raise RecordingError(f"{rec.path}: short read at sample {start}")
-    return z.astype(np.complex64, copy=False).reshape(-1, 1)
-
-
-# -- SigMF ---------------------------------------------------------------------
-def _open_sigmf(p):
-    from sigmf import sigmffile
-
-    meta = p.with_name(p.name[: -len(".sigmf-data")] + ".sigmf-meta") \
-        if p.name.lower().endswith(".sigmf-data") else p
-    try:
-        sf = sigmffile.fromfile(str(meta), skip_checksum=True)
-    except Exception as e:  # sigmf raises several types for bad metadata
-        raise RecordingError(f"{meta}: not a readable SigMF recording ({e})") from e
-    datatype = sf.get_global_field("core:datatype")
-    if datatype not in SIGMF_TYPES:
-        raise RecordingError(f"{meta}: datatype {datatype!r} not supported (cf32_le, ci16_le)")
-    if sf.data_file is None:
-        raise RecordingError(f"{meta}: no data file beside the metadata")
-    channels = int(sf.get_global_field("core:num_channels", 1))
-    size = Path(sf.data_file).stat().st_size
-    if size % (SIGMF_TYPES[datatype] * channels):
-        raise RecordingError(f"{sf.data_file}: truncated: {size} bytes is not a whole number "
-                             "of frames")
-    rate = sf.get_global_field("core:sample_rate")
-    return Recording(path=str(meta), format="sigmf", samples=int(sf.sample_count),
-                     channels=channels, frame_bytes=SIGMF_TYPES[datatype] * channels,
-                     data_offset=int(getattr(sf, "data_offset", 0) or 0),
-                     sample_rate=float(rate) if rate else math.nan,
-                     data_path=str(sf.data_file), datatype=datatype)
-
-
-def _read_sigmf(rec, start, stop):
+def _read_binary(rec, start, stop):
     n = stop - start
-    width = rec.frame_bytes // rec.channels
+    values = n * rec.channels
     with open(rec.data_path, "rb") as f:
         f.seek(rec.data_offset + start * rec.frame_bytes)
         if rec.datatype == "cf32_le":
-            z = np.fromfile(f, dtype="<c8", count=n * rec.channels).astype(np.complex64)
+            z = np.fromfile(f, dtype="<c8", count=values).astype(np.complex64, copy=False)
+            got = z.size
         else:
-            iq = np.fromfile(f, dtype="<i2", count=2 * n * rec.channels).astype(np.float32)
+            iq = np.fromfile(f, dtype="<i2", count=2 * values).astype(np.float32)
+            got = iq.size // 2
             iq *= np.float32(2.0 ** -15)
-            z = iq.view(np.complex64)
-    if z.size != n * rec.channels or width not in (4, 8):
-        raise RecordingError(f"{rec.path}: short read at sample {start}")
+            z = iq[: 2 * got].view(np.complex64)
+    if got != values:
+        raise RecordingError(f"{rec.data_path}: short read: frames {start}..{stop - 1} "
+                             f"asked, the file ends at frame {start + got // rec.channels} "
+                             "(truncated since it was opened)")
     return z.reshape(n, rec.channels)
+
+
+# -- SigMF ---------------------------------------------------------------------
+def _meta_fields(meta):
+    """The "global" object of a .sigmf-meta file."""
+    _regular(meta)
+    try:
+        root = json.loads(meta.read_bytes())
+    except OSError as e:
+        raise RecordingError(f"{meta}: cannot read: {e.strerror or e}") from e
+    except ValueError as e:      # JSONDecodeError, UnicodeDecodeError
+        raise RecordingError(f"{meta}: malformed JSON ({e})") from e
+    glob = root.get("global") if isinstance(root, dict) else None
+    if not isinstance(glob, dict):
+        raise RecordingError(f'{meta}: no "global" object')
+    return glob
+
+
+def _real(v):
+    """v as a float if it is a JSON number (not a bool), else None."""
+    if isinstance(v, bool) or not isinstance(v, numbers.Real):
+        return None
+    try:
+        return float(v)
+    except OverflowError:        # an integer beyond the doubles
+        return math.inf
+
+
+def _sigmf_rate(meta, glob):
+    if "core:sample_rate" not in glob:
+        return math.nan
+    v = glob["core:sample_rate"]
+    rate = _real(v)
+    if rate is None or not (0 < rate < math.inf):
+        raise RecordingError(f"{meta}: core:sample_rate is {json.dumps(v)}, not a positive "
+                             "finite number of Hz")
+    return rate
+
+
+def _sigmf_channels(meta, glob):
+    if "core:num_channels" not in glob:
+        return 1
+    v = glob["core:num_channels"]
+    n = _real(v)
+    if n is None or not (1 <= n <= MAX_CHANNELS) or n != int(n):
+        raise RecordingError(f"{meta}: core:num_channels is {json.dumps(v)}, not a whole "
+                             f"number in 1..{MAX_CHANNELS}")
+    return int(n)
+
+
+def _open_sigmf(p):
+    stem = p.name[: -len(".sigmf-meta")]
+    meta, data = p.with_name(stem + ".sigmf-meta"), p.with_name(stem + ".sigmf-data")
+    glob = _meta_fields(meta)
+    datatype = glob.get("core:datatype")
+    if not isinstance(datatype, str):
+        raise RecordingError(f'{meta}: no "core:datatype" in "global"')
+    if datatype not in SIGMF_TYPES:
+        raise RecordingError(f"{meta}: core:datatype {datatype!r} not supported "
+                             "(cf32_le and ci16_le are read)")
+    rate = _sigmf_rate(meta, glob)
+    channels = _sigmf_channels(meta, glob)
+    frame = SIGMF_TYPES[datatype] * channels
+    return Recording(path=str(meta), format="sigmf", samples=_whole_frames(data, frame),
+                     channels=channels, frame_bytes=frame, sample_rate=rate,
+                     data_path=str(data), datatype=datatype)
 
 
 # -- audio ---------------------------------------------------------------------
@@ -161,7 +240,7 @@ def _open_audio(p):
 
     try:
         info = soundfile.info(str(p))
-    except RuntimeError as e:
+    except (RuntimeError, OSError) as e:   # soundfile.LibsndfileError is a RuntimeError
         raise RecordingError(f"{p}: not a readable audio file ({e})") from e
     if info.channels < 1 or info.samplerate <= 0:
         raise RecordingError(f"{p}: no channels or no sample rate")
@@ -179,8 +258,12 @@ def _read_audio(rec, start, stop):
     import soundfile
 
     # float32: libsndfile's own float conversion, as crpfb-detect reads it
-    x = soundfile.read(rec.data_path, start=start, stop=stop, dtype="float32",
-                       always_2d=True)[0]
-    if x.shape[0] != stop - start:
-        raise RecordingError(f"{rec.path}: short read at sample {start}")
+    try:
+        x = soundfile.read(rec.data_path, start=start, stop=stop, dtype="float32",
+                           always_2d=True)[0]
+    except RuntimeError as e:
+        raise RecordingError(f"{rec.data_path}: cannot read: {e}") from e
+    if x.shape != (stop - start, rec.channels):
+        raise RecordingError(f"{rec.data_path}: short read: frames {start}..{stop - 1} asked, "
+                             f"{x.shape[0]} read (changed since it was opened)")
     return x.astype(np.complex64)
