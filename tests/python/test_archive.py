@@ -5,14 +5,18 @@ or counted twice at a boundary, the same decisions, metrics and tracks."""
 import json
 import math
 import os
+import re
+import shutil
+import signal
 import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 import crpfb
 from crpfb import archive, signals
-from crpfb.recordings import RecordingError, open_recording
+from crpfb.recordings import Recording, RecordingError, open_recording
 
 FILTERS = 64            # small bank (the threshold table has sim2 at M = 64)
 WINDOW = 512            # sim2: K * L
@@ -29,16 +33,20 @@ def cli(repo):
     return path
 
 
-@pytest.fixture(scope="module")
-def client(repo, lib):
-    from dask.distributed import Client, LocalCluster
-
-    # worker processes import crpfb as this process does (the checkout's
-    # package and library, or the installed package)
+def worker_environment(repo, lib):
+    """Worker processes import crpfb as this process does (the checkout's
+    package and library, or the installed package)."""
     if os.environ.get("CRPFB_TEST_INSTALLED") != "1":
         os.environ["PYTHONPATH"] = os.pathsep.join(
             [str(repo / "tools" / "python")] + os.environ.get("PYTHONPATH", "").split(os.pathsep))
     os.environ["CRPFB_LIB"] = str(lib.path)
+
+
+@pytest.fixture(scope="module")
+def client(repo, lib):
+    from dask.distributed import Client, LocalCluster
+
+    worker_environment(repo, lib)
     cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                            dashboard_address=":0")
     c = Client(cluster)
@@ -91,9 +99,9 @@ def recordings(tmp_path_factory):
 
 
 def cli_rows(cli, path, hop=None, threshold=None, normalise="floor", mix=0.0, calibrate=None,
-             pfa=1e-3):
+             pfa=1e-3, preset="sim2"):
     """crpfb-detect's JSON Lines for one file."""
-    args = [cli, "--preset", "sim2", "--filters", str(FILTERS), "--rate", "512",
+    args = [cli, "--preset", preset, "--filters", str(FILTERS), "--rate", "512",
             "--normalise", normalise, "--mix", repr(mix), "--pfa", repr(pfa)]
     if hop is not None:
         args += ["--hop", str(hop)]
@@ -124,19 +132,27 @@ def check_equal(table, want, path_of):
             assert [f"{v:.7g}" for v in getattr(row, key)] == [f"{v:.7g}" for v in w[key]]
 
 
-def run_both(cli, client, paths, cuts=None, range_bytes=None, **opts):
+def cli_all(cli, paths, **opts):
+    """crpfb-detect's objects for every file, in order, and the file of each."""
     want = []
     owner = {}
     for p in paths:
         rows = cli_rows(cli, p, hop=opts.get("hop"), threshold=opts.get("threshold"),
                         normalise=opts.get("normalise", "floor"), mix=opts.get("mix", 0.0),
-                        calibrate=opts.get("calibrate_windows"), pfa=opts.get("pfa", 1e-3))
+                        calibrate=opts.get("calibrate_windows"), pfa=opts.get("pfa", 1e-3),
+                        preset=opts.get("preset", "sim2"))
         for r in rows:
             owner[id(r)] = open_recording(p).path
         want += rows
+    return want, lambda w: owner[id(w)]
+
+
+def run_both(cli, client, paths, cuts=None, range_bytes=None, **opts):
+    want, path_of = cli_all(cli, paths, **opts)
     table = archive.detect(paths, cuts=cuts, range_bytes=range_bytes, client=client,
-                           **OPTIONS, **opts)
-    check_equal(table, want, lambda w: owner[id(w)])
+                           **{**OPTIONS, **opts})
+    check_equal(table, want, path_of)
+    assert table.attrs["failures"] == []
     return table, want
 
 
@@ -230,7 +246,7 @@ def test_plan_covers_each_window_once():
         rec.frame_bytes = int(rng.choice([4, 8, 16]))
         window = int(rng.integers(1, 700))
         hop = int(rng.integers(1, window + 1))
-        cuts = rng.integers(-100, rec.samples * rec.frame_bytes + 200, size=rng.integers(0, 12))
+        cuts = rng.integers(0, rec.samples * rec.frame_bytes + 200, size=rng.integers(0, 12))
         tasks = archive.plan_file(rec, window, hop, cuts.tolist())
         got = []
         for t in tasks:
@@ -309,3 +325,237 @@ def test_parts_on_the_workers_equal_the_table(client, recordings, tmp_path):
     assert len(back) == len(table)
     for a, b in zip(back.itertuples(), table.itertuples()):
         assert a[1:9] == b[1:9] and list(a.freq) == b.freq and list(a.chirp) == b.chirp
+
+
+# -- presets by crpfb-detect's names ------------------------------------------------
+def test_beyond_preset_equals_cli(cli, client, recordings):
+    """preset="beyond" is crpfb-detect --preset beyond (the table has no entry:
+    the threshold is given), in byte ranges."""
+    opts = dict(preset="beyond", hop=128, normalise="energy")
+    threshold = median_threshold(cli, recordings, **opts)
+    table, _ = run_both(cli, client, recordings, range_bytes=3000, threshold=threshold, **opts)
+    assert 0 < table["detected"].sum() < len(table)
+    sim2, _ = cli_all(cli, recordings[:1], threshold=threshold, hop=128, normalise="energy")
+    assert [r["metric"] for r in sim2] != list(table["metric"][:len(sim2)])
+    with pytest.raises(crpfb.CrpfbError, match="CRPFB_E_NO_TABLE_ENTRY"):
+        archive.settings("beyond", filters=FILTERS)
+    for bad in ("beyond_paper", "SIM2", "", None, 2):
+        with pytest.raises(ValueError, match="preset must be one of sim1, sim2, sim3, beyond"):
+            archive.settings(bad)
+
+
+# -- the integer rule ------------------------------------------------------------------
+BAD_INTS = [2**32 + 1, 2**64 + 1, -1, 1.5, True]
+
+
+def refused(value, name, fn, *args, **kw):
+    """fn refuses value with TypeError (not an integer) or ValueError (out of
+    range) naming the parameter and its range."""
+    kind = TypeError if isinstance(value, (bool, float)) else ValueError
+    with pytest.raises(kind, match=rf"{name}\b.* -?\d+ \.\. \d+"):
+        fn(*args, **kw)
+
+
+@pytest.mark.parametrize("value", BAD_INTS)
+@pytest.mark.parametrize("name", ["hop", "channel", "threads", "filters", "calibrate_windows",
+                                  "workers"])
+def test_integer_options_refused(recordings, name, value):
+    nobody = object()
+    kw = {**OPTIONS, "threshold": 20.0, name: value}
+    if name == "calibrate_windows":
+        kw.pop("threshold")
+    refused(value, name, archive.detect, recordings, client=nobody, **kw)
+    refused(value, name, archive.detect_to_parquet, recordings, "/nonexistent/out",
+            client=nobody, **kw)
+    if name != "workers":
+        refused(value, name, archive.settings, **kw)
+
+
+@pytest.mark.parametrize("value", BAD_INTS)
+def test_integer_arguments_refused(recordings, value):
+    nobody = object()
+    kw = dict(OPTIONS, threshold=20.0, normalise="energy", client=nobody)
+    rec = open_recording(recordings[0])
+    if value != 2**32 + 1:      # a byte count or offset of 4 GB is one
+        refused(value, "range_bytes", archive.detect, recordings, range_bytes=value, **kw)
+        refused(value, "cuts", archive.detect, recordings, cuts={recordings[0]: [value]}, **kw)
+        refused(value, "range_bytes", archive.plan, [rec], WINDOW, 128, range_bytes=value)
+        refused(value, "cuts", archive.plan_file, rec, WINDOW, 128, [value])
+        refused(value, "samples", archive.window_starts, value, WINDOW, 128)
+    else:
+        # beyond the file: one task for the file, as without cuts
+        assert archive.plan([rec], WINDOW, 128, range_bytes=value) == \
+            archive.plan_file(rec, WINDOW, 128) == archive.plan_file(rec, WINDOW, 128, [value])
+        assert archive.window_starts(value, WINDOW, 128) == ((value - WINDOW) // 128 + 1,
+                                                             value - WINDOW)
+        assert archive.window_starts(5000, value, 1) == (0, None)
+    if value != 2**32 + 1:
+        refused(value, "window", archive.window_starts, 5000, value, 1)
+    refused(value, "hop", archive.window_starts, 5000, WINDOW, value)
+    refused(value, "hop", archive.plan_file, rec, WINDOW, value)
+    refused(value, "calibrate_windows", archive.calibrate, crpfb.Config.sim2(filters=FILTERS),
+            value)
+    refused(value, "start", rec.read, value, rec.samples)
+    refused(value, "stop", rec.read, 0, value)
+
+
+def test_integers_at_their_bounds(recordings):
+    """The ends of each range are taken: numpy integers too."""
+    spec = archive.settings(**OPTIONS, hop=np.int64(WINDOW), channel=np.uint32(65535),
+                            threads=crpfb.library().max_threads, threshold=20.0)
+    assert (spec["hop"], spec["channel"], type(spec["hop"])) == (WINDOW, 65535, int)
+    assert archive.settings(**OPTIONS, hop=1, threads=1, threshold=20.0)["hop"] == 1
+    with pytest.raises(ValueError, match="threads = 5 is outside 1 .. 4|threads = 2 is outside"):
+        archive.settings(**OPTIONS, threads=crpfb.library().max_threads + 1, threshold=20.0)
+    assert archive.window_starts(0, 1, 1) == (0, None)
+
+
+# -- faults ----------------------------------------------------------------------------
+def kill_once(marker):
+    """In a worker: run_task kills its own process on the first task past
+    the start of b.sigmf-meta, once (the marker tells the task run again)."""
+    import crpfb.archive as a
+
+    run = a.run_task
+
+    def dying(task, spec):
+        if task.path.endswith("b.sigmf-meta") and task.first > 0 and not os.path.exists(marker):
+            open(marker, "w").close()
+            os.kill(os.getpid(), signal.SIGKILL)
+        return run(task, spec)
+
+    a.run_task = dying
+    return os.getpid()
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_worker_killed_in_a_run_equals_cli(cli, repo, lib, recordings, tmp_path, workers):
+    """A worker process dies in the middle of a run (SIGKILL from its own
+    task); the scheduler runs its tasks again, on its replacement or the
+    other worker, and the table is still crpfb-detect's, every window once."""
+    import cloudpickle
+    from dask.distributed import Client, LocalCluster
+
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    worker_environment(repo, lib)
+    opts = dict(hop=128, threshold=20.0, normalise="energy")
+    want, path_of = cli_all(cli, recordings, **opts)
+    marker = str(tmp_path / "killed")
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                      dashboard_address=":0") as cluster, Client(cluster) as c:
+        before = set(c.run(kill_once, marker).values())
+        table = archive.detect(recordings, range_bytes=1500, client=c, **OPTIONS, **opts)
+        after = set(c.run(os.getpid).values())
+    assert os.path.exists(marker) and before - after      # a worker did die
+    keys = list(zip(table["file"], table["start"], table["channel"]))
+    assert len(keys) == len(set(keys))
+    check_equal(table, want, path_of)
+
+
+def copies(recordings, d):
+    """The recordings copied into d (SigMF with its data), in the same order."""
+    d.mkdir()
+    out = []
+    for p in recordings:
+        src = open_recording(p)
+        for f in {src.path, src.data_path}:
+            shutil.copy(f, d / os.path.basename(f))
+        out.append(str(d / os.path.basename(p)))
+    return out
+
+
+def truncate(path):
+    with open(path, "r+b") as f:
+        f.truncate(1000)
+
+
+def as_directory(path):
+    os.remove(path)
+    os.mkdir(path)
+
+
+@pytest.mark.parametrize("which,damage", [(0, truncate), (1, os.remove), (2, as_directory),
+                                          (2, truncate), (0, os.remove), (1, as_directory)])
+def test_file_broken_after_planning(cli, client, recordings, tmp_path, monkeypatch, which,
+                                    damage):
+    """A file deleted, truncated or replaced by a directory after the run was
+    planned: a RecordingError naming it; with on_error="skip" every other
+    file's rows as crpfb-detect prints them and the file in the failures."""
+    paths = copies(recordings, tmp_path / "rec")
+    opts = dict(OPTIONS, hop=128, threshold=20.0, normalise="energy", range_bytes=3000)
+    want, path_of = cli_all(cli, [p for i, p in enumerate(paths) if i != which], **opts)
+    bad = open_recording(paths[which])
+    plan = archive._prepare
+    planned = []
+
+    def plan_then_break(*args):
+        out = plan(*args)
+        planned.append(len(out[1]))
+        if not os.path.exists(bad.data_path + ".kept"):
+            shutil.copy(bad.data_path, bad.data_path + ".kept")
+        else:
+            shutil.copy(bad.data_path + ".kept", bad.data_path)
+        damage(bad.data_path)
+        return out
+
+    monkeypatch.setattr(archive, "_prepare", plan_then_break)
+    with pytest.raises(RecordingError, match=re.escape(bad.data_path)):
+        archive.detect(paths, client=client, **opts)
+    as_directory_again = damage is as_directory
+    if as_directory_again:
+        os.rmdir(bad.data_path)
+    table = archive.detect(paths, client=client, on_error="skip", **opts)
+    assert planned[-1] > len(paths)                    # the bad file's ranges were planned
+    check_equal(table, want, path_of)
+    [failure] = table.attrs["failures"]
+    assert failure.file == bad.path and bad.data_path in failure.error
+    # the parts of the bad file are left out as well
+    if as_directory_again:
+        os.rmdir(bad.data_path)
+    parts = archive.detect_to_parquet(paths, tmp_path / "out", client=client, on_error="skip",
+                                      **opts)
+    assert [f.file for f in parts.failures] == [bad.path]
+    import pandas
+    back = pandas.concat([pandas.read_parquet(p) for p in parts], ignore_index=True)
+    assert list(back["start"]) == list(table["start"]) and bad.path not in set(back["file"])
+    assert sorted(os.listdir(tmp_path / "out")) == sorted(os.path.basename(p) for p in parts)
+
+
+def test_skip_at_planning(client, recordings, tmp_path):
+    """Files refused when the run is planned are skipped in the same way."""
+    missing = str(tmp_path / "missing.cf32")
+    short = tmp_path / "short.cf32"
+    noise(np.random.default_rng(0), 100).tofile(short)
+    kw = dict(OPTIONS, threshold=20.0, normalise="none", client=client)
+    table = archive.detect([missing, recordings[0], str(short)], on_error="skip", **kw)
+    alone = archive.detect(recordings[:1], **kw)
+    assert table.drop(columns=["freq", "chirp"]).equals(alone.drop(columns=["freq", "chirp"]))
+    assert [f.file for f in table.attrs["failures"]] == [missing, str(short)]
+    assert "no such file" in table.attrs["failures"][0].error
+    assert "fewer than one window" in table.attrs["failures"][1].error
+    empty = archive.detect([missing], on_error="skip", **kw)
+    assert len(empty) == 0 and list(empty.columns) == archive.COLUMNS
+    with pytest.raises(ValueError, match="on_error"):
+        archive.detect(recordings, on_error="ignore", **kw)
+    with pytest.raises(TypeError, match="list of paths"):
+        archive.detect(recordings[0], **kw)
+
+
+# -- the sample rate of a SigMF file ---------------------------------------------------
+@pytest.mark.parametrize("text", ["0", "-512", "1e999", "Infinity", "NaN", '"512"', "null",
+                                  "true", "[512]"])
+def test_bad_sigmf_rate_refused(cli, tmp_path, text):
+    """A core:sample_rate that is not a positive finite number: refused by the
+    archive (before any task) as by crpfb-detect, the message naming the
+    file and the value."""
+    noise(np.random.default_rng(1), 2000).tofile(tmp_path / "r.sigmf-data")
+    meta = tmp_path / "r.sigmf-meta"
+    meta.write_text('{"global": {"core:datatype": "cf32_le", "core:version": "1.2.0", '
+                    f'"core:sample_rate": {text}}}, "captures": [], "annotations": []}}')
+    shown = {"1e999": "Infinity"}.get(text, text)
+    with pytest.raises(RecordingError, match=re.escape(f"{meta}: core:sample_rate is {shown},")):
+        archive.detect([meta], client=object(), **OPTIONS, threshold=20.0)
+    if text != "1e999":
+        r = subprocess.run([cli, "--filters", str(FILTERS), "--rate", "512", "--threshold", "20",
+                            str(meta)], capture_output=True, text=True, timeout=60)
+        assert r.returncode == 1 and str(meta) in r.stderr

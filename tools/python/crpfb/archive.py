@@ -152,7 +152,7 @@ def _config(preset, filters=None, **fields):
     if bad:
         raise TypeError(f"crpfb_config has no field(s) {sorted(bad)}")
     if filters is not None:
-        fields["filters"] = as_int(filters, "filters", 1, 2**32 - 1)
+        fields["filters"] = as_int(filters, "filters", 0, 2**32 - 1)   # 0: the library says why
     make = Config.beyond_paper if preset == "beyond" else getattr(Config, preset)
     return make(**fields).check()
 
@@ -182,7 +182,7 @@ def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1
     table's for (pfa, noise_shape). preset: crpfb-detect's --preset names
     (sim1, sim2, sim3, beyond; beyond has no table entry: give threshold or
     calibrate_windows). Integers: hop 1..window, channel 0..65535, threads
-    1..the library's CRPFB_MAX_THREADS, filters 1..2**32-1, calibrate_windows
+    1..the library's CRPFB_MAX_THREADS, filters 0..2**32-1, calibrate_windows
     100..2**32-1."""
     from .binding import library
     from .stream import threshold_lookup
