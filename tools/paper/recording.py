@@ -36,6 +36,10 @@ import scipy.io.wavfile as wavfile
 import scipy.signal as ss
 
 REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "tools" / "python"))
+
+from crpfb.recordings import read_samples  # noqa: E402
+
 WAV = REPO / "tests" / "data" / "BM003.wav"
 RESULTS = REPO / "docs" / "results"
 MIX = 72500.0
@@ -47,8 +51,10 @@ HOP = 128
 
 
 def load():
-    fs, x = wavfile.read(WAV)
-    return float(fs), x.astype(np.float64) / 32768.0
+    """The clean recording as crpfb-detect reads it (libsndfile's floats:
+    the 16-bit integers over 32768)."""
+    z, fs = read_samples(WAV)
+    return fs, z.real.astype(np.float64)
 
 
 def _band_energy(x, fs, nperseg=512):
