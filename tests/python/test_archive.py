@@ -16,7 +16,7 @@ import pytest
 
 import crpfb
 from crpfb import archive, signals
-from crpfb.recordings import Recording, RecordingError, open_recording
+from crpfb.recordings import RecordingError, open_recording
 
 FILTERS = 64            # small bank (the threshold table has sim2 at M = 64)
 WINDOW = 512            # sim2: K * L
@@ -416,7 +416,7 @@ def kill_once(marker):
     the start of b.sigmf-meta, once (the marker tells the task run again)."""
     import crpfb.archive as a
 
-    run = a.run_task
+    run = a.__dict__.setdefault("_run_task", a.run_task)
 
     def dying(task, spec):
         if task.path.endswith("b.sigmf-meta") and task.first > 0 and not os.path.exists(marker):
@@ -428,24 +428,42 @@ def kill_once(marker):
     return os.getpid()
 
 
+def unpatch():
+    import crpfb.archive as a
+
+    a.run_task = a.__dict__.pop("_run_task", a.run_task)
+
+
 @pytest.mark.parametrize("workers", [1, 2])
-def test_worker_killed_in_a_run_equals_cli(cli, repo, lib, recordings, tmp_path, workers):
+def test_worker_killed_in_a_run_equals_cli(cli, repo, lib, client, recordings, tmp_path,
+                                           workers):
     """A worker process dies in the middle of a run (SIGKILL from its own
-    task); the scheduler runs its tasks again, on its replacement or the
-    other worker, and the table is still crpfb-detect's, every window once."""
+    task); the scheduler runs its tasks again, on its replacement (one
+    worker) or the other worker (two), and the table is still crpfb-detect's,
+    every window once."""
+    import contextlib
+
     import cloudpickle
     from dask.distributed import Client, LocalCluster
 
-    cloudpickle.register_pickle_by_value(sys.modules[__name__])
-    worker_environment(repo, lib)
     opts = dict(hop=128, threshold=20.0, normalise="energy")
     want, path_of = cli_all(cli, recordings, **opts)
     marker = str(tmp_path / "killed")
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                      dashboard_address=":0") as cluster, Client(cluster) as c:
-        before = set(c.run(kill_once, marker).values())
-        table = archive.detect(recordings, range_bytes=1500, client=c, **OPTIONS, **opts)
-        after = set(c.run(os.getpid).values())
+    with contextlib.ExitStack() as stack:
+        c = client
+        if workers == 1:
+            cluster = stack.enter_context(LocalCluster(n_workers=1, threads_per_worker=1,
+                                                       processes=True, dashboard_address=":0"))
+            c = stack.enter_context(Client(cluster))
+        # the functions travel by value (workers cannot import this module)
+        cloudpickle.register_pickle_by_value(sys.modules[__name__])
+        try:
+            before = set(c.run(kill_once, marker).values())
+            table = archive.detect(recordings, range_bytes=1500, client=c, **OPTIONS, **opts)
+            after = set(c.run(os.getpid).values())
+            c.run(unpatch)
+        finally:
+            cloudpickle.unregister_pickle_by_value(sys.modules[__name__])
     assert os.path.exists(marker) and before - after      # a worker did die
     keys = list(zip(table["file"], table["start"], table["channel"]))
     assert len(keys) == len(set(keys))
@@ -485,33 +503,29 @@ def test_file_broken_after_planning(cli, client, recordings, tmp_path, monkeypat
     opts = dict(OPTIONS, hop=128, threshold=20.0, normalise="energy", range_bytes=3000)
     want, path_of = cli_all(cli, [p for i, p in enumerate(paths) if i != which], **opts)
     bad = open_recording(paths[which])
+    kept = tmp_path / "kept"
+    shutil.copy(bad.data_path, kept)
     plan = archive._prepare
     planned = []
 
     def plan_then_break(*args):
         out = plan(*args)
         planned.append(len(out[1]))
-        if not os.path.exists(bad.data_path + ".kept"):
-            shutil.copy(bad.data_path, bad.data_path + ".kept")
-        else:
-            shutil.copy(bad.data_path + ".kept", bad.data_path)
+        if os.path.isdir(bad.data_path):
+            os.rmdir(bad.data_path)
+        shutil.copy(kept, bad.data_path)
         damage(bad.data_path)
         return out
 
     monkeypatch.setattr(archive, "_prepare", plan_then_break)
     with pytest.raises(RecordingError, match=re.escape(bad.data_path)):
         archive.detect(paths, client=client, **opts)
-    as_directory_again = damage is as_directory
-    if as_directory_again:
-        os.rmdir(bad.data_path)
     table = archive.detect(paths, client=client, on_error="skip", **opts)
     assert planned[-1] > len(paths)                    # the bad file's ranges were planned
     check_equal(table, want, path_of)
     [failure] = table.attrs["failures"]
     assert failure.file == bad.path and bad.data_path in failure.error
     # the parts of the bad file are left out as well
-    if as_directory_again:
-        os.rmdir(bad.data_path)
     parts = archive.detect_to_parquet(paths, tmp_path / "out", client=client, on_error="skip",
                                       **opts)
     assert [f.file for f in parts.failures] == [bad.path]

@@ -11,7 +11,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from crpfb.recordings import (RecordingError, mix_down, open_recording, read_samples)
+from crpfb.recordings import RecordingError, mix_down, open_recording, read_samples
 
 META = {"core:datatype": "cf32_le", "core:version": "1.2.0", "core:sample_rate": 512}
 
@@ -70,10 +70,11 @@ def test_sigmf_equals_the_sigmf_package(tmp_path, channels):
     rng = np.random.default_rng(channels)
     z = cnoise(rng, (700, channels))
     iq = rng.integers(-32768, 32768, size=(700, channels, 2)).astype("<i2")
-    for name, data, want in [
-            ("f", z.tobytes(), z),
-            ("i", iq.tobytes(), (iq[..., 0] + 1j * iq[..., 1]).astype(np.complex64) / 32768)]:
-        meta = sigmf(tmp_path, name, data, **{"core:datatype": f"c{name}{32 if name == 'f' else 16}_le",
+    for name, datatype, data, want in [
+            ("f", "cf32_le", z.tobytes(), z),
+            ("i", "ci16_le", iq.tobytes(),
+             (iq[..., 0] + 1j * iq[..., 1]).astype(np.complex64) / 32768)]:
+        meta = sigmf(tmp_path, name, data, **{"core:datatype": datatype,
                                               "core:num_channels": channels})
         for p in (meta, tmp_path / f"{name}.sigmf-data"):
             rec = open_recording(p)

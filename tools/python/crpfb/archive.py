@@ -418,7 +418,7 @@ def _on_error(on_error):
     return on_error == "skip"
 
 
-def _failed(failures, results, tasks):
+def _failed(failures, results):
     """Every file refused, once, in the order of the run."""
     out = {f.file: f for f in failures}
     for r in results:
@@ -454,7 +454,7 @@ def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, wo
     spec, tasks, failures = _prepare(paths, range_bytes, cuts, dict(options, preset=preset),
                                      skip)
     results = _run(run_task, tasks, spec, client, workers, skip) if tasks else []
-    failures = _failed(failures, results, tasks)
+    failures = _failed(failures, results)
     bad = {f.file for f in failures}
     # tasks are in file order and each holds its windows in order
     parts = [r for r, t in zip(results, tasks) if t.path not in bad]
@@ -502,7 +502,7 @@ def detect_to_parquet(paths, out_dir, preset="sim2", *, range_bytes=None, cuts=N
     jobs = [(t, str(out_dir), i) for i, t in enumerate(tasks)]
     results = _run(_part_to_parquet, jobs, spec, client, workers, skip) if jobs else []
     out = Parts()
-    out.failures = _failed(failures, results, tasks)
+    out.failures = _failed(failures, results)
     bad = {f.file for f in out.failures}
     for r, t in zip(results, tasks):
         if t.path not in bad:
