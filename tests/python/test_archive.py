@@ -520,15 +520,18 @@ def test_file_broken_after_planning(cli, client, recordings, tmp_path, monkeypat
     monkeypatch.setattr(archive, "_prepare", plan_then_break)
     with pytest.raises(RecordingError, match=re.escape(bad.data_path)):
         archive.detect(paths, client=client, **opts)
-    table = archive.detect(paths, client=client, on_error="skip", **opts)
+    # with a file missing when planned, after it: the failures in the order given
+    missing = str(tmp_path / "rec" / "missing.cf32")
+    table = archive.detect(paths + [missing], client=client, on_error="skip", **opts)
     assert planned[-1] > len(paths)                    # the bad file's ranges were planned
     check_equal(table, want, path_of)
-    [failure] = table.attrs["failures"]
+    failure, gone = table.attrs["failures"]
     assert failure.file == bad.path and bad.data_path in failure.error
+    assert gone == archive.Failure(missing, f"{missing}: no such file")
     # the parts of the bad file are left out as well
-    parts = archive.detect_to_parquet(paths, tmp_path / "out", client=client, on_error="skip",
-                                      **opts)
-    assert [f.file for f in parts.failures] == [bad.path]
+    parts = archive.detect_to_parquet(paths + [missing], tmp_path / "out", client=client,
+                                      on_error="skip", **opts)
+    assert [f.file for f in parts.failures] == [bad.path, missing]
     import pandas
     back = pandas.concat([pandas.read_parquet(p) for p in parts], ignore_index=True)
     assert list(back["start"]) == list(table["start"]) and bad.path not in set(back["file"])

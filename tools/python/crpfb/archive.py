@@ -291,6 +291,13 @@ def _table(windows, file, offset, rate, channels, track_len):
     }, columns=COLUMNS)
 
 
+def _layout(rec):
+    """A Recording but for its length (repr: NaN equals NaN for a rate the
+    file does not give)."""
+    return (rec.path, rec.format, rec.channels, rec.frame_bytes, rec.data_offset,
+            rec.data_path, rec.datatype, repr(rec.sample_rate))
+
+
 def _reopen(task):
     """The task's file, checked against the file as planned: it may have grown
     (the task reads the planned frames), not shrunk or changed its layout."""
@@ -298,11 +305,7 @@ def _reopen(task):
     was = task.recording
     if was is None:
         return rec
-    def layout(r):  # NaN == NaN for a rate the file does not give
-        return (r.path, r.format, r.channels, r.frame_bytes, r.data_offset, r.data_path,
-                r.datatype, repr(r.sample_rate))
-
-    if layout(rec) != layout(was) or rec.samples < was.samples:
+    if _layout(rec) != _layout(was) or rec.samples < was.samples:
         raise RecordingError(f"{rec.data_path}: changed since the run was planned "
                              f"({was.samples} frames of {was.frame_bytes} bytes then, "
                              f"{rec.samples} of {rec.frame_bytes} now)")
@@ -367,15 +370,15 @@ def _paths(paths):
 
 
 def _prepare(paths, range_bytes, cuts, options, skip):
-    """Settings (threshold resolved), tasks and the files refused (with skip;
-    else the first refusal is raised): every file checked here, before any
-    task runs."""
+    """Settings (threshold resolved), tasks and the files in order, each its
+    Recording or (with skip; else the first refusal is raised) its Failure:
+    every file checked here, before any task runs."""
     if (range_bytes or cuts) and options.get("normalise", "floor") == "floor":
         raise ValueError("byte ranges need normalise='energy' or 'none': the running noise "
                          "floor carries state across windows, so a file normalised with it "
                          "is one task")
     spec = settings(**options)
-    recs, failures = [], []
+    files = []
     for p in _paths(paths):
         try:
             rec = open_recording(p)
@@ -386,9 +389,9 @@ def _prepare(paths, range_bytes, cuts, options, skip):
         except RecordingError as e:
             if not skip:
                 raise
-            failures.append(Failure(str(p), str(e)))
-            continue
-        recs.append(rec)
+            rec = Failure(str(p), str(e))
+        files.append(rec)
+    recs = [f for f in files if isinstance(f, Recording)]
     by_name = {}
     for p, c in (cuts or {}).items():
         try:
@@ -397,7 +400,7 @@ def _prepare(paths, range_bytes, cuts, options, skip):
             if not skip:
                 raise                 # a skipped file is reported above
     return spec, plan(recs, spec["window"], spec["hop"], range_bytes=range_bytes,
-                      cuts=by_name), failures
+                      cuts=by_name), files
 
 
 def _run(fn, jobs, spec, client, workers, skip):
@@ -418,13 +421,19 @@ def _on_error(on_error):
     return on_error == "skip"
 
 
-def _failed(failures, results):
-    """Every file refused, once, in the order of the run."""
-    out = {f.file: f for f in failures}
+def _failed(files, results):
+    """Every file refused, when planned or read, once, in the order given."""
+    read = {}
     for r in results:
         if isinstance(r, Failure):
-            out.setdefault(r.file, r)
-    return list(out.values())
+            read.setdefault(r.file, r)
+    out, seen = [], set()
+    for f in files:
+        f = f if isinstance(f, Failure) else read.get(f.path)
+        if f is not None and f.file not in seen:
+            seen.add(f.file)
+            out.append(f)
+    return out
 
 
 def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, workers=2,
@@ -451,10 +460,9 @@ def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, wo
 
     skip = _on_error(on_error)
     as_int(workers, "workers", 1, MAX_WORKERS)
-    spec, tasks, failures = _prepare(paths, range_bytes, cuts, dict(options, preset=preset),
-                                     skip)
+    spec, tasks, files = _prepare(paths, range_bytes, cuts, dict(options, preset=preset), skip)
     results = _run(run_task, tasks, spec, client, workers, skip) if tasks else []
-    failures = _failed(failures, results)
+    failures = _failed(files, results)
     bad = {f.file for f in failures}
     # tasks are in file order and each holds its windows in order
     parts = [r for r, t in zip(results, tasks) if t.path not in bad]
@@ -496,13 +504,12 @@ def detect_to_parquet(paths, out_dir, preset="sim2", *, range_bytes=None, cuts=N
     pandas.read_parquet(out_dir) reads them as one table."""
     skip = _on_error(on_error)
     as_int(workers, "workers", 1, MAX_WORKERS)
-    spec, tasks, failures = _prepare(paths, range_bytes, cuts, dict(options, preset=preset),
-                                     skip)
+    spec, tasks, files = _prepare(paths, range_bytes, cuts, dict(options, preset=preset), skip)
     Path(out_dir).mkdir(parents=True, exist_ok=True)
     jobs = [(t, str(out_dir), i) for i, t in enumerate(tasks)]
     results = _run(_part_to_parquet, jobs, spec, client, workers, skip) if jobs else []
     out = Parts()
-    out.failures = _failed(failures, results)
+    out.failures = _failed(files, results)
     bad = {f.file for f in out.failures}
     for r, t in zip(results, tasks):
         if t.path not in bad:
