@@ -372,6 +372,18 @@ def test_integer_options_refused(recordings, name, value):
 
 
 @pytest.mark.parametrize("value", BAD_INTS)
+@pytest.mark.parametrize("name", ["seed", "particles", "blocks"])
+def test_integer_config_fields_refused(name, value):
+    """crpfb_config fields given to the archive: the binding's check (not cut to the C type)."""
+    kind = TypeError if isinstance(value, (bool, float)) else ValueError
+    if value == 2**32 + 1 and name == "seed":   # a 64-bit field
+        assert archive.settings(**OPTIONS, threshold=20.0, seed=value)["config"]["seed"] == value
+        return
+    with pytest.raises(kind, match=rf"^{name}\b"):
+        archive.settings(**OPTIONS, threshold=20.0, **{name: value})
+
+
+@pytest.mark.parametrize("value", BAD_INTS)
 def test_integer_arguments_refused(recordings, value):
     nobody = object()
     kw = dict(OPTIONS, threshold=20.0, normalise="energy", client=nobody)

@@ -16,8 +16,9 @@ last window's end, one window beyond its own bytes: no window is lost or
 counted twice at a boundary. The last window that crpfb-detect adds at the
 end of a file (ending at the last sample) belongs to the file's last range.
 Each task runs its samples through the library's stream layer
-(crpfb.Stream), with crpfb-detect's options and arithmetic (reading, --mix,
---rate), so the table holds what crpfb-detect prints: one row per window
+(crpfb.Stream), with crpfb-detect's options (the same names; preset one of
+--preset's sim1, sim2, sim3, beyond) and arithmetic (reading through
+crpfb.recordings, --mix, --rate), so the table holds what crpfb-detect prints: one row per window
 and channel with its JSON Lines fields (start, time, channel, metric, psi,
 noise_power, threshold, detected, freq, chirp, error) and the file.
 
