@@ -75,15 +75,15 @@ static void make_config(fz_reader *r, crpfb_config *c)
     c->seed = fz_u8(r);
     e = fz_u8(r); /* the front end and the follow-up */
     if (e & 1u)
-        c->front_end_shape = (e & 2u) ? 0.5 : 0.5 + (double)(e >> 2) / 128.0;
+        c->front_end.shape = (e & 2u) ? 0.5 : 0.5 + (double)(e >> 2) / 128.0;
     if ((e & 0x80u) && c->particles == 1) {
-        c->followup_candidates = 1u + ((e >> 3) & 1u) < c->filters ? 1u + ((e >> 3) & 1u) : c->filters;
-        c->followup_spans = 1;
-        c->followup_levels = 1u + (c->subs_per_block % 2u == 0 ? (e >> 4) & 1u : 0u);
-        c->followup_whole = (e >> 5) & 1u;
-        c->followup_freq_cells = 2;
-        c->followup_chirp_cells = 1;
-        c->followup_bank_weight = (e & 0x40u) ? 1.0 : 0.0;
+        c->followup.candidates = 1u + ((e >> 3) & 1u) < c->filters ? 1u + ((e >> 3) & 1u) : c->filters;
+        c->followup.spans = 1;
+        c->followup.levels = 1u + (c->subs_per_block % 2u == 0 ? (e >> 4) & 1u : 0u);
+        c->followup.whole = (e >> 5) & 1u;
+        c->followup.freq_cells = 2;
+        c->followup.chirp_cells = 1;
+        c->followup.bank_weight = (e & 0x40u) ? 1.0 : 0.0;
     }
 }
 
@@ -254,7 +254,7 @@ static void check_windows(const log_ *lg, const crpfb_config *cfg, const crpfb_s
                           size_t from, size_t to)
 {
     const size_t W = crpfb_window_length(cfg), n = to - from;
-    const int fe = cfg->front_end_shape != 0.0;
+    const int fe = cfg->front_end.shape != 0.0;
     size_t i = 0, expect = 0, k;
     int last = 0;
     while (i < lg->n) {
