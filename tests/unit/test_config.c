@@ -522,6 +522,8 @@ static const struct {
     S(CRPFB_E_TV_KIND),
     S(CRPFB_E_CHAIN_GRID),
     S(CRPFB_E_NOT_BUILT),
+    S(CRPFB_E_THRESHOLD_RANGE),
+    S(CRPFB_E_HULL_PFA),
     S(CRPFB_E_HULL_WORK_SMALL),
 };
 #undef S
