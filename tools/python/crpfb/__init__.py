@@ -60,37 +60,32 @@ _ALGO_NAMES = ["ALGO_BANK", "ALGO_FB_CRPF", "ALGO_CHIRPLET_CHAIN", "RESAMPLE_MUL
                "RESAMPLE_SYSTEMATIC", "RESAMPLE_LOCAL", "RESAMPLE_RNA", "RESAMPLE_IMH",
                "BACKWARD_COPY", "BACKWARD_GAUSS", "TV_CURVE", "TV_FREQ", "TV_CHIRP"]
 
-_BINDING_NAMES = {
-    "Config", "Detector", "Result", "BatchResult", "Library", "CrpfbError", "CrpfbAbiError",
-    "library", "load", "default_library_path", "STATUS_NAMES", "CONFIG_FIELDS",
-    "KERNELS", "kernels_available",
-}
+_LIB_NAMES = {"Library", "CrpfbError", "CrpfbAbiError", "library", "load",
+              "default_library_path", "STATUS_NAMES"}
+_BINDING_NAMES = {"Config", "Detector", "Result", "BatchResult", "NoThresholdError",
+                  "CONFIG_FIELDS", "KERNELS", "kernels_available"}
 _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_available",
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
 _HULL_NAMES = {"Hull", "hull_learn", "hull_peel_count"}
-_STREAM_NAMES = {"Stream", "threshold_lookup", "read_sigmf"}
+_STREAM_NAMES = {"Stream", "Window", "read_sigmf"}
+_THRESHOLD_NAMES = {"threshold_lookup", "table_threshold"}
+
+# where each lazily loaded public name lives (the modules load libcrpfb on use)
+_HOMES = {}
+for _module, _names in (("_lib", _LIB_NAMES), ("binding", _BINDING_NAMES), ("gev", _GEV_NAMES),
+                        ("noise", _NOISE_NAMES), ("hull", _HULL_NAMES),
+                        ("stream", _STREAM_NAMES), ("thresholds", _THRESHOLD_NAMES)):
+    _HOMES.update(dict.fromkeys(_names, _module))
 
 __all__ = sorted(["BEYOND_PAPER", "PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",
                   "EVAL_EXACT", "EVAL_GRID",
-                  "signals", "reference", "philox"] + _ALGO_NAMES +
-                 list(_BINDING_NAMES | _GEV_NAMES | _HULL_NAMES | _STREAM_NAMES))
+                  "signals", "reference", "philox"] + _ALGO_NAMES + list(_HOMES))
 
 
 def __getattr__(name):
-    if name in _BINDING_NAMES:
-        from . import binding
-        return getattr(binding, name)
-    if name in _GEV_NAMES:
-        from . import gev
-        return getattr(gev, name)
-    if name in _HULL_NAMES:
-        from . import hull
-        return getattr(hull, name)
-    if name in _STREAM_NAMES:
-        from . import stream
-        return getattr(stream, name)
-    if name in _NOISE_NAMES:
-        from . import noise
-        return getattr(noise, name)
-    raise AttributeError(f"module 'crpfb' has no attribute {name!r}")
+    module = _HOMES.get(name)
+    if module is None:
+        raise AttributeError(f"module 'crpfb' has no attribute {name!r}")
+    from importlib import import_module
+    return getattr(import_module(f".{module}", __name__), name)

@@ -1,24 +1,34 @@
-"""ctypes binding of libcrpfb (include/crpfb/*.h).
-
-The library is found in $CRPFB_LIB, else build/libcrpfb.so relative to the
-repository. On load the ABI tag (crpfb_abi_get: version, size of crpfb_real,
-struct sizes) is checked against the public structs mirrored here
-(crpfb_config, crpfb_result); a mismatch is refused with CrpfbAbiError. The
-detector itself is opaque: crpfb_detector_sizeof() bytes the binding never
-looks into.
+"""Config and Detector: the detector of libcrpfb (include/crpfb/crpfb_detector.h).
 
     import crpfb
     cfg = crpfb.Config.sim2(filters=500, seed=7)
-    det = crpfb.Detector(cfg)
+    det = crpfb.Detector(cfg)   # threshold: the table's for cfg at pfa 1e-3, Gaussian noise
     res = det.process(z)        # z: complex numpy array, crpfb_window_length samples
     res.metric, res.winner, res.freq, res.chirp, res.local, res.if_curve
     many = det.process_many(Z)  # Z: windows x samples; many.metric, .winner, .detected
 
-Arguments are checked before they reach C: a non-integer where C takes an
-integer raises TypeError, an integer outside the range of the C type (a
-negative seed, filters=2**32+64) raises ValueError, an interleaved real
-window of odd length raises CrpfbError (CRPFB_E_WINDOW_LENGTH); values the C
-type can hold go to C, which refuses bad ones with its status (CrpfbError).
+The library handle, its ABI and struct checks and the C signatures live in
+crpfb._lib (re-exported here: Library, library, load, CrpfbError, ...). The
+detector itself is opaque: crpfb_detector_sizeof() bytes the binding never
+looks into.
+
+Config keeps flat keyword names (front_end_shape, grid_df, followup_candidates,
+resampler, backward, chain_df, ...) over the nested C option structs
+(front_end.shape, grid.df, followup.candidates, crpf.resampler, fb.backward,
+chain.df, ...): CONFIG_C_NAMES maps one to the other.
+
+Thresholds: a decision needs a threshold. Detector(threshold=V) sets one
+(float("inf"): never detect, metrics only); without one the Detector takes
+the table's for its configuration (crpfb_threshold_lookup at `pfa`, default
+1e-3, and `noise_shape`, default 1: Gaussian, as crpfb-detect does); when the
+table has none, process, process_many and process_raw raise
+NoThresholdError until set_threshold is called. metric and features need no
+threshold.
+
+Arguments are checked before they reach C: integers go through
+crpfb._checks.as_int (TypeError for a bool, a float or a string; ValueError
+outside the C type's range), reals through as_real; values the C type can
+hold go to C, which refuses bad ones with its status (CrpfbError).
 
 Threads: one Detector holds one window at a time in its workspace, and ctypes
 releases the GIL during the C call, so every call on a Detector takes the
@@ -28,444 +38,200 @@ set_threads, which splits the bank of one window over C threads).
 """
 
 import ctypes
-import numbers
-import operator
 import os
 import threading
 import weakref
-from ctypes import (POINTER, Structure, byref, c_char_p, c_double, c_int, c_int32,
-                    c_size_t, c_uint, c_uint32, c_uint64, c_void_p)
-from pathlib import Path
+from ctypes import POINTER, byref
+from typing import Dict, List, Optional, Union
 
 import numpy as np
 
+from ._checks import U32, UINT, SIZE, as_int, as_real
+from ._lib import (  # noqa: F401 (re-exported: the binding's old home of these names)
+    ABI_VERSION, CONFIG_SPEC, SAMPLE_MAX, STATUS_NAMES, F64, KIND_RANGE, ConfigStruct,
+    CrpfbAbiError, CrpfbError, Library, aligned_bytes, default_library_path, flat_names,
+    library, load, lib_or_default)
 from .constants import (  # noqa: F401 (re-exported)
     PRIOR_FULL, PRIOR_COND1, PRIOR_COND2, PRIOR_COND3,
     EVAL_EXACT, EVAL_GRID, ALGO_BANK, ALGO_FB_CRPF,
     ALGO_CHIRPLET_CHAIN, RESAMPLE_MULTINOMIAL, RESAMPLE_SYSTEMATIC, RESAMPLE_LOCAL,
     RESAMPLE_RNA, RESAMPLE_IMH, BACKWARD_COPY, BACKWARD_GAUSS,
     TV_CURVE, TV_FREQ, TV_CHIRP)
+from .stream import stream
+from .thresholds import DEFAULT_NOISE_SHAPE, DEFAULT_PFA, table_threshold
 
-# Mirrors of include/crpfb/crpfb_types.h and crpfb_detector.h
-ABI_VERSION = (0 << 16) | (1 << 8) | 0   # CRPFB_VERSION 0.1.0
-
-# CRPFB_SAMPLE_MAX: largest accepted |re|, |im| of a sample, by real size
-SAMPLE_MAX = {4: 1e14, 8: 1e148}  # CRPFB_SAMPLE_MAX of crpfb_types.h
-
-
-STATUS_NAMES = {
-    0: "CRPFB_OK", -1: "CRPFB_E_NULL", -2: "CRPFB_E_ARGUMENT", -3: "CRPFB_E_NOT_INIT",
-    -10: "CRPFB_E_SAMPLE_RATE", -11: "CRPFB_E_SAMPLES_PER_SUB", -12: "CRPFB_E_SUBS_PER_BLOCK",
-    -13: "CRPFB_E_BLOCKS", -14: "CRPFB_E_FILTERS", -15: "CRPFB_E_PARTICLES",
-    -16: "CRPFB_E_FREQ_RANGE", -17: "CRPFB_E_CHIRP_RANGE", -18: "CRPFB_E_PRIOR",
-    -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
-    -23: "CRPFB_E_EVALUATION", -24: "CRPFB_E_GRID_STEP", -25: "CRPFB_E_REAL_RANGE",
-    -26: "CRPFB_E_FRONT_END",
-    -29: "CRPFB_E_FOLLOWUP",
-    -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
-    -33: "CRPFB_E_KERNEL", -34: "CRPFB_E_ABI",
-    -40: "CRPFB_E_WINDOW_LENGTH", -41: "CRPFB_E_NONFINITE_INPUT", -42: "CRPFB_E_NO_RESULT",
-    -43: "CRPFB_E_INPUT_RANGE", -44: "CRPFB_E_WINDOW_OVERLAP",
-    -50: "CRPFB_E_TOO_FEW", -51: "CRPFB_E_NONFINITE_DATA", -52: "CRPFB_E_GEV_DEGENERATE",
-    -53: "CRPFB_E_GEV_PARAM", -54: "CRPFB_E_PFA", -55: "CRPFB_E_WORK_SMALL",
-    -56: "CRPFB_E_GEV_NO_CONVERGENCE", -57: "CRPFB_E_GEV_SUPPORT",
-    -58: "CRPFB_E_NO_TABLE_ENTRY", -59: "CRPFB_E_CALLBACK",
-    -70: "CRPFB_E_ALGORITHM", -71: "CRPFB_E_RESAMPLER", -72: "CRPFB_E_GROUPS",
-    -73: "CRPFB_E_IMH_STEPS", -74: "CRPFB_E_RNA_EXCHANGE", -75: "CRPFB_E_BACKWARD",
-    -76: "CRPFB_E_TV_KIND", -77: "CRPFB_E_CHAIN_GRID", -80: "CRPFB_E_HULL_WORK_SMALL",
-}
+_ConfigStruct = ConfigStruct  # its old name
+_lib = lib_or_default         # its old name (crpfb.hull imports it from here)
 
 
-class CrpfbError(RuntimeError):
-    """A C function returned a negative crpfb_status; .status and .name carry it."""
+class NoThresholdError(CrpfbError):
+    """A decision was asked of a Detector that has no threshold."""
 
-    def __init__(self, status, name, func=""):
-        self.status = int(status)
-        self.name = name
-        self.func = func
-        super().__init__(f"{func}: {name} ({status})" if func else f"{name} ({status})")
-
-
-class CrpfbAbiError(ImportError):
-    """The shared library does not match the structs of this binding."""
-
-
-class _ConfigStruct(Structure):
-    _fields_ = [
-        ("sample_rate", c_double),
-        ("samples_per_sub", c_uint32),
-        ("subs_per_block", c_uint32),
-        ("blocks", c_uint32),
-        ("filters", c_uint32),
-        ("particles", c_uint32),
-        ("f_min", c_double),
-        ("f_max", c_double),
-        ("c_min", c_double),
-        ("c_max", c_double),
-        ("prior", c_int32),
-        ("sigma_v", c_double),
-        ("q", c_uint32),
-        ("seed", c_uint64),
-        ("algorithm", c_int32),
-        ("evaluation", c_int32),
-        ("front_end_shape", c_double),
-        ("grid_df", c_double),
-        ("grid_dc", c_double),
-        ("followup_candidates", c_uint32),
-        ("followup_spans", c_uint32),
-        ("followup_freq_cells", c_uint32),
-        ("followup_chirp_cells", c_uint32),
-        ("followup_levels", c_uint32),
-        ("followup_whole", c_uint32),
-        ("followup_bank_weight", c_double),
-        ("resampler", c_int32),
-        ("groups", c_uint32),
-        ("imh_steps", c_uint32),
-        ("rna_exchange", c_double),
-        ("backward", c_int32),
-        ("tv_kind", c_int32),
-        ("chain_df", c_double),
-        ("chain_dc", c_double),
-        ("chain_jump_f", c_uint32),
-        ("chain_jump_c", c_uint32),
-    ]
+    def __init__(self, what: str) -> None:
+        RuntimeError.__init__(
+            self, f"{what}: the Detector has no threshold and the table has none for its "
+            "configuration; set one with Detector(cfg, threshold=V) or det.set_threshold(V), "
+            "from the table with Detector(cfg, pfa=P, noise_shape=S), or "
+            "threshold=float('inf') for metrics only (never detect)")
+        self.status = -58
+        self.name = "CRPFB_E_NO_TABLE_ENTRY"
+        self.func = what
 
 
-CONFIG_FIELDS = [name for name, _ in _ConfigStruct._fields_]
-
-# range of each integer ctypes type: what a value must fit before it is stored
-_INT_RANGE = {c_uint32: (0, 2**32 - 1), c_int32: (-2**31, 2**31 - 1), c_uint64: (0, 2**64 - 1),
-              c_uint: (0, 2**(8 * ctypes.sizeof(c_uint)) - 1), c_size_t: (0, 2**(8 * ctypes.sizeof(c_size_t)) - 1)}
-_CONFIG_TYPES = dict(_ConfigStruct._fields_)
+# The C name of every flat Config field: the C struct nests the options.
+_NESTED_FLAT = {"front_end": "front_end_", "grid": "grid_", "followup": "followup_",
+                "crpf": "", "fb": "", "chain": "chain_"}
 
 
-def _c_int(value, ctype, name):
-    """value as a Python int that fits ctype: TypeError for a non-integer
-    (1.7, "3"), ValueError outside the type's range (-1 for unsigned)."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral, np.integer)):
-        raise TypeError(f"{name} must be an integer, not {type(value).__name__} {value!r}")
-    v = operator.index(value)
-    lo, hi = _INT_RANGE[ctype]
-    if not lo <= v <= hi:
-        raise ValueError(f"{name} = {v} does not fit the C type ({lo} .. {hi})")
-    return v
+def _flat(c_name):
+    if "." not in c_name:
+        return c_name
+    group, leaf = c_name.split(".", 1)
+    return _NESTED_FLAT[group] + leaf
 
 
-def _c_double(value, name):
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.floating,
-                                                                      np.integer)):
-        raise TypeError(f"{name} must be a real number, not {type(value).__name__} {value!r}")
-    return float(value)
+def _kinds(spec, prefix=""):
+    out = {}
+    for entry in spec:
+        if isinstance(entry[1], tuple):
+            out.update(_kinds(entry[1], f"{prefix}{entry[0]}."))
+        else:
+            out[prefix + entry[0]] = entry[1]
+    return out
+
+
+CONFIG_C_NAMES: Dict[str, str] = {_flat(n): n for n in flat_names(CONFIG_SPEC)}
+CONFIG_FIELDS: List[str] = list(CONFIG_C_NAMES)
+_CONFIG_KINDS = {_flat(n): k for n, k in _kinds(CONFIG_SPEC).items()}
 
 
 def _config_value(name, value):
-    t = _CONFIG_TYPES[name]
-    return _c_double(value, name) if t is c_double else _c_int(value, t, name)
-
-_BLOCK_FN = ctypes.CFUNCTYPE(None, c_void_p, POINTER(c_uint32), POINTER(c_uint32),
-                             POINTER(c_uint32))
+    kind = _CONFIG_KINDS[name]
+    return as_real(value, name) if kind == F64 else as_int(value, name, *KIND_RANGE[kind])
 
 
-class _RngStruct(Structure):
-    _fields_ = [("generate", c_void_p), ("ctx", c_void_p)]
+def _get(s, c_name):
+    for part in c_name.split(".")[:-1]:
+        s = getattr(s, part)
+    return getattr(s, c_name.rsplit(".", 1)[-1])
 
 
-class _AbiStruct(Structure):
-    _fields_ = [(n, c_uint32) for n in ("version", "real_size", "config_size",
-                                        "detector_size", "result_size", "max_threads")]
+def _set(s, c_name, value):
+    for part in c_name.split(".")[:-1]:
+        s = getattr(s, part)
+    setattr(s, c_name.rsplit(".", 1)[-1], value)
 
 
-def _structs_for(real):
-    """The result struct for a crpfb_real of ctypes type real (crpfb_detector
-    is not mirrored: it is opaque to the binding)."""
-
-    class ResultStruct(Structure):
-        _fields_ = [
-            ("metric", c_double),
-            ("threshold", c_double),
-            ("detected", c_int),
-            ("blocks", c_uint32),
-            ("subs_per_block", c_uint32),
-            ("winner", POINTER(c_uint32)),
-            ("freq", POINTER(real)),
-            ("chirp", POINTER(real)),
-            ("local", POINTER(real)),
-            ("dcost", POINTER(real)),
-            ("tv", c_double),
-        ]
-
-    return ResultStruct
-
-
-def _repo_root():
-    return Path(__file__).resolve().parents[3]
-
-
-def default_library_path():
-    """$CRPFB_LIB, else the library installed inside the package (pip), else
-    build/libcrpfb.so of the repository checkout."""
-    env = os.environ.get("CRPFB_LIB")
-    if env:
-        return Path(env)
-    packaged = Path(__file__).resolve().parent / "libcrpfb.so"
-    if packaged.exists():
-        return packaged
-    return _repo_root() / "build" / "libcrpfb.so"
-
-
-class Library:
-    """One loaded libcrpfb with its checked ABI (float or double build)."""
-
-    def __init__(self, path=None):
-        self.path = Path(path) if path is not None else default_library_path()
-        if not self.path.exists():
-            raise OSError(f"crpfb: shared library not found at {self.path} "
-                          "(run `make`, or set CRPFB_LIB)")
-        self.dll = ctypes.CDLL(str(self.path))
-        d = self.dll
-        if not hasattr(d, "crpfb_abi_get"):
-            raise CrpfbAbiError(f"crpfb: {self.path} exports no crpfb_abi_get; "
-                                "not a crpfb library of this version")
-        d.crpfb_abi_get.argtypes = [POINTER(_AbiStruct)]
-        d.crpfb_abi_get.restype = None
-        abi = _AbiStruct()
-        d.crpfb_abi_get(byref(abi))
-        self.abi = {n: getattr(abi, n) for n, _ in _AbiStruct._fields_}
-        self._check_abi()
-        self.real = ctypes.c_float if abi.real_size == 4 else ctypes.c_double
-        self.dtype = np.float32 if abi.real_size == 4 else np.float64
-        self.cdtype = np.complex64 if abi.real_size == 4 else np.complex128
-        self.is_double = abi.real_size == 8
-        self.max_threads = abi.max_threads
-        self.ResultStruct = _structs_for(self.real)
-        if not hasattr(d, "crpfb_detector_sizeof"):
-            raise CrpfbAbiError(f"crpfb: {self.path} exports no crpfb_detector_sizeof")
-        d.crpfb_detector_sizeof.argtypes = []
-        d.crpfb_detector_sizeof.restype = c_size_t
-        self.detector_size = int(d.crpfb_detector_sizeof())
-        self._check_sizes()
-        self._declare()
-
-    # -- ABI ---------------------------------------------------------------
-    def _check_abi(self):
-        a = self.abi
-        if a["version"] != ABI_VERSION:
-            raise CrpfbAbiError(
-                f"crpfb: {self.path} has ABI version {a['version'] >> 16}.{(a['version'] >> 8) & 255}."
-                f"{a['version'] & 255}, this binding mirrors {ABI_VERSION >> 16}."
-                f"{(ABI_VERSION >> 8) & 255}.{ABI_VERSION & 255}; rebuild or update the binding")
-        if a["real_size"] not in (4, 8):
-            raise CrpfbAbiError(f"crpfb: {self.path} reports sizeof(crpfb_real) = "
-                                f"{a['real_size']}, expected 4 (float) or 8 (double)")
-
-    def _check_sizes(self):
-        a = self.abi
-        want = {"config_size": ctypes.sizeof(_ConfigStruct),
-                "detector_size": self.detector_size,
-                "result_size": ctypes.sizeof(self.ResultStruct)}
-        bad = [f"{k}: library {a[k]}, binding {v}" for k, v in want.items() if a[k] != v]
-        if bad:
-            raise CrpfbAbiError(f"crpfb: struct layout of {self.path} differs from the "
-                                f"binding (real size {a['real_size']}): " + "; ".join(bad))
-
-    def _declare(self):
-        d = self.dll
-        R = self.real
-        cfgp = POINTER(_ConfigStruct)
-        detp = c_void_p  # the opaque crpfb_detector: its address
-        resp = POINTER(self.ResultStruct)
-        sig = {
-            "crpfb_status_str": (c_char_p, [c_int]),
-            "crpfb_version": (c_uint32, []),
-            "crpfb_config_default": (None, [cfgp]),
-            "crpfb_config_sim1": (None, [cfgp]),
-            "crpfb_config_sim2": (None, [cfgp]),
-            "crpfb_config_sim3": (None, [cfgp]),
-            "crpfb_config_check": (c_int, [cfgp]),
-            "crpfb_window_length": (c_size_t, [cfgp]),
-            "crpfb_workspace_size": (c_size_t, [cfgp]),
-            "crpfb_init": (c_int, [detp, cfgp, c_void_p, c_size_t, POINTER(_RngStruct)]),
-            "crpfb_set_threshold": (c_int, [detp, c_double]),
-            "crpfb_set_threads": (c_int, [detp, c_uint]),
-            "crpfb_set_kernel": (c_int, [detp, c_int]),
-            "crpfb_get_kernel": (c_int, [detp]),
-            "crpfb_kernel_available": (c_int, [c_int]),
-            "crpfb_kernel_name": (c_char_p, [c_int]),
-            "crpfb_process": (c_int, [detp, c_void_p, c_size_t, resp]),
-            "crpfb_filter_costs": (c_int, [detp, c_uint32, POINTER(POINTER(R))]),
-            "crpfb_filter_trajectory": (c_int, [detp, c_uint32, c_uint32, POINTER(R), POINTER(R)]),
-            "crpfb_track_ifreq": (c_int, [detp, resp, POINTER(R), c_size_t]),
-            "crpfb_philox4x32_10": (None, [POINTER(c_uint32), POINTER(c_uint32), POINTER(c_uint32)]),
-            "crpfb_rng_uniform": (R, [c_uint32]),
-            "crpfb_rng_normal": (R, [c_uint32, c_uint32]),
-            "crpfb_rng_draw": (None, [POINTER(_RngStruct), c_uint64, c_uint32, c_uint32, c_uint32,
-                                      c_uint32, c_uint32, POINTER(c_uint32)]),
-        }
-        missing = []
-        for name, (res, args) in sig.items():
-            if not hasattr(d, name):
-                missing.append(name)
-                continue
-            fn = getattr(d, name)
-            fn.restype = res
-            fn.argtypes = args
-        if missing:
-            raise CrpfbAbiError(f"crpfb: {self.path} lacks " + ", ".join(missing))
-
-    # -- helpers -------------------------------------------------------------
-    def status_name(self, status):
-        s = self.dll.crpfb_status_str(int(status))
-        return s.decode() if s else STATUS_NAMES.get(int(status), "CRPFB_E_UNKNOWN")
-
-    def check(self, status, func=""):
-        status = int(status)
-        if status < 0:
-            raise CrpfbError(status, self.status_name(status), func)
-        return status
-
-    def version(self):
-        return self.dll.crpfb_version()
-
-    # RNG primitives, for testing the reference generator against the C one
-    def philox(self, key, ctr):
-        k = (c_uint32 * 2)(*(int(x) & 0xFFFFFFFF for x in key))
-        c = (c_uint32 * 4)(*(int(x) & 0xFFFFFFFF for x in ctr))
-        out = (c_uint32 * 4)()
-        self.dll.crpfb_philox4x32_10(k, c, out)
-        return tuple(out)
-
-    def rng_draw(self, seed, i, m, k, block, stream):
-        out = (c_uint32 * 4)()
-        self.dll.crpfb_rng_draw(None, int(seed), i, m, k, block, stream, out)
-        return tuple(out)
-
-    def uniform(self, w):
-        return self.dll.crpfb_rng_uniform(int(w) & 0xFFFFFFFF)
-
-    def normal(self, w0, w1):
-        return self.dll.crpfb_rng_normal(int(w0) & 0xFFFFFFFF, int(w1) & 0xFFFFFFFF)
-
-
-_default = None
-
-
-def library():
-    """The default library ($CRPFB_LIB or build/libcrpfb.so), loaded once."""
-    global _default
-    if _default is None:
-        _default = Library()
-    return _default
-
-
-def load(path):
-    """Load another build (e.g. the double build) as a separate Library."""
-    return Library(path)
-
-
-def _lib(lib):
-    return lib if lib is not None else library()
-
-
-# ---------------------------------------------------------------------------
 class Config:
-    """A crpfb_config; attributes are the C field names.
+    """A crpfb_config; attributes are the flat field names (CONFIG_FIELDS).
 
-    Config.sim1(), .sim2(), .sim3() start from the library's presets and take
-    keyword overrides: Config.sim2(filters=1, particles=400, prior=PRIOR_FULL).
-    Values are checked against the C field's type (TypeError, ValueError);
-    crpfb_config_check judges the rest (Config.check, Detector).
+    Config.sim1(), .sim2(), .sim3(), .beyond_paper() start from the library's
+    presets and take keyword overrides: Config.sim2(filters=1, particles=400,
+    prior=PRIOR_FULL). Values are checked against the C field's type
+    (TypeError, ValueError); crpfb_config_check judges the rest (Config.check,
+    Detector).
     """
 
-    def __init__(self, lib=None, **overrides):
-        self._lib = _lib(lib)
-        self._s = _ConfigStruct()
+    def __init__(self, lib: Optional[Library] = None, **overrides) -> None:
+        self._lib = lib_or_default(lib)
+        self._s = ConfigStruct()
         self._lib.dll.crpfb_config_default(byref(self._s))
         self.update(**overrides)
 
     @classmethod
     def _preset(cls, fn, lib, overrides):
         self = cls.__new__(cls)
-        self._lib = _lib(lib)
-        self._s = _ConfigStruct()
+        self._lib = lib_or_default(lib)
+        self._s = ConfigStruct()
         getattr(self._lib.dll, fn)(byref(self._s))
         self.update(**overrides)
         return self
 
     @classmethod
-    def default(cls, lib=None, **kw):
+    def default(cls, lib: Optional[Library] = None, **kw) -> "Config":
+        """crpfb_config_default (sim2) with keyword overrides."""
         return cls._preset("crpfb_config_default", lib, kw)
 
     @classmethod
-    def sim1(cls, lib=None, **kw):
+    def sim1(cls, lib: Optional[Library] = None, **kw) -> "Config":
+        """crpfb_config_sim1: the paper's first experiment, with keyword overrides."""
         return cls._preset("crpfb_config_sim1", lib, kw)
 
     @classmethod
-    def sim2(cls, lib=None, **kw):
+    def sim2(cls, lib: Optional[Library] = None, **kw) -> "Config":
+        """crpfb_config_sim2: the paper's second experiment, with keyword overrides."""
         return cls._preset("crpfb_config_sim2", lib, kw)
 
     @classmethod
-    def sim3(cls, lib=None, **kw):
+    def sim3(cls, lib: Optional[Library] = None, **kw) -> "Config":
+        """crpfb_config_sim3: the paper's third experiment, with keyword overrides."""
         return cls._preset("crpfb_config_sim3", lib, kw)
 
     @classmethod
-    def beyond_paper(cls, lib=None, **kw):
+    def beyond_paper(cls, lib: Optional[Library] = None, **kw) -> "Config":
         """crpfb_config_beyond_paper: sim2 with the follow-up and the front end
         for CGG(0.5) noise (== sim2(**BEYOND_PAPER))."""
         return cls._preset("crpfb_config_beyond_paper", lib, kw)
 
-    def update(self, **kw):
+    def update(self, **kw) -> "Config":
+        """Set fields by flat name; all are checked before any is set."""
         for k in kw:
-            if k not in CONFIG_FIELDS:
+            if k not in CONFIG_C_NAMES:
                 raise TypeError(f"crpfb_config has no field {k!r}")
-        values = {k: _config_value(k, v) for k, v in kw.items()}  # all checked before any is set
+        values = {k: _config_value(k, v) for k, v in kw.items()}
         for k, v in values.items():
-            setattr(self._s, k, v)
+            _set(self._s, CONFIG_C_NAMES[k], v)
         return self
 
-    def replace(self, **kw):
+    def replace(self, **kw) -> "Config":
+        """A copy with some fields changed."""
         new = Config._preset("crpfb_config_default", self._lib, {})
-        ctypes.memmove(byref(new._s), byref(self._s), ctypes.sizeof(_ConfigStruct))
+        ctypes.memmove(byref(new._s), byref(self._s), ctypes.sizeof(ConfigStruct))
         return new.update(**kw)
 
     def __getattr__(self, name):
-        if name in CONFIG_FIELDS:
-            return getattr(self._s, name)
+        if name in CONFIG_C_NAMES:
+            return _get(self._s, CONFIG_C_NAMES[name])
         raise AttributeError(name)
 
     def __setattr__(self, name, value):
-        if name in CONFIG_FIELDS:
-            setattr(self._s, name, _config_value(name, value))
+        if name in CONFIG_C_NAMES:
+            _set(self._s, CONFIG_C_NAMES[name], _config_value(name, value))
         else:
             object.__setattr__(self, name, value)
 
-    def as_dict(self):
-        return {k: getattr(self._s, k) for k in CONFIG_FIELDS}
+    def as_dict(self) -> Dict[str, Union[int, float]]:
+        """Every field by its flat name."""
+        return {k: _get(self._s, c) for k, c in CONFIG_C_NAMES.items()}
 
     def __repr__(self):
         return "Config(" + ", ".join(f"{k}={v!r}" for k, v in self.as_dict().items()) + ")"
 
-    def check(self):
+    def check(self) -> "Config":
         """Raise CrpfbError for a bad configuration."""
         self._lib.check(self._lib.dll.crpfb_config_check(byref(self._s)), "crpfb_config_check")
         return self
 
     @property
-    def window_length(self):
+    def window_length(self) -> int:
+        """crpfb_window_length: complex samples per window (0 for a bad configuration)."""
         return int(self._lib.dll.crpfb_window_length(byref(self._s)))
 
     @property
-    def workspace_size(self):
+    def workspace_size(self) -> int:
+        """crpfb_workspace_size: bytes of workspace (0 for a bad configuration)."""
         return int(self._lib.dll.crpfb_workspace_size(byref(self._s)))
 
     @property
-    def struct(self):
+    def struct(self) -> ConfigStruct:
+        """The C struct (ctypes) this Config holds."""
         return self._s
 
 
 KERNELS = {"auto": 0, "scalar": 1, "sse2": 2, "avx2": 3, "avx512": 4, "neon": 5}
 
 
-def kernels_available(lib=None):
+def kernels_available(lib: Optional[Library] = None) -> List[str]:
     """Names of the kernels the library has and this CPU runs."""
     lib = lib or library()
     return [n for n, k in KERNELS.items() if k != 0 and lib.dll.crpfb_kernel_available(k)]
@@ -515,12 +281,18 @@ class Result:
                 a = self._arrays[name]
         return a
 
-    winner = property(lambda self: self._get("winner"))
-    freq = property(lambda self: self._get("freq"))
-    chirp = property(lambda self: self._get("chirp"))
-    local = property(lambda self: self._get("local"))
-    dcost = property(lambda self: self._get("dcost"))
-    if_curve = property(lambda self: self._get("if_curve"))
+    winner = property(lambda self: self._get("winner"),
+                      doc="The winning filter of every block (int64, blocks).")
+    freq = property(lambda self: self._get("freq"),
+                    doc="The track's frequency per subinterval (Hz, blocks x subintervals).")
+    chirp = property(lambda self: self._get("chirp"),
+                     doc="The track's chirp rate per subinterval (Hz/s).")
+    local = property(lambda self: self._get("local"),
+                     doc="The winner's local cost per subinterval (Psi is their sum).")
+    dcost = property(lambda self: self._get("dcost"),
+                     doc="The winner's cost increment per subinterval.")
+    if_curve = property(lambda self: self._get("if_curve"),
+                        doc="The track's per-sample IF (None when process was asked for none).")
 
     def __repr__(self):
         return (f"Result(metric={self.metric:.6g}, detected={self.detected}, "
@@ -545,32 +317,40 @@ class BatchResult:
         return f"BatchResult({len(self)} windows, {int(self.detected.sum())} detected)"
 
 
-def _aligned_bytes(nbytes, align=64):
-    """(owner, address): a zeroed numpy buffer of nbytes at an aligned address."""
-    raw = np.zeros(nbytes + align, dtype=np.uint8)
-    off = (-raw.ctypes.data) % align
-    view = raw[off:off + nbytes]
-    return view, raw.ctypes.data + off
+_aligned_bytes = aligned_bytes  # its old name
 
 
 class Detector:
     """crpfb_detector with its own workspace (aligned numpy buffers).
+
+    Detector(cfg, threshold=None, threads=None, lib=None, kernel=None,
+    pfa=1e-3, noise_shape=1.0, **overrides): cfg (default Config.default())
+    with overrides; the threshold V_T (float("inf"): never detect), else the
+    table's for the configuration at pfa under noise of noise_shape (see the
+    module notes); threads for set_threads; kernel for set_kernel (default
+    $CRPFB_KERNEL, else crpfb_init's choice).
 
     Calls on one Detector are serialised by its lock (see the module notes);
     the window is copied into a buffer of the Detector, converted to the
     library's real type, before the C call.
     """
 
-    def __init__(self, cfg=None, threshold=None, threads=None, lib=None, kernel=None,
-                 **overrides):
+    def __init__(self, cfg: Optional[Config] = None, threshold: Optional[float] = None,
+                 threads: Optional[int] = None, lib: Optional[Library] = None,
+                 kernel: Optional[str] = None, pfa: Optional[float] = None,
+                 noise_shape: float = DEFAULT_NOISE_SHAPE, **overrides) -> None:
+        if threshold is not None:
+            threshold = as_real(threshold, "threshold")
+        if threads is not None:
+            threads = as_int(threads, "threads", *UINT)
         if cfg is None:
             cfg = Config.default(lib=lib)
         if overrides:
             cfg = cfg.replace(**overrides)
         self.lib = lib if lib is not None else cfg._lib
         lib = self.lib
-        cfg_s = _ConfigStruct()
-        ctypes.memmove(byref(cfg_s), byref(cfg.struct), ctypes.sizeof(_ConfigStruct))
+        cfg_s = ConfigStruct()
+        ctypes.memmove(byref(cfg_s), byref(cfg.struct), ctypes.sizeof(ConfigStruct))
         self.cfg = cfg.replace() if cfg._lib is lib else Config._preset(
             "crpfb_config_default", lib, cfg.as_dict())
         lib.check(lib.dll.crpfb_config_check(byref(cfg_s)), "crpfb_config_check")
@@ -578,8 +358,8 @@ class Detector:
         if nbytes == 0:
             raise CrpfbError(-2, "CRPFB_E_ARGUMENT", "crpfb_workspace_size")
         self._lock = threading.RLock()
-        self._ws, ws_addr = _aligned_bytes(nbytes)
-        self._det_mem, self._det = _aligned_bytes(lib.detector_size)  # opaque crpfb_detector
+        self._ws, ws_addr = aligned_bytes(nbytes)
+        self._det_mem, self._det = aligned_bytes(lib.detector_size)  # opaque crpfb_detector
         lib.check(lib.dll.crpfb_init(self._det, byref(cfg_s), ws_addr, nbytes, None),
                   "crpfb_init")
         self.window_length = n = int(lib.dll.crpfb_window_length(byref(cfg_s)))
@@ -589,18 +369,22 @@ class Detector:
         self.N = cfg_s.particles
         self.workspace_bytes = nbytes
         # the window buffer: complex and interleaved views of the same memory
-        self._zmem, self._zaddr = _aligned_bytes(2 * n * np.dtype(lib.dtype).itemsize)
+        self._zmem, self._zaddr = aligned_bytes(2 * n * np.dtype(lib.dtype).itemsize)
         self._zr = self._zmem.view(lib.dtype)
         self._zc = self._zmem.view(lib.cdtype)
         self._res = lib.ResultStruct()
         self._res_ref = byref(self._res)
         self._process_fn = lib.dll.crpfb_process
-        self._ifreq_fn = lib.dll["crpfb_track_ifreq"]  # (its own handle: the output as an address)
-        self._ifreq_fn.argtypes = [c_void_p, POINTER(lib.ResultStruct), c_void_p, c_size_t]
-        self._ifreq_fn.restype = c_int
         self._views = None      # numpy views of the result arrays in the workspace
         self._live = None       # weak reference to the last Result
         self._has_result = False
+        self._threshold = None  # None: no threshold, decisions refused
+        if threshold is None:
+            # the table's, as crpfb-detect: a pfa asked for must be in the table
+            threshold = table_threshold(self.cfg, DEFAULT_PFA if pfa is None else pfa,
+                                        noise_shape)
+            if threshold is None and pfa is not None:
+                raise NoThresholdError(f"Detector(pfa={pfa}, noise_shape={noise_shape})")
         if threshold is not None:
             self.set_threshold(threshold)
         if threads is not None:
@@ -611,18 +395,28 @@ class Detector:
         if kernel:
             self.set_kernel(kernel)
 
-    # -- settings -------------------------------------------------------------------
-    def set_threshold(self, v):
-        v = _c_double(v, "threshold")
+    # Settings
+    def set_threshold(self, v: float) -> None:
+        """Set V_T: a window is detected when its metric exceeds it
+        (float("inf"): never; NaN is refused by C)."""
+        v = as_real(v, "threshold")
         with self._lock:
             self.lib.check(self.lib.dll.crpfb_set_threshold(self._det, v), "crpfb_set_threshold")
+            self._threshold = v
 
-    def set_threads(self, n):
-        n = _c_int(n, c_uint, "threads")
+    @property
+    def threshold(self) -> Optional[float]:
+        """The threshold V_T, or None when none is set (decisions refused)."""
+        return self._threshold
+
+    def set_threads(self, n: int) -> None:
+        """Split the bank of one window over n C threads (CRPFB_E_THREADS
+        beyond the build's maximum)."""
+        n = as_int(n, "threads", *UINT)
         with self._lock:
             self.lib.check(self.lib.dll.crpfb_set_threads(self._det, n), "crpfb_set_threads")
 
-    def set_kernel(self, name):
+    def set_kernel(self, name: str) -> None:
         """Force the compiled kernel ("scalar", "sse2", "avx2", "avx512",
         "neon", or "auto"); CrpfbError CRPFB_E_KERNEL when it is absent."""
         if name not in KERNELS:
@@ -632,15 +426,21 @@ class Detector:
                            "crpfb_set_kernel")
 
     @property
-    def kernel(self):
+    def kernel(self) -> str:
         """Name of the kernel this detector runs."""
         with self._lock:
             return self.lib.dll.crpfb_kernel_name(self.lib.dll.crpfb_get_kernel(self._det)).decode()
 
-    # -- one window ---------------------------------------------------------------------
+    def _decision(self, what):
+        if self._threshold is None:
+            raise NoThresholdError(what)
+
+    # One window
     def _load(self, z):
         """Copy window z into the Detector's buffer (caller holds the lock)."""
         z = np.asarray(z)
+        if z.dtype.kind not in "cfiu":
+            raise TypeError(f"a window is complex samples or interleaved reals, not {z.dtype}")
         if z.ndim != 1:
             z = z.reshape(-1)
         n = self.window_length
@@ -697,15 +497,17 @@ class Detector:
             if not want_curve:
                 return None
             curve = np.empty(self.window_length, dtype=self.lib.dtype)
-            self.lib.check(self._ifreq_fn(self._det, self._res_ref,
-                                          curve.__array_interface__["data"][0], curve.size),
+            self.lib.check(self.lib.dll.crpfb_track_ifreq(
+                self._det, self._res_ref, curve.__array_interface__["data"][0], curve.size),
                            "crpfb_track_ifreq")
             return curve
         v = self._result_views()[name]
         return v.astype(np.int64) if name == "winner" else v.copy()
 
-    def process(self, z, if_curve=True):
-        """Process one window (complex samples, or interleaved reals); a Result."""
+    def process(self, z, if_curve: bool = True) -> "Result":
+        """Process one window (complex samples, or interleaved reals); a Result.
+        NoThresholdError when the Detector has no threshold (see set_threshold)."""
+        self._decision("Detector.process")
         with self._lock:
             self._load(z)
             self._run()
@@ -715,27 +517,30 @@ class Detector:
         return out
 
     def stream(self, chunks, **kw):
-        """Windows over an iterable of chunks (crpfb.stream.stream)."""
-        from .stream import stream
+        """Windows over an iterable of chunks (crpfb.stream.stream, whose
+        keywords it takes: hop, normalise, threshold, pfa, noise_shape,
+        threads, channels, floor_alpha, floor_clip, floor_hold)."""
         return stream(self, chunks, **kw)
 
-    def metric(self, z):
-        """Psi only (fast path for Monte Carlo)."""
+    def metric(self, z) -> float:
+        """Psi only (fast path for Monte Carlo; needs no threshold)."""
         with self._lock:
             self._load(z)
             self._run()
             return self._res.metric
 
-    def features(self, z):
-        """(Psi, TV) of one window (fast path for the FB-CRPF's hull)."""
+    def features(self, z) -> tuple:
+        """(Psi, TV) of one window (fast path for the FB-CRPF's hull; needs no threshold)."""
         with self._lock:
             self._load(z)
             self._run()
             return self._res.metric, self._res.tv
 
-    def process_many(self, Z):
+    def process_many(self, Z) -> "BatchResult":
         """Process the windows of Z, one per row (complex samples, or
-        interleaved reals): a BatchResult of metrics, decisions and winners."""
+        interleaved reals): a BatchResult of metrics, decisions and winners.
+        NoThresholdError when the Detector has no threshold."""
+        self._decision("Detector.process_many")
         Z = np.asarray(Z)
         if Z.ndim != 2:
             raise ValueError(f"process_many takes a 2-D array (windows x samples), not {Z.ndim}-D")
@@ -761,7 +566,8 @@ class Detector:
     def process_raw(self, z):
         """Run crpfb_process; return the C result struct (no copies): its
         arrays point into the workspace and hold until the next window. The
-        struct keeps the Detector alive."""
+        struct keeps the Detector alive. NoThresholdError without a threshold."""
+        self._decision("Detector.process_raw")
         with self._lock:
             self._load(z)
             self._run()
@@ -770,18 +576,20 @@ class Detector:
             res._detector = self
             return res
 
-    # -- the bank after a window ----------------------------------------------------------
-    def filter_costs(self, block=0):
-        block = _c_int(block, c_uint32, "block")
+    # The bank after a window
+    def filter_costs(self, block: int = 0) -> np.ndarray:
+        """The cumulated cost of every filter of a block after the last window."""
+        block = as_int(block, "block", *U32)
         ptr = POINTER(self.lib.real)()
         with self._lock:
             self.lib.check(self.lib.dll.crpfb_filter_costs(self._det, block, byref(ptr)),
                            "crpfb_filter_costs")
             return np.ctypeslib.as_array(ptr, shape=(self.M,)).copy()
 
-    def filter_trajectory(self, block, filt):
-        block = _c_int(block, c_uint32, "block")
-        filt = _c_int(filt, c_uint32, "filter")
+    def filter_trajectory(self, block: int, filt: int) -> tuple:
+        """(freq, chirp) per subinterval of one filter of a block after the last window."""
+        block = as_int(block, "block", *U32)
+        filt = as_int(filt, "filt", *U32)
         f = np.empty(self.K, dtype=self.lib.dtype)
         c = np.empty(self.K, dtype=self.lib.dtype)
         with self._lock:
@@ -791,12 +599,11 @@ class Detector:
                 "crpfb_filter_trajectory")
         return f, c
 
-    def if_curve_raw(self, n_out):
+    def if_curve_raw(self, n_out: int) -> np.ndarray:
         """crpfb_track_ifreq with a caller-chosen length (to test its checks)."""
-        n_out = _c_int(n_out, c_size_t, "n_out")
-        curve = np.empty(max(n_out, 1), dtype=self.lib.dtype)
+        n_out = as_int(n_out, "n_out", *SIZE)
+        curve = np.empty(max(min(n_out, self.window_length + 1), 1), dtype=self.lib.dtype)
         with self._lock:
             self.lib.check(self.lib.dll.crpfb_track_ifreq(
-                self._det, self._res_ref, curve.ctypes.data_as(POINTER(self.lib.real)),
-                n_out), "crpfb_track_ifreq")
+                self._det, self._res_ref, curve.ctypes.data, n_out), "crpfb_track_ifreq")
         return curve[:n_out]

@@ -6,35 +6,23 @@
 Sign convention: xi is MATLAB's k; scipy.stats.genextreme uses c = -xi.
 """
 
-import ctypes
-from ctypes import POINTER, Structure, byref, c_double, c_int, c_int32, c_size_t, c_uint32, c_void_p
+from ctypes import byref, c_double
+from typing import Optional
 
 import numpy as np
 
-from . import binding
+from ._checks import as_real
+from ._lib import GEV, CrpfbError, Library, lib_or_default
 
 GEV_MIN_SAMPLES = 10
 START_LMOMENTS = 0
 START_GUMBEL = 1
 
 
-def _gev_struct(real):
-    class GevStruct(Structure):
-        _fields_ = [
-            ("mu", real), ("sigma", real), ("xi", real),
-            ("nll", c_double),
-            ("se_mu", c_double), ("se_sigma", c_double), ("se_xi", c_double),
-            ("cov", (c_double * 3) * 3),
-            ("cov_ok", c_int32), ("converged", c_int32), ("start", c_int32),
-            ("iterations", c_uint32), ("n", c_uint32),
-        ]
-    return GevStruct
-
-
 class Gev:
     """GEV parameters (and, from a fit, its diagnostics)."""
 
-    def __init__(self, mu, sigma, xi, **extra):
+    def __init__(self, mu: float, sigma: float, xi: float, **extra) -> None:
         self.mu = float(mu)
         self.sigma = float(sigma)
         self.xi = float(xi)
@@ -60,35 +48,15 @@ class Gev:
 
 
 def _declare(lib):
-    if getattr(lib, "_gev", None) is not None:
-        return lib._gev
-    d = lib.dll
-    if not hasattr(d, "crpfb_gev_fit"):
-        raise binding.CrpfbError(-2, "CRPFB_E_ARGUMENT",
-                                 f"{lib.path} has no crpfb_gev_fit (GEV not built)")
-    S = _gev_struct(lib.real)
-    R = lib.real
-    sp = POINTER(S)
-    sig = {
-        "crpfb_gev_cdf": (c_int, [sp, R, POINTER(R)]),
-        "crpfb_gev_pdf": (c_int, [sp, R, POINTER(R)]),
-        "crpfb_gev_nll": (c_int, [sp, c_void_p, c_size_t, POINTER(R)]),
-        "crpfb_gev_threshold": (c_int, [sp, c_double, POINTER(R)]),
-        "crpfb_gev_threshold_se": (c_int, [sp, c_double, POINTER(c_double)]),
-        "crpfb_gev_fit_work_bytes": (c_size_t, [c_size_t]),
-        "crpfb_gev_fit": (c_int, [c_void_p, c_size_t, c_void_p, c_size_t, sp]),
-    }
-    for name, (res, args) in sig.items():
-        fn = getattr(d, name)
-        fn.restype = res
-        fn.argtypes = args
-    lib._gev = S
-    return S
+    """The library's crpfb_gev mirror; CrpfbError when it has no GEV."""
+    if not lib.has(GEV):
+        raise CrpfbError(-2, "CRPFB_E_ARGUMENT", f"{lib.path} has no crpfb_gev_fit (GEV not built)")
+    return lib.GevStruct
 
 
-def gev_available(lib=None):
-    lib = lib or binding.library()
-    return hasattr(lib.dll, "crpfb_gev_fit")
+def gev_available(lib: Optional[Library] = None) -> bool:
+    """True when the library has the GEV functions (crpfb_gev.h)."""
+    return lib_or_default(lib).has(GEV)
 
 
 def _to_struct(lib, g):
@@ -105,11 +73,11 @@ def _from_struct(s):
                iterations=s.iterations, n=s.n)
 
 
-def gev_fit(x, lib=None, allow_no_convergence=False):
+def gev_fit(x, lib: Optional[Library] = None, allow_no_convergence: bool = False) -> "Gev":
     """Maximum-likelihood GEV fit (crpfb_gev_fit). Raises CrpfbError on errors;
     CRPFB_E_GEV_NO_CONVERGENCE too unless allow_no_convergence (the error then
     carries the best estimate as .gev)."""
-    lib = lib or binding.library()
+    lib = lib_or_default(lib)
     S = _declare(lib)
     xa = np.ascontiguousarray(np.asarray(x, dtype=np.float64).ravel(), dtype=lib.dtype)
     n = xa.size
@@ -122,25 +90,26 @@ def gev_fit(x, lib=None, allow_no_convergence=False):
         return _from_struct(out)
     try:
         lib.check(st, "crpfb_gev_fit")
-    except binding.CrpfbError as e:
+    except CrpfbError as e:
         if st == -56:
             e.gev = _from_struct(out)
         raise
     return _from_struct(out)
 
 
-def gev_threshold(g, pfa, lib=None):
+def gev_threshold(g: "Gev", pfa: float, lib: Optional[Library] = None) -> float:
     """V_T = G^-1(1 - pfa) (crpfb_gev_threshold)."""
-    lib = lib or binding.library()
+    lib = lib_or_default(lib)
     s = _to_struct(lib, g)
     out = lib.real()
-    lib.check(lib.dll.crpfb_gev_threshold(byref(s), float(pfa), byref(out)),
+    lib.check(lib.dll.crpfb_gev_threshold(byref(s), as_real(pfa, "pfa"), byref(out)),
               "crpfb_gev_threshold")
     return float(out.value)
 
 
-def gev_threshold_se(g, pfa, lib=None):
-    lib = lib or binding.library()
+def gev_threshold_se(g: "Gev", pfa: float, lib: Optional[Library] = None) -> float:
+    """Standard error of V_T from the fit's covariance (crpfb_gev_threshold_se)."""
+    lib = lib_or_default(lib)
     S = _declare(lib)
     s = S()
     s.mu, s.sigma, s.xi = g.mu, g.sigma, g.xi
@@ -151,33 +120,34 @@ def gev_threshold_se(g, pfa, lib=None):
         s.cov_ok = int(g.cov_ok)
         s.converged = int(g.converged)
     out = c_double()
-    lib.check(lib.dll.crpfb_gev_threshold_se(byref(s), float(pfa), byref(out)),
+    lib.check(lib.dll.crpfb_gev_threshold_se(byref(s), as_real(pfa, "pfa"), byref(out)),
               "crpfb_gev_threshold_se")
     return out.value
 
 
-def gev_cdf(g, x, lib=None):
-    lib = lib or binding.library()
+def gev_cdf(g: "Gev", x: float, lib: Optional[Library] = None) -> float:
+    """G(x) (crpfb_gev_cdf)."""
+    lib = lib_or_default(lib)
     s = _to_struct(lib, g)
     out = lib.real()
-    lib.check(lib.dll.crpfb_gev_cdf(byref(s), float(x), byref(out)), "crpfb_gev_cdf")
+    lib.check(lib.dll.crpfb_gev_cdf(byref(s), as_real(x, "x"), byref(out)), "crpfb_gev_cdf")
     return float(out.value)
 
 
-def gev_pdf(g, x, lib=None):
+def gev_pdf(g: "Gev", x: float, lib: Optional[Library] = None) -> float:
     """Density; 0.0 outside the support (CRPFB_E_GEV_SUPPORT is informative)."""
-    lib = lib or binding.library()
+    lib = lib_or_default(lib)
     s = _to_struct(lib, g)
     out = lib.real()
-    st = lib.dll.crpfb_gev_pdf(byref(s), float(x), byref(out))
+    st = lib.dll.crpfb_gev_pdf(byref(s), as_real(x, "x"), byref(out))
     if st != -57:
         lib.check(st, "crpfb_gev_pdf")
     return float(out.value)
 
 
-def gev_nll(g, x, lib=None):
+def gev_nll(g: "Gev", x, lib: Optional[Library] = None) -> float:
     """Negative log-likelihood; +inf when a sample is outside the support."""
-    lib = lib or binding.library()
+    lib = lib_or_default(lib)
     s = _to_struct(lib, g)
     xa = np.ascontiguousarray(np.asarray(x, dtype=np.float64).ravel(), dtype=lib.dtype)
     out = lib.real()
@@ -188,13 +158,13 @@ def gev_nll(g, x, lib=None):
     return float(out.value)
 
 
-def gev_quantile(g, p, lib=None):
+def gev_quantile(g: "Gev", p: float, lib: Optional[Library] = None) -> float:
     """G^-1(p) = gev_threshold(g, 1 - p)."""
     return gev_threshold(g, 1.0 - p, lib=lib)
 
 
 # ---- scipy stand-in (used by the paper scripts when the C GEV is absent) -----
-def scipy_fit(x):
+def scipy_fit(x) -> "Gev":
     """Tight MLE with scipy (c = -xi), for use when the library has no GEV."""
     from scipy import optimize, stats
     x = np.asarray(x, dtype=np.float64)
@@ -211,6 +181,7 @@ def scipy_fit(x):
     return Gev(loc, np.exp(lsc), -c, nll=float(r.fun), converged=bool(r.success), n=x.size)
 
 
-def scipy_threshold(g, pfa):
+def scipy_threshold(g: "Gev", pfa: float) -> float:
+    """V_T of g at pfa with scipy (the stand-in of gev_threshold)."""
     from scipy import stats
     return float(stats.genextreme.isf(pfa, -g.xi, loc=g.mu, scale=g.sigma))

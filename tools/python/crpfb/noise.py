@@ -6,13 +6,14 @@ function of (seed, window, n)); ``cgg(seed, window, shape, n)`` calls the C
 function through the binding.
 """
 
-import ctypes
 import math
-from ctypes import POINTER, c_double, c_int, c_size_t, c_uint64, c_void_p
+from typing import Optional
 
 import numpy as np
 
 from . import philox
+from ._checks import SIZE, U64, as_int, as_real
+from ._lib import NOISE, Library, lib_or_default
 
 NOISE_STREAM = 3
 SHAPE_MIN = 0.1
@@ -29,8 +30,10 @@ def _words(seed, window, j, n_idx):
     return philox.draw(seed, n_idx, window & 0xFFFFFFFF, window >> 32, j, NOISE_STREAM)
 
 
-def model(seed, window, shape, n):
+def model(seed: int, window: int, shape: float, n: int) -> np.ndarray:
     """Complex128 array of n samples of the library's CGG noise of this shape."""
+    seed, window, n = _ints(seed, window, n)
+    shape = as_real(shape, "shape")
     n_idx = np.arange(n, dtype=np.uint64)
     a = 1.0 / shape
     w = _words(seed, window, 0, n_idx)
@@ -65,44 +68,40 @@ def model(seed, window, shape, n):
     return r * np.cos(phi) + 1j * (r * np.sin(phi))
 
 
-def _declare(lib):
-    d = lib.dll
-    if getattr(lib, "_noise_declared", False):
-        return
-    if not hasattr(d, "crpfb_noise_cgg"):
+def _ints(seed, window, n):
+    return (as_int(seed, "seed", *U64), as_int(window, "window", *U64), as_int(n, "n", *SIZE))
+
+
+def _noise_lib(lib):
+    lib = lib_or_default(lib)
+    if not lib.has(NOISE):
         raise AttributeError(f"crpfb: {lib.path} has no crpfb_noise_cgg")
-    d.crpfb_noise_cgg.argtypes = [c_uint64, c_uint64, c_double, c_void_p, c_size_t]
-    d.crpfb_noise_cgg.restype = c_int
-    d.crpfb_noise_gaussian.argtypes = [c_uint64, c_uint64, c_void_p, c_size_t]
-    d.crpfb_noise_gaussian.restype = c_int
-    d.crpfb_noise_add_signal.argtypes = [c_void_p, c_void_p, c_double, c_size_t]
-    d.crpfb_noise_add_signal.restype = c_int
-    lib._noise_declared = True
+    return lib
 
 
-def noise_available(lib=None):
-    from . import binding
-    lib = lib or binding.library()
-    return hasattr(lib.dll, "crpfb_noise_cgg")
+def noise_available(lib: Optional[Library] = None) -> bool:
+    """True when the library has the noise generators (crpfb_noise.h)."""
+    return lib_or_default(lib).has(NOISE)
 
 
-def cgg(seed, window, shape, n, lib=None):
-    """crpfb_noise_cgg: complex array (complex64 for the float build)."""
-    from . import binding
-    lib = lib or binding.library()
-    _declare(lib)
+def cgg(seed: int, window: int, shape: float, n: int, lib: Optional[Library] = None) -> np.ndarray:
+    """crpfb_noise_cgg: n samples of window `window` of CGG noise of this shape
+    (complex64 for the float build)."""
+    seed, window, n = _ints(seed, window, n)
+    shape = as_real(shape, "shape")
+    lib = _noise_lib(lib)
     buf = np.empty(2 * n, dtype=lib.dtype)
-    lib.check(lib.dll.crpfb_noise_cgg(int(seed), int(window), float(shape),
-                                      buf.ctypes.data if n else None, int(n)), "crpfb_noise_cgg")
+    lib.check(lib.dll.crpfb_noise_cgg(seed, window, shape, buf.ctypes.data if n else None, n),
+              "crpfb_noise_cgg")
     return buf.view(lib.cdtype)
 
 
-def gaussian(seed, window, n, lib=None):
-    from . import binding
-    lib = lib or binding.library()
-    _declare(lib)
+def gaussian(seed: int, window: int, n: int, lib: Optional[Library] = None) -> np.ndarray:
+    """crpfb_noise_gaussian: n samples of window `window` of unit-power complex
+    Gaussian noise."""
+    seed, window, n = _ints(seed, window, n)
+    lib = _noise_lib(lib)
     buf = np.empty(2 * n, dtype=lib.dtype)
-    lib.check(lib.dll.crpfb_noise_gaussian(int(seed), int(window),
-                                           buf.ctypes.data if n else None, int(n)),
+    lib.check(lib.dll.crpfb_noise_gaussian(seed, window, buf.ctypes.data if n else None, n),
               "crpfb_noise_gaussian")
     return buf.view(lib.cdtype)

@@ -10,92 +10,32 @@ Windows start every `hop` samples (default a quarter window); the last one
 ends at the last sample (the stream's flush). The metric is Psi over the
 noise power of the normaliser ("floor" by default, "energy", "none").
 
-    crpfb.threshold_lookup(cfg, 1e-3)               # the table's threshold
     z, rate = crpfb.read_sigmf("rec.sigmf-meta")    # with the sigmf package
+
+threshold_lookup lives in crpfb.thresholds (re-exported here and from crpfb).
 """
 
-from ctypes import (POINTER, Structure, byref, c_double, c_int, c_int32, c_size_t, c_uint,
-                    c_uint32, c_uint64, c_void_p)
+from ctypes import byref, c_size_t, c_void_p
+from typing import Iterable, Iterator, List, Optional
 
 import numpy as np
 
-from . import binding
+from ._checks import SIZE, U32, UINT, as_int, as_real
+from ._lib import STREAM, StreamConfigStruct, aligned_bytes
+from .thresholds import threshold_lookup  # noqa: F401 (its old home)
 
 NORMALISE = {"none": 0, "energy": 1, "floor": 2}
-_METHODS = {"gev": 0, "empirical": 1}
 
-
-class _StreamConfig(Structure):
-    _fields_ = [("hop", c_size_t), ("channels", c_uint32), ("normalise", c_int32),
-                ("threshold", c_double), ("floor_alpha", c_double), ("floor_clip", c_double),
-                ("floor_hold", c_uint32), ("threads", c_uint)]
-
-
-def _structs(lib):
-    """The window result with a pointer to the result's leading fields."""
-    R = lib.real
-
-    class ResultHead(Structure):  # crpfb_result
-        _fields_ = [("metric", c_double), ("threshold", c_double), ("detected", c_int),
-                    ("blocks", c_uint32), ("subs_per_block", c_uint32),
-                    ("winner", POINTER(c_uint32)), ("freq", POINTER(R)), ("chirp", POINTER(R)),
-                    ("local", POINTER(R)), ("dcost", POINTER(R))]
-
-    class WindowResult(Structure):  # crpfb_window_result
-        _fields_ = [("start", c_uint64), ("channel", c_uint32), ("status", c_int),
-                    ("metric", c_double), ("psi", c_double), ("noise_power", c_double),
-                    ("threshold", c_double), ("detected", c_int), ("res", POINTER(ResultHead))]
-
-    return WindowResult
-
-
-def _declare(lib):
-    if getattr(lib, "_stream_declared", False):
-        return
-    d = lib.dll
-    cfgp = POINTER(binding._ConfigStruct)
-    scp = POINTER(_StreamConfig)
-    lib.WindowResultStruct = _structs(lib)
-    sig = {
-        "crpfb_stream_config_default": (None, [scp, cfgp]),
-        "crpfb_stream_config_check": (c_int, [cfgp, scp]),
-        "crpfb_stream_workspace_size": (c_size_t, [cfgp, scp]),
-        "crpfb_stream_sizeof": (c_size_t, []),
-        "crpfb_stream_init": (c_int, [c_void_p, cfgp, scp, c_void_p, c_size_t, c_void_p,
-                                      c_void_p]),
-        "crpfb_stream_push": (c_int, [c_void_p, POINTER(c_void_p), c_size_t, POINTER(c_size_t)]),
-        "crpfb_stream_ready": (c_int, [c_void_p]),
-        "crpfb_stream_result": (c_int, [c_void_p, c_uint32, POINTER(lib.WindowResultStruct)]),
-        "crpfb_stream_flush": (c_int, [c_void_p]),
-        "crpfb_threshold_lookup": (c_int, [cfgp, c_double, c_double, c_int, POINTER(lib.real)]),
-    }
-    missing = [n for n in sig if not hasattr(d, n)]
-    if missing:
-        raise binding.CrpfbAbiError(f"crpfb: {lib.path} lacks " + ", ".join(missing))
-    for name, (res, args) in sig.items():
-        fn = getattr(d, name)
-        fn.restype = res
-        fn.argtypes = args
-    lib._stream_declared = True
-
-
-def threshold_lookup(cfg, pfa, noise_shape=1.0, method="gev"):
-    """crpfb_threshold_lookup: the precomputed threshold for cfg (a Config) under
-    noise of this shape (1 Gaussian, 0.5 CGG) at pfa. CrpfbError
-    CRPFB_E_NO_TABLE_ENTRY for a configuration the table does not hold."""
-    lib = cfg._lib
-    _declare(lib)
-    if method not in _METHODS:
-        raise ValueError(f"method must be one of {sorted(_METHODS)}")
-    out = lib.real()
-    lib.check(lib.dll.crpfb_threshold_lookup(byref(cfg.struct), float(noise_shape), float(pfa),
-                                             _METHODS[method], byref(out)),
-              "crpfb_threshold_lookup")
-    return float(out.value)
+# the C types of the integer settings (crpfb_stream_config)
+_RANGES = {"hop": SIZE, "channels": U32, "floor_hold": U32, "threads": UINT}
 
 
 class Window:
-    """One window of one channel, copied out of the stream."""
+    """One window of one channel, copied out of the stream: start (its first
+    sample's index), channel, status and error (None, or the status name of a
+    window the detector refused), metric (Psi / noise_power), psi,
+    noise_power, threshold, detected, and the track's winner, freq, chirp
+    (None when refused)."""
 
     __slots__ = ("start", "channel", "status", "error", "metric", "psi", "noise_power",
                  "threshold", "detected", "winner", "freq", "chirp")
@@ -107,52 +47,78 @@ class Window:
                 f"detected={self.detected})")
 
 
-class Stream:
-    """A crpfb_stream in poll mode over its own workspace."""
+def chunk_array(chunk, channels: Optional[int] = None) -> np.ndarray:
+    """chunk as a (channels, n) complex array: TypeError for what is not an
+    array of complex numbers ("abc", reals), ValueError for another shape (a
+    scalar, a 0-d or 3-D array, rows other than channels)."""
+    try:
+        z = np.asarray(chunk)
+    except (TypeError, ValueError) as e:
+        raise TypeError(f"a chunk is a complex array, not {type(chunk).__name__}: {e}") from None
+    if z.ndim not in (1, 2):
+        raise ValueError(f"a chunk is (n,) for one channel or (channels, n); got shape "
+                         f"{z.shape} ({type(chunk).__name__})")
+    if z.dtype.kind != "c":
+        raise TypeError(f"chunks are complex arrays, not {z.dtype} ({type(chunk).__name__})")
+    if z.ndim == 1:
+        z = z[None, :]
+    if channels is not None and z.shape[0] != channels:
+        raise ValueError(f"a chunk is (channels={channels}, n) or (n,) for one channel; "
+                         f"got shape {np.shape(chunk)}")
+    return z
 
-    def __init__(self, cfg, channels=1, hop=None, normalise="floor", threshold=None,
-                 threads=1, floor_alpha=None, floor_clip=None, floor_hold=None):
+
+class Stream:
+    """A crpfb_stream in poll mode over its own workspace.
+
+    cfg is a Config; channels, hop (default a quarter window), threads and
+    floor_hold are integers of their C types (TypeError/ValueError
+    otherwise), normalise one of NORMALISE; threshold (default +inf: metrics
+    only), floor_alpha and floor_clip reals. crpfb_stream_config_check judges
+    the values (CrpfbError)."""
+
+    def __init__(self, cfg, channels: int = 1, hop: Optional[int] = None,
+                 normalise: str = "floor", threshold: Optional[float] = None, threads: int = 1,
+                 floor_alpha: Optional[float] = None, floor_clip: Optional[float] = None,
+                 floor_hold: Optional[int] = None) -> None:
         self.lib = lib = cfg._lib
-        _declare(lib)
+        lib.require(STREAM)
         if normalise not in NORMALISE:
-            raise ValueError(f"normalise must be one of {sorted(NORMALISE)}")
+            raise ValueError(f"normalise must be one of {sorted(NORMALISE)}, not {normalise!r}")
+        values = {"channels": channels, "threads": threads, "hop": hop, "floor_hold": floor_hold}
+        ints = {k: as_int(v, k, *_RANGES[k]) for k, v in values.items() if v is not None}
+        reals = {k: as_real(v, k) for k, v in (("threshold", threshold),
+                                               ("floor_alpha", floor_alpha),
+                                               ("floor_clip", floor_clip)) if v is not None}
         self.cfg = cfg
-        sc = _StreamConfig()
+        sc = StreamConfigStruct()
         lib.dll.crpfb_stream_config_default(byref(sc), byref(cfg.struct))
-        sc.channels = int(channels)
         sc.normalise = NORMALISE[normalise]
-        sc.threads = int(threads)
-        if hop is not None:
-            sc.hop = int(hop)
-        if threshold is not None:
-            sc.threshold = float(threshold)
-        for name, v in (("floor_alpha", floor_alpha), ("floor_clip", floor_clip),
-                        ("floor_hold", floor_hold)):
-            if v is not None:
-                setattr(sc, name, v)
+        for k, v in {**ints, **reals}.items():
+            setattr(sc, k, v)
         lib.check(lib.dll.crpfb_stream_config_check(byref(cfg.struct), byref(sc)),
                   "crpfb_stream_config_check")
         self.sc = sc
         self.channels = sc.channels
         self.hop = sc.hop
         nbytes = int(lib.dll.crpfb_stream_workspace_size(byref(cfg.struct), byref(sc)))
-        self._ws = _aligned(nbytes)
-        self._s = _aligned(int(lib.dll.crpfb_stream_sizeof()))
-        lib.check(lib.dll.crpfb_stream_init(self._s.ctypes.data, byref(cfg.struct), byref(sc),
-                                            self._ws.ctypes.data, nbytes, None, None),
+        self._ws, self._ws_addr = aligned_bytes(nbytes)
+        self._s, self._addr = aligned_bytes(int(lib.dll.crpfb_stream_sizeof()))
+        lib.check(lib.dll.crpfb_stream_init(self._addr, byref(cfg.struct), byref(sc),
+                                            self._ws_addr, nbytes, None, None),
                   "crpfb_stream_init")
 
     def _results(self):
         out = []
         wr = self.lib.WindowResultStruct()
         for c in range(self.channels):
-            self.lib.check(self.lib.dll.crpfb_stream_result(self._s.ctypes.data, c, byref(wr)),
+            self.lib.check(self.lib.dll.crpfb_stream_result(self._addr, c, byref(wr)),
                            "crpfb_stream_result")
             out.append(_copy(wr, self.lib))
         return out
 
-    def push(self, chunk):
-        """Push one chunk; returns the list of windows it completed."""
+    def push(self, chunk) -> List[Window]:
+        """Push one chunk ((n,) or (channels, n) complex); the windows it completed."""
         bufs = self._channels(chunk)
         n = bufs[0].size // 2
         ptrs = (c_void_p * self.channels)()
@@ -161,34 +127,21 @@ class Stream:
         while done < n:
             for c, b in enumerate(bufs):
                 ptrs[c] = b.ctypes.data + 2 * done * b.itemsize
-            self.lib.check(self.lib.dll.crpfb_stream_push(self._s.ctypes.data, ptrs, n - done,
+            self.lib.check(self.lib.dll.crpfb_stream_push(self._addr, ptrs, n - done,
                                                           byref(used)), "crpfb_stream_push")
             done += used.value
-            if self.lib.dll.crpfb_stream_ready(self._s.ctypes.data):
+            if self.lib.dll.crpfb_stream_ready(self._addr):
                 out.extend(self._results())
         return out
 
-    def flush(self):
+    def flush(self) -> List[Window]:
         """End of the stream: the last window ending at the last sample, if any."""
-        self.lib.check(self.lib.dll.crpfb_stream_flush(self._s.ctypes.data), "crpfb_stream_flush")
-        return self._results() if self.lib.dll.crpfb_stream_ready(self._s.ctypes.data) else []
+        self.lib.check(self.lib.dll.crpfb_stream_flush(self._addr), "crpfb_stream_flush")
+        return self._results() if self.lib.dll.crpfb_stream_ready(self._addr) else []
 
     def _channels(self, chunk):
-        z = np.asarray(chunk)
-        if z.ndim == 1:
-            z = z[None, :]
-        if z.ndim != 2 or z.shape[0] != self.channels:
-            raise ValueError(f"a chunk is (channels={self.channels}, n) or (n,) for one channel; "
-                             f"got shape {np.shape(chunk)}")
-        if not np.iscomplexobj(z):
-            raise TypeError("chunks are complex arrays")
+        z = chunk_array(chunk, self.channels)
         return [np.ascontiguousarray(row, dtype=self.lib.cdtype).view(self.lib.dtype) for row in z]
-
-
-def _aligned(nbytes, align=64):
-    raw = np.zeros(nbytes + align, dtype=np.uint8)
-    off = (-raw.ctypes.data) % align
-    return raw[off:off + nbytes]  # the view keeps raw alive
 
 
 def _copy(wr, lib):
@@ -212,30 +165,45 @@ def _copy(wr, lib):
     return w
 
 
-def stream(detector, chunks, hop=None, normalise="floor", threshold=None, pfa=None,
-           noise_shape=1.0, threads=1, channels=None, **floor):
+def stream(detector, chunks: Iterable, hop: Optional[int] = None, normalise: str = "floor",
+           threshold: Optional[float] = None, pfa: Optional[float] = None,
+           noise_shape: float = 1.0, threads: int = 1, channels: Optional[int] = None,
+           **floor) -> Iterator[Window]:
     """Windows of every channel over an iterable of chunks (a generator).
 
     The detector's configuration is used; the threshold is `threshold`, or the
     table's for `pfa` (and `noise_shape`), or +inf (metrics only). The number of
-    channels is that of the first chunk unless given."""
+    channels is that of the first chunk unless given. The settings are checked
+    before the first chunk is read."""
     cfg = detector.cfg
+    if channels is not None:
+        channels = as_int(channels, "channels", *_RANGES["channels"])
+    for k, v in (("hop", hop), ("threads", threads), ("floor_hold", floor.get("floor_hold"))):
+        if v is not None:
+            as_int(v, k, *_RANGES[k])
+    if normalise not in NORMALISE:
+        raise ValueError(f"normalise must be one of {sorted(NORMALISE)}, not {normalise!r}")
+    unknown = set(floor) - {"floor_alpha", "floor_clip", "floor_hold"}
+    if unknown:
+        raise TypeError(f"stream() got unexpected settings {sorted(unknown)}")
     if threshold is None and pfa is not None:
         threshold = threshold_lookup(cfg, pfa, noise_shape)
-    it = iter(chunks)
+    return _windows(cfg, chunks, channels, dict(hop=hop, normalise=normalise,
+                                                threshold=threshold, threads=threads, **floor))
+
+
+def _windows(cfg, chunks, channels, settings):
     s = None
-    for chunk in it:
+    for chunk in chunks:
         if s is None:
-            nch = channels if channels is not None else (1 if np.ndim(chunk) == 1
-                                                         else np.shape(chunk)[0])
-            s = Stream(cfg, channels=nch, hop=hop, normalise=normalise, threshold=threshold,
-                       threads=threads, **floor)
+            nch = channels if channels is not None else chunk_array(chunk).shape[0]
+            s = Stream(cfg, channels=nch, **settings)
         yield from s.push(chunk)
     if s is not None:
         yield from s.flush()
 
 
-def read_sigmf(path):
+def read_sigmf(path) -> tuple:
     """Samples and sample rate of a SigMF recording (the sigmf package):
     (n,) complex for one channel, (channels, n) for more."""
     from sigmf import sigmffile
