@@ -68,7 +68,7 @@ def compare(lib, fields, z, tol):
     is the particle of least cost; within the tolerance any particle of
     (near-)least reference cost is a correct choice, and so is a winner
     filter whose reference cost ties the reference winner's."""
-    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **fields))
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **fields), threshold=np.inf)
     z_in = z.astype(lib.cdtype)
     res = det.process(z_in)
     cfg = ref.RefConfig(**fields)

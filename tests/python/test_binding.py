@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 
 import crpfb
-from crpfb import binding
+from crpfb import _lib, binding
 from crpfb import reference as ref
 
 
 def test_abi_tag(any_lib):
     a = any_lib.abi
-    assert a["version"] == binding.ABI_VERSION == any_lib.version()
+    assert a["version"] == _lib.ABI_VERSION == any_lib.version()
     assert a["real_size"] == (8 if any_lib.is_double else 4)
     assert a["config_size"] == ctypes.sizeof(binding._ConfigStruct)
     assert a["detector_size"] == any_lib.detector_size  # crpfb_detector is opaque: not mirrored
@@ -21,24 +21,17 @@ def test_abi_tag(any_lib):
 
 
 def test_abi_mismatch_refused(lib, monkeypatch):
-    monkeypatch.setattr(binding, "ABI_VERSION", binding.ABI_VERSION + 1)
+    monkeypatch.setattr(_lib, "ABI_VERSION", _lib.ABI_VERSION + 1)
     with pytest.raises(crpfb.CrpfbAbiError, match="ABI version"):
         binding.Library(lib.path)
 
 
 def test_struct_mismatch_refused(lib, monkeypatch):
-    real_structs = binding._structs_for
-
-    def wrong(real):  # a binding whose result mirror lacks the last field
-        good = real_structs(real)
-
-        class Short(ctypes.Structure):
-            _fields_ = good._fields_[:-1]
-
-        return Short
-
-    monkeypatch.setattr(binding, "_structs_for", wrong)
-    with pytest.raises(crpfb.CrpfbAbiError, match="struct layout"):
+    """A binding whose result mirror lacks its last field is refused on load,
+    the error naming the struct and the field."""
+    monkeypatch.setitem(_lib.MIRRORS, "crpfb_result", _lib.RESULT_SPEC[:-1])
+    monkeypatch.setattr(_lib, "RESULT_SPEC", _lib.RESULT_SPEC[:-1])
+    with pytest.raises(crpfb.CrpfbAbiError, match=r"struct layout.*crpfb_result\.tv"):
         binding.Library(lib.path)
 
 
@@ -88,7 +81,7 @@ def test_status_names(lib):
 def test_bad_config_raises_status(lib, field, value, name):
     cfg = crpfb.Config.sim2(lib=lib, **{field: value})
     with pytest.raises(crpfb.CrpfbError) as e:
-        crpfb.Detector(cfg)
+        crpfb.Detector(cfg, threshold=np.inf)
     assert e.value.name == name
     assert name in str(e.value)
     with pytest.raises(crpfb.CrpfbError) as e:
@@ -98,14 +91,14 @@ def test_bad_config_raises_status(lib, field, value, name):
 
 def test_q_zero_with_particles(lib):
     with pytest.raises(crpfb.CrpfbError) as e:
-        crpfb.Detector(crpfb.Config.sim2(lib=lib, particles=4, q=0))
+        crpfb.Detector(crpfb.Config.sim2(lib=lib, particles=4, q=0), threshold=np.inf)
     assert e.value.name == "CRPFB_E_Q"
 
 
 def small_detector(lib, **kw):
     fields = dict(filters=8, subs_per_block=3, samples_per_sub=8)
     fields.update(kw)
-    return crpfb.Detector(crpfb.Config.sim2(lib=lib, **fields))
+    return crpfb.Detector(crpfb.Config.sim2(lib=lib, **fields), threshold=np.inf)
 
 
 def test_process_errors(lib):
@@ -196,7 +189,7 @@ def test_metric_is_energy_minus_min_cost(lib):
 def test_threads_do_not_change_results(lib):
     if lib.max_threads < 2:
         pytest.skip("library built without threads")
-    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=700))
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=700), threshold=np.inf)
     rng = np.random.default_rng(2)
     z = rng.standard_normal(det.window_length) + 1j * rng.standard_normal(det.window_length)
     det.set_threads(1)

@@ -35,7 +35,7 @@ def window(det, seed):
 # ---- lifetimes -------------------------------------------------------------------
 
 def test_raw_result_keeps_detector_alive(lib):
-    det = crpfb.Detector(small_cfg(lib))
+    det = crpfb.Detector(small_cfg(lib), threshold=np.inf)
     z = window(det, 1)
     expect = det.process(z).freq
     alive = weakref.ref(det)
@@ -48,14 +48,14 @@ def test_raw_result_keeps_detector_alive(lib):
 
 
 def test_result_keeps_detector_alive(lib):
-    det = crpfb.Detector(small_cfg(lib))
+    det = crpfb.Detector(small_cfg(lib), threshold=np.inf)
     z = window(det, 2)
     alive = weakref.ref(det)
     res = det.process(z)
     del det
     gc.collect()
     assert alive() is not None
-    fresh = crpfb.Detector(small_cfg(lib)).process(z)
+    fresh = crpfb.Detector(small_cfg(lib), threshold=np.inf).process(z)
     for name in ("winner", "freq", "chirp", "local", "dcost", "if_curve"):
         assert np.array_equal(getattr(res, name), getattr(fresh, name)), name
 
@@ -63,11 +63,11 @@ def test_result_keeps_detector_alive(lib):
 def test_result_arrays_survive_next_window(lib):
     """Arrays read lazily: a Result kept while its Detector goes on holds its
     own window's values (compared with a Detector that saw only that window)."""
-    det = crpfb.Detector(small_cfg(lib))
+    det = crpfb.Detector(small_cfg(lib), threshold=np.inf)
     zs = [window(det, s) for s in (3, 4, 5)]
     kept = [det.process(z) for z in zs]
     for z, r in zip(zs, kept):
-        ref = crpfb.Detector(small_cfg(lib)).process(z)
+        ref = crpfb.Detector(small_cfg(lib), threshold=np.inf).process(z)
         assert r.metric == ref.metric
         for name in ("winner", "freq", "chirp", "local", "dcost", "if_curve"):
             assert np.array_equal(getattr(r, name), getattr(ref, name)), name
@@ -108,7 +108,7 @@ def test_config_accepts_numpy_and_extremes(lib):
 
 
 def test_call_integers_checked(lib):
-    det = crpfb.Detector(small_cfg(lib))
+    det = crpfb.Detector(small_cfg(lib), threshold=np.inf)
     det.process(window(det, 6))
     with pytest.raises(ValueError):
         det.set_threads(2**32 + 2)
@@ -136,7 +136,7 @@ def test_call_integers_checked(lib):
 
 
 def test_odd_interleaved_window_raises(lib):
-    det = crpfb.Detector(small_cfg(lib))
+    det = crpfb.Detector(small_cfg(lib), threshold=np.inf)
     z = window(det, 7).astype(lib.cdtype).view(lib.dtype)
     before = det.process(z).metric
     for bad in (z[:-1], np.concatenate([z, z[:1]])):
@@ -151,9 +151,9 @@ def test_odd_interleaved_window_raises(lib):
 def test_threads_share_one_detector(lib):
     """ctypes releases the GIL during crpfb_process: without the Detector's
     lock, threads overwrite each other's window and result."""
-    det = crpfb.Detector(small_cfg(lib, filters=256))
+    det = crpfb.Detector(small_cfg(lib, filters=256), threshold=np.inf)
     zs = [window(det, 10 + t) for t in range(4)]
-    expect = [crpfb.Detector(small_cfg(lib, filters=256)).process(z) for z in zs]
+    expect = [crpfb.Detector(small_cfg(lib, filters=256), threshold=np.inf).process(z) for z in zs]
     bad = []
 
     def work(t):
@@ -194,7 +194,7 @@ def test_process_many_matches_process(lib):
 
 
 def test_process_many_refusals(lib):
-    det = crpfb.Detector(small_cfg(lib))
+    det = crpfb.Detector(small_cfg(lib), threshold=np.inf)
     Z = np.stack([window(det, s) for s in range(3)])
     with pytest.raises(ValueError):
         det.process_many(Z[0])
@@ -214,10 +214,10 @@ def test_config_beyond_the_real_type(any_lib):
                             filters=4, f_min=-1.0, f_max=1.0, c_min=-1.0, c_max=1.0, sigma_v=1e39)
     if not any_lib.is_double:
         with pytest.raises(crpfb.CrpfbError) as e:
-            crpfb.Detector(cfg)
+            crpfb.Detector(cfg, threshold=np.inf)
         assert e.value.name == "CRPFB_E_REAL_RANGE"
     else:
-        det = crpfb.Detector(cfg)
+        det = crpfb.Detector(cfg, threshold=np.inf)
         r = det.process(window(det, 1))
         assert math.isfinite(r.metric) and np.all(np.isfinite(r.freq)) and np.all(np.isfinite(r.chirp))
     wide = crpfb.Config.sim2(lib=any_lib, filters=4, sample_rate=1e300, f_min=-1e308, f_max=1e308)

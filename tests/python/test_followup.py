@@ -40,7 +40,7 @@ def random_case(index):
 def test_followup_matches_reference(any_lib, index):
     lib = any_lib
     cfg, z = random_case(index)
-    det = crpfb.Detector(crpfb.Config(lib=lib, **cfg), lib=lib)
+    det = crpfb.Detector(crpfb.Config(lib=lib, **cfg), lib=lib, threshold=np.inf)
     got = det.process(z, if_curve=False).metric
     want = ref.run(ref.RefConfig(**cfg), z).metric
     tol = 1e-3 if lib.dtype == np.float32 else 1e-8
@@ -50,7 +50,7 @@ def test_followup_matches_reference(any_lib, index):
 def test_followup_off_is_the_paper(lib):
     cfg, z = random_case(3)
     off = dict(cfg, followup_candidates=0)
-    det = crpfb.Detector(crpfb.Config(lib=lib, **off), lib=lib)
+    det = crpfb.Detector(crpfb.Config(lib=lib, **off), lib=lib, threshold=np.inf)
     r = ref.run(ref.RefConfig(**off), z)
     assert det.process(z, if_curve=False).metric == pytest.approx(r.metric, rel=1e-4)
     assert r.metric == pytest.approx(float(np.sum(r.local)))

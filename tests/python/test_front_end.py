@@ -73,7 +73,7 @@ def random_case(index):
 def test_matches_reference(any_lib, index):
     lib = any_lib
     cfg, z = random_case(index)
-    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg), lib=lib)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg), lib=lib, threshold=np.inf)
     got = det.process(z, if_curve=False)
     want = ref.run(ref.RefConfig.sim2(**cfg), z)
     tol = 2e-4 if lib.dtype == np.float32 else 1e-9
@@ -87,19 +87,19 @@ def test_phase_only_is_cfar(any_lib):
     """s = 0.5 keeps only the phase: any positive per-sample gain (any noise
     power, any amplitude distribution) leaves the metric unchanged."""
     rng = np.random.default_rng(7)
-    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=256, front_end_shape=0.5), lib=lib)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=256, front_end_shape=0.5), lib=lib, threshold=np.inf)
     z = signals.cgg_noise(rng, 512, 0.5)
     base = det.metric(z)
     gain = np.exp(rng.normal(0.0, 3.0, 512)) * 1e3
     tol = 1e-5 if lib.dtype == np.float32 else 1e-12
     assert det.metric(z * gain) == pytest.approx(base, rel=tol)
-    lin = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=256), lib=lib)
+    lin = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=256), lib=lib, threshold=np.inf)
     assert lin.metric(z * gain) != pytest.approx(lin.metric(z), rel=1e-2)  # the linear one moves
 
 
 def test_other_shapes_are_scale_free(lib):
     rng = np.random.default_rng(8)
-    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=128, front_end_shape=0.7), lib=lib)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=128, front_end_shape=0.7), lib=lib, threshold=np.inf)
     z = signals.cgg_noise(rng, 512, 0.7)
     tol = 1e-4 if lib.dtype == np.float32 else 1e-10
     for c in (1e-6, 37.0, 1e8):
@@ -109,8 +109,8 @@ def test_other_shapes_are_scale_free(lib):
 def test_shape_one_is_linear(lib):
     rng = np.random.default_rng(9)
     z = signals.cgg_noise(rng, 512, 1.0)
-    one = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64, front_end_shape=1.0), lib=lib)
-    off = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64), lib=lib)
+    one = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64, front_end_shape=1.0), lib=lib, threshold=np.inf)
+    off = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64), lib=lib, threshold=np.inf)
     assert one.metric(z) == off.metric(z)
     assert crpfb.Config.sim2(lib=lib, front_end_shape=1.0).workspace_size == \
         crpfb.Config.sim2(lib=lib).workspace_size

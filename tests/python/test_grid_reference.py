@@ -43,7 +43,7 @@ def test_grid_matches_reference(any_lib, case):
     T = cfg.window_length / cfg.sample_rate
     s, _ = signals.s1(rng, T, -6.0, fs=cfg.sample_rate)
     z = (s + signals.cgg_noise(rng, s.size)).astype(any_lib.cdtype)
-    det = crpfb.Detector(cfg)
+    det = crpfb.Detector(cfg, threshold=np.inf)
     res = det.process(z)
     want = ref.run(rc, z.astype(np.complex128))
     P, M = rc.blocks, rc.filters
@@ -65,8 +65,8 @@ def test_grid_never_beats_exact(lib):
     """The grid winner's exact metric cannot exceed the exact bank's (the exact
     winner maximises it), here and in the reference."""
     rng = np.random.default_rng(3)
-    exact = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=400))
-    grid = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=400, evaluation=crpfb.EVAL_GRID))
+    exact = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=400), threshold=np.inf)
+    grid = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=400, evaluation=crpfb.EVAL_GRID), threshold=np.inf)
     for _ in range(10):
         s, _ = signals.s1(rng, 1.0, -9.0)
         z = (s + signals.cgg_noise(rng, s.size)).astype(lib.cdtype)
@@ -82,5 +82,5 @@ def test_grid_never_beats_exact(lib):
 ])
 def test_grid_refusals(lib, fields, name):
     with pytest.raises(crpfb.CrpfbError) as e:
-        crpfb.Detector(crpfb.Config.sim2(lib=lib, **fields))
+        crpfb.Detector(crpfb.Config.sim2(lib=lib, **fields), threshold=np.inf)
     assert e.value.name == name

@@ -63,7 +63,7 @@ def reference_run(fields, z):
 
 def compare(lib, fields, z, tol):
     cfg = crpfb.Config.sim2(lib=lib, **fields)
-    det = crpfb.Detector(cfg)
+    det = crpfb.Detector(cfg, threshold=np.inf)
     z_in = z.astype(lib.cdtype)
     res = det.process(z_in)
     # the reference sees exactly the samples the library sees

@@ -15,7 +15,7 @@ from crpfb import binding
 
 @pytest.fixture(scope="module")
 def det(lib):
-    return crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64))
+    return crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64), threshold=np.inf)
 
 
 def _noise(rng, n, power=1.0):

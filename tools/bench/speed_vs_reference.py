@@ -28,7 +28,7 @@ def main():
     p.add_argument("--threads", type=int, default=1)
     a = p.parse_args()
     cfg = crpfb.Config.sim2(seed=11)
-    det = crpfb.Detector(cfg)
+    det = crpfb.Detector(cfg, threshold=float("inf"))  # metrics only
     det.set_threads(a.threads)
     rcfg = reference.RefConfig.from_any(cfg)
     rng = np.random.default_rng(5)

@@ -117,8 +117,8 @@ def run_detect(a):
     pfas_hull = [1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 1e-1]
     for sim in C.SIMS:
         res = {d: prev["sims"][sim][d] for d in ("CRPFB", "CRPF-detector")}
-        fb = crpfb.Detector(config(sim, FB))
-        ch = crpfb.Detector(config(sim, CCM))
+        fb = crpfb.Detector(config(sim, FB), threshold=C.METRICS_ONLY)
+        ch = crpfb.Detector(config(sim, CCM), threshold=C.METRICS_ONLY)
         h0_fb = cached(f"{sim}_fb", fb, a.h0, a.seed, features, a.quiet)
         h0_ch = cached(f"{sim}_chain", ch, a.h0, a.seed, metric, a.quiet)
         hull = crpfb.hull_learn(h0_fb[:, 0], h0_fb[:, 1], pfa=C.PFA)
@@ -298,20 +298,21 @@ def run_sweeps(a):
         h0 = cached(key, det, a.h0, a.seed, features, True)
         return crpfb.hull_learn(h0[:, 0], h0[:, 1], pfa=C.PFA)
 
-    det = crpfb.Detector(config("sim2", FB))
+    det = crpfb.Detector(config("sim2", FB), threshold=C.METRICS_ONLY)
     hull = hull_of(det, "sim2_fb")
     out[f"b_{FB}"] = [pd(det, hull, (1, i), b=b) for i, b in enumerate(BS)]
     prog.update()
     vals = []
     for i, dT in enumerate(DTS):
         L = int(round(dT * 512))
-        det = crpfb.Detector(config("sim2", FB, samples_per_sub=L, subs_per_block=int(round(512 / L))))
+        det = crpfb.Detector(config("sim2", FB, samples_per_sub=L, subs_per_block=int(round(512 / L))),
+                             threshold=C.METRICS_ONLY)
         vals.append(pd(det, hull_of(det, f"sim2_fb_L{L}"), (2,)))
         prog.update()
     out[f"dT_{FB}"] = vals
     vals = []
     for i, q in enumerate(QS):
-        det = crpfb.Detector(config("sim2", FB, q=q))
+        det = crpfb.Detector(config("sim2", FB, q=q), threshold=C.METRICS_ONLY)
         vals.append(pd(det, hull_of(det, f"sim2_fb_q{q}"), (3,)))
         prog.update()
     out[f"q_{FB}"] = vals
@@ -373,7 +374,7 @@ FIG9_SNR = -10
 def run_parallel(a):
     out = {"h1": a.h1, "scale": a.scale, "snr": C.SNRS, "fig9_snr": FIG9_SNR, "sims": {}}
     for sim in C.SIMS:
-        dets = {n: crpfb.Detector(config(sim, n)) for n in PARALLEL}
+        dets = {n: crpfb.Detector(config(sim, n), threshold=C.METRICS_ONLY) for n in PARALLEL}
         r = {n: dict(rmse=[]) for n in PARALLEL}
         prog = C.Progress(len(C.SNRS) * a.h1, f"RMSE {sim}", a.quiet)
         for j, snr in enumerate(C.SNRS):
@@ -492,7 +493,7 @@ def run_timing(a):
     for sim in C.SIMS:
         s, _ = C.signal(sim, rng, -11.0)
         z = (s + C.noise(rng, s.size)).astype(np.complex64)
-        dets = {n: crpfb.Detector(config(sim, n)) for n in TIMED}
+        dets = {n: crpfb.Detector(config(sim, n), threshold=C.METRICS_ONLY) for n in TIMED}
         t_det = {n: [] for n in TIMED}
         t_est = {n: [] for n in TIMED}
         wall = {n: [] for n in TIMED}

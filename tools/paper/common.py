@@ -24,6 +24,9 @@ RESULTS = REPO / "docs" / "results"
 CACHE = REPO / "build" / "paper-cache"
 SNRS = list(range(-16, -6))          # -16 .. -7 dB
 PFA = 1e-3
+# the scripts take thresholds from the metrics they collect: a Detector of
+# theirs decides nothing (threshold +inf, never detect)
+METRICS_ONLY = float("inf")
 NOISE_SHAPE = 0.5
 
 # The three experiments: signal, duration, CRPFB preset, CRPF-detector particles
@@ -103,7 +106,7 @@ def config(sim, detector, **kw):
 
 
 def detector(sim, det_name, threads=1, **kw):
-    d = crpfb.Detector(config(sim, det_name, **kw))
+    d = crpfb.Detector(config(sim, det_name, **kw), threshold=METRICS_ONLY)
     d.set_threads(threads)
     return d
 

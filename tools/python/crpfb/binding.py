@@ -41,7 +41,7 @@ import ctypes
 import os
 import threading
 import weakref
-from ctypes import POINTER, byref
+from ctypes import POINTER, byref, c_void_p
 from typing import Dict, List, Optional, Union
 
 import numpy as np
