@@ -6,7 +6,8 @@ defined in, only itself and the folders listed below it in LAYERS. The
 graph is read from the tree: `#include "folder/..."` lines, and calls of
 crpfb__ names whose definition (a function body in a .c, or a static
 inline in a .h) lives in another folder. Any edge upward or sideways, and
-any folder missing from LAYERS, fails.
+any folder missing from LAYERS, fails; so does a README source tree
+that does not list the folders in this order.
 
     python3 tools/lint/layers.py          check (exit 1 on a violation)
     python3 tools/lint/layers.py --print  the folder graph, bottom to top
@@ -70,6 +71,10 @@ def main(argv):
     for (a, b), why in sorted(edges.items()):
         if a in rank and b in rank and rank[b] >= rank[a]:
             bad.append(f"layers: {a} -> {b} goes up or sideways: {why}")
+    readme = SRC.parent / "README.md"
+    listed = re.findall(r"^    src/([a-z_]+)/", readme.read_text(), re.M) if readme.exists() else []
+    if listed != [f for f in LAYERS if f in folders]:
+        bad.append(f"layers: README.md's source tree lists {listed}, not {LAYERS} (bottom to top)")
     if "--print" in argv:
         for f in LAYERS:
             if f in folders:
