@@ -32,6 +32,7 @@ uint32_t crpfb__chain_nodes(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc)
 {
     const double dT = (double)cfg->samples_per_sub / cfg->sample_rate;
     double df = cfg->chain.df, dc = cfg->chain.dc;
+    *nf = *nc = 0;
     if (!crpfb__finite(df) || !crpfb__finite(dc) || df < 0.0 || dc < 0.0)
         return 0;
     if (df == 0.0)

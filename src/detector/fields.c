@@ -4,8 +4,10 @@
 #include "crpfb/crpfb.h"
 #include "crpfb/crpfb_fields.h"
 
-/* kind of a field from its type's size and signedness, written out per field */
+/* one field: its struct, its name, where it is and how wide, its kind */
 #define F(T, path, kind) {#T, #path, (uint32_t)offsetof(T, path), (uint32_t)sizeof(((T *)0)->path), kind}
+/* a pointer field (its width is a pointer's, whatever it points to) */
+#define P(T, path) {#T, #path, (uint32_t)offsetof(T, path), (uint32_t)sizeof(void *), CRPFB_FIELD_PTR}
 
 static const crpfb_field table[] = {
     F(crpfb_config, sample_rate, CRPFB_FIELD_F64),
@@ -50,11 +52,11 @@ static const crpfb_field table[] = {
     F(crpfb_result, detected, CRPFB_FIELD_INT),
     F(crpfb_result, blocks, CRPFB_FIELD_U32),
     F(crpfb_result, subs_per_block, CRPFB_FIELD_U32),
-    F(crpfb_result, winner, CRPFB_FIELD_PTR),
-    F(crpfb_result, freq, CRPFB_FIELD_PTR),
-    F(crpfb_result, chirp, CRPFB_FIELD_PTR),
-    F(crpfb_result, local, CRPFB_FIELD_PTR),
-    F(crpfb_result, dcost, CRPFB_FIELD_PTR),
+    P(crpfb_result, winner),
+    P(crpfb_result, freq),
+    P(crpfb_result, chirp),
+    P(crpfb_result, local),
+    P(crpfb_result, dcost),
     F(crpfb_result, tv, CRPFB_FIELD_F64),
 
     F(crpfb_stream_config, hop, CRPFB_FIELD_SIZE),
@@ -74,19 +76,19 @@ static const crpfb_field table[] = {
     F(crpfb_window_result, noise_power, CRPFB_FIELD_F64),
     F(crpfb_window_result, threshold, CRPFB_FIELD_F64),
     F(crpfb_window_result, detected, CRPFB_FIELD_INT),
-    F(crpfb_window_result, res, CRPFB_FIELD_PTR),
+    P(crpfb_window_result, res),
 
-    F(crpfb_calibration, noise, CRPFB_FIELD_PTR),
-    F(crpfb_calibration, noise_ctx, CRPFB_FIELD_PTR),
+    P(crpfb_calibration, noise),
+    P(crpfb_calibration, noise_ctx),
     F(crpfb_calibration, first_window, CRPFB_FIELD_U64),
     F(crpfb_calibration, windows, CRPFB_FIELD_SIZE),
     F(crpfb_calibration, gev_windows, CRPFB_FIELD_SIZE),
-    F(crpfb_calibration, pfa, CRPFB_FIELD_PTR),
+    P(crpfb_calibration, pfa),
     F(crpfb_calibration, n_pfa, CRPFB_FIELD_SIZE),
-    F(crpfb_calibration, progress, CRPFB_FIELD_PTR),
-    F(crpfb_calibration, progress_ctx, CRPFB_FIELD_PTR),
+    P(crpfb_calibration, progress),
+    P(crpfb_calibration, progress_ctx),
     F(crpfb_calibration, progress_every, CRPFB_FIELD_SIZE),
-    F(crpfb_calibration, tail_thr, CRPFB_FIELD_PTR),
+    P(crpfb_calibration, tail_thr),
     F(crpfb_calibration, tail_fraction, CRPFB_FIELD_F64),
 };
 
