@@ -1,6 +1,7 @@
 """The ctypes binding: ABI check, presets, status names, error paths."""
 
 import ctypes
+import dataclasses
 
 import numpy as np
 import pytest
@@ -40,15 +41,22 @@ def test_missing_library(tmp_path):
         binding.Library(tmp_path / "nope.so")
 
 
-@pytest.mark.parametrize("preset", ["sim1", "sim2", "sim3"])
-def test_presets_are_the_papers(lib, preset):
-    """C presets against the reference's presets written from docs/spec.md §8."""
+@pytest.mark.parametrize("preset", ["sim1", "sim2", "sim3", "beyond_paper"])
+def test_presets_are_the_references(lib, preset):
+    """Every field of the C presets equals the reference model's (written from
+    docs/spec.md §8), the seed included."""
     c = getattr(crpfb.Config, preset)(lib=lib).as_dict()
     r = getattr(ref.RefConfig, preset)()
-    for k in ("sample_rate", "samples_per_sub", "subs_per_block", "blocks", "filters",
-              "particles", "f_min", "f_max", "c_min", "c_max", "prior", "q"):
-        assert c[k] == getattr(r, k), k
+    assert set(c) == {f.name for f in dataclasses.fields(r)}
+    assert {k: getattr(r, k) for k in c} == c
+    assert c["seed"] == 1
     assert crpfb.Config.default(lib=lib).as_dict() == crpfb.Config.sim2(lib=lib).as_dict()
+
+
+def test_beyond_paper_overrides(lib):
+    assert crpfb.Config.sim2(lib=lib, **crpfb.BEYOND_PAPER).as_dict() == \
+        crpfb.Config.beyond_paper(lib=lib).as_dict()
+    assert ref.RefConfig.sim2(**crpfb.BEYOND_PAPER) == ref.RefConfig.beyond_paper()
 
 
 def test_config_overrides_and_crpf_detector(lib):

@@ -107,7 +107,7 @@ def _cases():
         yield pytest.param(name, obj, id=name, marks=marks)
 
 
-@pytest.mark.parametrize("name,obj", _cases())
+@pytest.mark.parametrize("name,obj", list(_cases()))
 def test_public_names_have_docstrings(name, obj):
     doc = obj.__doc__ if not isinstance(obj, property) else obj.fget.__doc__ or obj.__doc__
     assert doc and doc.strip(), f"{name} has no docstring"

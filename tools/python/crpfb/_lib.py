@@ -439,12 +439,13 @@ class Library:
     # -- helpers -------------------------------------------------------------
     def status_name(self, status: int) -> str:
         """The name of a crpfb_status (CRPFB_E_UNKNOWN for another number)."""
-        s = self.dll.crpfb_status_str(int(status))
+        status = as_int(status, "status", -2**31, 2**31 - 1)
+        s = self.dll.crpfb_status_str(status)
         return s.decode() if s else STATUS_NAMES.get(int(status), "CRPFB_E_UNKNOWN")
 
     def check(self, status: int, func: str = "") -> int:
         """status, or CrpfbError when it is negative."""
-        status = int(status)
+        status = as_int(status, "status", -2**31, 2**31 - 1)
         if status < 0:
             raise CrpfbError(status, self.status_name(status), func)
         return status

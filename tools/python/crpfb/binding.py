@@ -409,12 +409,13 @@ class Detector:
         """The threshold V_T, or None when none is set (decisions refused)."""
         return self._threshold
 
-    def set_threads(self, n: int) -> None:
-        """Split the bank of one window over n C threads (CRPFB_E_THREADS
-        beyond the build's maximum)."""
-        n = as_int(n, "threads", *UINT)
+    def set_threads(self, threads: int) -> None:
+        """Split the bank of one window over this many C threads
+        (CRPFB_E_THREADS beyond the build's maximum)."""
+        threads = as_int(threads, "threads", *UINT)
         with self._lock:
-            self.lib.check(self.lib.dll.crpfb_set_threads(self._det, n), "crpfb_set_threads")
+            self.lib.check(self.lib.dll.crpfb_set_threads(self._det, threads),
+                           "crpfb_set_threads")
 
     def set_kernel(self, name: str) -> None:
         """Force the compiled kernel ("scalar", "sse2", "avx2", "avx512",

@@ -42,7 +42,7 @@ class RefConfig:
     prior: int = PRIOR_COND2
     sigma_v: float = 5.0
     q: int = 5
-    seed: int = 0
+    seed: int = 1             # crpfb_config_sim1/2/3's (src/core/config.c)
     followup_candidates: int = 0
     followup_spans: int = 0
     followup_freq_cells: int = 0
@@ -81,6 +81,15 @@ class RefConfig:
     def sim3(cls, **kw):
         base = cls(subs_per_block=4, blocks=4, f_min=-40.0, f_max=40.0,
                    c_min=-260.0, c_max=260.0, prior=PRIOR_COND3)
+        return replace(base, **kw)
+
+    @classmethod
+    def beyond_paper(cls, **kw):
+        """sim2 with the follow-up and the front end for CGG(0.5) noise
+        (crpfb_config_beyond_paper)."""
+        base = cls(followup_candidates=8, followup_spans=2, followup_freq_cells=4,
+                   followup_chirp_cells=4, followup_levels=3, followup_whole=1,
+                   followup_bank_weight=1.0, front_end_shape=0.5)
         return replace(base, **kw)
 
     @classmethod

@@ -51,6 +51,8 @@ def chunk_array(chunk, channels: Optional[int] = None) -> np.ndarray:
     """chunk as a (channels, n) complex array: TypeError for what is not an
     array of complex numbers ("abc", reals), ValueError for another shape (a
     scalar, a 0-d or 3-D array, rows other than channels)."""
+    if channels is not None:
+        channels = as_int(channels, "channels", *U32)
     try:
         z = np.asarray(chunk)
     except (TypeError, ValueError) as e:
