@@ -184,6 +184,43 @@ def test_threshold_decision(lib):
     assert not det.process(z).detected
 
 
+def test_no_threshold_refuses_decisions(lib):
+    """A Detector without a threshold and without a table entry does not
+    report detected=False at threshold +inf: it says how to set one."""
+    cfg = crpfb.Config.sim2(lib=lib, filters=40, subs_per_block=8)
+    assert crpfb.table_threshold(cfg) is None
+    det = crpfb.Detector(cfg)
+    assert det.threshold is None
+    z = np.exp(2j * np.pi * 10 * np.arange(det.window_length) / 512)
+    for call in (det.process, det.process_raw, lambda w: det.process_many(w[None, :])):
+        with pytest.raises(crpfb.NoThresholdError, match="set_threshold") as e:
+            call(z)
+        assert isinstance(e.value, crpfb.CrpfbError) and e.value.name == "CRPFB_E_NO_TABLE_ENTRY"
+    psi = det.metric(z)  # metrics need no threshold
+    assert det.features(z)[0] == psi
+    det.set_threshold(float("inf"))  # never detect, said explicitly
+    r = det.process(z)
+    assert det.threshold == r.threshold == float("inf") and not r.detected and r.metric == psi
+    with pytest.raises(crpfb.NoThresholdError, match="pfa=0.001"):
+        crpfb.Detector(cfg, pfa=1e-3)  # a table threshold asked for and absent
+
+
+@pytest.mark.parametrize("preset,shape,pfa", [("sim2", 1.0, 1e-3), ("sim2", 0.5, 1e-2),
+                                              ("sim3", 1.0, 1e-3)])
+def test_threshold_from_the_table(lib, preset, shape, pfa):
+    cfg = getattr(crpfb.Config, preset)(lib=lib)
+    want = crpfb.threshold_lookup(cfg, pfa, noise_shape=shape)
+    if (shape, pfa) == (1.0, 1e-3):
+        det = crpfb.Detector(cfg)  # crpfb-detect's default: pfa 1e-3, Gaussian noise
+    else:
+        det = crpfb.Detector(cfg, pfa=pfa, noise_shape=shape)
+    assert det.threshold == pytest.approx(want, rel=1e-7)
+    z = np.exp(2j * np.pi * 10 * np.arange(det.window_length) / 512)
+    r = det.process(z)
+    assert r.threshold == pytest.approx(want, rel=1e-7) and r.detected == (r.metric > r.threshold)
+    assert crpfb.Detector(cfg, threshold=float("inf")).process(z).detected is False
+
+
 def test_metric_is_energy_minus_min_cost(lib):
     det = small_detector(lib, filters=50)
     rng = np.random.default_rng(1)

@@ -121,3 +121,31 @@ def test_read_sigmf(tmp_path):
     got, rate = crpfb.read_sigmf(tmp_path / "r.sigmf-meta")
     assert rate == 512
     np.testing.assert_array_equal(got, z.reshape(-1, 2).T)
+
+
+@pytest.mark.parametrize("chunk,error", [
+    (np.complex64(1), ValueError), (np.array(1 + 1j), ValueError), (1j, ValueError),
+    ("abc", (TypeError, ValueError)), (np.zeros((1, 2, 600), complex), ValueError),
+    (np.zeros(600), TypeError), ([[1j, 2j], [3j]], TypeError)])
+def test_scalar_and_bad_chunks_refused(det, chunk, error):
+    """A chunk that is not (n,) or (channels, n) complex: TypeError/ValueError
+    (a scalar once reached np.shape(chunk)[0], an IndexError)."""
+    with pytest.raises(error):
+        list(det.stream([chunk]))
+    s = crpfb.Stream(det.cfg)
+    with pytest.raises(error):
+        s.push(chunk)
+    # the stream goes on after the refusal
+    z = _noise(np.random.default_rng(8), det.window_length)
+    assert [w.start for w in s.push(z)] == [0]
+
+
+def test_stream_settings_checked_before_the_first_chunk(det):
+    def chunks():
+        raise AssertionError("read before the settings were checked")
+        yield  # pragma: no cover
+
+    with pytest.raises(ValueError, match="hop"):
+        det.stream(chunks(), hop=-1)
+    with pytest.raises(TypeError, match="unexpected"):
+        det.stream(chunks(), floor_holds=3)

@@ -175,7 +175,6 @@ def crpfb_grid(cfg):
     import ctypes
     lib = cfg._lib
     nf, nc = ctypes.c_uint32(), ctypes.c_uint32()
-    lib.dll.crpfb_chain_grid.restype = ctypes.c_int
     lib.check(lib.dll.crpfb_chain_grid(ctypes.byref(cfg.struct), ctypes.byref(nf),
                                        ctypes.byref(nc)), "crpfb_chain_grid")
     return nf.value, nc.value

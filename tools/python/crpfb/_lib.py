@@ -268,6 +268,7 @@ def signatures(R, S):
         "crpfb_config_check": (CORE, c_int, [cfgp]),
         "crpfb_window_length": (CORE, c_size_t, [cfgp]),
         "crpfb_workspace_size": (CORE, c_size_t, [cfgp]),
+        "crpfb_chain_grid": (CORE, c_int, [cfgp, POINTER(c_uint32), POINTER(c_uint32)]),
         "crpfb_init": (CORE, c_int, [det, cfgp, c_void_p, c_size_t, POINTER(RngStruct)]),
         "crpfb_set_threshold": (CORE, c_int, [det, c_double]),
         "crpfb_set_threads": (CORE, c_int, [det, c_uint]),
