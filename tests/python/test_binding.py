@@ -1,6 +1,7 @@
 """The ctypes binding: ABI check, presets, status names, error paths."""
 
 import ctypes
+import dataclasses
 
 import numpy as np
 import pytest
@@ -40,15 +41,22 @@ def test_missing_library(tmp_path):
         binding.Library(tmp_path / "nope.so")
 
 
-@pytest.mark.parametrize("preset", ["sim1", "sim2", "sim3"])
-def test_presets_are_the_papers(lib, preset):
-    """C presets against the reference's presets written from docs/spec.md §8."""
+@pytest.mark.parametrize("preset", ["sim1", "sim2", "sim3", "beyond_paper"])
+def test_presets_are_the_references(lib, preset):
+    """Every field of the C presets equals the reference model's (written from
+    docs/spec.md §8), the seed included."""
     c = getattr(crpfb.Config, preset)(lib=lib).as_dict()
     r = getattr(ref.RefConfig, preset)()
-    for k in ("sample_rate", "samples_per_sub", "subs_per_block", "blocks", "filters",
-              "particles", "f_min", "f_max", "c_min", "c_max", "prior", "q"):
-        assert c[k] == getattr(r, k), k
+    assert set(c) == {f.name for f in dataclasses.fields(r)}
+    assert {k: getattr(r, k) for k in c} == c
+    assert c["seed"] == 1
     assert crpfb.Config.default(lib=lib).as_dict() == crpfb.Config.sim2(lib=lib).as_dict()
+
+
+def test_beyond_paper_overrides(lib):
+    assert crpfb.Config.sim2(lib=lib, **crpfb.BEYOND_PAPER).as_dict() == \
+        crpfb.Config.beyond_paper(lib=lib).as_dict()
+    assert ref.RefConfig.sim2(**crpfb.BEYOND_PAPER) == ref.RefConfig.beyond_paper()
 
 
 def test_config_overrides_and_crpf_detector(lib):
@@ -174,6 +182,43 @@ def test_threshold_decision(lib):
     assert r2.detected and r2.threshold == pytest.approx(r.metric * 0.5)
     det.set_threshold(r.metric * 2)
     assert not det.process(z).detected
+
+
+def test_no_threshold_refuses_decisions(lib):
+    """A Detector without a threshold and without a table entry does not
+    report detected=False at threshold +inf: it says how to set one."""
+    cfg = crpfb.Config.sim2(lib=lib, filters=40, subs_per_block=8)
+    assert crpfb.table_threshold(cfg) is None
+    det = crpfb.Detector(cfg)
+    assert det.threshold is None
+    z = np.exp(2j * np.pi * 10 * np.arange(det.window_length) / 512)
+    for call in (det.process, det.process_raw, lambda w: det.process_many(w[None, :])):
+        with pytest.raises(crpfb.NoThresholdError, match="set_threshold") as e:
+            call(z)
+        assert isinstance(e.value, crpfb.CrpfbError) and e.value.name == "CRPFB_E_NO_TABLE_ENTRY"
+    psi = det.metric(z)  # metrics need no threshold
+    assert det.features(z)[0] == psi
+    det.set_threshold(float("inf"))  # never detect, said explicitly
+    r = det.process(z)
+    assert det.threshold == r.threshold == float("inf") and not r.detected and r.metric == psi
+    with pytest.raises(crpfb.NoThresholdError, match="pfa=0.001"):
+        crpfb.Detector(cfg, pfa=1e-3)  # a table threshold asked for and absent
+
+
+@pytest.mark.parametrize("preset,shape,pfa", [("sim2", 1.0, 1e-3), ("sim2", 0.5, 1e-2),
+                                              ("sim3", 1.0, 1e-3)])
+def test_threshold_from_the_table(lib, preset, shape, pfa):
+    cfg = getattr(crpfb.Config, preset)(lib=lib)
+    want = crpfb.threshold_lookup(cfg, pfa, noise_shape=shape)
+    if (shape, pfa) == (1.0, 1e-3):
+        det = crpfb.Detector(cfg)  # crpfb-detect's default: pfa 1e-3, Gaussian noise
+    else:
+        det = crpfb.Detector(cfg, pfa=pfa, noise_shape=shape)
+    assert det.threshold == pytest.approx(want, rel=1e-7)
+    z = np.exp(2j * np.pi * 10 * np.arange(det.window_length) / 512)
+    r = det.process(z)
+    assert r.threshold == pytest.approx(want, rel=1e-7) and r.detected == (r.metric > r.threshold)
+    assert crpfb.Detector(cfg, threshold=float("inf")).process(z).detected is False
 
 
 def test_metric_is_energy_minus_min_cost(lib):

@@ -268,6 +268,7 @@ def signatures(R, S):
         "crpfb_config_check": (CORE, c_int, [cfgp]),
         "crpfb_window_length": (CORE, c_size_t, [cfgp]),
         "crpfb_workspace_size": (CORE, c_size_t, [cfgp]),
+        "crpfb_chain_grid": (CORE, c_int, [cfgp, POINTER(c_uint32), POINTER(c_uint32)]),
         "crpfb_init": (CORE, c_int, [det, cfgp, c_void_p, c_size_t, POINTER(RngStruct)]),
         "crpfb_set_threshold": (CORE, c_int, [det, c_double]),
         "crpfb_set_threads": (CORE, c_int, [det, c_uint]),
@@ -439,12 +440,13 @@ class Library:
     # -- helpers -------------------------------------------------------------
     def status_name(self, status: int) -> str:
         """The name of a crpfb_status (CRPFB_E_UNKNOWN for another number)."""
-        s = self.dll.crpfb_status_str(int(status))
+        status = as_int(status, "status", -2**31, 2**31 - 1)
+        s = self.dll.crpfb_status_str(status)
         return s.decode() if s else STATUS_NAMES.get(int(status), "CRPFB_E_UNKNOWN")
 
     def check(self, status: int, func: str = "") -> int:
         """status, or CrpfbError when it is negative."""
-        status = int(status)
+        status = as_int(status, "status", -2**31, 2**31 - 1)
         if status < 0:
             raise CrpfbError(status, self.status_name(status), func)
         return status
