@@ -24,7 +24,7 @@
 #define WS_BYTES (CRPFB_WORKSPACE_BYTES(MAX_M, MAX_N, MAX_K, MAX_P) + CRPFB__RUP(2u * MAX_WINDOW * sizeof(crpfb_real)))
 #define MAX_WINDOW 1024u /* complex samples, of the fixed cases too */
 
-static double ws[(1u << 16) / sizeof(double)];
+static double ws[(1u << 22) / sizeof(double)]; /* the grid and the chain need more */
 static crpfb_real window[2 * MAX_WINDOW];
 static crpfb_real curve[MAX_WINDOW];
 
@@ -110,15 +110,45 @@ static void random_config(uint64_t *s, crpfb_config *c)
     interval(s, ca, c->prior >= CRPFB_PRIOR_COND2 || below(s, 2) == 0, &c->c_min, &c->c_max);
     c->sigma_v = sv;
     c->front_end.shape = below(s, 4) == 0 ? 0.5 + 0.5 * unit(s) : 0.0; /* (1: linear) */
+    if (below(s, 64) == 0) /* a shape the check must refuse, or its edges */
+        c->front_end.shape = below(s, 2) ? 0.5 * unit(s) : 1.0 + magnitude(s);
     if (c->particles == 1 && below(s, 4) == 0) { /* a follow-up that fits the block */
         c->followup.candidates = 1 + below(s, c->filters);
-        c->followup.spans = 1;
+        c->followup.spans = below(s, 4) == 0 ? 1 + below(s, c->subs_per_block) : 1;
         c->followup.levels = 1 + (c->subs_per_block % 2 == 0 ? below(s, 2) : 0);
         c->followup.whole = below(s, 2);
-        c->followup.freq_cells = below(s, 4);
-        c->followup.chirp_cells = below(s, 4);
-        c->followup.bank_weight = unit(s);
+        c->followup.freq_cells = below(s, 8) == 0 ? below(s, 2048) : below(s, 4);
+        c->followup.chirp_cells = below(s, 8) == 0 ? below(s, 2048) : below(s, 4);
+        /* the weight anywhere up to DBL_MAX: the metric must stay finite */
+        c->followup.bank_weight = below(s, 2) ? unit(s) : magnitude(s);
     }
+    if (c->particles == 1 && c->followup.candidates == 0 && below(s, 4) == 0) { /* the grid */
+        /* chirps within a few hundred of the grid's rows (the map costs one
+         * dechirp and FFT per row): magnitudes still anywhere, through fs */
+        const double cr = 64.0 * unit(s) / (dT * dT);
+        c->evaluation = CRPFB_EVAL_GRID;
+        c->grid.df = below(s, 2) ? 0.0 : fs / ((1 + below(s, 70)) * (double)c->samples_per_sub);
+        c->grid.dc = below(s, 2) ? 0.0 : (0.01 + 4.0 * unit(s)) / (dT * dT);
+        if (below(s, 16) == 0)
+            c->grid.dc = magnitude(s); /* (mostly refused) */
+        c->c_min = -cr * unit(s);
+        c->c_max = cr * unit(s);
+        c->sigma_v = 4.0 * unit(s) / (dT * dT * c->subs_per_block);
+    }
+    if (c->followup.candidates == 0 && c->evaluation == CRPFB_EVAL_EXACT && below(s, 3) == 0)
+        c->algorithm = below(s, 2) ? CRPFB_ALGO_FB_CRPF : CRPFB_ALGO_CHIRPLET_CHAIN;
+    /* every algorithm's options, valid or not (each reads only its own) */
+    c->crpf.resampler = (int32_t)below(s, 6);
+    c->crpf.groups = below(s, c->particles + 2);
+    /* (a large B the check must refuse; a valid one runs B steps, so small) */
+    c->crpf.imh_steps = below(s, 8) == 0 ? 0x7fffffffu + below(s, 2) : below(s, 16);
+    c->crpf.rna_exchange = below(s, 16) == 0 ? 1.0 + unit(s) : unit(s);
+    c->fb.backward = (int32_t)below(s, 3);
+    c->fb.tv_kind = (int32_t)below(s, 4);
+    c->chain.df = below(s, 2) ? 0.0 : magnitude(s);
+    c->chain.dc = below(s, 2) ? 0.0 : magnitude(s);
+    c->chain.jump_f = below(s, 16) == 0 ? (uint32_t)next_u64(s) : below(s, 4);
+    c->chain.jump_c = below(s, 16) == 0 ? (uint32_t)next_u64(s) : below(s, 4);
 }
 
 /* A window the detector accepts: zeros, unit noise, or samples up to
@@ -145,12 +175,14 @@ static void describe(const crpfb_config *c, char *buf, size_t n)
 {
     snprintf(buf, n,
              "fs=%.17g L=%u K=%u P=%u M=%u N=%u f=[%.17g, %.17g] c=[%.17g, %.17g] prior=%d "
-             "sigma_v=%.17g q=%u front_end_shape=%.17g followup R=%u levels=%u whole=%u",
+             "sigma_v=%.17g q=%u front_end_shape=%.17g followup R=%u levels=%u whole=%u "
+             "weight=%.17g algorithm=%d evaluation=%d grid=(%.17g, %.17g) chain=(%.17g, %.17g)",
              c->sample_rate, (unsigned)c->samples_per_sub, (unsigned)c->subs_per_block,
              (unsigned)c->blocks, (unsigned)c->filters, (unsigned)c->particles, c->f_min, c->f_max,
              c->c_min, c->c_max, (int)c->prior, c->sigma_v, (unsigned)c->q, c->front_end.shape,
              (unsigned)c->followup.candidates, (unsigned)c->followup.levels,
-             (unsigned)c->followup.whole);
+             (unsigned)c->followup.whole, c->followup.bank_weight, (int)c->algorithm,
+             (int)c->evaluation, c->grid.df, c->grid.dc, c->chain.df, c->chain.dc);
 }
 
 /* 1 when cfg processes the current window to a finite metric and track */
@@ -166,6 +198,8 @@ static int processes_finite(const crpfb_config *cfg, const char **why)
         *why = "configuration too large for the test's buffers";
         return 0;
     }
+    if (crpfb_workspace_size(cfg) > sizeof ws)
+        return 1; /* a grid or chain too large for the test's workspace (counted apart) */
     if (crpfb_init(&det, cfg, ws, sizeof ws, NULL) != CRPFB_OK) {
         *why = "init refused an accepted configuration";
         return 0;
@@ -195,7 +229,7 @@ static int processes_finite(const crpfb_config *cfg, const char **why)
             *why = "IF curve not finite";
             return 0;
         }
-    if (cfg->particles == 1)
+    if (cfg->particles == 1 && cfg->algorithm == CRPFB_ALGO_BANK)
         for (m = 0; m < cfg->filters; m++) {
             if (crpfb_filter_trajectory(&det, cfg->blocks - 1, m, f, c) != CRPFB_OK) {
                 *why = "trajectory refused";
@@ -223,7 +257,8 @@ static void test_accepted_configs_process_finite(void **state)
 {
     const uint32_t count = config_count();
     uint64_t s = 0x7e57ab1eull;
-    uint32_t t, accepted = 0, big = 0;
+    uint32_t t, accepted = 0, big = 0, grid = 0, fb = 0, chain = 0, followup = 0, front = 0,
+             heavy = 0;
     (void)state;
     assert_true(WS_BYTES <= sizeof ws);
     for (t = 0; t < count; t++) {
@@ -233,6 +268,12 @@ static void test_accepted_configs_process_finite(void **state)
         if (crpfb_config_check(&cfg) != CRPFB_OK)
             continue;
         accepted++;
+        grid += cfg.evaluation == CRPFB_EVAL_GRID;
+        fb += cfg.algorithm == CRPFB_ALGO_FB_CRPF;
+        chain += cfg.algorithm == CRPFB_ALGO_CHIRPLET_CHAIN;
+        followup += cfg.followup.candidates > 0;
+        front += cfg.front_end.shape > 0 && cfg.front_end.shape < 1;
+        heavy += cfg.followup.candidates > 0 && cfg.followup.bank_weight > 1e3;
         /* accepted configurations beyond what float holds (double build) or
          * within a factor 1e6 of the float limit */
         if (cfg.sample_rate > 1e32 || fabs(cfg.f_min) > 1e32 || cfg.f_max > 1e32 ||
@@ -245,11 +286,16 @@ static void test_accepted_configs_process_finite(void **state)
             fail_msg("configuration %u: %s: %s", (unsigned)t, why, buf);
         }
     }
-    print_message("%u of %u random configurations accepted (%u with a value beyond 1e32), all "
-                  "finite\n", (unsigned)accepted, (unsigned)count, (unsigned)big);
+    print_message("%u of %u random configurations accepted (%u with a value beyond 1e32; grid %u, "
+                  "FB-CRPF %u, chain %u, follow-up %u (weight > 1e3: %u), front end %u), all "
+                  "finite\n", (unsigned)accepted, (unsigned)count, (unsigned)big, (unsigned)grid,
+                  (unsigned)fb, (unsigned)chain, (unsigned)followup, (unsigned)heavy, (unsigned)front);
     /* the property must not be vacuous */
     assert_true(accepted >= count / 10);
     assert_true(big >= count / 1000);
+    /* every feature is in the sample */
+    assert_true(grid >= count / 1000 && fb >= count / 1000 && chain >= count / 1000 &&
+                followup >= count / 1000 && front >= count / 1000 && heavy >= count / 100000);
 }
 
 /* A config that once passed the check: refused (with the given status for
