@@ -169,20 +169,6 @@ NOT_CALLED |= {("_lib.CrpfbError", "status"), ("archive.Task", "first"), ("archi
                ("recordings.Recording", "channels"), ("recordings.Recording", "data_offset"),
                ("recordings.Recording", "frame_bytes"), ("recordings.Recording", "samples")}
 
-# cases whose module (crpfb.archive, crpfb.hull, crpfb.recordings) takes the rule in its
-# own change: some fail until then (a case its other checks refuse already passes)
-PENDING = {
-    "archive.window_starts", "archive.plan_file", "archive.plan", "archive.calibrate",
-    "archive.settings", "hull.Hull", "hull.hull_peel_count", "hull.hull_learn",
-    "recordings.Recording.read", "recordings.mix_down",
-}
-
-
-# counts of work: a huge one accepted would run for ever, so it is not called until
-# its module refuses it
-UNBOUNDED = {("archive.calibrate", "windows"), ("archive.settings", "calibrate_windows")}
-
-
 def test_every_integer_parameter_has_a_case():
     found = {(q, p) for q, ps in public_integer_parameters().items() for p in ps}
     missing = found - set(CASES) - NOT_CALLED
@@ -198,13 +184,7 @@ def _bad_cases():
         for v in BAD:
             if isinstance(v, int) and lo <= v <= hi:
                 continue
-            marks = []
-            if (qual, param) in UNBOUNDED and isinstance(v, int) and v > 0:
-                marks = [pytest.mark.xfail(run=False, reason=f"{qual} would run {v} windows")]
-            elif qual in PENDING:
-                marks = [pytest.mark.xfail(strict=False, reason=f"{qual} takes the rule in its "
-                                                                 "module's change")]
-            yield pytest.param(qual, param, v, call, id=f"{qual}-{param}-{v}", marks=marks)
+            yield pytest.param(qual, param, v, call, id=f"{qual}-{param}-{v}")
 
 
 @pytest.fixture(scope="module")

@@ -94,17 +94,11 @@ def public_objects():
     return out
 
 
-# names whose docstrings come with their module's own change (crpfb.hull)
-PENDING_DOCS = {"Hull.vertices", "Hull.area", "hull_peel_count"}
-
-
 def _cases():
     for name, obj in public_objects():
         if name.endswith(".__init__"):
             continue  # the class's docstring tells its arguments
-        marks = [pytest.mark.xfail(strict=True, reason="crpfb.hull's docstrings")] \
-            if name in PENDING_DOCS else []
-        yield pytest.param(name, obj, id=name, marks=marks)
+        yield pytest.param(name, obj, id=name)
 
 
 @pytest.mark.parametrize("name,obj", list(_cases()))

@@ -165,7 +165,7 @@ def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0):
     from .gev import gev_fit, gev_threshold
     from .noise import cgg
 
-    windows = as_int(windows, "calibrate_windows", 100, MAX_CALIBRATE)
+    windows = as_int(windows, "windows", 100, MAX_CALIBRATE)
     det = Detector(cfg)
     W = cfg.window_length
     psi = np.array([det.metric(cgg(CALIBRATION_SEED, w, noise_shape, W))

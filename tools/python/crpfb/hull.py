@@ -17,6 +17,7 @@ from ctypes import POINTER, c_double, c_int, c_size_t, c_void_p
 
 import numpy as np
 
+from ._checks import as_int
 from .binding import _lib
 
 
@@ -53,17 +54,19 @@ class Hull:
     def __init__(self, x, y, peeled, lib=None, holdout_pfa=None, holdout_n=None):
         self.x = np.ascontiguousarray(x, dtype=np.float64)
         self.y = np.ascontiguousarray(y, dtype=np.float64)
-        self.peeled = int(peeled)
+        self.peeled = as_int(peeled, "peeled", 0, 2**64 - 1)
         self.holdout_pfa = holdout_pfa  # the held-out rate outside (calibrated hulls)
         self.holdout_n = holdout_n
         self._lib = _lib(lib)
 
     @property
     def vertices(self):
+        """The hull's vertices, an (n, 2) array of (glr, tv), counter-clockwise."""
         return np.column_stack([self.x, self.y])
 
     @property
     def area(self):
+        """Area of the hull (crpfb_hull_area)."""
         d = _declare(self._lib)
         return float(d.crpfb_hull_area(_ptr(self.x), _ptr(self.y), self.x.size))
 
@@ -83,7 +86,9 @@ class Hull:
 
 
 def hull_peel_count(n, pfa, lib=None):
-    return int(_declare(_lib(lib)).crpfb_hull_peel_count(int(n), float(pfa)))
+    """Points peeled for n H0 points at pfa: floor(pfa n) (crpfb_hull_peel_count)."""
+    n = as_int(n, "n", 0, 2**64 - 1)
+    return int(_declare(_lib(lib)).crpfb_hull_peel_count(n, float(pfa)))
 
 
 def _points(glr, tv, what):

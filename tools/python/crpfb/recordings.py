@@ -104,6 +104,13 @@ def read_samples(path):
     return z, rec.sample_rate
 
 
+def read_sigmf(path):
+    """Samples and sample rate of a SigMF recording, read as crpfb-detect
+    reads it (read_samples): (n,) complex64 for one channel, (channels, n)
+    for more."""
+    return read_samples(path)
+
+
 def mix_down(z, start, step):
     """Shift z (frames start.. of a recording along its last axis: (n,) or
     (channels, n)) down by step cycles per sample, the phase taken from the

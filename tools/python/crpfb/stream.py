@@ -10,7 +10,7 @@ Windows start every `hop` samples (default a quarter window); the last one
 ends at the last sample (the stream's flush). The metric is Psi over the
 noise power of the normaliser ("floor" by default, "energy", "none").
 
-    z, rate = crpfb.read_sigmf("rec.sigmf-meta")    # with the sigmf package
+    z, rate = crpfb.read_sigmf("rec.sigmf-meta")    # crpfb.recordings, as crpfb-detect reads it
 
 threshold_lookup lives in crpfb.thresholds (re-exported here and from crpfb).
 """
@@ -203,16 +203,3 @@ def _windows(cfg, chunks, channels, settings):
         yield from s.push(chunk)
     if s is not None:
         yield from s.flush()
-
-
-def read_sigmf(path) -> tuple:
-    """Samples and sample rate of a SigMF recording (the sigmf package):
-    (n,) complex for one channel, (channels, n) for more."""
-    from sigmf import sigmffile
-    f = sigmffile.fromfile(str(path))
-    z = np.asarray(f.read_samples())
-    rate = f.get_global_field("core:sample_rate")
-    nch = f.get_global_field("core:num_channels") or 1
-    if nch > 1:
-        z = z.reshape(-1, nch).T if z.ndim == 1 else z.T
-    return z, rate
