@@ -13,7 +13,7 @@
  *   - an accepted command line has every field in its range: hop 1..window
  *     of the preset (or 0), channel -1..65535, threads 1..CRPFB_MAX_THREADS,
  *     calibrate 0 or 100..OPTIONS_CALIBRATE_MAX, a configuration the library
- *     accepts, rate 0 or the preset's, mix and threshold finite (or unset),
+ *     accepts, rate 0 or the preset's, mix finite, threshold finite, inf or unset,
  *     pfa in (0, 1), noise shape in the noise generator's range, INPUT one
  *     of the arguments;
  *   - whole() accepts exactly the digit strings whose value (compared as
@@ -141,7 +141,8 @@ static void check_accepted(const options *o, int argc, char **argv)
              "calibrate %zu", o->calibrate);
     FZ_CHECK(o->rate == 0 || o->rate == cfg.sample_rate, "rate %.17g", o->rate);
     FZ_CHECK(isfinite(o->mix), "mix %.17g", o->mix);
-    FZ_CHECK(isnan(o->threshold) || isfinite(o->threshold), "threshold %.17g", o->threshold);
+    FZ_CHECK(isnan(o->threshold) || isfinite(o->threshold) || o->threshold == HUGE_VAL, "threshold %.17g",
+             o->threshold); /* unset, a number, or inf: never detect */
     FZ_CHECK(o->pfa > 0 && o->pfa < 1, "pfa %.17g", o->pfa);
     FZ_CHECK(o->noise_shape >= CRPFB_NOISE_SHAPE_MIN && o->noise_shape <= CRPFB_NOISE_SHAPE_MAX,
              "shape %.17g", o->noise_shape);

@@ -110,8 +110,11 @@ def cli_rows(cli, path, hop=None, threshold=None, normalise="floor", mix=0.0, ca
     if calibrate is not None:
         args += ["--calibrate", str(calibrate)]
     r = subprocess.run(args + [path], capture_output=True, text=True, timeout=120)
-    assert r.returncode == 0, r.stderr
-    return [json.loads(line) for line in r.stdout.splitlines()]
+    rows = [json.loads(line) for line in r.stdout.splitlines()]
+    # exit 3: every window written, some refused (their lines carry "error")
+    refused = any("error" in row for row in rows)
+    assert r.returncode == (3 if refused else 0), r.stderr
+    return rows
 
 
 def check_equal(table, want, path_of):

@@ -42,7 +42,8 @@ void options_usage(FILE *f)
         "                       table (default 1e-3)\n"
         "  --noise-shape S      noise of the table entry or the calibration, %g..%g:\n"
         "                       1 Gaussian (default), 0.5 CGG\n"
-        "  --threshold V        threshold V on the normalised metric (instead of --pfa)\n"
+        "  --threshold V        threshold V on the normalised metric (instead of --pfa);\n"
+        "                       inf: never detect (the metrics only)\n"
         "  --calibrate N        threshold from N noise-only windows of the noise shape,\n"
         "                       100..%u (GEV fit; for configurations without a table entry)\n"
         "  --normalise MODE     floor (default): running noise floor per channel;\n"
@@ -233,8 +234,13 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
                            optarg, CRPFB_NOISE_SHAPE_MIN, CRPFB_NOISE_SHAPE_MAX);
             break;
         case O_THRESHOLD:
+            if (strcmp(optarg, "inf") == 0) { /* never detect: the metrics only */
+                o->threshold = HUGE_VAL;
+                break;
+            }
             if (decimal(optarg, 1, &o->threshold))
-                return bad(err, errlen, "--threshold '%s': needs a finite number", optarg);
+                return bad(err, errlen, "--threshold '%s': needs a finite number, or inf (never detect)",
+                           optarg);
             break;
         case O_CALIBRATE:
             w = whole(optarg, 100, OPTIONS_CALIBRATE_MAX, &v);
