@@ -74,10 +74,19 @@ def test_integers_plain_digits_only(run, ok, opt, value):
 ] + [
     (o, v) for o in ["--mix", "--threshold"]
     for v in [" 5", "5 ", "+5", "--5", "0x10", "inf", "-inf", "nan", "1e999", "-1e999", "", "-",
-              "5,0"]
+              "5,0", "Inf", " inf"]
+    if (o, v) != ("--threshold", "inf")  # never detect: accepted (test_threshold_inf)
 ])
 def test_reals_plain_and_finite(run, ok, opt, value):
     _one_line(run(opt, value, ok), 2, f"{opt} '{value}'")
+
+
+def test_threshold_inf(run, ok):
+    """--threshold inf: every window's metric, none detected."""
+    r = run("--filters", 64, "--threshold", "inf", ok)
+    assert r.returncode == 0, r.stderr
+    lines = [json.loads(x) for x in r.stdout.decode().splitlines()]
+    assert lines and all(x["detected"] is False and np.isfinite(x["metric"]) for x in lines)
 
 
 @pytest.mark.parametrize("args", [

@@ -408,7 +408,7 @@ def test_integer_arguments_refused(recordings, value):
         refused(value, "window", archive.window_starts, 5000, value, 1)
     refused(value, "hop", archive.window_starts, 5000, WINDOW, value)
     refused(value, "hop", archive.plan_file, rec, WINDOW, value)
-    refused(value, "calibrate_windows", archive.calibrate, crpfb.Config.sim2(filters=FILTERS),
+    refused(value, "windows", archive.calibrate, crpfb.Config.sim2(filters=FILTERS),
             value)
     refused(value, "start", rec.read, value, rec.samples)
     refused(value, "stop", rec.read, 0, value)
