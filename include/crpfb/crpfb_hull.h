@@ -11,7 +11,12 @@
  * R = floor(pfa n) is a nominal depth only: the realised rate is higher
  * (crpfb_hull_calibrate chooses the depth on held-out points instead).
  * Repeated points: one copy is a vertex, the others lie on it (removing a
- * copy loses no area); collinear boundary points are not vertices.
+ * copy loses no area); collinear boundary points are not vertices. Learning
+ * always ends (every loop is bounded; a chain that rounding breaks is
+ * rebuilt from scratch). The side tests are floating point: for points
+ * collinear only up to rounding (a hull thinner than ~1e-12 of its length)
+ * a training point may test outside; exact on points whose cross products
+ * are exact (small integers, dyadic lattices) and in general position.
  *
  * Memory: the caller's work buffer of crpfb_hull_work_bytes(n) bytes (any
  * alignment) and the output vertex arrays; nothing is allocated.
@@ -67,7 +72,10 @@ crpfb_status crpfb_hull_calibrate(const double *x, const double *y, size_t n, co
                                   size_t *count, size_t *peel, size_t *held_out);
 
 /* 1 when (px, py) lies strictly outside the counter-clockwise polygon of
- * count vertices (or a coordinate is not finite), 0 inside or on it. */
+ * count vertices (or a coordinate is not finite), 0 inside or on it. "On"
+ * allows the rounding of the side test (a relative 1e-12 of its terms), so
+ * that nearly collinear training points the learning left off the boundary
+ * are not outside. */
 int crpfb_hull_outside(const double *vx, const double *vy, size_t count, double px, double py);
 
 /* Area of the counter-clockwise polygon (shoelace). */

@@ -9,6 +9,7 @@
  * lost is area(u, v, x) - area(that hull). Every vertex keeps its loss; a
  * removal changes only the losses of u, x and the new chain between them.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -417,6 +418,15 @@ crpfb_status crpfb_hull_calibrate(const double *x, const double *y, size_t n, co
     return CRPFB_OK;
 }
 
+/* 1 when q lies to the right of a -> b by more than the rounding of the
+ * cross product itself (a relative 1e-12 of its terms): points the chain
+ * took as on an edge, nearly collinear ones, stay inside. */
+static int right_of(pt a, pt b, pt q)
+{
+    const double l = (b.x - a.x) * (q.y - a.y), r = (b.y - a.y) * (q.x - a.x);
+    return l - r < -1e-12 * (fabs(l) + fabs(r));
+}
+
 int crpfb_hull_outside(const double *vx, const double *vy, size_t count, double px, double py)
 {
     size_t i;
@@ -431,7 +441,7 @@ int crpfb_hull_outside(const double *vx, const double *vy, size_t count, double 
         a.y = vy[0];
         b.x = vx[count - 1];
         b.y = vy[count - 1];
-        if (cross(a, b, q) != 0)
+        if (right_of(a, b, q) || right_of(b, a, q))
             return 1;
         return !((q.x - a.x) * (q.x - b.x) <= 0 && (q.y - a.y) * (q.y - b.y) <= 0);
     }
@@ -441,7 +451,7 @@ int crpfb_hull_outside(const double *vx, const double *vy, size_t count, double 
         a.y = vy[i];
         b.x = vx[(i + 1) % count];
         b.y = vy[(i + 1) % count];
-        if (cross(a, b, q) < 0)
+        if (right_of(a, b, q))
             return 1;
     }
     return 0;
