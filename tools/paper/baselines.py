@@ -311,7 +311,11 @@ def run_equal_pfa(a):
     path = C.RESULTS / "baselines_detection.json"
     out = json.loads(path.read_text())
     snrs = [int(v) for v in a.snrs.split(",")]
-    eq = {"h0": a.h0, "h1": a.h1, "snr": snrs, "seed": a.seed, "pfas": list(EQ_PFAS), "sims": {}}
+    sizes = sorted({int(v) for v in a.train_sizes.split(",") if v} | {a.h0})
+    if sizes[0] < 1 or sizes[-1] > a.h0:
+        raise SystemExit(f"--train-sizes must lie in 1 .. --h0 ({a.h0})")
+    eq = {"h0": a.h0, "h1": a.h1, "snr": snrs, "seed": a.seed, "pfas": list(EQ_PFAS),
+          "train_sizes": sizes, "sims": {}}
     for sim in a.sims.split(","):
         fb = crpfb.Detector(config(sim, FB))
         cr = crpfb.Detector(C.config(sim, "CRPF-detector"))
@@ -338,26 +342,31 @@ def run_equal_pfa(a):
         t_h1 = time.time() - t0
         res = {"seconds_h0": t_h0, "seconds_h1": t_h1, "rows": []}
         print(f"{sim}: H0 windows {t_h0:.0f} s, signals {t_h1:.0f} s", file=sys.stderr)
-        for pfa in EQ_PFAS:
-            hulls = {"floor(Pfa n)": crpfb.hull_learn(train[:, 0], train[:, 1], pfa=pfa)}
-            try:
-                hulls["held-out"] = crpfb.hull_learn(train[:, 0], train[:, 1], pfa=pfa,
-                                                     holdout=(held[:, 0], held[:, 1]))
-            except crpfb.CrpfbError as e:  # too few training windows for this Pfa
-                res.setdefault("refused", []).append(f"Pfa {pfa:g}: {e}")
-            for how, hull in hulls.items():
-                realised = float(np.mean(hull.detect(check[:, 0], check[:, 1])))
-                d_fb = {snr: hull.detect(f1[snr][:, 0], f1[snr][:, 1]) for snr in snrs}
-                for target, label in ((pfa, "nominal Pfa"), (realised, "hull's realised Pfa")):
-                    thr = C.empirical_threshold(m_thr, target)
-                    d_cr = {snr: m1[snr] > thr for snr in snrs}
-                    res["rows"].append(dict(
-                        pfa=pfa, hull=how, peeled=hull.peeled, vertices=len(hull.x),
-                        holdout_pfa=hull.holdout_pfa, fb_realised=realised, crpf_target=label,
-                        crpf_threshold=thr, crpf_realised=float(np.mean(m_check > thr)),
-                        fb_pd=[float(d_fb[v].mean()) for v in snrs],
-                        crpf_pd=[float(d_cr[v].mean()) for v in snrs],
-                        diff=[paired(d_fb[v], d_cr[v]) for v in snrs]))
+        for nt in sizes:
+            # the first nt windows of each set: the FB-CRPF learns on nt and chooses the
+            # depth on nt held-out ones; the CRPF-detector's threshold comes from 2 nt
+            tr, ho, mt = train[:nt], held[:nt], m_thr[:2 * nt]
+            for pfa in EQ_PFAS:
+                hulls = {"floor(Pfa n)": crpfb.hull_learn(tr[:, 0], tr[:, 1], pfa=pfa)}
+                try:
+                    hulls["held-out"] = crpfb.hull_learn(tr[:, 0], tr[:, 1], pfa=pfa,
+                                                         holdout=(ho[:, 0], ho[:, 1]))
+                except (crpfb.CrpfbError, ValueError) as e:  # too few windows for this Pfa
+                    res.setdefault("refused", []).append(f"{nt} windows, Pfa {pfa:g}: {e}")
+                for how, hull in hulls.items():
+                    realised = float(np.mean(hull.detect(check[:, 0], check[:, 1])))
+                    d_fb = {v: hull.detect(f1[v][:, 0], f1[v][:, 1]) for v in snrs}
+                    for target, label in ((pfa, "nominal Pfa"), (realised, "hull's realised Pfa")):
+                        thr = C.empirical_threshold(mt, target)
+                        d_cr = {v: m1[v] > thr for v in snrs}
+                        res["rows"].append(dict(
+                            train=nt, pfa=pfa, hull=how, peeled=hull.peeled, vertices=len(hull.x),
+                            holdout_pfa=hull.holdout_pfa, fb_realised=realised,
+                            crpf_target=label, crpf_threshold=thr,
+                            crpf_realised=float(np.mean(m_check > thr)),
+                            fb_pd=[float(d_fb[v].mean()) for v in snrs],
+                            crpf_pd=[float(d_cr[v].mean()) for v in snrs],
+                            diff=[paired(d_fb[v], d_cr[v]) for v in snrs]))
         eq["sims"][sim] = res
         # merge with the simulations another run of the same sizes saved meanwhile
         out = json.loads(path.read_text())
@@ -373,30 +382,65 @@ def write_equal_pfa(eq):
     """The section of baselines_detection.md on equal realised false-alarm rates."""
     h0, h1 = eq["h0"], eq["h1"]
     body = ("\n## FB-CRPF and CRPF-detector at equal realised false-alarm rates\n\n"
-            f"Per simulation: {h0} FB-CRPF H0 windows learn the hull, {h0} more (held out) choose "
-            f"its peel depth, {h0} fresh ones measure its realised Pfa; the CRPF-detector's "
-            f"threshold is the empirical quantile of {2 * h0} H0 metrics, its realised Pfa "
-            f"measured on {h0} fresh ones; {h1} signals per SNR, the same signals for both "
-            "detectors. \"floor(Pfa n)\" is the hull of the tables above (peel depth floor(Pfa n)); "
-            "\"held-out\" the hull whose depth is chosen on the held-out windows "
-            "(`crpfb.hull_learn(..., holdout=)`, crpfb_hull_calibrate). The CRPF-detector runs "
-            "at the nominal Pfa and at the hull's realised one. Pd difference: FB-CRPF minus "
-            "CRPF-detector on the same signals, with its 95% half-width "
-            "(`tools/paper/baselines.py equal-pfa`).\n\n")
+            f"Per simulation three disjoint sets of {h0} FB-CRPF H0 windows: n of the first learn "
+            "the hull, n of the second (held out) choose its peel depth, all of the third measure "
+            f"its realised Pfa; the CRPF-detector's threshold is the empirical quantile of 2 n of "
+            f"its H0 metrics, its realised Pfa measured on {h0} fresh ones; {h1} signals per SNR, "
+            "the same signals for both detectors. Hull \"floor(Pfa n)\" peels floor(Pfa n) points "
+            "(the tables above); \"held-out\" has its depth chosen on the held-out windows "
+            "(`crpfb.hull_learn(..., holdout=)`, crpfb_hull_calibrate). The CRPF-detector runs at "
+            "the nominal Pfa and at the hull's realised one. Each SNR cell: Pd of the FB-CRPF / "
+            "Pd of the CRPF-detector, and their difference on the same signals with its 95% "
+            "half-width (`tools/paper/baselines.py equal-pfa`).\n\n")
     rows = []
     for sim, res in eq["sims"].items():
         for r in res["rows"]:
-            for k, snr in enumerate(eq["snr"]):
-                d, w = r["diff"][k]
-                rows.append([sim, f"{r['pfa']:.0e}", r["hull"], r["peeled"],
-                             f"{r['fb_realised']:.2e}", r["crpf_target"],
-                             f"{r['crpf_realised']:.2e}", snr, f"{r['fb_pd'][k]:.3f}",
-                             f"{r['crpf_pd'][k]:.3f}", f"{d:+.3f} +- {w:.3f}"])
-        rows += [[sim, "", "refused", "", "", note, "", "", "", "", ""]
+            cells = [f"{r['fb_pd'][k]:.3f} / {r['crpf_pd'][k]:.3f} ({d:+.3f} +- {w:.3f})"
+                     for k, (d, w) in enumerate(r["diff"])]
+            rows.append([sim, r.get("train", h0), f"{r['pfa']:.0e}",
+                         f"{r['hull']} ({r['peeled']})", f"{r['fb_realised']:.2e}",
+                         r["crpf_target"], f"{r['crpf_realised']:.2e}"] + cells)
+        rows += [[sim, "", "", "refused", "", note, ""] + [""] * len(eq["snr"])
                  for note in res.get("refused", [])]
-    body += C.md_table(["sim", "nominal Pfa", "hull", "peeled", "FB-CRPF realised Pfa",
-                        "CRPF-detector at", "CRPF-detector realised Pfa", "SNR (dB)",
-                        "Pd FB-CRPF", "Pd CRPF-detector", "Pd difference"], rows) + "\n"
+    body += C.md_table(["sim", "n", "nominal Pfa", "hull (peeled)", "FB-CRPF realised Pfa",
+                        "CRPF-detector at", "CRPF-detector realised Pfa"]
+                       + [f"{v} dB" for v in eq["snr"]], rows) + "\n"
+    # the verdict, read off the rows: both detectors at the same realised rate
+    body += ("\n**Which holds.** With both detectors at the same realised false-alarm rate (the "
+             "CRPF-detector's threshold set to the hull's realised rate; its own realised rate on "
+             "fresh windows is listed), the FB-CRPF's Pd minus the CRPF-detector's:\n\n")
+    for sim, res in eq["sims"].items():
+        for r in res["rows"]:
+            if r["crpf_target"] != "hull's realised Pfa":
+                continue
+            cells = []
+            for k, v in enumerate(eq["snr"]):
+                d, w = r["diff"][k]
+                verdict = ("FB-CRPF better" if d - w > 0 else
+                           "CRPF-detector better" if d + w < 0 else "no significant difference")
+                cells.append(f"{v} dB {d:+.3f} +- {w:.3f} ({verdict})")
+            body += (f"- {sim}, n = {r.get('train', h0)}, {r['hull']} hull at nominal "
+                     f"{r['pfa']:.0e} (realised {r['fb_realised']:.2e}): " + "; ".join(cells)
+                     + "\n")
+    if -11 in eq["snr"]:
+        k = eq["snr"].index(-11)
+        for sim, res in eq["sims"].items():
+            ds = [r["diff"][k] for r in res["rows"] if r["crpf_target"] == "hull's realised Pfa"]
+            lo, hi = min(d for d, _ in ds), max(d for d, _ in ds)
+            if all(d - w > 0 for d, w in ds):
+                say = (f"the FB-CRPF detects better than the CRPF-detector at equal realised "
+                       f"false-alarm rates in every configuration measured (Pd higher by "
+                       f"{lo:+.3f} to {hi:+.3f}, each beyond its 95% half-width)")
+            elif all(d + w < 0 for d, w in ds):
+                say = (f"the CRPF-detector detects better ({lo:+.3f} to {hi:+.3f}): the claim "
+                       "does not hold at equal realised rates")
+            else:
+                say = (f"the comparison is mixed ({lo:+.3f} to {hi:+.3f}, not every difference "
+                       "beyond its 95% half-width): the claim is not established")
+            body += f"\nAt -11 dB on {sim}, {say}.\n"
+        body += ("\nOne training set per n: a hull learned on another draw of n windows has "
+                 "another realised rate (the smaller n, the more so), and the differences above "
+                 "do not include that spread.\n")
     return body
 
 
@@ -715,6 +759,8 @@ def main():
         p.add_argument("--reps", type=int, default=200, help="timing: windows per entry")
         p.add_argument("--sims", default="sim2", help="equal-pfa: simulations, comma-separated")
         p.add_argument("--snrs", default="-13,-11,-9", help="equal-pfa: SNRs (dB)")
+        p.add_argument("--train-sizes", default="3000,10000",
+                       help="equal-pfa: smaller training sets (first windows of each set)")
     a = C.parse_args(__doc__, default_h0={"detect": 20_000, "sweeps": 20_000,
                                           "equal-pfa": 40_000}.get(what, 0),
                      default_h1={"detect": 200, "sweeps": 500, "parallel": 200,
