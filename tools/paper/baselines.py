@@ -367,6 +367,23 @@ def run_equal_pfa(a):
                             fb_pd=[float(d_fb[v].mean()) for v in snrs],
                             crpf_pd=[float(d_cr[v].mean()) for v in snrs],
                             diff=[paired(d_fb[v], d_cr[v]) for v in snrs]))
+        # the spread over training draws: disjoint sets of the smallest n, floor(Pfa n) hull
+        nt = sizes[0]
+        for pfa in EQ_PFAS:
+            draws = []
+            for j in range(a.h0 // nt):
+                tr = train[j * nt:(j + 1) * nt]
+                try:
+                    hull = crpfb.hull_learn(tr[:, 0], tr[:, 1], pfa=pfa)
+                except crpfb.CrpfbError:
+                    continue
+                realised = float(np.mean(hull.detect(check[:, 0], check[:, 1])))
+                thr = C.empirical_threshold(m_thr, realised)
+                draws.append(dict(fb_realised=realised,
+                                  crpf_realised=float(np.mean(m_check > thr)),
+                                  diff=[paired(hull.detect(f1[v][:, 0], f1[v][:, 1]),
+                                               m1[v] > thr) for v in snrs]))
+            res.setdefault("draws", []).append(dict(train=nt, pfa=pfa, runs=draws))
         eq["sims"][sim] = res
         # merge with the simulations another run of the same sizes saved meanwhile
         out = json.loads(path.read_text())
@@ -422,25 +439,45 @@ def write_equal_pfa(eq):
             body += (f"- {sim}, n = {r.get('train', h0)}, {r['hull']} hull at nominal "
                      f"{r['pfa']:.0e} (realised {r['fb_realised']:.2e}): " + "; ".join(cells)
                      + "\n")
+    for sim, res in eq["sims"].items():
+        for dr in res.get("draws", []):
+            runs = dr["runs"]
+            if not runs or -11 not in eq["snr"]:
+                continue
+            k = eq["snr"].index(-11)
+            rr = [r["fb_realised"] for r in runs]
+            dd = [r["diff"][k] for r in runs]
+            body += (f"- {sim}, {len(runs)} disjoint training draws of n = {dr['train']}, "
+                     f"floor(Pfa n) hull at nominal {dr['pfa']:.0e}: realised {min(rr):.2e} .. "
+                     f"{max(rr):.2e}; at -11 dB the difference ranges {min(d for d, _ in dd):+.3f}"
+                     f" .. {max(d for d, _ in dd):+.3f} (mean {np.mean([d for d, _ in dd]):+.3f});"
+                     f" FB-CRPF better in {sum(d - w > 0 for d, w in dd)}, CRPF-detector better "
+                     f"in {sum(d + w < 0 for d, w in dd)}, no significant difference in "
+                     f"{sum(abs(d) <= w for d, w in dd)}\n")
     if -11 in eq["snr"]:
         k = eq["snr"].index(-11)
         for sim, res in eq["sims"].items():
             ds = [r["diff"][k] for r in res["rows"] if r["crpf_target"] == "hull's realised Pfa"]
+            ds += [r["diff"][k] for dr in res.get("draws", []) for r in dr["runs"]]
             lo, hi = min(d for d, _ in ds), max(d for d, _ in ds)
-            if all(d - w > 0 for d, w in ds):
+            fb = sum(d - w > 0 for d, w in ds)
+            cr = sum(d + w < 0 for d, w in ds)
+            if cr == 0 and all(d > 0 for d, _ in ds):
                 say = (f"the FB-CRPF detects better than the CRPF-detector at equal realised "
-                       f"false-alarm rates in every configuration measured (Pd higher by "
-                       f"{lo:+.3f} to {hi:+.3f}, each beyond its 95% half-width)")
-            elif all(d + w < 0 for d, w in ds):
-                say = (f"the CRPF-detector detects better ({lo:+.3f} to {hi:+.3f}): the claim "
-                       "does not hold at equal realised rates")
+                       f"false-alarm rates: every difference measured is positive ({lo:+.3f} to "
+                       f"{hi:+.3f}), {fb} of {len(ds)} beyond their 95% half-width, none in the "
+                       "CRPF-detector's favour")
+            elif fb == 0 and all(d < 0 for d, _ in ds):
+                say = (f"the CRPF-detector detects better ({lo:+.3f} to {hi:+.3f}, {cr} of "
+                       f"{len(ds)} beyond their 95% half-width): the claim does not hold")
             else:
-                say = (f"the comparison is mixed ({lo:+.3f} to {hi:+.3f}, not every difference "
-                       "beyond its 95% half-width): the claim is not established")
+                say = (f"the comparison is mixed ({lo:+.3f} to {hi:+.3f}; {fb} of {len(ds)} "
+                       f"significantly for the FB-CRPF, {cr} for the CRPF-detector): the claim "
+                       "is not established")
             body += f"\nAt -11 dB on {sim}, {say}.\n"
-        body += ("\nOne training set per n: a hull learned on another draw of n windows has "
-                 "another realised rate (the smaller n, the more so), and the differences above "
-                 "do not include that spread.\n")
+        body += ("\nThe table uses one training set per n; a hull learned on another draw has "
+                 "another realised rate (the smaller n, the more so): the draws lines give that "
+                 "spread for the smallest n.\n")
     return body
 
 
