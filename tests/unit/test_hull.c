@@ -318,6 +318,51 @@ static void test_random_against_reference(void **state)
     }
 }
 
+/* The depth chosen on held-out points: the unit square's corners and 40
+ * interior points learn; 90 held-out points lie inside the square near its
+ * corners and 10 far above it. The bare hull (the square) lets exactly the
+ * 10 out, a first peel cuts a corner and more: pfa 0.1 (10 of 100) keeps
+ * depth 0; pfa 0.05 cannot be met (CRPFB_E_HULL_PFA). Then the refusals. */
+static void test_calibrate(void **state)
+{
+    double x[44], y[44], hx[100], hy[100], vx[MAXN], vy[MAXN];
+    size_t i, count = 99, peel = 99, out = 99;
+    (void)state;
+    x[0] = 0, y[0] = 0, x[1] = 1, y[1] = 0, x[2] = 1, y[2] = 1, x[3] = 0, y[3] = 1;
+    for (i = 4; i < 44; i++) { /* a grid strictly inside */
+        x[i] = 0.1 + 0.8 * (double)((i - 4) % 8) / 7.0;
+        y[i] = 0.1 + 0.8 * (double)((i - 4) / 8) / 4.0;
+    }
+    for (i = 0; i < 100; i++) {
+        hx[i] = 0.05 + 0.9 * (double)(i % 10) / 9.0;
+        hy[i] = i < 90 ? 0.05 + 0.9 * (double)(i / 10) / 8.0 : 2.0; /* the last 10 above */
+    }
+    assert_int_equal(crpfb_hull_calibrate(x, y, 44, hx, hy, 100, 0.1, work, sizeof work, vx, vy,
+                                          MAXN, &count, &peel, &out),
+                     CRPFB_OK);
+    /* depth 1 already cuts a corner off, letting some held-out points out of 0.1 nh = 10 */
+    assert_int_equal(peel, 0);
+    assert_int_equal(out, 10);
+    assert_int_equal(count, 4);
+    assert_int_equal(crpfb_hull_calibrate(x, y, 44, hx, hy, 100, 0.05, work, sizeof work, vx, vy,
+                                          MAXN, &count, &peel, &out),
+                     CRPFB_E_HULL_PFA);
+    assert_int_equal(crpfb_hull_calibrate(x, y, 44, hx, hy, 100, 0.0, work, sizeof work, vx, vy,
+                                          MAXN, &count, &peel, &out),
+                     CRPFB_E_PFA);
+    assert_int_equal(crpfb_hull_calibrate(x, y, 44, hx, hy, 100, 0.005, work, sizeof work, vx,
+                                          vy, MAXN, &count, &peel, &out),
+                     CRPFB_E_ARGUMENT); /* pfa nh < 1 */
+    assert_int_equal(crpfb_hull_calibrate(x, y, 44, NULL, hy, 100, 0.1, work, sizeof work, vx,
+                                          vy, MAXN, &count, &peel, &out),
+                     CRPFB_E_NULL);
+    hy[3] = NAN;
+    assert_int_equal(crpfb_hull_calibrate(x, y, 44, hx, hy, 100, 0.1, work, sizeof work, vx, vy,
+                                          MAXN, &count, &peel, &out),
+                     CRPFB_E_NONFINITE_INPUT);
+    assert_string_equal(crpfb_status_str(CRPFB_E_HULL_PFA), "CRPFB_E_HULL_PFA");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -325,6 +370,7 @@ int main(void)
         cmocka_unit_test(test_rings),      cmocka_unit_test(test_collinear),
         cmocka_unit_test(test_refusals),   cmocka_unit_test(test_repeated_points),
         cmocka_unit_test(test_random_against_reference),
+        cmocka_unit_test(test_calibrate),
     };
     alarm(30); /* a peel that loops fails the run instead of hanging it */
     return cmocka_run_group_tests(tests, NULL, NULL);
