@@ -340,7 +340,7 @@ def run_equal_pfa(a):
                 m1[snr][i] = cr.metric(z)
                 prog.update()
         t_h1 = time.time() - t0
-        res = {"seconds_h0": t_h0, "seconds_h1": t_h1, "rows": []}
+        res = {"h0": a.h0, "seconds_h0": t_h0, "seconds_h1": t_h1, "rows": []}
         print(f"{sim}: H0 windows {t_h0:.0f} s, signals {t_h1:.0f} s", file=sys.stderr)
         for nt in sizes:
             # the first nt windows of each set: the FB-CRPF learns on nt and chooses the
@@ -388,7 +388,7 @@ def run_equal_pfa(a):
         # merge with the simulations another run of the same sizes saved meanwhile
         out = json.loads(path.read_text())
         prev = out.get("equal_pfa", {})
-        if all(prev.get(k) == eq[k] for k in ("h0", "h1", "snr", "seed")):
+        if all(prev.get(k) == eq[k] for k in ("h1", "snr", "seed")):
             eq["sims"] = {**prev["sims"], **eq["sims"]}
         out["equal_pfa"] = eq
         C.save_json("baselines_detection", out)
@@ -398,11 +398,13 @@ def run_equal_pfa(a):
 def write_equal_pfa(eq):
     """The section of baselines_detection.md on equal realised false-alarm rates."""
     h0, h1 = eq["h0"], eq["h1"]
+    sizes = ", ".join(f"{r.get('h0', h0)} for {sim}" for sim, r in eq["sims"].items())
     body = ("\n## FB-CRPF and CRPF-detector at equal realised false-alarm rates\n\n"
-            f"Per simulation three disjoint sets of {h0} FB-CRPF H0 windows: n of the first learn "
-            "the hull, n of the second (held out) choose its peel depth, all of the third measure "
-            f"its realised Pfa; the CRPF-detector's threshold is the empirical quantile of 2 n of "
-            f"its H0 metrics, its realised Pfa measured on {h0} fresh ones; {h1} signals per SNR, "
+            f"Per simulation three disjoint sets of N FB-CRPF H0 windows (N = {sizes}): n of the "
+            "first learn the hull, n of the second (held out) choose its peel depth, all N of the "
+            "third measure its realised Pfa; the CRPF-detector's threshold is the empirical "
+            "quantile of 2 n of its H0 metrics, its realised Pfa measured on N fresh ones; "
+            f"{h1} signals per SNR, "
             "the same signals for both detectors. Hull \"floor(Pfa n)\" peels floor(Pfa n) points "
             "(the tables above); \"held-out\" has its depth chosen on the held-out windows "
             "(`crpfb.hull_learn(..., holdout=)`, crpfb_hull_calibrate). The CRPF-detector runs at "
