@@ -464,18 +464,18 @@ def write_equal_pfa(eq):
             lo, hi = min(d for d, _ in ds), max(d for d, _ in ds)
             fb = sum(d - w > 0 for d, w in ds)
             cr = sum(d + w < 0 for d, w in ds)
-            if cr == 0 and all(d > 0 for d, _ in ds):
-                say = (f"the FB-CRPF detects better than the CRPF-detector at equal realised "
-                       f"false-alarm rates: every difference measured is positive ({lo:+.3f} to "
-                       f"{hi:+.3f}), {fb} of {len(ds)} beyond their 95% half-width, none in the "
-                       "CRPF-detector's favour")
-            elif fb == 0 and all(d < 0 for d, _ in ds):
-                say = (f"the CRPF-detector detects better ({lo:+.3f} to {hi:+.3f}, {cr} of "
-                       f"{len(ds)} beyond their 95% half-width): the claim does not hold")
+            span = (f"{lo:+.3f} to {hi:+.3f}; {fb} of {len(ds)} significantly for the FB-CRPF, "
+                    f"{cr} for the CRPF-detector")
+            if cr == 0 and fb > 0:
+                say = ("the FB-CRPF detects better than the CRPF-detector at equal realised "
+                       f"false-alarm rates ({span}): the claim holds")
+            elif fb == 0 and cr > 0:
+                say = f"the CRPF-detector detects better ({span}): the claim does not hold"
+            elif fb > 0 and cr > 0:
+                say = (f"the comparison is mixed ({span}): which detector wins depends on the "
+                       "training draw and the rate, and the claim does not hold in general")
             else:
-                say = (f"the comparison is mixed ({lo:+.3f} to {hi:+.3f}; {fb} of {len(ds)} "
-                       f"significantly for the FB-CRPF, {cr} for the CRPF-detector): the claim "
-                       "is not established")
+                say = f"no significant difference ({span})"
             body += f"\nAt -11 dB on {sim}, {say}.\n"
         body += ("\nThe table uses one training set per n; a hull learned on another draw has "
                  "another realised rate (the smaller n, the more so): the draws lines give that "
