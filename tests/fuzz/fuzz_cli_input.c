@@ -3,8 +3,8 @@
  * (tools/cli/input.c): SigMF metadata (cJSON) and data, WAV through
  * libsndfile, raw cf32 from a file and from standard input.
  *
- * The first byte picks what the rest becomes, written to files in a private
- * temporary folder:
+ * The first byte picks what the rest becomes, written to files in a fresh
+ * temporary folder (under /dev/shm or /tmp, removed after each input):
  *   0: SigMF, metadata and data as given (2 bytes of metadata length)
  *   1: SigMF, metadata built from fields picked by the bytes (datatypes,
  *      sample rates such as 1e999 or "512", channel counts), then data
@@ -43,20 +43,17 @@ static void cleanup(void)
     rmdir(dir);
 }
 
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerInitialize(int *argc, char ***argv)
+/* A fresh folder per input, removed after it: nothing is left behind when
+ * the run is stopped. */
+static void make_dir(void)
 {
     const char *base = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
-    (void)argc;
-    (void)argv;
     snprintf(dir, sizeof dir, "%s/fuzz_cli_input.XXXXXX", base);
-    if (mkdtemp(dir) == NULL) abort();
+    FZ_CHECK(mkdtemp(dir) != NULL, "mkdtemp in %s", base);
     snprintf(meta_path, sizeof meta_path, "%s/r.sigmf-meta", dir);
     snprintf(data_path, sizeof data_path, "%s/r.sigmf-data", dir);
     snprintf(wav_path, sizeof wav_path, "%s/r.wav", dir);
     snprintf(raw_path, sizeof raw_path, "%s/r.cf32", dir);
-    atexit(cleanup);
-    return 0;
 }
 
 static void put_file(const char *path, const void *p, size_t n)
@@ -178,8 +175,7 @@ static void check_raw(const input *in, const uint8_t *bytes, const float *got, s
     }
 }
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+static void run_one(const uint8_t *data, size_t size)
 {
     static uint8_t buf[1u << 17];
     static char meta[4096];
@@ -194,11 +190,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     int rc, use_stdin = 0;
     long got = 0;
 
-    if (size > 60000) return 0;
     mode = fz_u8(&r);
     sizes = fz_u8(&r);
-    unlink(meta_path);
-    unlink(data_path);
     switch (mode % 6u) {
     case 0: {
         size_t m = ((size_t)fz_u8(&r) | (size_t)fz_u8(&r) << 8) % 4096u;
@@ -248,7 +241,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rc != 0) {
         one_line(err, "input_open");
         input_close(&in);
-        return 0;
+        return;
     }
     FZ_CHECK(in.channels >= 1 && in.channels <= 65536, "channels %u", in.channels);
     FZ_CHECK(in.rate == 0 || (isfinite(in.rate) && in.rate > 0), "rate %.17g", in.rate);
@@ -290,5 +283,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     free(out);
     free(all);
     input_close(&in);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    if (size > 60000) return 0;
+    make_dir();
+    run_one(data, size);
+    cleanup();
     return 0;
 }
