@@ -121,3 +121,11 @@ def test_load_refuses_a_mirror_that_differs(lib, monkeypatch):
                         _lib.make_struct("crpfb_stream_config", tuple(spec), {}))
     with pytest.raises(crpfb.CrpfbAbiError, match=r"crpfb_stream_config\.floor_alpha: offset"):
         _lib.Library(lib.path)
+
+
+def test_status_names_match_the_library(lib):
+    """The fallback names (a library too old to name a status) are the library's own."""
+    from crpfb._lib import STATUS_NAMES
+    for v in range(-200, 1):
+        got = lib.dll.crpfb_status_str(v).decode()
+        assert STATUS_NAMES.get(v, "CRPFB_E_UNKNOWN") == got, (v, got)
