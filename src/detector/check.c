@@ -65,14 +65,16 @@ crpfb_status crpfb__config_plan(const crpfb_config *cfg, crpfb__plan *plan)
     st = crpfb__algo_find(cfg, &plan->algo);
     if (st != CRPFB_OK)
         return st;
+    /* the model's bounds before any option's: the stages' ranges build on
+     * them, and a bad paper field gets its status whatever the options */
+    st = crpfb__model_check(cfg);
+    if (st != CRPFB_OK)
+        return st;
     for (s = 0; s < CRPFB__STAGE_COUNT; s++) {
         st = crpfb__stage_find(cfg, plan->algo, s, &plan->stage[s]);
         if (st != CRPFB_OK)
             return st;
     }
-    st = crpfb__model_check(cfg);
-    if (st != CRPFB_OK)
-        return st;
     if (plan->algo->check != NULL) {
         st = plan->algo->check(cfg);
         if (st != CRPFB_OK)
