@@ -67,10 +67,12 @@ crpfb_status crpfb__algo_find(const crpfb_config *cfg, const crpfb__algo **algo)
     return CRPFB_E_EVALUATION; /* the grid runs only the one-particle bank */
 }
 
-/* What a configuration asks for, known even when the stage is left out. */
+/* What a configuration asks for, known even when the stage is left out:
+ * for the front end any shape but off (0 or 1), so that a shape the built
+ * stage refuses is not run as the paper's detector either (NaN too). */
 static int asks_front_end(const crpfb_config *cfg)
 {
-    return cfg->front_end.shape > 0.0 && cfg->front_end.shape < 1.0;
+    return !(cfg->front_end.shape == 0.0 || cfg->front_end.shape == 1.0);
 }
 
 static int asks_followup(const crpfb_config *cfg)

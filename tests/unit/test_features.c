@@ -80,6 +80,31 @@ static void test_bad_options_of_built(void **state)
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_WITH_FOLLOWUP ? CRPFB_E_FOLLOWUP : CRPFB_E_NOT_BUILT);
 }
 
+/* A front-end shape that is not off (0 or 1) is never run as the paper's
+ * detector: out of its range it is refused as before when the front end is
+ * built, and as not built when it is left out; 0 and 1 run everywhere. */
+static void test_front_end_shapes(void **state)
+{
+    static const double bad[] = {2.0, -1.0, 0.25, 1.0 + 1e-12, -0.0 - 1e-300};
+    crpfb_config cfg;
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        small(&cfg);
+        cfg.front_end.shape = bad[i];
+        if (crpfb_config_check(&cfg) != (CRPFB_WITH_FRONT_END ? CRPFB_E_FRONT_END : CRPFB_E_NOT_BUILT))
+            fail_msg("shape %g: %s", bad[i], crpfb_status_str(crpfb_config_check(&cfg)));
+        assert_int_equal(crpfb_workspace_size(&cfg), 0);
+    }
+    small(&cfg);
+    cfg.front_end.shape = NAN;
+    assert_int_equal(crpfb_config_check(&cfg),
+                     CRPFB_WITH_FRONT_END ? CRPFB_E_FRONT_END : CRPFB_E_NOT_BUILT);
+    small(&cfg);
+    cfg.front_end.shape = 1.0;
+    expect(&cfg, 1, "front end shape 1 (off)");
+}
+
 /* followup.bank_weight: the follow-up's statistic must stay finite for
  * every window the detector accepts, so a weight that could overflow it is
  * refused (1e300, DBL_MAX in float; 1e20 in double). */
@@ -123,6 +148,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_each_feature),
         cmocka_unit_test(test_bad_options_of_built),
+        cmocka_unit_test(test_front_end_shapes),
         cmocka_unit_test(test_followup_weight),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
