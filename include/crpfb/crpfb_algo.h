@@ -39,7 +39,7 @@ typedef enum crpfb_backward {
                                  step of process noise: (dT/2) sigma_v, sigma_v */
 } crpfb_backward;
 
-/* crpfb_config.tv: the total-variation feature of the track */
+/* crpfb_config.fb.tv_kind: the FB-CRPF's total-variation feature of the track */
 typedef enum crpfb_tv {
     CRPFB_TV_CURVE = 0, /* TV of the per-sample piecewise-linear IF over the window */
     CRPFB_TV_FREQ = 1,  /* sum |f_{k+1} - f_k| of the start frequencies */

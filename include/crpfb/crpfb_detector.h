@@ -42,7 +42,7 @@ typedef enum crpfb_prior {
  *   CRPFB_EVAL_EXACT  every filter correlates every subinterval with its own
  *                     atom h(f_k, c_k): the reference.
  *   CRPFB_EVAL_GRID   per subinterval, a power map |<z_k, h(f, c)>|^2 on the
- *                     grid f = i * grid_df, c = j * grid_dc (one dechirp and
+ *                     grid f = i * grid.df, c = j * grid.dc (one dechirp and
  *                     one FFT per chirp value); every filter looks its cost
  *                     up at its state rounded to the grid. The winner is then
  *                     replayed with the exact kernel, so the track, the local
@@ -170,7 +170,7 @@ typedef struct crpfb_config {
 /* The paper's experiments (docs/spec.md §8); default == sim2. */
 void crpfb_config_default(crpfb_config *cfg);
 /* The library's best detector for sim2's geometry and noise: sim2 behind the
- * front end for CGG(0.5) noise (front_end_shape 0.5; set it to 0 for
+ * front end for CGG(0.5) noise (front_end.shape 0.5; set it to 0 for
  * Gaussian noise), with the follow-up's three span levels, the whole-window
  * level and the bank's Psi (docs/results/beyond/README.md). No table entry:
  * calibrate its threshold (crpfb_calibrate). */
@@ -196,8 +196,9 @@ size_t crpfb_window_length(const crpfb_config *cfg);
 size_t crpfb_workspace_size(const crpfb_config *cfg);
 
 /* Grid of the chirplet chain: nf frequencies f_min .. f_max and nc chirp
- * rates c_min .. c_max, evenly spaced, the steps at most chain_df, chain_dc
- * (or their defaults). Any crpfb_config_check status. */
+ * rates c_min .. c_max, evenly spaced, the steps at most chain.df, chain.dc
+ * (or their defaults). Any crpfb_config_check status; CRPFB_E_NOT_BUILT
+ * without CRPFB_WITH_CHAIN. */
 crpfb_status crpfb_chain_grid(const crpfb_config *cfg, uint32_t *nf, uint32_t *nc);
 
 /* ---- detector ----------------------------------------------------------- */
@@ -256,8 +257,8 @@ typedef struct crpfb_result {
     const crpfb_real *chirp;    /* [P*K] c_k of the track, Hz/s */
     const crpfb_real *local;    /* [P*K] |<z_k, h(f_k, c_k)>|^2 */
     const crpfb_real *dcost;    /* [P*K] winner's incremental cost Delta C_k */
-    double tv;                  /* total variation of the track (cfg.tv_kind): the FB-CRPF's
-                                   second feature beside metric */
+    double tv;                  /* FB-CRPF: total variation of the track (cfg.fb.tv_kind), its
+                                   second feature beside metric; 0 for the other algorithms */
 } crpfb_result;
 
 /*

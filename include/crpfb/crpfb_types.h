@@ -62,7 +62,8 @@ typedef enum crpfb_status {
     CRPFB_E_FOLLOWUP = -29,       /* followup options out of range (crpfb_config in
                                      crpfb_detector.h), or a follow-up on an algorithm
                                      without one-particle trajectories */
-    CRPFB_E_EVALUATION = -23,     /* unknown evaluation, or CRPFB_EVAL_GRID with particles > 1 */
+    CRPFB_E_EVALUATION = -23,     /* unknown evaluation, or CRPFB_EVAL_GRID with particles > 1
+                                     or another algorithm than the bank */
     CRPFB_E_GRID_STEP = -24,      /* grid.df or grid.dc negative or not finite, grid.df not
                                      sample_rate / (R L) for an integer R in 1..64, or a grid
                                      too fine for 32-bit indices */

@@ -37,7 +37,7 @@ typedef enum crpfb_segment_id {
     CRPFB_SEG_WINNER,   /* P uint32: winner per block */
     CRPFB_SEG_SCRATCH,  /* CRPFB_MAX_THREADS x lanes x CRPFB__SCRATCH_ARRAYS reals */
     CRPFB_SEG_FOLLOWUP, /* the follow-up's (CRPFB_FOLLOWUP_BYTES; empty when it is off) */
-    CRPFB_SEG_FRONT_END, /* front_end_shape in (0, 1) only (else empty): 2*P*K*L reals, the
+    CRPFB_SEG_FRONT_END, /* front_end.shape in (0, 1) only (else empty): 2*P*K*L reals, the
                             window after the front end */
     CRPFB_SEG_GRID,     /* CRPFB_EVAL_GRID only (else empty): the filters' states, one
                            subinterval's power map, FFT tables and buffers, the map
@@ -58,11 +58,11 @@ typedef enum crpfb_segment_id {
                 CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)))
 
 /* Bytes of the follow-up's segment, added to CRPFB_WORKSPACE_BYTES for a
- * configuration with followup_candidates = R > 0 (0 when R is 0): 2R + T (4K
+ * configuration with followup.candidates = R > 0 (0 when R is 0): 2R + T (4K
  * + 2KL/S) reals, T = CRPFB_MAX_THREADS, for the candidates' indices and
  * costs, and per thread one trajectory (f, c), the first level's refined
  * span centres and one dechirped span of the longest span length KL/S. S is
- * followup_spans, or 1 with followup_whole (its span is the whole block). */
+ * followup.spans, or 1 with followup.whole (its span is the whole block). */
 #define CRPFB_FOLLOWUP_BYTES(R, K, L, S)                                            \
     ((R) == 0 ? (size_t)0                                                           \
               : CRPFB__RUP((2u * (size_t)(R) +                                      \
@@ -71,7 +71,7 @@ typedef enum crpfb_segment_id {
                                  2u * (size_t)(K) * (size_t)(L) / (size_t)(S))) *   \
                            sizeof(crpfb_real)))
 /* Bytes of the front end's segment, added to CRPFB_WORKSPACE_BYTES for a
- * configuration with front_end_shape in (0, 1): the window after the front
+ * configuration with front_end.shape in (0, 1): the window after the front
  * end, 2*P*K*L reals. */
 #define CRPFB_FRONT_END_BYTES(K, L, P)                                              \
     CRPFB__RUP(2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real))

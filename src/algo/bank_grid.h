@@ -27,8 +27,7 @@ typedef struct crpfb__grid_plan {
 
 /*
  * The plan of cfg (whose other fields are already valid): CRPFB_OK, or
- * CRPFB_E_GRID_STEP for a bad grid_df or grid_dc (checked whatever the
- * evaluation), or (CRPFB_EVAL_GRID) a grid so fine that the indices of the states (bounded by
+ * CRPFB_E_GRID_STEP for a bad grid.df or grid.dc, or (CRPFB_EVAL_GRID) a grid so fine that the indices of the states (bounded by
  * crpfb__state_bounds) do not fit 2^21.
  */
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl);

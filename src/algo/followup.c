@@ -33,7 +33,7 @@ typedef struct followup_mem {
     crpfb_real *best;    /* their costs, then their scores */
     crpfb_real *f, *c;   /* one candidate's trajectory, K each */
     crpfb_real *fc, *cc; /* the first level's refined IF and chirp at its span centres, K each */
-    crpfb_real *y;       /* one dechirped span, 2 Ls reals (the whole block with followup_whole) */
+    crpfb_real *y;       /* one dechirped span, 2 Ls reals (the whole block with followup.whole) */
     crpfb_real *scratch; /* the thread's bank scratch (the grid's atoms) */
 } followup_mem;
 
@@ -244,7 +244,7 @@ static int solve(double a[4][4], double b[4], int n)
 }
 
 /*
- * The whole-block level (followup_whole): the cubic IF a0 + a1 x + a2 x^2 +
+ * The whole-block level (followup.whole): the cubic IF a0 + a1 x + a2 x^2 +
  * a3 x^3, x the time from the block's centre, fitted by least squares to the
  * S spans' refined IF values fc and slopes cc at their centres (slopes
  * weighted by half a span, so both are in Hz; S = 2 is Hermite
@@ -284,7 +284,7 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
     return grid_max(det, mem->scratch, mem->y, N, &df, &dc);
 }
 
-/* One candidate's score: its levels, and the whole block with followup_whole. */
+/* One candidate's score: its levels, and the whole block with followup.whole. */
 static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
                                   uint32_t m, const followup_mem *mem)
 {

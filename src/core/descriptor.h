@@ -38,7 +38,7 @@ typedef struct crpfb__algo {
     /* once, after crpfb_init has placed the segments (may be NULL) */
     void (*prepare)(crpfb_detector *det);
     /* filters m0 .. m0 + count - 1 of r's block: cumulated costs into
-     * cost[0 .. count-1]. chunk(cfg) filters at a time, spread over threads;
+     * cost[0 .. count-1]. chunk(det) filters at a time, spread over threads;
      * chunk 0: all filters in one call on one thread */
     uint32_t (*chunk)(const crpfb_detector *det);
     void (*run)(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost);
