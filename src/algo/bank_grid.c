@@ -27,9 +27,11 @@ static uint64_t rup64(uint64_t x)
     return (x + (CRPFB_SEGMENT_ALIGN - 1)) & ~(uint64_t)(CRPFB_SEGMENT_ALIGN - 1);
 }
 
-/* The grid's arrays, placed once by crpfb_init at the start of the grid
- * segment (the exact bank's scratch, which the winner's replay uses, is a
- * segment of its own). */
+/* A view of the grid's arrays in the grid segment (placed once by
+ * crpfb_init; the exact bank's scratch, which the winner's replay uses, is a
+ * segment of its own). The view is rebuilt where it is needed, not kept in
+ * the workspace: the segment holds the arrays alone, so its size is the
+ * arrays' and does not depend on the pointer width. */
 typedef struct grid_arrays {
     crpfb__grid_plan pl;
     crpfb_real *f, *c, *v[4], *map, *work, *tab;
@@ -95,7 +97,7 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
     /* f, c, four steps of normals, the map indices of one step (uint32), the
      * map, the FFT work; with CRPFB_GRID_TABLE the indices of every step and
      * the rows spanned by each step */
-    pl->bytes = rup64(sizeof(struct grid_arrays)) + 7 * rup64((uint64_t)pl->lanes * r) + rup64(rows * pl->nf * r) +
+    pl->bytes = 7 * rup64((uint64_t)pl->lanes * r) + rup64(rows * pl->nf * r) +
                 rup64((uint64_t)CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) * r) +
                 rup64((uint64_t)CRPFB__PM_TABLE_REALS(cfg->samples_per_sub, pl->R) * r);
 #if CRPFB_GRID_TABLE
@@ -105,14 +107,11 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
 }
 
 
-/* Place the arrays in the grid segment, after the grid_arrays struct itself
- * (crpfb_init, once). */
-static grid_arrays *grid_arrays_place(crpfb_detector *det)
+/* The arrays of det's grid segment, in the order the plan counts them. */
+static void grid_arrays_of(const crpfb_detector *det, grid_arrays *g)
 {
     unsigned char *base = (unsigned char *)det->seg[CRPFB_SEG_GRID];
-    grid_arrays *g = (grid_arrays *)(void *)base;
     size_t seg, i;
-    base += CRPFB__RUP(sizeof(grid_arrays));
     (void)crpfb__grid_plan_make(&det->cfg, &g->pl); /* valid: crpfb_init checked it */
     seg = CRPFB__RUP(g->pl.lanes * sizeof(crpfb_real));
     g->f = (crpfb_real *)(void *)base;
@@ -130,7 +129,6 @@ static grid_arrays *grid_arrays_place(crpfb_detector *det)
     g->table = (uint32_t *)(void *)base;
     base += CRPFB__RUP((size_t)g->pl.steps * g->pl.lanes * 4u);
     g->span = (int32_t *)(void *)base;
-    return g;
 }
 
 /* Lowest and highest chirp row round(c / dc) of the states. */
@@ -211,17 +209,18 @@ static void look_up(const crpfb_detector *det, const uint32_t *restrict idx, siz
 static void grid_prepare(crpfb_detector *det)
 {
     const crpfb_config *cfg = &det->cfg;
-    grid_arrays *g = grid_arrays_place(det);
+    grid_arrays g;
 #if CRPFB_GRID_TABLE
     uint32_t p, k;
 #endif
-    crpfb__powermap_tables(cfg->samples_per_sub, g->pl.R, det->ts, (crpfb_real)g->pl.dc, g->tab);
+    grid_arrays_of(det, &g);
+    crpfb__powermap_tables(cfg->samples_per_sub, g.pl.R, det->ts, (crpfb_real)g.pl.dc, g.tab);
 #if CRPFB_GRID_TABLE
     for (p = 0; p < cfg->blocks; p++)
         for (k = 0; k < cfg->subs_per_block; k++) {
             const size_t s = (size_t)p * cfg->subs_per_block + k;
-            grid_step(det, g, p, k, &g->span[2 * s], &g->span[2 * s + 1]);
-            memcpy(g->table + s * g->pl.lanes, g->idx, (size_t)cfg->filters * sizeof(uint32_t));
+            grid_step(det, &g, p, k, &g.span[2 * s], &g.span[2 * s + 1]);
+            memcpy(g.table + s * g.pl.lanes, g.idx, (size_t)cfg->filters * sizeof(uint32_t));
         }
 #endif
 }
@@ -230,11 +229,11 @@ static void run_grid(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_rea
 {
     const crpfb_detector *det = r->det;
     const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block, M = det->cfg.filters;
-    grid_arrays *const gp = (grid_arrays *)det->seg[CRPFB_SEG_GRID];
-    grid_arrays g = *gp; /* (a copy: the arrays' pointers, read-only here) */
+    grid_arrays g;
     size_t j;
     uint32_t k;
 
+    grid_arrays_of(det, &g);
     (void)m0;
     (void)count; /* all M filters at once */
     for (j = 0; j < M; j++)
