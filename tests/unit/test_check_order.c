@@ -12,7 +12,10 @@ static void bad_model(int i, crpfb_config *cfg)
 {
     switch (i) {
     case 0:
-        cfg->sample_rate = 1e300; /* ts not positive in the real type */
+        if (sizeof(crpfb_real) < sizeof(double))
+            cfg->sample_rate = 1e300; /* ts not positive in float */
+        else
+            cfg->sigma_v = 1e300; /* (double holds that ts) */
         break;
     case 1:
         cfg->sigma_v = 1e37; /* the states' excursion: an atom's phase */

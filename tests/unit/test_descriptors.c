@@ -88,8 +88,8 @@ static void test_init_errors_leave_det(void **state)
         bad.blocks = 0;
         assert_int_equal(crpfb_init(&det, &bad, ws_a, WS_BYTES, NULL), CRPFB_E_BLOCKS);
         bad = cfg;
-        bad.sample_rate = 1e300;
-        assert_int_equal(crpfb_init(&det, &bad, ws_a, WS_BYTES, NULL), CRPFB_E_SAMPLE_RATE);
+        bad.sigma_v = 1e300;
+        assert_int_equal(crpfb_init(&det, &bad, ws_a, WS_BYTES, NULL), CRPFB_E_PHASE_RANGE);
         if (memcmp(&det, &before, sizeof det) != 0)
             fail_msg("configuration %d: a refused crpfb_init wrote *det", i);
     }
