@@ -2,7 +2,10 @@
  * check.c - validation and sizes of a configuration. The geometry (the
  * paper's fields) is checked here; every other field by the descriptor of
  * the algorithm or stage it belongs to (detector/registry.c), and the
- * model's bounds by the model (model/bounds.c).
+ * model's bounds by the model (model/bounds.c). In that order: geometry,
+ * which algorithm, the model's bounds, the stages' options, the
+ * algorithm's options; so a bad paper field has one status whatever the
+ * options around it.
  */
 #include <math.h>
 
