@@ -79,6 +79,10 @@
 #define CRPFB_ALIGN 8
 #endif
 
+#ifndef CRPFB_GRID_TABLE
+#define CRPFB_GRID_TABLE 1
+#endif
+
 #ifndef CRPFB_WITH_GRID
 #define CRPFB_WITH_GRID 1
 #endif

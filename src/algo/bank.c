@@ -64,7 +64,7 @@ static uint32_t chunk_lanes(const crpfb_detector *det)
 /* The paper's detector: M one-particle filters evaluated exactly. Its
  * options are the geometry's, checked by the detector. */
 const crpfb__algo crpfb__algo_bank = {
-    "bank", CRPFB_ALGO_BANK, CRPFB_EVAL_EXACT, 1, CRPFB__ALGO_TRAJECTORIES,
+    "bank", CRPFB__ALGO_TRAJECTORIES,
     NULL, crpfb__bank_filters, crpfb__bank_lanes, NULL, NULL,
     chunk_lanes, crpfb__run_chunk_n1, crpfb__replay_n1, NULL,
 };

@@ -295,7 +295,7 @@ static uint32_t whole_bank(const crpfb_detector *det)
 /* The bank on the grid evaluation: the winner is chosen on the power maps
  * and replayed by the exact bank. */
 const crpfb__algo crpfb__algo_grid = {
-    "grid-bank", CRPFB_ALGO_BANK, CRPFB_EVAL_GRID, 1, CRPFB__ALGO_TRAJECTORIES,
+    "grid-bank", CRPFB__ALGO_TRAJECTORIES,
     grid_check, crpfb__bank_filters, crpfb__bank_lanes, grid_segments, grid_prepare,
     whole_bank, run_grid, crpfb__replay_n1, NULL,
 };

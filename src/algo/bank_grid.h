@@ -4,15 +4,8 @@
 
 #include "crpfb/crpfb_detector.h"
 
-/*
- * CRPFB_GRID_TABLE 1 (default): crpfb_init stores the grid index of every
- * filter and step (P K M uint32 in the workspace), so a window costs only
- * the power maps and the look-ups. 0: the trajectories are drawn again for
- * every window (a smaller workspace, the random numbers paid per window).
- */
-#ifndef CRPFB_GRID_TABLE
-#define CRPFB_GRID_TABLE 1
-#endif
+/* CRPFB_GRID_TABLE (crpfb_config.h): the grid index of every filter and
+ * step stored once at crpfb_init, or drawn again every window. */
 
 /* What a configuration's grid evaluation needs. */
 typedef struct crpfb__grid_plan {

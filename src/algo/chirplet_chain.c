@@ -228,7 +228,7 @@ static crpfb_real replay(const crpfb__run *r, uint32_t m)
 }
 
 const crpfb__algo crpfb__algo_chain = {
-    "chirplet-chain", CRPFB_ALGO_CHIRPLET_CHAIN, CRPFB_EVAL_EXACT, 0, CRPFB__ALGO_REPLAY_ALONE,
+    "chirplet-chain", CRPFB__ALGO_REPLAY_ALONE,
     chain_check, chain_filters, chain_lanes, chain_segments, NULL,
     whole_block, run_block, replay, NULL,
 };

@@ -95,7 +95,7 @@ static void run_filter(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_r
 
 /* M filters of N > 1 particles with resampling (the CRPF-detector: M = 1). */
 const crpfb__algo crpfb__algo_crpf = {
-    "crpf", CRPFB_ALGO_BANK, CRPFB_EVAL_EXACT, 2, CRPFB__ALGO_REPLAY_ALONE,
+    "crpf", CRPFB__ALGO_REPLAY_ALONE,
     crpfb__crpf_check, crpfb__bank_filters, crpfb__bank_lanes, NULL, NULL,
     one_filter, run_filter, crpfb__run_crpf, NULL,
 };

@@ -142,7 +142,7 @@ static double fb_tv(const crpfb_detector *det)
 }
 
 const crpfb__algo crpfb__algo_fb_crpf = {
-    "fb-crpf", CRPFB_ALGO_FB_CRPF, CRPFB_EVAL_EXACT, 0, CRPFB__ALGO_REPLAY_ALONE,
+    "fb-crpf", CRPFB__ALGO_REPLAY_ALONE,
     fb_check, crpfb__bank_filters, crpfb__bank_lanes, NULL, NULL,
     one_filter, run_filter, crpfb__fb_run, fb_tv,
 };

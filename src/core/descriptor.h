@@ -22,10 +22,7 @@
 #define CRPFB__ALGO_REPLAY_ALONE 2u /* with one filter the replay alone gives the block's cost */
 
 typedef struct crpfb__algo {
-    const char *name;
-    int32_t algorithm;  /* the crpfb_config.algorithm it runs */
-    int32_t evaluation; /* and crpfb_config.evaluation */
-    int32_t particles;  /* 1: only N = 1; 2: only N > 1; 0: any N */
+    const char *name; /* which configurations it runs: the registry's table says */
     unsigned flags;
     /* its own options (the geometry is already valid): CRPFB_OK or a status */
     crpfb_status (*check)(const crpfb_config *cfg);
