@@ -108,7 +108,8 @@ set(CRPFB_SRC_RNG     src/rng/rng.c)
 set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
                       src/stats/calibrate.c src/stats/hull.c)
 set(CRPFB_SRC_EVAL    src/eval/noise.c)
-set(CRPFB_SRC_STREAM  src/stream/stream.c src/stream/channels.c src/stream/normalise.c)
+set(CRPFB_SRC_STREAM  src/stream/stream.c src/stream/channels.c src/stream/normalise.c
+                      src/stream/events.c)
 set(CRPFB_SOURCES ${CRPFB_SRC_CORE} ${CRPFB_SRC_DETECTOR} ${CRPFB_SRC_ALGO} ${CRPFB_SRC_MODEL} ${CRPFB_SRC_KERNELS}
                   ${CRPFB_SRC_RNG} ${CRPFB_SRC_STATS} ${CRPFB_SRC_EVAL} ${CRPFB_SRC_STREAM})
 string(TOLOWER "${CMAKE_SYSTEM_PROCESSOR}" _crpfb_cpu)

@@ -21,7 +21,8 @@ CRPFB_SRC_RNG     := src/rng/rng.c
 CRPFB_SRC_STATS   := src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c \
                      src/stats/calibrate.c src/stats/hull.c
 CRPFB_SRC_EVAL    := src/eval/noise.c
-CRPFB_SRC_STREAM  := src/stream/stream.c src/stream/channels.c src/stream/normalise.c
+CRPFB_SRC_STREAM  := src/stream/stream.c src/stream/channels.c src/stream/normalise.c \
+                     src/stream/events.c
 
 # Per-file instruction-set flags (x86-64). The wide kernels spill vector
 # registers: their frames may exceed the host's 1024 B (gcc's check only;
