@@ -97,7 +97,89 @@ static int open_data(input *in, char *err, size_t errlen)
         return fail(err, errlen, "%s: truncated: %s is not a whole number of frames", in->path,
                     size);
     }
+    if (fstat(fileno(in->f), &st) == 0 && S_ISREG(st.st_mode)) {
+        in->frames = (uint64_t)st.st_size / frame_bytes(in);
+        in->frames_known = 1;
+    }
     return 0;
+}
+
+/* A whole number of samples (SigMF's core:sample_start). */
+static int sample_index(const cJSON *item, uint64_t *out)
+{
+    if (!cJSON_IsNumber(item) || !(item->valuedouble >= 0) || item->valuedouble >= 0x1p63 ||
+        item->valuedouble != floor(item->valuedouble))
+        return -1;
+    *out = (uint64_t)item->valuedouble;
+    return 0;
+}
+
+/* core:frequency of an object: 0 found, 1 absent, -1 not a finite number. */
+static int frequency_of(const cJSON *obj, double *out)
+{
+    const cJSON *item = cJSON_GetObjectItemCaseSensitive(obj, "core:frequency");
+    if (item == NULL)
+        return 1;
+    if (!cJSON_IsNumber(item) || !isfinite(item->valuedouble))
+        return -1;
+    *out = item->valuedouble;
+    return 0;
+}
+
+/* The capture segments and their frequencies (the global core:frequency
+ * where a capture has none). */
+static int read_captures(input *in, const char *meta, const cJSON *global, char *err,
+                         size_t errlen)
+{
+    const cJSON *captures = cJSON_GetObjectItemCaseSensitive(in->meta, "captures"), *cap;
+    double gf = 0;
+    size_t n = 0;
+    if (frequency_of(global, &gf) < 0)
+        return fail(err, errlen, "%s: core:frequency in \"global\" is not a finite number%s",
+                    meta, "");
+    if (captures != NULL && !cJSON_IsArray(captures))
+        return fail(err, errlen, "%s: \"captures\" is not an array%s", meta, "");
+    in->n_captures = captures != NULL ? (size_t)cJSON_GetArraySize(captures) : 0;
+    in->captures = (input_capture *)calloc(in->n_captures + 1, sizeof *in->captures);
+    if (in->captures == NULL)
+        return fail(err, errlen, "%s: %s", meta, "out of memory");
+    in->captures[0].frequency = gf; /* no capture: the global frequency from sample 0 */
+    cJSON_ArrayForEach(cap, captures) {
+        input_capture *c = &in->captures[n];
+        const cJSON *start = cJSON_IsObject(cap)
+                                 ? cJSON_GetObjectItemCaseSensitive(cap, "core:sample_start")
+                                 : NULL;
+        if (!cJSON_IsObject(cap) || sample_index(start, &c->start) != 0)
+            return fail(err, errlen, "%s: a capture without a whole core:sample_start%s", meta,
+                        "");
+        if (n > 0 && c->start <= in->captures[n - 1].start)
+            return fail(err, errlen, "%s: captures not in increasing core:sample_start%s", meta,
+                        "");
+        c->frequency = gf;
+        if (frequency_of(cap, &c->frequency) < 0)
+            return fail(err, errlen, "%s: core:frequency of a capture is not a finite number%s",
+                        meta, "");
+        n++;
+    }
+    if (in->n_captures == 0)
+        in->n_captures = 1;
+    return 0;
+}
+
+double input_frequency(const input *in, uint64_t n)
+{
+    size_t lo = 0, hi = in->n_captures;
+    if (hi == 0)
+        return 0;
+    /* the last capture starting at or before n (the first when none does) */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (in->captures[mid].start <= n)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return in->captures[lo].frequency;
 }
 
 static int open_sigmf(input *in, const char *path, char *err, size_t errlen)
@@ -162,7 +244,11 @@ static int open_sigmf(input *in, const char *path, char *err, size_t errlen)
         }
         in->channels = (unsigned)item->valuedouble;
     }
-    cJSON_Delete(root);
+    in->meta = root; /* kept for the annotations */
+    in->file_datatype = in->datatype;
+    strcpy(in->meta_path, meta);
+    if (read_captures(in, meta, global, err, errlen) != 0)
+        return -1;
     strcpy(in->path, meta);
     strcpy(in->path + strlen(meta) - 4, "data");
     return open_data(in, err, errlen);
@@ -179,8 +265,29 @@ static int open_audio(input *in, const char *path, char *err, size_t errlen)
         return fail(err, errlen, "%s: %s", path, "no channels or no sample rate");
     in->type = SAMPLE_REAL;
     in->datatype = "cf32_le"; /* mixed to complex baseband */
+    switch (info.format & SF_FORMAT_SUBMASK) {
+    case SF_FORMAT_PCM_S8:
+        in->file_datatype = "ri8";
+        break;
+    case SF_FORMAT_PCM_U8:
+        in->file_datatype = "ru8";
+        break;
+    case SF_FORMAT_PCM_16:
+        in->file_datatype = "ri16_le";
+        break;
+    case SF_FORMAT_PCM_32:
+        in->file_datatype = "ri32_le";
+        break;
+    case SF_FORMAT_DOUBLE:
+        in->file_datatype = "rf64_le";
+        break;
+    default: /* float, 24-bit, compressed: as libsndfile's floats */
+        in->file_datatype = "rf32_le";
+    }
     in->channels = (unsigned)info.channels;
     in->rate = info.samplerate;
+    in->frames = info.frames > 0 ? (uint64_t)info.frames : 0;
+    in->frames_known = info.frames >= 0;
     snprintf(in->path, sizeof in->path, "%s", path);
     return 0;
 }
@@ -201,6 +308,7 @@ int input_open(input *in, const char *path, enum input_format format, char *err,
     case FORMAT_CF32:
         in->type = SAMPLE_CF32;
         in->datatype = "cf32_le";
+        in->file_datatype = "cf32_le";
         in->channels = 1;
         strcpy(in->path, path);
         if (strcmp(path, "-") == 0) {
@@ -281,6 +389,10 @@ void input_close(input *in)
     if (in->snd != NULL)
         sf_close(in->snd);
     free(in->raw);
+    free(in->captures);
+    cJSON_Delete(in->meta);
+    in->meta = NULL;
+    in->captures = NULL;
     in->f = NULL;
     in->snd = NULL;
     in->raw = NULL;

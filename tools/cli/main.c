@@ -3,18 +3,21 @@
  *
  *   crpfb-detect [options] INPUT      (INPUT: .sigmf-meta/.sigmf-data, .wav, .cf32, - for stdin)
  *
- * Prints one JSON object per window and channel on stdout (JSON Lines).
- * Uses the library's public API only.
+ * Prints JSON Lines on stdout: a header with the settings, one line per
+ * window and channel, one per event (crpfb_events.h). Uses the library's
+ * public API only.
  */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "crpfb/crpfb.h"
+#include "crpfb/crpfb_events.h"
 #include "crpfb/crpfb_stream.h"
 
 #include "input.h"
@@ -23,7 +26,9 @@
 
 #define CHUNK 4096
 
-/* The threshold: given, calibrated on noise of the shape, or from the table. */
+/* The threshold: given, calibrated on noise of the shape (the tail
+ * threshold of crpfb_calibrate at --pfa over windows 0..N-1 of
+ * crpfb_noise_cgg(0x5eedc0de, w, shape); no GEV fit), or from the table. */
 static int find_threshold(const options *o, const crpfb_config *cfg, double *thr)
 {
     crpfb_status st;
@@ -37,8 +42,7 @@ static int find_threshold(const options *o, const crpfb_config *cfg, double *thr
         crpfb_cgg_noise src = {0x5eedc0deu, o->noise_shape};
         crpfb_calibration cal;
         crpfb_detector det;
-        crpfb_gev gev;
-        crpfb_real g;
+        crpfb_real tail = (crpfb_real)NAN;
         void *ws = NULL, *work = malloc(workb);
         crpfb_real *window = malloc(2 * W * sizeof(crpfb_real));
         crpfb_real *metrics = malloc(n * sizeof(crpfb_real));
@@ -53,9 +57,11 @@ static int find_threshold(const options *o, const crpfb_config *cfg, double *thr
         cal.windows = n;
         cal.pfa = &o->pfa;
         cal.n_pfa = 1;
+        cal.tail_thr = &tail;
+        cal.tail_fraction = 0; /* CRPFB_TAIL_FRACTION */
         st = crpfb_init(&det, cfg, ws, wsb, NULL);
         if (st == CRPFB_OK)
-            st = crpfb_calibrate(&det, &cal, window, W, metrics, work, workb, &gev, &g, NULL);
+            st = crpfb_calibrate(&det, &cal, window, W, metrics, work, workb, NULL, NULL, NULL);
         free(ws);
         free(work);
         free(window);
@@ -64,7 +70,12 @@ static int find_threshold(const options *o, const crpfb_config *cfg, double *thr
             fprintf(stderr, "crpfb-detect: calibration failed: %s\n", crpfb_status_str(st));
             return 1;
         }
-        *thr = g;
+        if (isnan(tail)) {
+            fprintf(stderr, "crpfb-detect: --calibrate %zu: no tail threshold at --pfa %g "
+                    "from so few windows: give more\n", n, o->pfa);
+            return 2;
+        }
+        *thr = (double)tail;
         return 0;
     }
     {
@@ -138,6 +149,62 @@ static int stream_failed(const run *r, crpfb_status st)
     return 1;
 }
 
+/* Windows of one channel the stream gives for n samples (the last one ending
+ * at the last sample included). */
+static uint64_t windows_of(uint64_t n, size_t W, size_t hop)
+{
+    uint64_t k;
+    if (n < W)
+        return 0;
+    k = (n - W) / hop + 1;
+    return k + ((k - 1) * hop + W < n ? 1 : 0);
+}
+
+/* Whether path names the same file as other (which exists). */
+static int same_file(const char *path, const char *other)
+{
+    struct stat a, b;
+    return other != NULL && other[0] != 0 && stat(path, &a) == 0 && stat(other, &b) == 0 &&
+           a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+/* An output file that would overwrite the input: refused before anything
+ * is written. */
+static int refuse_overwrite(const options *o, const input *in)
+{
+    const char *opt[3] = {"--annotate", "--audacity", "--raven"};
+    const char *out[3] = {o->annotate, o->audacity, o->raven};
+    int i;
+    for (i = 0; i < 3; i++) {
+        const char *hit = NULL;
+        if (out[i] == NULL)
+            continue;
+        if (same_file(out[i], in->meta_path))
+            hit = in->meta_path;
+        else if (same_file(out[i], in->path))
+            hit = in->path;
+        if (hit != NULL) {
+            fprintf(stderr, "crpfb-detect: %s %s: that is the input's own %s; it is not "
+                    "overwritten: give another file\n", opt[i], out[i],
+                    hit == in->meta_path ? "metadata file" : "data file");
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static void show_progress(uint64_t samples, uint64_t done, uint64_t total, int end)
+{
+    if (total > 0)
+        fprintf(stderr, "\r%llu samples, %llu / %llu windows (%.0f %%)%s",
+                (unsigned long long)samples, (unsigned long long)done,
+                (unsigned long long)total, 100.0 * (double)done / (double)total,
+                end ? "\n" : "");
+    else
+        fprintf(stderr, "\r%llu samples, %llu windows%s", (unsigned long long)samples,
+                (unsigned long long)done, end ? "\n" : "");
+}
+
 int main(int argc, char **argv)
 {
     options o;
@@ -153,23 +220,35 @@ int main(int argc, char **argv)
     crpfb_real **ch;
     void *ws = NULL;
     size_t bytes;
-    uint64_t n_in = 0;
+    uint64_t n_in = 0, total = 0;
     long got;
-    int rc = options_parse(&o, argc, argv, err, sizeof err), progress = isatty(2);
+    int rc = options_parse(&o, argc, argv, err, sizeof err), progress;
     double last_progress = now();
     crpfb_status st;
     if (rc == OPTIONS_HELP) {
         options_usage(stdout);
         return fflush(stdout) == 0 ? 0 : 1;
     }
+    if (rc == OPTIONS_VERSION) {
+        uint32_t v = crpfb_version();
+        printf("crpfb-detect %u.%u.%u\n", (unsigned)(v >> 16), (unsigned)(v >> 8 & 0xff),
+               (unsigned)(v & 0xff));
+        return fflush(stdout) == 0 ? 0 : 1;
+    }
     if (rc != OPTIONS_OK) {
         fprintf(stderr, "crpfb-detect: %s (see --help)\n", err);
         return 2;
     }
+    progress = isatty(2) && !o.quiet;
 
     options_config(&o, &cfg);
     if (input_open(&in, o.input, o.format, err, sizeof err) != 0) {
         fprintf(stderr, "crpfb-detect: %s\n", err);
+        input_close(&in);
+        return 1;
+    }
+    if (refuse_overwrite(&o, &in)) {
+        input_close(&in);
         return 1;
     }
     file_rate = in.rate > 0 ? in.rate : (o.rate > 0 ? o.rate : cfg.sample_rate);
@@ -215,6 +294,8 @@ int main(int argc, char **argv)
         input_close(&in);
         return 2;
     }
+    if (in.frames_known)
+        total = windows_of(in.frames, crpfb_window_length(&cfg), sc.hop) * nch;
     bytes = crpfb_stream_workspace_size(&cfg, &sc);
     frames = malloc((size_t)CHUNK * in.channels * 2 * sizeof(float) * 2);
     ch = calloc(nch, sizeof *ch);
@@ -229,13 +310,17 @@ int main(int argc, char **argv)
             return 1;
         }
     memset(&r, 0, sizeof r);
-    output_init(&r.out, stdout, &cfg, file_rate, o.mix, crpfb_window_length(&cfg));
-    r.out.first_channel = first; /* the stream numbers its channels from 0 */
+    /* the stream numbers its channels from 0 */
+    if (output_init(&r.out, stdout, &in, &cfg, file_rate, o.mix, first, nch, o.events_only)) {
+        fprintf(stderr, "crpfb-detect: out of memory for the events\n");
+        return 1;
+    }
     st = crpfb_stream_init(&s, &cfg, &sc, ws, bytes, on_window, &r);
     if (st != CRPFB_OK) {
         fprintf(stderr, "crpfb-detect: %s\n", crpfb_status_str(st));
         return 1;
     }
+    output_header(&r.out, &o, &cfg, sc.hop, thr);
 
     /* mixing in the file's own time: sample n turns by -mix n / rate cycles */
     step = o.mix / file_rate;
@@ -250,20 +335,20 @@ int main(int argc, char **argv)
         }
         n_in += (uint64_t)got;
         if (progress && now() - last_progress > 0.5) {
-            fprintf(stderr, "\r%llu samples, %llu windows", (unsigned long long)n_in,
-                    (unsigned long long)r.windows);
+            show_progress(n_in, r.windows, total, 0);
             last_progress = now();
         }
     }
-    if (progress)
-        fprintf(stderr, "\r%llu samples, %llu windows\n", (unsigned long long)n_in,
-                (unsigned long long)r.windows);
     if (got < 0) {
-        fprintf(stderr, "crpfb-detect: %s\n", err);
+        fprintf(stderr, "%scrpfb-detect: %s\n", progress ? "\n" : "", err);
         rc = 1;
     }
     if (rc == 0 && (st = crpfb_stream_flush(&s)) != CRPFB_OK)
         rc = stream_failed(&r, st);
+    if (rc == 0 && output_flush(&r.out) != 0)
+        rc = stream_failed(&r, CRPFB_E_CALLBACK);
+    if (progress)
+        show_progress(n_in, r.windows, total > r.windows ? total : r.windows, 1);
     if (rc == 0 && n_in < crpfb_window_length(&cfg)) {
         fprintf(stderr, "crpfb-detect: %s: %llu samples, fewer than one window (%zu)\n",
                 in.path, (unsigned long long)n_in, crpfb_window_length(&cfg));
@@ -282,7 +367,17 @@ int main(int argc, char **argv)
         rc = 3;
     }
     if ((rc == 0 || rc == 3) && o.annotate != NULL &&
-        output_annotations(&r.out, o.annotate, in.datatype, err, sizeof err) != 0) {
+        output_annotations(&r.out, o.annotate, err, sizeof err) != 0) {
+        fprintf(stderr, "crpfb-detect: %s\n", err);
+        rc = 1;
+    }
+    if ((rc == 0 || rc == 3) && o.audacity != NULL &&
+        output_audacity(&r.out, o.audacity, err, sizeof err) != 0) {
+        fprintf(stderr, "crpfb-detect: %s\n", err);
+        rc = 1;
+    }
+    if ((rc == 0 || rc == 3) && o.raven != NULL &&
+        output_raven(&r.out, o.raven, err, sizeof err) != 0) {
         fprintf(stderr, "crpfb-detect: %s\n", err);
         rc = 1;
     }

@@ -19,7 +19,9 @@ void options_usage(FILE *f)
 {
     fprintf(f,
         "usage: crpfb-detect [options] INPUT\n"
-        "Detect weak chirps in a recording or stream; one JSON object per window on stdout.\n"
+        "Detect weak chirps in a recording or stream: JSON Lines on stdout, a header,\n"
+        "one line per window and channel, and one per event (detected windows of a\n"
+        "channel that overlap or touch, merged).\n"
         "\n"
         "INPUT  a SigMF recording (NAME.sigmf-meta or NAME.sigmf-data; cf32_le or ci16_le),\n"
         "       an audio file (.wav, .flac, ...: real samples, mixed to complex baseband),\n"
@@ -45,25 +47,38 @@ void options_usage(FILE *f)
         "  --threshold V        threshold V on the normalised metric (instead of --pfa);\n"
         "                       inf: never detect (the metrics only)\n"
         "  --calibrate N        threshold from N noise-only windows of the noise shape,\n"
-        "                       100..%u (GEV fit; for configurations without a table entry)\n"
+        "                       100..%u (the tail threshold at --pfa; for configurations\n"
+        "                       without a table entry)\n"
         "  --normalise MODE     floor (default): running noise floor per channel;\n"
         "                       energy: the window's energy per sample; none\n"
         "  --no-normalise       same as --normalise none\n"
         "  --filters M          filters of the bank, 1..4294967295 (default the preset's)\n"
         "  --threads T          threads across channels, 1..%d (default 1)\n"
         "  --format FMT         sigmf, audio or cf32 when the name does not tell\n"
-        "  --annotate OUT       write the detections as a SigMF metadata file OUT\n"
-        "                       (OUT.sigmf-meta)\n"
+        "  --events-only        the header and the event lines only\n"
+        "  --annotate OUT       write the events as a SigMF metadata file OUT\n"
+        "                       (OUT.sigmf-meta: the input's global and capture fields,\n"
+        "                       one annotation per event; never the input's own file)\n"
+        "  --audacity FILE      write the events as an Audacity label track (with their\n"
+        "                       frequency ranges)\n"
+        "  --raven FILE         write the events as a Raven selection table\n"
+        "  --quiet              no progress on stderr (shown only when it is a terminal)\n"
+        "  --version            the version\n"
         "  -h, --help           this text\n"
         "\n"
         "Numbers are plain decimals (no spaces, no '+'; a '-' only for --mix and\n"
         "--threshold).\n"
         "\n"
-        "Output fields: start (index of the window's first sample in the input), time (s),\n"
-        "channel, metric (Psi / noise_power), psi, noise_power, threshold, detected, freq\n"
-        "and chirp (the track per subinterval, Hz and Hz/s at the detector's rate); a\n"
-        "window the library refuses (a NaN or Inf sample, one beyond %g) gives\n"
-        "{start, time, channel, error} and no result. Exit status: 0 done, every window\n"
+        "Lines, each with \"type\": header (tool, version, input, sample_rate,\n"
+        "center_frequency, settings), window (start, end: its samples in the input;\n"
+        "time, time_end (s); channel; metric (Psi / noise_power), psi, noise_power,\n"
+        "threshold, detected; freq, the track per subinterval in the input's own\n"
+        "frequencies (Hz: --mix and core:frequency added back); chirp, Hz/s at the\n"
+        "detector's rate), event (channel, start, end, time_start, time_end, freq_low,\n"
+        "freq_high, peak_metric, peak_start, windows, track: [time, Hz] of the best\n"
+        "window). A window the library refuses (a NaN or Inf sample, one beyond %g)\n"
+        "gives {type, start, end, time, time_end, channel, error} and no result.\n"
+        "Exit status: 0 done, every window\n"
         "processed; 1 unreadable or malformed input, or the output cannot be written;\n"
         "2 bad options; 3 done, but some windows were refused (their lines carry \"error\";\n"
         "stderr says how many).\n",
@@ -157,7 +172,8 @@ void options_config(const options *o, crpfb_config *cfg)
 int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
 {
     enum { O_PRESET = 256, O_RATE, O_MIX, O_HOP, O_CHANNEL, O_PFA, O_SHAPE, O_THRESHOLD,
-           O_CALIBRATE, O_NORMALISE, O_NO_NORMALISE, O_FILTERS, O_THREADS, O_FORMAT, O_ANNOTATE };
+           O_CALIBRATE, O_NORMALISE, O_NO_NORMALISE, O_FILTERS, O_THREADS, O_FORMAT, O_ANNOTATE,
+           O_AUDACITY, O_RAVEN, O_EVENTS_ONLY, O_QUIET, O_VERSION };
     static const struct option longopts[] = {
         {"preset", required_argument, 0, O_PRESET},
         {"rate", required_argument, 0, O_RATE},
@@ -174,6 +190,11 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
         {"threads", required_argument, 0, O_THREADS},
         {"format", required_argument, 0, O_FORMAT},
         {"annotate", required_argument, 0, O_ANNOTATE},
+        {"audacity", required_argument, 0, O_AUDACITY},
+        {"raven", required_argument, 0, O_RAVEN},
+        {"events-only", no_argument, 0, O_EVENTS_ONLY},
+        {"quiet", no_argument, 0, O_QUIET},
+        {"version", no_argument, 0, O_VERSION},
         {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     const char *hop_arg = NULL;
@@ -288,6 +309,20 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
         case O_ANNOTATE:
             o->annotate = optarg;
             break;
+        case O_AUDACITY:
+            o->audacity = optarg;
+            break;
+        case O_RAVEN:
+            o->raven = optarg;
+            break;
+        case O_EVENTS_ONLY:
+            o->events_only = 1;
+            break;
+        case O_QUIET:
+            o->quiet = 1;
+            break;
+        case O_VERSION:
+            return OPTIONS_VERSION;
         default:
             return bad(err, errlen, "unknown option or missing value: '%s'",
                        optind > 0 && optind <= argc ? argv[optind - 1] : "?");

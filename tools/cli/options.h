@@ -28,10 +28,14 @@ typedef struct options {
     int normalise;      /* a crpfb_normalise */
     uint32_t filters;   /* 0: the preset's */
     unsigned threads;
-    const char *annotate;
+    const char *annotate; /* SigMF metadata of the events */
+    const char *audacity; /* Audacity label track of the events */
+    const char *raven;    /* Raven selection table of the events */
+    int events_only;      /* header and event lines only */
+    int quiet;            /* no progress on stderr */
 } options;
 
-enum { OPTIONS_OK = 0, OPTIONS_HELP = 1, OPTIONS_BAD = 2 };
+enum { OPTIONS_OK = 0, OPTIONS_HELP = 1, OPTIONS_BAD = 2, OPTIONS_VERSION = 3 };
 
 /*
  * Parse argv (getopt_long: argv may be permuted; optind is reset, so it can
