@@ -22,8 +22,13 @@ def _noise(seed, n, amp=0.0, f=20.0):
     return (z + amp * np.exp(2j * np.pi * f * t)).astype(np.complex64)
 
 
-def _lines(r):
+def _all(r):
     return [json.loads(x) for x in r.stdout.decode().splitlines()]
+
+
+def _lines(r):
+    """The window lines."""
+    return [x for x in _all(r) if x["type"] == "window"]
 
 
 def _sigmf(tmp_path, name, meta, data):
@@ -176,8 +181,9 @@ def test_equals_library_and_refused_windows(tmp_path, run, lib):
     for g, h in zip(got2, got):
         covers = g["start"] <= 1100 < g["start"] + W or g["start"] <= 2000 < g["start"] + W
         if covers:
-            assert g == {"start": g["start"], "time": g["time"], "channel": 0,
-                         "error": "CRPFB_E_NONFINITE_INPUT"}
+            assert g == {"type": "window", "start": g["start"], "end": g["start"] + W,
+                         "time": g["start"] / 512, "time_end": (g["start"] + W) / 512,
+                         "channel": 0, "error": "CRPFB_E_NONFINITE_INPUT"}
         else:
             assert g == h
     assert sum("error" in g for g in got2) == 8
@@ -215,19 +221,24 @@ def test_annotations_and_sigmf_package(tmp_path, run, lib):
     r = run("--annotate", out, meta)
     assert r.returncode == 0, r.stderr
     got = _lines(r)
+    events = [g for g in _all(r) if g["type"] == "event"]
     hits = [g for g in got if g["detected"]]
     assert 6 <= len(hits) and all(1000 < g["start"] < 3000 for g in hits)
+    # overlapping windows: one call, one event, one annotation over its windows
+    assert len(events) == 1
     ann = json.loads(out.read_text())
     assert ann["global"]["core:sample_rate"] == 512
-    assert [a["core:sample_start"] for a in ann["annotations"]] == [g["start"] for g in hits]
-    assert all(a["core:sample_count"] == W for a in ann["annotations"])
-    assert all(a["core:freq_lower_edge"] <= 30 + 6 and a["core:freq_upper_edge"] >= 30 - 6
-               for a in ann["annotations"])
+    assert [(a["core:sample_start"], a["core:sample_count"]) for a in ann["annotations"]] == \
+        [(hits[0]["start"], hits[-1]["start"] + W - hits[0]["start"])]
+    a = ann["annotations"][0]
+    assert a["core:freq_lower_edge"] == min(min(g["freq"]) for g in hits)
+    assert a["core:freq_upper_edge"] == max(max(g["freq"]) for g in hits)
+    assert a["core:freq_lower_edge"] <= 30 <= a["core:freq_upper_edge"]
     # the annotations beside the data make a recording the sigmf package accepts
     (tmp_path / "det.sigmf-data").write_bytes(z.tobytes())
     f = sigmffile.fromfile(str(out))
     f.validate()
-    assert len(f.get_annotations()) == len(hits)
+    assert len(f.get_annotations()) == len(events)
     # the Python stream on the same file (read with sigmf) gives the same windows
     zz, rate = crpfb.read_sigmf(meta)
     det = crpfb.Detector(crpfb.Config.sim2(lib=lib))
@@ -237,9 +248,41 @@ def test_annotations_and_sigmf_package(tmp_path, run, lib):
         assert w.metric == pytest.approx(g["metric"], rel=1e-7) and w.detected == g["detected"]
 
 
-def test_calibrate(tmp_path, run):
+def _tail_threshold(x, pfa, frac=0.05, kmin=10):
+    """crpfb_threshold.h's tail threshold, written out with numpy."""
+    x = np.sort(np.asarray(x, np.float64))
+    n = x.size
+    k = max(int(np.floor(n * frac)), kmin)
+    if pfa >= k / n:   # the empirical threshold: exceeded by floor(n pfa) of the metrics
+        return None
+    u = x[n - k - 1]
+    return u + np.mean(x[x > u] - u) * (np.log(k / n) - np.log(pfa))
+
+
+@pytest.mark.parametrize("shape", [1.0, 0.5])
+def test_calibrate_is_the_tail_threshold(tmp_path, run, lib, shape):
+    """--calibrate N: the tail threshold at --pfa of Psi on windows 0..N-1 of
+    crpfb_noise_cgg(0x5eedc0de, w, shape), against numpy (not the GEV fit)."""
+    from crpfb.noise import cgg
     (tmp_path / "z.cf32").write_bytes(_noise(6, 1024).tobytes())
-    r = run("--filters", 100, "--calibrate", 300, "--pfa", 1e-2, tmp_path / "z.cf32")
+    n, pfa = 300, 1e-2
+    r = run("--filters", 100, "--calibrate", n, "--pfa", pfa, "--noise-shape", shape,
+            tmp_path / "z.cf32")
     assert r.returncode == 0, r.stderr
+    head = _all(r)[0]
     thr = {g["threshold"] for g in _lines(r)}
-    assert len(thr) == 1 and 25 < thr.pop() < 45
+    assert len(thr) == 1
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=100))
+    psi = np.array([det.metric(cgg(0x5EEDC0DE, w, shape, W)) for w in range(n)], np.float32)
+    want = _tail_threshold(psi, pfa)
+    got = head["settings"]["threshold"]
+    assert got == pytest.approx(want, rel=1e-6)
+    assert f"{got:.9g}" == f"{thr.pop():.9g}"
+    # printed with %.17g: the float threshold exactly
+    assert np.float32(got) == got
+    assert head["settings"]["calibrate"] == n and head["settings"]["pfa"] == pfa
+    # not the GEV quantile (which sits lower on these tails)
+    gev = crpfb.gev_threshold(crpfb.gev_fit(psi, allow_no_convergence=True), pfa) \
+        if hasattr(crpfb, "gev_fit") else None
+    if gev is not None:
+        assert abs(gev - got) > 1e-3 * got

@@ -23,6 +23,10 @@ def _noise(seed, n):
     return ((rng.normal(size=n) + 1j * rng.normal(size=n)) / np.sqrt(2)).astype(np.complex64)
 
 
+def _windows(r):
+    return [x for x in map(json.loads, r.stdout.decode().splitlines()) if x["type"] == "window"]
+
+
 @pytest.fixture
 def ok(tmp_path):
     p = tmp_path / "ok.cf32"
@@ -85,7 +89,7 @@ def test_threshold_inf(run, ok):
     """--threshold inf: every window's metric, none detected."""
     r = run("--filters", 64, "--threshold", "inf", ok)
     assert r.returncode == 0, r.stderr
-    lines = [json.loads(x) for x in r.stdout.decode().splitlines()]
+    lines = _windows(r)
     assert lines and all(x["detected"] is False and np.isfinite(x["metric"]) for x in lines)
 
 
@@ -157,7 +161,7 @@ def test_mix_at_the_edges_against_numpy(run, ok, lib):
     for mix in [256.0, -256.0, 100.25, 1e-300]:
         r = run("--mix", repr(mix), "--no-normalise", "--filters", 64, "--threshold", 30, ok)
         assert r.returncode == 0, r.stderr
-        lines = [json.loads(x) for x in r.stdout.decode().splitlines()]
+        lines = _windows(r)
         y = (z * np.exp(-2j * np.pi * (mix / 512.0) * n)).astype(np.complex64)
         assert len(lines) == 9
         for g in lines:

@@ -90,6 +90,8 @@ static int open_data(input *in, char *err, size_t errlen)
     in->f = fopen(in->path, "rb");
     if (in->f == NULL)
         return fail(err, errlen, "%s: %s", in->path, strerror(errno));
+    if (fstat(fileno(in->f), &st) == 0 && S_ISDIR(st.st_mode))
+        return fail(err, errlen, "%s: %s", in->path, strerror(EISDIR));
     if (fstat(fileno(in->f), &st) == 0 && S_ISREG(st.st_mode) &&
         (size_t)st.st_size % frame_bytes(in) != 0) {
         char size[64];

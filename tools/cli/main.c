@@ -184,9 +184,9 @@ static int refuse_overwrite(const options *o, const input *in)
         else if (same_file(out[i], in->path))
             hit = in->path;
         if (hit != NULL) {
-            fprintf(stderr, "crpfb-detect: %s %s: that is the input's own %s; it is not "
+            fprintf(stderr, "crpfb-detect: %s %s: that is the input's own %s %s; it is not "
                     "overwritten: give another file\n", opt[i], out[i],
-                    hit == in->meta_path ? "metadata file" : "data file");
+                    hit == in->meta_path ? "metadata file" : "data file", hit);
             return 1;
         }
     }
@@ -348,7 +348,7 @@ int main(int argc, char **argv)
     if (rc == 0 && output_flush(&r.out) != 0)
         rc = stream_failed(&r, CRPFB_E_CALLBACK);
     if (progress)
-        show_progress(n_in, r.windows, total > r.windows ? total : r.windows, 1);
+        show_progress(n_in, r.windows, total, 1);
     if (rc == 0 && n_in < crpfb_window_length(&cfg)) {
         fprintf(stderr, "crpfb-detect: %s: %llu samples, fewer than one window (%zu)\n",
                 in.path, (unsigned long long)n_in, crpfb_window_length(&cfg));

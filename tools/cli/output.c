@@ -73,6 +73,14 @@ static double absolute(const output *o, double f, uint64_t n)
     return f * (o->rate_file / o->rate_det) + o->mix + input_frequency(o->in, n);
 }
 
+/* v as "%.12g" prints it */
+static double printed(double v)
+{
+    char s[40];
+    snprintf(s, sizeof s, "%.12g", v);
+    return strtod(s, NULL);
+}
+
 static int check(output *o)
 {
     if (ferror(o->f) && !o->failed) {
@@ -137,8 +145,9 @@ static int keep(output *o, const crpfb_event *e)
     k->channel = o->first_channel + e->channel;
     k->start = e->start;
     k->end = e->end;
-    k->freq_low = absolute(o, e->freq_low, e->start);
-    k->freq_high = absolute(o, e->freq_high, e->start);
+    /* as the event line prints them, so that every file of the events agrees */
+    k->freq_low = printed(absolute(o, e->freq_low, e->start));
+    k->freq_high = printed(absolute(o, e->freq_high, e->start));
     k->peak_metric = e->peak_metric;
     k->peak_start = e->peak_start;
     k->windows = e->windows;
