@@ -252,7 +252,8 @@ def _tail_threshold(x, pfa, frac=0.05, kmin=10):
     """crpfb_threshold.h's tail threshold, written out with numpy."""
     x = np.sort(np.asarray(x, np.float64))
     n = x.size
-    k = max(int(np.floor(n * frac)), kmin)
+    k = int(np.floor(n * frac))
+    assert k >= kmin
     if pfa >= k / n:   # the empirical threshold: exceeded by floor(n pfa) of the metrics
         return None
     u = x[n - k - 1]

@@ -54,9 +54,10 @@ def _one_line(r, code, *words):
     ("--channel", "65536", "--channel is 0..65535"),
     ("--hop", "4294967424", "--hop is 1..512"),                   # 128 mod 2^32
     ("--hop", "18446744073709551744", "--hop is 1..512"),         # 128 mod 2^64
-    ("--calibrate", "4611686018427387904", "--calibrate is 100..10000000"),
-    ("--calibrate", "10000001", "--calibrate is 100..10000000"),
-    ("--calibrate", "99", "--calibrate is 100..10000000"),
+    ("--calibrate", "4611686018427387904", "--calibrate is 200..10000000"),
+    ("--calibrate", "10000001", "--calibrate is 200..10000000"),
+    ("--calibrate", "99", "--calibrate is 200..10000000"),
+    ("--calibrate", "199", "--calibrate is 200..10000000"),  # the tail needs 10 of the top 5 %
 ])
 def test_integers_out_of_range(run, ok, opt, value, limit):
     _one_line(run(opt, value, "--threshold", 30, ok), 2, f"{opt} '{value}'", "out of range", limit)
@@ -108,7 +109,7 @@ def test_plain_numbers_accepted(run, ok, args):
 @pytest.mark.parametrize("shape", ["1e300", "1e-300", "0.09", "10.5"])
 def test_noise_shape_beyond_the_generator_refused(run, ok, shape):
     # (the calibration's noise source refuses them: it used to fail with exit 1)
-    _one_line(run("--noise-shape", shape, "--calibrate", 100, "--filters", 16, ok), 2,
+    _one_line(run("--noise-shape", shape, "--calibrate", 200, "--filters", 16, ok), 2,
               f"--noise-shape '{shape}'", "--noise-shape is 0.1..10")
 
 

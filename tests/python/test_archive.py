@@ -110,7 +110,14 @@ def cli_rows(cli, path, hop=None, threshold=None, normalise="floor", mix=0.0, ca
     if calibrate is not None:
         args += ["--calibrate", str(calibrate)]
     r = subprocess.run(args + [path], capture_output=True, text=True, timeout=120)
-    rows = [json.loads(line) for line in r.stdout.splitlines()]
+    lines = [json.loads(line) for line in r.stdout.splitlines()]
+    # the window lines, each with the header's map from the detector's Hz to the
+    # input's own (the CLI prints the latter; the table holds the former)
+    head = lines[0]
+    assert head["type"] == "header"
+    frame = dict(scale=head["sample_rate"] / head["settings"]["rate"],
+                 mix=head["settings"]["mix"], center=head["center_frequency"])
+    rows = [dict(row, frame=frame) for row in lines if row["type"] == "window"]
     # exit 3: every window written, some refused (their lines carry "error")
     refused = any("error" in row for row in rows)
     assert r.returncode == (3 if refused else 0), r.stderr
@@ -122,17 +129,20 @@ def check_equal(table, want, path_of):
     assert len(table) == len(want)
     for row, w in zip(table.itertuples(), want):
         assert (row.file, row.start, row.channel) == (path_of(w), w["start"], w["channel"])
-        assert f"{row.time:.9g}" == f"{w['time']:.9g}"
+        assert f"{row.time:.12g}" == f"{w['time']:.12g}"
         if "error" in w:
             assert row.error == w["error"]
             continue
         assert row.error is None
         assert row.detected == w["detected"], (row.file, row.start, row.channel)
-        # the same numbers as printed (%.9g for the metrics, %.7g for the track)
+        # the same numbers as printed (%.9g for the metrics, %.7g for the chirps; the
+        # frequencies %.12g in the input's frame, mapped there as the CLI does)
         for key in ("metric", "psi", "noise_power", "threshold"):
             assert f"{getattr(row, key):.9g}" == f"{w[key]:.9g}", (key, row.file, row.start)
-        for key in ("freq", "chirp"):
-            assert [f"{v:.7g}" for v in getattr(row, key)] == [f"{v:.7g}" for v in w[key]]
+        fr = w["frame"]
+        assert [f"{float(v) * fr['scale'] + fr['mix'] + fr['center']:.12g}" for v in row.freq] \
+            == [f"{v:.12g}" for v in w["freq"]]
+        assert [f"{v:.7g}" for v in row.chirp] == [f"{v:.7g}" for v in w["chirp"]]
 
 
 def cli_all(cli, paths, **opts):

@@ -47,7 +47,7 @@ void options_usage(FILE *f)
         "  --threshold V        threshold V on the normalised metric (instead of --pfa);\n"
         "                       inf: never detect (the metrics only)\n"
         "  --calibrate N        threshold from N noise-only windows of the noise shape,\n"
-        "                       100..%u (the tail threshold at --pfa; for configurations\n"
+        "                       %u..%u (the tail threshold at --pfa; for configurations\n"
         "                       without a table entry)\n"
         "  --normalise MODE     floor (default): running noise floor per channel;\n"
         "                       energy: the window's energy per sample; none\n"
@@ -83,7 +83,7 @@ void options_usage(FILE *f)
         "2 bad options; 3 done, but some windows were refused (their lines carry \"error\";\n"
         "stderr says how many).\n",
         CRPFB_STREAM_MAX_CHANNELS - 1u, CRPFB_NOISE_SHAPE_MIN, CRPFB_NOISE_SHAPE_MAX,
-        OPTIONS_CALIBRATE_MAX, CRPFB_MAX_THREADS,
+        OPTIONS_CALIBRATE_MIN, OPTIONS_CALIBRATE_MAX, CRPFB_MAX_THREADS,
         (double)CRPFB_SAMPLE_MAX);
 }
 
@@ -264,9 +264,9 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
                            optarg);
             break;
         case O_CALIBRATE:
-            w = whole(optarg, 100, OPTIONS_CALIBRATE_MAX, &v);
+            w = whole(optarg, OPTIONS_CALIBRATE_MIN, OPTIONS_CALIBRATE_MAX, &v);
             if (w)
-                return bad_whole(err, errlen, "--calibrate", optarg, w, 100,
+                return bad_whole(err, errlen, "--calibrate", optarg, w, OPTIONS_CALIBRATE_MIN,
                                  OPTIONS_CALIBRATE_MAX);
             o->calibrate = (size_t)v;
             break;

@@ -10,7 +10,10 @@
 
 #include "input.h"
 
-/* --calibrate: at most this many windows (12 bytes of scratch each) */
+/* --calibrate: at most this many windows (12 bytes of scratch each), and at
+ * least enough that the top CRPFB_TAIL_FRACTION (5 %) of their metrics holds
+ * CRPFB_TAIL_MIN (10), which the tail threshold needs */
+#define OPTIONS_CALIBRATE_MIN 200u
 #define OPTIONS_CALIBRATE_MAX 10000000u
 
 typedef struct options {
