@@ -126,7 +126,8 @@ def test_help_lists_every_option(run):
     text = r.stdout.decode()
     for opt in ["--preset", "--rate", "--mix", "--hop", "--channel", "--pfa", "--threshold",
                 "--calibrate", "--no-normalise", "--normalise", "--annotate", "--noise-shape",
-                "--filters", "--threads", "--format", "--help"]:
+                "--filters", "--threads", "--format", "--help", "--events-only", "--audacity",
+                "--raven", "--quiet", "--version"]:
         assert opt in text, opt
 
 
