@@ -346,3 +346,55 @@ def test_version_alone(run):
     assert r.returncode == 0 and r.stderr == b""
     name, v = r.stdout.decode().split()
     assert name == "crpfb-detect" and [int(x) for x in v.split(".")] and len(v.split(".")) == 3
+
+
+def test_frequency_of_each_capture(tmp_path, run):
+    """Each window's frequencies take the core:frequency of the capture
+    holding its first sample (the global one where a capture has none)."""
+    z = _noise(7, 6000)
+    (tmp_path / "c.sigmf-data").write_bytes(z.tobytes())
+    meta = {"global": {"core:datatype": "cf32_le", "core:sample_rate": 512, "core:version": "1.0.0",
+                       "core:frequency": 5e6},
+            "captures": [{"core:sample_start": 0, "core:frequency": 1e6},
+                         {"core:sample_start": 2000},
+                         {"core:sample_start": 4000, "core:frequency": 2e6}]}
+    (tmp_path / "c.sigmf-meta").write_text(json.dumps(meta))
+    flat = tmp_path / "c.cf32"
+    flat.write_bytes(z.tobytes())
+    args = ("--filters", 64, "--threshold", "inf")
+    r = run(*args, tmp_path / "c.sigmf-meta")
+    assert r.returncode == 0, r.stderr
+    lines = _all(r)
+    assert lines[0]["center_frequency"] == 1e6
+    base = _of(_all(run(*args, flat)), "window")
+    windows = _of(lines, "window")
+    assert [w["start"] for w in windows] == [w["start"] for w in base]
+    for w, b in zip(windows, base):
+        f = 1e6 if w["start"] < 2000 else 5e6 if w["start"] < 4000 else 2e6
+        np.testing.assert_allclose(w["freq"], np.array(b["freq"]) + f, rtol=0, atol=1e-4)
+
+
+@pytest.mark.parametrize("where, value, words", [
+    ("global", "\"1e6\"", "core:frequency in \"global\""),
+    ("capture", "null", "core:frequency of a capture"),
+    ("capture", "1e999", "core:frequency of a capture"),
+    ("start", "-1", "core:sample_start"),
+    ("order", None, "increasing core:sample_start"),
+])
+def test_bad_frequencies_and_captures(tmp_path, run, where, value, words):
+    (tmp_path / "b.sigmf-data").write_bytes(_noise(1, 2000).tobytes())
+    g = '"core:datatype": "cf32_le", "core:sample_rate": 512'
+    caps = '[{"core:sample_start": 0}]'
+    if where == "global":
+        g += ', "core:frequency": %s' % value
+    elif where == "capture":
+        caps = '[{"core:sample_start": 0, "core:frequency": %s}]' % value
+    elif where == "start":
+        caps = '[{"core:sample_start": %s}]' % value
+    else:
+        caps = '[{"core:sample_start": 100}, {"core:sample_start": 100}]'
+    (tmp_path / "b.sigmf-meta").write_text('{"global": {%s}, "captures": %s}' % (g, caps))
+    r = run("--filters", 64, "--threshold", 30, tmp_path / "b.sigmf-meta")
+    assert r.returncode == 1 and r.stdout == b""
+    err = r.stderr.decode()
+    assert len(err.splitlines()) == 1 and "b.sigmf-meta" in err and words in err, err
