@@ -113,8 +113,8 @@ def cli_rows(cli, path, hop=None, threshold=None, normalise="floor", mix=0.0, ca
     lines = [json.loads(line) for line in r.stdout.splitlines()]
     # the window lines, each with the header's map from the detector's Hz to the
     # input's own (the CLI prints the latter; the table holds the former)
+    assert lines and lines[0]["type"] == "header", r.stderr
     head = lines[0]
-    assert head["type"] == "header"
     frame = dict(scale=head["sample_rate"] / head["settings"]["rate"],
                  mix=head["settings"]["mix"], center=head["center_frequency"])
     rows = [dict(row, frame=frame) for row in lines if row["type"] == "window"]
