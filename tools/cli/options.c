@@ -78,10 +78,10 @@ void options_usage(FILE *f)
         "freq_high, peak_metric, peak_start, windows, track: [time, Hz] of the best\n"
         "window). A window the library refuses (a NaN or Inf sample, one beyond %g)\n"
         "gives {type, start, end, time, time_end, channel, error} and no result.\n"
-        "Exit status: 0 done, every window\n"
-        "processed; 1 unreadable or malformed input, or the output cannot be written;\n"
-        "2 bad options; 3 done, but some windows were refused (their lines carry \"error\";\n"
-        "stderr says how many).\n",
+        "Exit status: 0 done, every window processed; 1 unreadable or malformed input,\n"
+        "an output file that would overwrite the input, or the output cannot be\n"
+        "written; 2 bad options; 3 done, but some windows were refused (their lines\n"
+        "carry \"error\"; stderr says how many).\n",
         CRPFB_STREAM_MAX_CHANNELS - 1u, CRPFB_NOISE_SHAPE_MIN, CRPFB_NOISE_SHAPE_MAX,
         OPTIONS_CALIBRATE_MIN, OPTIONS_CALIBRATE_MAX, CRPFB_MAX_THREADS,
         (double)CRPFB_SAMPLE_MAX);
