@@ -10,7 +10,10 @@
 
 #include "input.h"
 
-/* --calibrate: at most this many windows (12 bytes of scratch each) */
+/* --calibrate: at most this many windows (12 bytes of scratch each), and at
+ * least enough that the top CRPFB_TAIL_FRACTION (5 %) of their metrics holds
+ * CRPFB_TAIL_MIN (10), which the tail threshold needs */
+#define OPTIONS_CALIBRATE_MIN 200u
 #define OPTIONS_CALIBRATE_MAX 10000000u
 
 typedef struct options {
@@ -28,10 +31,14 @@ typedef struct options {
     int normalise;      /* a crpfb_normalise */
     uint32_t filters;   /* 0: the preset's */
     unsigned threads;
-    const char *annotate;
+    const char *annotate; /* SigMF metadata of the events */
+    const char *audacity; /* Audacity label track of the events */
+    const char *raven;    /* Raven selection table of the events */
+    int events_only;      /* header and event lines only */
+    int quiet;            /* no progress on stderr */
 } options;
 
-enum { OPTIONS_OK = 0, OPTIONS_HELP = 1, OPTIONS_BAD = 2 };
+enum { OPTIONS_OK = 0, OPTIONS_HELP = 1, OPTIONS_BAD = 2, OPTIONS_VERSION = 3 };
 
 /*
  * Parse argv (getopt_long: argv may be permuted; optind is reset, so it can
