@@ -110,7 +110,8 @@ def detect(y, fs, extra=()):
                             str(path)], capture_output=True, text=True, timeout=600)
     if r.returncode != 0:
         raise RuntimeError(f"crpfb-detect failed ({r.returncode}): {r.stderr.strip()}")
-    return [json.loads(line) for line in r.stdout.splitlines()]
+    lines = [json.loads(line) for line in r.stdout.splitlines()]
+    return [x for x in lines if x.get("type") == "window"]
 
 
 def score(windows, segs, n, margin):
@@ -163,14 +164,13 @@ def plot(fs, x, segs, snr, seed, path):
     fig, ax = plt.subplots(figsize=(10, 4.5))
     ax.pcolormesh(t * 1e3, f / 1e3, 10 * np.log10(S + 1e-20), shading="auto", cmap="Greys",
                   rasterized=True)
-    scale = fs / RATE
     first = True
     for w in windows:
         if "error" in w or not w["detected"]:
             continue
         k = np.arange(len(w["freq"]))
         tt = (w["start"] + (k + 0.5) * WINDOW / len(k)) / fs * 1e3
-        ax.plot(tt, (np.array(w["freq"]) * scale + MIX) / 1e3, "-", color="tab:red", lw=0.8,
+        ax.plot(tt, np.array(w["freq"]) / 1e3, "-", color="tab:red", lw=0.8,  # absolute Hz
                 label="tracks of detected windows" if first else None)
         first = False
     for i, (a, b) in enumerate(segs):
