@@ -28,8 +28,9 @@ void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, cr
     /* |z| relative to the window's largest component, so that |g| stays near
      * 1 before the final scaling: a tiny |z|^e would lose its digits as a
      * subnormal real (the result is scale-free anyway) */
-    for (i = 0; i < 2 * n; i++)
-        peak = fabs((double)z[i]) > peak ? fabs((double)z[i]) : peak;
+    if (CRPFB_FRONT_END_ANY_SHAPE) /* (the phase alone, s = 0.5, needs no peak) */
+        for (i = 0; i < 2 * n; i++)
+            peak = fabs((double)z[i]) > peak ? fabs((double)z[i]) : peak;
     for (i = 0; i < n; i++) {
         const double re = (double)z[2 * i], im = (double)z[2 * i + 1];
         const double m = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
