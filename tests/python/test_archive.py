@@ -195,7 +195,7 @@ def test_files_with_running_floor_equal_cli(cli, client, recordings):
 
 
 def test_calibrated_threshold_equals_cli(cli, client, recordings):
-    table, want = run_both(cli, client, recordings[:1], calibrate_windows=150, pfa=1e-2)
+    table, want = run_both(cli, client, recordings[:1], calibrate_windows=200, pfa=1e-2)
     assert math.isfinite(want[0]["threshold"])
 
 

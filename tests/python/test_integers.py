@@ -15,9 +15,10 @@ import numpy as np
 import pytest
 
 import crpfb
-from crpfb import _checks, _lib, archive, binding, gev, hull, noise, recordings, stream, thresholds
+from crpfb import (_checks, _lib, archive, binding, calibration, gev, hull, noise, recordings,
+                   stream, thresholds)
 
-MODULES = (binding, _lib, stream, thresholds, gev, noise, hull, recordings, archive)
+MODULES = (binding, _lib, stream, thresholds, gev, noise, hull, recordings, archive, calibration)
 
 INT_NAMES = {"channels", "hop", "threads", "floor_hold", "seed", "window", "n", "n_out",
              "block", "filt", "i", "m", "k", "stream", "w", "w0", "w1", "windows",
@@ -140,6 +141,8 @@ CASES = {
     ("archive.plan", "range_bytes"):
         (*COUNT, lambda c, v: archive.plan([c.rec], 512, 128, range_bytes=v)),
     ("archive.calibrate", "windows"): (*COUNT, lambda c, v: archive.calibrate(c.cfg, v)),
+    ("calibration.calibrate", "windows"):
+        (1, 2**32 - 1, lambda c, v: calibration.calibrate(c.cfg, v, 1e-3)),
     ("archive.settings", "hop"): (*SIZE, lambda c, v: archive.settings(filters=64, hop=v)),
     ("archive.settings", "calibrate_windows"):
         (*COUNT, lambda c, v: archive.settings(filters=64, calibrate_windows=v)),

@@ -20,8 +20,10 @@ LAYERS = [
     "noise", "gev", "thresholds",       # one header each
     "stream",                           # crpfb_stream.h (uses thresholds)
     "binding",                          # Config, Detector (uses thresholds, stream)
+    "calibration",                      # crpfb_calibrate.h (uses binding)
     "hull", "recordings", "archive",    # on top
-    "__init__",
+    "plot",                             # pictures (uses recordings)
+    "__init__", "__main__",
 ]
 
 

@@ -20,8 +20,8 @@ def test_every_table_struct_is_mirrored_and_matches(any_lib):
         mine = _lib.mirror_layout(any_lib.structs[cname], spec)
         assert mine == structs[cname], cname
         assert ctypes.sizeof(any_lib.structs[cname]) == any_lib.dll.crpfb_struct_size(cname.encode())
-    # the calibration struct is in the table but not used by the binding
-    assert set(structs) - set(_lib.MIRRORS) == {"crpfb_calibration"}
+    # every struct of the table is mirrored (crpfb_calibration too)
+    assert set(structs) == set(_lib.MIRRORS)
 
 
 def test_table_names_the_nested_config(lib):

@@ -11,6 +11,10 @@ Submodules that do not need the shared library:
     crpfb.philox     numpy Philox4x32-10 with the library's counter mapping
 
     crpfb.archive    detection over many recordings on a Dask cluster
+    crpfb.plot       spectrogram with the detector's events (matplotlib, the [plot] extra)
+
+crpfb.calibrate(detector_or_config, windows, pfa) is crpfb-detect --calibrate's
+threshold (crpfb_calibrate on the library's noise).
 
 The C binding (Config, Detector, gev_fit, ...) loads libcrpfb on first use:
 $CRPFB_LIB, else the library installed inside the package (pip install),
@@ -71,12 +75,14 @@ _HULL_NAMES = {"Hull", "hull_learn", "hull_peel_count"}
 _STREAM_NAMES = {"Stream", "Window"}
 _RECORDING_NAMES = {"read_sigmf", "read_samples", "open_recording", "RecordingError"}
 _THRESHOLD_NAMES = {"threshold_lookup", "table_threshold"}
+_CALIBRATION_NAMES = {"calibrate"}
 
 # where each lazily loaded public name lives (the modules load libcrpfb on use)
 _HOMES = {}
 for _module, _names in (("_lib", _LIB_NAMES), ("binding", _BINDING_NAMES), ("gev", _GEV_NAMES),
                         ("noise", _NOISE_NAMES), ("hull", _HULL_NAMES),
                         ("stream", _STREAM_NAMES), ("thresholds", _THRESHOLD_NAMES),
+                        ("calibration", _CALIBRATION_NAMES),
                         ("recordings", _RECORDING_NAMES)):
     _HOMES.update(dict.fromkeys(_names, _module))
 

@@ -6,7 +6,7 @@ build/libcrpfb.so of the repository. On load:
 
 - the ABI tag (crpfb_abi_get: version, size of crpfb_real) is checked;
 - every mirrored struct (crpfb_config, crpfb_result, crpfb_stream_config,
-  crpfb_window_result) is checked field by field -- offset, size and kind --
+  crpfb_window_result, crpfb_calibration) is checked field by field -- offset, size and kind --
   and by its total size against the library's field table (crpfb_fields.h);
   any difference raises CrpfbAbiError naming the struct and the field;
 - every function of SIGNATURES the library exports gets its argtypes and
@@ -120,14 +120,28 @@ WINDOW_RESULT_SPEC = (
     ("res", PTR, "crpfb_result"),
 )
 
+# crpfb_calibrate.h's callbacks; their buffers are addresses, so one type serves
+# either real size
+NOISE_FN = CFUNCTYPE(c_int, c_void_p, c_uint64, c_void_p, c_size_t)
+PROGRESS_FN = CFUNCTYPE(c_int, c_void_p, c_size_t, c_size_t)
+
+CALIBRATION_SPEC = (
+    ("noise", PTR, NOISE_FN), ("noise_ctx", PTR, c_void_p), ("first_window", U64),
+    ("windows", SIZE), ("gev_windows", SIZE), ("pfa", PTR, c_double), ("n_pfa", SIZE),
+    ("progress", PTR, PROGRESS_FN), ("progress_ctx", PTR, c_void_p),
+    ("progress_every", SIZE), ("tail_thr", PTR, _REAL), ("tail_fraction", F64),
+)
+
 # The C name of every mirror and its spec; each is checked against the field table.
 MIRRORS = {"crpfb_config": CONFIG_SPEC, "crpfb_result": RESULT_SPEC,
-           "crpfb_stream_config": STREAM_CONFIG_SPEC, "crpfb_window_result": WINDOW_RESULT_SPEC}
+           "crpfb_stream_config": STREAM_CONFIG_SPEC, "crpfb_window_result": WINDOW_RESULT_SPEC,
+           "crpfb_calibration": CALIBRATION_SPEC}
 
 
 def make_struct(cname, spec, targets):
     """A ctypes Structure for spec; targets maps a PTR field's target name
-    ("real", "crpfb_result") to its ctypes type."""
+    ("real", "crpfb_result") to its ctypes type. A PTR field whose target is
+    a function type (CFUNCTYPE) or c_void_p is of that type itself."""
     fields = []
     for entry in spec:
         name, kind = entry[0], entry[1]
@@ -136,7 +150,8 @@ def make_struct(cname, spec, targets):
         elif kind == PTR:
             target = entry[2]
             target = targets[target] if isinstance(target, str) else target
-            fields.append((name, POINTER(target)))
+            direct = target is c_void_p or issubclass(target, ctypes._CFuncPtr)
+            fields.append((name, target if direct else POINTER(target)))
         else:
             fields.append((name, _KIND_CTYPE[kind]))
     return type(cname.replace(".", "_"), (Structure,), {"_fields_": fields})
@@ -213,6 +228,11 @@ class AbiStruct(Structure):
                                         "detector_size", "result_size", "max_threads")]
 
 
+class CggNoiseStruct(Structure):
+    """crpfb_cgg_noise: the context of crpfb_noise_cgg_source."""
+    _fields_ = [("seed", c_uint64), ("shape", c_double)]
+
+
 class RngStruct(Structure):
     """crpfb_rng: a caller's generator (the binding passes NULL: the built-in one)."""
     _fields_ = [("generate", c_void_p), ("ctx", c_void_p)]
@@ -240,7 +260,8 @@ BLOCK_FN = CFUNCTYPE(None, c_void_p, POINTER(c_uint32), POINTER(c_uint32), POINT
 
 
 # ---- the one signature table ------------------------------------------------------
-CORE, STREAM, THRESHOLD, GEV, NOISE, HULL = "core", "stream", "threshold", "gev", "noise", "hull"
+CORE, STREAM, THRESHOLD, GEV, NOISE, HULL, CALIBRATE = ("core", "stream", "threshold", "gev",
+                                                        "noise", "hull", "calibrate")
 
 
 def signatures(R, S):
@@ -314,6 +335,13 @@ def signatures(R, S):
         "crpfb_noise_cgg": (NOISE, c_int, [c_uint64, c_uint64, c_double, c_void_p, c_size_t]),
         "crpfb_noise_gaussian": (NOISE, c_int, [c_uint64, c_uint64, c_void_p, c_size_t]),
         "crpfb_noise_add_signal": (NOISE, c_int, [c_void_p, c_void_p, c_double, c_size_t]),
+        # crpfb_calibrate.h
+        "crpfb_calibrate_work_bytes": (CALIBRATE, c_size_t, [c_size_t]),
+        "crpfb_calibrate": (CALIBRATE, c_int, [det, POINTER(S.CalibrationStruct), c_void_p,
+                                               c_size_t, c_void_p, c_void_p, c_size_t, gevp,
+                                               c_void_p, c_void_p]),
+        # a noise source, passed to crpfb_calibrate by its address (a NOISE_FN)
+        "crpfb_noise_cgg_source": (CALIBRATE, c_int, [c_void_p, c_uint64, c_void_p, c_size_t]),
         # crpfb_hull.h
         "crpfb_hull_work_bytes": (HULL, c_size_t, [c_size_t]),
         "crpfb_hull_peel_count": (HULL, c_size_t, [c_size_t, c_double]),
@@ -371,9 +399,12 @@ class Library:
         self.WindowResultStruct = make_struct("crpfb_window_result", WINDOW_RESULT_SPEC,
                                               {"crpfb_result": self.ResultStruct})
         self.GevStruct = gev_struct(self.real)
+        self.CalibrationStruct = make_struct("crpfb_calibration", CALIBRATION_SPEC,
+                                             {_REAL: self.real})
         self.structs = {"crpfb_config": ConfigStruct, "crpfb_result": self.ResultStruct,
                         "crpfb_stream_config": StreamConfigStruct,
-                        "crpfb_window_result": self.WindowResultStruct}
+                        "crpfb_window_result": self.WindowResultStruct,
+                        "crpfb_calibration": self.CalibrationStruct}
         self._declare()
         self._check_layouts()
         self.detector_size = int(d.crpfb_detector_sizeof())

@@ -59,7 +59,7 @@ from .recordings import Recording, RecordingError, mix_down, open_recording
 NORMALISE = ("floor", "energy", "none")
 COLUMNS = ["file", "start", "time", "channel", "metric", "psi", "noise_power", "threshold",
            "detected", "freq", "chirp", "error"]
-CALIBRATION_SEED = 0x5EEDC0DE   # crpfb-detect --calibrate's noise
+CALIBRATION_SEED = 0x5EEDC0DE   # crpfb-detect --calibrate's noise (crpfb.calibration.SEED)
 READ_FRAMES = 1 << 18           # frames per read inside a task (bounds its memory)
 PRESETS = ("sim1", "sim2", "sim3", "beyond")   # crpfb-detect --preset
 ON_ERROR = ("raise", "skip")
@@ -158,20 +158,14 @@ def _config(preset, filters=None, **fields):
     return make(**fields).check()
 
 
-def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0):
-    """The threshold of crpfb-detect --calibrate N: a GEV fit to Psi of
-    windows 0..N-1 of crpfb_noise_cgg(0x5eedc0de, w, noise_shape), at pfa."""
-    from .binding import Detector
-    from .gev import gev_fit, gev_threshold
-    from .noise import cgg
+def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0, quiet=False):
+    """The threshold of crpfb-detect --calibrate N: crpfb.calibrate, the tail
+    threshold of crpfb_calibrate on Psi of windows 0..N-1 of
+    crpfb_noise_cgg(0x5eedc0de, w, noise_shape), at pfa."""
+    from .calibration import calibrate as _calibrate
 
     windows = as_int(windows, "windows", 100, MAX_CALIBRATE)
-    det = Detector(cfg)
-    W = cfg.window_length
-    psi = np.array([det.metric(cgg(CALIBRATION_SEED, w, noise_shape, W))
-                    for w in range(windows)], dtype=det.lib.dtype)
-    # as crpfb_calibrate: a fit that stopped short of convergence still serves
-    return float(gev_threshold(gev_fit(psi, allow_no_convergence=True), pfa))
+    return _calibrate(cfg, windows, pfa, noise_shape, quiet=quiet)
 
 
 def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1.0,
