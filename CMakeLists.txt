@@ -220,8 +220,9 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfigVersion.cmake"
         DESTINATION "${CRPFB_CMAKE_DIR}")
 
-# Python package build (pip, scikit-build-core): libcrpfb.so alone, as
-# <dir>/libcrpfb.so, in the install component "python".
+# Python package build (pip, scikit-build-core): libcrpfb.so as
+# <dir>/libcrpfb.so and crpfb-detect as <dir>/bin/crpfb-detect, in the
+# install component "python".
 set(CRPFB_PYTHON_INSTALL_DIR "" CACHE STRING "Install libcrpfb.so into this directory as component python (the pip build)")
 if(CRPFB_PYTHON_INSTALL_DIR)
   if(NOT CRPFB_BUILD_SHARED)
@@ -229,6 +230,15 @@ if(CRPFB_PYTHON_INSTALL_DIR)
   endif()
   install(FILES $<TARGET_FILE:crpfb_shared> DESTINATION "${CRPFB_PYTHON_INSTALL_DIR}"
           RENAME libcrpfb.so COMPONENT python)
+  install(FILES LICENSE DESTINATION "${CRPFB_PYTHON_INSTALL_DIR}" COMPONENT python)
+  # crpfb-detect too (linked with the static library), as <dir>/bin/crpfb-detect:
+  # the package's console command crpfb-detect runs it
+  if(TARGET crpfb-detect)
+    install(TARGETS crpfb-detect RUNTIME DESTINATION "${CRPFB_PYTHON_INSTALL_DIR}/bin"
+            COMPONENT python)
+  else()
+    message(WARNING "the Python package is built without crpfb-detect (see tools/cli)")
+  endif()
 endif()
 
 # pkg-config: relocatable (prefix found from the .pc file's own place).

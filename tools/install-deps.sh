@@ -19,6 +19,6 @@ $SUDO apt-get install -y -q --no-install-recommends \
 PY=${PYTHON:-python3}
 # the archive runs (dask, distributed, pandas, pyarrow), the recordings they
 # read (sigmf, soundfile) and the package build (scikit-build-core)
-PIP_PKGS="numpy scipy matplotlib pytest dask distributed pandas pyarrow sigmf soundfile scikit-build-core"
+PIP_PKGS="numpy scipy matplotlib tqdm pytest dask distributed pandas pyarrow sigmf soundfile scikit-build-core"
 $PY -m pip install -q $PIP_PKGS 2>/dev/null ||
     $PY -m pip install -q --break-system-packages $PIP_PKGS

@@ -15,10 +15,11 @@ import numpy as np
 import pytest
 
 import crpfb
-from crpfb import (_checks, _lib, archive, binding, calibration, gev, hull, noise, recordings,
-                   stream, thresholds)
+from crpfb import (_checks, _lib, archive, binding, calibration, gev, hull, noise, plot,
+                   recordings, stream, thresholds)
 
-MODULES = (binding, _lib, stream, thresholds, gev, noise, hull, recordings, archive, calibration)
+MODULES = (binding, _lib, stream, thresholds, gev, noise, hull, recordings, archive, calibration,
+           plot)
 
 INT_NAMES = {"channels", "hop", "threads", "floor_hold", "seed", "window", "n", "n_out",
              "block", "filt", "i", "m", "k", "stream", "w", "w0", "w1", "windows",
@@ -143,6 +144,11 @@ CASES = {
     ("archive.calibrate", "windows"): (*COUNT, lambda c, v: archive.calibrate(c.cfg, v)),
     ("calibration.calibrate", "windows"):
         (1, 2**32 - 1, lambda c, v: calibration.calibrate(c.cfg, v, 1e-3)),
+    ("plot.plot", "channel"): (0, 0, lambda c, v: plot.plot(c.path, channel=v, rate=1000.0)),
+    ("plot.plot", "nfft"): (8, 1 << 20, lambda c, v: plot.plot(c.path, nfft=v, rate=1000.0)),
+    ("plot.plot", "dpi"): (1, 10000, lambda c, v: plot.plot(c.path, dpi=v, rate=1000.0)),
+    ("plot.spectrogram", "nfft"): (8, 1 << 20, lambda c, v: plot.spectrogram(c.z, 1.0, nfft=v)),
+    ("plot.spectrogram", "hop"): (1, 1 << 40, lambda c, v: plot.spectrogram(c.z, 1.0, hop=v)),
     ("archive.settings", "hop"): (*SIZE, lambda c, v: archive.settings(filters=64, hop=v)),
     ("archive.settings", "calibrate_windows"):
         (*COUNT, lambda c, v: archive.settings(filters=64, calibrate_windows=v)),
@@ -170,7 +176,12 @@ NOT_CALLED = {("archive.detect", "range_bytes"), ("archive.detect", "workers"),
 # recording), not entry points
 NOT_CALLED |= {("_lib.CrpfbError", "status"), ("archive.Task", "first"), ("archive.Task", "stop"),
                ("recordings.Recording", "channels"), ("recordings.Recording", "data_offset"),
-               ("recordings.Recording", "frame_bytes"), ("recordings.Recording", "samples")}
+               ("recordings.Recording", "frame_bytes"), ("recordings.Recording", "samples"),
+               ("plot.Event", "channel"), ("plot.Event", "start"), ("plot.Event", "end"),
+               ("plot.Event", "peak_start"), ("plot.Event", "windows"),
+               ("plot.Score", "detected"), ("plot.Score", "missed"), ("plot.Score", "false")}
+# a name of INT_NAMES that is a time in seconds here (a real, checked by as_real)
+NOT_CALLED |= {("plot.plot", "start")}
 
 def test_every_integer_parameter_has_a_case():
     found = {(q, p) for q, ps in public_integer_parameters().items() for p in ps}
