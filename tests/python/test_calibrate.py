@@ -135,3 +135,28 @@ def test_cli_calibrate_agrees_bit_for_bit(lib, cfg, tmp_path):
     if "GEV fit" in helptext and f"{got:.9g}" != f"{crpfb.calibrate(cfg, 300, 1e-3):.9g}":
         pytest.xfail("this crpfb-detect still calibrates by a GEV fit (its --help says so)")
     assert f"{got:.9g}" == f"{crpfb.calibrate(cfg, 300, 1e-3):.9g}"
+
+
+def test_archive_run_shows_its_tasks_on_a_terminal(lib, tmp_path, monkeypatch):
+    """The archive run's bar counts its tasks to their total (on a terminal)."""
+    pytest.importorskip("tqdm")
+    distributed = pytest.importorskip("dask.distributed")
+    cfg = crpfb.Config.sim2(lib=lib, filters=FILTERS)
+    W = cfg.window_length
+    path = tmp_path / "a.cf32"
+    noise.gaussian(5, 0, 6 * W, lib=lib).astype(np.complex64).tofile(path)
+    tty = _Tty()
+    monkeypatch.setattr(sys, "stderr", tty)
+    with distributed.Client(processes=False, n_workers=1, threads_per_worker=1,
+                            dashboard_address=":0") as client:
+        table = archive.detect([path], filters=FILTERS, threshold=50.0, normalise="energy",
+                               rate=cfg.sample_rate, range_bytes=2 * W * 8, client=client)
+        n_tasks = len(archive.plan([crpfb.open_recording(path)], W, W // 4,
+                                   range_bytes=2 * W * 8))
+        assert n_tasks > 1
+        assert f"{n_tasks}/{n_tasks}" in tty.getvalue() and "archive tasks" in tty.getvalue()
+        before = tty.getvalue()
+        archive.detect([path], filters=FILTERS, threshold=50.0, normalise="energy",
+                       rate=cfg.sample_rate, range_bytes=2 * W * 8, client=client, quiet=True)
+        assert "archive tasks" not in tty.getvalue()[len(before):]
+    assert len(table) > 0

@@ -28,7 +28,7 @@ def detect_path() -> Path:
     env = os.environ.get("CRPFB_DETECT")
     if env:
         return Path(env)
-    return here.parents[1] / "build" / "bin" / "crpfb-detect"
+    return here.parents[2] / "build" / "bin" / "crpfb-detect"
 
 
 def detect() -> int:
@@ -36,8 +36,9 @@ def detect() -> int:
     its arguments, standard streams and exit status unchanged."""
     path = detect_path()
     if not os.access(path, os.X_OK):
-        print(f"crpfb-detect: the C tool is not at {path} (this installation was built "
-              "without it: cJSON and libsndfile were missing)", file=sys.stderr)
+        print(f"crpfb-detect: no executable C tool at {path} (the package is built "
+              "without it when cJSON or libsndfile is missing; a checkout: make cli)",
+              file=sys.stderr)
         return 127
     sys.stdout.flush()
     sys.stderr.flush()

@@ -170,7 +170,7 @@ def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0, quiet=False):
 
 def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1.0,
              calibrate_windows=None, normalise="floor", channel=None, rate=None, mix=0.0,
-             threads=1, filters=None, **fields):
+             threads=1, filters=None, quiet=False, **fields):
     """The settings every task runs with, as crpfb-detect's options: a plain
     dict, shipped to the workers. The threshold is resolved here, once:
     threshold, else calibrated on calibrate_windows noise windows, else the
@@ -178,7 +178,8 @@ def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1
     (sim1, sim2, sim3, beyond; beyond has no table entry: give threshold or
     calibrate_windows). Integers: hop 1..window, channel 0..65535, threads
     1..the library's CRPFB_MAX_THREADS, filters 0..2**32-1, calibrate_windows
-    100..2**32-1."""
+    100..2**32-1 (the tail threshold needs 200). quiet: no progress bar for the
+    calibration."""
     from .binding import library
     from .stream import threshold_lookup
 
@@ -205,7 +206,7 @@ def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1
         if math.isnan(threshold):
             raise ValueError("threshold is NaN")
     elif calibrate_windows is not None:
-        threshold = calibrate(cfg, calibrate_windows, pfa, noise_shape)
+        threshold = calibrate(cfg, calibrate_windows, pfa, noise_shape, quiet=quiet)
     else:
         threshold = threshold_lookup(cfg, pfa, noise_shape)
     return {"config": cfg.as_dict(), "window": window, "hop": hop, "threshold": threshold,
@@ -398,12 +399,21 @@ def _prepare(paths, range_bytes, cuts, options, skip):
                       cuts=by_name), files
 
 
-def _run(fn, jobs, spec, client, workers, skip):
+def _run(fn, jobs, spec, client, workers, skip, quiet=False):
+    from dask.distributed import as_completed
+
+    from .calibration import progress_bar
+
     cl, own = _client(client, workers)
     try:
         # the settings travel inside each task (a few hundred bytes): a task
         # that a dying worker takes with it runs again anywhere
-        return cl.gather(cl.map(_call, jobs, fn=fn, spec=spec, skip=skip, pure=False))
+        futures = cl.map(_call, jobs, fn=fn, spec=spec, skip=skip, pure=False)
+        with progress_bar(len(futures), "archive tasks", quiet) as bar:
+            if bar is not None:
+                for _ in as_completed(futures):
+                    bar.update(1)
+            return cl.gather(futures)
     finally:
         if own is not None:
             cl.close()
@@ -432,7 +442,7 @@ def _failed(files, results):
 
 
 def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, workers=2,
-           on_error="raise", **options):
+           on_error="raise", quiet=False, **options):
     """Run the detector over every file; a pandas DataFrame of COLUMNS, rows in
     file order, then by start and channel (the order of crpfb-detect's lines).
 
@@ -450,13 +460,17 @@ def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, wo
     RecordingError, which names the file. "skip": the file is left out
     whole (no rows, even of ranges read before the fault) and the run goes
     on; table.attrs["failures"] lists the files left out, as Failure(file,
-    error) in file order (empty when none). Bad arguments always raise."""
+    error) in file order (empty when none). Bad arguments always raise.
+
+    Progress: tqdm bars on stderr (the calibration's windows, the run's
+    tasks, each with its total) when stderr is a terminal and not quiet."""
     import pandas as pd
 
     skip = _on_error(on_error)
     as_int(workers, "workers", 1, MAX_WORKERS)
-    spec, tasks, files = _prepare(paths, range_bytes, cuts, dict(options, preset=preset), skip)
-    results = _run(run_task, tasks, spec, client, workers, skip) if tasks else []
+    spec, tasks, files = _prepare(paths, range_bytes, cuts,
+                                  dict(options, preset=preset, quiet=quiet), skip)
+    results = _run(run_task, tasks, spec, client, workers, skip, quiet) if tasks else []
     failures = _failed(files, results)
     bad = {f.file for f in failures}
     # tasks are in file order and each holds its windows in order
@@ -490,7 +504,7 @@ def _part_to_parquet(job, spec):
 
 
 def detect_to_parquet(paths, out_dir, preset="sim2", *, range_bytes=None, cuts=None,
-                      client=None, workers=2, on_error="raise", **options):
+                      client=None, workers=2, on_error="raise", quiet=False, **options):
     """As detect, but each task writes its rows to out_dir/part-NNNNNN.parquet
     on the worker (out_dir on a file system every worker and the client see),
     so no table gathers on the client; returns the part files in order (a
@@ -499,10 +513,11 @@ def detect_to_parquet(paths, out_dir, preset="sim2", *, range_bytes=None, cuts=N
     pandas.read_parquet(out_dir) reads them as one table."""
     skip = _on_error(on_error)
     as_int(workers, "workers", 1, MAX_WORKERS)
-    spec, tasks, files = _prepare(paths, range_bytes, cuts, dict(options, preset=preset), skip)
+    spec, tasks, files = _prepare(paths, range_bytes, cuts,
+                                  dict(options, preset=preset, quiet=quiet), skip)
     Path(out_dir).mkdir(parents=True, exist_ok=True)
     jobs = [(t, str(out_dir), i) for i, t in enumerate(tasks)]
-    results = _run(_part_to_parquet, jobs, spec, client, workers, skip) if jobs else []
+    results = _run(_part_to_parquet, jobs, spec, client, workers, skip, quiet) if jobs else []
     out = Parts()
     out.failures = _failed(files, results)
     bad = {f.file for f in out.failures}
