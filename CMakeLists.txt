@@ -21,7 +21,8 @@
 #
 # Builds the static libcrpfb.a (target crpfb::crpfb) and the shared
 # libcrpfb.so (target crpfb::shared) from the sources listed below; installs the headers, both
-# libraries, crpfbConfig.cmake (find_package(crpfb)) and crpfb.pc.
+# libraries, crpfbConfig.cmake (find_package(crpfb)), crpfb.pc (the shared library, with its
+# run path) and crpfb-static.pc (the static library).
 # Keep the build directory out of build/, which belongs to the Makefile.
 
 cmake_minimum_required(VERSION 3.16)
@@ -268,8 +269,12 @@ set(CRPFB_PC_LIBS_PRIVATE "-lm")
 if(CRPFB_OPENMP)
   string(APPEND CRPFB_PC_LIBS_PRIVATE " ${OpenMP_C_FLAGS}")
 endif()
+# crpfb.pc: the shared library (with its run path, when built) -- else the
+# static one; crpfb-static.pc: always the static library.
 configure_file(cmake/crpfb.pc.in "${CMAKE_CURRENT_BINARY_DIR}/crpfb.pc" @ONLY)
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfb.pc" DESTINATION "${CRPFB_PC_DIR}")
+configure_file(cmake/crpfb-static.pc.in "${CMAKE_CURRENT_BINARY_DIR}/crpfb-static.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfb.pc" "${CMAKE_CURRENT_BINARY_DIR}/crpfb-static.pc"
+        DESTINATION "${CRPFB_PC_DIR}")
 
 # ---- tests ---------------------------------------------------------------------
 

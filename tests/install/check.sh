@@ -3,8 +3,10 @@
 #
 # Installs the crpfb build in BUILD_DIR into a scratch prefix, then builds and
 # runs the consumer in CONSUMER_DIR three ways: CMake find_package(crpfb) with
-# crpfb::crpfb (static) and crpfb::shared, and plain cc with pkg-config
-# (static and shared). Everything is removed afterwards.
+# crpfb::crpfb (static) and crpfb::shared, and plain cc with pkg-config:
+# crpfb.pc (shared, started without LD_LIBRARY_PATH by the run path it
+# carries) and crpfb-static.pc (static: no libcrpfb.so needed). Everything is
+# removed afterwards.
 # CONSUMER_CFLAGS / CONSUMER_LDFLAGS: extra flags for every consumer build
 # (for example the sanitizer flags of the library's build).
 set -eu
@@ -17,6 +19,15 @@ config=${5:-}
 [ -n "$config" ] || config=Release
 cflags=${CONSUMER_CFLAGS:-}
 ldflags=${CONSUMER_LDFLAGS:-}
+
+# the shared libraries a program needs (its NEEDED entries)
+needed() {
+  if command -v readelf >/dev/null 2>&1; then
+    readelf -d "$1" | grep NEEDED
+  else
+    objdump -p "$1" | grep NEEDED
+  fi
+}
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/crpfb-install.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -54,10 +65,21 @@ pkg-config --modversion crpfb
 "$cc" $cflags -std=c99 -Wall -Wextra -Wpedantic -Werror $(pkg-config --cflags crpfb) "$consumer/main.c" \
   -o "$tmp/pc_static" "$libdir/libcrpfb.a" $(pkg-config --libs-only-other --static crpfb) -lm $ldflags
 "$tmp/pc_static"
+# shared: crpfb.pc's own run path finds libcrpfb.so, with no LD_LIBRARY_PATH
 # shellcheck disable=SC2046
 "$cc" $cflags -std=c99 -Wall -Wextra -Wpedantic -Werror $(pkg-config --cflags crpfb) "$consumer/main.c" \
-  -o "$tmp/pc_shared" $(pkg-config --libs crpfb) -lm -Wl,-rpath,"$libdir" $ldflags
-"$tmp/pc_shared"
+  -o "$tmp/pc_shared" $(pkg-config --libs crpfb) -lm $ldflags
+needed "$tmp/pc_shared" | grep -q 'libcrpfb\.so' || { echo "pc_shared does not link libcrpfb.so"; exit 1; }
+env -u LD_LIBRARY_PATH "$tmp/pc_shared"
+# static: crpfb-static.pc links libcrpfb.a although libcrpfb.so is beside it
+[ -f "$libdir/pkgconfig/crpfb-static.pc" ] || { echo "missing crpfb-static.pc"; exit 1; }
+# shellcheck disable=SC2046
+"$cc" $cflags -std=c99 -Wall -Wextra -Wpedantic -Werror $(pkg-config --cflags crpfb-static) \
+  "$consumer/main.c" -o "$tmp/pc_static3" $(pkg-config --libs crpfb-static) $ldflags
+if needed "$tmp/pc_static3" | grep -q 'libcrpfb'; then
+  echo "pc_static3 (crpfb-static.pc) links the shared library"; exit 1
+fi
+env -u LD_LIBRARY_PATH "$tmp/pc_static3"
 # the static link through pkg-config --static alone, with the shared library hidden
 mkdir "$tmp/staticonly"
 cp "$libdir/libcrpfb.a" "$tmp/staticonly/"
