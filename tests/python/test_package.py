@@ -120,3 +120,22 @@ def test_license_is_mit(repo):
     assert (repo / "LICENSE").read_text().startswith("MIT License")
     last = (repo / "README.md").read_text().rstrip().splitlines()[-1]
     assert "MIT" in last and "LICENSE" in last
+
+
+def test_error_messages_name_the_value_given(lib):
+    """Refusals of the public API say what they were given."""
+    from crpfb import archive, hull, signals
+    rng = np.random.default_rng(1)
+    with pytest.raises(ValueError, match=r"b = 1\.5"):
+        signals.s1(rng, 1.0, 0.0, b=1.5)
+    with pytest.raises(ValueError, match=r"shape = -0\.5"):
+        signals.cgg_noise(rng, 4, shape=-0.5)
+    x = np.arange(20.0)
+    with pytest.raises(ValueError, match=r"pfa=None, peel=None"):
+        hull.hull_learn(x, x ** 2, lib=lib)
+    with pytest.raises(ValueError, match=r"peel=2"):
+        hull.hull_learn(x, x ** 2, peel=2, holdout=(x, x), lib=lib)
+    with pytest.raises(TypeError, match=r"int 7"):
+        hull.hull_learn(x, x ** 2, pfa=0.1, holdout=7, lib=lib)
+    with pytest.raises(ValueError, match=r"range_bytes=4096.*not 'floor'"):
+        archive.detect(["x.cf32"], range_bytes=4096, client=object())

@@ -370,7 +370,8 @@ def _prepare(paths, range_bytes, cuts, options, skip):
     Recording or (with skip; else the first refusal is raised) its Failure:
     every file checked here, before any task runs."""
     if (range_bytes or cuts) and options.get("normalise", "floor") == "floor":
-        raise ValueError("byte ranges need normalise='energy' or 'none': the running noise "
+        raise ValueError(f"byte ranges (range_bytes={range_bytes!r}, cuts={cuts!r:.60}) need "
+                         "normalise='energy' or 'none', not 'floor': the running noise "
                          "floor carries state across windows, so a file normalised with it "
                          "is one task")
     spec = settings(**options)

@@ -109,9 +109,10 @@ def hull_learn(glr, tv, pfa=None, peel=None, holdout=None, lib=None):
     d = _declare(lib)
     x, y = _points(glr, tv, "training")
     if (pfa is None) == (peel is None):
-        raise ValueError("hull_learn: give exactly one of pfa, peel")
+        raise ValueError(f"hull_learn: give exactly one of pfa, peel (pfa={pfa!r}, peel={peel!r})")
     if holdout is not None and pfa is None:
-        raise ValueError("hull_learn: holdout needs pfa (the rate to meet)")
+        raise ValueError(f"hull_learn: holdout needs pfa (the rate to meet), not pfa=None "
+                         f"with peel={peel!r}")
     if pfa is not None:
         pfa = float(pfa)
         if not 0.0 <= pfa < 1.0:
@@ -125,7 +126,8 @@ def hull_learn(glr, tv, pfa=None, peel=None, holdout=None, lib=None):
         try:
             hg, ht = holdout
         except (TypeError, ValueError):
-            raise TypeError("hull_learn: holdout must be a pair (glr, tv) of arrays") from None
+            raise TypeError(f"hull_learn: holdout must be a pair (glr, tv) of arrays, not "
+                            f"{type(holdout).__name__} {holdout!r:.60}") from None
         hx, hy = _points(hg, ht, "holdout")
         if not 0.0 < pfa:
             raise ValueError(f"hull_learn: pfa {pfa} must be > 0 with a holdout")

@@ -26,7 +26,7 @@ def s1(rng, T, snr_db, b=0.6, fs=SAMPLE_RATE, coeffs=None, return_coeffs=False):
     Returns (signal, IF) with IF f1(t) = a1 + a2 t + a3 t^2 + a4 t^3, t = n / fs.
     """
     if not 0.0 <= b <= 1.0:
-        raise ValueError("b must be in [0, 1]")
+        raise ValueError(f"b = {b!r} is outside [0, 1]")
     t = _time(T, fs)
     a1, a2, a3, a4 = rng.uniform(-20.0, 20.0, 4) if coeffs is None else coeffs
     a = math.sqrt(10.0 ** (snr_db / 10.0) / (1.0 + b * b / 2.0))
@@ -63,7 +63,7 @@ def cgg_noise(rng, n, shape=0.5):
     phase uniform on [0, 2 pi). shape 1 is the complex Gaussian; 0.5 heavy tailed.
     """
     if shape <= 0:
-        raise ValueError("shape must be positive")
+        raise ValueError(f"shape = {shape!r} is not positive")
     g = rng.gamma(1.0 / shape, 1.0, n)
     r = np.sqrt(g ** (1.0 / shape) / cgg_alpha(shape))
     return r * np.exp(2j * np.pi * rng.random(n))
