@@ -21,7 +21,8 @@
 #
 # Builds the static libcrpfb.a (target crpfb::crpfb) and the shared
 # libcrpfb.so (target crpfb::shared) from the sources listed below; installs the headers, both
-# libraries, crpfbConfig.cmake (find_package(crpfb)) and crpfb.pc.
+# libraries, crpfbConfig.cmake (find_package(crpfb)), crpfb.pc (the shared library, with its
+# run path) and crpfb-static.pc (the static library).
 # Keep the build directory out of build/, which belongs to the Makefile.
 
 cmake_minimum_required(VERSION 3.16)
@@ -221,8 +222,9 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/crpfbConfigVersion.cmake"
         DESTINATION "${CRPFB_CMAKE_DIR}")
 
-# Python package build (pip, scikit-build-core): libcrpfb.so alone, as
-# <dir>/libcrpfb.so, in the install component "python".
+# Python package build (pip, scikit-build-core): libcrpfb.so as
+# <dir>/libcrpfb.so and crpfb-detect as <dir>/bin/crpfb-detect, in the
+# install component "python".
 set(CRPFB_PYTHON_INSTALL_DIR "" CACHE STRING "Install libcrpfb.so into this directory as component python (the pip build)")
 if(CRPFB_PYTHON_INSTALL_DIR)
   if(NOT CRPFB_BUILD_SHARED)
@@ -230,6 +232,15 @@ if(CRPFB_PYTHON_INSTALL_DIR)
   endif()
   install(FILES $<TARGET_FILE:crpfb_shared> DESTINATION "${CRPFB_PYTHON_INSTALL_DIR}"
           RENAME libcrpfb.so COMPONENT python)
+  install(FILES LICENSE DESTINATION "${CRPFB_PYTHON_INSTALL_DIR}" COMPONENT python)
+  # crpfb-detect too (linked with the static library), as <dir>/bin/crpfb-detect:
+  # the package's console command crpfb-detect runs it
+  if(TARGET crpfb-detect)
+    install(TARGETS crpfb-detect RUNTIME DESTINATION "${CRPFB_PYTHON_INSTALL_DIR}/bin"
+            COMPONENT python)
+  else()
+    message(WARNING "the Python package is built without crpfb-detect (see tools/cli)")
+  endif()
 endif()
 
 # pkg-config: relocatable (prefix found from the .pc file's own place).
@@ -259,8 +270,12 @@ set(CRPFB_PC_LIBS_PRIVATE "-lm")
 if(CRPFB_OPENMP)
   string(APPEND CRPFB_PC_LIBS_PRIVATE " ${OpenMP_C_FLAGS}")
 endif()
+# crpfb.pc: the shared library (with its run path, when built) -- else the
+# static one; crpfb-static.pc: always the static library.
 configure_file(cmake/crpfb.pc.in "${CMAKE_CURRENT_BINARY_DIR}/crpfb.pc" @ONLY)
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfb.pc" DESTINATION "${CRPFB_PC_DIR}")
+configure_file(cmake/crpfb-static.pc.in "${CMAKE_CURRENT_BINARY_DIR}/crpfb-static.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/crpfb.pc" "${CMAKE_CURRENT_BINARY_DIR}/crpfb-static.pc"
+        DESTINATION "${CRPFB_PC_DIR}")
 
 # ---- tests ---------------------------------------------------------------------
 
