@@ -286,16 +286,10 @@ static void grid_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUN
     bytes[CRPFB_SEG_GRID] = pl.bytes;
 }
 
-static uint32_t whole_bank(const crpfb_detector *det)
-{
-    (void)det;
-    return 0;
-}
-
 /* The bank on the grid evaluation: the winner is chosen on the power maps
  * and replayed by the exact bank. */
 const crpfb__algo crpfb__algo_grid = {
     "grid-bank", CRPFB__ALGO_TRAJECTORIES,
     grid_check, crpfb__bank_filters, crpfb__bank_lanes, grid_segments, grid_prepare,
-    whole_bank, run_grid, crpfb__replay_n1, NULL,
+    crpfb__chunk_all, run_grid, crpfb__replay_n1, NULL,
 };

@@ -208,12 +208,6 @@ static void chain_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COU
     bytes[CRPFB_SEG_NODE_BACK] = K * g * sizeof(uint32_t);
 }
 
-static uint32_t whole_block(const crpfb_detector *det)
-{
-    (void)det;
-    return 0;
-}
-
 static void run_block(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
 {
     (void)m0;
@@ -230,5 +224,5 @@ static crpfb_real replay(const crpfb__run *r, uint32_t m)
 const crpfb__algo crpfb__algo_chain = {
     "chirplet-chain", CRPFB__ALGO_REPLAY_ALONE,
     chain_check, chain_filters, chain_lanes, chain_segments, NULL,
-    whole_block, run_block, replay, NULL,
+    crpfb__chunk_all, run_block, replay, NULL,
 };

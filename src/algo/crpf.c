@@ -81,12 +81,6 @@ crpfb_status crpfb__crpf_check(const crpfb_config *cfg)
     return CRPFB_OK;
 }
 
-static uint32_t one_filter(const crpfb_detector *det)
-{
-    (void)det;
-    return 1;
-}
-
 static void run_filter(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
 {
     (void)count; /* chunks of one filter */
@@ -97,5 +91,5 @@ static void run_filter(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_r
 const crpfb__algo crpfb__algo_crpf = {
     "crpf", CRPFB__ALGO_REPLAY_ALONE,
     crpfb__crpf_check, crpfb__bank_filters, crpfb__bank_lanes, NULL, NULL,
-    one_filter, run_filter, crpfb__run_crpf, NULL,
+    crpfb__chunk_one, run_filter, crpfb__run_crpf, NULL,
 };

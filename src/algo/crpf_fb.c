@@ -121,12 +121,6 @@ static crpfb_status fb_check(const crpfb_config *cfg)
     return crpfb__crpf_check(cfg);
 }
 
-static uint32_t one_filter(const crpfb_detector *det)
-{
-    (void)det;
-    return 1;
-}
-
 static void run_filter(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
 {
     (void)count; /* chunks of one filter */
@@ -144,5 +138,5 @@ static double fb_tv(const crpfb_detector *det)
 const crpfb__algo crpfb__algo_fb_crpf = {
     "fb-crpf", CRPFB__ALGO_REPLAY_ALONE,
     fb_check, crpfb__bank_filters, crpfb__bank_lanes, NULL, NULL,
-    one_filter, run_filter, crpfb__fb_run, fb_tv,
+    crpfb__chunk_one, run_filter, crpfb__fb_run, fb_tv,
 };

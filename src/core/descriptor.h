@@ -78,6 +78,20 @@ static inline uint64_t crpfb__bank_lanes(const crpfb_config *cfg)
     return (n + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
 }
 
+/* chunk(): one filter at a time (filters with their own particles), or the
+ * whole bank in one call */
+static inline uint32_t crpfb__chunk_one(const crpfb_detector *det)
+{
+    (void)det;
+    return 1;
+}
+
+static inline uint32_t crpfb__chunk_all(const crpfb_detector *det)
+{
+    (void)det;
+    return 0;
+}
+
 static inline uint32_t crpfb__bank_filters(const crpfb_config *cfg)
 {
     return cfg->filters;
