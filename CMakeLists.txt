@@ -139,7 +139,9 @@ endif()
 set(CRPFB_DEFINES "" CACHE STRING "Extra crpfb_config.h options, a ;-list such as CRPFB_MAX_THREADS=8")
 list(APPEND CRPFB_PUBLIC_DEFS ${CRPFB_DEFINES})
 
+# the one list of warning flags: the library's, and the programs' around it
 set(CRPFB_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes)
+set(CRPFB_APP_WARNINGS -Wall -Wextra -Werror)
 # -ffp-contract=fast: fuse multiply-adds in the kernel (ISO C mode turns
 # contraction off by default); no errno from libm.
 set(CRPFB_FPFLAGS -ffp-contract=fast -fno-math-errno)
@@ -308,7 +310,7 @@ if(CRPFB_BUILD_TESTS)
       C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tests")
     target_include_directories(${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests/unit")
-    target_compile_options(${_name} PRIVATE -Wall -Wextra -Werror)
+    target_compile_options(${_name} PRIVATE ${CRPFB_APP_WARNINGS})
     target_link_libraries(${_name} PRIVATE crpfb::crpfb ${CRPFB_CMOCKA} m)
     if(CRPFB_OPENMP)
       target_link_libraries(${_name} PRIVATE OpenMP::OpenMP_C)

@@ -17,7 +17,10 @@ OPENMP  ?= 1
 DOUBLE  ?= 0
 PYTHON  ?= python3
 
+# The one list of warning flags: the library's (every src/ file, host and
+# firmware) and the programs' around it (tests, tools, benches, fuzzers).
 WARN    := -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
+WARN_APP := -std=c99 -Wall -Wextra -Werror
 # -ffp-contract=fast: let the compiler fuse multiply-adds in the kernel
 # (ISO C mode turns contraction off by default).
 CFLAGS_LIB := $(WARN) $(OPT) -fPIC -ffp-contract=fast -fno-math-errno -Iinclude -Isrc
@@ -63,7 +66,7 @@ SHARED  := $(BUILD)/libcrpfb.so
 
 TEST_SRC  := $(wildcard tests/unit/test_*.c)
 TEST_BIN  := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(TEST_SRC))
-TEST_CFLAGS := -std=c99 -Wall -Wextra -Werror -O2 -g -Iinclude -Itests/unit $(DEFS) $(OMPFLAG)
+TEST_CFLAGS := $(WARN_APP) -O2 -g -Iinclude -Itests/unit $(DEFS) $(OMPFLAG)
 
 # A build folder remembers the flags it was built with: a change (DOUBLE=1,
 # OPENMP=0, CC=clang, OPT=...) rebuilds everything instead of mixing objects
@@ -158,7 +161,7 @@ examples: $(BUILD)/bin/minimal $(BUILD)/bin/demo
 # ---- benchmark (separate build at -O3 -march=native) ----------------------------------
 
 BENCH_BUILD := $(BUILD)/bench
-BENCH_CFLAGS := -std=c99 -Wall -Wextra -Werror -O3 -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp
+BENCH_CFLAGS := $(WARN_APP) -O3 -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp
 bench: $(STATIC)
 	$(MAKE) --no-print-directory BUILD=$(BENCH_BUILD) OPT='-O3 -march=native -mprefer-vector-width=512' OPENMP=1 STACK_LIMIT=4096 $(BENCH_BUILD)/libcrpfb.a
 	mkdir -p $(BENCH_BUILD)/bin

@@ -9,7 +9,7 @@ CLI_SRC  := tools/cli/main.c tools/cli/options.c tools/cli/input.c tools/cli/out
 CLI_HDR  := tools/cli/input.h tools/cli/options.h tools/cli/output.h
 CLI_BIN  := $(BUILD)/bin/crpfb-detect
 CLI_PKGS := libcjson sndfile
-CLI_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Werror -O2 \
+CLI_CFLAGS := $(WARN_APP) -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -O2 \
               -Iinclude $(DEFS) $(OMPFLAG) $(shell pkg-config --cflags $(CLI_PKGS) 2>/dev/null)
 CLI_LIBS := $(shell pkg-config --libs $(CLI_PKGS) 2>/dev/null || echo -lcjson -lsndfile)
 
@@ -30,7 +30,7 @@ BENCH_STREAM_BIN = $(BENCH_BUILD)/bin/bench_stream
 bench-stream:
 	$(MAKE) --no-print-directory BUILD=$(BENCH_BUILD) OPT='-O3 -march=native -mprefer-vector-width=512' OPENMP=1 STACK_LIMIT=4096 $(BENCH_BUILD)/libcrpfb.a
 	mkdir -p $(BENCH_BUILD)/bin
-	$(CC) -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Werror -O3 -march=native -Iinclude -DCRPFB_OPENMP -fopenmp \
+	$(CC) $(WARN_APP) -D_POSIX_C_SOURCE=200809L -O3 -march=native -Iinclude -DCRPFB_OPENMP -fopenmp \
 	  tools/bench/bench_stream.c -o $(BENCH_STREAM_BIN) $(BENCH_BUILD)/libcrpfb.a $(LDLIBS)
 	$(BENCH_STREAM_BIN)
 

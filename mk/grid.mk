@@ -9,7 +9,7 @@
 #                     and without SIMD kernels (part of make test)
 
 GRID_BENCH_BUILD := $(BUILD)/bench
-GRID_BENCH_FLAGS := -std=c99 -Wall -Wextra -Werror -O3 -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp
+GRID_BENCH_FLAGS := $(WARN_APP) -O3 -ffp-contract=fast -Iinclude -DCRPFB_OPENMP -fopenmp
 
 .PHONY: bench-grid
 bench: bench-grid
@@ -32,7 +32,7 @@ GRID_NT_DEFS  := -DCRPFB_NO_SIMD -DCRPFB_GRID_TABLE=0
 .PHONY: grid-notable-test
 grid-notable-test:
 	$(MAKE) --no-print-directory BUILD=$(GRID_NT_BUILD) OPENMP=0 EXTRA_CFLAGS='$(GRID_NT_DEFS)' $(GRID_NT_BUILD)/libcrpfb.a
-	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -Iinclude -Itests/unit $(GRID_NT_DEFS) tests/unit/test_grid.c \
+	$(CC) $(WARN_APP) -O2 -Iinclude -Itests/unit $(GRID_NT_DEFS) tests/unit/test_grid.c \
 	  -o $(GRID_NT_BUILD)/test_grid $(GRID_NT_BUILD)/libcrpfb.a -lcmocka $(LDLIBS)
 	$(GRID_NT_BUILD)/test_grid
 

@@ -39,7 +39,7 @@ FUZZ_BUILD       := $(BUILD)/fuzz
 FUZZ_TIME        ?= 60
 FUZZ_REPLAY_TIME ?= 20
 FUZZ_TARGETS     := fuzz_config fuzz_process fuzz_gev fuzz_stream fuzz_cli_options fuzz_cli_input
-FUZZ_FLAGS       := -std=c99 -Wall -Wextra -Werror -g -O2 -fsanitize=fuzzer,address,undefined \
+FUZZ_FLAGS       := $(WARN_APP) -g -O2 -fsanitize=fuzzer,address,undefined \
                     -fno-sanitize-recover=all -Iinclude $(FUZZ_EXTRA_CFLAGS)
 FUZZ_BIN         := $(addprefix $(FUZZ_BUILD)/,$(FUZZ_TARGETS))
 FUZZ_ENV         := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
