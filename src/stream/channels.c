@@ -19,9 +19,10 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     crpfb_real *z = c->ring + 2 * (size_t)(start % W);
     /* a front end scales every window to unit power itself: Psi needs no normaliser */
     const int fe = c->det.front_end != NULL;
-    /* tiny samples run at 2^shift times their value (in place in the ring,
-     * undone exactly below), so Psi and np are formed at a normal scale */
-    const int shift = fe ? 0 : crpfb__window_shift(z, W);
+    /* with a normaliser, tiny samples run at 2^shift times their value (in
+     * place in the ring, undone exactly below), so Psi and np are formed at a
+     * normal scale; without one, Psi is the window's own and is not rescaled */
+    const int shift = (fe || s->sc.normalise == CRPFB_NORM_NONE) ? 0 : crpfb__window_shift(z, W);
     double e, np;
     crpfb_window_result *w = &c->out;
     crpfb_status st;

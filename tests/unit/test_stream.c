@@ -534,6 +534,51 @@ static void test_normalise_tiny_scales(void **state)
     free(y);
 }
 
+/* Without a normaliser the stream reports the detector's own Psi, also for
+ * tiny samples: noise_power 1, metric == psi == crpfb_process's metric on the
+ * same window, and the decision Psi > V_T. */
+static void test_no_normaliser_tiny_scales(void **state)
+{
+    const size_t n = 4 * 512;
+    static const double scales[] = {1e-15, 1e-20, 16 * FLT_MIN};
+    crpfb_config cfg;
+    crpfb_stream_config sc;
+    crpfb_real *z = recording(n, 29, 10.0, 0.6);
+    ref_window a[64];
+    size_t i, j, bytes;
+    void *ws;
+    crpfb_detector det;
+    (void)state;
+    small_config(&cfg);
+    bytes = crpfb_workspace_size(&cfg);
+    ws = malloc(bytes);
+    assert_non_null(ws);
+    assert_int_equal(crpfb_test_init(&det, &cfg, ws, bytes, NULL), CRPFB_OK);
+    for (j = 0; j < sizeof scales / sizeof scales[0]; j++) {
+        const crpfb_real *zp[1];
+        collected ca = {a, 0, 64, 0};
+        for (i = 0; i < 2 * n; i++)
+            z[i] = (crpfb_real)(z[i] * scales[j]);
+        default_sc(&cfg, &sc, CRPFB_NORM_NONE);
+        sc.threshold = 1e-3 * scales[j] * scales[j]; /* some windows each side */
+        zp[0] = z;
+        run_stream(&cfg, &sc, zp, n, 700, &ca);
+        assert_true(ca.count > 4);
+        for (i = 0; i < ca.count; i++) {
+            crpfb_result res;
+            assert_int_equal(crpfb_set_threshold(&det, sc.threshold), CRPFB_OK);
+            assert_int_equal(crpfb_process(&det, z + 2 * a[i].start, 512, &res), CRPFB_OK);
+            assert_true(a[i].noise_power == 1.0);
+            assert_true(a[i].metric == res.metric && a[i].psi == res.metric);
+            assert_int_equal(a[i].detected, res.metric > sc.threshold);
+        }
+        for (i = 0; i < 2 * n; i++)
+            z[i] = (crpfb_real)(z[i] / scales[j]);
+    }
+    free(ws);
+    free(z);
+}
+
 /* A front end scales each window to unit power itself: whatever the
  * normalisation mode and the input's power, the stream's metric is the
  * detector's own, with noise_power 1. */
@@ -725,6 +770,7 @@ int main(void)
         cmocka_unit_test(test_refused_mid_stream),
         cmocka_unit_test(test_normalise_scaling),
         cmocka_unit_test(test_normalise_tiny_scales),
+        cmocka_unit_test(test_no_normaliser_tiny_scales),
         cmocka_unit_test(test_front_end_not_renormalised),
         cmocka_unit_test(test_normalise_pfa),
         cmocka_unit_test(test_bad_arguments),
