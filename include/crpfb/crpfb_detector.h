@@ -71,9 +71,18 @@ typedef enum crpfb_evaluation {
  * so the noise-only metric is the same for any circular i.i.d. noise of any
  * power. Gains 1.8 dB in CGG(0.5) noise and loses 1 dB in Gaussian noise:
  * match it to the noise. Costs CRPFB_FRONT_END_BYTES of workspace. Needs
- * CRPFB_WITH_FRONT_END; shapes other than 0.5 also CRPFB_FRONT_END_ANY_SHAPE. */
+ * CRPFB_WITH_FRONT_END; shapes other than 0.5 also CRPFB_FRONT_END_ANY_SHAPE.
+ *
+ * adaptive 1 (with shape 0) needs no noise model: each window's shape is
+ * estimated from the window itself (the variance of log |z|^2, which is
+ * psi'(1/s) / s^2 for CGG(s) whatever its power, and finite for any noise)
+ * and clamped to [0.5, 1]: linear, scaled to unit power, in Gaussian noise,
+ * the phase alone in CGG(0.5) and heavier tails (where shapes below 0.5 gain
+ * nothing at the SNRs the bank works at: docs/robustness.md). The shape used
+ * is crpfb_result.front_end_shape. Needs CRPFB_FRONT_END_ANY_SHAPE. */
 typedef struct crpfb_front_end_options {
     double shape;
+    uint32_t adaptive; /* 0 or 1 */
 } crpfb_front_end_options;
 
 /* Grid evaluation (evaluation == CRPFB_EVAL_GRID; needs CRPFB_WITH_GRID). */
@@ -242,6 +251,7 @@ typedef struct crpfb_detector {
     void *CRPFB_PRIVATE(seg)[CRPFB_SEG_COUNT]; /* every segment's base, the above included */
     unsigned char *CRPFB_PRIVATE(ws);          /* the workspace */
     size_t CRPFB_PRIVATE(ws_used);             /* its bytes in use, crpfb_workspace_size */
+    double CRPFB_PRIVATE(front_end_shape);     /* the last window's, crpfb_result.front_end_shape */
 } crpfb_detector;
 
 /* Output of one window. The arrays point into the detector's workspace and
@@ -259,6 +269,8 @@ typedef struct crpfb_result {
     const crpfb_real *dcost;    /* [P*K] winner's incremental cost Delta C_k */
     double tv;                  /* FB-CRPF: total variation of the track (cfg.fb.tv_kind), its
                                    second feature beside metric; 0 for the other algorithms */
+    double front_end_shape;     /* the front end's shape for this window (front_end.shape, or
+                                   the estimate when adaptive); 0 without a front end */
 } crpfb_result;
 
 /*

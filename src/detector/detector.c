@@ -220,6 +220,7 @@ static void fill_result(const crpfb_detector *det, double stage_sum, crpfb_resul
     out->local = det->local;
     out->dcost = det->dcost;
     out->tv = det->algo->feature != NULL ? det->algo->feature(det) : 0.0;
+    out->front_end_shape = det->front_end != NULL ? det->front_end_shape : 0.0;
 }
 
 crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,

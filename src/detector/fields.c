@@ -27,6 +27,7 @@ static const crpfb_field table[] = {
     F(crpfb_config, algorithm, CRPFB_FIELD_I32),
     F(crpfb_config, evaluation, CRPFB_FIELD_I32),
     F(crpfb_config, front_end.shape, CRPFB_FIELD_F64),
+    F(crpfb_config, front_end.adaptive, CRPFB_FIELD_U32),
     F(crpfb_config, grid.df, CRPFB_FIELD_F64),
     F(crpfb_config, grid.dc, CRPFB_FIELD_F64),
     F(crpfb_config, followup.candidates, CRPFB_FIELD_U32),
@@ -58,6 +59,7 @@ static const crpfb_field table[] = {
     P(crpfb_result, local),
     P(crpfb_result, dcost),
     F(crpfb_result, tv, CRPFB_FIELD_F64),
+    F(crpfb_result, front_end_shape, CRPFB_FIELD_F64),
 
     F(crpfb_stream_config, hop, CRPFB_FIELD_SIZE),
     F(crpfb_stream_config, channels, CRPFB_FIELD_U32),

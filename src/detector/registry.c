@@ -72,7 +72,8 @@ crpfb_status crpfb__algo_find(const crpfb_config *cfg, const crpfb__algo **algo)
  * stage refuses is not run as the paper's detector either (NaN too). */
 static int asks_front_end(const crpfb_config *cfg)
 {
-    return !(cfg->front_end.shape == 0.0 || cfg->front_end.shape == 1.0);
+    return cfg->front_end.adaptive != 0 ||
+           !(cfg->front_end.shape == 0.0 || cfg->front_end.shape == 1.0);
 }
 
 static int asks_followup(const crpfb_config *cfg)

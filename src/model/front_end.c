@@ -17,12 +17,71 @@
 
 int crpfb__front_end_active(const crpfb_config *cfg)
 {
-    return cfg->front_end.shape > 0.0 && cfg->front_end.shape < 1.0;
+    return cfg->front_end.adaptive != 0 ||
+           (cfg->front_end.shape > 0.0 && cfg->front_end.shape < 1.0);
 }
 
-void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out)
+#if CRPFB_FRONT_END_ANY_SHAPE
+/* Var(log |w|^2) of circular CGG(s) noise, psi'(1/s) / s^2 (trigamma), at
+ * s = 0.50, 0.55, ..., 1.00: it falls as s grows (log |w|^2 = log(g) / s +
+ * const, g ~ Gamma(1/s)), and it does not depend on the noise's power. */
+static const double var_log_of_shape[11] = {
+    2.5797362673929065, 2.4051810857300322, 2.2607650259964367, 2.1394927155776595,
+    2.0363680983391528, 1.9477282229814996, 1.8708268039173603, 1.8035647167455799,
+    1.7443102950517029, 1.6917763502941752, 1.644934066848226,
+};
+
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n)
 {
-    const double e = 2.0 * cfg->front_end.shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1) */
+    double x0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, m, var, m4, v;
+    size_t i, used = 0;
+    int k;
+    for (i = 0; i < n; i++) { /* log |z|^2 as 2 log m + log(u^2 + v^2): no under/overflow */
+        const double re = (double)z[2 * i], im = (double)z[2 * i + 1];
+        const double a = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
+        double u, w, d;
+        if (!(a > 0.0))
+            continue; /* a zero has no logarithm; it is left out */
+        u = re / a;
+        w = im / a;
+        d = 2.0 * log(a) + log(u * u + w * w);
+        if (used == 0)
+            x0 = d; /* moments about the first value: no cancellation at any scale */
+        d -= x0;
+        s1 += d;
+        s2 += d * d;
+        s3 += d * d * d;
+        s4 += d * d * d * d;
+        used++;
+    }
+    if (used < 8)
+        return 1.0; /* too few samples to tell: linear */
+    m = s1 / (double)used;
+    var = s2 / (double)used - m * m;
+    m4 = s4 / (double)used - 4.0 * m * s3 / (double)used + 6.0 * m * m * s2 / (double)used -
+         3.0 * m * m * m * m;
+    /* The sample variance less one standard error of it: heavier tails than
+     * the Gaussian's are taken only when the window shows them, because a
+     * front end below s = 1 costs more in Gaussian noise (0.13 dB at s = 0.8)
+     * than one standard error (about 0.15 for 512 samples) costs in heavier
+     * tails (0.05 dB in CGG(0.7), 0.01 dB in CGG(0.5)). */
+    v = var * (double)used / (double)(used - 1) -
+        sqrt((m4 > var * var ? m4 - var * var : 0.0) / (double)used);
+    if (!(v < var_log_of_shape[0]))
+        return 0.5; /* tails as heavy as CGG(0.5) or heavier: the phase */
+    if (!(v > var_log_of_shape[10]))
+        return 1.0; /* as light as the Gaussian's or lighter: linear */
+    for (k = 1; v < var_log_of_shape[k]; k++)
+        ;
+    /* v between the values at s = 0.45 + 0.05 k and 0.5 + 0.05 k: linear in s */
+    return 0.45 + 0.05 * (double)k +
+           0.05 * (var_log_of_shape[k - 1] - v) / (var_log_of_shape[k - 1] - var_log_of_shape[k]);
+}
+#endif
+
+void crpfb__front_end(double shape, const crpfb_real *z, size_t n, crpfb_real *out)
+{
+    const double e = 2.0 * shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1] */
     double power = 0.0, peak = 0.0, scale;
     size_t i;
     /* |z| relative to the window's largest component, so that |g| stays near
@@ -63,14 +122,19 @@ void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, cr
         out[i] = (crpfb_real)((double)out[i] * scale);
 }
 
-/* shape 0 or 1: none (the paper's detector); [0.5, 1): the front end.
- * Without CRPFB_FRONT_END_ANY_SHAPE only 0.5, the phase. */
+/* shape 0 or 1: none (the paper's detector); [0.5, 1): the front end;
+ * adaptive 1 with shape 0: the estimated shape. Without
+ * CRPFB_FRONT_END_ANY_SHAPE only 0.5, the phase. */
 static crpfb_status front_end_check(const crpfb_config *cfg, const crpfb__algo *algo)
 {
     const double s = cfg->front_end.shape;
     (void)algo;
     if (!(s == 0.0 || (s >= 0.5 && s <= 1.0))) /* (NaN fails) */
         return CRPFB_E_FRONT_END;
+    if (cfg->front_end.adaptive > 1u || (cfg->front_end.adaptive && s != 0.0))
+        return CRPFB_E_FRONT_END; /* one shape or the estimate, not both */
+    if (!CRPFB_FRONT_END_ANY_SHAPE && cfg->front_end.adaptive)
+        return CRPFB_E_NOT_BUILT;
     if (!CRPFB_FRONT_END_ANY_SHAPE && crpfb__front_end_active(cfg) && s != 0.5)
         return CRPFB_E_NOT_BUILT;
     return CRPFB_OK;
@@ -86,7 +150,13 @@ static void front_end_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG
 static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real *z, size_t n)
 {
     crpfb_real *out = (crpfb_real *)det->seg[CRPFB_SEG_FRONT_END];
-    crpfb__front_end(&det->cfg, z, n, out);
+    double shape = det->cfg.front_end.shape;
+#if CRPFB_FRONT_END_ANY_SHAPE
+    if (det->cfg.front_end.adaptive)
+        shape = crpfb__front_end_shape_estimate(z, n);
+#endif
+    det->front_end_shape = shape;
+    crpfb__front_end(shape, z, n, out);
     return out;
 }
 

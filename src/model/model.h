@@ -34,6 +34,9 @@ crpfb_status crpfb__model_check(const crpfb_config *cfg);
 
 /* The front end (front_end.c): n complex samples z into out. */
 int crpfb__front_end_active(const crpfb_config *cfg);
-void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out);
+void crpfb__front_end(double shape, const crpfb_real *z, size_t n, crpfb_real *out);
+/* The shape of circular CGG noise that best explains the window, in [0.5, 1]
+ * (the adaptive front end; CRPFB_FRONT_END_ANY_SHAPE builds only). */
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n);
 
 #endif /* CRPFB_MODEL_H */

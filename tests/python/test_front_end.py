@@ -127,3 +127,76 @@ def test_bad_shape_refused(lib, bad):
     with pytest.raises(crpfb.CrpfbError) as e:
         cfg.check()
     assert e.value.name == "CRPFB_E_FRONT_END"
+
+
+# ---- the adaptive front end (front_end_adaptive = 1) ----------------------------------
+
+
+def _var_log_shape(v):
+    """The CGG shape whose Var(log |w|^2) is v, solved with scipy's brentq on
+    trigamma (an independent route to the library's table)."""
+    from scipy.optimize import brentq
+    from scipy.special import polygamma
+    f = lambda s: polygamma(1, 1 / s) / s ** 2 - v  # noqa: E731
+    if f(0.5) <= 0:
+        return 0.5
+    if f(1.0) >= 0:
+        return 1.0
+    return brentq(f, 0.5, 1.0, xtol=1e-12)
+
+
+@pytest.mark.parametrize("shape", [1.0, 0.85, 0.7, 0.5, 0.3])
+def test_adaptive_shape_is_the_moment_estimate(any_lib, shape):
+    lib = any_lib
+    rng = np.random.default_rng([int(shape * 100), 5])
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64, front_end_adaptive=1), lib=lib,
+                         threshold=np.inf)
+    got = []
+    for _ in range(20):
+        z = signals.cgg_noise(rng, 512, shape) * 10 ** rng.uniform(-3, 3)
+        z[rng.integers(0, 512, 2)] = 0  # zeros are left out of the estimate
+        zz = z.astype(np.complex64 if lib.dtype == np.float32 else np.complex128)
+        a2 = np.abs(zz.astype(np.complex128)) ** 2
+        x = np.log(a2[a2 > 0])
+        se = np.sqrt((np.mean((x - x.mean()) ** 4) - np.var(x) ** 2) / x.size)
+        want = _var_log_shape(float(np.var(x, ddof=1) - se))
+        r = det.process(z, if_curve=False)
+        # the library interpolates an 11-point table of trigamma linearly
+        assert r.front_end_shape == pytest.approx(want, abs=2e-3)
+        got.append(r.front_end_shape)
+    # over 20 windows the estimate finds the noise (clamped to [0.5, 1]), biased
+    # by one standard error (about 0.1 in s) towards the Gaussian
+    true = min(max(shape, 0.5), 1.0)
+    assert true - 0.03 <= np.median(got) <= true + 0.15
+
+
+@pytest.mark.parametrize("index", range(6))
+def test_adaptive_matches_reference(any_lib, index):
+    lib = any_lib
+    cfg, z = random_case(index)
+    cfg = dict(cfg, front_end_shape=0.0, front_end_adaptive=1)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg), lib=lib, threshold=np.inf)
+    got = det.process(z, if_curve=False)
+    want = ref.run(ref.RefConfig.sim2(**cfg), z)
+    tol = 2e-4 if lib.dtype == np.float32 else 1e-7  # (table against bisection: ~1e-3 in s)
+    assert got.front_end_shape == pytest.approx(ref.shape_estimate(z), abs=2e-3)
+    assert got.metric == pytest.approx(want.metric, rel=max(tol, 2e-3))
+    assert list(got.winner) == list(want.winner)
+
+
+def test_adaptive_is_scale_free_and_gaussian_linear(lib):
+    rng = np.random.default_rng(12)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=128, front_end_adaptive=1), lib=lib,
+                         threshold=np.inf)
+    z = signals.cgg_noise(rng, 512, 0.6)
+    tol = 1e-4 if lib.dtype == np.float32 else 1e-10
+    for c in (1e-6, 37.0, 1e8):
+        assert det.metric(c * z) == pytest.approx(det.metric(z), rel=tol)
+
+
+@pytest.mark.parametrize("bad", [dict(front_end_adaptive=2),
+                                 dict(front_end_adaptive=1, front_end_shape=0.5)])
+def test_adaptive_bad_refused(lib, bad):
+    with pytest.raises(crpfb.CrpfbError) as e:
+        crpfb.Config.sim2(lib=lib, **bad).check()
+    assert e.value.name == "CRPFB_E_FRONT_END"

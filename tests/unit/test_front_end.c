@@ -33,6 +33,17 @@ static void test_refusals(void **state)
         assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
     }
     assert_string_equal(crpfb_status_str(CRPFB_E_FRONT_END), "CRPFB_E_FRONT_END");
+    /* adaptive: 0 or 1, and only without a shape of its own */
+    for (i = 0; i < sizeof good / sizeof good[0]; i++) {
+        small_sim2(&cfg, good[i]);
+        cfg.front_end.adaptive = 1;
+        assert_int_equal(crpfb_config_check(&cfg), good[i] == 0.0 ? CRPFB_OK : CRPFB_E_FRONT_END);
+        cfg.front_end.adaptive = 2;
+        assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FRONT_END);
+    }
+    small_sim2(&cfg, 0.0);
+    cfg.front_end.adaptive = 1; /* the front end's segment, whatever shape comes out */
+    assert_int_equal(crpfb_workspace_size(&cfg), FE_BYTES);
 }
 
 static void test_workspace(void **state)

@@ -94,7 +94,18 @@ def fam_fading(rng, snr):
 
 FAMILIES = {"s1": fam_s1, "s1-const": fam_s1_const, "s2": fam_s2, "sfm": fam_sfm,
             "kink": fam_kink, "s1-fading": fam_fading}
-NOISES = {"cgg0.5": 0.5, "gauss": 1.0}
+NOISES = {"cgg0.5": 0.5, "gauss": 1.0, "cgg0.3": 0.3, "cgg0.7": 0.7,
+          "impulsive": "impulsive"}
+
+
+def noise_samples(rng, n, shape):
+    """n noise samples of unit power: CGG of this shape, or "impulsive" (complex
+    Gaussian with 1 % of the samples 20 dB stronger, then scaled to unit power)."""
+    if shape == "impulsive":
+        w = (rng.standard_normal(n) + 1j * rng.standard_normal(n)) / math.sqrt(2)
+        w[rng.random(n) < 0.01] *= 10.0
+        return w / math.sqrt(1 + 0.01 * 99)
+    return signals.cgg_noise(rng, n, shape=shape)
 
 # ---- detectors ------------------------------------------------------------------
 
@@ -155,14 +166,22 @@ class NoiseMatched:
 
     def __call__(self, z):
         det = self.made[self.shape]
-        if self.in_library or self.shape >= 1.0:
+        shape = _matched_shape(self.shape)
+        if self.in_library or shape >= 1.0:
             return det(z)
-        return det(np.stack([crpfb.reference.front_end(w, self.shape) for w in z]))
+        return det(np.stack([crpfb.reference.front_end(w, shape) for w in z]))
+
+
+def _matched_shape(shape):
+    """The front end's shape for a noise: the CGG shape clamped to [0.5, 1]
+    (below 0.5 the phase is as good at these SNRs: docs/robustness.md); the
+    impulsive noise's tails are heavy, so the phase."""
+    return 0.5 if shape == "impulsive" else min(max(shape, 0.5), 1.0)
 
 
 def _matched_library(**overrides):
-    return NoiseMatched(lambda shape: LibraryDetector(**dict(overrides, front_end_shape=shape)),
-                        in_library=True)
+    return NoiseMatched(lambda shape: LibraryDetector(
+        **dict(overrides, front_end_shape=_matched_shape(shape))), in_library=True)
 
 
 def make_detector(name):
@@ -170,6 +189,9 @@ def make_detector(name):
         return "CRPFB (paper)", LibraryDetector()
     if name == "beyond":  # crpfb.BEYOND_PAPER with its front end matched to the noise
         return "best: front end + CRPFB + follow-up", _matched_library(**crpfb.BEYOND_PAPER)
+    if name == "adaptive":  # the best detector whose front end estimates the shape per window
+        return "best, adaptive front end", LibraryDetector(
+            **dict(crpfb.BEYOND_PAPER, front_end_shape=0.0, front_end_adaptive=1))
     if name == "followup":  # the follow-up alone (linear front end)
         return "CRPFB + follow-up", LibraryDetector(**dict(crpfb.BEYOND_PAPER, front_end_shape=0))
     if name == "crpfb-fe":  # the paper's CRPFB behind the matched front end
@@ -215,7 +237,7 @@ def windows(seed, count, shape, family=None, snr=None, batch=250):
     left = count
     while left > 0:
         b = min(batch, left)
-        z = signals.cgg_noise(rng, b * N, shape=shape).reshape(b, N)
+        z = noise_samples(rng, b * N, shape).reshape(b, N)
         if family is not None:
             z = z + np.stack([FAMILIES[family](rng, snr) for _ in range(b)])
         left -= b

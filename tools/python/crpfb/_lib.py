@@ -93,7 +93,7 @@ CONFIG_SPEC = (
     ("filters", U32), ("particles", U32), ("f_min", F64), ("f_max", F64), ("c_min", F64),
     ("c_max", F64), ("prior", I32), ("sigma_v", F64), ("q", U32), ("seed", U64),
     ("algorithm", I32), ("evaluation", I32),
-    ("front_end", (("shape", F64),)),
+    ("front_end", (("shape", F64), ("adaptive", U32))),
     ("grid", (("df", F64), ("dc", F64))),
     ("followup", (("candidates", U32), ("spans", U32), ("freq_cells", U32),
                   ("chirp_cells", U32), ("levels", U32), ("whole", U32),
@@ -107,6 +107,7 @@ RESULT_SPEC = (
     ("metric", F64), ("threshold", F64), ("detected", INT), ("blocks", U32),
     ("subs_per_block", U32), ("winner", PTR, c_uint32), ("freq", PTR, _REAL),
     ("chirp", PTR, _REAL), ("local", PTR, _REAL), ("dcost", PTR, _REAL), ("tv", F64),
+    ("front_end_shape", F64),
 )
 
 STREAM_CONFIG_SPEC = (

@@ -241,7 +241,9 @@ _RESULT_ARRAYS = ("winner", "freq", "chirp", "local", "dcost", "if_curve")
 
 
 class Result:
-    """Output of one window: metric, tv, threshold, detected; the arrays winner,
+    """Output of one window: metric, tv, threshold, detected, front_end_shape
+    (the front end's shape for the window, estimated when adaptive; 0 without
+    a front end); the arrays winner,
     freq, chirp, local, dcost and if_curve (the per-sample IF of the track,
     None when process was asked for none).
 
@@ -251,12 +253,13 @@ class Result:
     its Detector alive.
     """
 
-    __slots__ = ("metric", "tv", "threshold", "detected", "_det", "_want_curve", "_arrays",
-                 "__weakref__")
+    __slots__ = ("metric", "tv", "threshold", "detected", "front_end_shape", "_det",
+                 "_want_curve", "_arrays", "__weakref__")
 
-    def __init__(self, det, metric, threshold, detected, want_curve, tv=0.0):
+    def __init__(self, det, metric, threshold, detected, want_curve, tv=0.0, front_end_shape=0.0):
         self.metric = metric
         self.tv = tv
+        self.front_end_shape = front_end_shape
         self.threshold = threshold
         self.detected = detected
         self._det = det
@@ -513,7 +516,8 @@ class Detector:
             self._load(z)
             self._run()
             r = self._res
-            out = Result(self, r.metric, r.threshold, bool(r.detected), if_curve, r.tv)
+            out = Result(self, r.metric, r.threshold, bool(r.detected), if_curve, r.tv,
+                         r.front_end_shape)
             self._live = weakref.ref(out)
         return out
 

@@ -12,6 +12,7 @@ Vectorised across the filters of a block (and across particles for N > 1).
     res.metric, res.winner, res.freq, res.chirp, res.local, res.dcost
 """
 
+import math
 from dataclasses import dataclass, field, replace, fields
 
 import numpy as np
@@ -65,6 +66,7 @@ class RefConfig:
     chain_jump_f: int = 0
     chain_jump_c: int = 0
     front_end_shape: float = 0.0  # 0 or 1: linear; [0.5, 1): CGG(s) front end
+    front_end_adaptive: int = 0   # 1 (with shape 0): the shape estimated per window
     followup_whole: int = 0       # 1: the follow-up's whole-block level
 
     # The paper's experiments, docs/spec.md §8.
@@ -492,12 +494,42 @@ def run_block(cfg, zb, p, record_all=False):
     return fwd if record_all else fwd[:6]
 
 
-def front_end(z, shape):
+def shape_estimate(z):
+    """The adaptive front end's shape: the CGG shape s in [0.5, 1] whose
+    Var(log |w|^2) = trigamma(1/s) / s^2 equals the window's sample variance
+    of log |z|^2 (zeros left out) less one standard error of that variance,
+    sqrt((m4 - var^2) / n) with m4 the fourth central moment, by bisection on
+    scipy's trigamma (the library interpolates a table; they agree to about
+    1e-3). Fewer than 8 nonzero samples: 1."""
+    from scipy.special import polygamma
+    a2 = np.abs(np.asarray(z, dtype=np.complex128)) ** 2
+    x = np.log(a2[a2 > 0])
+    if x.size < 8:
+        return 1.0
+    d = x - x.mean()
+    var, m4 = float(np.mean(d ** 2)), float(np.mean(d ** 4))
+    v = float(np.var(x, ddof=1)) - math.sqrt(max(m4 - var * var, 0.0) / x.size)
+    var_of = lambda s: float(polygamma(1, 1.0 / s)) / s ** 2  # noqa: E731
+    if v >= var_of(0.5):
+        return 0.5
+    if v <= var_of(1.0):
+        return 1.0
+    lo, hi = 0.5, 1.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if var_of(mid) > v else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def front_end(z, shape, adaptive=False):
     """The front end matched to circular CGG noise of this shape
     (crpfb_config.front_end_shape): z |z|^(2 shape - 2), 0 where z = 0,
-    scaled to unit mean power over the window; z itself for shape 0 or 1."""
+    scaled to unit mean power over the window; z itself for shape 0 or 1.
+    adaptive: shape_estimate(z)'s shape, 1 included (z scaled to unit power)."""
     z = np.asarray(z, dtype=np.complex128)
-    if not 0.0 < shape < 1.0:
+    if adaptive:
+        shape = shape_estimate(z)
+    elif not 0.0 < shape < 1.0:
         return z
     a = np.abs(z)
     safe = np.where(a > 0, a, 1.0)
@@ -514,7 +546,7 @@ def run(cfg, z):
     of the winners' trajectories."""
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
-    z = front_end(z, cfg.front_end_shape).reshape(P, K, L)
+    z = front_end(z, cfg.front_end_shape, cfg.front_end_adaptive).reshape(P, K, L)
     M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
     costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)
