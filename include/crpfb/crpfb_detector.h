@@ -184,6 +184,14 @@ void crpfb_config_default(crpfb_config *cfg);
  * level and the bank's Psi (docs/results/beyond/README.md). No table entry:
  * calibrate its threshold (crpfb_calibrate). */
 void crpfb_config_beyond_paper(crpfb_config *cfg);
+/* The library's best detector for each geometry, needing no noise model:
+ * simN behind the adaptive front end (front_end.adaptive), with the
+ * follow-up (three span levels, the whole block, the bank's Psi). Table
+ * entries for Gaussian and CGG(0.5) noise (crpfb_threshold_lookup); the
+ * Gaussian entry holds in the other noises too (docs/results/noise/). */
+void crpfb_config_best_sim1(crpfb_config *cfg);
+void crpfb_config_best_sim2(crpfb_config *cfg);
+void crpfb_config_best_sim3(crpfb_config *cfg);
 void crpfb_config_sim1(crpfb_config *cfg);
 void crpfb_config_sim2(crpfb_config *cfg);
 void crpfb_config_sim3(crpfb_config *cfg);

@@ -71,6 +71,47 @@ void crpfb_config_beyond_paper(crpfb_config *cfg)
     cfg->front_end.shape = 0.5; /* sim2's noise is CGG(0.5) */
 }
 
+/* The best detector on a geometry: the adaptive front end (no noise model),
+ * the bank, and the follow-up's coherent spans of T/2, T/4 and T/8 of the
+ * window (sim3: of its 0.25 s blocks) plus the whole block along a cubic IF
+ * and the bank's own Psi. */
+static void best(crpfb_config *cfg, uint32_t spans)
+{
+    cfg->followup.candidates = 8;
+    cfg->followup.spans = spans;
+    cfg->followup.freq_cells = 4;
+    cfg->followup.chirp_cells = 4;
+    cfg->followup.levels = 3;
+    cfg->followup.whole = 1;
+    cfg->followup.bank_weight = 1.0;
+    cfg->front_end.shape = 0.0;
+    cfg->front_end.adaptive = 1;
+}
+
+void crpfb_config_best_sim1(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    crpfb_config_sim1(cfg);
+    best(cfg, 1); /* K = 8: spans of 0.5, 0.25 and 0.125 s */
+}
+
+void crpfb_config_best_sim2(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    crpfb_config_sim2(cfg);
+    best(cfg, 2); /* K = 16: spans of 0.5, 0.25 and 0.125 s */
+}
+
+void crpfb_config_best_sim3(crpfb_config *cfg)
+{
+    if (cfg == NULL)
+        return;
+    crpfb_config_sim3(cfg);
+    best(cfg, 1); /* blocks of K = 4: spans of 0.25, 0.125 and 0.0625 s */
+}
+
 void crpfb_config_default(crpfb_config *cfg)
 {
     crpfb_config_sim2(cfg);

@@ -27,10 +27,12 @@ void options_usage(FILE *f)
         "       an audio file (.wav, .flac, ...: real samples, mixed to complex baseband),\n"
         "       raw interleaved complex float32 (.cf32, .raw), or - for raw cf32 on stdin\n"
         "\n"
-        "  --preset sim1|sim2|sim3|beyond  detector configuration (default sim2; beyond:\n"
-        "                       crpfb_config_beyond_paper, sim2 with the front end for\n"
-        "                       CGG(0.5) noise and the follow-up: give --threshold or\n"
-        "                       --calibrate, the table has no entry for it)\n"
+        "  --preset NAME        detector configuration (default sim2): sim1, sim2, sim3\n"
+        "                       (the paper's); best-sim1, best-sim2, best-sim3 (the\n"
+        "                       best detectors, needing no noise model: adaptive front\n"
+        "                       end and follow-up; best = best-sim2); beyond\n"
+        "                       (crpfb_config_beyond_paper, front end for CGG(0.5):\n"
+        "                       give --threshold or --calibrate, the table has no entry)\n"
         "  --rate HZ            read the samples as if taken at HZ (time stretching of\n"
         "                       ultrasonic or RF recordings); must then equal the preset's\n"
         "                       rate (512 Hz). Default: the file's rate (raw: the preset's)\n"
@@ -163,6 +165,12 @@ void options_config(const options *o, crpfb_config *cfg)
         crpfb_config_sim3(cfg);
     else if (strcmp(o->preset, "beyond") == 0)
         crpfb_config_beyond_paper(cfg);
+    else if (strcmp(o->preset, "best-sim1") == 0)
+        crpfb_config_best_sim1(cfg);
+    else if (strcmp(o->preset, "best-sim2") == 0 || strcmp(o->preset, "best") == 0)
+        crpfb_config_best_sim2(cfg);
+    else if (strcmp(o->preset, "best-sim3") == 0)
+        crpfb_config_best_sim3(cfg);
     else
         crpfb_config_sim2(cfg);
     if (o->filters > 0)
@@ -221,9 +229,12 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
             return OPTIONS_HELP;
         case O_PRESET:
             if (strcmp(optarg, "sim1") && strcmp(optarg, "sim2") && strcmp(optarg, "sim3") &&
-                strcmp(optarg, "beyond"))
-                return bad(err, errlen, "--preset '%s': must be sim1, sim2, sim3 or beyond",
-                           optarg);
+                strcmp(optarg, "beyond") && strcmp(optarg, "best") &&
+                strcmp(optarg, "best-sim1") && strcmp(optarg, "best-sim2") &&
+                strcmp(optarg, "best-sim3"))
+                return bad(err, errlen,
+                           "--preset '%s': must be sim1, sim2, sim3, best, best-sim1, best-sim2, "
+                           "best-sim3 or beyond", optarg);
             o->preset = optarg;
             break;
         case O_RATE:

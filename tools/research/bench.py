@@ -192,6 +192,26 @@ def make_detector(name):
     if name == "adaptive":  # the best detector whose front end estimates the shape per window
         return "best, adaptive front end", LibraryDetector(
             **dict(crpfb.BEYOND_PAPER, front_end_shape=0.0, front_end_adaptive=1))
+    if name == "beyond-energy":  # the best detector, linear, each window scaled to unit power
+        inner = LibraryDetector(**dict(crpfb.BEYOND_PAPER, front_end_shape=0.0))
+        return "best, linear, unit-power windows", lambda z: inner(
+            z / np.sqrt(np.mean(np.abs(z) ** 2, axis=1, keepdims=True)))
+    if name.startswith("adaptive-spec"):  # adaptive shape, power from a trimmed spectrum
+        keep = int(name.split(":")[1]) if ":" in name else 28
+        inner = LibraryDetector(**dict(crpfb.BEYOND_PAPER, front_end_shape=0.0))
+        rng = np.random.default_rng(0)
+        e = np.sort(rng.exponential(size=(20000, 32)), axis=1)[:, :keep].mean()
+
+        def run_spec(z):
+            out = []
+            for w in z:
+                s = crpfb.reference.shape_estimate(w)
+                a = np.abs(w)
+                g = np.where(a > 0, w * np.where(a > 0, a, 1) ** (2 * s - 2), 0)
+                cells = np.sort(np.abs(np.fft.fft(g.reshape(-1, 32), axis=1)) ** 2 / 32, axis=1)
+                out.append(g / np.sqrt(cells[:, :keep].mean() / e))
+            return inner(np.stack(out))
+        return f"best, adaptive, trimmed-spectrum power ({keep}/32)", run_spec
     if name == "followup":  # the follow-up alone (linear front end)
         return "CRPFB + follow-up", LibraryDetector(**dict(crpfb.BEYOND_PAPER, front_end_shape=0))
     if name == "crpfb-fe":  # the paper's CRPFB behind the matched front end

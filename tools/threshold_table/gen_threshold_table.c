@@ -56,24 +56,33 @@ typedef struct spec {
     double shape;
     uint32_t windows;
     int evaluation;   /* crpfb_evaluation */
+    int best;         /* 1: crpfb_config_best_simN (adaptive front end, follow-up) */
 } spec;
 
 static const spec specs[] = {
-    {"sim1/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_EXACT},
-    {"sim1/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_EXACT},
-    {"sim2/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_EXACT},
-    {"sim2/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_EXACT},
-    {"sim3/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_EXACT},
-    {"sim3/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_EXACT},
+    {"sim1/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 0},
+    {"sim1/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 0},
+    {"sim2/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 0},
+    {"sim2/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 0},
+    {"sim3/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 0},
+    {"sim3/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 0},
     /* small entry, regenerated bit for bit by the tests */
-    {"sim2-m64/gauss", 2, 64, 1.0, 20000, CRPFB_EVAL_EXACT},
+    {"sim2-m64/gauss", 2, 64, 1.0, 20000, CRPFB_EVAL_EXACT, 0},
     /* the grid evaluation (its own thresholds: the grid winner's metric is lower) */
-    {"sim1-grid/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_GRID},
-    {"sim1-grid/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_GRID},
-    {"sim2-grid/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_GRID},
-    {"sim2-grid/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_GRID},
-    {"sim3-grid/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_GRID},
-    {"sim3-grid/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_GRID},
+    {"sim1-grid/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_GRID, 0},
+    {"sim1-grid/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_GRID, 0},
+    {"sim2-grid/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_GRID, 0},
+    {"sim2-grid/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_GRID, 0},
+    {"sim3-grid/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_GRID, 0},
+    {"sim3-grid/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_GRID, 0},
+    /* the best detectors: made on Gaussian noise, and on CGG(0.5) to show
+     * the adaptive front end's metric barely depends on the noise */
+    {"best-sim1/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 1},
+    {"best-sim1/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 1},
+    {"best-sim2/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 1},
+    {"best-sim2/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 1},
+    {"best-sim3/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 1},
+    {"best-sim3/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 1},
 };
 #define N_SPECS (sizeof(specs) / sizeof(specs[0]))
 
@@ -123,7 +132,14 @@ static int progress(void *ctx, size_t done, size_t total)
 
 static void config_of(const spec *s, crpfb_config *cfg)
 {
-    if (s->sim == 1)
+    if (s->best) {
+        if (s->sim == 1)
+            crpfb_config_best_sim1(cfg);
+        else if (s->sim == 2)
+            crpfb_config_best_sim2(cfg);
+        else
+            crpfb_config_best_sim3(cfg);
+    } else if (s->sim == 1)
         crpfb_config_sim1(cfg);
     else if (s->sim == 2)
         crpfb_config_sim2(cfg);
@@ -292,6 +308,14 @@ static void write_entry(FILE *f, const crpfb_threshold_entry *e)
                 c->grid.df, c->grid.dc);
     if (c->front_end.shape != 0)
         fprintf(f, ", .front_end.shape = %a", c->front_end.shape);
+    if (c->front_end.adaptive != 0)
+        fprintf(f, ",\n      .front_end.adaptive = %u", c->front_end.adaptive);
+    if (c->followup.candidates != 0)
+        fprintf(f, ",\n      .followup = {.candidates = %u, .spans = %u, .freq_cells = %u, "
+                   ".chirp_cells = %u, .levels = %u, .whole = %u, .bank_weight = %a}",
+                c->followup.candidates, c->followup.spans, c->followup.freq_cells,
+                c->followup.chirp_cells, c->followup.levels, c->followup.whole,
+                c->followup.bank_weight);
     fputs("},\n", f);
     fprintf(f, "     %a, 0x%llxu, %lluu, %uu, %uu, %uu,\n", e->noise_shape,
             (unsigned long long)e->noise_seed, (unsigned long long)e->first_window, e->windows,

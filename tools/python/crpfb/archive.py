@@ -17,7 +17,7 @@ counted twice at a boundary. The last window that crpfb-detect adds at the
 end of a file (ending at the last sample) belongs to the file's last range.
 Each task runs its samples through the library's stream layer
 (crpfb.Stream), with crpfb-detect's options (the same names; preset one of
---preset's sim1, sim2, sim3, beyond) and arithmetic (reading through
+--preset's sim1, sim2, sim3, best, best-sim1..3, beyond) and arithmetic (reading through
 crpfb.recordings, --mix, --rate), so the table holds what crpfb-detect prints: one row per window
 and channel with its JSON Lines fields (start, time, channel, metric, psi,
 noise_power, threshold, detected, freq, chirp, error) and the file.
@@ -61,7 +61,8 @@ COLUMNS = ["file", "start", "time", "channel", "metric", "psi", "noise_power", "
            "detected", "freq", "chirp", "error"]
 CALIBRATION_SEED = 0x5EEDC0DE   # crpfb-detect --calibrate's noise (crpfb.calibration.SEED)
 READ_FRAMES = 1 << 18           # frames per read inside a task (bounds its memory)
-PRESETS = ("sim1", "sim2", "sim3", "beyond")   # crpfb-detect --preset
+PRESETS = ("sim1", "sim2", "sim3", "best", "best-sim1", "best-sim2", "best-sim3",
+           "beyond")   # crpfb-detect --preset
 ON_ERROR = ("raise", "skip")
 OFFSET = (0, 2**63 - 1)         # byte offsets and sizes (off_t)
 MAX_WORKERS = 4096              # processes of the LocalCluster detect starts itself
@@ -154,8 +155,11 @@ def _config(preset, filters=None, **fields):
         raise TypeError(f"crpfb_config has no field(s) {sorted(bad)}")
     if filters is not None:
         fields["filters"] = as_int(filters, "filters", 0, 2**32 - 1)   # 0: the library says why
-    make = Config.beyond_paper if preset == "beyond" else getattr(Config, preset)
-    return make(**fields).check()
+    if preset == "beyond":
+        return Config.beyond_paper(**fields).check()
+    if preset.startswith("best"):   # best == best-sim2, as in crpfb-detect
+        return Config.best(preset[5:] or "sim2", **fields).check()
+    return getattr(Config, preset)(**fields).check()
 
 
 def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0, quiet=False):
@@ -175,7 +179,7 @@ def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1
     dict, shipped to the workers. The threshold is resolved here, once:
     threshold, else calibrated on calibrate_windows noise windows, else the
     table's for (pfa, noise_shape). preset: crpfb-detect's --preset names
-    (sim1, sim2, sim3, beyond; beyond has no table entry: give threshold or
+    (sim1, sim2, sim3, best, best-sim1..3, beyond; beyond has no table entry: give threshold or
     calibrate_windows). Integers: hop 1..window, channel 0..65535, threads
     1..the library's CRPFB_MAX_THREADS, filters 0..2**32-1, calibrate_windows
     100..2**32-1 (the tail threshold needs 200). quiet: no progress bar for the
@@ -448,7 +452,8 @@ def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, wo
     file order, then by start and channel (the order of crpfb-detect's lines).
 
     preset and options are crpfb-detect's, by name: preset ("sim1", "sim2",
-    "sim3", "beyond"), hop, threshold, pfa, noise_shape, calibrate_windows,
+    "sim3", "best", "best-sim1", "best-sim2", "best-sim3", "beyond"), hop,
+    threshold, pfa, noise_shape, calibrate_windows,
     normalise ("floor", "energy", "none"), channel, rate, mix, threads,
     filters (and other crpfb_config fields). range_bytes or cuts ({path:
     [byte offsets]}) split files into ranges (needs normalise "energy" or

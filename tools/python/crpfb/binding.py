@@ -168,6 +168,15 @@ class Config:
         return cls._preset("crpfb_config_sim3", lib, kw)
 
     @classmethod
+    def best(cls, geometry: str = "sim2", lib: Optional[Library] = None, **kw) -> "Config":
+        """crpfb_config_best_sim1/2/3: the library's best detector for the
+        geometry ("sim1", "sim2" or "sim3"), needing no noise model (adaptive
+        front end, bank, follow-up); its table thresholds need no calibration."""
+        if geometry not in ("sim1", "sim2", "sim3"):
+            raise ValueError(f"geometry must be 'sim1', 'sim2' or 'sim3', not {geometry!r}")
+        return cls._preset(f"crpfb_config_best_{geometry}", lib, kw)
+
+    @classmethod
     def beyond_paper(cls, lib: Optional[Library] = None, **kw) -> "Config":
         """crpfb_config_beyond_paper: sim2 with the follow-up and the front end
         for CGG(0.5) noise (== sim2(**BEYOND_PAPER))."""
