@@ -72,16 +72,16 @@ void crpfb_config_beyond_paper(crpfb_config *cfg)
 }
 
 /* The best detector on a geometry: the adaptive front end (no noise model),
- * the bank, and the follow-up's coherent spans of T/2, T/4 and T/8 of the
- * window (sim3: of its 0.25 s blocks) plus the whole block along a cubic IF
+ * the bank, and the follow-up's coherent spans (`levels` of them, each half
+ * the one before, from block / spans) plus the whole block along a cubic IF
  * and the bank's own Psi. */
-static void best(crpfb_config *cfg, uint32_t spans)
+static void best(crpfb_config *cfg, uint32_t spans, uint32_t levels)
 {
     cfg->followup.candidates = 8;
     cfg->followup.spans = spans;
     cfg->followup.freq_cells = 4;
     cfg->followup.chirp_cells = 4;
-    cfg->followup.levels = 3;
+    cfg->followup.levels = levels;
     cfg->followup.whole = 1;
     cfg->followup.bank_weight = 1.0;
     cfg->front_end.shape = 0.0;
@@ -93,7 +93,7 @@ void crpfb_config_best_sim1(crpfb_config *cfg)
     if (cfg == NULL)
         return;
     crpfb_config_sim1(cfg);
-    best(cfg, 1); /* K = 8: spans of 0.5, 0.25 and 0.125 s */
+    best(cfg, 1, 3); /* K = 8: spans of 0.5, 0.25 and 0.125 s */
 }
 
 void crpfb_config_best_sim2(crpfb_config *cfg)
@@ -101,7 +101,7 @@ void crpfb_config_best_sim2(crpfb_config *cfg)
     if (cfg == NULL)
         return;
     crpfb_config_sim2(cfg);
-    best(cfg, 2); /* K = 16: spans of 0.5, 0.25 and 0.125 s */
+    best(cfg, 2, 3); /* K = 16: spans of 0.5, 0.25 and 0.125 s */
 }
 
 void crpfb_config_best_sim3(crpfb_config *cfg)
@@ -109,7 +109,10 @@ void crpfb_config_best_sim3(crpfb_config *cfg)
     if (cfg == NULL)
         return;
     crpfb_config_sim3(cfg);
-    best(cfg, 1); /* blocks of K = 4: spans of 0.25, 0.125 and 0.0625 s */
+    /* blocks of K = 4 (0.25 s): each block coherent along a line and a
+     * cubic; shorter spans lose in s2's sinusoidal IF (tools/research/
+     * best_presets.py: 0.33 against 0.40 at -13 dB in Gaussian noise) */
+    best(cfg, 1, 1);
 }
 
 void crpfb_config_default(crpfb_config *cfg)
