@@ -31,7 +31,7 @@ static const double var_log_of_shape[11] = {
     1.7443102950517029, 1.6917763502941752, 1.644934066848226,
 };
 
-double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n)
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *log_power)
 {
     double x0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, m, var, m4, v;
     size_t i, used = 0;
@@ -54,9 +54,13 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n)
         s4 += d * d * d * d;
         used++;
     }
+    *log_power = HUGE_VAL; /* (no clipping) */
     if (used < 8)
         return 1.0; /* too few samples to tell: linear */
     m = s1 / (double)used;
+    /* E log |w|^2 = log E|w|^2 - Euler's gamma for the Gaussian: a power that
+     * impulses barely move (the clipping level's unit) */
+    *log_power = x0 + m + 0.57721566490153286;
     var = s2 / (double)used - m * m;
     m4 = s4 / (double)used - 4.0 * m * s3 / (double)used + 6.0 * m * m * s2 / (double)used -
          3.0 * m * m * m * m;
@@ -79,10 +83,11 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n)
 }
 #endif
 
-void crpfb__front_end(double shape, const crpfb_real *z, size_t n, crpfb_real *out)
+void crpfb__front_end(double shape, double log_clip2, const crpfb_real *z, size_t n,
+                      crpfb_real *out)
 {
     const double e = 2.0 * shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1] */
-    double power = 0.0, peak = 0.0, scale;
+    double power = 0.0, peak = 0.0, scale, clip = HUGE_VAL;
     size_t i;
     /* |z| relative to the window's largest component, so that |g| stays near
      * 1 before the final scaling: a tiny |z|^e would lose its digits as a
@@ -90,6 +95,8 @@ void crpfb__front_end(double shape, const crpfb_real *z, size_t n, crpfb_real *o
     if (CRPFB_FRONT_END_ANY_SHAPE) /* (the phase alone, s = 0.5, needs no peak) */
         for (i = 0; i < 2 * n; i++)
             peak = fabs((double)z[i]) > peak ? fabs((double)z[i]) : peak;
+    if (CRPFB_FRONT_END_ANY_SHAPE && log_clip2 < HUGE_VAL && peak > 0.0)
+        clip = exp(0.5 * log_clip2 - log(peak)); /* |z| / peak at the clipping level */
     for (i = 0; i < n; i++) {
         const double re = (double)z[2 * i], im = (double)z[2 * i + 1];
         const double m = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
@@ -103,7 +110,8 @@ void crpfb__front_end(double shape, const crpfb_real *z, size_t n, crpfb_real *o
         v = im / m;
         a = sqrt(u * u + v * v);
 #if CRPFB_FRONT_END_ANY_SHAPE
-        r = e == 0.0 ? 1.0 : pow(m / peak * a, e);
+        r = m / peak * a;
+        r = e == 0.0 ? 1.0 : pow(r < clip ? r : clip, e);
 #else
         r = 1.0; /* shape 0.5 only (the check refuses the others): no pow in the image */
         (void)e;
@@ -150,13 +158,18 @@ static void front_end_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG
 static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real *z, size_t n)
 {
     crpfb_real *out = (crpfb_real *)det->seg[CRPFB_SEG_FRONT_END];
-    double shape = det->cfg.front_end.shape;
+    double shape = det->cfg.front_end.shape, log_power = HUGE_VAL;
 #if CRPFB_FRONT_END_ANY_SHAPE
-    if (det->cfg.front_end.adaptive)
-        shape = crpfb__front_end_shape_estimate(z, n);
+    /* adaptive: the window's shape, and |z| clipped at 3 times the robust
+     * rms (9 x the power; a Gaussian sample exceeds it with probability
+     * e^-9): impulses beyond it count no more than a sample at the level */
+    if (det->cfg.front_end.adaptive) {
+        shape = crpfb__front_end_shape_estimate(z, n, &log_power);
+        log_power += 2.1972245773362196; /* log 9 */
+    }
 #endif
     det->front_end_shape = shape;
-    crpfb__front_end(shape, z, n, out);
+    crpfb__front_end(shape, log_power, z, n, out);
     return out;
 }
 

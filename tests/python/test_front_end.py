@@ -200,3 +200,29 @@ def test_adaptive_bad_refused(lib, bad):
     with pytest.raises(crpfb.CrpfbError) as e:
         crpfb.Config.sim2(lib=lib, **bad).check()
     assert e.value.name == "CRPFB_E_FRONT_END"
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_adaptive_clips_impulses_like_reference(any_lib, seed):
+    """Gaussian noise with 1 % impulses 20 dB up: the estimated shape stays
+    above 0.5, so the clipping at 3 x the robust rms acts; C against numpy."""
+    lib = any_lib
+    rng = np.random.default_rng([seed, 99])
+    z = signals.cgg_noise(rng, 512, 1.0)
+    hits = rng.random(512) < 0.01
+    z[hits] *= 10.0
+    s, _ = signals.s1(rng, 1.0, -8.0)
+    z = z + s
+    cfg = dict(filters=48, seed=seed + 3, front_end_adaptive=1)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg), lib=lib, threshold=np.inf)
+    got = det.process(z, if_curve=False)
+    want = ref.run(ref.RefConfig.sim2(**cfg), z)
+    a = np.abs(z)
+    clip = np.sqrt(9 * np.exp(np.mean(np.log(a ** 2)) + np.euler_gamma))
+    assert np.sum(a > clip) >= 1 and got.front_end_shape > 0.5  # the clipping is exercised
+    tol = 2e-4 if lib.dtype == np.float32 else 1e-7
+    assert got.metric == pytest.approx(want.metric, rel=max(tol, 2e-3))
+    assert list(got.winner) == list(want.winner)
+    # and it matters: without the clipping the reference's metric is another
+    unclipped = ref.front_end(z, got.front_end_shape)
+    assert not np.allclose(unclipped, ref.front_end(z, 0.0, adaptive=True))

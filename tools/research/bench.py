@@ -196,6 +196,21 @@ def make_detector(name):
         inner = LibraryDetector(**dict(crpfb.BEYOND_PAPER, front_end_shape=0.0))
         return "best, linear, unit-power windows", lambda z: inner(
             z / np.sqrt(np.mean(np.abs(z) ** 2, axis=1, keepdims=True)))
+    if name.startswith("adaptive-clip"):  # adaptive shape, |z| clipped at sqrt(K) robust rms
+        K = float(name.split(":")[1]) if ":" in name else 16.0
+        inner = LibraryDetector(**dict(crpfb.BEYOND_PAPER, front_end_shape=0.0))
+
+        def run_clip(z):
+            out = []
+            for w in z:
+                s = crpfb.reference.shape_estimate(w)
+                a = np.abs(w)
+                scale2 = np.exp(np.mean(np.log(a[a > 0] ** 2)) + np.euler_gamma)
+                ac = np.minimum(a, np.sqrt(K * scale2))
+                g = np.where(a > 0, w / np.where(a > 0, a, 1) * ac ** (2 * s - 1), 0)
+                out.append(g / np.sqrt(np.mean(np.abs(g) ** 2)))
+            return inner(np.stack(out))
+        return f"best, adaptive, clipped at {K:g} x robust power", run_clip
     if name.startswith("adaptive-spec"):  # adaptive shape, power from a trimmed spectrum
         keep = int(name.split(":")[1]) if ":" in name else 28
         inner = LibraryDetector(**dict(crpfb.BEYOND_PAPER, front_end_shape=0.0))

@@ -525,15 +525,21 @@ def front_end(z, shape, adaptive=False):
     """The front end matched to circular CGG noise of this shape
     (crpfb_config.front_end_shape): z |z|^(2 shape - 2), 0 where z = 0,
     scaled to unit mean power over the window; z itself for shape 0 or 1.
-    adaptive: shape_estimate(z)'s shape, 1 included (z scaled to unit power)."""
+    adaptive: shape_estimate(z)'s shape, 1 included (z scaled to unit power),
+    and |z| clipped first at 3 x the robust rms, sqrt(9 exp(E log |z|^2 + Euler's
+    gamma)) (the power of a Gaussian window, which impulses barely move)."""
     z = np.asarray(z, dtype=np.complex128)
+    a = np.abs(z)
+    clip = np.inf
     if adaptive:
         shape = shape_estimate(z)
+        nz = a[a > 0]
+        if nz.size >= 8:
+            clip = math.sqrt(9.0 * math.exp(float(np.mean(np.log(nz ** 2))) + np.euler_gamma))
     elif not 0.0 < shape < 1.0:
         return z
-    a = np.abs(z)
     safe = np.where(a > 0, a, 1.0)
-    g = np.where(a > 0, z / safe * safe ** (2.0 * shape - 1.0), 0.0)
+    g = np.where(a > 0, z / safe * np.minimum(safe, clip) ** (2.0 * shape - 1.0), 0.0)
     power = np.sum(np.abs(g) ** 2)
     return g if power == 0 else g * np.sqrt(z.size / power)
 
