@@ -60,6 +60,9 @@ typedef struct crpfb_events {
     crpfb_event CRPFB_PRIVATE(ev);
 } crpfb_events;
 
+/* sizeof(crpfb_events), for a binding that holds the state as bytes. */
+size_t crpfb_events_sizeof(void);
+
 /* Reals of track buffer for cfg: 2 x blocks x subs_per_block (0 when cfg
  * is invalid or the size overflows). */
 size_t crpfb_events_track_reals(const crpfb_config *cfg);

@@ -3,7 +3,7 @@
  *
  * For every field of crpfb_config (nested option structs spelt
  * "followup.candidates"), crpfb_result, crpfb_stream_config,
- * crpfb_window_result and crpfb_calibration: its struct, name,
+ * crpfb_window_result, crpfb_calibration and crpfb_event: its struct, name,
  * offset, size and kind, as this library was compiled. A binding checks its
  * own mirror against it (or builds the mirror from it), so a field moved,
  * swapped or resized fails loudly instead of reading the wrong bytes.

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "crpfb/crpfb.h"
+#include "crpfb/crpfb_events.h"
 #include "crpfb/crpfb_fields.h"
 
 /* one field: its struct, its name, where it is and how wide, its kind */
@@ -90,6 +91,17 @@ static const crpfb_field table[] = {
     F(crpfb_calibration, progress_every, CRPFB_FIELD_SIZE),
     P(crpfb_calibration, tail_thr),
     F(crpfb_calibration, tail_fraction, CRPFB_FIELD_F64),
+
+    F(crpfb_event, channel, CRPFB_FIELD_U32),
+    F(crpfb_event, start, CRPFB_FIELD_U64),
+    F(crpfb_event, end, CRPFB_FIELD_U64),
+    F(crpfb_event, windows, CRPFB_FIELD_U64),
+    F(crpfb_event, freq_low, CRPFB_FIELD_F64),
+    F(crpfb_event, freq_high, CRPFB_FIELD_F64),
+    F(crpfb_event, peak_metric, CRPFB_FIELD_F64),
+    F(crpfb_event, peak_start, CRPFB_FIELD_U64),
+    F(crpfb_event, track_len, CRPFB_FIELD_SIZE),
+    P(crpfb_event, track),
 };
 
 const crpfb_field *crpfb_fields(size_t *count)
@@ -108,7 +120,8 @@ size_t crpfb_struct_size(const char *type)
                  {"crpfb_result", sizeof(crpfb_result)},
                  {"crpfb_stream_config", sizeof(crpfb_stream_config)},
                  {"crpfb_window_result", sizeof(crpfb_window_result)},
-                 {"crpfb_calibration", sizeof(crpfb_calibration)}};
+                 {"crpfb_calibration", sizeof(crpfb_calibration)},
+                 {"crpfb_event", sizeof(crpfb_event)}};
     size_t i;
     if (type == NULL)
         return 0;

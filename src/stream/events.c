@@ -13,6 +13,11 @@
 
 #define CRPFB__EVENTS_MAGIC 0x45564e54u /* "EVNT" */
 
+size_t crpfb_events_sizeof(void)
+{
+    return sizeof(crpfb_events);
+}
+
 size_t crpfb_events_track_reals(const crpfb_config *cfg)
 {
     size_t n;

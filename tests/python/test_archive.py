@@ -99,8 +99,9 @@ def recordings(tmp_path_factory):
 
 
 def cli_rows(cli, path, hop=None, threshold=None, normalise="floor", mix=0.0, calibrate=None,
-             pfa=1e-3, preset="sim2"):
-    """crpfb-detect's JSON Lines for one file."""
+             pfa=1e-3, preset="sim2", events=None):
+    """crpfb-detect's JSON Lines for one file (its event lines appended to
+    events when given)."""
     args = [cli, "--preset", preset, "--filters", str(FILTERS), "--rate", "512",
             "--normalise", normalise, "--mix", repr(mix), "--pfa", repr(pfa)]
     if hop is not None:
@@ -118,6 +119,9 @@ def cli_rows(cli, path, hop=None, threshold=None, normalise="floor", mix=0.0, ca
     frame = dict(scale=head["sample_rate"] / head["settings"]["rate"],
                  mix=head["settings"]["mix"], center=head["center_frequency"])
     rows = [dict(row, frame=frame) for row in lines if row["type"] == "window"]
+    if events is not None:
+        events += sorted((e for e in lines if e["type"] == "event"),
+                         key=lambda e: (e["start"], e["channel"]))
     # exit 3: every window written, some refused (their lines carry "error")
     refused = any("error" in row for row in rows)
     assert r.returncode == (3 if refused else 0), r.stderr
@@ -145,27 +149,48 @@ def check_equal(table, want, path_of):
         assert [f"{v:.7g}" for v in row.chirp] == [f"{v:.7g}" for v in w["chirp"]]
 
 
-def cli_all(cli, paths, **opts):
-    """crpfb-detect's objects for every file, in order, and the file of each."""
+def cli_all(cli, paths, events=None, **opts):
+    """crpfb-detect's objects for every file, in order, and the file of each
+    (the event lines, with their "file", appended to events when given)."""
     want = []
     owner = {}
     for p in paths:
+        mine = [] if events is not None else None
         rows = cli_rows(cli, p, hop=opts.get("hop"), threshold=opts.get("threshold"),
                         normalise=opts.get("normalise", "floor"), mix=opts.get("mix", 0.0),
                         calibrate=opts.get("calibrate_windows"), pfa=opts.get("pfa", 1e-3),
-                        preset=opts.get("preset", "sim2"))
+                        preset=opts.get("preset", "sim2"), events=mine)
+        if events is not None:
+            events += [dict(e, file=open_recording(p).path) for e in mine]
         for r in rows:
             owner[id(r)] = open_recording(p).path
         want += rows
     return want, lambda w: owner[id(w)]
 
 
+def check_events(got, want):
+    """The archive's events are crpfb-detect's event lines, one for one, in
+    order (file, start, channel), with the numbers as printed."""
+    assert len(got) == len(want)
+    for g, w in zip(got, want):
+        assert g["type"] == "event"
+        for key in ("file", "channel", "start", "end", "windows", "peak_start"):
+            assert g[key] == w[key], (key, g["file"], g["start"])
+        for key in ("time_start", "time_end", "freq_low", "freq_high"):
+            assert f"{g[key]:.12g}" == f"{w[key]:.12g}", (key, g["file"], g["start"])
+        assert f"{g['peak_metric']:.9g}" == f"{w['peak_metric']:.9g}"
+        assert [[f"{t:.12g}", f"{f:.12g}"] for t, f in g["track"]] == \
+            [[f"{t:.12g}", f"{f:.12g}"] for t, f in w["track"]]
+
+
 def run_both(cli, client, paths, cuts=None, range_bytes=None, **opts):
-    want, path_of = cli_all(cli, paths, **opts)
+    events = []
+    want, path_of = cli_all(cli, paths, events=events, **opts)
     table = archive.detect(paths, cuts=cuts, range_bytes=range_bytes, client=client,
                            **{**OPTIONS, **opts})
     check_equal(table, want, path_of)
     assert table.attrs["failures"] == []
+    check_events(table.attrs["events"], events)
     return table, want
 
 

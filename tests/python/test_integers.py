@@ -15,11 +15,11 @@ import numpy as np
 import pytest
 
 import crpfb
-from crpfb import (_checks, _lib, archive, binding, calibration, gev, hull, noise, plot,
+from crpfb import (_checks, _lib, archive, binding, calibration, events, gev, hull, noise, plot,
                    recordings, stream, thresholds)
 
 MODULES = (binding, _lib, stream, thresholds, gev, noise, hull, recordings, archive, calibration,
-           plot)
+           plot, events)
 
 INT_NAMES = {"channels", "hop", "threads", "floor_hold", "seed", "window", "n", "n_out",
              "block", "filt", "i", "m", "k", "stream", "w", "w0", "w1", "windows",
@@ -113,6 +113,15 @@ CASES = {
     ("stream.stream", "hop"): (*SIZE, lambda c, v: list(c.det.stream([c.z], hop=v))),
     ("stream.stream", "threads"): (*UINT, lambda c, v: list(c.det.stream([c.z], threads=v))),
     ("stream.stream", "channels"): (*U32, lambda c, v: list(c.det.stream([c.z], channels=v))),
+    ("stream.stream_events", "hop"):
+        (*SIZE, lambda c, v: list(crpfb.stream_events(c.det, [c.z], hop=v))),
+    ("stream.stream_events", "threads"):
+        (*UINT, lambda c, v: list(crpfb.stream_events(c.det, [c.z], threads=v))),
+    ("stream.stream_events", "channels"):
+        (*U32, lambda c, v: list(crpfb.stream_events(c.det, [c.z], channels=v))),
+    ("events.Events", "channels"): (1, 2**32 - 1, lambda c, v: crpfb.Events(c.cfg, channels=v)),
+    ("events.Frame.centre", "n"): (*U64, lambda c, v: events.Frame(frequency=1.0).centre(v)),
+    ("recordings.Recording.frequency", "n"): (*U64, lambda c, v: c.rec.frequency(v)),
     ("stream.chunk_array", "channels"): (*U32, lambda c, v: stream.chunk_array(c.z, v)),
     ("noise.cgg", "seed"): (*U64, lambda c, v: noise.cgg(v, 0, 0.5, 8, lib=c.lib)),
     ("noise.cgg", "window"): (*U64, lambda c, v: noise.cgg(1, v, 0.5, 8, lib=c.lib)),

@@ -18,6 +18,7 @@ LAYERS = [
     "signals", "reference",             # the numpy reference model
     "_lib",                             # the library, its signatures and struct mirrors
     "noise", "gev", "thresholds",       # one header each
+    "events",                           # crpfb_events.h
     "stream",                           # crpfb_stream.h (uses thresholds)
     "binding",                          # Config, Detector (uses thresholds, stream)
     "calibration",                      # crpfb_calibrate.h (uses binding)

@@ -72,7 +72,8 @@ _GEV_NAMES = {"Gev", "gev_fit", "gev_threshold", "gev_threshold_se", "gev_availa
               "gev_cdf", "gev_pdf", "gev_quantile", "gev_nll"}
 _NOISE_NAMES = {"noise_available"}
 _HULL_NAMES = {"Hull", "hull_learn", "hull_peel_count"}
-_STREAM_NAMES = {"Stream", "Window"}
+_STREAM_NAMES = {"Stream", "Window", "stream_events"}
+_EVENT_NAMES = {"Event", "Events", "Frame"}
 _RECORDING_NAMES = {"read_sigmf", "read_samples", "open_recording", "RecordingError"}
 _THRESHOLD_NAMES = {"threshold_lookup", "table_threshold"}
 _CALIBRATION_NAMES = {"calibrate"}
@@ -83,7 +84,7 @@ for _module, _names in (("_lib", _LIB_NAMES), ("binding", _BINDING_NAMES), ("gev
                         ("noise", _NOISE_NAMES), ("hull", _HULL_NAMES),
                         ("stream", _STREAM_NAMES), ("thresholds", _THRESHOLD_NAMES),
                         ("calibration", _CALIBRATION_NAMES),
-                        ("recordings", _RECORDING_NAMES)):
+                        ("recordings", _RECORDING_NAMES), ("events", _EVENT_NAMES)):
     _HOMES.update(dict.fromkeys(_names, _module))
 
 __all__ = sorted(["BEYOND_PAPER", "PRIOR_FULL", "PRIOR_COND1", "PRIOR_COND2", "PRIOR_COND3",

@@ -6,7 +6,7 @@ build/libcrpfb.so of the repository. On load:
 
 - the ABI tag (crpfb_abi_get: version, size of crpfb_real) is checked;
 - every mirrored struct (crpfb_config, crpfb_result, crpfb_stream_config,
-  crpfb_window_result, crpfb_calibration) is checked field by field -- offset, size and kind --
+  crpfb_window_result, crpfb_calibration, crpfb_event) is checked field by field -- offset, size and kind --
   and by its total size against the library's field table (crpfb_fields.h);
   any difference raises CrpfbAbiError naming the struct and the field;
 - every function of SIGNATURES the library exports gets its argtypes and
@@ -132,10 +132,17 @@ CALIBRATION_SPEC = (
     ("progress_every", SIZE), ("tail_thr", PTR, _REAL), ("tail_fraction", F64),
 )
 
+# crpfb_events.h: one closed event (its track points into the merger's buffer)
+EVENT_SPEC = (
+    ("channel", U32), ("start", U64), ("end", U64), ("windows", U64), ("freq_low", F64),
+    ("freq_high", F64), ("peak_metric", F64), ("peak_start", U64), ("track_len", SIZE),
+    ("track", PTR, _REAL),
+)
+
 # The C name of every mirror and its spec; each is checked against the field table.
 MIRRORS = {"crpfb_config": CONFIG_SPEC, "crpfb_result": RESULT_SPEC,
            "crpfb_stream_config": STREAM_CONFIG_SPEC, "crpfb_window_result": WINDOW_RESULT_SPEC,
-           "crpfb_calibration": CALIBRATION_SPEC}
+           "crpfb_calibration": CALIBRATION_SPEC, "crpfb_event": EVENT_SPEC}
 
 
 def make_struct(cname, spec, targets):
@@ -262,6 +269,7 @@ BLOCK_FN = CFUNCTYPE(None, c_void_p, POINTER(c_uint32), POINTER(c_uint32), POINT
 # ---- the one signature table ------------------------------------------------------
 CORE, STREAM, THRESHOLD, GEV, NOISE, HULL, CALIBRATE = ("core", "stream", "threshold", "gev",
                                                         "noise", "hull", "calibrate")
+EVENTS = "events"
 
 
 def signatures(R, S):
@@ -349,6 +357,14 @@ def signatures(R, S):
                                            c_size_t, POINTER(c_size_t)]),
         "crpfb_hull_outside": (HULL, c_int, [dp, dp, c_size_t, c_double, c_double]),
         "crpfb_hull_area": (HULL, c_double, [dp, dp, c_size_t]),
+        # crpfb_events.h (the crpfb_events state: an address, crpfb_events_sizeof bytes)
+        "crpfb_events_sizeof": (EVENTS, c_size_t, []),
+        "crpfb_events_track_reals": (EVENTS, c_size_t, [cfgp]),
+        "crpfb_events_init": (EVENTS, c_int, [c_void_p, cfgp, c_uint32, c_void_p, c_size_t]),
+        "crpfb_events_push": (EVENTS, c_int, [c_void_p, POINTER(S.WindowResultStruct),
+                                              POINTER(S.EventStruct), POINTER(c_int)]),
+        "crpfb_events_flush": (EVENTS, c_int, [c_void_p, POINTER(S.EventStruct),
+                                               POINTER(c_int)]),
     }
 
 
@@ -401,10 +417,12 @@ class Library:
         self.GevStruct = gev_struct(self.real)
         self.CalibrationStruct = make_struct("crpfb_calibration", CALIBRATION_SPEC,
                                              {_REAL: self.real})
+        self.EventStruct = make_struct("crpfb_event", EVENT_SPEC, {_REAL: self.real})
         self.structs = {"crpfb_config": ConfigStruct, "crpfb_result": self.ResultStruct,
                         "crpfb_stream_config": StreamConfigStruct,
                         "crpfb_window_result": self.WindowResultStruct,
-                        "crpfb_calibration": self.CalibrationStruct}
+                        "crpfb_calibration": self.CalibrationStruct,
+                        "crpfb_event": self.EventStruct}
         self._declare()
         self._check_layouts()
         self.detector_size = int(d.crpfb_detector_sizeof())

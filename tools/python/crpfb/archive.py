@@ -31,6 +31,15 @@ same files on every machine (a shared file system). Nothing here depends on
 the kind of cluster: a Client of a LocalCluster, of dask-jobqueue's
 SLURMCluster or of any scheduler address runs the same code.
 
+The detected windows of each file and channel merge into events, by the C
+merger crpfb-detect uses (crpfb.Events, crpfb_events.h), on the client once
+the windows are in (an event may span ranges): table.attrs["events"] lists
+them as crpfb-detect's event lines (dicts: channel, start, end, time_start,
+time_end, freq_low, freq_high, peak_metric, peak_start, windows, track) plus
+the file, in file order, then by start and channel; times and frequencies
+in the file's own frame (--rate stretched back, the mix and the SigMF
+core:frequency of the event's capture added), as crpfb-detect writes them.
+
 Byte ranges need a normalisation without state ("energy" or "none"): the
 running noise floor ("floor") carries state from window to window, so a
 file normalised that way is one task.
@@ -344,6 +353,45 @@ def _call(job, fn, spec, skip):
         return Failure(task.path, str(e))
 
 
+# -- events (on the client) ----------------------------------------------------------
+class _Row:
+    """A detected window of the table, as crpfb.Events takes it."""
+
+    __slots__ = ("start", "channel", "detected", "metric", "freq", "status")
+
+    def __init__(self, start, channel, metric, freq):
+        self.start, self.channel, self.metric, self.freq = start, channel, metric, freq
+        self.detected, self.status = True, 0
+
+
+def file_events(table, rec, spec):
+    """The events of one file's rows of a detect table (rec: its Recording,
+    spec: the run's settings) as crpfb-detect's event lines plus "file", by
+    start and channel."""
+    from .binding import Config
+    from .events import Events, Frame
+
+    cfg = Config.default(**spec["config"])
+    channels = list(range(rec.channels)) if spec["channel"] is None else [spec["channel"]]
+    index = {c: i for i, c in enumerate(channels)}
+    merger = Events(cfg, len(channels), Frame(rate=file_rate(rec, spec), mix=spec["mix"],
+                                              frequency=rec.frequency))
+    rows = table[(table["file"] == rec.path) & table["detected"].astype(bool)]
+    events = []
+    # only detected windows join events: pushing those alone gives the same events
+    for start, channel, metric, freq in zip(rows["start"], rows["channel"], rows["metric"],
+                                            rows["freq"]):
+        events += merger.push(_Row(int(start), index[int(channel)], float(metric), freq))
+    events += merger.flush()
+    out = []
+    for e in sorted(events, key=lambda e: (e.start, e.channel)):
+        d = e.as_dict()
+        d["channel"] = channels[e.channel]
+        d["file"] = rec.path
+        out.append(d)
+    return out
+
+
 # -- the run -----------------------------------------------------------------------
 def _client(client, workers):
     """The given client, the current default client, or a new LocalCluster's."""
@@ -463,6 +511,9 @@ def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, wo
     on; table.attrs["failures"] lists the files left out, as Failure(file,
     error) in file order (empty when none). Bad arguments always raise.
 
+    table.attrs["events"]: the events of every file and channel (the
+    module's docstring), as crpfb-detect's event lines plus "file".
+
     Progress: tqdm bars on stderr (the calibration's windows, the run's
     tasks, each with its total) when stderr is a terminal and not quiet."""
     import pandas as pd
@@ -482,6 +533,8 @@ def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, wo
     else:
         table = pd.DataFrame({c: [] for c in COLUMNS})
     table.attrs["failures"] = failures
+    table.attrs["events"] = [e for f in files if isinstance(f, Recording) and f.path not in bad
+                             for e in file_events(table, f, spec)] if len(table) else []
     return table
 
 

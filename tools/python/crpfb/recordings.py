@@ -19,6 +19,10 @@ Formats, read as crpfb-detect reads them (tools/cli/input.c):
   libsndfile's floats, each channel its own, imaginary part 0;
 - raw cf32: interleaved little-endian float32 pairs, one channel.
 
+A SigMF recording's captures give its centre frequency (rec.frequency(n):
+the core:frequency of the capture holding sample n, the global one where a
+capture has none), which crpfb-detect adds to the frequencies it writes.
+
 Every malformed, missing or unreadable file raises RecordingError (a
 ValueError) whose message names the file, when it is opened and when a read
 finds it changed (deleted, truncated, replaced). Only the frames asked for
@@ -59,6 +63,25 @@ class Recording:
     sample_rate: float = math.nan   # NaN: the file does not say (raw cf32, SigMF without it)
     data_path: str = ""
     datatype: str = "cf32_le"
+    # SigMF: (core:sample_start, core:frequency) of each capture (the global
+    # core:frequency where a capture has none), by start; empty: 0 Hz
+    captures: tuple = ()
+
+    def frequency(self, n):
+        """The centre frequency at sample n, as crpfb-detect takes it: the
+        core:frequency of the last capture starting at or before n (the first
+        when none does), else 0."""
+        n = as_int(n, "n", 0, 2**64 - 1)
+        caps = self.captures
+        if not caps:
+            return 0.0
+        lo = 0
+        for i, (start, _) in enumerate(caps):
+            if start <= n:
+                lo = i
+            else:
+                break
+        return caps[lo][1]
 
     def read(self, start, stop):
         """Frames start..stop-1 (0 <= start <= stop <= samples) as complex64 of
@@ -177,7 +200,7 @@ def _read_binary(rec, start, stop):
 
 # -- SigMF ---------------------------------------------------------------------
 def _meta_fields(meta):
-    """The "global" object of a .sigmf-meta file."""
+    """The root and the "global" object of a .sigmf-meta file."""
     _regular(meta)
     try:
         root = json.loads(meta.read_bytes())
@@ -188,7 +211,7 @@ def _meta_fields(meta):
     glob = root.get("global") if isinstance(root, dict) else None
     if not isinstance(glob, dict):
         raise RecordingError(f'{meta}: no "global" object')
-    return glob
+    return root, glob
 
 
 def _real(v):
@@ -223,10 +246,39 @@ def _sigmf_channels(meta, glob):
     return int(n)
 
 
+def _frequency_of(meta, obj, default, what):
+    if "core:frequency" not in obj:
+        return default
+    v = _real(obj["core:frequency"])
+    if v is None or not math.isfinite(v):
+        raise RecordingError(f"{meta}: core:frequency {what} is not a finite number")
+    return v
+
+
+def _sigmf_captures(meta, root, glob):
+    """((core:sample_start, core:frequency), ...) as crpfb-detect reads them
+    (tools/cli/input.c read_captures): the same refusals."""
+    gf = _frequency_of(meta, glob, 0.0, 'in "global"')
+    caps = root.get("captures")
+    if caps is None:
+        return ((0, gf),)
+    if not isinstance(caps, list):
+        raise RecordingError(f'{meta}: "captures" is not an array')
+    out = []
+    for cap in caps:
+        start = _real(cap.get("core:sample_start")) if isinstance(cap, dict) else None
+        if start is None or not 0 <= start < 2.0**63 or start != math.floor(start):
+            raise RecordingError(f"{meta}: a capture without a whole core:sample_start")
+        if out and int(start) <= out[-1][0]:
+            raise RecordingError(f"{meta}: captures not in increasing core:sample_start")
+        out.append((int(start), _frequency_of(meta, cap, gf, "of a capture")))
+    return tuple(out) if out else ((0, gf),)
+
+
 def _open_sigmf(p):
     stem = p.name[: -len(".sigmf-meta")]
     meta, data = p.with_name(stem + ".sigmf-meta"), p.with_name(stem + ".sigmf-data")
-    glob = _meta_fields(meta)
+    root, glob = _meta_fields(meta)
     datatype = glob.get("core:datatype")
     if not isinstance(datatype, str):
         raise RecordingError(f'{meta}: no "core:datatype" in "global"')
@@ -236,9 +288,10 @@ def _open_sigmf(p):
     rate = _sigmf_rate(meta, glob)
     channels = _sigmf_channels(meta, glob)
     frame = SIGMF_TYPES[datatype] * channels
+    captures = _sigmf_captures(meta, root, glob)
     return Recording(path=str(meta), format="sigmf", samples=_whole_frames(data, frame),
                      channels=channels, frame_bytes=frame, sample_rate=rate,
-                     data_path=str(data), datatype=datatype)
+                     data_path=str(data), datatype=datatype, captures=captures)
 
 
 # -- audio ---------------------------------------------------------------------

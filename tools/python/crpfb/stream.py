@@ -12,6 +12,17 @@ noise power of the normaliser ("floor" by default, "energy", "none").
 
     z, rate = crpfb.read_sigmf("rec.sigmf-meta")    # crpfb.recordings, as crpfb-detect reads it
 
+The detected windows of each channel merge into events (crpfb.events, the C
+merger of crpfb_events.h, as crpfb-detect writes them):
+
+    s = crpfb.Stream(cfg, threshold=30, frame=crpfb.Frame(rate=1024, mix=60, frequency=1e6))
+    for chunk in chunks:
+        s.push(chunk)
+        events = s.pop_events()                     # closed so far, in closing order
+    s.flush(); events += s.pop_events()              # the open ones, closed at the end
+    for e in crpfb.stream_events(det, chunks, pfa=1e-3):   # or as a generator
+        print(e.time_start, e.time_end, e.freq_low, e.freq_high, e.peak_metric, e.track)
+
 threshold_lookup lives in crpfb.thresholds (re-exported here and from crpfb).
 """
 
@@ -22,6 +33,7 @@ import numpy as np
 
 from ._checks import SIZE, U32, UINT, as_int, as_real
 from ._lib import STREAM, StreamConfigStruct, aligned_bytes
+from .events import Event, Events, Frame
 from .thresholds import threshold_lookup  # noqa: F401 (its old home)
 
 NORMALISE = {"none": 0, "energy": 1, "floor": 2}
@@ -77,12 +89,13 @@ class Stream:
     floor_hold are integers of their C types (TypeError/ValueError
     otherwise), normalise one of NORMALISE; threshold (default +inf: metrics
     only), floor_alpha and floor_clip reals. crpfb_stream_config_check judges
-    the values (CrpfbError)."""
+    the values (CrpfbError). frame: the input's Frame for the events
+    (pop_events; default the detector's rate and baseband Hz)."""
 
     def __init__(self, cfg, channels: int = 1, hop: Optional[int] = None,
                  normalise: str = "floor", threshold: Optional[float] = None, threads: int = 1,
                  floor_alpha: Optional[float] = None, floor_clip: Optional[float] = None,
-                 floor_hold: Optional[int] = None) -> None:
+                 floor_hold: Optional[int] = None, frame: Optional[Frame] = None) -> None:
         self.lib = lib = cfg._lib
         lib.require(STREAM)
         if normalise not in NORMALISE:
@@ -109,6 +122,8 @@ class Stream:
         lib.check(lib.dll.crpfb_stream_init(self._addr, byref(cfg.struct), byref(sc),
                                             self._ws_addr, nbytes, None, None),
                   "crpfb_stream_init")
+        self._events = Events(cfg, self.channels, frame)
+        self._closed: List[Event] = []
 
     def _results(self):
         out = []
@@ -116,6 +131,7 @@ class Stream:
         for c in range(self.channels):
             self.lib.check(self.lib.dll.crpfb_stream_result(self._addr, c, byref(wr)),
                            "crpfb_stream_result")
+            self._closed += self._events.push(wr)
             out.append(_copy(wr, self.lib))
         return out
 
@@ -137,9 +153,18 @@ class Stream:
         return out
 
     def flush(self) -> List[Window]:
-        """End of the stream: the last window ending at the last sample, if any."""
+        """End of the stream: the last window ending at the last sample, if any
+        (the open events close too: pop_events)."""
         self.lib.check(self.lib.dll.crpfb_stream_flush(self._addr), "crpfb_stream_flush")
-        return self._results() if self.lib.dll.crpfb_stream_ready(self._addr) else []
+        out = self._results() if self.lib.dll.crpfb_stream_ready(self._addr) else []
+        self._closed += self._events.flush()
+        return out
+
+    def pop_events(self) -> List[Event]:
+        """The events closed since the last call, in the order they closed (a
+        channel's in order of start); flush closes the open ones."""
+        out, self._closed = self._closed, []
+        return out
 
     def _channels(self, chunk):
         z = chunk_array(chunk, self.channels)
@@ -167,16 +192,8 @@ def _copy(wr, lib):
     return w
 
 
-def stream(detector, chunks: Iterable, hop: Optional[int] = None, normalise: str = "floor",
-           threshold: Optional[float] = None, pfa: Optional[float] = None,
-           noise_shape: float = 1.0, threads: int = 1, channels: Optional[int] = None,
-           **floor) -> Iterator[Window]:
-    """Windows of every channel over an iterable of chunks (a generator).
-
-    The detector's configuration is used; the threshold is `threshold`, or the
-    table's for `pfa` (and `noise_shape`), or +inf (metrics only). The number of
-    channels is that of the first chunk unless given. The settings are checked
-    before the first chunk is read."""
+def _settings(detector, hop, normalise, threshold, pfa, noise_shape, threads, channels, floor):
+    """The checked settings of stream() and stream_events(): (cfg, channels, Stream's keywords)."""
     cfg = detector.cfg
     if channels is not None:
         channels = as_int(channels, "channels", *_RANGES["channels"])
@@ -190,8 +207,50 @@ def stream(detector, chunks: Iterable, hop: Optional[int] = None, normalise: str
         raise TypeError(f"stream() got unexpected settings {sorted(unknown)}")
     if threshold is None and pfa is not None:
         threshold = threshold_lookup(cfg, pfa, noise_shape)
-    return _windows(cfg, chunks, channels, dict(hop=hop, normalise=normalise,
-                                                threshold=threshold, threads=threads, **floor))
+    return cfg, channels, dict(hop=hop, normalise=normalise, threshold=threshold,
+                               threads=threads, **floor)
+
+
+def stream(detector, chunks: Iterable, hop: Optional[int] = None, normalise: str = "floor",
+           threshold: Optional[float] = None, pfa: Optional[float] = None,
+           noise_shape: float = 1.0, threads: int = 1, channels: Optional[int] = None,
+           **floor) -> Iterator[Window]:
+    """Windows of every channel over an iterable of chunks (a generator).
+
+    The detector's configuration is used; the threshold is `threshold`, or the
+    table's for `pfa` (and `noise_shape`), or +inf (metrics only). The number of
+    channels is that of the first chunk unless given. The settings are checked
+    before the first chunk is read."""
+    cfg, channels, settings = _settings(detector, hop, normalise, threshold, pfa, noise_shape,
+                                        threads, channels, floor)
+    return _windows(cfg, chunks, channels, settings)
+
+
+def stream_events(detector, chunks: Iterable, hop: Optional[int] = None, normalise: str = "floor",
+           threshold: Optional[float] = None, pfa: Optional[float] = None,
+           noise_shape: float = 1.0, threads: int = 1, channels: Optional[int] = None,
+           frame: Optional[Frame] = None, **floor) -> Iterator[Event]:
+    """The events of every channel over an iterable of chunks (a generator),
+    each when it closes: the settings of stream(), and frame (the input's
+    Frame: its rate, the mix taken off, its centre frequency)."""
+    if frame is not None and not isinstance(frame, Frame):
+        raise TypeError(f"frame must be a crpfb.Frame, not {type(frame).__name__}")
+    cfg, channels, settings = _settings(detector, hop, normalise, threshold, pfa, noise_shape,
+                                        threads, channels, floor)
+    return _events(cfg, chunks, channels, dict(settings, frame=frame))
+
+
+def _events(cfg, chunks, channels, settings):
+    s = None
+    for chunk in chunks:
+        if s is None:
+            nch = channels if channels is not None else chunk_array(chunk).shape[0]
+            s = Stream(cfg, channels=nch, **settings)
+        s.push(chunk)
+        yield from s.pop_events()
+    if s is not None:
+        s.flush()
+        yield from s.pop_events()
 
 
 def _windows(cfg, chunks, channels, settings):
