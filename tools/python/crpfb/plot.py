@@ -18,6 +18,11 @@ numpy's (Hann windows, no scipy), its frequency axis baseband + the header's
 center_frequency. Drawn with matplotlib's Agg canvas: no display is needed.
 matplotlib is the [plot] extra of the package.
 
+Real input (audio files: WAV, FLAC, ...; each channel real): the spectrum is
+the mirror image of itself about 0 Hz, so only f >= 0 is drawn (a one-sided
+spectrogram) and an event the detector found on the mirrored half (its
+frequencies below 0) is drawn, and scored, at the same |f| above 0.
+
 Scoring (score): a true box (t0, t1, f0, f1) is detected when an event's
 box overlaps it in time and in frequency (edges touching count); an event
 that overlaps no true box is a false event.
@@ -155,11 +160,13 @@ def score(events: Sequence[Event], truth: Sequence[Sequence[float]]) -> Score:
     return Score(detected, len(boxes) - detected, false)
 
 
-def spectrogram(z, rate: float, nfft: int = 256, hop: Optional[int] = None):
+def spectrogram(z, rate: float, nfft: int = 256, hop: Optional[int] = None,
+                onesided: bool = False):
     """(power dB (nfft x columns), column times s from z[0], baseband
     frequencies Hz ascending) of complex z: Hann windows of nfft samples every
     hop (default nfft // 2, more when the columns would pass MAX_COLUMNS),
-    numpy's FFT."""
+    numpy's FFT. onesided: z is real (its real part is taken), and only the
+    frequencies 0 .. rate / 2 are given (nfft // 2 + 1 rows)."""
     nfft = as_int(nfft, "nfft", 8, 1 << 20)
     z = np.asarray(z).reshape(-1)
     if z.size < nfft:
@@ -170,11 +177,29 @@ def spectrogram(z, rate: float, nfft: int = 256, hop: Optional[int] = None):
     starts = np.arange(0, z.size - nfft + 1, hop)
     win = np.hanning(nfft)
     frames = z[starts[:, None] + np.arange(nfft)] * win
-    spec = np.fft.fftshift(np.fft.fft(frames, axis=1), axes=1)
+    if onesided:
+        spec = np.fft.rfft(frames.real, axis=1)
+        freqs = np.fft.rfftfreq(nfft, 1.0 / rate)
+    else:
+        spec = np.fft.fftshift(np.fft.fft(frames, axis=1), axes=1)
+        freqs = np.fft.fftshift(np.fft.fftfreq(nfft, 1.0 / rate))
     power = (np.abs(spec) ** 2) / np.sum(win ** 2)
     db = 10.0 * np.log10(power.T + 1e-20)
-    freqs = np.fft.fftshift(np.fft.fftfreq(nfft, 1.0 / rate))
     return db, (starts + nfft / 2) / rate, freqs
+
+
+def folded(e: Event, centre: float = 0.0) -> Event:
+    """The event of a real input on the half f >= centre: its frequencies
+    f mapped to centre + |f - centre| (the spectrum's mirror image)."""
+    lo, hi = e.freq_low - centre, e.freq_high - centre
+    if lo >= 0:
+        return e
+    f_lo, f_hi = (-hi, -lo) if hi <= 0 else (0.0, max(-lo, hi))
+    track = e.track.copy()
+    if len(track):
+        track[:, 1] = centre + np.abs(track[:, 1] - centre)
+    return Event(e.channel, e.start, e.end, e.time_start, e.time_end, centre + f_lo,
+                 centre + f_hi, e.peak_metric, e.peak_start, e.windows, track)
 
 
 def _rate(rec, header, rate):
@@ -189,13 +214,14 @@ def _rate(rec, header, rate):
 def plot(recording, events: Sequence[Event] = (), start: Optional[float] = None,
          end: Optional[float] = None, truth: Optional[Sequence] = None,
          header: Optional[dict] = None, channel: int = 0, rate: Optional[float] = None,
-         nfft: int = 256, figsize=(10.0, 5.0), dpi: int = 100):
+         nfft: int = 256, figsize=(10.0, 5.0), dpi: int = 100, real: Optional[bool] = None):
     """(Figure, artists) of the spectrogram of recording (a path) from start
     to end seconds (default the whole file) of one channel, with its events'
     boxes and tracks, and the truth boxes and score when truth is given.
     artists: {"image", "boxes", "tracks", "truth", "score"} (the score a
     Score or None). The frequency axis is baseband + header's
-    center_frequency."""
+    center_frequency. real: the samples are real (default: an audio file's
+    are): only f >= 0 is drawn, events below 0 folded onto it (folded)."""
     from matplotlib.figure import Figure
     from matplotlib.patches import Rectangle
 
@@ -215,10 +241,15 @@ def plot(recording, events: Sequence[Event] = (), start: Optional[float] = None,
         raise ValueError(f"start = {t_lo!r} .. end = {t_hi!r} holds {b - a} samples of "
                          f"{rec.path}, fewer than nfft = {nfft}")
     z = rec.read(a, b)[:, channel]
-    db, times, freqs = spectrogram(z, fs, nfft)
+    real = rec.format == "audio" if real is None else bool(real)
+    db, times, freqs = spectrogram(z, fs, nfft, onesided=real)
     centre = float((header or {}).get("center_frequency") or 0.0)
     df = fs / nfft
     extent = [a / fs, b / fs, centre + freqs[0] - df / 2, centre + freqs[-1] + df / 2]
+    # real: from 0 Hz (the bins' centres stay on their frequencies)
+    ylim = (centre if real else extent[2], extent[3])
+    if real:
+        events = [folded(e, centre) for e in events]
 
     fig = Figure(figsize=figsize, dpi=dpi)
     ax = fig.add_subplot(1, 1, 1)
@@ -247,7 +278,7 @@ def plot(recording, events: Sequence[Event] = (), start: Optional[float] = None,
             ax.add_patch(r)
             truth_boxes.append(r)
     ax.set_xlim(extent[0], extent[1])
-    ax.set_ylim(extent[2], extent[3])
+    ax.set_ylim(*ylim)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("frequency (Hz)")
     title = f"{Path(rec.path).name}: {len(shown)} event(s)"
