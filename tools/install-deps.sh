@@ -22,3 +22,8 @@ PY=${PYTHON:-python3}
 PIP_PKGS="numpy scipy matplotlib tqdm pytest dask distributed pandas pyarrow sigmf soundfile scikit-build-core crowsetta"
 $PY -m pip install -q $PIP_PKGS 2>/dev/null ||
     $PY -m pip install -q --break-system-packages $PIP_PKGS
+# GNU Radio 3.10 for the block of tools/python/crpfb/gnuradio.py (tests/cli/
+# test_gnuradio.py): Debian's, after pip so that pip's packages stay as they
+# were (Debian's python3-numpy and the rest land in /usr/lib/python3/
+# dist-packages, behind pip's). 156 packages, 124 MB; 38 s on a Debian 12 machine.
+$SUDO apt-get install -y -q --no-install-recommends gnuradio

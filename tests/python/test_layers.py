@@ -24,6 +24,7 @@ LAYERS = [
     "calibration",                      # crpfb_calibrate.h (uses binding)
     "hull", "recordings", "archive",    # on top
     "plot",                             # pictures (uses recordings)
+    "gnuradio",                         # the GNU Radio block (uses archive, stream)
     "__init__", "__main__",
 ]
 
