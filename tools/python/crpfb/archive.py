@@ -337,6 +337,7 @@ def run_task(task, spec):
         # the end window of the file (tail), or nothing: the range ends with
         # its last window; the stream starts again at 0 for the next task
         windows += s.flush()
+        s.pop_events()          # the events are merged on the client, across ranges
     track_len = spec["config"]["subs_per_block"] * spec["config"]["blocks"]
     return _table(windows, task.path, s0, rate, channels, track_len)
 

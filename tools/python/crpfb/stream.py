@@ -162,7 +162,8 @@ class Stream:
 
     def pop_events(self) -> List[Event]:
         """The events closed since the last call, in the order they closed (a
-        channel's in order of start); flush closes the open ones."""
+        channel's in order of start); flush closes the open ones. They are
+        kept until taken: call it as often as push on a long stream."""
         out, self._closed = self._closed, []
         return out
 
@@ -259,6 +260,8 @@ def _windows(cfg, chunks, channels, settings):
         if s is None:
             nch = channels if channels is not None else chunk_array(chunk).shape[0]
             s = Stream(cfg, channels=nch, **settings)
-        yield from s.push(chunk)
+        windows = s.push(chunk)
+        s.pop_events()          # windows only: the events are not kept
+        yield from windows
     if s is not None:
         yield from s.flush()
