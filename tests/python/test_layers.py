@@ -18,11 +18,13 @@ LAYERS = [
     "signals", "reference",             # the numpy reference model
     "_lib",                             # the library, its signatures and struct mirrors
     "noise", "gev", "thresholds",       # one header each
+    "events",                           # crpfb_events.h
     "stream",                           # crpfb_stream.h (uses thresholds)
     "binding",                          # Config, Detector (uses thresholds, stream)
     "calibration",                      # crpfb_calibrate.h (uses binding)
     "hull", "recordings", "archive",    # on top
     "plot",                             # pictures (uses recordings)
+    "gnuradio",                         # the GNU Radio block (uses archive, stream)
     "__init__", "__main__",
 ]
 
