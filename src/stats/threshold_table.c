@@ -5,7 +5,7 @@
  * which runs: gen_threshold_table --threads 1 --fig14 --log LOG --out src/stats/threshold_table.c
  * (or, entry by entry, gen_threshold_table --only NAME --frag-dir DIR for each
  * entry, then gen_threshold_table --assemble DIR --out src/stats/threshold_table.c:
- * the same bits). This file was written by: build/bin/gen_threshold_table --assemble DIR --out src/stats/threshold_table.c
+ * the same bits). This file was written by: ./build/bin/gen_threshold_table --assemble /tmp/frags --out src/stats/threshold_table.c
  *
  * Each entry: the detector configuration, run on noise-only windows
  * 0 .. windows-1 of crpfb_noise_cgg(0x5eedc0de, window, shape) by crpfb_calibrate;
@@ -19,7 +19,7 @@
 #include "crpfb/crpfb_threshold.h"
 #include "stats/threshold_table.h"
 
-const crpfb_threshold_entry crpfb__threshold_table[13] = {
+const crpfb_threshold_entry crpfb__threshold_table[19] = {
     /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
     {"sim1/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
@@ -254,6 +254,126 @@ const crpfb_threshold_entry crpfb__threshold_table[13] = {
      {0x1.777344p+5f, 0x1.9fa97ap+5f, NAN, NAN, NAN},
      8,
      {0x1.12b26ep+5f, 0x1.fe89b6p+4f, 0x1.170b18p+5f, 0x1.cfec64p+5f, 0x1.325a84p+5f, 0x1.4d5f62p+5f, 0x1.34e238p+5f, 0x1.140eccp+5f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/gauss --frag-dir /tmp/frags --log /tmp/gen_best-sim1_gauss.log */
+    {"best-sim1/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 58.23621 sigma 7.767456 xi -0.1024217 nll 356437.7439 */
+     0x1.d1e3c4p+5f, 0x1.f11dfep+2f, -0x1.a384e8p-4f, 0x1.5c156f9c2d6c8p+18,
+     {{0x1.74b863d0cb987p-11, 0x1.c74c05fbc6bdep-14, -0x1.8954be493c0f4p-17}, {0x1.c74c05fbc6bdep-14, 0x1.6e87e7551e275p-12, -0x1.49bb70630d77ep-17}, {-0x1.8954be493c0f4p-17, -0x1.49bb70630d77ep-17, 0x1.36d685348fa9dp-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 86.73001 96.6938 104.5484 110.7515 115.6514 */
+     {0x1.5aeb88p+6f, 0x1.82c674p+6f, 0x1.a23188p+6f, 0x1.bb019p+6f, 0x1.ce9bp+6f},
+     /* empirical: 86.6988 98.7373 nan nan nan */
+     {0x1.5acb92p+6f, 0x1.8af3p+6f, NAN, NAN, NAN},
+     8,
+     {0x1.aa72d8p+5f, 0x1.4a0042p+5f, 0x1.b46b26p+5f, 0x1.213176p+6f, 0x1.a2a3c8p+5f, 0x1.0751bap+6f, 0x1.abb05cp+5f, 0x1.5b5ecp+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/cgg0.5 --frag-dir /tmp/frags --log /tmp/gen_best-sim1_cgg0.5.log */
+    {"best-sim1/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 58.5175 sigma 7.863426 xi -0.1006528 nll 357824.9891 */
+     0x1.d423d6p+5f, 0x1.f7426p+2f, -0x1.9c4626p-4f, 0x1.5d703f4dbcca1p+18,
+     {{0x1.82bab6322498cp-11, 0x1.ecd21d9f87536p-14, -0x1.d4835b9da703cp-17}, {0x1.ecd21d9f87536p-14, 0x1.7b5972d1d027fp-12, -0x1.73283464cb8ecp-17}, {-0x1.d4835b9da703cp-17, -0x1.73283464cb8ecp-17, 0x1.7907db2b92beep-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 87.4718 97.66108 105.7262 112.1217 117.194 */
+     {0x1.5de32p+6f, 0x1.86a4f2p+6f, 0x1.a6e7a4p+6f, 0x1.c07c94p+6f, 0x1.d4c6acp+6f},
+     /* empirical: 87.73195 99.3459 nan nan nan */
+     {0x1.5eed84p+6f, 0x1.8d6234p+6f, NAN, NAN, NAN},
+     8,
+     {0x1.e9b84ep+5f, 0x1.d7a522p+5f, 0x1.1184b6p+6f, 0x1.19857cp+6f, 0x1.1c87cep+6f, 0x1.0c092ep+6f, 0x1.c467dp+5f, 0x1.808b3cp+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/gauss --frag-dir /tmp/frags --log /tmp/gen_best-sim2_gauss.log */
+    {"best-sim2/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 8, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 100.1223 sigma 9.924075 xi -0.128274 nll 379374.3674 */
+     0x1.907d3ep+6f, 0x1.3d9206p+3f, -0x1.06b488p-3f, 0x1.727b97844be54p+18,
+     {{0x1.2f2df0323b5a2p-10, 0x1.327c71d1f3175p-13, -0x1.f213556d850b6p-17}, {0x1.327c71d1f3175p-13, 0x1.25f22919a0b31p-11, -0x1.c2b9dbd4d1ce4p-17}, {-0x1.f213556d850b6p-17, -0x1.c2b9dbd4d1ce4p-17, 0x1.2740670ff5856p-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 134.6057 145.591 153.7498 159.8208 164.3391 */
+     {0x1.0d3622p+7f, 0x1.232e96p+7f, 0x1.337fep+7f, 0x1.3fa43ap+7f, 0x1.48ad9cp+7f},
+     /* empirical: 134.5986 147.4767 nan nan nan */
+     {0x1.0d3282p+7f, 0x1.26f414p+7f, NAN, NAN, NAN},
+     8,
+     {0x1.8fc2fap+6f, 0x1.7d81fap+6f, 0x1.89cd42p+6f, 0x1.132106p+7f, 0x1.6397aep+6f, 0x1.bb2ee8p+6f, 0x1.b314bap+6f, 0x1.f9f64cp+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/cgg0.5 --frag-dir /tmp/frags --log /tmp/gen_best-sim2_cgg0.5.log */
+    {"best-sim2/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 8, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 100.6141 sigma 10.05013 xi -0.1304947 nll 380456.2189 */
+     0x1.9274d4p+6f, 0x1.419aaep+3f, -0x1.0b40ccp-3f, 0x1.738a0e02a3dc7p+18,
+     {{0x1.34a2b888c519p-10, 0x1.2adb0a14d9554p-13, -0x1.c3efadd136ca8p-17}, {0x1.2adb0a14d9554p-13, 0x1.2b680d14f47dbp-11, -0x1.ae1185ddf6259p-17}, {-0x1.c3efadd136ca8p-17, -0x1.ae1185ddf6259p-17, 0x1.004171345e91p-19}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 135.3751 146.3601 154.477 160.486 164.9354 */
+     {0x1.0ec01p+7f, 0x1.24b85ap+7f, 0x1.34f434p+7f, 0x1.40f8d2p+7f, 0x1.49dee8p+7f},
+     /* empirical: 134.9572 149.273 nan nan nan */
+     {0x1.0dea12p+7f, 0x1.2a8bc6p+7f, NAN, NAN, NAN},
+     8,
+     {0x1.656d76p+6f, 0x1.813022p+6f, 0x1.93c876p+6f, 0x1.09779ep+7f, 0x1.5e308ap+6f, 0x1.ba013p+6f, 0x1.97ad5ap+6f, 0x1.1377p+7f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim3/gauss --frag-dir /tmp/frags --log /tmp/gen_best-sim3_gauss.log */
+    {"best-sim3/gauss",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
+      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
+     0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 79.28893 sigma 9.666341 xi -0.1642863 nll 374559.5985 */
+     0x1.3d27dep+6f, 0x1.3552aap+3f, -0x1.50755p-3f, 0x1.6dc7e64dcf558p+18,
+     {{0x1.183df2eba4f8p-10, 0x1.69f11b5dc9c51p-14, -0x1.4e83856493badp-17}, {0x1.69f11b5dc9c51p-14, 0x1.0eb1dccf941f5p-11, -0x1.93133f5276556p-17}, {-0x1.4e83856493badp-17, -0x1.93133f5276556p-17, 0x1.50408d71468c5p-20}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 110.4932 119.211 125.1699 129.2511 132.0468 */
+     {0x1.b9f8fep+6f, 0x1.dcd808p+6f, 0x1.f4adf8p+6f, 0x1.02808ep+7f, 0x1.0817f4p+7f},
+     /* empirical: 110.3277 120.1731 nan nan nan */
+     {0x1.b94f9p+6f, 0x1.e0b14ap+6f, NAN, NAN, NAN},
+     8,
+     {0x1.3cd3a4p+6f, 0x1.4c66f6p+6f, 0x1.531ebap+6f, 0x1.e0676ap+6f, 0x1.45a8aep+6f, 0x1.6389cep+6f, 0x1.a182a6p+6f, 0x1.6c8f84p+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim3/cgg0.5 --frag-dir /tmp/frags --log /tmp/gen_best-sim3_cgg0.5.log */
+    {"best-sim3/cgg0.5",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
+      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
+     0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
+     /* mu 79.74564 sigma 9.779474 xi -0.1554582 nll 376092.439 */
+     0x1.3efb88p+6f, 0x1.38f174p+3f, -0x1.3e60dcp-3f, 0x1.6f471c184c8fdp+18,
+     {{0x1.195855106074fp-10, 0x1.68b1a71eb2844p-14, -0x1.8f0a4ef7b410bp-18}, {0x1.68b1a71eb2844p-14, 0x1.1168dadd2f909p-11, -0x1.3faa131ac3b56p-17}, {-0x1.8f0a4ef7b410bp-18, -0x1.3faa131ac3b56p-17, 0x1.15b089fe8f56dp-21}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 111.8833 121.1569 127.6261 132.1477 135.3087 */
+     {0x1.bf8878p+6f, 0x1.e4a0a8p+6f, 0x1.fe8114p+6f, 0x1.084b9ep+7f, 0x1.0e9e1p+7f},
+     /* empirical: 111.3484 121.7344 nan nan nan */
+     {0x1.bd64dp+6f, 0x1.e6f008p+6f, NAN, NAN, NAN},
+     8,
+     {0x1.1d97e2p+6f, 0x1.689546p+6f, 0x1.49e044p+6f, 0x1.cea3c8p+6f, 0x1.3d9612p+6f, 0x1.a83e52p+6f, 0x1.8a94e4p+6f, 0x1.875832p+6f}},
 };
 
-const size_t crpfb__threshold_table_n = 13;
+const size_t crpfb__threshold_table_n = 19;

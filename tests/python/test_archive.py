@@ -381,8 +381,8 @@ def test_beyond_preset_equals_cli(cli, client, recordings):
     assert [r["metric"] for r in sim2] != list(table["metric"][:len(sim2)])
     with pytest.raises(crpfb.CrpfbError, match="CRPFB_E_NO_TABLE_ENTRY"):
         archive.settings("beyond", filters=FILTERS)
-    for bad in ("beyond_paper", "SIM2", "", None, 2):
-        with pytest.raises(ValueError, match="preset must be one of sim1, sim2, sim3, beyond"):
+    for bad in ("beyond_paper", "SIM2", "", None, 2, "best-sim4", "best-"):
+        with pytest.raises(ValueError, match="preset must be one of sim1, sim2, sim3, best, "):
             archive.settings(bad)
 
 
