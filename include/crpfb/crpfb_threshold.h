@@ -137,13 +137,18 @@ crpfb_status crpfb_threshold_entry_gev(const crpfb_threshold_entry *e, crpfb_gev
 
 enum {
     CRPFB_THRESHOLD_GEV = 0,      /* from the GEV fit, any pfa in (0, 1) */
-    CRPFB_THRESHOLD_EMPIRICAL = 1 /* tabulated pfa values only */
+    CRPFB_THRESHOLD_EMPIRICAL = 1, /* tabulated pfa values only */
+    /* the empirical value where the entry has one (windows x pfa >= 100),
+     * else the GEV's: the fit to all metrics puts the 1e-3 threshold a
+     * little low (realised rates 1.1-1.4 x nominal), 100 exceedances do not */
+    CRPFB_THRESHOLD_AUTO = 2
 };
 
 /*
  * Threshold for cfg under noise of this shape at pfa, by method
  * CRPFB_THRESHOLD_GEV (the tabulated value when pfa is tabulated, else
- * crpfb_gev_threshold of the entry's fit) or CRPFB_THRESHOLD_EMPIRICAL.
+ * crpfb_gev_threshold of the entry's fit), CRPFB_THRESHOLD_EMPIRICAL, or
+ * CRPFB_THRESHOLD_AUTO (empirical where tabulated, else GEV: what the tools use).
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_PFA,
  * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg, shape and this build's real
  * type -- crpfb_threshold_find --, or no empirical value for this pfa),

@@ -275,14 +275,16 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
     crpfb_status st;
     uint32_t i;
     if (cfg == NULL || out == NULL) return CRPFB_E_NULL;
-    if (method != CRPFB_THRESHOLD_GEV && method != CRPFB_THRESHOLD_EMPIRICAL)
+    if (method != CRPFB_THRESHOLD_GEV && method != CRPFB_THRESHOLD_EMPIRICAL &&
+        method != CRPFB_THRESHOLD_AUTO)
         return CRPFB_E_ARGUMENT;
     if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
     st = crpfb_threshold_find(cfg, noise_shape, &e);
     if (st != CRPFB_OK) return st;
     for (i = 0; i < e->n_pfa && i < CRPFB_TABLE_MAX_PFA; i++) {
         if (e->pfa[i] != pfa) continue;
-        if (method == CRPFB_THRESHOLD_GEV) {
+        if (method == CRPFB_THRESHOLD_GEV ||
+            (method == CRPFB_THRESHOLD_AUTO && !crpfb__finite(e->emp[i]))) {
             *out = (crpfb_real)e->gev[i];
             return CRPFB_OK;
         }

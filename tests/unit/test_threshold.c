@@ -207,6 +207,7 @@ static void test_table_lookup(void **state)
     assert_null(crpfb_threshold_table_entry(crpfb_threshold_table_size()));
     for (i = 0; i < crpfb_threshold_table_size(); i++) {
         const crpfb_threshold_entry *t = crpfb_threshold_table_entry(i);
+        crpfb_real direct3;
         crpfb_gev g;
         assert_int_equal(crpfb_config_check(&t->cfg), CRPFB_OK);
         assert_int_equal(crpfb_threshold_find(&t->cfg, t->noise_shape, &e), CRPFB_OK);
@@ -226,6 +227,10 @@ static void test_table_lookup(void **state)
             assert_int_equal(crpfb_gev_threshold_se(&g, t->pfa[j], &se), CRPFB_OK);
             assert_true(se > 0 && se < 0.1 * t->gev[j]);
             if (j > 0) assert_true(t->gev[j] > t->gev[j - 1]);
+            /* auto: the empirical value where there is one, else the GEV's */
+            assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, t->pfa[j],
+                                                    CRPFB_THRESHOLD_AUTO, &v), CRPFB_OK);
+            assert_true(v == (crpfb_real)(isnan(t->emp[j]) ? t->gev[j] : t->emp[j]));
             if ((double)t->windows * t->pfa[j] >= 100) {
                 assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, t->pfa[j],
                                                         CRPFB_THRESHOLD_EMPIRICAL, &v), CRPFB_OK);
@@ -245,6 +250,9 @@ static void test_table_lookup(void **state)
         assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, 3e-3, CRPFB_THRESHOLD_GEV, &v),
                          CRPFB_OK);
         assert_true(v > t->gev[0] && v < t->gev[1]);
+        assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, 3e-3,
+                                                CRPFB_THRESHOLD_AUTO, &direct3), CRPFB_OK);
+        assert_true(direct3 == v);
         assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, 3e-3,
                                                 CRPFB_THRESHOLD_EMPIRICAL, &v),
                          CRPFB_E_NO_TABLE_ENTRY);

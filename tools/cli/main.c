@@ -80,7 +80,7 @@ static int find_threshold(const options *o, const crpfb_config *cfg, double *thr
     }
     {
         crpfb_real t;
-        st = crpfb_threshold_lookup(cfg, o->noise_shape, o->pfa, CRPFB_THRESHOLD_GEV, &t);
+        st = crpfb_threshold_lookup(cfg, o->noise_shape, o->pfa, CRPFB_THRESHOLD_AUTO, &t);
         if (st != CRPFB_OK) {
             fprintf(stderr,
                     "crpfb-detect: no table threshold for this configuration at noise shape %g "

@@ -221,7 +221,7 @@ def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1
     elif calibrate_windows is not None:
         threshold = calibrate(cfg, calibrate_windows, pfa, noise_shape, quiet=quiet)
     else:
-        threshold = threshold_lookup(cfg, pfa, noise_shape)
+        threshold = threshold_lookup(cfg, pfa, noise_shape, method="auto")  # as crpfb-detect
     return {"config": cfg.as_dict(), "window": window, "hop": hop, "threshold": threshold,
             "normalise": normalise, "channel": channel,
             "rate": None if rate is None else float(rate), "mix": float(mix),

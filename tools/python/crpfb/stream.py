@@ -207,7 +207,7 @@ def _settings(detector, hop, normalise, threshold, pfa, noise_shape, threads, ch
     if unknown:
         raise TypeError(f"stream() got unexpected settings {sorted(unknown)}")
     if threshold is None and pfa is not None:
-        threshold = threshold_lookup(cfg, pfa, noise_shape)
+        threshold = threshold_lookup(cfg, pfa, noise_shape, method="auto")
     return cfg, channels, dict(hop=hop, normalise=normalise, threshold=threshold,
                                threads=threads, **floor)
 

@@ -15,7 +15,7 @@ from ._checks import as_real
 from ._lib import THRESHOLD, CrpfbError
 
 # crpfb_threshold_lookup's methods
-METHODS = {"gev": 0, "empirical": 1}
+METHODS = {"gev": 0, "empirical": 1, "auto": 2}
 NO_TABLE_ENTRY = -58  # CRPFB_E_NO_TABLE_ENTRY
 
 # crpfb-detect's defaults: the threshold a Detector takes from the table
@@ -25,8 +25,8 @@ DEFAULT_NOISE_SHAPE = 1.0
 
 def threshold_lookup(cfg, pfa: float, noise_shape: float = 1.0, method: str = "gev") -> float:
     """crpfb_threshold_lookup: the precomputed threshold for cfg (a Config) under
-    noise of this shape (1 Gaussian, 0.5 CGG) at pfa, by method "gev" or
-    "empirical". CrpfbError CRPFB_E_NO_TABLE_ENTRY for a configuration the
+    noise of this shape (1 Gaussian, 0.5 CGG) at pfa, by method "gev",
+    "empirical" or "auto" (empirical where tabulated, else GEV). CrpfbError CRPFB_E_NO_TABLE_ENTRY for a configuration the
     table does not hold, CRPFB_E_PFA for pfa outside (0, 1)."""
     lib = cfg._lib
     lib.require(THRESHOLD)
@@ -43,10 +43,12 @@ def threshold_lookup(cfg, pfa: float, noise_shape: float = 1.0, method: str = "g
 
 def table_threshold(cfg, pfa: float = DEFAULT_PFA,
                     noise_shape: float = DEFAULT_NOISE_SHAPE) -> Optional[float]:
-    """The table's GEV threshold for cfg at pfa under this noise, or None when
-    the table has no entry for cfg (other errors raise)."""
+    """The table's threshold for cfg at pfa under this noise, as crpfb-detect
+    takes it (method "auto": the empirical value where the table has one,
+    else the GEV's), or None when the table has no entry for cfg (other
+    errors raise)."""
     try:
-        return threshold_lookup(cfg, pfa, noise_shape)
+        return threshold_lookup(cfg, pfa, noise_shape, method="auto")
     except CrpfbError as e:
         if e.status == NO_TABLE_ENTRY:
             return None
