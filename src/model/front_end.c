@@ -31,7 +31,7 @@ static const double var_log_of_shape[11] = {
     1.7443102950517029, 1.6917763502941752, 1.644934066848226,
 };
 
-double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *log_power)
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *key)
 {
     double x0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, m, var, m4, v;
     size_t i, used = 0;
@@ -40,11 +40,13 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *lo
         const double re = (double)z[2 * i], im = (double)z[2 * i + 1];
         const double a = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
         double u, w, d;
+        key[i] = -HUGE_VAL;
         if (!(a > 0.0))
             continue; /* a zero has no logarithm; it is left out */
         u = re / a;
         w = im / a;
         d = 2.0 * log(a) + log(u * u + w * w);
+        key[i] = d;
         if (used == 0)
             x0 = d; /* moments about the first value: no cancellation at any scale */
         d -= x0;
@@ -54,13 +56,9 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *lo
         s4 += d * d * d * d;
         used++;
     }
-    *log_power = HUGE_VAL; /* (no clipping) */
     if (used < 8)
         return 1.0; /* too few samples to tell: linear */
     m = s1 / (double)used;
-    /* E log |w|^2 = log E|w|^2 - Euler's gamma for the Gaussian: a power that
-     * impulses barely move (the clipping level's unit) */
-    *log_power = x0 + m + 0.57721566490153286;
     var = s2 / (double)used - m * m;
     m4 = s4 / (double)used - 4.0 * m * s3 / (double)used + 6.0 * m * m * s2 / (double)used -
          3.0 * m * m * m * m;
@@ -81,13 +79,75 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *lo
     return 0.45 + 0.05 * (double)k +
            0.05 * (var_log_of_shape[k - 1] - v) / (var_log_of_shape[k - 1] - var_log_of_shape[k]);
 }
+
+/* order: by key, then by index (so equal keys keep the window's order) */
+static int before(const double *key, uint32_t a, uint32_t b)
+{
+    return key[a] < key[b] || (key[a] == key[b] && a < b);
+}
+
+static void sift(uint32_t *order, const double *key, size_t root, size_t end)
+{
+    while (2 * root + 1 <= end) {
+        size_t child = 2 * root + 1, top = root;
+        uint32_t t;
+        if (before(key, order[top], order[child]))
+            top = child;
+        if (child + 1 <= end && before(key, order[top], order[child + 1]))
+            top = child + 1;
+        if (top == root)
+            return;
+        t = order[root];
+        order[root] = order[top];
+        order[top] = t;
+        root = top;
+    }
+}
+
+void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,
+                             uint32_t *order, crpfb_real *out)
+{
+    const double e = 2.0 * shape - 1.0;
+    double power = 0.0, scale;
+    size_t i, k, used = 0;
+    for (i = 0; i < n; i++) {
+        out[2 * i] = 0; /* zeros stay zero */
+        out[2 * i + 1] = 0;
+        if (key[i] > -HUGE_VAL)
+            order[used++] = (uint32_t)i;
+    }
+    if (used == 0)
+        return;
+    for (k = used / 2; k-- > 0;) /* heapsort: no recursion, no extra memory */
+        sift(order, key, k, used - 1);
+    for (k = used - 1; k > 0; k--) {
+        const uint32_t t = order[0];
+        order[0] = order[k];
+        order[k] = t;
+        sift(order, key, 0, k - 1);
+    }
+    for (k = 0; k < used; k++) {
+        const uint32_t j = order[k];
+        const double re = (double)z[2 * j], im = (double)z[2 * j + 1];
+        const double m = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
+        const double u = re / m, v = im / m, a = sqrt(u * u + v * v);
+        /* the Rayleigh amplitude of the same rank: |g|^2 ~ Exp(1) quantiles */
+        const double q = sqrt(-log1p(-((double)k + 0.5) / (double)used));
+        const double r = e == 0.0 ? 1.0 : pow(q, e);
+        out[2 * j] = (crpfb_real)(r * u / a);
+        out[2 * j + 1] = (crpfb_real)(r * v / a);
+        power += r * r;
+    }
+    scale = sqrt((double)n / power);
+    for (i = 0; i < 2 * n; i++)
+        out[i] = (crpfb_real)((double)out[i] * scale);
+}
 #endif
 
-void crpfb__front_end(double shape, double log_clip2, const crpfb_real *z, size_t n,
-                      crpfb_real *out)
+void crpfb__front_end(double shape, const crpfb_real *z, size_t n, crpfb_real *out)
 {
-    const double e = 2.0 * shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1] */
-    double power = 0.0, peak = 0.0, scale, clip = HUGE_VAL;
+    const double e = 2.0 * shape - 1.0; /* |g(z)| = |z|^e, e in [0, 1) */
+    double power = 0.0, peak = 0.0, scale;
     size_t i;
     /* |z| relative to the window's largest component, so that |g| stays near
      * 1 before the final scaling: a tiny |z|^e would lose its digits as a
@@ -95,8 +155,6 @@ void crpfb__front_end(double shape, double log_clip2, const crpfb_real *z, size_
     if (CRPFB_FRONT_END_ANY_SHAPE) /* (the phase alone, s = 0.5, needs no peak) */
         for (i = 0; i < 2 * n; i++)
             peak = fabs((double)z[i]) > peak ? fabs((double)z[i]) : peak;
-    if (CRPFB_FRONT_END_ANY_SHAPE && log_clip2 < HUGE_VAL && peak > 0.0)
-        clip = exp(0.5 * log_clip2 - log(peak)); /* |z| / peak at the clipping level */
     for (i = 0; i < n; i++) {
         const double re = (double)z[2 * i], im = (double)z[2 * i + 1];
         const double m = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
@@ -110,8 +168,7 @@ void crpfb__front_end(double shape, double log_clip2, const crpfb_real *z, size_
         v = im / m;
         a = sqrt(u * u + v * v);
 #if CRPFB_FRONT_END_ANY_SHAPE
-        r = m / peak * a;
-        r = e == 0.0 ? 1.0 : pow(r < clip ? r : clip, e);
+        r = e == 0.0 ? 1.0 : pow(m / peak * a, e);
 #else
         r = 1.0; /* shape 0.5 only (the check refuses the others): no pow in the image */
         (void)e;
@@ -148,28 +205,33 @@ static crpfb_status front_end_check(const crpfb_config *cfg, const crpfb__algo *
     return CRPFB_OK;
 }
 
-/* CRPFB_FRONT_END_BYTES: the window after the front end */
+/* CRPFB_FRONT_END_BYTES: the window after the front end; adaptive, also
+ * each sample's log |z|^2 and the rank order (CRPFB_FRONT_END_ADAPTIVE_BYTES) */
 static void front_end_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
 {
-    bytes[CRPFB_SEG_FRONT_END] = 2u * (uint64_t)cfg->blocks * cfg->subs_per_block *
-                                 cfg->samples_per_sub * sizeof(crpfb_real);
+    const uint64_t n = (uint64_t)cfg->blocks * cfg->subs_per_block * cfg->samples_per_sub;
+    bytes[CRPFB_SEG_FRONT_END] = 2u * n * sizeof(crpfb_real);
+    if (cfg->front_end.adaptive)
+        bytes[CRPFB_SEG_FRONT_END] += n * (sizeof(double) + sizeof(uint32_t));
 }
 
 static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real *z, size_t n)
 {
     crpfb_real *out = (crpfb_real *)det->seg[CRPFB_SEG_FRONT_END];
-    double shape = det->cfg.front_end.shape, log_power = HUGE_VAL;
+    double shape = det->cfg.front_end.shape;
 #if CRPFB_FRONT_END_ANY_SHAPE
-    /* adaptive: the window's shape, and |z| clipped at 3 times the robust
-     * rms (9 x the power; a Gaussian sample exceeds it with probability
-     * e^-9): impulses beyond it count no more than a sample at the level */
     if (det->cfg.front_end.adaptive) {
-        shape = crpfb__front_end_shape_estimate(z, n, &log_power);
-        log_power += 2.1972245773362196; /* log 9 */
+        /* the window's shape, then its amplitudes by rank (after the output) */
+        double *key = (double *)(void *)(out + 2 * n);
+        uint32_t *order = (uint32_t *)(void *)(key + n);
+        shape = crpfb__front_end_shape_estimate(z, n, key);
+        det->front_end_shape = shape;
+        crpfb__front_end_ranked(shape, z, n, key, order, out);
+        return out;
     }
 #endif
     det->front_end_shape = shape;
-    crpfb__front_end(shape, log_power, z, n, out);
+    crpfb__front_end(shape, z, n, out);
     return out;
 }
 

@@ -34,13 +34,14 @@ crpfb_status crpfb__model_check(const crpfb_config *cfg);
 
 /* The front end (front_end.c): n complex samples z into out. */
 int crpfb__front_end_active(const crpfb_config *cfg);
-/* |z| is clipped at exp(log_clip2 / 2) first (HUGE_VAL: never). */
-void crpfb__front_end(double shape, double log_clip2, const crpfb_real *z, size_t n,
-                      crpfb_real *out);
-/* The shape of circular CGG noise that best explains the window, in [0.5, 1],
- * and *log_power = E log |z|^2 + Euler's gamma (log of a power impulses
- * barely move; HUGE_VAL with too few samples). The adaptive front end;
- * CRPFB_FRONT_END_ANY_SHAPE builds only. */
-double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *log_power);
+void crpfb__front_end(double shape, const crpfb_real *z, size_t n, crpfb_real *out);
+/* The adaptive front end (CRPFB_FRONT_END_ANY_SHAPE builds only): the shape
+ * of circular CGG noise that best explains the window, in [0.5, 1], with
+ * key[i] = log |z_i|^2 (-HUGE_VAL for a zero); then each sample's phase
+ * times q^(2 shape - 1), q the Rayleigh quantile of its amplitude's rank
+ * (order: n indices of scratch), scaled to unit mean power. */
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *key);
+void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,
+                             uint32_t *order, crpfb_real *out);
 
 #endif /* CRPFB_MODEL_H */

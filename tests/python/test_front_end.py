@@ -203,26 +203,39 @@ def test_adaptive_bad_refused(lib, bad):
 
 
 @pytest.mark.parametrize("seed", range(4))
-def test_adaptive_clips_impulses_like_reference(any_lib, seed):
-    """Gaussian noise with 1 % impulses 20 dB up: the estimated shape stays
-    above 0.5, so the clipping at 3 x the robust rms acts; C against numpy."""
+def test_adaptive_ranks_like_reference(any_lib, seed):
+    """Gaussian noise with 1 % impulses 20 dB up (the estimated shape stays
+    above 0.5, so the amplitudes' ranks matter): C against numpy."""
     lib = any_lib
     rng = np.random.default_rng([seed, 99])
     z = signals.cgg_noise(rng, 512, 1.0)
-    hits = rng.random(512) < 0.01
-    z[hits] *= 10.0
+    z[rng.random(512) < 0.01] *= 10.0
     s, _ = signals.s1(rng, 1.0, -8.0)
     z = z + s
+    z[5] = 0   # a zero stays zero and has no rank
     cfg = dict(filters=48, seed=seed + 3, front_end_adaptive=1)
     det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg), lib=lib, threshold=np.inf)
     got = det.process(z, if_curve=False)
     want = ref.run(ref.RefConfig.sim2(**cfg), z)
-    a = np.abs(z)
-    clip = np.sqrt(9 * np.exp(np.mean(np.log(a ** 2)) + np.euler_gamma))
-    assert np.sum(a > clip) >= 1 and got.front_end_shape > 0.5  # the clipping is exercised
+    assert got.front_end_shape > 0.5
     tol = 2e-4 if lib.dtype == np.float32 else 1e-7
     assert got.metric == pytest.approx(want.metric, rel=max(tol, 2e-3))
     assert list(got.winner) == list(want.winner)
-    # and it matters: without the clipping the reference's metric is another
-    unclipped = ref.front_end(z, got.front_end_shape)
-    assert not np.allclose(unclipped, ref.front_end(z, 0.0, adaptive=True))
+
+
+def test_adaptive_amplitudes_are_rayleigh_scores():
+    """The reference's output: the phases kept, the amplitudes the Rayleigh
+    quantiles of the ranks raised to 2s - 1, whatever the noise (so the
+    noise-only metric depends on s alone), and impulses bounded by the top
+    quantile."""
+    rng = np.random.default_rng(4)
+    for shape in (1.0, 0.7, 0.3):
+        z = signals.cgg_noise(rng, 512, shape) * 1e3
+        z[:3] *= 1e4   # impulses
+        g = ref.front_end(z, 0.0, adaptive=True)
+        s = ref.shape_estimate(z)
+        np.testing.assert_allclose(np.angle(g * np.conj(z)), 0, atol=1e-9)
+        q = np.sqrt(-np.log1p(-(np.arange(512) + 0.5) / 512)) ** (2 * s - 1)
+        q *= np.sqrt(512 / np.sum(q ** 2))
+        np.testing.assert_allclose(np.sort(np.abs(g)), q, rtol=1e-9)
+        assert np.argmax(np.abs(g)) == np.argmax(np.abs(z)) or s == 0.5

@@ -42,8 +42,9 @@ static void test_refusals(void **state)
         assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FRONT_END);
     }
     small_sim2(&cfg, 0.0);
-    cfg.front_end.adaptive = 1; /* the front end's segment, whatever shape comes out */
-    assert_int_equal(crpfb_workspace_size(&cfg), FE_BYTES);
+    cfg.front_end.adaptive = 1; /* the front end's segment, and each sample's key and rank */
+    assert_int_equal(crpfb_workspace_size(&cfg),
+                     FE_BYTES + 512 * (sizeof(double) + sizeof(uint32_t)));
 }
 
 static void test_workspace(void **state)

@@ -525,21 +525,23 @@ def front_end(z, shape, adaptive=False):
     """The front end matched to circular CGG noise of this shape
     (crpfb_config.front_end_shape): z |z|^(2 shape - 2), 0 where z = 0,
     scaled to unit mean power over the window; z itself for shape 0 or 1.
-    adaptive: shape_estimate(z)'s shape, 1 included (z scaled to unit power),
-    and |z| clipped first at 3 x the robust rms, sqrt(9 exp(E log |z|^2 + Euler's
-    gamma)) (the power of a Gaussian window, which impulses barely move)."""
+    adaptive: shape_estimate(z)'s shape s, 1 included; each nonzero sample's
+    phase times q^(2 s - 1), q = sqrt(-log(1 - (k + 0.5) / n_nonzero)) the
+    Rayleigh amplitude of its rank k (by |z|, ties by index)."""
     z = np.asarray(z, dtype=np.complex128)
     a = np.abs(z)
-    clip = np.inf
     if adaptive:
         shape = shape_estimate(z)
-        nz = a[a > 0]
-        if nz.size >= 8:
-            clip = math.sqrt(9.0 * math.exp(float(np.mean(np.log(nz ** 2))) + np.euler_gamma))
+        nz = np.flatnonzero(a > 0)
+        order = nz[np.lexsort((nz, np.log(a[nz] ** 2)))]
+        q = np.sqrt(-np.log1p(-(np.arange(nz.size) + 0.5) / max(nz.size, 1)))
+        g = np.zeros_like(z)
+        g[order] = z[order] / a[order] * q ** (2.0 * shape - 1.0)
     elif not 0.0 < shape < 1.0:
         return z
-    safe = np.where(a > 0, a, 1.0)
-    g = np.where(a > 0, z / safe * np.minimum(safe, clip) ** (2.0 * shape - 1.0), 0.0)
+    else:
+        safe = np.where(a > 0, a, 1.0)
+        g = np.where(a > 0, z / safe * safe ** (2.0 * shape - 1.0), 0.0)
     power = np.sum(np.abs(g) ** 2)
     return g if power == 0 else g * np.sqrt(z.size / power)
 
