@@ -41,6 +41,7 @@
  *   CRPFB_WITH_FRONT_END   the front end (front_end.shape in (0, 1))
  *   CRPFB_FRONT_END_ANY_SHAPE  1: every shape in [0.5, 1) (libm's pow);
  *                       0: only 0.5, the phase (no pow in the image)
+ *   CRPFB_WITH_WHITEN      the whitening stage (whiten.order > 0)
  * The exact one-particle bank, the paper's detector, is always built.
  *
  * CRPFB_MAX_THREADS, CRPFB_CHUNK and CRPFB_LANES are (ABI) too. On x86-64
@@ -100,6 +101,9 @@
 #endif
 #ifndef CRPFB_WITH_FRONT_END
 #define CRPFB_WITH_FRONT_END 1
+#endif
+#ifndef CRPFB_WITH_WHITEN
+#define CRPFB_WITH_WHITEN 1
 #endif
 #ifndef CRPFB_FRONT_END_ANY_SHAPE
 #define CRPFB_FRONT_END_ANY_SHAPE 1

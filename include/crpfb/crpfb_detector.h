@@ -135,6 +135,30 @@ typedef struct crpfb_chain_options {
     uint32_t jump_c; /* |c_{k+1} - c_k| <= jump_c grid steps; 0: 2 */
 } crpfb_chain_options;
 
+/* Whitening before the front end (docs/whiten.md; needs CRPFB_WITH_WHITEN;
+ * order 0: off, the paper's detector). A prediction-error filter of order
+ * p = order, e[k] = z[k] + sum_{j=1..min(k,p)} a_j z[k-j], designed by
+ * Levinson-Durbin from the background's autocorrelation r[0..p] (biased,
+ * per window, r[0] loaded by CRPFB_WHITEN_LOADING), makes the background
+ * white: a coloured spectrum is flattened and a stationary line is notched.
+ * The output is scaled by sqrt(r[0] / E_p) (E_p the prediction error), so
+ * the background keeps its power: white noise passes as it was, and the
+ * stream's normalisers and the threshold table keep their meaning. The
+ * background is what crpfb_background_learn accumulated (an average over
+ * the last `memory` windows, exponential forgetting); before anything is
+ * learned, each window's own autocorrelation. The stream learns every
+ * window of each channel after processing it (docs/streams.md). order at
+ * most CRPFB_WHITEN_MAX and below the window length; memory 0:
+ * CRPFB_WHITEN_MEMORY_DEFAULT. Costs CRPFB_WHITEN_BYTES of workspace. */
+typedef struct crpfb_whiten_options {
+    uint32_t order;
+    uint32_t memory;
+} crpfb_whiten_options;
+
+#define CRPFB_WHITEN_MAX 32u
+#define CRPFB_WHITEN_MEMORY_DEFAULT 64u
+#define CRPFB_WHITEN_LOADING 1e-6 /* r[0] (1 + loading): a -60 dB white floor */
+
 typedef struct crpfb_config {
     /* the paper's detector */
     double sample_rate;        /* Hz, 1/ts */
@@ -159,6 +183,7 @@ typedef struct crpfb_config {
     crpfb_crpf_options crpf;
     crpfb_fb_options fb;
     crpfb_chain_options chain;
+    crpfb_whiten_options whiten;       /* before the front end */
 } crpfb_config;
 
 /* Most candidates the follow-up re-scores, and the largest weight of the
@@ -225,6 +250,8 @@ typedef struct crpfb_detector {
     const struct crpfb__algo *CRPFB_PRIVATE(algo);       /* the configuration's algorithm */
     const struct crpfb__stage *CRPFB_PRIVATE(front_end); /* before the bank, or NULL */
     const struct crpfb__stage *CRPFB_PRIVATE(followup);  /* after the bank, or NULL */
+    const struct crpfb__stage *CRPFB_PRIVATE(whiten);    /* before the front end, or NULL */
+    uint32_t CRPFB_PRIVATE(background);        /* windows learned (crpfb_background_learn) */
     double CRPFB_PRIVATE(threshold);           /* see crpfb_set_threshold */
     unsigned CRPFB_PRIVATE(threads);
     int CRPFB_PRIVATE(has_result);
@@ -307,6 +334,30 @@ crpfb_status crpfb_set_threads(crpfb_detector *det, unsigned threads);
  */
 crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                            crpfb_result *out);
+
+/*
+ * The whitening stage's background (crpfb_config.whiten; docs/whiten.md).
+ * crpfb_background_learn accumulates noise-only window z (n complex samples,
+ * n == crpfb_window_length) into the background's autocorrelation: the mean
+ * of the windows learned so far, then exponential forgetting with weight
+ * 1/memory, and designs the filter every later window gets.
+ * crpfb_background_reset forgets it all (each window is then whitened by its
+ * own autocorrelation, as after crpfb_init). crpfb_background_filter copies
+ * the learned filter: a[0 .. 2(order+1)-1], complex interleaved, a_0 = 1
+ * (n_a >= 2(whiten.order + 1) doubles), the order Levinson-Durbin reached
+ * (below whiten.order when a reflection coefficient reached magnitude 1),
+ * the output gain sqrt(r[0] / E_order) and the windows learned.
+ * Errors: CRPFB_E_NULL, CRPFB_E_NOT_INIT, CRPFB_E_WHITEN (the detector's
+ * configuration has no whitening), and for learn the refusals of
+ * crpfb_process (CRPFB_E_WINDOW_LENGTH, CRPFB_E_WINDOW_OVERLAP,
+ * CRPFB_E_NONFINITE_INPUT, CRPFB_E_INPUT_RANGE; nothing written); for the
+ * filter CRPFB_E_ARGUMENT (n_a too small) and CRPFB_E_NO_RESULT (nothing
+ * learned).
+ */
+crpfb_status crpfb_background_learn(crpfb_detector *det, const crpfb_real *z, size_t n);
+crpfb_status crpfb_background_reset(crpfb_detector *det);
+crpfb_status crpfb_background_filter(const crpfb_detector *det, double *a, size_t n_a,
+                                     uint32_t *order, double *gain, uint32_t *windows);
 
 /* Cumulated costs C_cum of the M filters of block p from the last window. */
 crpfb_status crpfb_filter_costs(const crpfb_detector *det, uint32_t block,

@@ -44,6 +44,8 @@ typedef enum crpfb_segment_id {
                            indices of every filter and step (src/algo/bank_grid.c) */
     CRPFB_SEG_NODE_SCORE, /* chirplet chain only (else empty): K x padded G reals, node scores */
     CRPFB_SEG_NODE_BACK,  /* chirplet chain only (else empty): K x G uint32, DP back-pointers */
+    CRPFB_SEG_WHITEN,     /* whiten.order > 0 only (else empty): the background and the
+                             filters (CRPFB_WHITEN_BYTES), then the whitened window */
     CRPFB_SEG_COUNT
 } crpfb_segment_id;
 
@@ -75,6 +77,15 @@ typedef enum crpfb_segment_id {
  * end, 2*P*K*L reals. */
 #define CRPFB_FRONT_END_BYTES(K, L, P)                                              \
     CRPFB__RUP(2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real))
+/* Bytes of the whitening stage's segment, added to CRPFB_WORKSPACE_BYTES for
+ * a configuration with whiten.order = p > 0: 3 + 10 (p + 1) doubles (the
+ * background's autocorrelation, the learned filter, one window's filter,
+ * Levinson's scratch, and one to align them to 8 bytes whatever
+ * CRPFB_ALIGN) and the whitened window, 2*P*K*L reals. */
+#define CRPFB_WHITEN_BYTES(p, K, L, P)                                              \
+    ((p) == 0 ? (size_t)0                                                           \
+              : CRPFB__RUP((3u + 10u * ((size_t)(p) + 1u)) * sizeof(double) +       \
+                           2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real)))
 /*
  * The chirplet chain (algorithm CRPFB_ALGO_CHIRPLET_CHAIN) ignores filters and
  * particles: its layout is the one above with M = 1 and N = G, the nodes of

@@ -68,6 +68,7 @@ extern const crpfb__algo crpfb__algo_fb_crpf;  /* algo/crpf_fb.c */
 extern const crpfb__algo crpfb__algo_chain;    /* algo/chirplet_chain.c */
 extern const crpfb__stage crpfb__stage_front_end; /* model/front_end.c */
 extern const crpfb__stage crpfb__stage_followup;  /* algo/followup.c */
+extern const crpfb__stage crpfb__stage_whiten;    /* model/whiten.c */
 
 /* Lanes of the bank's scratch for M one-particle filters or N particles. */
 static inline uint64_t crpfb__bank_lanes(const crpfb_config *cfg)

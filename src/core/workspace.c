@@ -11,6 +11,7 @@
 static const char *const names[CRPFB_SEG_COUNT] = {
     "cost",  "energy",  "freq",     "chirp",     "local", "dcost",      "winner",
     "scratch", "followup", "front_end", "grid", "node_score", "node_back",
+    "whiten",
 };
 
 static uint64_t rup64(uint64_t x)

@@ -53,6 +53,7 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     det->algo = plan.algo;
     det->front_end = plan.stage[CRPFB__STAGE_FRONT_END];
     det->followup = plan.stage[CRPFB__STAGE_FOLLOWUP];
+    det->whiten = plan.stage[CRPFB__STAGE_WHITEN];
     det->threshold = HUGE_VAL; /* +inf: never detect until a threshold is set */
     det->threads = 1; /* more only when asked (crpfb_set_threads): the caller owns the cores */
     det->window_len = (size_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
@@ -134,6 +135,15 @@ static int overlaps_workspace(const crpfb_detector *det, const crpfb_real *z, si
     const uintptr_t z0 = (uintptr_t)z, z1 = z0 + 2 * n * sizeof(crpfb_real);
     const uintptr_t w0 = (uintptr_t)det->ws, w1 = w0 + det->ws_used;
     return z0 < w1 && w0 < z1;
+}
+
+crpfb_status crpfb__window_refusal(const crpfb_detector *det, const crpfb_real *z, size_t n)
+{
+    if (n != det->window_len)
+        return CRPFB_E_WINDOW_LENGTH;
+    if (overlaps_workspace(det, z, n))
+        return CRPFB_E_WINDOW_OVERLAP;
+    return check_samples(z, 2 * n);
 }
 
 static void run_at(const crpfb_detector *det, const crpfb_real *zb, uint32_t p, crpfb__run *r)
@@ -236,13 +246,11 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     if (!ready(det))
         return CRPFB_E_NOT_INIT;
     cfg = &det->cfg;
-    if (n != det->window_len)
-        return CRPFB_E_WINDOW_LENGTH;
-    if (overlaps_workspace(det, z, n))
-        return CRPFB_E_WINDOW_OVERLAP;
-    st = check_samples(z, 2 * n);
+    st = crpfb__window_refusal(det, z, n);
     if (st != CRPFB_OK)
         return st;
+    if (det->whiten != NULL) /* the front end and everything below see the whitened window */
+        z = det->whiten->before(det, z, n);
     if (det->front_end != NULL) /* everything below sees the front end's output */
         z = det->front_end->before(det, z, n);
 

@@ -17,4 +17,8 @@ typedef struct crpfb__plan {
 /* Check cfg and fill plan: CRPFB_OK or the status of the first bad field. */
 crpfb_status crpfb__config_plan(const crpfb_config *cfg, crpfb__plan *plan);
 
+/* Why crpfb_process refuses window z of n samples on det (CRPFB_E_WINDOW_LENGTH,
+ * CRPFB_E_WINDOW_OVERLAP, CRPFB_E_NONFINITE_INPUT, CRPFB_E_INPUT_RANGE), or CRPFB_OK. */
+crpfb_status crpfb__window_refusal(const crpfb_detector *det, const crpfb_real *z, size_t n);
+
 #endif /* CRPFB_DETECTOR_INTERNAL_H */

@@ -46,6 +46,8 @@ static const crpfb_field table[] = {
     F(crpfb_config, chain.dc, CRPFB_FIELD_F64),
     F(crpfb_config, chain.jump_f, CRPFB_FIELD_U32),
     F(crpfb_config, chain.jump_c, CRPFB_FIELD_U32),
+    F(crpfb_config, whiten.order, CRPFB_FIELD_U32),
+    F(crpfb_config, whiten.memory, CRPFB_FIELD_U32),
 
     F(crpfb_result, metric, CRPFB_FIELD_F64),
     F(crpfb_result, threshold, CRPFB_FIELD_F64),

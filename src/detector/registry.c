@@ -36,6 +36,11 @@
 #else
 #define FOLLOWUP NULL
 #endif
+#if CRPFB_WITH_WHITEN
+#define WHITEN (&crpfb__stage_whiten)
+#else
+#define WHITEN NULL
+#endif
 
 /* (algorithm, evaluation, particles: 1 one, 2 more than one, 0 any) */
 static const struct {
@@ -80,10 +85,16 @@ static int asks_followup(const crpfb_config *cfg)
     return cfg->followup.candidates > 0;
 }
 
+static int asks_whiten(const crpfb_config *cfg)
+{
+    return cfg->whiten.order > 0;
+}
+
 static const struct {
     int (*asks)(const crpfb_config *cfg);
     const crpfb__stage *stage;
 } stages[CRPFB__STAGE_COUNT] = {
+    {asks_whiten, WHITEN},
     {asks_front_end, FRONT_END},
     {asks_followup, FOLLOWUP},
 };

@@ -11,7 +11,7 @@
 crpfb_status crpfb__algo_find(const crpfb_config *cfg, const crpfb__algo **algo);
 
 /* Stages, in order: before the bank, then after it. */
-typedef enum crpfb__stage_id { CRPFB__STAGE_FRONT_END = 0, CRPFB__STAGE_FOLLOWUP, CRPFB__STAGE_COUNT } crpfb__stage_id;
+typedef enum crpfb__stage_id { CRPFB__STAGE_WHITEN = 0, CRPFB__STAGE_FRONT_END, CRPFB__STAGE_FOLLOWUP, CRPFB__STAGE_COUNT } crpfb__stage_id;
 
 /* The check of stage i for cfg and its algorithm; *stage is the descriptor
  * when cfg asks for the stage, else NULL. CRPFB_E_NOT_BUILT when cfg asks

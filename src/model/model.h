@@ -36,4 +36,15 @@ crpfb_status crpfb__model_check(const crpfb_config *cfg);
 int crpfb__front_end_active(const crpfb_config *cfg);
 void crpfb__front_end(const crpfb_config *cfg, const crpfb_real *z, size_t n, crpfb_real *out);
 
+/* The whitening stage (whiten.c). The biased autocorrelation r[0..p]
+ * (complex, 2(p+1) doubles) of n samples; the prediction-error filter of r
+ * by Levinson-Durbin into a[0..2p+1] (a_0 = 1; tmp: 2(p+1) doubles),
+ * returning the order reached and *gain = sqrt(E_0 / E_order); a window
+ * learned into det's background; the learned filter. */
+void crpfb__autocorr(const crpfb_real *z, size_t n, uint32_t p, double *r);
+uint32_t crpfb__levinson(const double *r, uint32_t p, double *a, double *tmp, double *gain);
+void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n);
+void crpfb__whiten_filter_of(const crpfb_detector *det, double *a, uint32_t *order,
+                             double *gain);
+
 #endif /* CRPFB_MODEL_H */

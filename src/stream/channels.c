@@ -40,6 +40,11 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     st = crpfb_process(&c->det, z, W, &c->res);
     if (shift != 0)
         crpfb__scale_window(z, W, -shift);
+    /* the whitening stage learns every window, detected or not: a line
+     * present for about whiten.memory windows is background (a refused
+     * window is refused here too, and not learned) */
+    if (c->det.whiten != NULL)
+        (void)crpfb_background_learn(&c->det, z, W);
     w->status = st;
     if (st != CRPFB_OK) {
         w->metric = 0;

@@ -38,7 +38,7 @@ STATUS_NAMES = {
     -16: "CRPFB_E_FREQ_RANGE", -17: "CRPFB_E_CHIRP_RANGE", -18: "CRPFB_E_PRIOR",
     -19: "CRPFB_E_SIGMA_V", -20: "CRPFB_E_Q", -21: "CRPFB_E_SIZE_OVERFLOW", -22: "CRPFB_E_PHASE_RANGE",
     -23: "CRPFB_E_EVALUATION", -24: "CRPFB_E_GRID_STEP", -25: "CRPFB_E_REAL_RANGE",
-    -26: "CRPFB_E_FRONT_END",
+    -26: "CRPFB_E_FRONT_END", -28: "CRPFB_E_WHITEN",
     -29: "CRPFB_E_FOLLOWUP",
     -30: "CRPFB_E_WORKSPACE_SMALL", -31: "CRPFB_E_WORKSPACE_ALIGN", -32: "CRPFB_E_THREADS",
     -33: "CRPFB_E_KERNEL", -34: "CRPFB_E_ABI",
@@ -101,6 +101,7 @@ CONFIG_SPEC = (
     ("crpf", (("resampler", I32), ("groups", U32), ("imh_steps", U32), ("rna_exchange", F64))),
     ("fb", (("backward", I32), ("tv_kind", I32))),
     ("chain", (("df", F64), ("dc", F64), ("jump_f", U32), ("jump_c", U32))),
+    ("whiten", (("order", U32), ("memory", U32))),
 )
 
 RESULT_SPEC = (
@@ -299,6 +300,10 @@ def signatures(R, S):
         "crpfb_kernel_available": (CORE, c_int, [c_int]),
         "crpfb_kernel_name": (CORE, c_char_p, [c_int]),
         "crpfb_process": (CORE, c_int, [det, c_void_p, c_size_t, resp]),
+        "crpfb_background_learn": (CORE, c_int, [det, c_void_p, c_size_t]),
+        "crpfb_background_reset": (CORE, c_int, [det]),
+        "crpfb_background_filter": (CORE, c_int, [det, dp, c_size_t, POINTER(c_uint32), dp,
+                                                  POINTER(c_uint32)]),
         "crpfb_filter_costs": (CORE, c_int, [det, c_uint32, POINTER(POINTER(R))]),
         "crpfb_filter_trajectory": (CORE, c_int, [det, c_uint32, c_uint32, POINTER(R), POINTER(R)]),
         "crpfb_track_ifreq": (CORE, c_int, [det, resp, c_void_p, c_size_t]),

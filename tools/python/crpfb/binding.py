@@ -80,7 +80,7 @@ class NoThresholdError(CrpfbError):
 
 # The C name of every flat Config field: the C struct nests the options.
 _NESTED_FLAT = {"front_end": "front_end_", "grid": "grid_", "followup": "followup_",
-                "crpf": "", "fb": "", "chain": "chain_"}
+                "crpf": "", "fb": "", "chain": "chain_", "whiten": "whiten_"}
 
 
 def _flat(c_name):
@@ -536,6 +536,41 @@ class Detector:
             self._load(z)
             self._run()
             return self._res.metric, self._res.tv
+
+    # The whitening stage's background (whiten_order > 0; docs/whiten.md)
+    def background_learn(self, z) -> None:
+        """crpfb_background_learn: add noise-only window z (complex samples, or
+        interleaved reals) to the background every later window is whitened
+        by. CrpfbError CRPFB_E_WHITEN when the configuration has no
+        whitening, and crpfb_process's refusals of a bad window."""
+        with self._lock:
+            self._load(z)
+            self.lib.check(self.lib.dll.crpfb_background_learn(self._det, self._zaddr,
+                                                               self.window_length),
+                           "crpfb_background_learn")
+
+    def background_reset(self) -> None:
+        """crpfb_background_reset: forget the learned background (each window is
+        then whitened by its own autocorrelation)."""
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_background_reset(self._det),
+                           "crpfb_background_reset")
+
+    def background_filter(self) -> tuple:
+        """(a, gain, windows): the learned prediction-error filter a_0 = 1, a_1 ..
+        a_order (complex, order as Levinson-Durbin reached it), its output gain
+        and the windows learned. CrpfbError CRPFB_E_NO_RESULT before any."""
+        p = int(self.cfg.whiten_order)
+        a = np.zeros(2 * (p + 1), dtype=np.float64)
+        order = ctypes.c_uint32()
+        gain = ctypes.c_double()
+        windows = ctypes.c_uint32()
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_background_filter(
+                self._det, a.ctypes.data_as(POINTER(ctypes.c_double)), a.size, byref(order),
+                byref(gain), byref(windows)), "crpfb_background_filter")
+        a = a[0::2] + 1j * a[1::2]
+        return a[:order.value + 1], gain.value, windows.value
 
     def process_many(self, Z) -> "BatchResult":
         """Process the windows of Z, one per row (complex samples, or

@@ -66,6 +66,8 @@ class RefConfig:
     chain_jump_c: int = 0
     front_end_shape: float = 0.0  # 0 or 1: linear; [0.5, 1): CGG(s) front end
     followup_whole: int = 0       # 1: the follow-up's whole-block level
+    whiten_order: int = 0         # prediction order of the whitening stage (0: off)
+    whiten_memory: int = 0        # windows its background remembers (0: 64)
 
     # The paper's experiments, docs/spec.md §8.
     @classmethod
@@ -506,15 +508,102 @@ def front_end(z, shape):
     return g if power == 0 else g * np.sqrt(z.size / power)
 
 
-def run(cfg, z):
-    """Process one window z (complex, P*K*L samples) like crpfb_process.
+# ---- the whitening stage (crpfb_config.whiten, docs/whiten.md) ---------------------
+WHITEN_LOADING = 1e-6        # CRPFB_WHITEN_LOADING: r[0] (1 + loading)
+WHITEN_MEMORY_DEFAULT = 64   # CRPFB_WHITEN_MEMORY_DEFAULT
+
+
+def autocorr(z, p):
+    """The biased autocorrelation r[j] = sum_k z[k] conj(z[k-j]) / n, j = 0..p."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    n = z.size
+    return np.array([np.vdot(z[:n - j], z[j:]) / n for j in range(p + 1)])
+
+
+def pef(r):
+    """(a, gain): the prediction-error filter of order p = len(r) - 1 by a direct
+    solve of the Toeplitz normal equations sum_j a_j r[i-j] = -r[i] (r[0]
+    loaded, r[-m] = conj(r[m])), a_0 = 1, and gain sqrt(E_0 / E_p) with E_p
+    the prediction error. A zero (or non-finite) r[0]: the identity."""
+    r = np.asarray(r, dtype=np.complex128)
+    p = r.size - 1
+    r0 = float(r[0].real) * (1.0 + WHITEN_LOADING)
+    a = np.zeros(p + 1, dtype=np.complex128)
+    a[0] = 1.0
+    if not (r0 > 0.0 and np.isfinite(r0)):
+        return a, 1.0
+    if p == 0:
+        return a, 1.0
+    col = np.concatenate(([r0], r[1:p]))          # T[i, j] = r[i - j], i, j = 1..p
+    T = np.empty((p, p), dtype=np.complex128)
+    for i in range(p):
+        for j in range(p):
+            T[i, j] = col[i - j] if i >= j else np.conj(col[j - i])
+    a[1:] = np.linalg.solve(T, -r[1:])
+    E = r0 + np.sum(a[1:] * np.conj(r[1:]))
+    return a, float(np.sqrt(r0 / E.real))
+
+
+def whiten_with(z, a, gain):
+    """e[k] = gain (z[k] + sum_{j=1..min(k, p)} a_j z[k-j])."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    return gain * np.convolve(z, a)[:z.size]
+
+
+class Background:
+    """The whitening stage's background: the mean autocorrelation of the first
+    windows learned, then exponential forgetting with weight 1/memory
+    (crpfb_background_learn)."""
+
+    def __init__(self, order, memory=0):
+        self.order = int(order)
+        self.memory = int(memory) if memory else WHITEN_MEMORY_DEFAULT
+        self.R = None
+        self.windows = 0
+
+    def learn(self, z):
+        r = autocorr(z, self.order)
+        if self.windows == 0:
+            self.R = r
+        else:
+            self.R = self.R + (r - self.R) / min(self.windows + 1, self.memory)
+        self.windows += 1
+
+    def reset(self):
+        self.R = None
+        self.windows = 0
+
+    def filter(self):
+        """(a, gain) of the learned background."""
+        return pef(self.R)
+
+
+def whiten(cfg, z, background=None):
+    """The window the whitening stage passes on: z filtered by the learned
+    background's filter, or by the window's own when none is learned; z
+    itself when cfg.whiten_order is 0."""
+    cfg = RefConfig.from_any(cfg)
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    if cfg.whiten_order == 0:
+        return z
+    if background is not None and background.windows > 0:
+        a, g = background.filter()
+    else:
+        a, g = pef(autocorr(z, cfg.whiten_order))
+    return whiten_with(z, a, g)
+
+
+def run(cfg, z, background=None):
+    """Process one window z (complex, P*K*L samples) like crpfb_process; with
+    whiten_order > 0, whitened first (by background, a Background, when it
+    has learned a window).
 
     With evaluation == EVAL_GRID (N = 1) the costs, and so the winners, are the
     grid costs (grid_costs); track, local metrics and metric are the exact ones
     of the winners' trajectories."""
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
-    z = front_end(z, cfg.front_end_shape).reshape(P, K, L)
+    z = front_end(whiten(cfg, z, background), cfg.front_end_shape).reshape(P, K, L)
     M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
     costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)

@@ -1,0 +1,227 @@
+/*
+ * whiten.c - the whitening stage (crpfb_config.whiten; docs/whiten.md).
+ *
+ * The bank is matched to white noise: a coloured background puts its power
+ * where some atom matches it, and a stationary line is an LFM of zero
+ * chirp, so either makes every window a detection. A prediction-error
+ * filter (PEF) of order p, designed from the background's autocorrelation
+ * by Levinson-Durbin, turns an AR(p) background into its white innovation
+ * and notches lines (a line of power A^2 over white noise of power s^2 keeps
+ * about s^4 / (p^2 A^2) of its power). Everything is computed in double;
+ * the segment holds the learned background, so the stage keeps fixed memory.
+ */
+#include <math.h>
+
+#include "core/descriptor.h"
+#include "model/model.h"
+
+/* stop Levinson-Durbin when |k_m|^2 reaches this: the Toeplitz matrix is
+ * singular to working precision there (the loading of r[0] keeps it away
+ * from 1 in exact arithmetic) */
+#define K2_STOP (1.0 - 1e-9)
+
+/* The segment's parts (CRPFB_WHITEN_BYTES): the doubles first, on an 8-byte
+ * boundary whatever CRPFB_ALIGN, then the whitened window. */
+typedef struct whiten_mem {
+    double *learned; /* [0] the learned filter's gain, [1] its order */
+    double *R;       /* the background's autocorrelation r[0..p], complex */
+    double *a;       /* the learned filter a_0..a_p */
+    double *aw;      /* one window's own filter */
+    double *r;       /* one window's autocorrelation */
+    double *tmp;     /* Levinson's previous order */
+    crpfb_real *out; /* the whitened window */
+} whiten_mem;
+
+static void mem_of(const crpfb_detector *det, whiten_mem *m)
+{
+    const size_t q = 2u * ((size_t)det->cfg.whiten.order + 1u);
+    const uintptr_t u = (uintptr_t)det->seg[CRPFB_SEG_WHITEN];
+    double *d = (double *)((u + 7u) & ~(uintptr_t)7u);
+    m->learned = d;
+    m->R = d + 2;
+    m->a = m->R + q;
+    m->aw = m->a + q;
+    m->r = m->aw + q;
+    m->tmp = m->r + q;
+    m->out = (crpfb_real *)(void *)(m->tmp + q);
+}
+
+void crpfb__autocorr(const crpfb_real *z, size_t n, uint32_t p, double *r)
+{
+    uint32_t j;
+    size_t k;
+    for (j = 0; j <= p; j++) {
+        double sr = 0.0, si = 0.0;
+        for (k = j; k < n; k++) { /* z[k] conj(z[k-j]) */
+            const double a = (double)z[2 * k], b = (double)z[2 * k + 1];
+            const double c = (double)z[2 * (k - j)], d = (double)z[2 * (k - j) + 1];
+            sr += a * c + b * d;
+            si += b * c - a * d;
+        }
+        r[2 * j] = n > 0 ? sr / (double)n : 0.0;
+        r[2 * j + 1] = n > 0 ? si / (double)n : 0.0;
+    }
+}
+
+uint32_t crpfb__levinson(const double *r, uint32_t p, double *a, double *tmp, double *gain)
+{
+    const double E0 = r[0] * (1.0 + CRPFB_WHITEN_LOADING);
+    double E = E0;
+    uint32_t m, j, order = 0;
+    for (j = 0; j < 2 * (p + 1); j++)
+        a[j] = 0.0;
+    a[0] = 1.0;
+    *gain = 1.0;
+    if (!(E > 0.0 && E < HUGE_VAL)) /* a zero window (or r[0] not finite): pass it through */
+        return 0;
+    for (m = 1; m <= p; m++) {
+        double accr = r[2 * m], acci = r[2 * m + 1], kr, ki, k2, En;
+        for (j = 1; j < m; j++) { /* r[m] + sum_j a_j r[m-j] */
+            const double xr = r[2 * (m - j)], xi = r[2 * (m - j) + 1];
+            accr += a[2 * j] * xr - a[2 * j + 1] * xi;
+            acci += a[2 * j] * xi + a[2 * j + 1] * xr;
+        }
+        kr = -accr / E;
+        ki = -acci / E;
+        k2 = kr * kr + ki * ki;
+        En = E * (1.0 - k2);
+        if (!(k2 < K2_STOP) || !(En > 0.0)) /* (NaN fails too) */
+            break;
+        for (j = 0; j < 2 * m; j++)
+            tmp[j] = a[j];
+        for (j = 1; j < m; j++) { /* a_j += k conj(a_{m-j}) */
+            const double cr = tmp[2 * (m - j)], ci = -tmp[2 * (m - j) + 1];
+            a[2 * j] = tmp[2 * j] + kr * cr - ki * ci;
+            a[2 * j + 1] = tmp[2 * j + 1] + kr * ci + ki * cr;
+        }
+        a[2 * m] = kr;
+        a[2 * m + 1] = ki;
+        E = En;
+        order = m;
+    }
+    *gain = sqrt(E0 / E); /* the background keeps its power r[0] */
+    return order;
+}
+
+/* e[k] = g (z[k] + sum_{j=1..min(k,order)} a_j z[k-j]). An output beyond
+ * CRPFB_SAMPLE_MAX (only from a filter learned on a very different
+ * background) is scaled down to it, so that everything after the stage
+ * keeps the bounds of check.c. */
+static void filter(const crpfb_real *z, size_t n, const double *a, uint32_t order, double g,
+                   crpfb_real *out)
+{
+    double peak = 0.0, s;
+    size_t k, i;
+    for (k = 0; k < n; k++) {
+        double er = (double)z[2 * k], ei = (double)z[2 * k + 1];
+        const size_t jmax = k < order ? k : order;
+        size_t j;
+        for (j = 1; j <= jmax; j++) {
+            const double xr = (double)z[2 * (k - j)], xi = (double)z[2 * (k - j) + 1];
+            er += a[2 * j] * xr - a[2 * j + 1] * xi;
+            ei += a[2 * j] * xi + a[2 * j + 1] * xr;
+        }
+        er *= g;
+        ei *= g;
+        peak = fabs(er) > peak ? fabs(er) : peak;
+        peak = fabs(ei) > peak ? fabs(ei) : peak;
+        out[2 * k] = (crpfb_real)er;
+        out[2 * k + 1] = (crpfb_real)ei;
+    }
+    if (!(peak > (double)CRPFB_SAMPLE_MAX))
+        return;
+    s = (double)CRPFB_SAMPLE_MAX / peak;
+    for (i = 0; i < 2 * n; i++) {
+        const double v = (double)out[i] * s;
+        out[i] = (crpfb_real)(v > (double)CRPFB_SAMPLE_MAX    ? (double)CRPFB_SAMPLE_MAX
+                              : v < -(double)CRPFB_SAMPLE_MAX ? -(double)CRPFB_SAMPLE_MAX
+                                                              : v);
+    }
+}
+
+static uint32_t memory_of(const crpfb_config *cfg)
+{
+    return cfg->whiten.memory != 0 ? cfg->whiten.memory : CRPFB_WHITEN_MEMORY_DEFAULT;
+}
+
+void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n)
+{
+    const uint32_t p = det->cfg.whiten.order, mem = memory_of(&det->cfg);
+    whiten_mem m;
+    double gain;
+    uint32_t j, order;
+    mem_of(det, &m);
+    crpfb__autocorr(z, n, p, m.r);
+    if (det->background == 0) {
+        for (j = 0; j < 2 * (p + 1); j++)
+            m.R[j] = m.r[j];
+    } else { /* the mean of the first windows, then exponential forgetting */
+        const double w = 1.0 / (double)(det->background < mem ? det->background + 1 : mem);
+        for (j = 0; j < 2 * (p + 1); j++)
+            m.R[j] += w * (m.r[j] - m.R[j]);
+    }
+    if (det->background < UINT32_MAX)
+        det->background++;
+    order = crpfb__levinson(m.R, p, m.a, m.tmp, &gain);
+    m.learned[0] = gain;
+    m.learned[1] = (double)order;
+}
+
+void crpfb__whiten_filter_of(const crpfb_detector *det, double *a, uint32_t *order,
+                             double *gain)
+{
+    whiten_mem m;
+    uint32_t j;
+    mem_of(det, &m);
+    for (j = 0; j < 2 * (det->cfg.whiten.order + 1); j++)
+        a[j] = m.a[j];
+    *gain = m.learned[0];
+    *order = (uint32_t)m.learned[1];
+}
+
+static int whiten_active(const crpfb_config *cfg)
+{
+    return cfg->whiten.order > 0;
+}
+
+/* order at most CRPFB_WHITEN_MAX and below the window length (the geometry
+ * is valid here); every memory is fine */
+static crpfb_status whiten_check(const crpfb_config *cfg, const crpfb__algo *algo)
+{
+    const uint64_t n = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
+    (void)algo;
+    if (cfg->whiten.order > CRPFB_WHITEN_MAX || cfg->whiten.order >= n)
+        return CRPFB_E_WHITEN;
+    return CRPFB_OK;
+}
+
+static void whiten_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
+{
+    bytes[CRPFB_SEG_WHITEN] =
+        (3u + 10u * ((uint64_t)cfg->whiten.order + 1u)) * sizeof(double) +
+        2u * (uint64_t)cfg->blocks * cfg->subs_per_block * cfg->samples_per_sub * sizeof(crpfb_real);
+}
+
+/* With nothing learned, the window's own autocorrelation is the background:
+ * a stationary background is whitened from the first window on, at the
+ * price of a little of a strong narrow-band signal's own power. */
+static const crpfb_real *whiten_before(crpfb_detector *det, const crpfb_real *z, size_t n)
+{
+    const uint32_t p = det->cfg.whiten.order;
+    whiten_mem m;
+    mem_of(det, &m);
+    if (det->background == 0) {
+        double gain;
+        uint32_t order;
+        crpfb__autocorr(z, n, p, m.r);
+        order = crpfb__levinson(m.r, p, m.aw, m.tmp, &gain);
+        filter(z, n, m.aw, order, gain, m.out);
+    } else {
+        filter(z, n, m.a, (uint32_t)m.learned[1], m.learned[0], m.out);
+    }
+    return m.out;
+}
+
+const crpfb__stage crpfb__stage_whiten = {
+    "whiten", whiten_active, whiten_check, whiten_segments, whiten_before, NULL, NULL,
+};
