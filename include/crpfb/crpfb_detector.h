@@ -137,7 +137,8 @@ typedef struct crpfb_chain_options {
 
 /* Whitening before the front end (docs/whiten.md; needs CRPFB_WITH_WHITEN;
  * order 0: off, the paper's detector). A prediction-error filter of order
- * p = order, e[k] = z[k] + sum_{j=1..min(k,p)} a_j z[k-j], designed by
+ * p = order, e[k] = z[k] + sum_{j=1..p} a_j z[k-j] (for the first p
+ * samples the backward error, z[k] + sum_j conj(a_j) z[k+j]), designed by
  * Levinson-Durbin from the background's autocorrelation r[0..p] (biased,
  * per window, r[0] loaded by CRPFB_WHITEN_LOADING), makes the background
  * white: a coloured spectrum is flattened and a stationary line is notched.
@@ -147,8 +148,9 @@ typedef struct crpfb_chain_options {
  * background is what crpfb_background_learn accumulated (an average over
  * the last `memory` windows, exponential forgetting); before anything is
  * learned, each window's own autocorrelation. The stream learns every
- * window of each channel after processing it (docs/streams.md). order at
- * most CRPFB_WHITEN_MAX and below the window length; memory 0:
+ * window of each channel without a detection, and those with one too after
+ * memory/2 in a row (docs/whiten.md). order at most CRPFB_WHITEN_MAX and
+ * half the window length; memory 0:
  * CRPFB_WHITEN_MEMORY_DEFAULT. Costs CRPFB_WHITEN_BYTES of workspace. */
 typedef struct crpfb_whiten_options {
     uint32_t order;

@@ -62,8 +62,8 @@ typedef enum crpfb_status {
     CRPFB_E_FOLLOWUP = -29,       /* followup options out of range (crpfb_config in
                                      crpfb_detector.h), or a follow-up on an algorithm
                                      without one-particle trajectories */
-    CRPFB_E_WHITEN = -28,         /* whiten.order above CRPFB_WHITEN_MAX or not below the
-                                     window length, or a background given to a detector
+    CRPFB_E_WHITEN = -28,         /* whiten.order above CRPFB_WHITEN_MAX or half the window
+                                     length, or a background given to a detector
                                      without whitening (whiten.order 0) */
     CRPFB_E_EVALUATION = -23,     /* unknown evaluation, or CRPFB_EVAL_GRID with particles > 1
                                      or another algorithm than the bank */

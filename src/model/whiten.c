@@ -103,10 +103,15 @@ uint32_t crpfb__levinson(const double *r, uint32_t p, double *a, double *tmp, do
     return order;
 }
 
-/* e[k] = g (z[k] + sum_{j=1..min(k,order)} a_j z[k-j]). An output beyond
- * CRPFB_SAMPLE_MAX (only from a filter learned on a very different
- * background) is scaled down to it, so that everything after the stage
- * keeps the bounds of check.c. */
+/* e[k] = g (z[k] + sum_{j=1..p} a_j z[k-j]) for k >= p, the forward
+ * prediction error, and g (z[k] + sum_{j=1..p} conj(a_j) z[k+j]) for k < p,
+ * the backward one (the same filter for a stationary background, run on the
+ * samples after k): so the window's first samples are whitened too, where a
+ * forward filter cut short would pass the start of a line almost whole, a
+ * burst the bank would track. An output beyond CRPFB_SAMPLE_MAX (only from
+ * a filter learned on a very different background) is scaled down to it,
+ * so that everything after the stage keeps the bounds of check.c. (The
+ * check keeps 2 p <= n.) */
 static void filter(const crpfb_real *z, size_t n, const double *a, uint32_t order, double g,
                    crpfb_real *out)
 {
@@ -114,12 +119,19 @@ static void filter(const crpfb_real *z, size_t n, const double *a, uint32_t orde
     size_t k, i;
     for (k = 0; k < n; k++) {
         double er = (double)z[2 * k], ei = (double)z[2 * k + 1];
-        const size_t jmax = k < order ? k : order;
         size_t j;
-        for (j = 1; j <= jmax; j++) {
-            const double xr = (double)z[2 * (k - j)], xi = (double)z[2 * (k - j) + 1];
-            er += a[2 * j] * xr - a[2 * j + 1] * xi;
-            ei += a[2 * j] * xi + a[2 * j + 1] * xr;
+        if (k >= order) {
+            for (j = 1; j <= order; j++) {
+                const double xr = (double)z[2 * (k - j)], xi = (double)z[2 * (k - j) + 1];
+                er += a[2 * j] * xr - a[2 * j + 1] * xi;
+                ei += a[2 * j] * xi + a[2 * j + 1] * xr;
+            }
+        } else {
+            for (j = 1; j <= order; j++) { /* conj(a_j) z[k+j] */
+                const double xr = (double)z[2 * (k + j)], xi = (double)z[2 * (k + j) + 1];
+                er += a[2 * j] * xr + a[2 * j + 1] * xi;
+                ei += a[2 * j] * xi - a[2 * j + 1] * xr;
+            }
         }
         er *= g;
         ei *= g;
@@ -184,13 +196,13 @@ static int whiten_active(const crpfb_config *cfg)
     return cfg->whiten.order > 0;
 }
 
-/* order at most CRPFB_WHITEN_MAX and below the window length (the geometry
+/* order at most CRPFB_WHITEN_MAX and half the window length (the geometry
  * is valid here); every memory is fine */
 static crpfb_status whiten_check(const crpfb_config *cfg, const crpfb__algo *algo)
 {
     const uint64_t n = (uint64_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
     (void)algo;
-    if (cfg->whiten.order > CRPFB_WHITEN_MAX || cfg->whiten.order >= n)
+    if (cfg->whiten.order > CRPFB_WHITEN_MAX || 2u * (uint64_t)cfg->whiten.order > n)
         return CRPFB_E_WHITEN;
     return CRPFB_OK;
 }

@@ -13,6 +13,24 @@
 #include <omp.h>
 #endif
 
+/* The whitening stage learns the windows without a detection, so a signal
+ * does not teach the background its own spectrum; and, once half of
+ * whiten.memory windows in a row have had a detection, those too: a line
+ * present that long is background (docs/whiten.md). A refused window is not
+ * learned (crpfb_background_learn refuses it too). */
+static void learn(crpfb_stream_channel *c, const crpfb_real *z, size_t W, int detected)
+{
+    const uint32_t memory = c->det.cfg.whiten.memory != 0 ? c->det.cfg.whiten.memory
+                                                          : CRPFB_WHITEN_MEMORY_DEFAULT;
+    const uint32_t hold = memory / 2 > 0 ? memory / 2 : 1;
+    if (!detected)
+        c->busy = 0;
+    else if (c->busy < hold)
+        c->busy++;
+    if (!detected || c->busy >= hold)
+        (void)crpfb_background_learn(&c->det, z, W);
+}
+
 static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index, uint64_t start)
 {
     const size_t W = s->window;
@@ -40,11 +58,8 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     st = crpfb_process(&c->det, z, W, &c->res);
     if (shift != 0)
         crpfb__scale_window(z, W, -shift);
-    /* the whitening stage learns every window, detected or not: a line
-     * present for about whiten.memory windows is background (a refused
-     * window is refused here too, and not learned) */
     if (c->det.whiten != NULL)
-        (void)crpfb_background_learn(&c->det, z, W);
+        learn(c, z, W, st == CRPFB_OK && c->res.detected);
     w->status = st;
     if (st != CRPFB_OK) {
         w->metric = 0;

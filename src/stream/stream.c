@@ -138,7 +138,7 @@ static int ready(const crpfb_stream *s)
     return s != NULL && s->magic == CRPFB__STREAM_MAGIC;
 }
 
-/* Back to sample index 0 with fresh floors (after a flush). */
+/* Back to sample index 0 with fresh floors and backgrounds (after a flush). */
 static void restart(crpfb_stream *s)
 {
     uint32_t c;
@@ -146,8 +146,11 @@ static void restart(crpfb_stream *s)
     s->next_start = 0;
     s->covered = 0;
     s->restart = 0;
-    for (c = 0; c < s->sc.channels; c++)
+    for (c = 0; c < s->sc.channels; c++) {
         memset(&s->ch[c].floor, 0, sizeof s->ch[c].floor);
+        s->ch[c].busy = 0; /* and a fresh whitening background */
+        (void)crpfb_background_reset(&s->ch[c].det);
+    }
 }
 
 /* Process the window at start and deliver it: to the callback, channel by

@@ -21,6 +21,7 @@ struct crpfb_stream_channel {
     crpfb_result res;
     crpfb_window_result out; /* the last window's result */
     crpfb__floor floor;
+    uint32_t busy;           /* windows in a row with a detection (the whitening's learning) */
     crpfb_real *ring;        /* 2 x window complex samples: sample j at j mod W and W + j mod W */
     void *ws;                /* the detector's workspace */
 };

@@ -127,7 +127,7 @@ def test_help_lists_every_option(run):
     for opt in ["--preset", "--rate", "--mix", "--hop", "--channel", "--pfa", "--threshold",
                 "--calibrate", "--no-normalise", "--normalise", "--annotate", "--noise-shape",
                 "--filters", "--threads", "--format", "--help", "--events-only", "--audacity",
-                "--raven", "--quiet", "--version"]:
+                "--raven", "--quiet", "--version", "--whiten"]:
         assert opt in text, opt
 
 
@@ -288,3 +288,32 @@ def test_calibrate_is_the_tail_threshold(tmp_path, run, lib, shape):
         if hasattr(crpfb, "gev_fit") else None
     if gev is not None:
         assert abs(gev - got) > 1e-3 * got
+
+
+def test_whiten_equals_stream_and_holds_a_tone(tmp_path, run, lib):
+    """--whiten ORDER runs the whitening stage the stream learns per channel:
+    the metrics equal crpfb.Stream's with the same configuration, and a
+    stationary tone 10 dB above the noise that fires every window without it
+    fires (almost) none with it, at the table's threshold."""
+    z = _noise(11, 40 * W, amp=np.sqrt(10.0), f=23.4)
+    (tmp_path / "t.cf32").write_bytes(z.tobytes())
+    thr = crpfb.threshold_lookup(crpfb.Config.sim2(lib=lib), 1e-2)
+    off = run("--pfa", "1e-2", "--hop", W, tmp_path / "t.cf32")
+    on = run("--pfa", "1e-2", "--hop", W, "--whiten", 8, tmp_path / "t.cf32")
+    assert off.returncode == 0 and on.returncode == 0, on.stderr
+    assert _all(on)[0]["settings"]["whiten"] == 8
+    got_off, got_on = _lines(off), _lines(on)
+    assert np.mean([g["detected"] for g in got_off]) == 1.0
+    assert np.mean([g["detected"] for g in got_on]) <= 0.1
+    s = crpfb.Stream(crpfb.Config.sim2(lib=lib, whiten_order=8), hop=W, threshold=thr)
+    ref = s.push(z) + s.flush()
+    assert [g["start"] for g in got_on] == [w.start for w in ref]
+    for g, w in zip(got_on, ref):
+        assert g["metric"] == pytest.approx(w.metric, rel=1e-6)
+
+
+@pytest.mark.parametrize("value", ["-1", "33", "x", "1.5"])
+def test_whiten_refused(tmp_path, run, value):
+    (tmp_path / "z.cf32").write_bytes(_noise(1, 600).tobytes())
+    r = run("--whiten", value, tmp_path / "z.cf32")
+    assert r.returncode == 2 and b"--whiten" in r.stderr

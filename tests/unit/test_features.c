@@ -61,6 +61,9 @@ static void test_each_feature(void **state)
     small(&cfg);
     cfg.front_end.shape = 0.7;
     expect(&cfg, CRPFB_WITH_FRONT_END && CRPFB_FRONT_END_ANY_SHAPE, "front end 0.7");
+    small(&cfg);
+    cfg.whiten.order = 8;
+    expect(&cfg, CRPFB_WITH_WHITEN, "whiten");
     assert_string_equal(crpfb_status_str(CRPFB_E_NOT_BUILT), "CRPFB_E_NOT_BUILT");
 }
 

@@ -53,6 +53,8 @@ void options_usage(FILE *f)
         "                       energy: the window's energy per sample; none\n"
         "  --no-normalise       same as --normalise none\n"
         "  --filters M          filters of the bank, 1..4294967295 (default the preset's)\n"
+        "  --whiten ORDER       whiten each channel by a prediction-error filter of ORDER\n"
+        "                       0..%u learned from its own windows (default 0: off)\n"
         "  --threads T          threads across channels, 1..%d (default 1)\n"
         "  --format FMT         sigmf, audio or cf32 when the name does not tell\n"
         "  --events-only        the header and the event lines only\n"
@@ -83,7 +85,7 @@ void options_usage(FILE *f)
         "written; 2 bad options; 3 done, but some windows were refused (their lines\n"
         "carry \"error\"; stderr says how many).\n",
         CRPFB_STREAM_MAX_CHANNELS - 1u, CRPFB_NOISE_SHAPE_MIN, CRPFB_NOISE_SHAPE_MAX,
-        OPTIONS_CALIBRATE_MIN, OPTIONS_CALIBRATE_MAX, CRPFB_MAX_THREADS,
+        OPTIONS_CALIBRATE_MIN, OPTIONS_CALIBRATE_MAX, CRPFB_WHITEN_MAX, CRPFB_MAX_THREADS,
         (double)CRPFB_SAMPLE_MAX);
 }
 
@@ -167,13 +169,14 @@ void options_config(const options *o, crpfb_config *cfg)
         crpfb_config_sim2(cfg);
     if (o->filters > 0)
         cfg->filters = o->filters;
+    cfg->whiten.order = o->whiten;
 }
 
 int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
 {
     enum { O_PRESET = 256, O_RATE, O_MIX, O_HOP, O_CHANNEL, O_PFA, O_SHAPE, O_THRESHOLD,
            O_CALIBRATE, O_NORMALISE, O_NO_NORMALISE, O_FILTERS, O_THREADS, O_FORMAT, O_ANNOTATE,
-           O_AUDACITY, O_RAVEN, O_EVENTS_ONLY, O_QUIET, O_VERSION };
+           O_AUDACITY, O_RAVEN, O_EVENTS_ONLY, O_QUIET, O_VERSION, O_WHITEN };
     static const struct option longopts[] = {
         {"preset", required_argument, 0, O_PRESET},
         {"rate", required_argument, 0, O_RATE},
@@ -187,6 +190,7 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
         {"normalise", required_argument, 0, O_NORMALISE},
         {"no-normalise", no_argument, 0, O_NO_NORMALISE},
         {"filters", required_argument, 0, O_FILTERS},
+        {"whiten", required_argument, 0, O_WHITEN},
         {"threads", required_argument, 0, O_THREADS},
         {"format", required_argument, 0, O_FORMAT},
         {"annotate", required_argument, 0, O_ANNOTATE},
@@ -290,6 +294,12 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
                 return bad_whole(err, errlen, "--filters", optarg, w, 1, UINT32_MAX);
             o->filters = (uint32_t)v;
             break;
+        case O_WHITEN:
+            w = whole(optarg, 0, CRPFB_WHITEN_MAX, &v);
+            if (w)
+                return bad_whole(err, errlen, "--whiten", optarg, w, 0, CRPFB_WHITEN_MAX);
+            o->whiten = (uint32_t)v;
+            break;
         case O_THREADS:
             w = whole(optarg, 1, CRPFB_MAX_THREADS, &v);
             if (w)
@@ -334,7 +344,10 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
     o->input = argv[optind];
     options_config(o, &cfg);
     st = crpfb_config_check(&cfg);
-    if (st != CRPFB_OK) /* --filters is the only field the options change */
+    if (st == CRPFB_E_WHITEN) /* --filters and --whiten are the fields the options change */
+        return bad(err, errlen, "--whiten %lu: the %s detector refuses it (%s)",
+                   (unsigned long)o->whiten, o->preset, crpfb_status_str(st));
+    if (st != CRPFB_OK)
         return bad(err, errlen, "--filters %lu: the %s detector refuses it (%s)",
                    (unsigned long)o->filters, o->preset, crpfb_status_str(st));
     if (o->rate > 0 && o->rate != cfg.sample_rate)

@@ -30,6 +30,7 @@ typedef struct options {
     size_t calibrate;   /* 0: no calibration */
     int normalise;      /* a crpfb_normalise */
     uint32_t filters;   /* 0: the preset's */
+    uint32_t whiten;    /* whitening order, 0: off (crpfb_config.whiten) */
     unsigned threads;
     const char *annotate; /* SigMF metadata of the events */
     const char *audacity; /* Audacity label track of the events */

@@ -545,9 +545,15 @@ def pef(r):
 
 
 def whiten_with(z, a, gain):
-    """e[k] = gain (z[k] + sum_{j=1..min(k, p)} a_j z[k-j])."""
+    """e[k] = gain (z[k] + sum_{j=1..p} a_j z[k-j]) for k >= p, and the backward
+    error gain (z[k] + sum_j conj(a_j) z[k+j]) for the first p samples."""
     z = np.asarray(z, dtype=np.complex128).ravel()
-    return gain * np.convolve(z, a)[:z.size]
+    p = a.size - 1
+    e = np.convolve(z, a)[:z.size]
+    if p > 0:
+        # backward: correlate the window with conj(a) forwards in time
+        e[:p] = [z[k] + np.dot(np.conj(a[1:]), z[k + 1:k + p + 1]) for k in range(p)]
+    return gain * e
 
 
 class Background:
