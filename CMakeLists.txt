@@ -102,7 +102,7 @@ set(CRPFB_SRC_DETECTOR src/detector/check.c src/detector/detector.c src/detector
 set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c
                       src/algo/resample.c src/algo/crpf_fb.c src/algo/chirplet_chain.c src/algo/track_tv.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c src/model/bounds.c src/model/front_end.c
-                       src/model/whiten.c)
+                       src/model/whiten.c src/model/lines.c)
 set(CRPFB_SRC_KERNELS src/kernels/dispatch.c src/kernels/kernels_scalar.c src/kernels/powermap.c)
 set(CRPFB_SRC_KERNELS_X86  src/kernels/cpu_x86.c src/kernels/kernels_sse2.c
                            src/kernels/kernels_avx2.c src/kernels/kernels_avx512.c)

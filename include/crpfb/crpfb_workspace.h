@@ -78,14 +78,16 @@ typedef enum crpfb_segment_id {
 #define CRPFB_FRONT_END_BYTES(K, L, P)                                              \
     CRPFB__RUP(2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real))
 /* Bytes of the whitening stage's segment, added to CRPFB_WORKSPACE_BYTES for
- * a configuration with whiten.order = p > 0: 3 + 10 (p + 1) doubles (the
- * background's autocorrelation, the learned filter, one window's filter,
- * Levinson's scratch, and one to align them to 8 bytes whatever
- * CRPFB_ALIGN) and the whitened window, 2*P*K*L reals. */
+ * a configuration with whiten.order = p > 0: 5 + 12 (p + 1) + 5 (p/2 + 1)
+ * doubles (the background's autocorrelation with and without its lines, the
+ * learned filter, one window's filter, Levinson's scratch, the lines, and
+ * one to align them to 8 bytes whatever CRPFB_ALIGN) and two windows,
+ * 4*P*K*L reals (without the lines, and whitened). */
 #define CRPFB_WHITEN_BYTES(p, K, L, P)                                              \
     ((p) == 0 ? (size_t)0                                                           \
-              : CRPFB__RUP((3u + 10u * ((size_t)(p) + 1u)) * sizeof(double) +       \
-                           2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real)))
+              : CRPFB__RUP((5u + 12u * ((size_t)(p) + 1u) + 5u * ((size_t)(p) / 2u + 1u)) * \
+                               sizeof(double) +                                     \
+                           4u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real)))
 /*
  * The chirplet chain (algorithm CRPFB_ALGO_CHIRPLET_CHAIN) ignores filters and
  * particles: its layout is the one above with M = 1 and N = G, the nodes of

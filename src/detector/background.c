@@ -40,6 +40,29 @@ crpfb_status crpfb_background_reset(crpfb_detector *det)
     return CRPFB_OK;
 }
 
+crpfb_status crpfb_background_lines(const crpfb_detector *det, double *freq, size_t n_freq,
+                                    uint32_t *count)
+{
+    crpfb_status st = whitening(det);
+    double w[CRPFB_WHITEN_MAX / 2 + 1];
+    uint32_t i, c = 0;
+    if (st != CRPFB_OK)
+        return st;
+    if (freq == NULL || count == NULL)
+        return CRPFB_E_NULL;
+    if (n_freq < (size_t)det->cfg.whiten.order / 2u)
+        return CRPFB_E_ARGUMENT;
+    if (det->background == 0)
+        return CRPFB_E_NO_RESULT;
+#if CRPFB_WITH_WHITEN
+    crpfb__whiten_lines_of(det, w, &c);
+#endif
+    for (i = 0; i < c; i++) /* rad/sample in [-pi, pi) to Hz */
+        freq[i] = w[i] * det->cfg.sample_rate / 6.283185307179586;
+    *count = c;
+    return CRPFB_OK;
+}
+
 crpfb_status crpfb_background_filter(const crpfb_detector *det, double *a, size_t n_a,
                                      uint32_t *order, double *gain, uint32_t *windows)
 {

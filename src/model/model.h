@@ -46,5 +46,16 @@ uint32_t crpfb__levinson(const double *r, uint32_t p, double *a, double *tmp, do
 void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n);
 void crpfb__whiten_filter_of(const crpfb_detector *det, double *a, uint32_t *order,
                              double *gain);
+void crpfb__whiten_lines_of(const crpfb_detector *det, double *w, uint32_t *count);
+
+/* Lines (lines.c): the periodogram |sum z[k] e^{-jwk}|^2 / n; the lines of
+ * window z (at most max, rad/sample into w) where the PEF a[0..order]
+ * notches; z without lines w[0..count-1] (each's least-squares fit) into out
+ * (out may be z). */
+double crpfb__periodogram(const crpfb_real *z, size_t n, double w);
+uint32_t crpfb__lines_find(const crpfb_real *z, size_t n, const double *a, uint32_t order,
+                           double *w, uint32_t max);
+void crpfb__lines_remove(const crpfb_real *z, size_t n, const double *w, uint32_t count,
+                         crpfb_real *out);
 
 #endif /* CRPFB_MODEL_H */

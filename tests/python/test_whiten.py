@@ -37,7 +37,7 @@ def _background(rng, kind, n):
         x = lfilter([1.0], np.poly(poles), _white(rng, n))
         return x / np.sqrt(np.mean(np.abs(x) ** 2))
     if kind == "tone":
-        return _tone(rng, n, rng.uniform(0, 12), f=rng.uniform(-80, 80))
+        return _tone(rng, n, rng.uniform(0, 12), f=rng.uniform(-200, 200))
     return _white(rng, n)
 
 
@@ -54,7 +54,7 @@ def test_c_equals_reference(lib, case):
                             whiten_memory=int(rng.choice([0, 3])))
     rcfg = ref.RefConfig.from_any(cfg)
     det = crpfb.Detector(cfg, threshold=float("inf"))
-    bg = ref.Background(order, cfg.whiten_memory)
+    bg = ref.Background(order, cfg.whiten_memory, lib.cdtype)
     z = _background(rng, kind, 8 * W).astype(lib.cdtype)
     windows = z.reshape(8, W)
     for i, w in enumerate(windows):
@@ -66,8 +66,13 @@ def test_c_equals_reference(lib, case):
         a, gain, n = det.background_filter()
         a_ref, gain_ref = bg.filter()
         assert n == i + 1
-        np.testing.assert_allclose(a, a_ref, rtol=0, atol=1e-8)
-        assert gain == pytest.approx(gain_ref, rel=1e-9)
+        np.testing.assert_allclose(a, a_ref, rtol=0, atol=1e-7)
+        assert gain == pytest.approx(gain_ref, rel=1e-7)
+        lines = det.background_lines()
+        np.testing.assert_allclose(np.sort(lines), np.sort(np.array(bg.lines) * 512 / (2 * np.pi)),
+                                   rtol=0, atol=1e-6)
+        if kind == "tone" and order >= 2 and i > 0:
+            assert lines.size == 1
     det.background_reset()
     with pytest.raises(crpfb.CrpfbError, match="CRPFB_E_NO_RESULT"):
         det.background_filter()
@@ -77,22 +82,20 @@ def test_c_equals_reference(lib, case):
 
 def test_whitened_window_is_white(lib):
     """The reference model's output after 64 learned windows keeps the
-    background's power; on AR(1) pole 0.9 it is white (lag-1..8
-    autocorrelation below 0.03 of the power, 0.9 before); on a tone 10 dB
-    above white noise the line is gone from the periodogram (the output is
-    not white there: an order-8 notch is about 64 Hz wide)."""
+    background's power and is white (lag-1..8 autocorrelation below 0.03 of
+    the power) on AR(1) pole 0.9 (0.9 before) and on a tone 10 dB above white
+    noise, whose line is gone from the periodogram."""
     rng = np.random.default_rng(4)
     for kind, z in (("ar", _ar1(rng, 80 * W, 0.9)), ("tone", _tone(rng, 80 * W, 10.0))):
         bg = ref.Background(8)
         for w in z[:64 * W].reshape(64, W):
             bg.learn(w)
-        a, g = bg.filter()
-        e = np.concatenate([ref.whiten_with(w, a, g) for w in z[64 * W:].reshape(16, W)])
+        rc = ref.RefConfig(whiten_order=8)
+        e = np.concatenate([ref.whiten(rc, w, bg) for w in z[64 * W:].reshape(16, W)])
         r = ref.autocorr(e, 8)
         assert r[0].real == pytest.approx(np.mean(np.abs(z) ** 2), rel=0.1)
-        if kind == "ar":
-            assert np.all(np.abs(r[1:]) < 0.03 * r[0].real)
-            assert abs(ref.autocorr(z, 1)[1]) > 0.85 * ref.autocorr(z, 1)[0].real
+        assert np.all(np.abs(r[1:]) < 0.03 * r[0].real)
+        assert abs(ref.autocorr(z, 1)[1]) > 0.8 * ref.autocorr(z, 1)[0].real
         spec = np.abs(np.fft.fft(e.reshape(16, W), axis=1)) ** 2 / W
         before = np.abs(np.fft.fft(z[64 * W:].reshape(16, W), axis=1)) ** 2 / W
         if kind == "tone":

@@ -263,6 +263,52 @@ static void test_ar1_recovered(void **state)
     for (j = 2; j <= P; j++)
         assert_true(hypot(a[2 * j], a[2 * j + 1]) < 0.02);
     assert_true(fabs(gain - sqrt(1.0 / 0.19)) < 0.1);
+    { /* a coloured background has no lines */
+        double f[P / 2];
+        uint32_t lines;
+        assert_int_equal(crpfb_background_lines(&det, f, P / 2, &lines), CRPFB_OK);
+        assert_int_equal(lines, 0);
+        assert_int_equal(crpfb_background_lines(&det, f, P / 2 - 1, &lines), CRPFB_E_ARGUMENT);
+    }
+}
+
+/* Three tones over white noise of power 3 (each source adds a unit): two 5 dB
+ * above it, one 3 dB below it: three lines, each to 0.02 Hz; with p = 4
+ * only two (at most p / 2): the third is left to the filter. */
+static void test_lines(void **state)
+{
+    static const double want[3] = {-31.7, 5.0, 47.3};
+    crpfb_detector det;
+    crpfb_config cfg;
+    source s1 = {0, {0}, {0}, 10.0, -31.7, 0.0, 0}, s2 = {0, {0}, {0}, 10.0, 47.3, 1.0, 0};
+    source s3 = {0, {0}, {0}, 1.5, 5.0, 2.0, 0};
+    double f[P / 2];
+    uint32_t lines, i, j;
+    int w, k, pass;
+    (void)state;
+    for (pass = 0; pass < 2; pass++) {
+        small(&cfg, pass == 0 ? P : 4);
+        assert_int_equal(crpfb_init(&det, &cfg, ws, sizeof ws, NULL), CRPFB_OK);
+        for (w = 0; w < 16; w++) {
+            static crpfb_real t1[2 * N], t2[2 * N];
+            fill(&s1, z);
+            s2.tone2 = 10.0;
+            fill(&s2, t1);
+            fill(&s3, t2);
+            for (k = 0; k < 2 * N; k++) /* three tones over one unit of noise (s2's, s3's tones only) */
+                z[k] += t1[k] + t2[k];
+            assert_int_equal(crpfb_background_learn(&det, z, N), CRPFB_OK);
+        }
+        assert_int_equal(crpfb_background_lines(&det, f, P / 2, &lines), CRPFB_OK);
+        assert_int_equal(lines, pass == 0 ? 3 : 2);
+        for (i = 0; i < lines; i++) {
+            double best = 1e9;
+            for (j = 0; j < 3; j++)
+                best = fabs(f[i] - want[j]) < best ? fabs(f[i] - want[j]) : best;
+            if (!(best < 0.02))
+                fail_msg("order %u: a line at %.4f Hz", cfg.whiten.order, f[i]);
+        }
+    }
 }
 
 /* |e^{j w}-transfer of the filter|^2 at f Hz */
@@ -278,17 +324,18 @@ static double response(const double *a, uint32_t order, double f)
     return re * re + im * im;
 }
 
-/* White noise plus a tone 10 dB above it: the tone's power after the filter
- * (A^2 g^2 |A(f0)|^2) is below 4 s^4 / (p^2 A^2) g^2, its theory
- * s^4 / (p^2 A^2) with a margin, and the detector's metric on such a window
- * is that of the noise alone without the stage (while without the stage it
- * is many times more: the test can fail). */
+/* White noise plus a tone 10 dB above it: the line is learned to 0.01 Hz,
+ * so its least-squares fit leaves less than (pi df T)^2 / 3 = 3e-4 of its
+ * power in a window; the filter of what remains is nearly flat (the tone
+ * is not notched twice); and the detector's metric on such a window, over
+ * the background's power, is that of the noise alone without the stage
+ * (while without the stage it is many times more: the test can fail). */
 static void test_tone_notched(void **state)
 {
     crpfb_detector det, plain;
     source s = {0, {0}, {0}, 10.0, 23.4, 0.3, 0};
-    double a[2 * (P + 1)], gain, residual, m_whiten, m_tone, m_noise;
-    uint32_t order, windows;
+    double a[2 * (P + 1)], f[P / 2], gain, m_whiten, m_tone, m_noise;
+    uint32_t order, windows, lines;
     uint64_t seed;
     int w;
     (void)state;
@@ -298,12 +345,14 @@ static void test_tone_notched(void **state)
         fill(&s, z);
         assert_int_equal(crpfb_background_learn(&det, z, N), CRPFB_OK);
     }
+    assert_int_equal(crpfb_background_lines(&det, f, P / 2, &lines), CRPFB_OK);
+    assert_int_equal(lines, 1);
+    if (!(fabs(f[0] - 23.4) < 0.01))
+        fail_msg("line at %.5f Hz, the tone at 23.4", f[0]);
     assert_int_equal(crpfb_background_filter(&det, a, sizeof a / sizeof a[0], &order, &gain, &windows),
                      CRPFB_OK);
-    residual = 10.0 * gain * gain * response(a, order, 23.4);
-    if (!(residual < 4.0 / (P * P * 10.0) * gain * gain))
-        fail_msg("tone after the filter: power %g (gain %g)", residual, gain);
-    assert_true(response(a, order, -100.0) > 0.7); /* far from the tone, nearly flat */
+    assert_true(response(a, order, 23.4) > 0.7 && response(a, order, -100.0) > 0.7);
+    assert_true(fabs(gain * gain - 11.0) < 1.0); /* the output keeps the background's power */
     /* the metric: the same noise with and without the tone */
     seed = lcg;
     fill(&s, z);
@@ -351,9 +400,9 @@ static void test_white_passes(void **state)
 }
 
 /* A chirp from -60 to +60 Hz crossing a tone 10 dB above the noise at
- * 23.4 Hz: whitened, it is still found, with about half the metric it has in
- * white noise alone (the notch of an order-p filter is about 512 / p Hz
- * wide: docs/whiten.md), far above the noise's. */
+ * 23.4 Hz: whitened, it keeps most of the metric it has in white noise alone
+ * (the line's removal is a notch one bin wide; the order-8 filter's own notch
+ * would be about 64 Hz wide and halve it: docs/whiten.md). */
 static void test_chirp_through_tone(void **state)
 {
     crpfb_detector det, plain;
@@ -380,7 +429,7 @@ static void test_chirp_through_tone(void **state)
     s.chirp = 0;
     fill(&s, z);
     m_noise = metric(&plain, z);
-    if (!(m_on_tone > 0.4 * m_white && m_on_tone > 2.0 * m_noise && m_white > 3.0 * m_noise))
+    if (!(m_on_tone > 0.85 * m_white && m_white > 2.0 * m_noise))
         fail_msg("chirp on the tone %g, in white noise %g, noise alone %g", m_on_tone, m_white,
                  m_noise);
 }
@@ -439,7 +488,9 @@ static void test_degenerate(void **state)
     assert_int_equal(crpfb_background_learn(&det, z, N), CRPFB_OK);
     assert_int_equal(crpfb_background_filter(&det, a, sizeof a / sizeof a[0], &order, &gain, &windows),
                      CRPFB_OK);
-    assert_true(order >= 1 && isfinite(gain) && gain <= 1.5e3);
+    assert_true(isfinite(gain) && gain <= 1e3);
+    assert_int_equal(crpfb_background_lines(&det, a, P / 2, &order), CRPFB_OK);
+    assert_int_equal(order, 1); /* the tone is a line */
     for (k = 0; k < 2 * N; k++) /* a learned tone, then the largest samples */
         z[k] = (crpfb_real)(k % 3 == 0 ? CRPFB_SAMPLE_MAX : -CRPFB_SAMPLE_MAX);
     assert_int_equal(crpfb_process(&det, z, N, &res), CRPFB_OK);
@@ -510,7 +561,7 @@ static void test_workspace(void **state)
     assert_int_equal(crpfb_workspace_layout(&cfg, seg), CRPFB_OK);
     assert_string_equal(seg[CRPFB_SEG_WHITEN].name, "whiten");
     assert_int_equal(seg[CRPFB_SEG_WHITEN].bytes,
-                     (3 + 10 * (P + 1)) * sizeof(double) + 2 * N * sizeof(crpfb_real));
+                     (5 + 12 * (P + 1) + 5 * (P / 2 + 1)) * sizeof(double) + 4 * N * sizeof(crpfb_real));
 }
 
 int main(void)
@@ -519,6 +570,7 @@ int main(void)
         cmocka_unit_test(test_levinson_equals_direct_solve),
         cmocka_unit_test(test_ar1_recovered),
         cmocka_unit_test(test_tone_notched),
+        cmocka_unit_test(test_lines),
         cmocka_unit_test(test_white_passes),
         cmocka_unit_test(test_chirp_through_tone),
         cmocka_unit_test(test_own_window_and_reset),

@@ -151,7 +151,8 @@ def main():
     print("| background | SNR | whitening | Pd | Pd, IF crossing the tone (n) | P_fa |")
     print("|---|---|---|---|---|---|")
     points = [("white Gaussian", -10.0), ("white + tone 10 dB", -10.0),
-              ("white + tone 10 dB at 70 Hz", -10.0), ("white Gaussian", -12.0)]
+              ("white + tone 10 dB at 70 Hz", -10.0), ("white Gaussian", -12.0),
+              ("white + tone 10 dB", -12.0)]
     for k, (bg, snr) in enumerate(points):
         for order in (0, args.order):
             pd, pdc, nc, pf = pd_run(args, thr, W, bg, snr, order, seed=2000 + k)
@@ -173,6 +174,15 @@ def main():
             vals = [run_stream(p, z, thr, W).mean() for p in orders]
             print(f"| {name} | " + " | ".join(f"{v:.4f}" for v in vals) + " |")
 
+    rng = np.random.default_rng(9)
+    z = white(rng, 400 * W)
+    for order in (0, args.order):
+        s = crpfb.Stream(crpfb.Config.sim2(whiten_order=order), hop=W, threshold=thr)
+        t1 = time.perf_counter()
+        s.push(z)
+        dt = (time.perf_counter() - t1) / 400
+        print(f"\nwhitening {'on' if order else 'off'}: {dt * 1e3:.2f} ms per window "
+              "(stream, one channel, white noise, including Python's push)")
     print(f"\n{time.time() - t0:.0f} s on {platform.processor() or platform.machine()} "
           f"({os.cpu_count()} cores), {crpfb.library().path.name}")
 

@@ -302,6 +302,7 @@ def signatures(R, S):
         "crpfb_process": (CORE, c_int, [det, c_void_p, c_size_t, resp]),
         "crpfb_background_learn": (CORE, c_int, [det, c_void_p, c_size_t]),
         "crpfb_background_reset": (CORE, c_int, [det]),
+        "crpfb_background_lines": (CORE, c_int, [det, dp, c_size_t, POINTER(c_uint32)]),
         "crpfb_background_filter": (CORE, c_int, [det, dp, c_size_t, POINTER(c_uint32), dp,
                                                   POINTER(c_uint32)]),
         "crpfb_filter_costs": (CORE, c_int, [det, c_uint32, POINTER(POINTER(R))]),

@@ -572,6 +572,18 @@ class Detector:
         a = a[0::2] + 1j * a[1::2]
         return a[:order.value + 1], gain.value, windows.value
 
+    def background_lines(self) -> np.ndarray:
+        """The stationary lines (Hz) the stage removes from every window, from the
+        learned background. CrpfbError CRPFB_E_NO_RESULT before any."""
+        n = max(int(self.cfg.whiten_order) // 2, 1)
+        f = np.zeros(n, dtype=np.float64)
+        count = ctypes.c_uint32()
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_background_lines(
+                self._det, f.ctypes.data_as(POINTER(ctypes.c_double)), f.size, byref(count)),
+                "crpfb_background_lines")
+        return f[:count.value].copy()
+
     def process_many(self, Z) -> "BatchResult":
         """Process the windows of Z, one per row (complex samples, or
         interleaved reals): a BatchResult of metrics, decisions and winners.

@@ -12,6 +12,7 @@ Vectorised across the filters of a block (and across particles for N > 1).
     res.metric, res.winner, res.freq, res.chirp, res.local, res.dcost
 """
 
+import math
 from dataclasses import dataclass, field, replace, fields
 
 import numpy as np
@@ -556,47 +557,199 @@ def whiten_with(z, a, gain):
     return gain * e
 
 
-class Background:
-    """The whitening stage's background: the mean autocorrelation of the first
-    windows learned, then exponential forgetting with weight 1/memory
-    (crpfb_background_learn)."""
+# lines (src/model/lines.c): found where the PEF notches, removed by their least-squares fit
+LINE_DEPTH = 0.25
+LINE_RATIO = 100.0
+GRID_PER_ORDER = 32
+GOLDEN_STEPS = 40
+SAME_LINE = 0.25   # bins
+LINE_MISSES = 4
 
-    def __init__(self, order, memory=0):
+
+def periodogram(z, w):
+    """|sum_k z[k] e^{-j w k}|^2 / n."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    return float(np.abs(np.sum(z * np.exp(-1j * w * np.arange(z.size)))) ** 2 / z.size)
+
+
+def pef_response(a, w):
+    """|A(e^{jw})|^2 of the filter a[0..p]."""
+    return float(np.abs(np.sum(a * np.exp(-1j * w * np.arange(a.size)))) ** 2)
+
+
+def _wrap(w):
+    return w - 2 * np.pi * np.floor((w + np.pi) / (2 * np.pi))
+
+
+def _peak_near(z, w0, half):
+    n = z.size
+    step = 2 * np.pi / (2.0 * n)
+    steps = int(half / step)
+    grid = w0 + np.arange(-steps, steps + 1) * step
+    vals = [periodogram(z, w) for w in grid]
+    best = grid[int(np.argmax(vals))]   # the first of equal maxima, as C
+    g = 0.6180339887498949
+    lo, hi = best - step, best + step
+    x1, x2 = hi - g * (hi - lo), lo + g * (hi - lo)
+    f1, f2 = periodogram(z, x1), periodogram(z, x2)
+    for _ in range(GOLDEN_STEPS):
+        if f1 > f2:
+            hi, x2, f2 = x2, x1, f1
+            x1 = hi - g * (hi - lo)
+            f1 = periodogram(z, x1)
+        else:
+            lo, x1, f1 = x1, x2, f2
+            x2 = lo + g * (hi - lo)
+            f2 = periodogram(z, x2)
+    return 0.5 * (lo + hi)
+
+
+def lines_find(z, a, maxlines):
+    """The lines of window z (rad/sample) where the PEF a notches below
+    LINE_DEPTH: at the periodogram's peak nearby, kept when it is LINE_RATIO
+    times the periodogram's mean 3..6 bins away; at most maxlines."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    order = a.size - 1
+    if maxlines == 0 or order == 0:
+        return []
+    G = GRID_PER_ORDER * max(order, 2)
+    resp = np.array([pef_response(a, 2 * np.pi * g / G) for g in range(-1, G + 1)])
+    cands = [(resp[g + 1], 2 * np.pi * g / G) for g in range(G)
+             if resp[g + 1] < LINE_DEPTH and resp[g + 1] <= resp[g] and resp[g + 1] < resp[g + 2]]
+    cands = sorted(cands, key=lambda c: c[0])[:maxlines]
+    n, out = z.size, []
+    binw = 2 * np.pi / n
+    for _, wc in cands:
+        wl = _wrap(_peak_near(z, wc, 0.5 * 2 * np.pi / order))
+        if any(abs(_wrap(wl - w)) < 2 * binw for w in out):
+            continue
+        nb = sum(periodogram(z, wl + k * binw) + periodogram(z, wl - k * binw) for k in range(3, 7))
+        if periodogram(z, wl) > LINE_RATIO * nb / 8.0:
+            out.append(wl)
+    return out
+
+
+def lines_remove(z, lines):
+    """z without each line's least-squares fit, one line at a time."""
+    x = np.asarray(z, dtype=np.complex128).ravel().copy()
+    k = np.arange(x.size)
+    for w in lines:
+        e = np.exp(1j * w * k)
+        x -= np.vdot(e, x) / x.size * e
+    return x
+
+
+WHITEN_GAIN_MAX = 1e3
+
+
+def lines_of(z, R, maxlines):
+    """The lines of window z where the PEF of R notches, then, while that finds
+    more, where the PEF of z without them notches (whiten.c)."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    p = R.size - 1
+    lines = lines_find(z, pef(R)[0], maxlines)
+    two_bins = 2 * 2 * np.pi / z.size
+    while 0 < len(lines) < maxlines:
+        res = lines_remove(z, lines)
+        more = lines_find(res, pef(autocorr(res, p))[0], maxlines - len(lines))
+        added = [w for w in more if all(abs(w - q) >= two_bins for q in lines)]
+        if not added:
+            break
+        lines += added
+    return lines
+
+
+def _design(R, Rres):
+    a, g = pef(Rres)
+    if Rres[0].real > 0 and R[0].real > Rres[0].real:
+        g *= math.sqrt(R[0].real / Rres[0].real)
+    return a, min(g, WHITEN_GAIN_MAX)
+
+
+class Background:
+    """The whitening stage's background (crpfb_background_learn): the mean
+    autocorrelation of the first windows learned, then exponential forgetting
+    with weight 1/memory, of the windows and of the windows without their
+    lines; and the lines, learned when two learned windows in a row (or the
+    first) hold them within a quarter bin, their frequency the mean of the
+    windows', forgotten after LINE_MISSES learned windows without them.
+    real: the library's complex type, to round a window without its lines as
+    the C library stores it (None: double)."""
+
+    def __init__(self, order, memory=0, real=None):
         self.order = int(order)
         self.memory = int(memory) if memory else WHITEN_MEMORY_DEFAULT
-        self.R = None
-        self.windows = 0
-
-    def learn(self, z):
-        r = autocorr(z, self.order)
-        if self.windows == 0:
-            self.R = r
-        else:
-            self.R = self.R + (r - self.R) / min(self.windows + 1, self.memory)
-        self.windows += 1
+        self.real = real
+        self.reset()
 
     def reset(self):
-        self.R = None
+        self.R = self.Rres = None
         self.windows = 0
+        self.lines, self.seen, self.missed, self.prev = [], [], [], []
+
+    def _round(self, x):
+        return x if self.real is None else x.astype(self.real).astype(np.complex128)
+
+    def _acc(self, acc, r):
+        if self.windows == 0:
+            return r
+        return acc + (r - acc) / min(self.windows + 1, self.memory)
+
+    def learn(self, z):
+        z = np.asarray(z, dtype=np.complex128).ravel()
+        p = self.order
+        self.R = self._acc(self.R, autocorr(z, p))
+        found = lines_of(z, self.R, p // 2)
+        first = self.windows == 0
+        tol = SAME_LINE * 2 * np.pi / z.size
+        self.missed = [m + 1 for m in self.missed]
+        for f in found:
+            known = False
+            for j, w in enumerate(self.lines):
+                if not known and abs(f - w) < tol:
+                    s = min(self.seen[j] + 1, self.memory)
+                    self.lines[j] = w + (f - w) / s
+                    self.seen[j] += 1
+                    self.missed[j] = 0
+                    known = True
+            again = first or any(abs(f - q) < tol for q in self.prev)
+            if not known and again and len(self.lines) < p // 2:
+                self.lines.append(f)
+                self.seen.append(1)
+                self.missed.append(0)
+        keep = [j for j in range(len(self.lines)) if self.missed[j] < LINE_MISSES]
+        self.lines = [self.lines[j] for j in keep]
+        self.seen = [self.seen[j] for j in keep]
+        self.missed = [self.missed[j] for j in keep]
+        self.prev = list(found)
+        res = self._round(lines_remove(z, self.lines))
+        self.Rres = self._acc(self.Rres, autocorr(res, p))
+        self.windows += 1
 
     def filter(self):
         """(a, gain) of the learned background."""
-        return pef(self.R)
+        return _design(self.R, self.Rres)
 
 
-def whiten(cfg, z, background=None):
-    """The window the whitening stage passes on: z filtered by the learned
-    background's filter, or by the window's own when none is learned; z
-    itself when cfg.whiten_order is 0."""
+def whiten(cfg, z, background=None, real=None):
+    """The window the whitening stage passes on: without the learned lines and
+    filtered by the learned background's filter, or the window's own lines and
+    filter when none is learned; z itself when cfg.whiten_order is 0."""
     cfg = RefConfig.from_any(cfg)
     z = np.asarray(z, dtype=np.complex128).ravel()
-    if cfg.whiten_order == 0:
+    p = cfg.whiten_order
+    if p == 0:
         return z
     if background is not None and background.windows > 0:
         a, g = background.filter()
-    else:
-        a, g = pef(autocorr(z, cfg.whiten_order))
-    return whiten_with(z, a, g)
+        res = background._round(lines_remove(z, background.lines))
+        return whiten_with(res, a, g)
+    r = autocorr(z, p)
+    res = lines_remove(z, lines_of(z, r, p // 2))
+    if real is not None:
+        res = res.astype(real).astype(np.complex128)
+    a, g = _design(r, autocorr(res, p))
+    return whiten_with(res, a, g)
 
 
 def run(cfg, z, background=None):
@@ -609,7 +762,8 @@ def run(cfg, z, background=None):
     of the winners' trajectories."""
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
-    z = front_end(whiten(cfg, z, background), cfg.front_end_shape).reshape(P, K, L)
+    real = background.real if background is not None else None
+    z = front_end(whiten(cfg, z, background, real), cfg.front_end_shape).reshape(P, K, L)
     M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
     costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)
