@@ -136,22 +136,26 @@ typedef struct crpfb_chain_options {
 } crpfb_chain_options;
 
 /* Whitening before the front end (docs/whiten.md; needs CRPFB_WITH_WHITEN;
- * order 0: off, the paper's detector). A prediction-error filter of order
- * p = order, e[k] = z[k] + sum_{j=1..p} a_j z[k-j] (for the first p
- * samples the backward error, z[k] + sum_j conj(a_j) z[k+j]), designed by
- * Levinson-Durbin from the background's autocorrelation r[0..p] (biased,
- * per window, r[0] loaded by CRPFB_WHITEN_LOADING), makes the background
- * white: a coloured spectrum is flattened and a stationary line is notched.
- * The output is scaled by sqrt(r[0] / E_p) (E_p the prediction error), so
- * the background keeps its power: white noise passes as it was, and the
- * stream's normalisers and the threshold table keep their meaning. The
- * background is what crpfb_background_learn accumulated (an average over
- * the last `memory` windows, exponential forgetting); before anything is
- * learned, each window's own autocorrelation. The stream learns every
- * window of each channel without a detection, and those with one too after
- * memory/2 in a row (docs/whiten.md). order at most CRPFB_WHITEN_MAX and
- * half the window length; memory 0:
- * CRPFB_WHITEN_MEMORY_DEFAULT. Costs CRPFB_WHITEN_BYTES of workspace. */
+ * order 0: off, the paper's detector). Two steps make the background white:
+ * its stationary lines (at most order / 2, found where the background's
+ * prediction-error filter notches and the periodogram stands 20 dB above
+ * its surroundings) are removed from each window by their least-squares
+ * fit, a notch one bin wide; then a prediction-error filter of order
+ * p = order, e[k] = z[k] + sum_{j=1..p} a_j z[k-j] (for the first p samples
+ * the backward error, z[k] + sum_j conj(a_j) z[k+j]), designed by
+ * Levinson-Durbin from the autocorrelation r[0..p] of the background
+ * without its lines (biased, per window, r[0] loaded by
+ * CRPFB_WHITEN_LOADING), flattens its colour. The output is scaled so that
+ * the background keeps its power (lines included; the gain at most 1e3):
+ * white noise passes as it was, and the stream's normalisers and the
+ * threshold table keep their meaning. The background is what
+ * crpfb_background_learn accumulated (an average over the last `memory`
+ * windows, exponential forgetting); before anything is learned, each
+ * window's own. The stream learns every window of each channel without a
+ * detection, and those with one too after memory/2 in a row
+ * (docs/whiten.md). order at most CRPFB_WHITEN_MAX and half the window
+ * length; memory 0: CRPFB_WHITEN_MEMORY_DEFAULT. Costs CRPFB_WHITEN_BYTES
+ * of workspace. */
 typedef struct crpfb_whiten_options {
     uint32_t order;
     uint32_t memory;

@@ -31,6 +31,17 @@ static void learn(crpfb_stream_channel *c, const crpfb_real *z, size_t W, int de
         (void)crpfb_background_learn(&c->det, z, W);
 }
 
+/* Energy per sample of the window the bank saw (its subintervals' energies) */
+static double seen_energy(const crpfb_detector *det, size_t W)
+{
+    const size_t PK = (size_t)det->cfg.blocks * det->cfg.subs_per_block;
+    double e = 0.0;
+    size_t i;
+    for (i = 0; i < PK; i++)
+        e += (double)det->energy[i];
+    return e / (double)W;
+}
+
 static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index, uint64_t start)
 {
     const size_t W = s->window;
@@ -41,6 +52,10 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
      * place in the ring, undone exactly below), so Psi and np are formed at a
      * normal scale; without one, Psi is the window's own and is not rescaled */
     const int shift = (fe || s->sc.normalise == CRPFB_NORM_NONE) ? 0 : crpfb__window_shift(z, W);
+    /* with whitening the normaliser measures the whitened window: the noise
+     * the bank sees (a background whose power wanders, pink noise's below
+     * 1 Hz, would otherwise scale the metric by the wandering) */
+    const int wh = c->det.whiten != NULL && !fe;
     double e, np;
     crpfb_window_result *w = &c->out;
     crpfb_status st;
@@ -54,8 +69,15 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     w->noise_power = ldexp(np, -2 * shift);
     w->threshold = s->sc.threshold;
     /* Psi / np > V_T as the detector's own decision: Psi > V_T np */
-    (void)crpfb_set_threshold(&c->det, s->sc.threshold * np);
+    (void)crpfb_set_threshold(&c->det, wh ? HUGE_VAL : s->sc.threshold * np);
     st = crpfb_process(&c->det, z, W, &c->res);
+    if (wh && st == CRPFB_OK) { /* the decision, once the whitened window's energy is known */
+        e = seen_energy(&c->det, W);
+        np = crpfb__noise_power(&s->sc, &c->floor, e, shift);
+        w->noise_power = ldexp(np, -2 * shift);
+        c->res.threshold = s->sc.threshold * np;
+        c->res.detected = c->res.metric > c->res.threshold;
+    }
     if (shift != 0)
         crpfb__scale_window(z, W, -shift);
     if (c->det.whiten != NULL)
