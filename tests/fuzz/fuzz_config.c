@@ -97,6 +97,10 @@ static void make_config(fz_reader *r, crpfb_config *c)
             if (mask & (1u << 19)) c->followup.bank_weight = fz_double(r);
             if (mask & (1u << 20)) c->followup.whole = fz_u32(r);
         }
+        if (mask & (1u << 21)) { /* the whitening stage: orders around the limits, any memory */
+            c->whiten.order = fz_u8(r) % 40u;
+            c->whiten.memory = fz_u32(r);
+        }
     }
 }
 
@@ -142,7 +146,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     FZ_CHECK(ws_bytes > 0, "accepted config with workspace 0");
     FZ_CHECK(wl == (size_t)cfg.samples_per_sub * cfg.subs_per_block * cfg.blocks, "window length %zu", wl);
-    /* the macros count the exact evaluation, the front end and the follow-up;
+    /* the macros count the exact evaluation, the front end, the follow-up and the whitening;
      * the grid adds its segment */
     if (cfg.evaluation == CRPFB_EVAL_EXACT)
         FZ_CHECK(ws_bytes == CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks) +
@@ -151,7 +155,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                                       : 0) +
                                  CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, cfg.subs_per_block,
                                                       cfg.samples_per_sub,
-                                                      cfg.followup.whole ? 1u : cfg.followup.spans),
+                                                      cfg.followup.whole ? 1u : cfg.followup.spans) +
+                                 CRPFB_WHITEN_BYTES(cfg.whiten.order, cfg.subs_per_block,
+                                                    cfg.samples_per_sub, cfg.blocks),
                  "crpfb_workspace_size %zu != the macros' sum", ws_bytes);
     else
         FZ_CHECK(ws_bytes > CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks),
