@@ -146,9 +146,9 @@ typedef struct crpfb_chain_options {
  * Levinson-Durbin from the autocorrelation r[0..p] of the background
  * without its lines (biased, per window, r[0] loaded by
  * CRPFB_WHITEN_LOADING), flattens its colour. The output is scaled so that
- * the background keeps its power (lines included; the gain at most 1e3):
- * white noise passes as it was, and the stream's normalisers and the
- * threshold table keep their meaning. The background is what
+ * the background without its lines keeps its power (the gain at most 1e3):
+ * white noise passes as it was (with or without lines), and the threshold
+ * table keeps its meaning for a background of unit power. The background is what
  * crpfb_background_learn accumulated (an average over the last `memory`
  * windows, exponential forgetting); before anything is learned, each
  * window's own. The stream learns every window of each channel without a

@@ -189,18 +189,17 @@ static void accumulate(double *acc, const double *r, uint32_t p, uint32_t learne
     }
 }
 
-/* The filter of a background of autocorrelation R (lines included) whose
- * line-free part has Rres: Levinson on Rres into a, the order reached, and
- * the gain that gives the output R's power, at most GAIN_MAX (a background
- * of lines alone leaves only rounding errors to scale up). */
-#define GAIN_MAX 1e3 /* 60 dB, as the loading of r[0] */
+/* The filter of a background whose line-free part has autocorrelation Rres:
+ * Levinson on Rres into a, the order reached, and the gain that gives the
+ * output the power Rres[0] of the background without its lines (not with
+ * them: the output's scale then stays put while a new line is being learned,
+ * and white noise plus lines comes out as the white noise), at most GAIN_MAX
+ * (60 dB, as the loading of r[0] allows). */
+#define GAIN_MAX 1e3
 
-static uint32_t design(const double *R, const double *Rres, uint32_t p, double *a, double *tmp,
-                       double *gain)
+static uint32_t design(const double *Rres, uint32_t p, double *a, double *tmp, double *gain)
 {
     const uint32_t order = crpfb__levinson(Rres, p, a, tmp, gain);
-    if (Rres[0] > 0.0 && R[0] > Rres[0])
-        *gain *= sqrt(R[0] / Rres[0]);
     if (!(*gain <= GAIN_MAX))
         *gain = GAIN_MAX;
     return order;
@@ -313,7 +312,7 @@ void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n)
     accumulate(m.Rres, m.r, p, det->background, mem);
     if (det->background < UINT32_MAX)
         det->background++;
-    order = design(m.R, m.Rres, p, m.a, m.tmp, &gain);
+    order = design(m.Rres, p, m.a, m.tmp, &gain);
     m.learned[0] = gain;
     m.learned[1] = (double)order;
     m.learned[2] = (double)count;
@@ -381,7 +380,7 @@ static const crpfb_real *whiten_before(crpfb_detector *det, const crpfb_real *z,
         crpfb__autocorr(z, n, p, m.R); /* (R holds nothing while nothing is learned) */
         count = lines_of(&m, z, n, p, m.R, m.own);
         without_lines(&m, z, n, p, m.own, count);
-        order = design(m.R, m.r, p, m.aw, m.tmp, &gain);
+        order = design(m.r, p, m.aw, m.tmp, &gain);
         filter(m.res, n, m.aw, order, gain, m.out);
     } else {
         crpfb__lines_remove(z, n, m.lines, (uint32_t)m.learned[2], m.res);

@@ -81,10 +81,11 @@ def test_c_equals_reference(lib, case):
 
 
 def test_whitened_window_is_white(lib):
-    """The reference model's output after 64 learned windows keeps the
-    background's power and is white (lag-1..8 autocorrelation below 0.03 of
-    the power) on AR(1) pole 0.9 (0.9 before) and on a tone 10 dB above white
-    noise, whose line is gone from the periodogram."""
+    """The reference model's output after 64 learned windows keeps the power
+    of the background without its lines (the AR(1)'s, the white noise's under
+    the tone) and is white (lag-1..8 autocorrelation below 0.03 of the power)
+    on AR(1) pole 0.9 (0.9 before) and on a tone 10 dB above white noise,
+    whose line is gone from the periodogram."""
     rng = np.random.default_rng(4)
     for kind, z in (("ar", _ar1(rng, 80 * W, 0.9)), ("tone", _tone(rng, 80 * W, 10.0))):
         bg = ref.Background(8)
@@ -93,7 +94,8 @@ def test_whitened_window_is_white(lib):
         rc = ref.RefConfig(whiten_order=8)
         e = np.concatenate([ref.whiten(rc, w, bg) for w in z[64 * W:].reshape(16, W)])
         r = ref.autocorr(e, 8)
-        assert r[0].real == pytest.approx(np.mean(np.abs(z) ** 2), rel=0.1)
+        assert r[0].real == pytest.approx(1.0 if kind == "tone" else np.mean(np.abs(z) ** 2),
+                                          rel=0.1)
         assert np.all(np.abs(r[1:]) < 0.03 * r[0].real)
         assert abs(ref.autocorr(z, 1)[1]) > 0.8 * ref.autocorr(z, 1)[0].real
         spec = np.abs(np.fft.fft(e.reshape(16, W), axis=1)) ** 2 / W

@@ -352,7 +352,7 @@ static void test_tone_notched(void **state)
     assert_int_equal(crpfb_background_filter(&det, a, sizeof a / sizeof a[0], &order, &gain, &windows),
                      CRPFB_OK);
     assert_true(response(a, order, 23.4) > 0.7 && response(a, order, -100.0) > 0.7);
-    assert_true(fabs(gain * gain - 11.0) < 1.0); /* the output keeps the background's power */
+    assert_true(fabs(gain - 1.0) < 0.02); /* the output has the power of the noise without the line */
     /* the metric: the same noise with and without the tone */
     seed = lcg;
     fill(&s, z);
@@ -362,11 +362,11 @@ static void test_tone_notched(void **state)
     s.tone2 = 0;
     fill(&s, z);
     m_noise = metric(&plain, z);
-    if (!(m_whiten < 1.6 * m_noise * (1.0 + 10.0) && m_tone > 20.0 * m_noise))
-        fail_msg("metrics: whitened %g (noise power 11), tone %g, noise alone %g", m_whiten, m_tone,
+    if (!(m_whiten < 1.6 * m_noise && m_tone > 20.0 * m_noise))
+        fail_msg("metrics: whitened %g, tone %g, noise alone %g", m_whiten, m_tone,
                  m_noise);
-    /* normalised by the background's power (11), the whitened window's metric is noise-like */
-    assert_true(m_whiten / 11.0 < 1.6 * m_noise && m_whiten / 11.0 > 0.6 * m_noise);
+    /* the whitened window's metric is noise-like */
+    assert_true(m_whiten < 1.6 * m_noise && m_whiten > 0.6 * m_noise);
 }
 
 /* White noise: the learned filter is almost the identity, and the metric of
@@ -420,7 +420,7 @@ static void test_chirp_through_tone(void **state)
     seed = lcg;
     s.chirp = 0.5; /* -6 dB */
     fill(&s, z);
-    m_on_tone = metric(&det, z) / 11.0; /* over the background's power */
+    m_on_tone = metric(&det, z); /* the output has the noise's power */
     lcg = seed;
     s.tone2 = 0;
     fill(&s, z);

@@ -660,9 +660,9 @@ def lines_of(z, R, maxlines):
 
 
 def _design(R, Rres):
+    """The filter of the background without its lines, its output of that
+    background's power (R, with the lines, does not enter)."""
     a, g = pef(Rres)
-    if Rres[0].real > 0 and R[0].real > Rres[0].real:
-        g *= math.sqrt(R[0].real / Rres[0].real)
     return a, min(g, WHITEN_GAIN_MAX)
 
 
