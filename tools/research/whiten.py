@@ -176,7 +176,7 @@ def main():
 
     # a tone that appears in the middle of a stream: windows until it is background
     print("\n### A tone 10 dB above white noise that appears after 200 windows\n")
-    print("| windows after the onset | detections (of 20 streams) |")
+    print("| windows after the onset | share of windows detected (20 streams) |")
     print("|---|---|")
     counts = np.zeros(120)
     for k in range(20):
@@ -185,7 +185,7 @@ def main():
         z[200 * W:] += tones(rng, 120 * W, (TONE_F,), 10.0)
         counts += run_stream(args.order, z, thr, W)[200:]
     for a, b in ((0, 10), (10, 30), (30, 40), (40, 50), (50, 80), (80, 120)):
-        print(f"| {a}..{b - 1} | {counts[a:b].sum() / (20 * (b - a)):.3f} per window |")
+        print(f"| {a}..{b - 1} | {counts[a:b].sum() / (20 * (b - a)):.3f} |")
 
     rng = np.random.default_rng(9)
     z = white(rng, 400 * W)
