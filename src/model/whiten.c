@@ -245,16 +245,20 @@ static void without_lines(const whiten_mem *m, const crpfb_real *z, size_t n, ui
     crpfb__autocorr(m->res, n, p, m->r);
 }
 
-/* The learned lines. A line is learned when two learned windows in a row
- * hold it within a quarter bin (a line's frequency holds, a peak of a
+/* The learned lines. A line is tracked from two learned windows in a row
+ * that hold it within a quarter bin (a line's frequency holds, a peak of a
  * coloured background, pink noise near 0 Hz, wanders from window to
- * window), or the first window learned holds it; its frequency is then the
- * mean of the windows' (exponential forgetting after `memory`), and it is
- * forgotten when LINE_MISSES learned windows in a row lack it (one window
- * missing it, a weak line's, would otherwise let it through the next
- * windows). Returns the count. */
+ * window), its frequency the mean of the windows' (exponential forgetting
+ * after `memory`), and removed from the windows once LINE_CONFIRM learned
+ * windows have held it (a slowly gliding whistle, a call that an undetected
+ * window let in, is not removed from its own later windows), or at once when
+ * the first window learned holds it (a background's line from the start);
+ * it is forgotten when LINE_MISSES learned windows in a row lack it (one
+ * window missing it, a weak line's, would otherwise let it through the next
+ * windows). Returns the count tracked. */
 #define SAME_LINE 0.25 /* bins */
 #define LINE_MISSES 4.0
+#define LINE_CONFIRM 8.0
 
 static uint32_t update_lines(const whiten_mem *m, uint32_t count, const double *found,
                              uint32_t nf, uint32_t np, uint32_t max, int first, uint32_t mem,
@@ -278,7 +282,7 @@ static uint32_t update_lines(const whiten_mem *m, uint32_t count, const double *
             again |= fabs(found[i] - m->prev[j]) < tol;
         if (!known && again && count < max) {
             m->lines[count] = found[i];
-            m->seen[count] = 1.0;
+            m->seen[count] = first ? LINE_CONFIRM : 2.0;
             m->missed[count] = 0.0;
             count++;
         }
@@ -290,6 +294,16 @@ static uint32_t update_lines(const whiten_mem *m, uint32_t count, const double *
             m->missed[c] = m->missed[j];
             c++;
         }
+    return c;
+}
+
+/* The tracked lines that are removed (held by LINE_CONFIRM windows), into out */
+static uint32_t active_lines(const whiten_mem *m, uint32_t tracked, double *out)
+{
+    uint32_t j, c = 0;
+    for (j = 0; j < tracked; j++)
+        if (m->seen[j] >= LINE_CONFIRM)
+            out[c++] = m->lines[j];
     return c;
 }
 
@@ -308,7 +322,7 @@ void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n)
                          det->background == 0, mem, n);
     for (i = 0; i < found; i++)
         m.prev[i] = m.own[i];
-    without_lines(&m, z, n, p, m.lines, count);
+    without_lines(&m, z, n, p, m.own, active_lines(&m, count, m.own));
     accumulate(m.Rres, m.r, p, det->background, mem);
     if (det->background < UINT32_MAX)
         det->background++;
@@ -324,9 +338,10 @@ void crpfb__whiten_lines_of(const crpfb_detector *det, double *w, uint32_t *coun
     whiten_mem m;
     uint32_t i;
     mem_of(det, &m);
-    *count = (uint32_t)m.learned[2];
-    for (i = 0; i < *count; i++)
-        w[i] = m.lines[i];
+    *count = 0;
+    for (i = 0; i < (uint32_t)m.learned[2]; i++)
+        if (m.seen[i] >= LINE_CONFIRM)
+            w[(*count)++] = m.lines[i];
 }
 
 void crpfb__whiten_filter_of(const crpfb_detector *det, double *a, uint32_t *order,
@@ -383,7 +398,7 @@ static const crpfb_real *whiten_before(crpfb_detector *det, const crpfb_real *z,
         order = design(m.r, p, m.aw, m.tmp, &gain);
         filter(m.res, n, m.aw, order, gain, m.out);
     } else {
-        crpfb__lines_remove(z, n, m.lines, (uint32_t)m.learned[2], m.res);
+        crpfb__lines_remove(z, n, m.own, active_lines(&m, (uint32_t)m.learned[2], m.own), m.res);
         filter(m.res, n, m.a, (uint32_t)m.learned[1], m.learned[0], m.out);
     }
     return m.out;

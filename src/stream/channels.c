@@ -14,21 +14,28 @@
 #endif
 
 /* The whitening stage learns the windows without a detection, so a signal
- * does not teach the background its own spectrum; and, once half of
- * whiten.memory windows in a row have had a detection, those too: a line
- * present that long is background (docs/whiten.md). A refused window is not
- * learned (crpfb_background_learn refuses it too). */
-static void learn(crpfb_stream_channel *c, const crpfb_real *z, size_t W, int detected)
+ * does not teach the background its own spectrum; and, once detections have
+ * lasted half of whiten.memory window lengths, those too: a line present
+ * that long is background (docs/whiten.md). Memory is counted in window
+ * lengths of data, whatever the hop: a window is learned only when it does
+ * not overlap the last one learned. A refused window is not learned
+ * (crpfb_background_learn refuses it too). */
+static void learn(const crpfb_stream *s, crpfb_stream_channel *c, const crpfb_real *z,
+                  uint64_t start, int detected)
 {
+    const size_t W = s->window, hop = s->sc.hop;
     const uint32_t memory = c->det.cfg.whiten.memory != 0 ? c->det.cfg.whiten.memory
                                                           : CRPFB_WHITEN_MEMORY_DEFAULT;
-    const uint32_t hold = memory / 2 > 0 ? memory / 2 : 1;
+    const uint64_t hold = (uint64_t)(memory / 2 > 0 ? memory / 2 : 1) * ((W + hop - 1) / hop);
     if (!detected)
         c->busy = 0;
     else if (c->busy < hold)
         c->busy++;
-    if (!detected || c->busy >= hold)
-        (void)crpfb_background_learn(&c->det, z, W);
+    if ((!detected || c->busy >= hold) && (!c->learned || start >= c->learned_at + W) &&
+        crpfb_background_learn(&c->det, z, W) == CRPFB_OK) {
+        c->learned = 1;
+        c->learned_at = start;
+    }
 }
 
 /* Energy per sample of the window the bank saw (its subintervals' energies) */
@@ -81,7 +88,7 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     if (shift != 0)
         crpfb__scale_window(z, W, -shift);
     if (c->det.whiten != NULL)
-        learn(c, z, W, st == CRPFB_OK && c->res.detected);
+        learn(s, c, z, start, st == CRPFB_OK && c->res.detected);
     w->status = st;
     if (st != CRPFB_OK) {
         w->metric = 0;

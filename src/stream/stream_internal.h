@@ -21,7 +21,10 @@ struct crpfb_stream_channel {
     crpfb_result res;
     crpfb_window_result out; /* the last window's result */
     crpfb__floor floor;
-    uint32_t busy;           /* windows in a row with a detection (the whitening's learning) */
+    /* the whitening's learning (channels.c): windows in a row with a detection,
+     * and the start of the last window learned (when learned is 1) */
+    uint64_t busy, learned_at;
+    int learned;
     crpfb_real *ring;        /* 2 x window complex samples: sample j at j mod W and W + j mod W */
     void *ws;                /* the detector's workspace */
 };

@@ -70,7 +70,7 @@ def test_c_equals_reference(lib, case):
         np.testing.assert_allclose(a, a_ref, rtol=0, atol=1e-7)
         assert gain == pytest.approx(gain_ref, rel=1e-7)
         lines = det.background_lines()
-        np.testing.assert_allclose(np.sort(lines), np.sort(np.array(bg.lines) * 512 / (2 * np.pi)),
+        np.testing.assert_allclose(np.sort(lines), np.sort(np.array(bg.active()) * 512 / (2 * np.pi)),
                                    rtol=0, atol=1e-6)
         if kind == "tone" and order >= 2 and i > 0:
             assert lines.size == 1

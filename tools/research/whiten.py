@@ -130,6 +130,9 @@ def main():
     ap.add_argument("--orders", default="2,4,8,16",
                     help="orders of the order sweep ('' skips it)")
     ap.add_argument("--sweep-windows", type=int, default=1000)
+    ap.add_argument("--recording", type=int, default=0, metavar="SEEDS",
+                    help="also BM003.wav through crpfb-detect (tools/paper/recording.py) with "
+                         "this many noise realisations per SNR, --whiten 0 and ORDER")
     args = ap.parse_args()
     cfg = crpfb.Config.sim2()
     W = cfg.window_length
@@ -186,6 +189,20 @@ def main():
         counts += run_stream(args.order, z, thr, W)[200:]
     for a, b in ((0, 10), (10, 30), (30, 40), (40, 50), (50, 80), (80, 120)):
         print(f"| {a}..{b - 1} | {counts[a:b].sum() / (20 * (b - a)):.3f} |")
+
+    if args.recording:
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "paper"))
+        import recording  # noqa: E402
+        print(f"\n### BM003.wav through crpfb-detect (P_fa 1e-3 from the table, noise floor, hop "
+              f"128; {args.recording} noise realisations per SNR)\n")
+        print("| calls at | whitening | Pd (call windows) | false alarms / call-free windows | rate |")
+        print("|---|---|---|---|---|")
+        for order in (0, args.order):
+            _, _, _, rows = recording.evaluate(args.recording, ("--whiten", str(order)))
+            for r in rows:
+                print(f"| {r['snr_db']} dB | {'on' if order else 'off'} | {r['pd']:.3f} "
+                      f"({r['call_windows']}) | {r['false_alarms']} / {r['call_free_windows']} | "
+                      f"{r['pfa']:.2e} |")
 
     rng = np.random.default_rng(9)
     z = white(rng, 400 * W)

@@ -564,6 +564,7 @@ GRID_PER_ORDER = 32
 GOLDEN_STEPS = 40
 SAME_LINE = 0.25   # bins
 LINE_MISSES = 4
+LINE_CONFIRM = 8
 
 
 def periodogram(z, w):
@@ -715,16 +716,21 @@ class Background:
             again = first or any(abs(f - q) < tol for q in self.prev)
             if not known and again and len(self.lines) < p // 2:
                 self.lines.append(f)
-                self.seen.append(1)
+                self.seen.append(LINE_CONFIRM if first else 2)
                 self.missed.append(0)
         keep = [j for j in range(len(self.lines)) if self.missed[j] < LINE_MISSES]
         self.lines = [self.lines[j] for j in keep]
         self.seen = [self.seen[j] for j in keep]
         self.missed = [self.missed[j] for j in keep]
         self.prev = list(found)
-        res = self._round(lines_remove(z, self.lines))
+        res = self._round(lines_remove(z, self.active()))
         self.Rres = self._acc(self.Rres, autocorr(res, p))
         self.windows += 1
+
+    def active(self):
+        """The lines removed from the windows: those LINE_CONFIRM learned windows
+        held (or the first one)."""
+        return [w for w, s in zip(self.lines, self.seen) if s >= LINE_CONFIRM]
 
     def filter(self):
         """(a, gain) of the learned background."""
@@ -742,7 +748,7 @@ def whiten(cfg, z, background=None, real=None):
         return z
     if background is not None and background.windows > 0:
         a, g = background.filter()
-        res = background._round(lines_remove(z, background.lines))
+        res = background._round(lines_remove(z, background.active()))
         return whiten_with(res, a, g)
     r = autocorr(z, p)
     res = lines_remove(z, lines_of(z, r, p // 2))
