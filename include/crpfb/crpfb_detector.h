@@ -151,9 +151,10 @@ typedef struct crpfb_chain_options {
  * table keeps its meaning for a background of unit power. The background is what
  * crpfb_background_learn accumulated (an average over the last `memory`
  * windows, exponential forgetting); before anything is learned, each
- * window's own. The stream learns every window of each channel without a
- * detection, and those with one too after memory/2 in a row
- * (docs/whiten.md). order at most CRPFB_WHITEN_MAX and half the window
+ * window's own. The stream learns each channel's windows without a
+ * detection, and those with one too once detections have lasted memory/2
+ * window lengths, each window only if it does not overlap the last one
+ * learned (docs/whiten.md). order at most CRPFB_WHITEN_MAX and half the window
  * length; memory 0: CRPFB_WHITEN_MEMORY_DEFAULT. Costs CRPFB_WHITEN_BYTES
  * of workspace. */
 typedef struct crpfb_whiten_options {
