@@ -141,7 +141,7 @@ def main():
     print(f"sim2 (M = {cfg.filters}), table threshold {thr:.4g} at nominal P_fa {args.pfa:g}, "
           f"crpfb.Stream (noise floor, hop = window = {W}), whitening order "
           f"{args.order}, memory 64 (the stream learns the windows without a detection, and "
-          f"those with one after 32 in a row)\n")
+          f"those with one once detections have lasted 32 window lengths)\n")
 
     print(f"### Realised P_fa, {args.windows} H0 windows each\n")
     print("| background | whitening off | whitening on |")
