@@ -73,6 +73,11 @@ static void make_config(fz_reader *r, crpfb_config *c)
     c->sigma_v = sig[d % 5u];
     c->q = 1u + (b >> 7) * 9u;
     c->seed = fz_u8(r);
+    { /* the whitening stage from the seed's top bits: order 0..7, at most half the window */
+        const uint32_t n = c->samples_per_sub * c->subs_per_block * c->blocks;
+        c->whiten.order = (uint32_t)(c->seed >> 5) <= n / 2 ? (uint32_t)(c->seed >> 5) : n / 2;
+        c->whiten.memory = (uint32_t)(c->seed & 3u); /* 0 (64) or 1..3: lines learned fast */
+    }
     e = fz_u8(r); /* the front end and the follow-up */
     if (e & 1u)
         c->front_end.shape = (e & 2u) ? 0.5 : 0.5 + (double)(e >> 2) / 128.0;
