@@ -365,10 +365,11 @@ crpfb_status crpfb_background_learn(crpfb_detector *det, const crpfb_real *z, si
 crpfb_status crpfb_background_reset(crpfb_detector *det);
 crpfb_status crpfb_background_filter(const crpfb_detector *det, double *a, size_t n_a,
                                      uint32_t *order, double *gain, uint32_t *windows);
-/* The stationary lines the last learned window held (removed from every
- * window before the filter): *count of them, at most whiten.order / 2, their
- * frequencies in Hz into freq (n_freq >= whiten.order / 2). The statuses of
- * crpfb_background_filter. */
+/* The learned stationary lines, those removed from every window before the
+ * filter (held by eight learned windows, or by the first one learned):
+ * *count of them, at most whiten.order / 2, their frequencies in Hz in
+ * [-sample_rate/2, sample_rate/2) into freq (n_freq >= whiten.order / 2).
+ * The statuses of crpfb_background_filter. */
 crpfb_status crpfb_background_lines(const crpfb_detector *det, double *freq, size_t n_freq,
                                     uint32_t *count);
 
