@@ -44,4 +44,26 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *ke
 void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,
                              uint32_t *order, crpfb_real *out);
 
+/* The whitening stage (whiten.c). The biased autocorrelation r[0..p]
+ * (complex, 2(p+1) doubles) of n samples; the prediction-error filter of r
+ * by Levinson-Durbin into a[0..2p+1] (a_0 = 1; tmp: 2(p+1) doubles),
+ * returning the order reached and *gain = sqrt(E_0 / E_order); a window
+ * learned into det's background; the learned filter. */
+void crpfb__autocorr(const crpfb_real *z, size_t n, uint32_t p, double *r);
+uint32_t crpfb__levinson(const double *r, uint32_t p, double *a, double *tmp, double *gain);
+void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n);
+void crpfb__whiten_filter_of(const crpfb_detector *det, double *a, uint32_t *order,
+                             double *gain);
+void crpfb__whiten_lines_of(const crpfb_detector *det, double *w, uint32_t *count);
+
+/* Lines (lines.c): the periodogram |sum z[k] e^{-jwk}|^2 / n; the lines of
+ * window z (at most max, rad/sample into w) where the PEF a[0..order]
+ * notches; z without lines w[0..count-1] (each's least-squares fit) into out
+ * (out may be z). */
+double crpfb__periodogram(const crpfb_real *z, size_t n, double w);
+uint32_t crpfb__lines_find(const crpfb_real *z, size_t n, const double *a, uint32_t order,
+                           double *w, uint32_t max);
+void crpfb__lines_remove(const crpfb_real *z, size_t n, const double *w, uint32_t count,
+                         crpfb_real *out);
+
 #endif /* CRPFB_MODEL_H */

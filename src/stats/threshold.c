@@ -212,6 +212,8 @@ const crpfb_threshold_entry *crpfb_threshold_table_entry(size_t i)
     return i < crpfb__threshold_table_n ? &crpfb__threshold_table[i] : NULL;
 }
 
+/* The whitening stage is not compared: it passes white noise with its power
+ * (docs/whiten.md), so an entry made without it holds with it. */
 static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
 {
     return a->sample_rate == b->sample_rate && a->samples_per_sub == b->samples_per_sub &&

@@ -13,6 +13,42 @@
 #include <omp.h>
 #endif
 
+/* The whitening stage learns the windows without a detection, so a signal
+ * does not teach the background its own spectrum; and, once detections have
+ * lasted half of whiten.memory window lengths, those too: a line present
+ * that long is background (docs/whiten.md). Memory is counted in window
+ * lengths of data, whatever the hop: a window is learned only when it does
+ * not overlap the last one learned. A refused window is not learned
+ * (crpfb_background_learn refuses it too). */
+static void learn(const crpfb_stream *s, crpfb_stream_channel *c, const crpfb_real *z,
+                  uint64_t start, int detected)
+{
+    const size_t W = s->window, hop = s->sc.hop;
+    const uint32_t memory = c->det.cfg.whiten.memory != 0 ? c->det.cfg.whiten.memory
+                                                          : CRPFB_WHITEN_MEMORY_DEFAULT;
+    const uint64_t hold = (uint64_t)(memory / 2 > 0 ? memory / 2 : 1) * ((W + hop - 1) / hop);
+    if (!detected)
+        c->busy = 0;
+    else if (c->busy < hold)
+        c->busy++;
+    if ((!detected || c->busy >= hold) && (!c->learned || start >= c->learned_at + W) &&
+        crpfb_background_learn(&c->det, z, W) == CRPFB_OK) {
+        c->learned = 1;
+        c->learned_at = start;
+    }
+}
+
+/* Energy per sample of the window the bank saw (its subintervals' energies) */
+static double seen_energy(const crpfb_detector *det, size_t W)
+{
+    const size_t PK = (size_t)det->cfg.blocks * det->cfg.subs_per_block;
+    double e = 0.0;
+    size_t i;
+    for (i = 0; i < PK; i++)
+        e += (double)det->energy[i];
+    return e / (double)W;
+}
+
 static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index, uint64_t start)
 {
     const size_t W = s->window;
@@ -23,6 +59,10 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
      * place in the ring, undone exactly below), so Psi and np are formed at a
      * normal scale; without one, Psi is the window's own and is not rescaled */
     const int shift = (fe || s->sc.normalise == CRPFB_NORM_NONE) ? 0 : crpfb__window_shift(z, W);
+    /* with whitening the normaliser measures the whitened window: the noise
+     * the bank sees (a background whose power wanders, pink noise's below
+     * 1 Hz, would otherwise scale the metric by the wandering) */
+    const int wh = c->det.whiten != NULL && !fe;
     double e, np;
     crpfb_window_result *w = &c->out;
     crpfb_status st;
@@ -36,10 +76,19 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     w->noise_power = ldexp(np, -2 * shift);
     w->threshold = s->sc.threshold;
     /* Psi / np > V_T as the detector's own decision: Psi > V_T np */
-    (void)crpfb_set_threshold(&c->det, s->sc.threshold * np);
+    (void)crpfb_set_threshold(&c->det, wh ? HUGE_VAL : s->sc.threshold * np);
     st = crpfb_process(&c->det, z, W, &c->res);
+    if (wh && st == CRPFB_OK) { /* the decision, once the whitened window's energy is known */
+        e = seen_energy(&c->det, W);
+        np = crpfb__noise_power(&s->sc, &c->floor, e, shift);
+        w->noise_power = ldexp(np, -2 * shift);
+        c->res.threshold = s->sc.threshold * np;
+        c->res.detected = c->res.metric > c->res.threshold;
+    }
     if (shift != 0)
         crpfb__scale_window(z, W, -shift);
+    if (c->det.whiten != NULL)
+        learn(s, c, z, start, st == CRPFB_OK && c->res.detected);
     w->status = st;
     if (st != CRPFB_OK) {
         w->metric = 0;

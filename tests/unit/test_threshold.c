@@ -333,7 +333,10 @@ static void test_table_check_metrics(void **state)
         assert_int_equal(crpfb_init(&det, &t->cfg, ws, sizeof ws, NULL), CRPFB_OK);
         assert_int_equal(crpfb_set_threads(&det, 1), CRPFB_OK);
         kern = crpfb_get_kernel(&det);
-        exact = kern == CRPFB_KERNEL_SCALAR || kern == CRPFB_KERNEL_SSE2;
+        /* the best presets' entries were made with the AVX2 kernel (the
+         * scalar one takes 11 ms a window): within rounding on every kernel */
+        exact = (kern == CRPFB_KERNEL_SCALAR || kern == CRPFB_KERNEL_SSE2) &&
+                strncmp(t->name, "best-", 5) != 0;
         for (k = 0; k < t->n_check; k++) {
             float f;
             assert_int_equal(crpfb_noise_cgg(t->noise_seed, t->first_window + k, t->noise_shape, z, n),

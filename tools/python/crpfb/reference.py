@@ -68,6 +68,8 @@ class RefConfig:
     front_end_shape: float = 0.0  # 0 or 1: linear; [0.5, 1): CGG(s) front end
     front_end_adaptive: int = 0   # 1 (with shape 0): the shape estimated per window
     followup_whole: int = 0       # 1: the follow-up's whole-block level
+    whiten_order: int = 0         # prediction order of the whitening stage (0: off)
+    whiten_memory: int = 0        # windows its background remembers (0: 64)
 
     # The paper's experiments, docs/spec.md §8.
     @classmethod
@@ -546,15 +548,268 @@ def front_end(z, shape, adaptive=False):
     return g if power == 0 else g * np.sqrt(z.size / power)
 
 
-def run(cfg, z):
-    """Process one window z (complex, P*K*L samples) like crpfb_process.
+# ---- the whitening stage (crpfb_config.whiten, docs/whiten.md) ---------------------
+WHITEN_LOADING = 1e-6        # CRPFB_WHITEN_LOADING: r[0] (1 + loading)
+WHITEN_MEMORY_DEFAULT = 64   # CRPFB_WHITEN_MEMORY_DEFAULT
+
+
+def autocorr(z, p):
+    """The biased autocorrelation r[j] = sum_k z[k] conj(z[k-j]) / n, j = 0..p."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    n = z.size
+    return np.array([np.vdot(z[:n - j], z[j:]) / n for j in range(p + 1)])
+
+
+def pef(r):
+    """(a, gain): the prediction-error filter of order p = len(r) - 1 by a direct
+    solve of the Toeplitz normal equations sum_j a_j r[i-j] = -r[i] (r[0]
+    loaded, r[-m] = conj(r[m])), a_0 = 1, and gain sqrt(E_0 / E_p) with E_p
+    the prediction error. A zero (or non-finite) r[0]: the identity."""
+    r = np.asarray(r, dtype=np.complex128)
+    p = r.size - 1
+    r0 = float(r[0].real) * (1.0 + WHITEN_LOADING)
+    a = np.zeros(p + 1, dtype=np.complex128)
+    a[0] = 1.0
+    if not (r0 > 0.0 and np.isfinite(r0)):
+        return a, 1.0
+    if p == 0:
+        return a, 1.0
+    col = np.concatenate(([r0], r[1:p]))          # T[i, j] = r[i - j], i, j = 1..p
+    T = np.empty((p, p), dtype=np.complex128)
+    for i in range(p):
+        for j in range(p):
+            T[i, j] = col[i - j] if i >= j else np.conj(col[j - i])
+    a[1:] = np.linalg.solve(T, -r[1:])
+    E = r0 + np.sum(a[1:] * np.conj(r[1:]))
+    return a, float(np.sqrt(r0 / E.real))
+
+
+def whiten_with(z, a, gain):
+    """e[k] = gain (z[k] + sum_{j=1..p} a_j z[k-j]) for k >= p, and the backward
+    error gain (z[k] + sum_j conj(a_j) z[k+j]) for the first p samples."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    p = a.size - 1
+    e = np.convolve(z, a)[:z.size]
+    if p > 0:
+        # backward: correlate the window with conj(a) forwards in time
+        e[:p] = [z[k] + np.dot(np.conj(a[1:]), z[k + 1:k + p + 1]) for k in range(p)]
+    return gain * e
+
+
+# lines (src/model/lines.c): found where the PEF notches, removed by their least-squares fit
+LINE_DEPTH = 0.25
+LINE_RATIO = 100.0
+GRID_PER_ORDER = 32
+GOLDEN_STEPS = 40
+SAME_LINE = 0.25   # bins
+LINE_MISSES = 4
+LINE_CONFIRM = 8
+
+
+def periodogram(z, w):
+    """|sum_k z[k] e^{-j w k}|^2 / n."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    return float(np.abs(np.sum(z * np.exp(-1j * w * np.arange(z.size)))) ** 2 / z.size)
+
+
+def pef_response(a, w):
+    """|A(e^{jw})|^2 of the filter a[0..p]."""
+    return float(np.abs(np.sum(a * np.exp(-1j * w * np.arange(a.size)))) ** 2)
+
+
+def _wrap(w):
+    return w - 2 * np.pi * np.floor((w + np.pi) / (2 * np.pi))
+
+
+def _peak_near(z, w0, half):
+    n = z.size
+    step = 2 * np.pi / (2.0 * n)
+    steps = int(half / step)
+    grid = w0 + np.arange(-steps, steps + 1) * step
+    vals = [periodogram(z, w) for w in grid]
+    best = grid[int(np.argmax(vals))]   # the first of equal maxima, as C
+    g = 0.6180339887498949
+    lo, hi = best - step, best + step
+    x1, x2 = hi - g * (hi - lo), lo + g * (hi - lo)
+    f1, f2 = periodogram(z, x1), periodogram(z, x2)
+    for _ in range(GOLDEN_STEPS):
+        if f1 > f2:
+            hi, x2, f2 = x2, x1, f1
+            x1 = hi - g * (hi - lo)
+            f1 = periodogram(z, x1)
+        else:
+            lo, x1, f1 = x1, x2, f2
+            x2 = lo + g * (hi - lo)
+            f2 = periodogram(z, x2)
+    return 0.5 * (lo + hi)
+
+
+def lines_find(z, a, maxlines):
+    """The lines of window z (rad/sample) where the PEF a notches below
+    LINE_DEPTH: at the periodogram's peak nearby, kept when it is LINE_RATIO
+    times the periodogram's mean 3..6 bins away; at most maxlines."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    order = a.size - 1
+    if maxlines == 0 or order == 0:
+        return []
+    G = GRID_PER_ORDER * max(order, 2)
+    resp = np.array([pef_response(a, 2 * np.pi * g / G) for g in range(-1, G + 1)])
+    cands = [(resp[g + 1], 2 * np.pi * g / G) for g in range(G)
+             if resp[g + 1] < LINE_DEPTH and resp[g + 1] <= resp[g] and resp[g + 1] < resp[g + 2]]
+    cands = sorted(cands, key=lambda c: c[0])[:maxlines]
+    n, out = z.size, []
+    binw = 2 * np.pi / n
+    for _, wc in cands:
+        wl = _wrap(_peak_near(z, wc, 0.5 * 2 * np.pi / order))
+        if any(abs(_wrap(wl - w)) < 2 * binw for w in out):
+            continue
+        nb = sum(periodogram(z, wl + k * binw) + periodogram(z, wl - k * binw) for k in range(3, 7))
+        if periodogram(z, wl) > LINE_RATIO * nb / 8.0:
+            out.append(wl)
+    return out
+
+
+def lines_remove(z, lines):
+    """z without each line's least-squares fit, one line at a time."""
+    x = np.asarray(z, dtype=np.complex128).ravel().copy()
+    k = np.arange(x.size)
+    for w in lines:
+        e = np.exp(1j * w * k)
+        x -= np.vdot(e, x) / x.size * e
+    return x
+
+
+WHITEN_GAIN_MAX = 1e3
+
+
+def lines_of(z, R, maxlines):
+    """The lines of window z where the PEF of R notches, then, while that finds
+    more, where the PEF of z without them notches (whiten.c)."""
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    p = R.size - 1
+    lines = lines_find(z, pef(R)[0], maxlines)
+    two_bins = 2 * 2 * np.pi / z.size
+    while 0 < len(lines) < maxlines:
+        res = lines_remove(z, lines)
+        more = lines_find(res, pef(autocorr(res, p))[0], maxlines - len(lines))
+        added = [w for w in more if all(abs(w - q) >= two_bins for q in lines)]
+        if not added:
+            break
+        lines += added
+    return lines
+
+
+def _design(R, Rres):
+    """The filter of the background without its lines, its output of that
+    background's power (R, with the lines, does not enter)."""
+    a, g = pef(Rres)
+    return a, min(g, WHITEN_GAIN_MAX)
+
+
+class Background:
+    """The whitening stage's background (crpfb_background_learn): the mean
+    autocorrelation of the first windows learned, then exponential forgetting
+    with weight 1/memory, of the windows and of the windows without their
+    lines; and the lines, learned when two learned windows in a row (or the
+    first) hold them within a quarter bin, their frequency the mean of the
+    windows', forgotten after LINE_MISSES learned windows without them.
+    real: the library's complex type, to round a window without its lines as
+    the C library stores it (None: double)."""
+
+    def __init__(self, order, memory=0, real=None):
+        self.order = int(order)
+        self.memory = int(memory) if memory else WHITEN_MEMORY_DEFAULT
+        self.real = real
+        self.reset()
+
+    def reset(self):
+        self.R = self.Rres = None
+        self.windows = 0
+        self.lines, self.seen, self.missed, self.prev = [], [], [], []
+
+    def _round(self, x):
+        return x if self.real is None else x.astype(self.real).astype(np.complex128)
+
+    def _acc(self, acc, r):
+        if self.windows == 0:
+            return r
+        return acc + (r - acc) / min(self.windows + 1, self.memory)
+
+    def learn(self, z):
+        z = np.asarray(z, dtype=np.complex128).ravel()
+        p = self.order
+        self.R = self._acc(self.R, autocorr(z, p))
+        found = lines_of(z, self.R, p // 2)
+        first = self.windows == 0
+        tol = SAME_LINE * 2 * np.pi / z.size
+        self.missed = [m + 1 for m in self.missed]
+        for f in found:
+            known = False
+            for j, w in enumerate(self.lines):
+                if not known and abs(f - w) < tol:
+                    s = min(self.seen[j] + 1, self.memory)
+                    self.lines[j] = w + (f - w) / s
+                    self.seen[j] += 1
+                    self.missed[j] = 0
+                    known = True
+            again = first or any(abs(f - q) < tol for q in self.prev)
+            if not known and again and len(self.lines) < p // 2:
+                self.lines.append(f)
+                self.seen.append(LINE_CONFIRM if first else 2)
+                self.missed.append(0)
+        keep = [j for j in range(len(self.lines)) if self.missed[j] < LINE_MISSES]
+        self.lines = [self.lines[j] for j in keep]
+        self.seen = [self.seen[j] for j in keep]
+        self.missed = [self.missed[j] for j in keep]
+        self.prev = list(found)
+        res = self._round(lines_remove(z, self.active()))
+        self.Rres = self._acc(self.Rres, autocorr(res, p))
+        self.windows += 1
+
+    def active(self):
+        """The lines removed from the windows: those LINE_CONFIRM learned windows
+        held (or the first one)."""
+        return [w for w, s in zip(self.lines, self.seen) if s >= LINE_CONFIRM]
+
+    def filter(self):
+        """(a, gain) of the learned background."""
+        return _design(self.R, self.Rres)
+
+
+def whiten(cfg, z, background=None, real=None):
+    """The window the whitening stage passes on: without the learned lines and
+    filtered by the learned background's filter, or the window's own lines and
+    filter when none is learned; z itself when cfg.whiten_order is 0."""
+    cfg = RefConfig.from_any(cfg)
+    z = np.asarray(z, dtype=np.complex128).ravel()
+    p = cfg.whiten_order
+    if p == 0:
+        return z
+    if background is not None and background.windows > 0:
+        a, g = background.filter()
+        res = background._round(lines_remove(z, background.active()))
+        return whiten_with(res, a, g)
+    r = autocorr(z, p)
+    res = lines_remove(z, lines_of(z, r, p // 2))
+    if real is not None:
+        res = res.astype(real).astype(np.complex128)
+    a, g = _design(r, autocorr(res, p))
+    return whiten_with(res, a, g)
+
+
+def run(cfg, z, background=None):
+    """Process one window z (complex, P*K*L samples) like crpfb_process; with
+    whiten_order > 0, whitened first (by background, a Background, when it
+    has learned a window).
 
     With evaluation == EVAL_GRID (N = 1) the costs, and so the winners, are the
     grid costs (grid_costs); track, local metrics and metric are the exact ones
     of the winners' trajectories."""
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
-    z = front_end(z, cfg.front_end_shape, cfg.front_end_adaptive).reshape(P, K, L)
+    real = background.real if background is not None else None
+    z = front_end(whiten(cfg, z, background, real), cfg.front_end_shape,
+                  cfg.front_end_adaptive).reshape(P, K, L)
     M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
     costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)
