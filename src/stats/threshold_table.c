@@ -5,7 +5,7 @@
  * which runs: gen_threshold_table --threads 1 --fig14 --log LOG --out src/stats/threshold_table.c
  * (or, entry by entry, gen_threshold_table --only NAME --frag-dir DIR for each
  * entry, then gen_threshold_table --assemble DIR --out src/stats/threshold_table.c:
- * the same bits). This file was written by: ./build/bin/gen_threshold_table --assemble /tmp/frags --out src/stats/threshold_table.c
+ * the same bits). This file was written by: ./build/bin/gen_threshold_table --assemble DIR --out src/stats/threshold_table.c
  *
  * Each entry: the detector configuration, run on noise-only windows
  * 0 .. windows-1 of crpfb_noise_cgg(0x5eedc0de, window, shape) by crpfb_calibrate;
@@ -254,7 +254,7 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
      {0x1.777344p+5f, 0x1.9fa97ap+5f, NAN, NAN, NAN},
      8,
      {0x1.12b26ep+5f, 0x1.fe89b6p+4f, 0x1.170b18p+5f, 0x1.cfec64p+5f, 0x1.325a84p+5f, 0x1.4d5f62p+5f, 0x1.34e238p+5f, 0x1.140eccp+5f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/gauss --frag-dir /tmp/frags --log /tmp/gen_best-sim1_gauss.log */
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/gauss --frag-dir DIR --log LOG */
     {"best-sim1/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
@@ -263,18 +263,18 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 58.23621 sigma 7.767456 xi -0.1024217 nll 356437.7439 */
-     0x1.d1e3c4p+5f, 0x1.f11dfep+2f, -0x1.a384e8p-4f, 0x1.5c156f9c2d6c8p+18,
-     {{0x1.74b863d0cb987p-11, 0x1.c74c05fbc6bdep-14, -0x1.8954be493c0f4p-17}, {0x1.c74c05fbc6bdep-14, 0x1.6e87e7551e275p-12, -0x1.49bb70630d77ep-17}, {-0x1.8954be493c0f4p-17, -0x1.49bb70630d77ep-17, 0x1.36d685348fa9dp-19}},
+     /* mu 58.23047 sigma 7.756263 xi -0.1010101 nll 356373.409 */
+     0x1.d1d802p+5f, 0x1.f0669ep+2f, -0x1.9dbccap-4f, 0x1.5c055a2cd193bp+18,
+     {{0x1.7160524a88b47p-11, 0x1.c0643c488ad18p-14, -0x1.65ccbd4016034p-17}, {0x1.c0643c488ad18p-14, 0x1.6c8be065fdedfp-12, -0x1.35123a6857dcap-17}, {-0x1.65ccbd4016034p-17, -0x1.35123a6857dcap-17, 0x1.16e625e4fe548p-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 86.73001 96.6938 104.5484 110.7515 115.6514 */
-     {0x1.5aeb88p+6f, 0x1.82c674p+6f, 0x1.a23188p+6f, 0x1.bb019p+6f, 0x1.ce9bp+6f},
-     /* empirical: 86.6988 98.7373 nan nan nan */
-     {0x1.5acb92p+6f, 0x1.8af3p+6f, NAN, NAN, NAN},
+     /* GEV: 86.76854 96.79847 104.7309 111.016 115.9967 */
+     {0x1.5b12fcp+6f, 0x1.8331a2p+6f, 0x1.a2ec7cp+6f, 0x1.bc1068p+6f, 0x1.cffcaap+6f},
+     /* empirical: 86.73241 98.55659 nan nan nan */
+     {0x1.5aedfep+6f, 0x1.8a39f2p+6f, NAN, NAN, NAN},
      8,
-     {0x1.aa72d8p+5f, 0x1.4a0042p+5f, 0x1.b46b26p+5f, 0x1.213176p+6f, 0x1.a2a3c8p+5f, 0x1.0751bap+6f, 0x1.abb05cp+5f, 0x1.5b5ecp+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/cgg0.5 --frag-dir /tmp/frags --log /tmp/gen_best-sim1_cgg0.5.log */
+     {0x1.b19c84p+5f, 0x1.539accp+5f, 0x1.bc65aep+5f, 0x1.177828p+6f, 0x1.a2c75p+5f, 0x1.10e81p+6f, 0x1.a98e86p+5f, 0x1.5b4e1p+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/cgg0.5 --frag-dir DIR --log LOG */
     {"best-sim1/cgg0.5",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
@@ -283,18 +283,18 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 58.5175 sigma 7.863426 xi -0.1006528 nll 357824.9891 */
-     0x1.d423d6p+5f, 0x1.f7426p+2f, -0x1.9c4626p-4f, 0x1.5d703f4dbcca1p+18,
-     {{0x1.82bab6322498cp-11, 0x1.ecd21d9f87536p-14, -0x1.d4835b9da703cp-17}, {0x1.ecd21d9f87536p-14, 0x1.7b5972d1d027fp-12, -0x1.73283464cb8ecp-17}, {-0x1.d4835b9da703cp-17, -0x1.73283464cb8ecp-17, 0x1.7907db2b92beep-19}},
+     /* mu 58.52864 sigma 7.874555 xi -0.1013455 nll 357924.0757 */
+     0x1.d43aa8p+5f, 0x1.f7f8b4p+2f, -0x1.9f1c7cp-4f, 0x1.5d8904d82d692p+18,
+     {{0x1.83a940ffa9d4dp-11, 0x1.eb39650b0447ep-14, -0x1.d34f126b7662ep-17}, {0x1.eb39650b0447ep-14, 0x1.7c10cff123d94p-12, -0x1.7305bd20fe30fp-17}, {-0x1.d34f126b7662ep-17, -0x1.7305bd20fe30fp-17, 0x1.7709e3e0b72c6p-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 87.4718 97.66108 105.7262 112.1217 117.194 */
-     {0x1.5de32p+6f, 0x1.86a4f2p+6f, 0x1.a6e7a4p+6f, 0x1.c07c94p+6f, 0x1.d4c6acp+6f},
-     /* empirical: 87.73195 99.3459 nan nan nan */
-     {0x1.5eed84p+6f, 0x1.8d6234p+6f, NAN, NAN, NAN},
+     /* GEV: 87.48132 97.64474 105.6766 112.0355 117.0708 */
+     {0x1.5decep+6f, 0x1.869438p+6f, 0x1.a6b4d2p+6f, 0x1.c02454p+6f, 0x1.d4487ep+6f},
+     /* empirical: 87.62905 99.48541 nan nan nan */
+     {0x1.5e8426p+6f, 0x1.8df11p+6f, NAN, NAN, NAN},
      8,
-     {0x1.e9b84ep+5f, 0x1.d7a522p+5f, 0x1.1184b6p+6f, 0x1.19857cp+6f, 0x1.1c87cep+6f, 0x1.0c092ep+6f, 0x1.c467dp+5f, 0x1.808b3cp+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/gauss --frag-dir /tmp/frags --log /tmp/gen_best-sim2_gauss.log */
+     {0x1.e9b84ep+5f, 0x1.d1405p+5f, 0x1.123512p+6f, 0x1.1748b8p+6f, 0x1.1b902ap+6f, 0x1.0c092ep+6f, 0x1.bbd72cp+5f, 0x1.7be4eep+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/gauss --frag-dir DIR --log LOG */
     {"best-sim2/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
@@ -303,18 +303,18 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 100.1223 sigma 9.924075 xi -0.128274 nll 379374.3674 */
-     0x1.907d3ep+6f, 0x1.3d9206p+3f, -0x1.06b488p-3f, 0x1.727b97844be54p+18,
-     {{0x1.2f2df0323b5a2p-10, 0x1.327c71d1f3175p-13, -0x1.f213556d850b6p-17}, {0x1.327c71d1f3175p-13, 0x1.25f22919a0b31p-11, -0x1.c2b9dbd4d1ce4p-17}, {-0x1.f213556d850b6p-17, -0x1.c2b9dbd4d1ce4p-17, 0x1.2740670ff5856p-19}},
+     /* mu 100.1277 sigma 9.920956 xi -0.1278739 nll 379364.5655 */
+     0x1.9082cap+6f, 0x1.3d7878p+3f, -0x1.05e2cp-3f, 0x1.72792431c591ep+18,
+     {{0x1.2e09d4bdc18d2p-10, 0x1.2f4403f9004acp-13, -0x1.db549f257d085p-17}, {0x1.2f4403f9004acp-13, 0x1.2551c45929589p-11, -0x1.b627db41c5352p-17}, {-0x1.db549f257d085p-17, -0x1.b627db41c5352p-17, 0x1.16fa9a7b5d0ap-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 134.6057 145.591 153.7498 159.8208 164.3391 */
-     {0x1.0d3622p+7f, 0x1.232e96p+7f, 0x1.337fep+7f, 0x1.3fa43ap+7f, 0x1.48ad9cp+7f},
-     /* empirical: 134.5986 147.4767 nan nan nan */
-     {0x1.0d3282p+7f, 0x1.26f414p+7f, NAN, NAN, NAN},
+     /* GEV: 134.629 145.6358 153.8182 159.9123 164.4521 */
+     {0x1.0d4206p+7f, 0x1.234588p+7f, 0x1.33a2e8p+7f, 0x1.3fd31ep+7f, 0x1.48e778p+7f},
+     /* empirical: 134.607 147.2732 nan nan nan */
+     {0x1.0d36cap+7f, 0x1.268be2p+7f, NAN, NAN, NAN},
      8,
-     {0x1.8fc2fap+6f, 0x1.7d81fap+6f, 0x1.89cd42p+6f, 0x1.132106p+7f, 0x1.6397aep+6f, 0x1.bb2ee8p+6f, 0x1.b314bap+6f, 0x1.f9f64cp+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/cgg0.5 --frag-dir /tmp/frags --log /tmp/gen_best-sim2_cgg0.5.log */
+     {0x1.8dec3p+6f, 0x1.7e805ap+6f, 0x1.8b73d2p+6f, 0x1.137bfcp+7f, 0x1.62ac5ap+6f, 0x1.bb5678p+6f, 0x1.ba11c4p+6f, 0x1.fe446p+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/cgg0.5 --frag-dir DIR --log LOG */
     {"best-sim2/cgg0.5",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
@@ -323,18 +323,18 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 100.6141 sigma 10.05013 xi -0.1304947 nll 380456.2189 */
-     0x1.9274d4p+6f, 0x1.419aaep+3f, -0x1.0b40ccp-3f, 0x1.738a0e02a3dc7p+18,
-     {{0x1.34a2b888c519p-10, 0x1.2adb0a14d9554p-13, -0x1.c3efadd136ca8p-17}, {0x1.2adb0a14d9554p-13, 0x1.2b680d14f47dbp-11, -0x1.ae1185ddf6259p-17}, {-0x1.c3efadd136ca8p-17, -0x1.ae1185ddf6259p-17, 0x1.004171345e91p-19}},
+     /* mu 100.623 sigma 10.04583 xi -0.1300291 nll 380449.5822 */
+     0x1.927dfep+6f, 0x1.417772p+3f, -0x1.0a4caep-3f, 0x1.738865432b672p+18,
+     {{0x1.345c51d02505p-10, 0x1.2bfc27ccc8c9bp-13, -0x1.c32e86d45d275p-17}, {0x1.2bfc27ccc8c9bp-13, 0x1.2b67ff9f2a305p-11, -0x1.ada5b2f6e318ep-17}, {-0x1.c32e86d45d275p-17, -0x1.ada5b2f6e318ep-17, 0x1.0013455194cc8p-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 135.3751 146.3601 154.477 160.486 164.9354 */
-     {0x1.0ec01p+7f, 0x1.24b85ap+7f, 0x1.34f434p+7f, 0x1.40f8d2p+7f, 0x1.49dee8p+7f},
-     /* empirical: 134.9572 149.273 nan nan nan */
-     {0x1.0dea12p+7f, 0x1.2a8bc6p+7f, NAN, NAN, NAN},
+     /* GEV: 135.4027 146.4121 154.5558 160.5912 165.0648 */
+     {0x1.0ece32p+7f, 0x1.24d302p+7f, 0x1.351c96p+7f, 0x1.412eaep+7f, 0x1.4a2132p+7f},
+     /* empirical: 135.0627 148.7751 nan nan nan */
+     {0x1.0e2016p+7f, 0x1.298cd4p+7f, NAN, NAN, NAN},
      8,
-     {0x1.656d76p+6f, 0x1.813022p+6f, 0x1.93c876p+6f, 0x1.09779ep+7f, 0x1.5e308ap+6f, 0x1.ba013p+6f, 0x1.97ad5ap+6f, 0x1.1377p+7f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim3/gauss --frag-dir /tmp/frags --log /tmp/gen_best-sim3_gauss.log */
+     {0x1.65c1eep+6f, 0x1.836bd2p+6f, 0x1.9426d8p+6f, 0x1.08d426p+7f, 0x1.59874ep+6f, 0x1.ba3bcep+6f, 0x1.96b44ap+6f, 0x1.0fd382p+7f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim3/gauss --frag-dir DIR --log LOG */
     {"best-sim3/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
@@ -343,18 +343,18 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 79.28893 sigma 9.666341 xi -0.1642863 nll 374559.5985 */
-     0x1.3d27dep+6f, 0x1.3552aap+3f, -0x1.50755p-3f, 0x1.6dc7e64dcf558p+18,
-     {{0x1.183df2eba4f8p-10, 0x1.69f11b5dc9c51p-14, -0x1.4e83856493badp-17}, {0x1.69f11b5dc9c51p-14, 0x1.0eb1dccf941f5p-11, -0x1.93133f5276556p-17}, {-0x1.4e83856493badp-17, -0x1.93133f5276556p-17, 0x1.50408d71468c5p-20}},
+     /* mu 79.29401 sigma 9.669767 xi -0.164906 nll 374571.9343 */
+     0x1.3d2d12p+6f, 0x1.356ebcp+3f, -0x1.51ba38p-3f, 0x1.6dcafbcb05b82p+18,
+     {{0x1.17c19b87a5786p-10, 0x1.61abcefff23fdp-14, -0x1.3f49488bb62fep-17}, {0x1.61abcefff23fdp-14, 0x1.0e87509110db4p-11, -0x1.8bdbc89ef912ap-17}, {-0x1.3f49488bb62fep-17, -0x1.8bdbc89ef912ap-17, 0x1.393dbfd7b9dbdp-20}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 110.4932 119.211 125.1699 129.2511 132.0468 */
-     {0x1.b9f8fep+6f, 0x1.dcd808p+6f, 0x1.f4adf8p+6f, 0x1.02808ep+7f, 0x1.0817f4p+7f},
-     /* empirical: 110.3277 120.1731 nan nan nan */
-     {0x1.b94f9p+6f, 0x1.e0b14ap+6f, NAN, NAN, NAN},
+     /* GEV: 110.4704 119.1606 125.0922 129.1489 131.9239 */
+     {0x1.b9e1aep+6f, 0x1.dca48p+6f, 0x1.f45e76p+6f, 0x1.024c42p+7f, 0x1.07d908p+7f},
+     /* empirical: 110.3193 119.9736 nan nan nan */
+     {0x1.b946f4p+6f, 0x1.dfe4f2p+6f, NAN, NAN, NAN},
      8,
-     {0x1.3cd3a4p+6f, 0x1.4c66f6p+6f, 0x1.531ebap+6f, 0x1.e0676ap+6f, 0x1.45a8aep+6f, 0x1.6389cep+6f, 0x1.a182a6p+6f, 0x1.6c8f84p+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim3/cgg0.5 --frag-dir /tmp/frags --log /tmp/gen_best-sim3_cgg0.5.log */
+     {0x1.3c91dep+6f, 0x1.4f092p+6f, 0x1.54b9e4p+6f, 0x1.e665eap+6f, 0x1.45e488p+6f, 0x1.694d04p+6f, 0x1.a0af02p+6f, 0x1.6ecd3cp+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim3/cgg0.5 --frag-dir DIR --log LOG */
     {"best-sim3/cgg0.5",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
@@ -363,17 +363,17 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 79.74564 sigma 9.779474 xi -0.1554582 nll 376092.439 */
-     0x1.3efb88p+6f, 0x1.38f174p+3f, -0x1.3e60dcp-3f, 0x1.6f471c184c8fdp+18,
-     {{0x1.195855106074fp-10, 0x1.68b1a71eb2844p-14, -0x1.8f0a4ef7b410bp-18}, {0x1.68b1a71eb2844p-14, 0x1.1168dadd2f909p-11, -0x1.3faa131ac3b56p-17}, {-0x1.8f0a4ef7b410bp-18, -0x1.3faa131ac3b56p-17, 0x1.15b089fe8f56dp-21}},
+     /* mu 79.76394 sigma 9.775245 xi -0.1558211 nll 376062.2457 */
+     0x1.3f0e46p+6f, 0x1.38cecep+3f, -0x1.3f1f1ep-3f, 0x1.6f3f8fba1b4ep+18,
+     {{0x1.19ba1e3ea0721p-10, 0x1.6c7e77345b753p-14, -0x1.ae0c392a8c5ccp-18}, {0x1.6c7e77345b753p-14, 0x1.11cbf0fc25b9fp-11, -0x1.48c4547637b56p-17}, {-0x1.ae0c392a8c5ccp-18, -0x1.48c4547637b56p-17, 0x1.42f05b4e06237p-21}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 111.8833 121.1569 127.6261 132.1477 135.3087 */
-     {0x1.bf8878p+6f, 0x1.e4a0a8p+6f, 0x1.fe8114p+6f, 0x1.084b9ep+7f, 0x1.0e9e1p+7f},
-     /* empirical: 111.3484 121.7344 nan nan nan */
-     {0x1.bd64dp+6f, 0x1.e6f008p+6f, NAN, NAN, NAN},
+     /* GEV: 111.864 121.1145 127.5622 132.065 135.2103 */
+     {0x1.bf74c8p+6f, 0x1.e4754cp+6f, 0x1.fe3fbp+6f, 0x1.08214cp+7f, 0x1.0e6baap+7f},
+     /* empirical: 111.3245 122.0341 nan nan nan */
+     {0x1.bd4c44p+6f, 0x1.e822ep+6f, NAN, NAN, NAN},
      8,
-     {0x1.1d97e2p+6f, 0x1.689546p+6f, 0x1.49e044p+6f, 0x1.cea3c8p+6f, 0x1.3d9612p+6f, 0x1.a83e52p+6f, 0x1.8a94e4p+6f, 0x1.875832p+6f}},
+     {0x1.1cf158p+6f, 0x1.7442bcp+6f, 0x1.47f3e6p+6f, 0x1.cbc3acp+6f, 0x1.3cb1eap+6f, 0x1.a88f74p+6f, 0x1.8a49dcp+6f, 0x1.8c431cp+6f}},
 };
 
 const size_t crpfb__threshold_table_n = 19;
