@@ -10,4 +10,5 @@
 #define CRPFB_WITH_CHAIN 0
 #define CRPFB_WITH_FOLLOWUP 0
 #define CRPFB_WITH_FRONT_END 0
+#define CRPFB_WITH_WHITEN 0
 #endif
