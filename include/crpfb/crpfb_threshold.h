@@ -149,6 +149,10 @@ enum {
  * CRPFB_THRESHOLD_GEV (the tabulated value when pfa is tabulated, else
  * crpfb_gev_threshold of the entry's fit), CRPFB_THRESHOLD_EMPIRICAL, or
  * CRPFB_THRESHOLD_AUTO (empirical where tabulated, else GEV: what the tools use).
+ * For a configuration with the adaptive front end (front_end.adaptive, made
+ * for noise nobody described) noise_shape is not used: the answer is the
+ * largest threshold of the configuration's entries, one per noise the table
+ * was made on (docs/noise.md).
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_PFA,
  * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg, shape and this build's real
  * type -- crpfb_threshold_find --, or no empirical value for this pfa),

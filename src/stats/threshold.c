@@ -270,19 +270,11 @@ crpfb_status crpfb_threshold_entry_gev(const crpfb_threshold_entry *e, crpfb_gev
     return CRPFB_OK;
 }
 
-crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape, double pfa,
-                                    int method, crpfb_real *out)
+static crpfb_status entry_lookup(const crpfb_threshold_entry *e, double pfa, int method,
+                                 crpfb_real *out)
 {
-    const crpfb_threshold_entry *e;
     crpfb_status st;
     uint32_t i;
-    if (cfg == NULL || out == NULL) return CRPFB_E_NULL;
-    if (method != CRPFB_THRESHOLD_GEV && method != CRPFB_THRESHOLD_EMPIRICAL &&
-        method != CRPFB_THRESHOLD_AUTO)
-        return CRPFB_E_ARGUMENT;
-    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
-    st = crpfb_threshold_find(cfg, noise_shape, &e);
-    if (st != CRPFB_OK) return st;
     for (i = 0; i < e->n_pfa && i < CRPFB_TABLE_MAX_PFA; i++) {
         if (e->pfa[i] != pfa) continue;
         if (method == CRPFB_THRESHOLD_GEV ||
@@ -305,4 +297,38 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
         *out = v;
         return CRPFB_OK;
     }
+}
+
+crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape, double pfa,
+                                    int method, crpfb_real *out)
+{
+    const crpfb_threshold_entry *e;
+    crpfb_status st;
+    size_t i;
+    int found = 0;
+    crpfb_real best = 0, v;
+    if (cfg == NULL || out == NULL) return CRPFB_E_NULL;
+    if (method != CRPFB_THRESHOLD_GEV && method != CRPFB_THRESHOLD_EMPIRICAL &&
+        method != CRPFB_THRESHOLD_AUTO)
+        return CRPFB_E_ARGUMENT;
+    if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
+    if (!cfg->front_end.adaptive) {
+        st = crpfb_threshold_find(cfg, noise_shape, &e);
+        return st != CRPFB_OK ? st : entry_lookup(e, pfa, method, out);
+    }
+    /* The adaptive front end is for noise nobody described: whatever
+     * noise_shape says, the largest threshold of the configuration's
+     * entries (every noise the table was made on). */
+    for (i = 0; i < crpfb__threshold_table_n; i++) {
+        e = &crpfb__threshold_table[i];
+        if (e->real_size != sizeof(crpfb_real) || !thr_same_config(&e->cfg, cfg))
+            continue;
+        st = entry_lookup(e, pfa, method, &v);
+        if (st != CRPFB_OK) return st;
+        best = found && best > v ? best : v;
+        found = 1;
+    }
+    if (!found) return CRPFB_E_NO_TABLE_ENTRY;
+    *out = best;
+    return CRPFB_OK;
 }

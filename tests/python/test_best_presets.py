@@ -43,14 +43,14 @@ def test_table_has_the_preset(lib, geometry):
     if lib.dtype != np.float32:
         pytest.skip("the table holds the float build's metrics")
     cfg = crpfb.Config.best(geometry, lib=lib)
-    gauss = crpfb.threshold_lookup(cfg, 1e-3, 1.0)
-    cgg = crpfb.threshold_lookup(cfg, 1e-3, 0.5)
-    # one detector for every noise: its two entries differ by a few per cent
-    assert math.isfinite(gauss) and abs(cgg / gauss - 1) < 0.05
-    assert crpfb.threshold_lookup(cfg, 1e-2, 1.0) < gauss
-    # a Detector without a threshold has the table's (the Gaussian entry)
+    # one threshold whatever the noise shape asked for (the largest of the entries)
+    v = [crpfb.threshold_lookup(cfg, 1e-3, shape, method="auto") for shape in (1.0, 0.5, 0.3)]
+    assert math.isfinite(v[0]) and v[0] == v[1] == v[2]
+    assert crpfb.threshold_lookup(cfg, 1e-2, 1.0, method="auto") < v[0]
+    # a Detector without a threshold has the table's, as crpfb-detect takes it
     det = crpfb.Detector(cfg, lib=lib)
-    assert det.threshold == pytest.approx(crpfb.threshold_lookup(cfg, DEFAULT_PFA, 1.0), rel=1e-6)
+    assert det.threshold == pytest.approx(
+        crpfb.threshold_lookup(cfg, DEFAULT_PFA, 1.0, method="auto"), rel=1e-6)
 
 
 def _noise(rng, n, kind):
@@ -65,15 +65,15 @@ def _noise(rng, n, kind):
     ("sim2", 1.0, 2500), ("sim2", 0.5, 2500), ("sim2", "impulsive", 1500),
     ("sim1", 1.0, 2000), ("sim3", 0.5, 2000)])
 def test_table_threshold_holds_on_fresh_noise(lib, geometry, kind, windows):
-    """Realised P_fa at the Gaussian entry's nominal 1e-2, on noise the table
-    never saw (and, for CGG(0.5) and impulses, on noise it was not made for),
+    """Realised P_fa at the table's nominal 1e-2 (as the tools take it), on
+    noise the table never saw (and, for impulses, on noise it was not made for),
     within the binomial band of the nominal rate. The paper's CRPFB at its
     own Gaussian entry, on the impulsive noise, is far outside (checked too,
     so the band can fail)."""
     if lib.dtype != np.float32:
         pytest.skip("the table holds the float build's metrics")
     cfg = crpfb.Config.best(geometry, lib=lib)
-    det = crpfb.Detector(cfg, lib=lib, threshold=crpfb.threshold_lookup(cfg, 1e-2, 1.0))
+    det = crpfb.Detector(cfg, lib=lib, threshold=crpfb.threshold_lookup(cfg, 1e-2, 1.0, "auto"))
     det.set_threads(2)
     rng = np.random.default_rng([windows, 77, int(geometry[-1])])
     n = cfg.window_length

@@ -215,6 +215,8 @@ static void test_table_lookup(void **state)
         assert_int_equal(crpfb_threshold_entry_gev(t, &g), CRPFB_OK);
         assert_int_equal(g.cov_ok, 1);
         assert_true(t->windows >= 10000 && t->gev_windows >= 10000);
+        if (t->cfg.front_end.adaptive)
+            continue; /* the lookup takes the largest of its entries: test_adaptive_lookup */
         for (j = 0; j < t->n_pfa; j++) {
             crpfb_real direct;
             double se;
@@ -306,6 +308,42 @@ static void test_table_has_paper_entries(void **state)
         assert_string_equal(e->name, names[i]);
         assert_true(e->windows >= 100000 && e->gev_windows >= 10000);
         assert_int_equal(e->n_pfa, 5);
+    }
+}
+
+/* A configuration with the adaptive front end is for unknown noise: every
+ * lookup, whatever noise_shape, gives the largest of its entries' values. */
+static void test_adaptive_lookup(void **state)
+{
+    static const char *geometries[] = {"best-sim1", "best-sim2", "best-sim3"};
+    size_t g, j;
+    (void)state;
+    if (crpfb_threshold_table_entry(0)->real_size != sizeof(crpfb_real))
+        skip();
+    for (g = 0; g < 3; g++) {
+        char name[32];
+        const crpfb_threshold_entry *a, *b;
+        snprintf(name, sizeof name, "%s/gauss", geometries[g]);
+        a = entry_named(name);
+        snprintf(name, sizeof name, "%s/cgg0.5", geometries[g]);
+        b = entry_named(name);
+        if (a == NULL || b == NULL) fail_msg("no entries for %s", geometries[g]);
+        assert_true(a->cfg.front_end.adaptive == 1);
+        for (j = 0; j < a->n_pfa; j++) {
+            const double shapes[] = {1.0, 0.5, 0.3};
+            size_t k;
+            for (k = 0; k < 3; k++) {
+                crpfb_real v;
+                assert_int_equal(crpfb_threshold_lookup(&a->cfg, shapes[k], a->pfa[j],
+                                                        CRPFB_THRESHOLD_GEV, &v), CRPFB_OK);
+                assert_true(v == (a->gev[j] > b->gev[j] ? a->gev[j] : b->gev[j]));
+                if (!isnan(a->emp[j])) {
+                    assert_int_equal(crpfb_threshold_lookup(&a->cfg, shapes[k], a->pfa[j],
+                                                            CRPFB_THRESHOLD_AUTO, &v), CRPFB_OK);
+                    assert_true(v == (a->emp[j] > b->emp[j] ? a->emp[j] : b->emp[j]));
+                }
+            }
+        }
     }
 }
 
@@ -418,6 +456,7 @@ int main(void)
         cmocka_unit_test(test_empirical_errors),
         cmocka_unit_test(test_table_lookup),
         cmocka_unit_test(test_table_has_paper_entries),
+        cmocka_unit_test(test_adaptive_lookup),
         cmocka_unit_test(test_table_check_metrics),
         cmocka_unit_test(test_table_regenerate_small_entry),
         cmocka_unit_test(test_tail_tiny_pfa),

@@ -1,5 +1,5 @@
 """Realised false-alarm rates of the best presets at their table thresholds
-(crpfb_threshold_lookup, Gaussian entry, nominal 1e-2 and 1e-3) on fresh
+(crpfb_threshold_lookup with CRPFB_THRESHOLD_AUTO, nominal 1e-2 and 1e-3) on fresh
 noise-only windows of several noises at random powers: the thresholds are to
 hold without calibration whatever the noise.
 
@@ -32,7 +32,7 @@ def run(geoms, noises, count, log=print):
     rows = []
     for geom in geoms:
         cfg = crpfb.Config.best(geom)
-        thr = {p: crpfb.threshold_lookup(cfg, p, 1.0) for p in PFAS}
+        thr = {p: crpfb.threshold_lookup(cfg, p, 1.0, method="auto") for p in PFAS}
         det = crpfb.Detector(cfg, threshold=thr[PFAS[0]])
         det.set_threads(1)
         for nz in noises:
@@ -54,8 +54,10 @@ def write(rows):
     OUT.mkdir(parents=True, exist_ok=True)
     (OUT / "table_pfa.json").write_text(json.dumps(rows, indent=1))
     lines = ["# The best presets' table thresholds on fresh noise", "",
-             "Realised false-alarm rate at the Gaussian entry's threshold "
-             "(`crpfb_threshold_lookup(cfg, 1.0, pfa)`), on noise-only windows the table never saw, "
+             "Realised false-alarm rate at the threshold the tools take from the table "
+             "(`crpfb_threshold_lookup(cfg, 1.0, pfa, CRPFB_THRESHOLD_AUTO)`: for the adaptive front end "
+             "the largest of the Gaussian and CGG(0.5) entries, empirical at 1e-2 and 1e-3), "
+             "on noise-only windows the table never saw, "
              "each at a random power (10^±3). Standard error of a rate p on n windows: "
              "sqrt(p (1 - p) / n). Produced by `python3 tools/research/table_pfa.py`.", "",
              "| geometry | noise | windows | nominal 1e-2 | ratio | nominal 1e-3 | ratio |",
