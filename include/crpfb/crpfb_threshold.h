@@ -138,9 +138,10 @@ crpfb_status crpfb_threshold_entry_gev(const crpfb_threshold_entry *e, crpfb_gev
 enum {
     CRPFB_THRESHOLD_GEV = 0,      /* from the GEV fit, any pfa in (0, 1) */
     CRPFB_THRESHOLD_EMPIRICAL = 1, /* tabulated pfa values only */
-    /* the empirical value where the entry has one (windows x pfa >= 100),
-     * else the GEV's: the fit to all metrics puts the 1e-3 threshold a
-     * little low (realised rates 1.1-1.4 x nominal), 100 exceedances do not */
+    /* what the tools use: the paper's GEV for configurations without the
+     * adaptive front end; with it, the empirical value where the entry has
+     * one (windows x pfa >= 100), else the GEV's (the fit to all metrics puts
+     * its 1e-3 threshold a little low: realised rates 1.1-1.4 x nominal) */
     CRPFB_THRESHOLD_AUTO = 2
 };
 
@@ -148,7 +149,7 @@ enum {
  * Threshold for cfg under noise of this shape at pfa, by method
  * CRPFB_THRESHOLD_GEV (the tabulated value when pfa is tabulated, else
  * crpfb_gev_threshold of the entry's fit), CRPFB_THRESHOLD_EMPIRICAL, or
- * CRPFB_THRESHOLD_AUTO (empirical where tabulated, else GEV: what the tools use).
+ * CRPFB_THRESHOLD_AUTO (what the tools use: see above).
  * For a configuration with the adaptive front end (front_end.adaptive, made
  * for noise nobody described) noise_shape is not used: the answer is the
  * largest threshold of the configuration's entries, one per noise the table

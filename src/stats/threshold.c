@@ -312,9 +312,13 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
         method != CRPFB_THRESHOLD_AUTO)
         return CRPFB_E_ARGUMENT;
     if (!(pfa > 0.0 && pfa < 1.0)) return CRPFB_E_PFA;
-    if (!cfg->front_end.adaptive) {
+    if (!cfg->front_end.adaptive) { /* auto: the paper's GEV thresholds */
         st = crpfb_threshold_find(cfg, noise_shape, &e);
-        return st != CRPFB_OK ? st : entry_lookup(e, pfa, method, out);
+        return st != CRPFB_OK ? st
+                              : entry_lookup(e, pfa,
+                                             method == CRPFB_THRESHOLD_AUTO ? CRPFB_THRESHOLD_GEV
+                                                                            : method,
+                                             out);
     }
     /* The adaptive front end is for noise nobody described: whatever
      * noise_shape says, the largest threshold of the configuration's

@@ -32,7 +32,8 @@ def test_struct_mismatch_refused(lib, monkeypatch):
     the error naming the struct and the field."""
     monkeypatch.setitem(_lib.MIRRORS, "crpfb_result", _lib.RESULT_SPEC[:-1])
     monkeypatch.setattr(_lib, "RESULT_SPEC", _lib.RESULT_SPEC[:-1])
-    with pytest.raises(crpfb.CrpfbAbiError, match=r"struct layout.*crpfb_result\.tv"):
+    with pytest.raises(crpfb.CrpfbAbiError,
+                       match=r"struct layout.*crpfb_result\.front_end_shape"):
         binding.Library(lib.path)
 
 

@@ -229,10 +229,10 @@ static void test_table_lookup(void **state)
             assert_int_equal(crpfb_gev_threshold_se(&g, t->pfa[j], &se), CRPFB_OK);
             assert_true(se > 0 && se < 0.1 * t->gev[j]);
             if (j > 0) assert_true(t->gev[j] > t->gev[j - 1]);
-            /* auto: the empirical value where there is one, else the GEV's */
+            /* auto, without the adaptive front end: the paper's GEV */
             assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, t->pfa[j],
                                                     CRPFB_THRESHOLD_AUTO, &v), CRPFB_OK);
-            assert_true(v == (crpfb_real)(isnan(t->emp[j]) ? t->gev[j] : t->emp[j]));
+            assert_true(v == (crpfb_real)t->gev[j]);
             if ((double)t->windows * t->pfa[j] >= 100) {
                 assert_int_equal(crpfb_threshold_lookup(&t->cfg, t->noise_shape, t->pfa[j],
                                                         CRPFB_THRESHOLD_EMPIRICAL, &v), CRPFB_OK);

@@ -26,7 +26,8 @@ DEFAULT_NOISE_SHAPE = 1.0
 def threshold_lookup(cfg, pfa: float, noise_shape: float = 1.0, method: str = "gev") -> float:
     """crpfb_threshold_lookup: the precomputed threshold for cfg (a Config) under
     noise of this shape (1 Gaussian, 0.5 CGG) at pfa, by method "gev",
-    "empirical" or "auto" (empirical where tabulated, else GEV). CrpfbError CRPFB_E_NO_TABLE_ENTRY for a configuration the
+    "empirical" or "auto" (the tools' choice: the paper's GEV, and for the
+    adaptive front end the empirical value where tabulated). CrpfbError CRPFB_E_NO_TABLE_ENTRY for a configuration the
     table does not hold, CRPFB_E_PFA for pfa outside (0, 1)."""
     lib = cfg._lib
     lib.require(THRESHOLD)
@@ -44,8 +45,8 @@ def threshold_lookup(cfg, pfa: float, noise_shape: float = 1.0, method: str = "g
 def table_threshold(cfg, pfa: float = DEFAULT_PFA,
                     noise_shape: float = DEFAULT_NOISE_SHAPE) -> Optional[float]:
     """The table's threshold for cfg at pfa under this noise, as crpfb-detect
-    takes it (method "auto": the empirical value where the table has one,
-    else the GEV's), or None when the table has no entry for cfg (other
+    takes it (method "auto": the paper's GEV; for the adaptive front end the
+    empirical value where the table has one), or None when the table has no entry for cfg (other
     errors raise)."""
     try:
         return threshold_lookup(cfg, pfa, noise_shape, method="auto")
