@@ -83,7 +83,10 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *ke
 /* order: by key, then by index (so equal keys keep the window's order) */
 static int before(const double *key, uint32_t a, uint32_t b)
 {
-    return key[a] < key[b] || (key[a] == key[b] && a < b);
+    const double ka = key[a], kb = key[b];
+    if (ka != kb)
+        return ka < kb;
+    return a < b; /* (indices of the window, not bounds) */
 }
 
 static void sift(uint32_t *order, const double *key, size_t root, size_t end)

@@ -5,7 +5,7 @@ s2, T = 1 s), in several noises, at P_fa = 1e-3.
 Two thresholds per detector and noise: the tail estimate
 (crpfb_threshold_tail) from --h0-cal noise-only windows of that noise (what
 calibration on the data would give), and the table's (crpfb_threshold_lookup,
-Gaussian entry) where the table has one; the realised P_fa of both is counted
+CRPFB_THRESHOLD_AUTO, as the tools take it) where the table has one; the realised P_fa of both is counted
 on --h0-check other noise-only windows. Pd at the calibrated threshold on
 --h1 signals per point; the same windows for both detectors.
 
@@ -61,7 +61,7 @@ def windows(geom, n, count, seed, shape, snr=None):
 
 def table(cfg):
     try:
-        return crpfb.threshold_lookup(cfg, PFA, 1.0)
+        return crpfb.threshold_lookup(cfg, PFA, 1.0, method="auto")  # as the tools
     except crpfb.CrpfbError:
         return None
 
