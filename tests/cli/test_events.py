@@ -383,6 +383,9 @@ def test_frequency_of_each_capture(tmp_path, run):
     ("order", None, "increasing core:sample_start"),
 ])
 def test_bad_frequencies_and_captures(tmp_path, run, where, value, words):
+    """crpfb-detect refuses them with one line naming the file (exit 1), and
+    crpfb.recordings refuses them the same way (RecordingError)."""
+    from crpfb.recordings import RecordingError, open_recording
     (tmp_path / "b.sigmf-data").write_bytes(_noise(1, 2000).tobytes())
     g = '"core:datatype": "cf32_le", "core:sample_rate": 512'
     caps = '[{"core:sample_start": 0}]'
@@ -399,3 +402,6 @@ def test_bad_frequencies_and_captures(tmp_path, run, where, value, words):
     assert r.returncode == 1 and r.stdout == b""
     err = r.stderr.decode()
     assert len(err.splitlines()) == 1 and "b.sigmf-meta" in err and words in err, err
+    with pytest.raises(RecordingError, match="b.sigmf-meta") as e:
+        open_recording(tmp_path / "b.sigmf-meta")
+    assert words in str(e.value)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import crpfb
-from crpfb.recordings import RecordingError, mix_down, open_recording
+from crpfb.recordings import mix_down, open_recording
 
 from test_events import ARGS, _all, _calls, _noise, _of, _recording
 
@@ -107,30 +107,3 @@ def test_capture_frequencies_as_the_cli_reads_them(tmp_path):
     raw = tmp_path / "c.cf32"
     raw.write_bytes(_noise(7, 600).tobytes())
     assert open_recording(raw).frequency(0) == 0.0
-
-
-@pytest.mark.parametrize("where, value, words", [
-    ("global", "\"1e6\"", "core:frequency in \"global\""),
-    ("capture", "null", "core:frequency of a capture"),
-    ("capture", "1e999", "core:frequency of a capture"),
-    ("start", "-1", "core:sample_start"),
-    ("order", None, "increasing core:sample_start"),
-])
-def test_bad_captures_refused_as_the_cli_refuses_them(tmp_path, run, where, value, words):
-    (tmp_path / "b.sigmf-data").write_bytes(_noise(1, 2000).tobytes())
-    g = '"core:datatype": "cf32_le", "core:sample_rate": 512'
-    caps = '[{"core:sample_start": 0}]'
-    if where == "global":
-        g += ', "core:frequency": %s' % value
-    elif where == "capture":
-        caps = '[{"core:sample_start": 0, "core:frequency": %s}]' % value
-    elif where == "start":
-        caps = '[{"core:sample_start": %s}]' % value
-    else:
-        caps = '[{"core:sample_start": 100}, {"core:sample_start": 100}]'
-    (tmp_path / "b.sigmf-meta").write_text('{"global": {%s}, "captures": %s}' % (g, caps))
-    r = run("--filters", 64, "--threshold", 30, tmp_path / "b.sigmf-meta")
-    assert r.returncode == 1 and words in r.stderr.decode()
-    with pytest.raises(RecordingError, match="b.sigmf-meta") as e:
-        open_recording(tmp_path / "b.sigmf-meta")
-    assert words in str(e.value)
