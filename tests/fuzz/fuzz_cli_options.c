@@ -167,7 +167,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         argc = build_argv(data, size, argv[k], store[k]);
         memset(err[k], 'x', sizeof err[k]);
         rc[k] = options_parse(&o[k], argc, argv[k], err[k], sizeof err[k]);
-        FZ_CHECK(rc[k] == OPTIONS_OK || rc[k] == OPTIONS_HELP || rc[k] == OPTIONS_BAD, "rc %d", rc[k]);
+        FZ_CHECK(rc[k] == OPTIONS_OK || rc[k] == OPTIONS_HELP || rc[k] == OPTIONS_BAD ||
+                     rc[k] == OPTIONS_VERSION, "rc %d", rc[k]);
         if (rc[k] == OPTIONS_BAD) {
             size_t i, n = strlen(err[k]);
             FZ_CHECK(n > 0, "empty message");
