@@ -6,7 +6,9 @@
 #   make firmware-test   golden vectors under qemu-system-arm (in make test
 #                        when arm-none-eabi-gcc and qemu-system-arm are found)
 #   make footprint       key=value lines: code size, workspace, stack,
-#                        instructions per sim2 window (QEMU -icount shift=0)
+#                        instructions per sim2 window (QEMU -icount shift=0),
+#                        and the grid map's FFT beside CMSIS-DSP's
+#                        (m4.fft.*, mk/firmware_cmsis.mk)
 #
 # Options: M4_PREFIX=arm-none-eabi-  QEMU_ARM=qemu-system-arm  QEMU_TIMEOUT=600
 
@@ -146,6 +148,7 @@ footprint: firmware $(M4_BUILD)/golden-O2plain.elf $(M4_BUILD)/empty.elf $(M4_BU
 	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt $(M4_BUILD)/footprint-run-O2plain.txt | \
 	  grep -v '^m4.detector_image_text_bytes'
 	@$(MAKE) --no-print-directory footprint-images
+	@$(MAKE) --no-print-directory -s fft-compare-keys
 
 # The detector path's code in each feature set (CRPFB_WITH_*): the
 # paper-only firmware, the best detector's, and this build with every
