@@ -57,7 +57,8 @@ $(CMSIS_M4_BUILD)/fft_size%.elf: $(M4_PORT_OBJ) $(CMSIS_M4_BUILD)/fft_size%.o $(
 	  $(CMSIS_M4_BUILD)/fft_size$*.o $(CMSIS_M4_BUILD)/libcmsisfft.a $(M4_LDLIBS)
 
 .PHONY: fft-compare
-fft-compare: $(CMSIS_M4_BUILD)/fft_bench.elf $(CMSIS_M4_BUILD)/fft_size0.elf $(CMSIS_M4_BUILD)/fft_size1.elf $(CMSIS_M4_BUILD)/fft_size2.elf
+fft-compare: $(CMSIS_M4_BUILD)/fft_bench.elf $(CMSIS_M4_BUILD)/fft_size0.elf $(CMSIS_M4_BUILD)/fft_size1.elf $(CMSIS_M4_BUILD)/fft_size2.elf \
+             $(M4_BUILD)/golden.elf $(M4_BUILD)/empty.elf $(M4_BUILD)/detector-O2.elf fft-compare-images
 	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
 	  -kernel $(CMSIS_M4_BUILD)/fft_bench.elf > $(CMSIS_M4_BUILD)/fft_bench.txt || \
 	  { cat $(CMSIS_M4_BUILD)/fft_bench.txt; echo "fft-compare: the bench failed"; exit 1; }
@@ -66,6 +67,19 @@ fft-compare: $(CMSIS_M4_BUILD)/fft_bench.elf $(CMSIS_M4_BUILD)/fft_size0.elf $(C
 	o=$$($(M4_SIZE) $(CMSIS_M4_BUILD)/fft_size1.elf | awk 'NR == 2 { print $$1 }'); \
 	c=$$($(M4_SIZE) $(CMSIS_M4_BUILD)/fft_size2.elf | awk 'NR == 2 { print $$1 }'); \
 	echo "m4.fft.own.text_bytes=$$((o - e))"; echo "m4.fft.cmsis.text_bytes=$$((c - e))"
+	@# the whole grid window (sim2, M = 2000: the larger of the two measured
+	@# windows) and the detector image, this build against CRPFB_WITH_CMSIS_FFT
+	@for v in own cmsis; do \
+	  b=$$(if [ $$v = own ]; then echo $(M4_BUILD); else echo $(CMSIS_CFG_BUILD)/m4; fi); \
+	  timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off -kernel $$b/golden.elf \
+	    > $(CMSIS_M4_BUILD)/golden-$$v.txt || { tail -5 $(CMSIS_M4_BUILD)/golden-$$v.txt; \
+	    echo "fft-compare: the golden run ($$v) failed"; exit 1; }; \
+	  grep -E '^m4\.grid_sim2_M2000_N1_[^.]*\.instructions=' $(CMSIS_M4_BUILD)/golden-$$v.txt | tr -d '\r' | \
+	    cut -d= -f2 | sort -n | tail -1 | awk -v v=$$v '{ printf "m4.fft.%s.sim2.grid.instructions_per_window=%d\n", v, $$1 }'; \
+	  e=$$($(M4_SIZE) $$b/empty.elf | awk 'NR == 2 { print $$1 }'); \
+	  d=$$($(M4_SIZE) $$b/detector-O2.elf | awk 'NR == 2 { print $$1 }'); \
+	  echo "m4.fft.$$v.detector_image_text_bytes.O2=$$((d - e))"; \
+	done
 
 # make footprint's part: the keys alone; without CMSIS-DSP (no network, no
 # pip) a note instead of a failure
@@ -76,3 +90,28 @@ fft-compare-keys:
 	else \
 	  tail -5 $(M4_BUILD)/fft-compare.txt >&2; echo "m4.fft.compare=unavailable (make fft-compare failed)"; \
 	fi
+
+# The firmware with CRPFB_WITH_CMSIS_FFT (tests/configs/m4_cmsis.h) in its own
+# build folder: the golden vectors under QEMU, then its grid window's
+# instructions and detector image text beside this build's.
+CMSIS_CFG_BUILD := $(BUILD)/configs/m4_cmsis
+CMSIS_CFG_ARGS  = BUILD=$(CMSIS_CFG_BUILD) M4_CONFIG=tests/configs/m4_cmsis.h \
+                  M4_EXTRA_CFLAGS="-isystem $(abspath $(CMSIS_DSP_DIR))/Include -D__GNUC_PYTHON__" \
+                  M4_LDLIBS="$(abspath $(CMSIS_M4_BUILD)/libcmsisfft.a) -lm -lc -lgcc"
+.PHONY: firmware-test-cmsis
+firmware-test-cmsis: $(CMSIS_M4_BUILD)/libcmsisfft.a
+	$(MAKE) --no-print-directory $(CMSIS_CFG_ARGS) firmware-test
+
+# that build's images for fft-compare (golden vectors, detector path)
+.PHONY: fft-compare-images
+fft-compare-images: $(CMSIS_M4_BUILD)/libcmsisfft.a
+	@$(MAKE) --no-print-directory -s $(CMSIS_CFG_ARGS) $(CMSIS_CFG_BUILD)/m4/golden.elf \
+	  $(CMSIS_CFG_BUILD)/m4/empty.elf $(CMSIS_CFG_BUILD)/m4/detector-O2.elf
+
+# make test: the CRPFB_WITH_CMSIS_FFT firmware's golden vectors too (fetches
+# CMSIS-DSP with pip the first time)
+ifneq ($(shell command -v $(M4_CC) 2>/dev/null),)
+ifneq ($(shell command -v $(QEMU_ARM) 2>/dev/null),)
+TEST_EXTRA += firmware-test-cmsis
+endif
+endif

@@ -28,6 +28,12 @@
  *                       every filter and step (P K M uint32 more workspace),
  *                       so a window costs only the power maps and look-ups;
  *                       0: the trajectories are drawn again every window
+ *   CRPFB_WITH_CMSIS_FFT  0 (default): the grid map's own FFT; N, a power of
+ *                       two from 16 to 4096: CMSIS-DSP's arm_cfft_f32 for the
+ *                       maps of N samples per subinterval (the own FFT for
+ *                       other lengths). Float builds without vector kernels
+ *                       (Cortex-M); CMSIS-DSP's Include/ on the path and its
+ *                       FFT linked (port/README.md). Not (ABI).
  *
  * Features a build carries (each 1 by default; 0 leaves its code out of the
  * image, and a configuration asking for it is refused by
@@ -107,6 +113,9 @@
 #endif
 #ifndef CRPFB_FRONT_END_ANY_SHAPE
 #define CRPFB_FRONT_END_ANY_SHAPE 1
+#endif
+#ifndef CRPFB_WITH_CMSIS_FFT
+#define CRPFB_WITH_CMSIS_FFT 0
 #endif
 
 /* Segments inside the workspace start on this boundary (relative to its base). */

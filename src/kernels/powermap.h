@@ -19,6 +19,20 @@
 #define CRPFB__PM_BATCH 1
 #endif
 
+/* CRPFB_WITH_CMSIS_FFT: arm_cfft_f32 for the maps of that many samples,
+ * one transform per residue (it has no lanes), so only where a batch is
+ * one row, and only in float. */
+#if CRPFB_WITH_CMSIS_FFT
+#if CRPFB__PM_BATCH != 1 || defined(CRPFB_DOUBLE)
+#error "CRPFB_WITH_CMSIS_FFT: float builds without vector kernels only"
+#endif
+#include "arm_const_structs.h"
+#define CRPFB__PM_CAT2(a, b) a##b
+#define CRPFB__PM_CAT(a, b) CRPFB__PM_CAT2(a, b)
+/* the instance of that length alone: its tables are the only ones linked */
+#define CRPFB__PM_CMSIS (&CRPFB__PM_CAT(arm_cfft_sR_f32_len, CRPFB_WITH_CMSIS_FFT))
+#endif
+
 /* Reals of the constant tables (crpfb__powermap_tables) and of the work
  * space of crpfb__powermap, for L samples and R residues. */
 #define CRPFB__PM_TABLE_REALS(L, R) \
@@ -28,7 +42,10 @@
 
 /* The tables of (L, R, ts, dc): per sample n and lane r B + b, the chirp
  * step of row b times the residue twiddle, exp(-j 2 pi (b dc tau_n^2 / 2 +
- * r n / (R L))); and the L-point DFT's roots of unity. */
+ * r n / (R L))); and the L-point DFT's roots of unity. With
+ * CRPFB_WITH_CMSIS_FFT == L, the permutation slot holds where arm_cfft_f32
+ * leaves bin q without its bit-reversal pass (the map reads the bins from
+ * there, so the pass is not run). */
 void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
                             crpfb_real *tab);
 

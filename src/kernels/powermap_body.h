@@ -151,6 +151,32 @@ static void power(const crpfb_real *restrict xr, const crpfb_real *restrict xi, 
         out[l] = (xr[l] * xr[l] + xi[l] * xi[l]) * inv_L;
 }
 
+#if CRPFB_WITH_CMSIS_FFT
+/* One chirp row with arm_cfft_f32 (CRPFB_WITH_CMSIS_FFT == L): residue r's
+ * sequence interleaved in y + 2 L r, one in-place transform per residue
+ * without the bit-reversal pass; bin q read from entry g[q]. */
+static void pm_row_cmsis(const crpfb_real *restrict er, const crpfb_real *restrict ei, uint32_t L,
+                         uint32_t R, const crpfb_real *restrict ur, const crpfb_real *restrict ui,
+                         const uint32_t *restrict g, crpfb_real inv_L, crpfb_real *restrict y,
+                         crpfb_real *restrict out)
+{
+    uint32_t n, r, q;
+    for (n = 0; n < L; n++)
+        for (r = 0; r < R; r++) {
+            const size_t l = (size_t)n * R + r, at = 2 * ((size_t)r * L + n);
+            y[at] = er[n] * ur[l] - ei[n] * ui[l];
+            y[at + 1] = er[n] * ui[l] + ei[n] * ur[l];
+        }
+    for (r = 0; r < R; r++)
+        arm_cfft_f32(CRPFB__PM_CMSIS, y + (size_t)2 * L * r, 0, 0);
+    for (q = 0; q < L; q++)
+        for (r = 0; r < R; r++) {
+            const crpfb_real *x = y + 2 * ((size_t)r * L + g[q]);
+            out[(size_t)q * R + r] = (x[0] * x[0] + x[1] * x[1]) * inv_L;
+        }
+}
+#endif
+
 static void powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc,
                      int32_t j0, uint32_t rows, const crpfb_real *tab, crpfb_real *map,
                      crpfb_real *work)
@@ -169,6 +195,12 @@ static void powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts,
     for (row = 0; row < rows; row += CRPFB__PM_BATCH) {
         crpfb_real *out = map + (size_t)row * nf;
         dechirp(z, L, ts, (crpfb_real)(j0 + (int32_t)row) * dc, er, ei);
+#if CRPFB_WITH_CMSIS_FFT
+        if (L == CRPFB_WITH_CMSIS_FFT) {
+            pm_row_cmsis(er, ei, L, R, ur, ui, perm, inv_L, yr, out);
+            continue;
+        }
+#endif
         for (n = 0; n < L; n++) {
             const size_t at = (size_t)perm[n] * lanes;
             spread(er[n], ei[n], ur + (size_t)n * lanes, ui + (size_t)n * lanes, lanes, yr + at,
