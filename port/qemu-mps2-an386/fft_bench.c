@@ -33,6 +33,18 @@
 #define ROWS 166u        /* chirp rows of one sim2 window */
 #define MAPS 16u         /* subintervals (maps) per window */
 #define REF_ROWS 16u     /* rows checked against the double DFT */
+#ifndef FFT_KEY
+#define FFT_KEY "m4"     /* key prefix: the board's core */
+#endif
+
+/* Helium (MVE) builds of CMSIS-DSP take their instance from the length's
+ * init function (rearranged twiddles); the others a constant one */
+#if defined(ARM_MATH_MVEF) && !defined(ARM_MATH_AUTOVECTORIZE)
+static arm_cfft_instance_f32 cfft_inst;
+#define CFFT (&cfft_inst)
+#else
+#define CFFT (&arm_cfft_sR_f32_len32)
+#endif
 
 static float own_re[ROWS][FL * FR], own_im[ROWS][FL * FR]; /* [row][n * R + r] */
 static float cm[ROWS][FR][2 * FL];                          /* [row][r][2 n + {0, 1}] */
@@ -58,11 +70,11 @@ static double cabs2(double re, double im) { return sqrt(re * re + im * im); }
 static uint32_t gather[FL];
 static void set_gather(int bit_reversed)
 {
-    const uint16_t *sw = arm_cfft_sR_f32_len32.pBitRevTable;
+    const uint16_t *sw = CFFT->pBitRevTable;
     uint32_t i, n;
     for (n = 0; n < FL; n++)
         gather[n] = n;
-    for (i = 0; bit_reversed && i + 1 < arm_cfft_sR_f32_len32.bitRevLength; i += 2) {
+    for (i = 0; bit_reversed && i + 1 < CFFT->bitRevLength; i += 2) {
         const uint32_t u = (uint32_t)sw[i] >> 3, v = (uint32_t)sw[i + 1] >> 3, t = gather[u];
         gather[u] = gather[v];
         gather[v] = t;
@@ -153,6 +165,10 @@ int main(void)
     const uint32_t L = run_L, R = run_R;
     uint32_t row, r, n, t_own, t_cmsis, t_cmsis_br;
 
+#if defined(ARM_MATH_MVEF) && !defined(ARM_MATH_AUTOVECTORIZE)
+    if (arm_cfft_init_32_f32(&cfft_inst) != ARM_MATH_SUCCESS)
+        m4_exit(2);
+#endif
     /* ts and dc only shape the dechirp tables, unused here */
     crpfb__powermap_tables(FL, FR, (crpfb_real)(1.0 / 512.0), (crpfb_real)32.0, tab);
     for (n = 0; n < FL; n++) {
@@ -178,7 +194,7 @@ int main(void)
     m4_timer_start();
     for (row = 0; row < ROWS; row++)
         for (r = 0; r < FR; r++)
-            arm_cfft_f32(&arm_cfft_sR_f32_len32, cm[row][r], 0, 1);
+            arm_cfft_f32(CFFT, cm[row][r], 0, 1);
     t_cmsis_br = m4_timer_ticks();
     set_gather(0);
     check(&d_br, &own_err, &cmsis_err_br);
@@ -188,7 +204,7 @@ int main(void)
     m4_timer_start();
     for (row = 0; row < ROWS; row++)
         for (r = 0; r < FR; r++)
-            arm_cfft_f32(&arm_cfft_sR_f32_len32, cm[row][r], 0, 0);
+            arm_cfft_f32(CFFT, cm[row][r], 0, 0);
     t_cmsis = m4_timer_ticks();
     set_gather(1);
     check(&d, &own_err2, &cmsis_err);
@@ -198,20 +214,22 @@ int main(void)
     m4_printf("# the grid map's FFTs: L=%u, R=%u FFTs per chirp row, %u rows per sim2 window (%u maps)\n",
               FL, FR, ROWS, MAPS);
     m4_printf("# instructions: QEMU -icount shift=0, CMSDK timer 0 (guest instructions, not cycles)\n");
-    m4_printf("m4.fft.timer_instructions_per_tick=%.3f\n", ipt);
-    m4_printf("m4.fft.L=%u\nm4.fft.R=%u\nm4.fft.rows_per_window=%u\n", FL, FR, ROWS);
-    m4_printf("m4.fft.own.instructions_per_window=%lu\n", insns(t_own, ipt, 1));
-    m4_printf("m4.fft.cmsis.instructions_per_window=%lu\n", insns(t_cmsis, ipt, 1));
-    m4_printf("m4.fft.own.instructions_per_map=%lu\n", insns(t_own, ipt, MAPS));
-    m4_printf("m4.fft.cmsis.instructions_per_map=%lu\n", insns(t_cmsis, ipt, MAPS));
-    m4_printf("m4.fft.own.instructions_per_fft=%lu\n", insns(t_own, ipt, ROWS * FR));
-    m4_printf("m4.fft.cmsis.instructions_per_fft=%lu\n", insns(t_cmsis, ipt, ROWS * FR));
-    m4_printf("m4.fft.cmsis_bitrev.instructions_per_fft=%lu\n", insns(t_cmsis_br, ipt, ROWS * FR));
-    m4_printf("m4.fft.cmsis_over_own=%.3f\n", t_own ? (double)t_cmsis / (double)t_own : 0.0);
-    m4_printf("m4.fft.cmsis_bitrev_over_own=%.3f\n", t_own ? (double)t_cmsis_br / (double)t_own : 0.0);
-    m4_printf("m4.fft.max_rel_diff=%.3e\n", d);
-    m4_printf("m4.fft.own.max_rel_err_vs_double_dft=%.3e\n", own_err);
-    m4_printf("m4.fft.cmsis.max_rel_err_vs_double_dft=%.3e\n", cmsis_err);
+    m4_printf("%s.fft.timer_instructions_per_tick=%.3f\n", FFT_KEY, ipt);
+    m4_printf("%s.fft.L=%u\n", FFT_KEY, FL);
+    m4_printf("%s.fft.R=%u\n", FFT_KEY, FR);
+    m4_printf("%s.fft.rows_per_window=%u\n", FFT_KEY, ROWS);
+    m4_printf("%s.fft.own.instructions_per_window=%lu\n", FFT_KEY, insns(t_own, ipt, 1));
+    m4_printf("%s.fft.cmsis.instructions_per_window=%lu\n", FFT_KEY, insns(t_cmsis, ipt, 1));
+    m4_printf("%s.fft.own.instructions_per_map=%lu\n", FFT_KEY, insns(t_own, ipt, MAPS));
+    m4_printf("%s.fft.cmsis.instructions_per_map=%lu\n", FFT_KEY, insns(t_cmsis, ipt, MAPS));
+    m4_printf("%s.fft.own.instructions_per_fft=%lu\n", FFT_KEY, insns(t_own, ipt, ROWS * FR));
+    m4_printf("%s.fft.cmsis.instructions_per_fft=%lu\n", FFT_KEY, insns(t_cmsis, ipt, ROWS * FR));
+    m4_printf("%s.fft.cmsis_bitrev.instructions_per_fft=%lu\n", FFT_KEY, insns(t_cmsis_br, ipt, ROWS * FR));
+    m4_printf("%s.fft.cmsis_over_own=%.3f\n", FFT_KEY, t_own ? (double)t_cmsis / (double)t_own : 0.0);
+    m4_printf("%s.fft.cmsis_bitrev_over_own=%.3f\n", FFT_KEY, t_own ? (double)t_cmsis_br / (double)t_own : 0.0);
+    m4_printf("%s.fft.max_rel_diff=%.3e\n", FFT_KEY, d);
+    m4_printf("%s.fft.own.max_rel_err_vs_double_dft=%.3e\n", FFT_KEY, own_err);
+    m4_printf("%s.fft.cmsis.max_rel_err_vs_double_dft=%.3e\n", FFT_KEY, cmsis_err);
     /* float FFTs of 32 points: a few ulp of the peak (2^-24 = 6e-8) */
     m4_exit(own_err < 1e-5 && cmsis_err < 1e-5 && d < 1e-5 ? 0 : 1);
 }
