@@ -33,8 +33,10 @@ M4_LIB_SRC    := $(call crpfb_sources_for,other)
 M4_LIB_CFLAGS := $(M4_ARCH) $(WARN) -ffp-contract=fast -fno-math-errno \
                  -ffunction-sections -fdata-sections -fstack-usage -Wstack-usage=512 \
                  -Iinclude -Isrc -DCRPFB_MAX_THREADS=1 $(M4_CONFIG_DEF) $(M4_EXTRA_CFLAGS)
+# M4_APP_EXTRA: for the port's and tests' files (another board's timer)
+M4_APP_EXTRA  ?=
 M4_APP_CFLAGS := $(M4_ARCH) $(WARN_APP) -Wpedantic -O2 -ffunction-sections \
-                 -fdata-sections -Iinclude -I$(M4_PORT) -Itests/target $(M4_CONFIG_DEF)
+                 -fdata-sections -Iinclude -I$(M4_PORT) -Itests/target $(M4_CONFIG_DEF) $(M4_APP_EXTRA)
 M4_LDFLAGS    := $(M4_ARCH) -nostartfiles -T$(M4_PORT)/mps2_an386.ld
 M4_LDLIBS     := -lm -lc -lgcc
 

@@ -274,11 +274,30 @@ void m4_printf(const char *fmt, ...)
 
 /* ---- timer 0 as instruction counter ------------------------------------- */
 
+static uint32_t timer_start_value;
+
+#ifdef CRPFB_PORT_SYSTICK
+/* Boards without mps2-an386's CMSDK timer (mps3-an547): the core's SysTick,
+ * a 24-bit down counter on the processor clock (no interrupt); a
+ * measurement must stay under 2^24 ticks. */
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+
+void m4_timer_start(void)
+{
+    SYST_CSR = 0;
+    SYST_RVR = 0xFFFFFFu;
+    SYST_CVR = 0; /* any write reloads */
+    SYST_CSR = 5u; /* enable, processor clock, no interrupt */
+    timer_start_value = SYST_CVR;
+}
+
+uint32_t m4_timer_ticks(void) { return (timer_start_value - SYST_CVR) & 0xFFFFFFu; }
+#else
 #define TIMER0_CTRL (*(volatile uint32_t *)0x40000000u)
 #define TIMER0_VALUE (*(volatile uint32_t *)0x40000004u)
 #define TIMER0_RELOAD (*(volatile uint32_t *)0x40000008u)
-
-static uint32_t timer_start_value;
 
 void m4_timer_start(void)
 {
@@ -290,6 +309,7 @@ void m4_timer_start(void)
 }
 
 uint32_t m4_timer_ticks(void) { return timer_start_value - TIMER0_VALUE; }
+#endif
 
 double m4_timer_calibrate(void)
 {

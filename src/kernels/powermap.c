@@ -64,11 +64,12 @@ void crpfb__powermap_tables(uint32_t L, uint32_t R, crpfb_real ts, crpfb_real dc
      * (byte offsets / 4 = float index); played on the indices, it says which
      * raw output entry is bin q */
     if (L == CRPFB_WITH_CMSIS_FFT) {
-        const uint16_t *sw = CRPFB__PM_CMSIS->pBitRevTable;
+        CRPFB__PM_CMSIS_INSTANCE(S);
+        const uint16_t *sw = S->pBitRevTable;
         uint32_t i;
         for (n = 0; n < L; n++)
             perm[n] = n;
-        for (i = 0; i + 1 < CRPFB__PM_CMSIS->bitRevLength; i += 2) {
+        for (i = 0; i + 1 < S->bitRevLength; i += 2) {
             const uint32_t u = (uint32_t)sw[i] >> 3, v = (uint32_t)sw[i + 1] >> 3, t = perm[u];
             perm[u] = perm[v];
             perm[v] = t;

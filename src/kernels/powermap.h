@@ -29,8 +29,19 @@
 #include "arm_const_structs.h"
 #define CRPFB__PM_CAT2(a, b) a##b
 #define CRPFB__PM_CAT(a, b) CRPFB__PM_CAT2(a, b)
-/* the instance of that length alone: its tables are the only ones linked */
-#define CRPFB__PM_CMSIS (&CRPFB__PM_CAT(arm_cfft_sR_f32_len, CRPFB_WITH_CMSIS_FFT))
+/* S: the instance of that length alone (its tables are the only ones
+ * linked). CMSIS-DSP's Helium (MVE) code has no constant instances: its
+ * length's init function fills a local one (a few instructions per map). */
+#if defined(ARM_MATH_MVEF) && !defined(ARM_MATH_AUTOVECTORIZE)
+#define CRPFB__PM_CMSIS_INSTANCE(S)                                                         \
+    arm_cfft_instance_f32 S##_filled;                                                       \
+    const arm_cfft_instance_f32 *const S =                                                  \
+        (CRPFB__PM_CAT(CRPFB__PM_CAT(arm_cfft_init_, CRPFB_WITH_CMSIS_FFT), _f32)(&S##_filled), \
+         &S##_filled)
+#else
+#define CRPFB__PM_CMSIS_INSTANCE(S) \
+    const arm_cfft_instance_f32 *const S = &CRPFB__PM_CAT(arm_cfft_sR_f32_len, CRPFB_WITH_CMSIS_FFT)
+#endif
 #endif
 
 /* Reals of the constant tables (crpfb__powermap_tables) and of the work

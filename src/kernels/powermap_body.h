@@ -157,7 +157,8 @@ static void power(const crpfb_real *restrict xr, const crpfb_real *restrict xi, 
  * without the bit-reversal pass; bin q read from entry g[q]. */
 static void pm_row_cmsis(const crpfb_real *restrict er, const crpfb_real *restrict ei, uint32_t L,
                          uint32_t R, const crpfb_real *restrict ur, const crpfb_real *restrict ui,
-                         const uint32_t *restrict g, crpfb_real inv_L, crpfb_real *restrict y,
+                         const uint32_t *restrict g, crpfb_real inv_L,
+                         const arm_cfft_instance_f32 *S, crpfb_real *restrict y,
                          crpfb_real *restrict out)
 {
     uint32_t n, r, q;
@@ -168,7 +169,7 @@ static void pm_row_cmsis(const crpfb_real *restrict er, const crpfb_real *restri
             y[at + 1] = er[n] * ui[l] + ei[n] * ur[l];
         }
     for (r = 0; r < R; r++)
-        arm_cfft_f32(CRPFB__PM_CMSIS, y + (size_t)2 * L * r, 0, 0);
+        arm_cfft_f32(S, y + (size_t)2 * L * r, 0, 0);
     for (q = 0; q < L; q++)
         for (r = 0; r < R; r++) {
             const crpfb_real *x = y + 2 * ((size_t)r * L + g[q]);
@@ -191,13 +192,16 @@ static void powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts,
     crpfb_real *yr = work, *yi = yr + (size_t)L * lanes;
     crpfb_real *xr = yi + (size_t)L * lanes, *xi = xr + lanes, *er = xi + lanes, *ei = er + L;
     uint32_t n, q, row;
+#if CRPFB_WITH_CMSIS_FFT
+    CRPFB__PM_CMSIS_INSTANCE(cfft);
+#endif
 
     for (row = 0; row < rows; row += CRPFB__PM_BATCH) {
         crpfb_real *out = map + (size_t)row * nf;
         dechirp(z, L, ts, (crpfb_real)(j0 + (int32_t)row) * dc, er, ei);
 #if CRPFB_WITH_CMSIS_FFT
         if (L == CRPFB_WITH_CMSIS_FFT) {
-            pm_row_cmsis(er, ei, L, R, ur, ui, perm, inv_L, yr, out);
+            pm_row_cmsis(er, ei, L, R, ur, ui, perm, inv_L, cfft, yr, out);
             continue;
         }
 #endif

@@ -1,0 +1,81 @@
+# firmware_m55.mk - the grid map's FFT beside CMSIS-DSP's on a Cortex-M55
+# with Helium (MVE), QEMU mps3-an547 (port/qemu-mps3-an547/). Included by
+# the top Makefile after firmware_cmsis.mk, whose CMSIS-DSP download and
+# bench source it shares.
+#
+#   make m55-fft-compare  the keys of make fft-compare's bench for the M55
+#                         (m55.fft.*): the own FFT as gcc vectorises it for
+#                         MVE, CMSIS-DSP's Helium arm_cfft_f32; instructions
+#                         from SysTick under QEMU -icount shift=0
+
+M55_PORT  := port/qemu-mps3-an547
+M55_BUILD := $(BUILD)/m55
+M55_ARCH  := -mcpu=cortex-m55 -mthumb -mfloat-abi=hard
+QEMU_M55  := $(QEMU_ARM) -M mps3-an547 -nographic -semihosting-config enable=on,target=native
+M55_CFLAGS_COMMON := $(M55_ARCH) -ffp-contract=fast -fno-math-errno -ffunction-sections -fdata-sections
+# CMSIS-DSP picks its Helium code from __ARM_FEATURE_MVE (ARM_MATH_MVEF)
+M55_CMSIS_SRC := Source/TransformFunctions/arm_cfft_f32.c Source/TransformFunctions/arm_cfft_init_f32.c \
+                 Source/CommonTables/arm_common_tables.c Source/CommonTables/arm_mve_tables.c \
+                 Source/CommonTables/arm_const_structs.c
+M55_CMSIS_OBJ := $(patsubst Source/%.c,$(M55_BUILD)/cmsis/%.o,$(M55_CMSIS_SRC))
+
+$(M55_BUILD)/cmsis/%.o: $(CMSIS_DSP_STAMP)
+	@mkdir -p $(@D)
+	$(M4_CC) $(M55_CFLAGS_COMMON) -O2 $(M4_KERNEL_CFLAGS) -D__GNUC_PYTHON__ $(CMSIS_INC) \
+	  -c $(CMSIS_DSP_DIR)/Source/$*.c -o $@
+$(M55_BUILD)/libcmsisfft.a: $(M55_CMSIS_OBJ)
+	rm -f $@
+	$(M4_AR) rcs $@ $^
+
+$(M55_BUILD)/startup.o: $(M4_PORT)/startup.S
+	@mkdir -p $(@D)
+	$(M4_CC) $(M55_ARCH) -c $< -o $@
+$(M55_BUILD)/semihost.o: $(M4_PORT)/semihost.c $(M4_PORT)/semihost.h
+	@mkdir -p $(@D)
+	$(M4_CC) $(M55_CFLAGS_COMMON) -O2 -std=c99 $(WARN_APP) -DCRPFB_PORT_SYSTICK -c $< -o $@
+# the bench and the tables' source with the firmware library's flags
+$(M55_BUILD)/%.o: src/kernels/%.c $(HEADERS)
+	@mkdir -p $(@D)
+	$(M4_CC) $(M55_CFLAGS_COMMON) -O2 $(WARN) -Iinclude -Isrc -DCRPFB_MAX_THREADS=1 -c $< -o $@
+$(M55_BUILD)/fft_bench.o: $(M4_PORT)/fft_bench.c $(HEADERS) $(CMSIS_DSP_STAMP)
+	@mkdir -p $(@D)
+	$(M4_CC) $(M55_CFLAGS_COMMON) -O2 $(M4_KERNEL_CFLAGS) $(WARN) -Wno-unused-function -Iinclude -Isrc \
+	  -I$(M4_PORT) $(CMSIS_INC) -D__GNUC_PYTHON__ -DCRPFB_MAX_THREADS=1 -DFFT_KEY='"m55"' -c $< -o $@
+$(M55_BUILD)/fft_bench.elf: $(M55_BUILD)/startup.o $(M55_BUILD)/semihost.o $(M55_BUILD)/fft_bench.o \
+                            $(M55_BUILD)/powermap.o $(M55_BUILD)/libcmsisfft.a $(M55_PORT)/mps3_an547.ld
+	$(M4_CC) $(M55_ARCH) -nostartfiles -T$(M55_PORT)/mps3_an547.ld -Wl,--gc-sections -o $@ \
+	  $(M55_BUILD)/startup.o $(M55_BUILD)/semihost.o $(M55_BUILD)/fft_bench.o $(M55_BUILD)/powermap.o \
+	  $(M55_BUILD)/libcmsisfft.a $(M4_LDLIBS)
+
+.PHONY: m55-fft-compare
+m55-fft-compare: $(M55_BUILD)/fft_bench.elf
+	@timeout $(QEMU_TIMEOUT) $(QEMU_M55) -icount shift=0,align=off,sleep=off \
+	  -kernel $(M55_BUILD)/fft_bench.elf > $(M55_BUILD)/fft_bench.txt || \
+	  { cat $(M55_BUILD)/fft_bench.txt; echo "m55-fft-compare: the bench failed"; exit 1; }
+	@tr -d '\r' < $(M55_BUILD)/fft_bench.txt
+
+# The whole firmware on the M55 (firmware.mk's build with this core, board
+# and timer), the golden vectors under QEMU: the library's own FFT, and with
+# CRPFB_WITH_CMSIS_FFT on CMSIS-DSP's Helium one (tests/configs/m4_cmsis.h).
+M55_FW_ARGS = M4_ARCH="$(M55_ARCH)" QEMU_M4="$(QEMU_M55)" M4_APP_EXTRA=-DCRPFB_PORT_SYSTICK \
+              M4_LDFLAGS="$(M55_ARCH) -nostartfiles -T$(M55_PORT)/mps3_an547.ld"
+.PHONY: m55-firmware-test m55-firmware-test-cmsis m55-grid-compare
+m55-firmware-test:
+	$(MAKE) --no-print-directory BUILD=$(BUILD)/configs/m55 $(M55_FW_ARGS) firmware-test
+m55-firmware-test-cmsis: $(M55_BUILD)/libcmsisfft.a
+	$(MAKE) --no-print-directory BUILD=$(BUILD)/configs/m55_cmsis $(M55_FW_ARGS) M4_CONFIG=tests/configs/m4_cmsis.h \
+	  M4_EXTRA_CFLAGS="-isystem $(abspath $(CMSIS_DSP_DIR))/Include -D__GNUC_PYTHON__" \
+	  M4_LDLIBS="$(abspath $(M55_BUILD)/libcmsisfft.a) -lm -lc -lgcc" firmware-test
+# the grid window (sim2, M = 2000) in both, from the golden vectors' runs
+m55-grid-compare: $(M55_BUILD)/libcmsisfft.a
+	@for v in own cmsis; do \
+	  b=$$(if [ $$v = own ]; then echo $(BUILD)/configs/m55; else echo $(BUILD)/configs/m55_cmsis; fi); \
+	  if [ $$v = own ]; then $(MAKE) --no-print-directory -s BUILD=$$b $(M55_FW_ARGS) $$b/m4/golden.elf; \
+	  else $(MAKE) --no-print-directory -s BUILD=$$b $(M55_FW_ARGS) M4_CONFIG=tests/configs/m4_cmsis.h \
+	    M4_EXTRA_CFLAGS="-isystem $(abspath $(CMSIS_DSP_DIR))/Include -D__GNUC_PYTHON__" \
+	    M4_LDLIBS="$(abspath $(M55_BUILD)/libcmsisfft.a) -lm -lc -lgcc" $$b/m4/golden.elf; fi >/dev/null || exit 1; \
+	  timeout $(QEMU_TIMEOUT) $(QEMU_M55) -icount shift=0,align=off,sleep=off -kernel $$b/m4/golden.elf \
+	    > $(M55_BUILD)/golden-$$v.txt || { tail -5 $(M55_BUILD)/golden-$$v.txt; exit 1; }; \
+	  grep -E '^m4\.grid_sim2_M2000_N1_[^.]*\.instructions=' $(M55_BUILD)/golden-$$v.txt | tr -d '\r' | \
+	    cut -d= -f2 | sort -n | tail -1 | awk -v v=$$v '{ printf "m55.fft.%s.sim2.grid.instructions_per_window=%d\n", v, $$1 }'; \
+	done
