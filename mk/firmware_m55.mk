@@ -3,10 +3,13 @@
 # the top Makefile after firmware_cmsis.mk, whose CMSIS-DSP download and
 # bench source it shares.
 #
-#   make m55-fft-compare  the keys of make fft-compare's bench for the M55
-#                         (m55.fft.*): the own FFT as gcc vectorises it for
-#                         MVE, CMSIS-DSP's Helium arm_cfft_f32; instructions
-#                         from SysTick under QEMU -icount shift=0
+#   make m55-fft-compare  make fft-compare's keys for the M55 (m55.fft.*):
+#                         the own FFT as gcc compiles it for the M55,
+#                         CMSIS-DSP's Helium arm_cfft_f32; instructions from
+#                         SysTick under QEMU -icount shift=0 (not cycles)
+#   make m55-firmware-test, m55-firmware-test-cmsis
+#                         the golden vectors on the M55, without and with
+#                         CRPFB_WITH_CMSIS_FFT (not in make test)
 
 M55_PORT  := port/qemu-mps3-an547
 M55_BUILD := $(BUILD)/m55
@@ -40,15 +43,19 @@ $(M55_BUILD)/%.o: src/kernels/%.c $(HEADERS)
 $(M55_BUILD)/fft_bench.o: $(M4_PORT)/fft_bench.c $(HEADERS) $(CMSIS_DSP_STAMP)
 	@mkdir -p $(@D)
 	$(M4_CC) $(M55_CFLAGS_COMMON) -O2 $(M4_KERNEL_CFLAGS) $(WARN) -Wno-unused-function -Iinclude -Isrc \
-	  -I$(M4_PORT) $(CMSIS_INC) -D__GNUC_PYTHON__ -DCRPFB_MAX_THREADS=1 -DFFT_KEY='"m55"' -c $< -o $@
+	  -I$(M4_PORT) $(CMSIS_INC) -D__GNUC_PYTHON__ -DCRPFB_MAX_THREADS=1 -DFFT_KEY='"m55"' -DCRPFB_PORT_SYSTICK -c $< -o $@
 $(M55_BUILD)/fft_bench.elf: $(M55_BUILD)/startup.o $(M55_BUILD)/semihost.o $(M55_BUILD)/fft_bench.o \
                             $(M55_BUILD)/powermap.o $(M55_BUILD)/libcmsisfft.a $(M55_PORT)/mps3_an547.ld
 	$(M4_CC) $(M55_ARCH) -nostartfiles -T$(M55_PORT)/mps3_an547.ld -Wl,--gc-sections -o $@ \
 	  $(M55_BUILD)/startup.o $(M55_BUILD)/semihost.o $(M55_BUILD)/fft_bench.o $(M55_BUILD)/powermap.o \
 	  $(M55_BUILD)/libcmsisfft.a $(M4_LDLIBS)
 
-.PHONY: m55-fft-compare
-m55-fft-compare: $(M55_BUILD)/fft_bench.elf
+.PHONY: m55-fft-compare m55-fft-bench
+m55-fft-compare:
+	@$(MAKE) --no-print-directory -s m55-fft-bench
+	@$(MAKE) --no-print-directory -s m55-fft-sizes
+	@$(MAKE) --no-print-directory -s m55-grid-compare
+m55-fft-bench: $(M55_BUILD)/fft_bench.elf
 	@timeout $(QEMU_TIMEOUT) $(QEMU_M55) -icount shift=0,align=off,sleep=off \
 	  -kernel $(M55_BUILD)/fft_bench.elf > $(M55_BUILD)/fft_bench.txt || \
 	  { cat $(M55_BUILD)/fft_bench.txt; echo "m55-fft-compare: the bench failed"; exit 1; }
@@ -66,16 +73,37 @@ m55-firmware-test-cmsis: $(M55_BUILD)/libcmsisfft.a
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/configs/m55_cmsis $(M55_FW_ARGS) M4_CONFIG=tests/configs/m4_cmsis.h \
 	  M4_EXTRA_CFLAGS="-isystem $(abspath $(CMSIS_DSP_DIR))/Include -D__GNUC_PYTHON__" \
 	  M4_LDLIBS="$(abspath $(M55_BUILD)/libcmsisfft.a) -lm -lc -lgcc" firmware-test
-# the grid window (sim2, M = 2000) in both, from the golden vectors' runs
+# the grid window (sim2, M = 2000) in both, from the golden vectors' runs,
+# and the detector image's text
 m55-grid-compare: $(M55_BUILD)/libcmsisfft.a
 	@for v in own cmsis; do \
 	  b=$$(if [ $$v = own ]; then echo $(BUILD)/configs/m55; else echo $(BUILD)/configs/m55_cmsis; fi); \
-	  if [ $$v = own ]; then $(MAKE) --no-print-directory -s BUILD=$$b $(M55_FW_ARGS) $$b/m4/golden.elf; \
+	  if [ $$v = own ]; then $(MAKE) --no-print-directory -s BUILD=$$b $(M55_FW_ARGS) $$b/m4/golden.elf \
+	    $$b/m4/empty.elf $$b/m4/detector-O2.elf; \
 	  else $(MAKE) --no-print-directory -s BUILD=$$b $(M55_FW_ARGS) M4_CONFIG=tests/configs/m4_cmsis.h \
 	    M4_EXTRA_CFLAGS="-isystem $(abspath $(CMSIS_DSP_DIR))/Include -D__GNUC_PYTHON__" \
-	    M4_LDLIBS="$(abspath $(M55_BUILD)/libcmsisfft.a) -lm -lc -lgcc" $$b/m4/golden.elf; fi >/dev/null || exit 1; \
+	    M4_LDLIBS="$(abspath $(M55_BUILD)/libcmsisfft.a) -lm -lc -lgcc" $$b/m4/golden.elf $$b/m4/empty.elf \
+	    $$b/m4/detector-O2.elf; fi >/dev/null || exit 1; \
 	  timeout $(QEMU_TIMEOUT) $(QEMU_M55) -icount shift=0,align=off,sleep=off -kernel $$b/m4/golden.elf \
 	    > $(M55_BUILD)/golden-$$v.txt || { tail -5 $(M55_BUILD)/golden-$$v.txt; exit 1; }; \
 	  grep -E '^m4\.grid_sim2_M2000_N1_[^.]*\.instructions=' $(M55_BUILD)/golden-$$v.txt | tr -d '\r' | \
 	    cut -d= -f2 | sort -n | tail -1 | awk -v v=$$v '{ printf "m55.fft.%s.sim2.grid.instructions_per_window=%d\n", v, $$1 }'; \
+	  e=$$($(M4_SIZE) $$b/m4/empty.elf | awk 'NR == 2 { print $$1 }'); \
+	  d=$$($(M4_SIZE) $$b/m4/detector-O2.elf | awk 'NR == 2 { print $$1 }'); \
+	  echo "m55.fft.$$v.detector_image_text_bytes.O2=$$((d - e))"; \
 	done
+
+# Code size on the M55: fft_size.c's three images (firmware_cmsis.mk), and
+# the detector image of each firmware build.
+$(M55_BUILD)/fft_size%.o: $(M4_PORT)/fft_size.c $(HEADERS) $(CMSIS_DSP_STAMP)
+	@mkdir -p $(@D)
+	$(M4_CC) $(M55_CFLAGS_COMMON) -O2 $(M4_KERNEL_CFLAGS) $(WARN) -Wno-unused-function -Iinclude -Isrc \
+	  -I$(M4_PORT) $(CMSIS_INC) -D__GNUC_PYTHON__ -DCRPFB_MAX_THREADS=1 -DFFT_IMPL=$* -c $< -o $@
+$(M55_BUILD)/fft_size%.elf: $(M55_BUILD)/startup.o $(M55_BUILD)/semihost.o $(M55_BUILD)/fft_size%.o $(M55_BUILD)/libcmsisfft.a $(M55_PORT)/mps3_an547.ld
+	$(M4_CC) $(M55_ARCH) -nostartfiles -T$(M55_PORT)/mps3_an547.ld -Wl,--gc-sections -o $@ \
+	  $(M55_BUILD)/startup.o $(M55_BUILD)/semihost.o $(M55_BUILD)/fft_size$*.o $(M55_BUILD)/libcmsisfft.a $(M4_LDLIBS)
+.PHONY: m55-fft-sizes
+m55-fft-sizes: $(M55_BUILD)/fft_size0.elf $(M55_BUILD)/fft_size1.elf $(M55_BUILD)/fft_size2.elf
+	@t() { $(M4_SIZE) -A $$1 | awk '$$1 == ".text" || $$1 == ".isr_vector" { s += $$2 } END { print s }'; }; \
+	e=$$(t $(M55_BUILD)/fft_size0.elf); o=$$(t $(M55_BUILD)/fft_size1.elf); c=$$(t $(M55_BUILD)/fft_size2.elf); \
+	echo "m55.fft.own.text_bytes=$$((o - e))"; echo "m55.fft.cmsis.text_bytes=$$((c - e))"

@@ -213,7 +213,11 @@ int main(void)
 
     m4_printf("# the grid map's FFTs: L=%u, R=%u FFTs per chirp row, %u rows per sim2 window (%u maps)\n",
               FL, FR, ROWS, MAPS);
+#ifdef CRPFB_PORT_SYSTICK
+    m4_printf("# instructions: QEMU -icount shift=0, SysTick (guest instructions, not cycles)\n");
+#else
     m4_printf("# instructions: QEMU -icount shift=0, CMSDK timer 0 (guest instructions, not cycles)\n");
+#endif
     m4_printf("%s.fft.timer_instructions_per_tick=%.3f\n", FFT_KEY, ipt);
     m4_printf("%s.fft.L=%u\n", FFT_KEY, FL);
     m4_printf("%s.fft.R=%u\n", FFT_KEY, FR);

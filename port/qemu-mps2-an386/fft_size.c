@@ -25,8 +25,14 @@ int main(void)
     fft_rows(buf, buf + 4 * 32, run_L, run_R, tw, tw + 32);
 #elif FFT_IMPL == 2
     unsigned r;
+#if defined(ARM_MATH_MVEF) && !defined(ARM_MATH_AUTOVECTORIZE)
+    arm_cfft_instance_f32 S; /* Helium: the length's init fills it */
+    arm_cfft_init_32_f32(&S);
+#else
+    const arm_cfft_instance_f32 S = arm_cfft_sR_f32_len32;
+#endif
     for (r = 0; r < 4; r++)
-        arm_cfft_f32(&arm_cfft_sR_f32_len32, buf + 2 * 32 * r, 0, 1);
+        arm_cfft_f32(&S, buf + 2 * 32 * r, 0, 1);
 #endif
     (void)tw;
     m4_exit(sink[0] != 0.0f);
