@@ -32,8 +32,9 @@
  *                       two from 16 to 4096: CMSIS-DSP's arm_cfft_f32 for the
  *                       maps of N samples per subinterval (the own FFT for
  *                       other lengths). Float builds without vector kernels
- *                       (Cortex-M); CMSIS-DSP's Include/ on the path and its
- *                       FFT linked (port/README.md). Not (ABI).
+ *                       (Cortex-M; its Helium code on MVE cores); CMSIS-DSP's
+ *                       Include/ on the path and its FFT linked
+ *                       (port/README.md). Not (ABI).
  *
  * Features a build carries (each 1 by default; 0 leaves its code out of the
  * image, and a configuration asking for it is refused by
