@@ -187,10 +187,29 @@ def plot(fs, x, segs, snr, seed, path):
     plt.close(fig)
 
 
+def compare(presets, seeds):
+    """The same noisy recordings through several presets: one markdown table."""
+    print(f"`python3 tools/paper/recording.py --presets {','.join(presets)} --seeds {seeds}`")
+    print()
+    print("| calls at | preset | Pd (call windows) | false alarms / call-free windows | rate |")
+    print("|---|---|---|---|---|")
+    results = {name: evaluate(seeds, ("--preset", name))[3] for name in presets}
+    for i, snr in enumerate(SNRS):
+        for name in presets:
+            r = results[name][i]
+            print(f"| {snr} dB | {name} | {r['pd']:.3f} ({r['call_windows']}) | "
+                  f"{r['false_alarms']} / {r['call_free_windows']} | {r['pfa']:.2e} |")
+    return 0
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--seeds", type=int, default=10, help="noise realisations per SNR")
+    p.add_argument("--presets", help="comma-separated crpfb-detect presets: print their table "
+                   "side by side on the same noisy files (nothing written)")
     a = p.parse_args()
+    if a.presets:
+        return compare(a.presets.split(","), a.seeds)
     fs, x, segs, rows = evaluate(a.seeds)
     RESULTS.mkdir(parents=True, exist_ok=True)
     out = dict(recording="tests/data/BM003.wav", sample_rate=fs, segments=segs, seeds=a.seeds,
