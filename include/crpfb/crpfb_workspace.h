@@ -60,14 +60,15 @@ typedef enum crpfb_segment_id {
                 CRPFB__SCRATCH_ARRAYS * sizeof(crpfb_real)))
 
 /* Bytes of the follow-up's segment, added to CRPFB_WORKSPACE_BYTES for a
- * configuration with followup.candidates = R > 0 (0 when R is 0): 2R + T (4K
- * + 2KL/S) reals, T = CRPFB_MAX_THREADS, for the candidates' indices and
- * costs, and per thread one trajectory (f, c), the first level's refined
- * span centres and one dechirped span of the longest span length KL/S. S is
- * followup.spans, or 1 with followup.whole (its span is the whole block). */
+ * configuration with followup.candidates = R > 0 (0 when R is 0): (2 + 4S) R
+ * + T (4K + 2KL/S) reals, T = CRPFB_MAX_THREADS, for the candidates' indices,
+ * costs and refined models (4 reals per span of the model), and per thread
+ * one trajectory (f, c), the first level's refined span centres and one
+ * dechirped span of the longest span length KL/S. S is followup.spans, or 1
+ * with followup.whole (its span, and its model's, is the whole block). */
 #define CRPFB_FOLLOWUP_BYTES(R, K, L, S)                                            \
     ((R) == 0 ? (size_t)0                                                           \
-              : CRPFB__RUP((2u * (size_t)(R) +                                      \
+              : CRPFB__RUP(((2u + 4u * (size_t)(S)) * (size_t)(R) +                 \
                             (size_t)CRPFB_MAX_THREADS *                             \
                                 (4u * (size_t)(K) +                                 \
                                  2u * (size_t)(K) * (size_t)(L) / (size_t)(S))) *   \

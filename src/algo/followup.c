@@ -12,6 +12,12 @@
  * the look-elsewhere cost of the noise-only maximum low. Candidates are
  * independent, so threads take whole candidates, each with its own buffers
  * and scratch; the statistic does not depend on the thread count.
+ *
+ * The best candidate's refined model (the whole block's cubic with
+ * followup.whole, else the first level's quadratic per span, each with its
+ * best grid offset) then replaces the block's track, local metrics and
+ * winner: it is the IF the statistic was scored along, and far closer to
+ * the signal's than the bank winner's random walk.
  */
 #include <float.h>
 #include <math.h>
@@ -25,30 +31,41 @@
 #include <omp.h>
 #endif
 
-/* The follow-up's segment (CRPFB_FOLLOWUP_BYTES): the candidates' indices
- * and costs (then scores), and per thread one trajectory, the refined span
- * centres and one dechirped span. */
+/* The follow-up's segment (CRPFB_FOLLOWUP_BYTES): the candidates' indices,
+ * costs (then scores) and refined models, and per thread one trajectory,
+ * the refined span centres and one dechirped span. */
 typedef struct followup_mem {
     uint32_t *idx;       /* R candidates, least cost first */
     crpfb_real *best;    /* their costs, then their scores */
+    crpfb_real *model;   /* their refined models, 4 S' reals each (model_spans) */
     crpfb_real *f, *c;   /* one candidate's trajectory, K each */
     crpfb_real *fc, *cc; /* the first level's refined IF and chirp at its span centres, K each */
     crpfb_real *y;       /* one dechirped span, 2 Ls reals (the whole block with followup.whole) */
     crpfb_real *scratch; /* the thread's bank scratch (the grid's atoms) */
 } followup_mem;
 
+/* Spans S' of the refined model: the whole block (one cubic) with
+ * followup.whole, else the first level's spans (a quadratic each). A model
+ * is 4 S' reals: per span the IF's polynomial a0 + a1 x + a2 x^2 + a3 x^3,
+ * x the time from the span's centre sample. */
+static uint32_t model_spans(const crpfb_config *cfg)
+{
+    return cfg->followup.whole ? 1u : cfg->followup.spans;
+}
+
 /* Thread t's view of the segment (placed by crpfb_init). R reals hold the
  * R uint32 indices (a real has at least 4 bytes). */
 static followup_mem followup_carve(const crpfb_detector *det, unsigned t)
 {
     const crpfb_config *cfg = &det->cfg;
-    const size_t R = cfg->followup.candidates, K = cfg->subs_per_block;
-    const size_t span = (size_t)K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans);
+    const size_t R = cfg->followup.candidates, K = cfg->subs_per_block, S = model_spans(cfg);
+    const size_t span = (size_t)K * cfg->samples_per_sub / S;
     crpfb_real *const a = (crpfb_real *)det->seg[CRPFB_SEG_FOLLOWUP];
     followup_mem m;
     m.idx = (uint32_t *)(void *)a;
     m.best = a + R;
-    m.f = a + 2 * R + (size_t)t * (4 * K + 2 * span);
+    m.model = a + 2 * R;
+    m.f = a + (2 + 4 * S) * R + (size_t)t * (4 * K + 2 * span);
     m.c = m.f + K;
     m.fc = m.c + K;
     m.cc = m.fc + K;
@@ -106,8 +123,7 @@ static void rotate(const crpfb_real *z, uint32_t n, double ts, const double a[4]
  * phi(t) = integral_0^t IF, t the time from the span's start.
  */
 static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_real *f,
-                    const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y, double *if_c,
-                    double *slope_c)
+                    const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y, double fit[4])
 {
     const uint32_t L = det->cfg.samples_per_sub, Ls = Ks * L;
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(Ls - 1) * ts;
@@ -133,12 +149,11 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
         b0 = T0 / S0;
         b2 = 0.0;
     }
-    *if_c = b0; /* the fit's IF and slope at the span's centre */
-    *slope_c = b1;
-    {
-        const double ifc[4] = {b0, b1, b2, 0.0};
-        rotate(z, Ls, ts, ifc, y);
-    }
+    fit[0] = b0; /* the fit's IF, slope and curvature at the span's centre */
+    fit[1] = b1;
+    fit[2] = b2;
+    fit[3] = 0.0;
+    rotate(z, Ls, ts, fit, y);
 }
 
 /* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid, in chunks of the
@@ -186,21 +201,29 @@ static crpfb_real grid_max(const crpfb_detector *det, crpfb_real *scratch, const
 }
 
 /* One candidate's score at one level: the sum over S spans of the span's
- * best power. With record, each span's refined IF and chirp at its centre
- * (the fit's plus the best cell's offsets) go to mem->fc, mem->cc. */
+ * best power. With model (the first level), each span's refined IF and
+ * chirp at its centre (the fit's plus the best cell's offsets) go to
+ * mem->fc, mem->cc, and its refined quadratic to model[4 s ..] unless the
+ * whole block's cubic is the model. */
 static crpfb_real level_score(const crpfb_detector *det, const crpfb_real *zb,
-                              const followup_mem *mem, uint32_t S, int record)
+                              const followup_mem *mem, uint32_t S, crpfb_real *model)
 {
     const uint32_t Ks = det->cfg.subs_per_block / S, Ls = Ks * det->cfg.samples_per_sub;
     crpfb_real sum = 0;
     uint32_t s;
     for (s = 0; s < S; s++) {
-        double f0, c0, df, dc;
-        dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y, &f0, &c0);
+        double fit[4], df, dc;
+        dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y, fit);
         sum += grid_max(det, mem->scratch, mem->y, Ls, &df, &dc);
-        if (record) {
-            mem->fc[s] = (crpfb_real)(f0 + df);
-            mem->cc[s] = (crpfb_real)(c0 + dc);
+        if (model != NULL) {
+            mem->fc[s] = (crpfb_real)(fit[0] + df);
+            mem->cc[s] = (crpfb_real)(fit[1] + dc);
+            if (!det->cfg.followup.whole) {
+                model[4 * s] = mem->fc[s];
+                model[4 * s + 1] = mem->cc[s];
+                model[4 * s + 2] = (crpfb_real)fit[2];
+                model[4 * s + 3] = 0;
+            }
         }
     }
     return sum;
@@ -250,9 +273,11 @@ static int solve(double a[4][4], double b[4], int n)
  * weighted by half a span, so both are in Hz; S = 2 is Hermite
  * interpolation, S = 1 a straight line), the block dechirped by its
  * integral, and the same grid searched coherently over the whole block.
+ * The cubic plus the best cell's offsets goes to model[0 .. 3] (a singular
+ * fit, which scores 0: the spans' mean IF).
  */
 static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
-                              const followup_mem *mem, uint32_t S)
+                              const followup_mem *mem, uint32_t S, crpfb_real *model)
 {
     const uint32_t N = det->cfg.subs_per_block * det->cfg.samples_per_sub, Ls = N / S;
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(N - 1) * ts;
@@ -276,17 +301,31 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
             vi *= x;
         }
     }
-    if (!solve(a, b, np))
+    if (!solve(a, b, np)) {
+        double mean = 0.0;
+        for (s = 0; s < S; s++)
+            mean += (double)mem->fc[s] / (double)S;
+        model[0] = (crpfb_real)mean;
+        model[1] = model[2] = model[3] = 0;
         return 0;
+    }
     if (np == 2)
         b[2] = b[3] = 0.0;
     rotate(zb, N, ts, b, mem->y);
-    return grid_max(det, mem->scratch, mem->y, N, &df, &dc);
+    {
+        const crpfb_real score = grid_max(det, mem->scratch, mem->y, N, &df, &dc);
+        model[0] = (crpfb_real)(b[0] + df);
+        model[1] = (crpfb_real)(b[1] + dc);
+        model[2] = (crpfb_real)b[2];
+        model[3] = (crpfb_real)b[3];
+        return score;
+    }
 }
 
-/* One candidate's score: its levels, and the whole block with followup.whole. */
+/* One candidate's score: its levels, and the whole block with
+ * followup.whole; its refined model goes to model (4 S' reals). */
 static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
-                                  uint32_t m, const followup_mem *mem)
+                                  uint32_t m, const followup_mem *mem, crpfb_real *model)
 {
     const crpfb_config *cfg = &det->cfg;
     const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels;
@@ -294,21 +333,64 @@ static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *z
     uint32_t l;
     crpfb__trajectory(det, p, m, mem->f, mem->c);
     for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
-        sum += level_score(det, zb, mem, cfg->followup.spans << l, l == 0);
+        sum += level_score(det, zb, mem, cfg->followup.spans << l, l == 0 ? model : NULL);
     if (cfg->followup.whole)
-        sum += whole_score(det, zb, mem, cfg->followup.spans);
+        sum += whole_score(det, zb, mem, cfg->followup.spans, model);
     return sum;
 }
 
-/* Block p's statistic: the best candidate's score over the spans and levels. */
-static double followup_block(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+/*
+ * Block p's track from a refined model: in subinterval k, the tangent of
+ * the model's IF at the subinterval's centre sample (f_k its value at the
+ * first sample, c_k its slope; within max|IF''| ((L-1) ts / 2)^2 / 2 of the
+ * model), then the local metric and cost increment along it, as the bank's
+ * replay computes them.
+ */
+static void model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
+                        const crpfb_real *model, crpfb_real *scratch)
+{
+    const crpfb_config *cfg = &det->cfg;
+    const uint32_t K = cfg->subs_per_block, L = cfg->samples_per_sub, S = model_spans(cfg);
+    const uint32_t Ks = K / S;
+    const double ts = 1.0 / cfg->sample_rate, half = 0.5 * (double)(L - 1) * ts;
+    const double span_c = 0.5 * (double)(Ks * L - 1) * ts; /* a span's centre sample */
+    crpfb_real *const freq = det->freq + (size_t)p * K, *const chirp = det->chirp + (size_t)p * K;
+    crpfb__scratch sc;
+    uint32_t k;
+    size_t j;
+    crpfb__scratch_at(scratch, det->lanes, &sc);
+    for (k = 0; k < K; k++) {
+        const crpfb_real *a = model + 4 * (k / Ks);
+        const double x = (double)((k % Ks) * L) * ts + half - span_c;
+        const double v = (double)a[0] + x * ((double)a[1] + x * ((double)a[2] + x * (double)a[3]));
+        const double d = (double)a[1] + x * (2.0 * (double)a[2] + 3.0 * x * (double)a[3]);
+        const crpfb_real E = det->energy[(size_t)p * K + k];
+        freq[k] = (crpfb_real)(v - d * half);
+        chirp[k] = (crpfb_real)d;
+        for (j = 0; j < CRPFB_LANES; j++) { /* one whole vector; lane 0 is the track's */
+            sc.f[j] = freq[k];
+            sc.c[j] = chirp[k];
+        }
+        det->kernels->lfm_correlate(zb + (size_t)2 * k * L, L, det->ts, sc.f, sc.c, sc.loc,
+                                    CRPFB_LANES, &sc.lfm);
+        det->local[(size_t)p * K + k] = sc.loc[0];
+        det->dcost[(size_t)p * K + k] = E - sc.loc[0];
+    }
+}
+
+/* Block p's statistic: the best candidate's score over the spans and
+ * levels; that candidate's refined model becomes the block's track and
+ * winner (the first best on ties; when every score is 0, as for an all-zero
+ * block, the bank's track stays). */
+static double followup_block(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
     const followup_mem shared = followup_carve(det, 0);
+    const size_t stride = 4u * model_spans(cfg);
     const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
                                            cfg->followup.candidates, shared.idx, shared.best);
     crpfb_real top = 0;
-    long r;
+    long r, arg = 0;
 #ifdef CRPFB_OPENMP
 #pragma omp parallel num_threads(det->threads)
     {
@@ -318,16 +400,24 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
         long i;
 #pragma omp for schedule(dynamic, 1)
         for (i = 0; i < n; i++) /* the candidate's cost is no longer needed: its score goes there */
-            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own);
+            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own,
+                                             shared.model + (size_t)i * stride);
         crpfb__fpenv_leave(env);
     }
 #else
     for (r = 0; r < n; r++) /* (crpfb_process set this thread's mode) */
-        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared);
+        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared,
+                                         shared.model + (size_t)r * stride);
 #endif
     for (r = 0; r < n; r++)
-        if (shared.best[r] > top)
+        if (shared.best[r] > top) {
             top = shared.best[r];
+            arg = r;
+        }
+    if (top > 0) {
+        det->winner[p] = shared.idx[arg];
+        model_track(det, zb, p, shared.model + (size_t)arg * stride, shared.scratch);
+    }
     return top;
 }
 
@@ -371,16 +461,15 @@ static crpfb_status followup_check(const crpfb_config *cfg, const crpfb__algo *a
     return CRPFB_OK;
 }
 
-/* CRPFB_FOLLOWUP_BYTES: indices and costs of R candidates, and per thread a
- * trajectory, the refined span centres and the longest span (the block with
- * whole) */
+/* CRPFB_FOLLOWUP_BYTES: indices, costs and refined models of R candidates,
+ * and per thread a trajectory, the refined span centres and the longest
+ * span (the block with whole) */
 static void followup_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
 {
-    const uint64_t K = cfg->subs_per_block;
+    const uint64_t K = cfg->subs_per_block, S = model_spans(cfg);
     bytes[CRPFB_SEG_FOLLOWUP] =
-        (2u * (uint64_t)cfg->followup.candidates +
-         (uint64_t)CRPFB_MAX_THREADS *
-             (4u * K + 2u * K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans))) *
+        ((2u + 4u * S) * (uint64_t)cfg->followup.candidates +
+         (uint64_t)CRPFB_MAX_THREADS * (4u * K + 2u * K * cfg->samples_per_sub / S)) *
         sizeof(crpfb_real);
 }
 

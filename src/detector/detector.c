@@ -212,13 +212,9 @@ static crpfb_real replay(const crpfb_detector *det, const crpfb_real *zb, uint32
     return det->algo->replay(&r, m);
 }
 
-static void fill_result(const crpfb_detector *det, double stage_sum, crpfb_result *out)
+/* psi: the bank's, summed before the stages after the bank replaced any track */
+static void fill_result(const crpfb_detector *det, double stage_sum, double psi, crpfb_result *out)
 {
-    const size_t PK = (size_t)det->cfg.blocks * det->cfg.subs_per_block;
-    double psi = 0;
-    size_t i;
-    for (i = 0; i < PK; i++)
-        psi += det->local[i];
     out->metric = det->followup != NULL ? det->followup->metric(&det->cfg, stage_sum, psi) : psi;
     out->threshold = det->threshold;
     out->detected = out->metric > det->threshold;
@@ -241,7 +237,7 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
     crpfb_status st;
     size_t L, K, M, i;
     uint32_t p;
-    double stage_sum = 0;
+    double stage_sum = 0, psi = 0;
     if (det == NULL || z == NULL || out == NULL)
         return CRPFB_E_NULL;
     if (!ready(det))
@@ -267,6 +263,8 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
         if (M == 1 && (det->algo->flags & CRPFB__ALGO_REPLAY_ALONE)) {
             det->cost[p] = replay(det, zb, p, 0); /* one filter: no bank to choose from */
             det->winner[p] = 0;
+            for (i = 0; i < K; i++)
+                psi += det->local[p * K + i];
             continue;
         }
         run_block(det, zb, p);
@@ -275,12 +273,14 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
                 best = (uint32_t)i;
         det->winner[p] = best;
         (void)replay(det, zb, p, best);
+        for (i = 0; i < K; i++) /* the bank's Psi, in the order of the blocks and subintervals */
+            psi += det->local[p * K + i];
         if (det->followup != NULL)
             stage_sum += det->followup->after_block(det, zb, p);
     }
     crpfb__fpenv_leave(env);
     det->has_result = 1;
-    fill_result(det, stage_sum, out);
+    fill_result(det, stage_sum, psi, out);
     return CRPFB_OK;
 }
 

@@ -123,6 +123,8 @@ class RefResult:
     energy: np.ndarray   # [P*K]
     if_curve: np.ndarray = field(default=None)  # [P*K*L]
     tv: float = 0.0
+    model: list = field(default=None)  # per block: the follow-up winner's refined model
+                                       # (S' x 4 IF coefficients), or None without it
 
 
 def window_length(cfg):
@@ -825,16 +827,31 @@ def run(cfg, z, background=None):
         freq[sl], chirp[sl], local[sl], dcost[sl] = ef[mw], ec[mw], el[mw], ed[mw]
         energy[sl] = en
     metric = float(np.sum(local))
+    models = None
     if cfg.followup_candidates > 0:
-        metric = float(sum(followup(cfg, z[p], costs[p], p) for p in range(P))
-                       + cfg.followup_bank_weight * metric)
+        # the follow-up's winner and refined model replace the bank's track
+        stat, models = 0.0, []
+        for p in range(P):
+            score, m_win, model = followup(cfg, z[p], costs[p], p, with_model=True)
+            stat += score
+            models.append(model)
+            if m_win is not None:
+                sl = slice(p * K, (p + 1) * K)
+                winner[p] = m_win
+                freq[sl], chirp[sl] = model_track(cfg, model)
+                local[sl] = [float(correlate(z[p, k], np.array(freq[p * K + k]),
+                                             np.array(chirp[p * K + k]), cfg.sample_rate))
+                             for k in range(K)]
+                dcost[sl] = energy[sl] - local[sl]
+        metric = float(stat + cfg.followup_bank_weight * metric)
     tau = np.arange(L) / cfg.sample_rate
     if_curve = (freq[:, None] + chirp[:, None] * tau).ravel()
     return RefResult(metric=metric, winner=winner, freq=freq, chirp=chirp,
                      local=local, dcost=dcost, costs=costs, energy=energy,
                      if_curve=if_curve,
                      tv=(track_tv(cfg.tv_kind, freq, chirp, L, 1.0 / cfg.sample_rate)
-                         if cfg.algorithm == ALGO_FB_CRPF else 0.0))
+                         if cfg.algorithm == ALGO_FB_CRPF else 0.0),
+                     model=models)
 
 
 def hull_peel(x, y, peel):
@@ -898,10 +915,47 @@ def _whole_level(cfg, z, fc, cc, i, j):
     y = z * np.exp(-2j * np.pi * (big_phi(x) - big_phi(-tc)))
     T = N / fs
     dc, df = np.meshgrid(j / T ** 2, i * 0.5 / T, indexing="ij")
-    return float(np.max(correlate(y, (df - 0.5 * dc * T).ravel(), dc.ravel(), fs)))
+    power = correlate(y, (df - 0.5 * dc * T).ravel(), dc.ravel(), fs)
+    b = int(np.argmax(power))
+    # the refined cubic about the block's centre sample: the fit plus the best cell
+    model = a + np.array([df.ravel()[b] - 0.5 * dc.ravel()[b] / fs, dc.ravel()[b], 0.0, 0.0])
+    return float(power[b]), model
 
 
-def followup(cfg, zb, costs, p):
+def model_spans(cfg):
+    """Spans of the follow-up's refined model: 1 (the whole block's cubic)
+    with followup_whole, else followup_spans (the first level's quadratics)."""
+    return 1 if cfg.followup_whole else cfg.followup_spans
+
+
+def model_if(cfg, model):
+    """The refined model's IF at every sample of the block (K L values):
+    per span the polynomial model[s] in the time from the span's centre sample."""
+    fs = float(cfg.sample_rate)
+    S = len(model)
+    Ls = cfg.subs_per_block * cfg.samples_per_sub // S
+    x = np.arange(Ls) / fs - 0.5 * (Ls - 1) / fs
+    return np.concatenate([np.polynomial.Polynomial(np.asarray(a, float))(x) for a in model])
+
+
+def model_track(cfg, model):
+    """(f_k, c_k) of the track from a refined model: the tangent of the
+    model's IF at each subinterval's centre sample (f_k its value at the
+    subinterval's first sample)."""
+    fs = float(cfg.sample_rate)
+    K, L, S = cfg.subs_per_block, cfg.samples_per_sub, len(model)
+    Ks = K // S
+    half = 0.5 * (L - 1) / fs
+    f, c = np.empty(K), np.empty(K)
+    for k in range(K):
+        poly = np.polynomial.Polynomial(np.asarray(model[k // Ks], float))
+        x = (k % Ks) * L / fs + half - 0.5 * (Ks * L - 1) / fs
+        c[k] = poly.deriv()(x)
+        f[k] = poly(x) - c[k] * half
+    return f, c
+
+
+def followup(cfg, zb, costs, p, with_model=False):
     """Follow-up statistic of block p (crpfb_config's followup_* fields).
 
     The R filters of least cumulated cost (lowest index on ties); for each,
@@ -914,6 +968,12 @@ def followup(cfg, zb, costs, p):
     |j| <= chirp_cells. The span's largest power is kept; a candidate's
     score is the sum over spans and levels; the statistic is the best
     candidate's score (the bank's weighted Psi is added by run()).
+
+    with_model: returns (statistic, the best candidate's filter index or None
+    when no score is above 0, its refined model: model_spans x 4 IF
+    coefficients). The model is the whole block's cubic plus its best cell
+    with followup_whole, else per first-level span the quadratic fit plus
+    its best cell, each in the time from its span's centre sample.
     """
     K, L = cfg.subs_per_block, cfg.samples_per_sub
     fs = float(cfg.sample_rate)
@@ -921,12 +981,13 @@ def followup(cfg, zb, costs, p):
     order = np.argsort(costs, kind="stable")[:cfg.followup_candidates]
     i = np.arange(-cfg.followup_freq_cells, cfg.followup_freq_cells + 1)
     j = np.arange(-cfg.followup_chirp_cells, cfg.followup_chirp_cells + 1)
-    best = 0.0
+    best, best_m, best_model = 0.0, None, None
     for m in order:
         fk, ck = trajectory(cfg, p, int(m))
         ifreq = (fk[:, None] + ck[:, None] * (np.arange(L) / fs)).ravel()
         total = 0.0
         fc, cc = [], []  # the first level's refined IF and chirp at its span centres
+        spans_model = []  # the first level's refined quadratics
         for level in range(max(cfg.followup_levels, 1)):  # spans S, 2S, 4S, ...
             S = cfg.followup_spans << level
             Ls = K // S * L
@@ -950,7 +1011,14 @@ def followup(cfg, zb, costs, p):
                 if level == 0:
                     fc.append(coef[0] + df.ravel()[b] - 0.5 * dc.ravel()[b] / fs)
                     cc.append(coef[1] + dc.ravel()[b])
+                    spans_model.append(np.array([fc[-1], cc[-1], coef[2], 0.0]))
+        model = spans_model
         if cfg.followup_whole:
-            total += _whole_level(cfg, z, fc, cc, i, j)
-        best = max(best, total)
+            score, cubic = _whole_level(cfg, z, fc, cc, i, j)
+            total += score
+            model = [cubic]
+        if total > best:
+            best, best_m, best_model = total, int(m), model
+    if with_model:  # best_m None: every score 0, the bank's winner stays unrefined
+        return best, best_m, best_model
     return best
