@@ -108,7 +108,8 @@ typedef struct crpfb_grid_options {
  * span centres (one span: a straight line), the block is dechirped by its
  * integral and the same grid (steps 1/(2T), 1/T^2, T the block) is searched.
  * Psi is the best candidate's score plus bank_weight times the bank's Psi
- * (summed over blocks); the track stays the bank's winner. Limits:
+ * (summed over blocks); the best candidate's refined model becomes the
+ * result's track (crpfb_result). Limits:
  * candidates <= CRPFB_FOLLOWUP_MAX and <= filters, cells <= 1024 each side,
  * levels <= 8 (0 means 1), 2^(levels-1) spans divides subs_per_block,
  * bank_weight in [0, CRPFB_FOLLOWUP_WEIGHT_MAX]. docs/results/beyond/. */
@@ -297,18 +298,32 @@ typedef struct crpfb_detector {
 } crpfb_detector;
 
 /* Output of one window. The arrays point into the detector's workspace and
- * stay valid until the next crpfb_process or crpfb_init on that workspace. */
+ * stay valid until the next crpfb_process or crpfb_init on that workspace.
+ *
+ * Where the fields come from. Without the follow-up (followup.candidates 0,
+ * the paper's detector): winner is the bank's least-cost filter, and the
+ * track (freq, chirp, so crpfb_track_ifreq's IF curve), local and dcost are
+ * its estimates. With the follow-up (the best presets): metric is the
+ * follow-up's statistic plus bank_weight times the bank's Psi (its winner's
+ * local metrics, summed before they are replaced), and per block winner is
+ * the candidate of best follow-up score and the track is its refined model:
+ * the whole block's cubic IF with followup.whole, else per first-level span
+ * the quadratic IF, each plus its best grid cell; (f_k, c_k) is the tangent
+ * of that IF at subinterval k's centre sample (within max|IF''| ((L-1) ts)^2
+ * / 8 of it), and local and dcost are computed along this track. A block
+ * whose every candidate scores 0 (all-zero data) keeps the bank's. */
 typedef struct crpfb_result {
-    double metric;              /* Psi, summed over blocks */
+    double metric;              /* Psi, summed over blocks (with the follow-up: see above) */
     double threshold;           /* V_T used for the decision */
     int detected;               /* metric > threshold */
     uint32_t blocks;            /* P */
     uint32_t subs_per_block;    /* K */
-    const uint32_t *winner;     /* [P] index of the winning filter per block */
+    const uint32_t *winner;     /* [P] index of the winning filter per block (the bank's
+                                   least cost, or the follow-up's best candidate) */
     const crpfb_real *freq;     /* [P*K] f_k of the track, Hz, at the start of subinterval k */
     const crpfb_real *chirp;    /* [P*K] c_k of the track, Hz/s */
-    const crpfb_real *local;    /* [P*K] |<z_k, h(f_k, c_k)>|^2 */
-    const crpfb_real *dcost;    /* [P*K] winner's incremental cost Delta C_k */
+    const crpfb_real *local;    /* [P*K] |<z_k, h(f_k, c_k)>|^2 along the track */
+    const crpfb_real *dcost;    /* [P*K] ||z_k||^2 - local_k, the track's incremental cost */
     double tv;                  /* FB-CRPF: total variation of the track (cfg.fb.tv_kind), its
                                    second feature beside metric; 0 for the other algorithms */
     double front_end_shape;     /* the front end's shape for this window (front_end.shape, or

@@ -92,14 +92,76 @@ static void test_refusals(void **state)
     assert_string_equal(crpfb_status_str(CRPFB_E_FOLLOWUP), "CRPFB_E_FOLLOWUP");
 }
 
+/* The track is the best candidate's refined model: on a noiseless chirp
+ * (IF 10 + 30 t Hz) it follows the IF within a Hz, closer than the bank
+ * winner's trajectory, and the local metrics and cost increments
+ * are those of the track (computed here in double). */
+static void test_track_is_refined(void **state)
+{
+    crpfb_config cfg;
+    crpfb_detector det;
+    crpfb_result res;
+    static crpfb_real curve[512], fk[16], ck[16];
+    const crpfb_real *costs;
+    double se = 0, se_bank = 0;
+    uint32_t k, n, bank = 0, m;
+    size_t i;
+    (void)state;
+    crpfb_config_beyond_paper(&cfg);
+    cfg.front_end.shape = 0.0; /* the window as given: local metrics checked on it */
+    assert_int_equal(crpfb_init(&det, &cfg, ws, sizeof ws, NULL), CRPFB_OK);
+    for (i = 0; i < 512; i++) {
+        double t = (double)i / 512.0, ph = 6.283185307179586 * (10.0 * t + 15.0 * t * t);
+        z[2 * i] = (crpfb_real)cos(ph);
+        z[2 * i + 1] = (crpfb_real)sin(ph);
+    }
+    assert_int_equal(crpfb_process(&det, z, 512, &res), CRPFB_OK);
+    assert_int_equal(crpfb_track_ifreq(&det, &res, curve, 512), CRPFB_OK);
+    assert_int_equal(crpfb_filter_costs(&det, 0, &costs), CRPFB_OK);
+    for (m = 1; m < cfg.filters; m++)
+        if (costs[m] < costs[bank])
+            bank = m;
+    assert_int_equal(crpfb_filter_trajectory(&det, 0, bank, fk, ck), CRPFB_OK);
+    for (k = 0; k < 16; k++) {
+        double re = 0, im = 0, e = 0;
+        for (n = 0; n < 32; n++) {
+            const double tau = (double)n / 512.0, t = (double)(32 * k + n) / 512.0;
+            const double ph = 6.283185307179586 * ((double)res.freq[k] * tau +
+                                                   0.5 * (double)res.chirp[k] * tau * tau);
+            const double zr = z[2 * (32 * k + n)], zi = z[2 * (32 * k + n) + 1];
+            const double fb = (double)fk[k] + (double)ck[k] * tau - (10.0 + 30.0 * t);
+            re += zr * cos(ph) + zi * sin(ph); /* z conj(h) */
+            im += zi * cos(ph) - zr * sin(ph);
+            e += zr * zr + zi * zi;
+            se += ((double)curve[32 * k + n] - (10.0 + 30.0 * t)) *
+                  ((double)curve[32 * k + n] - (10.0 + 30.0 * t));
+            se_bank += fb * fb;
+        }
+        assert_float_equal(res.local[k], (re * re + im * im) / 32.0, 2e-3);
+        assert_float_equal(res.dcost[k], e - res.local[k], 2e-3);
+    }
+    /* within the grid's resolution (0.59 Hz RMS measured; the cubic's
+     * curvature comes from the half-second spans' slopes, in steps of
+     * 4 Hz/s), and closer than the bank winner (0.87 Hz on this clean
+     * chirp; in noise the gap is wide: tests/python/test_followup.py) */
+    assert_true(sqrt(se / 512.0) < 1.0);
+    assert_true(se < se_bank);
+    /* the winner is a candidate: among the followup.candidates least costs */
+    n = 0;
+    for (m = 0; m < cfg.filters; m++)
+        n += costs[m] < costs[res.winner[0]];
+    assert_true(n < cfg.followup.candidates);
+}
+
 /* Threads take whole candidates: the statistic does not depend on their count. */
 static void test_threads_same_bits(void **state)
 {
     crpfb_config cfg;
     crpfb_detector det;
     crpfb_result res;
+    static crpfb_real first_freq[16];
     double first = 0;
-    uint32_t x = 777u;
+    uint32_t x = 777u, first_winner = 0;
     unsigned t;
     size_t i;
     (void)state;
@@ -115,9 +177,14 @@ static void test_threads_same_bits(void **state)
     for (t = 1; t <= CRPFB_MAX_THREADS; t++) {
         assert_int_equal(crpfb_set_threads(&det, t), CRPFB_OK);
         assert_int_equal(crpfb_process(&det, z, 512, &res), CRPFB_OK);
-        if (t == 1)
+        if (t == 1) {
             first = res.metric;
+            first_winner = res.winner[0];
+            memcpy(first_freq, res.freq, sizeof first_freq);
+        }
         assert_true(res.metric == first);
+        assert_true(res.winner[0] == first_winner); /* and so is the track */
+        assert_memory_equal(res.freq, first_freq, sizeof first_freq);
     }
     assert_true(first > 0.0);
 }
@@ -171,6 +238,7 @@ int main(void)
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_degenerate_spans),
         cmocka_unit_test(test_threads_same_bits),
+        cmocka_unit_test(test_track_is_refined),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
