@@ -1,12 +1,14 @@
 """The coherent follow-up (crpfb_config followup_*) against the numpy
-reference model, the exported best detector, and the refusals of bad
-follow-up settings."""
+reference model (its statistic, and the track it gives: the winning
+candidate's refined model), the exported best detector, and the refusals
+of bad follow-up settings."""
 
 import numpy as np
 import pytest
 
 import crpfb
 from crpfb import reference as ref
+from crpfb import signals
 
 N_CASES = 25
 
@@ -36,15 +38,82 @@ def random_case(index):
     return cfg, z
 
 
+def assert_track_equal(got, want, single):
+    """The result's winner, track, local metrics and cost increments against
+    the reference's (the follow-up winner's refined model)."""
+    assert list(got.winner) == list(want.winner)
+    rtol = 1e-4 if single else 1e-9
+    assert np.allclose(got.freq, want.freq, rtol=rtol, atol=rtol * 10)
+    assert np.allclose(got.chirp, want.chirp, rtol=rtol, atol=rtol * 100)
+    e = want.energy
+    assert np.allclose(got.local, want.local, rtol=rtol * 10, atol=rtol * 10 * e.max())
+    assert np.allclose(got.dcost, want.dcost, rtol=rtol * 10, atol=rtol * 10 * e.max())
+
+
 @pytest.mark.parametrize("index", range(N_CASES))
 def test_followup_matches_reference(any_lib, index):
     lib = any_lib
     cfg, z = random_case(index)
     det = crpfb.Detector(crpfb.Config(lib=lib, **cfg), lib=lib, threshold=np.inf)
-    got = det.process(z, if_curve=False).metric
-    want = ref.run(ref.RefConfig(**cfg), z).metric
+    res = det.process(z, if_curve=False)
+    want = ref.run(ref.RefConfig(**cfg), z)
     tol = 1e-3 if lib.dtype == np.float32 else 1e-8
-    assert got == pytest.approx(want, rel=tol)
+    assert res.metric == pytest.approx(want.metric, rel=tol)
+    assert_track_equal(res, want, lib.dtype == np.float32)
+
+
+def chirp_window(seed, snr_db=-10.0):
+    """An s1 chirp of sim2 (T = 1 s) in CGG(0.5) noise, and its true IF."""
+    rng = np.random.default_rng([seed, 20261223])
+    s, f = signals.s1(rng, 1.0, snr_db)
+    return s + signals.cgg_noise(rng, s.size, shape=0.5), f
+
+
+@pytest.mark.parametrize("whole", [1, 0])
+def test_if_curve_is_the_refined_model(lib, whole):
+    """Best sim2 preset at -10 dB: the IF curve is the follow-up winner's
+    refined model (the whole block's cubic, or per half-second span the
+    refined quadratic) evaluated on the window by numpy from the
+    reference's coefficients, within the tangent's bound
+    max|IF''| ((L-1) ts)^2 / 8; the track and local metrics are the
+    reference's. The bank's Psi in the metric is the bank winner's."""
+    cfg = crpfb.Config.best("sim2", lib=lib, followup_whole=whole)
+    rcfg = ref.RefConfig(**cfg.as_dict())
+    z, _ = chirp_window(whole)
+    res = crpfb.Detector(cfg, lib=lib, threshold=np.inf).process(z)
+    want = ref.run(rcfg, z)
+    model = want.model[0]
+    assert len(model) == ref.model_spans(rcfg) == (1 if whole else 2)
+    fs, L = rcfg.sample_rate, rcfg.samples_per_sub
+    Ls = 512 // len(model)
+    x = np.arange(Ls) / fs - 0.5 * (Ls - 1) / fs
+    expect = np.concatenate([a[0] + a[1] * x + a[2] * x * x + a[3] * x ** 3 for a in model])
+    curv = max(np.max(np.abs(2 * a[2] + 6 * a[3] * x)) for a in model)
+    bound = curv * ((L - 1) / fs) ** 2 / 8 + 1e-3
+    assert np.max(np.abs(res.if_curve - expect)) <= bound
+    assert np.allclose(ref.model_if(rcfg, model), expect)
+    assert_track_equal(res, want, lib.dtype == np.float32)
+    assert res.metric == pytest.approx(want.metric, rel=1e-3)
+
+
+def test_refined_track_beats_bank_winner(lib):
+    """Over 36 windows at -10 dB (CGG(0.5)), the result's IF RMSE against the
+    truth is far below the bank winner's (its least-cost filter's
+    trajectory: the track before the follow-up refined it). Measured: about
+    0.5 Hz against 2.6 Hz RMS (docs/results/best/if_rmse.md)."""
+    cfg = crpfb.Config.best("sim2", lib=lib)
+    det = crpfb.Detector(cfg, lib=lib, threshold=np.inf)
+    tau = np.arange(cfg.as_dict()["samples_per_sub"]) / 512.0
+    refined, bank = [], []
+    for seed in range(100, 136):
+        z, f = chirp_window(seed)
+        res = det.process(z)
+        fk, ck = det.filter_trajectory(0, int(np.argmin(det.filter_costs(0))))
+        curve = (fk.astype(float)[:, None] + ck.astype(float)[:, None] * tau).ravel()
+        refined.append(np.sqrt(np.mean((res.if_curve - f) ** 2)))
+        bank.append(np.sqrt(np.mean((curve - f) ** 2)))
+    assert np.mean(refined) < 0.5 * np.mean(bank)
+    assert np.median(refined) < 1.0
 
 
 def test_followup_off_is_the_paper(lib):
