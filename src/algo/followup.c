@@ -38,6 +38,7 @@ typedef struct followup_mem {
     uint32_t *idx;       /* R candidates, least cost first */
     crpfb_real *best;    /* their costs, then their scores */
     crpfb_real *model;   /* their refined models, 4 S' reals each (model_spans) */
+    crpfb_real *slot;    /* the model of the candidate being scored */
     crpfb_real *f, *c;   /* one candidate's trajectory, K each */
     crpfb_real *fc, *cc; /* the first level's refined IF and chirp at its span centres, K each */
     crpfb_real *y;       /* one dechirped span, 2 Ls reals (the whole block with followup.whole) */
@@ -64,7 +65,7 @@ static followup_mem followup_carve(const crpfb_detector *det, unsigned t)
     followup_mem m;
     m.idx = (uint32_t *)(void *)a;
     m.best = a + R;
-    m.model = a + 2 * R;
+    m.model = m.slot = a + 2 * R;
     m.f = a + (2 + 4 * S) * R + (size_t)t * (4 * K + 2 * span);
     m.c = m.f + K;
     m.fc = m.c + K;
@@ -201,12 +202,12 @@ static crpfb_real grid_max(const crpfb_detector *det, crpfb_real *scratch, const
 }
 
 /* One candidate's score at one level: the sum over S spans of the span's
- * best power. With model (the first level), each span's refined IF and
+ * best power. With record (the first level), each span's refined IF and
  * chirp at its centre (the fit's plus the best cell's offsets) go to
- * mem->fc, mem->cc, and its refined quadratic to model[4 s ..] unless the
- * whole block's cubic is the model. */
+ * mem->fc, mem->cc, and its refined quadratic to mem->slot[4 s ..] unless
+ * the whole block's cubic is the model. */
 static crpfb_real level_score(const crpfb_detector *det, const crpfb_real *zb,
-                              const followup_mem *mem, uint32_t S, crpfb_real *model)
+                              const followup_mem *mem, uint32_t S, int record)
 {
     const uint32_t Ks = det->cfg.subs_per_block / S, Ls = Ks * det->cfg.samples_per_sub;
     crpfb_real sum = 0;
@@ -215,14 +216,15 @@ static crpfb_real level_score(const crpfb_detector *det, const crpfb_real *zb,
         double fit[4], df, dc;
         dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y, fit);
         sum += grid_max(det, mem->scratch, mem->y, Ls, &df, &dc);
-        if (model != NULL) {
+        if (record) {
             mem->fc[s] = (crpfb_real)(fit[0] + df);
             mem->cc[s] = (crpfb_real)(fit[1] + dc);
             if (!det->cfg.followup.whole) {
-                model[4 * s] = mem->fc[s];
-                model[4 * s + 1] = mem->cc[s];
-                model[4 * s + 2] = (crpfb_real)fit[2];
-                model[4 * s + 3] = 0;
+                crpfb_real *const q = mem->slot + 4 * s;
+                q[0] = mem->fc[s];
+                q[1] = mem->cc[s];
+                q[2] = (crpfb_real)fit[2];
+                q[3] = 0;
             }
         }
     }
@@ -273,11 +275,12 @@ static int solve(double a[4][4], double b[4], int n)
  * weighted by half a span, so both are in Hz; S = 2 is Hermite
  * interpolation, S = 1 a straight line), the block dechirped by its
  * integral, and the same grid searched coherently over the whole block.
- * The cubic plus the best cell's offsets goes to model[0 .. 3] (a singular
- * fit, which scores 0: the spans' mean IF).
+ * The cubic plus the best cell's offsets goes to mem->slot[0 .. 3] (a
+ * singular fit, which scores 0: the first span's IF).
  */
+CRPFB__NOINLINE /* its frame (the normal equations) apart from the levels' */
 static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
-                              const followup_mem *mem, uint32_t S, crpfb_real *model)
+                              const followup_mem *mem, uint32_t S)
 {
     const uint32_t N = det->cfg.subs_per_block * det->cfg.samples_per_sub, Ls = N / S;
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(N - 1) * ts;
@@ -302,11 +305,8 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
         }
     }
     if (!solve(a, b, np)) {
-        double mean = 0.0;
-        for (s = 0; s < S; s++)
-            mean += (double)mem->fc[s] / (double)S;
-        model[0] = (crpfb_real)mean;
-        model[1] = model[2] = model[3] = 0;
+        mem->slot[0] = mem->fc[0];
+        mem->slot[1] = mem->slot[2] = mem->slot[3] = 0;
         return 0;
     }
     if (np == 2)
@@ -314,18 +314,18 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
     rotate(zb, N, ts, b, mem->y);
     {
         const crpfb_real score = grid_max(det, mem->scratch, mem->y, N, &df, &dc);
-        model[0] = (crpfb_real)(b[0] + df);
-        model[1] = (crpfb_real)(b[1] + dc);
-        model[2] = (crpfb_real)b[2];
-        model[3] = (crpfb_real)b[3];
+        mem->slot[0] = (crpfb_real)(b[0] + df);
+        mem->slot[1] = (crpfb_real)(b[1] + dc);
+        mem->slot[2] = (crpfb_real)b[2];
+        mem->slot[3] = (crpfb_real)b[3];
         return score;
     }
 }
 
 /* One candidate's score: its levels, and the whole block with
- * followup.whole; its refined model goes to model (4 S' reals). */
+ * followup.whole; its refined model goes to mem->slot (4 S' reals). */
 static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
-                                  uint32_t m, const followup_mem *mem, crpfb_real *model)
+                                  uint32_t m, const followup_mem *mem)
 {
     const crpfb_config *cfg = &det->cfg;
     const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels;
@@ -333,9 +333,9 @@ static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *z
     uint32_t l;
     crpfb__trajectory(det, p, m, mem->f, mem->c);
     for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
-        sum += level_score(det, zb, mem, cfg->followup.spans << l, l == 0 ? model : NULL);
+        sum += level_score(det, zb, mem, cfg->followup.spans << l, l == 0);
     if (cfg->followup.whole)
-        sum += whole_score(det, zb, mem, cfg->followup.spans, model);
+        sum += whole_score(det, zb, mem, cfg->followup.spans);
     return sum;
 }
 
@@ -379,46 +379,63 @@ static void model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
 }
 
 /* Block p's statistic: the best candidate's score over the spans and
- * levels; that candidate's refined model becomes the block's track and
- * winner (the first best on ties; when every score is 0, as for an all-zero
- * block, the bank's track stays). */
-static double followup_block(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+ * levels (the R scores and models stay for followup_track). */
+static double followup_block(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
-    const followup_mem shared = followup_carve(det, 0);
+    followup_mem shared = followup_carve(det, 0);
     const size_t stride = 4u * model_spans(cfg);
     const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
                                            cfg->followup.candidates, shared.idx, shared.best);
     crpfb_real top = 0;
-    long r, arg = 0;
+    long r;
 #ifdef CRPFB_OPENMP
 #pragma omp parallel num_threads(det->threads)
     {
         /* every thread flushes subnormals, like the bank's (the mode is per thread) */
         const crpfb__fpenv env = crpfb__fpenv_enter();
-        const followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
+        followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
         long i;
 #pragma omp for schedule(dynamic, 1)
-        for (i = 0; i < n; i++) /* the candidate's cost is no longer needed: its score goes there */
-            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own,
-                                             shared.model + (size_t)i * stride);
+        for (i = 0; i < n; i++) { /* the candidate's cost is no longer needed: its score goes there */
+            own.slot = shared.model + (size_t)i * stride;
+            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own);
+        }
         crpfb__fpenv_leave(env);
     }
 #else
-    for (r = 0; r < n; r++) /* (crpfb_process set this thread's mode) */
-        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared,
-                                         shared.model + (size_t)r * stride);
+    for (r = 0; r < n; r++) { /* (crpfb_process set this thread's mode) */
+        shared.slot = shared.model + (size_t)r * stride;
+        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared);
+    }
 #endif
     for (r = 0; r < n; r++)
+        if (shared.best[r] > top)
+            top = shared.best[r];
+    return top;
+}
+
+/* The best candidate of block p's followup_block (the first of the
+ * largest score) gives the block's track, from its refined model, and its
+ * filter is the winner; when every score is 0 (an all-zero block) the
+ * bank's track stays. (A stage function of its own, apart from the
+ * statistic: the two frames together would exceed the Cortex-M4 build's
+ * stack budget.) */
+static void followup_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+{
+    const followup_mem shared = followup_carve(det, 0);
+    const uint32_t R = det->cfg.followup.candidates; /* all selected: R <= filters */
+    crpfb_real top = 0;
+    uint32_t r, arg = 0;
+    for (r = 0; r < R; r++)
         if (shared.best[r] > top) {
             top = shared.best[r];
             arg = r;
         }
-    if (top > 0) {
-        det->winner[p] = shared.idx[arg];
-        model_track(det, zb, p, shared.model + (size_t)arg * stride, shared.scratch);
-    }
-    return top;
+    if (!(top > 0))
+        return;
+    det->winner[p] = shared.idx[arg];
+    model_track(det, zb, p, shared.model + (size_t)arg * 4u * model_spans(&det->cfg), shared.scratch);
 }
 
 static int followup_active(const crpfb_config *cfg)
@@ -481,5 +498,5 @@ static double followup_metric(const crpfb_config *cfg, double stage_sum, double 
 
 const crpfb__stage crpfb__stage_followup = {
     "followup", followup_active, followup_check, followup_segments,
-    NULL, followup_block, followup_metric,
+    NULL, followup_block, followup_metric, followup_track,
 };

@@ -54,12 +54,15 @@ typedef struct crpfb__stage {
     void (*segments)(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT]);
     /* before the bank: the window everything after it sees (n complex samples) */
     const crpfb_real *(*before)(crpfb_detector *det, const crpfb_real *z, size_t n);
-    /* after the bank: block p's statistic once its winner is known (it may
-     * replace block p's winner, track, local metrics and cost increments
-     * with its own: the follow-up does), and the window's metric from their
-     * sum and the bank's Psi (summed before any stage ran) */
-    double (*after_block)(crpfb_detector *det, const crpfb_real *zb, uint32_t p);
+    /* after the bank: block p's statistic once its winner is known, and the
+     * window's metric from their sum and the bank's Psi (summed before any
+     * track stage ran) */
+    double (*after_block)(const crpfb_detector *det, const crpfb_real *zb, uint32_t p);
     double (*metric)(const crpfb_config *cfg, double stage_sum, double psi);
+    /* after after_block (may be NULL): block p's winner, track, local metrics
+     * and cost increments replaced by the stage's own (the follow-up's:
+     * its best candidate's refined model) */
+    void (*track)(crpfb_detector *det, const crpfb_real *zb, uint32_t p);
 } crpfb__stage;
 
 /* The descriptors (defined beside what they run; listed by the registry). */

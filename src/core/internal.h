@@ -13,6 +13,15 @@
 
 #define CRPFB__MAGIC 0x43525046u /* "CRPF" */
 
+/* A function kept out of line: a static function called once is merged into
+ * its caller, frames and all; some pairs of frames would exceed the stack
+ * budget of the firmware build (512 B a frame) together. */
+#if defined(__GNUC__)
+#define CRPFB__NOINLINE __attribute__((noinline))
+#else
+#define CRPFB__NOINLINE
+#endif
+
 /* Lanes of a set of particles: particle i (i0 + j*di) of filter m (m0 + j*dm)
  * for lane j < count. A chunk of one-particle filters is (m0, 1, 0, 0), the
  * N particles of filter m are (m, 0, 0, 1). */

@@ -275,8 +275,11 @@ crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,
         (void)replay(det, zb, p, best);
         for (i = 0; i < K; i++) /* the bank's Psi, in the order of the blocks and subintervals */
             psi += det->local[p * K + i];
-        if (det->followup != NULL)
+        if (det->followup != NULL) {
             stage_sum += det->followup->after_block(det, zb, p);
+            if (det->followup->track != NULL)
+                det->followup->track(det, zb, p);
+        }
     }
     crpfb__fpenv_leave(env);
     det->has_result = 1;
