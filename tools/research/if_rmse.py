@@ -114,6 +114,12 @@ smaller with the best detector. The interval is a paired bootstrap over signals 
 
 **Target** (best ≤ paper at every SNR): {'met' if met else '**not met**'}.
 
+Reading: at the low SNRs the RMSE is carried by the few windows whose candidates follow noise
+(compare the medians); at the high ones the refined track levels off near 0.3 Hz (median), the
+resolution of the follow-up's grid: the cubic's curvature comes from the half-second spans'
+slopes, in steps of 4 Hz/s (0.59 Hz RMS on a noiseless chirp, `tests/unit/test_followup.c`).
+The track changes nothing in the statistic: Ψ, thresholds and Pd are those of the best detector.
+
 ![IF RMSE against SNR](if_rmse.png)
 
 Command: `nice -n 10 python3 tools/research/if_rmse.py --signals {args.signals}` (seed {args.seed});
