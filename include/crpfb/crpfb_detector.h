@@ -311,7 +311,9 @@ typedef struct crpfb_detector {
  * the quadratic IF, each plus its best grid cell; (f_k, c_k) is the tangent
  * of that IF at subinterval k's centre sample (within max|IF''| ((L-1) ts)^2
  * / 8 of it), and local and dcost are computed along this track. A block
- * whose every candidate scores 0 (all-zero data) keeps the bank's. */
+ * whose every candidate scores 0 (all-zero data), or whose refined track
+ * would leave the bounds of the bank's states (hundreds of Hz beyond the
+ * prior for sim2), keeps the bank's. */
 typedef struct crpfb_result {
     double metric;              /* Psi, summed over blocks (with the follow-up: see above) */
     double threshold;           /* V_T used for the decision */

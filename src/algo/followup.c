@@ -339,34 +339,52 @@ static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *z
     return sum;
 }
 
+/* Subinterval k's tangent (f_k, c_k) of a refined model (model_track). */
+static void model_tangent(const crpfb_config *cfg, const crpfb_real *model, uint32_t k,
+                          double *f, double *c)
+{
+    const uint32_t L = cfg->samples_per_sub, Ks = cfg->subs_per_block / model_spans(cfg);
+    const double ts = 1.0 / cfg->sample_rate, half = 0.5 * (double)(L - 1) * ts;
+    const crpfb_real *a = model + 4 * (k / Ks);
+    /* the subinterval's centre sample, from the span's */
+    const double x = (double)((k % Ks) * L) * ts + half - 0.5 * (double)(Ks * L - 1) * ts;
+    const double v = (double)a[0] + x * ((double)a[1] + x * ((double)a[2] + x * (double)a[3]));
+    *c = (double)a[1] + x * (2.0 * (double)a[2] + 3.0 * x * (double)a[3]);
+    *f = v - *c * half;
+}
+
 /*
  * Block p's track from a refined model: in subinterval k, the tangent of
  * the model's IF at the subinterval's centre sample (f_k its value at the
  * first sample, c_k its slope; within max|IF''| ((L-1) ts / 2)^2 / 2 of the
  * model), then the local metric and cost increment along it, as the bank's
- * replay computes them.
+ * replay computes them. Returns 0, the bank's track left as it is, when the
+ * track would leave the state bounds the configuration's check holds in the
+ * real type (crpfb__state_bounds: hundreds of Hz beyond the prior for sim2;
+ * only absurd scales reach them).
  */
-static void model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
-                        const crpfb_real *model, crpfb_real *scratch)
+static int model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
+                       const crpfb_real *model, crpfb_real *scratch)
 {
     const crpfb_config *cfg = &det->cfg;
-    const uint32_t K = cfg->subs_per_block, L = cfg->samples_per_sub, S = model_spans(cfg);
-    const uint32_t Ks = K / S;
-    const double ts = 1.0 / cfg->sample_rate, half = 0.5 * (double)(L - 1) * ts;
-    const double span_c = 0.5 * (double)(Ks * L - 1) * ts; /* a span's centre sample */
+    const uint32_t K = cfg->subs_per_block, L = cfg->samples_per_sub;
     crpfb_real *const freq = det->freq + (size_t)p * K, *const chirp = det->chirp + (size_t)p * K;
     crpfb__scratch sc;
+    double C, F, f, c;
     uint32_t k;
     size_t j;
+    crpfb__state_bounds(cfg, &C, &F);
+    for (k = 0; k < K; k++) { /* (NaN fails the comparisons too) */
+        model_tangent(cfg, model, k, &f, &c);
+        if (!(fabs(f) <= F) || !(fabs(c) <= C))
+            return 0;
+    }
     crpfb__scratch_at(scratch, det->lanes, &sc);
     for (k = 0; k < K; k++) {
-        const crpfb_real *a = model + 4 * (k / Ks);
-        const double x = (double)((k % Ks) * L) * ts + half - span_c;
-        const double v = (double)a[0] + x * ((double)a[1] + x * ((double)a[2] + x * (double)a[3]));
-        const double d = (double)a[1] + x * (2.0 * (double)a[2] + 3.0 * x * (double)a[3]);
         const crpfb_real E = det->energy[(size_t)p * K + k];
-        freq[k] = (crpfb_real)(v - d * half);
-        chirp[k] = (crpfb_real)d;
+        model_tangent(cfg, model, k, &f, &c);
+        freq[k] = (crpfb_real)f;
+        chirp[k] = (crpfb_real)c;
         for (j = 0; j < CRPFB_LANES; j++) { /* one whole vector; lane 0 is the track's */
             sc.f[j] = freq[k];
             sc.c[j] = chirp[k];
@@ -376,6 +394,7 @@ static void model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
         det->local[(size_t)p * K + k] = sc.loc[0];
         det->dcost[(size_t)p * K + k] = E - sc.loc[0];
     }
+    return 1;
 }
 
 /* Block p's statistic: the best candidate's score over the spans and
@@ -417,10 +436,10 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
 
 /* The best candidate of block p's followup_block (the first of the
  * largest score) gives the block's track, from its refined model, and its
- * filter is the winner; when every score is 0 (an all-zero block) the
- * bank's track stays. (A stage function of its own, apart from the
- * statistic: the two frames together would exceed the Cortex-M4 build's
- * stack budget.) */
+ * filter is the winner; when every score is 0 (an all-zero block), or the
+ * model's track would leave the state bounds, the bank's track stays. (A
+ * stage function of its own, apart from the statistic: the two frames
+ * together would exceed the Cortex-M4 build's stack budget.) */
 static void followup_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const followup_mem shared = followup_carve(det, 0);
@@ -432,10 +451,9 @@ static void followup_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p
             top = shared.best[r];
             arg = r;
         }
-    if (!(top > 0))
-        return;
-    det->winner[p] = shared.idx[arg];
-    model_track(det, zb, p, shared.model + (size_t)arg * 4u * model_spans(&det->cfg), shared.scratch);
+    if (top > 0 &&
+        model_track(det, zb, p, shared.model + (size_t)arg * 4u * model_spans(&det->cfg), shared.scratch))
+        det->winner[p] = shared.idx[arg];
 }
 
 static int followup_active(const crpfb_config *cfg)

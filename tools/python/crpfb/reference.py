@@ -835,10 +835,12 @@ def run(cfg, z, background=None):
             score, m_win, model = followup(cfg, z[p], costs[p], p, with_model=True)
             stat += score
             models.append(model)
-            if m_win is not None:
+            f_new, c_new = model_track(cfg, model) if m_win is not None else (None, None)
+            C_abs, F_abs = state_bounds(cfg)
+            if m_win is not None and np.all(np.abs(f_new) <= F_abs) and np.all(np.abs(c_new) <= C_abs):
                 sl = slice(p * K, (p + 1) * K)
                 winner[p] = m_win
-                freq[sl], chirp[sl] = model_track(cfg, model)
+                freq[sl], chirp[sl] = f_new, c_new
                 local[sl] = [float(correlate(z[p, k], np.array(freq[p * K + k]),
                                              np.array(chirp[p * K + k]), cfg.sample_rate))
                              for k in range(K)]
@@ -920,6 +922,20 @@ def _whole_level(cfg, z, fc, cc, i, j):
     # the refined cubic about the block's centre sample: the fit plus the best cell
     model = a + np.array([df.ravel()[b] - 0.5 * dc.ravel()[b] / fs, dc.ravel()[b], 0.0, 0.0])
     return float(power[b]), model
+
+
+NORMAL_MAX = 5.77  # CRPFB__NORMAL_MAX: the largest normal the generator draws
+
+
+def state_bounds(cfg):
+    """(C, F): bounds of |c| and |f| over the bank's trajectories
+    (crpfb__state_bounds); a refined track beyond them keeps the bank's."""
+    L, K = cfg.samples_per_sub, cfg.subs_per_block
+    dT, vmax = L / cfg.sample_rate, NORMAL_MAX * cfg.sigma_v
+    fa = max(abs(cfg.f_min), abs(cfg.f_max))
+    ca = max(abs(cfg.c_min), abs(cfg.c_max))
+    C = ca + K * vmax
+    return C, fa + K * dT * C + K * 0.5 * dT * vmax
 
 
 def model_spans(cfg):
