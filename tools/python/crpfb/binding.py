@@ -294,15 +294,18 @@ class Result:
         return a
 
     winner = property(lambda self: self._get("winner"),
-                      doc="The winning filter of every block (int64, blocks).")
+                      doc="The winning filter of every block (int64, blocks): the bank's least "
+                          "cost, or with the follow-up its best candidate (crpfb_result).")
     freq = property(lambda self: self._get("freq"),
-                    doc="The track's frequency per subinterval (Hz, blocks x subintervals).")
+                    doc="The track's frequency per subinterval (Hz, blocks x subintervals); "
+                        "with the follow-up, its best candidate's refined model.")
     chirp = property(lambda self: self._get("chirp"),
                      doc="The track's chirp rate per subinterval (Hz/s).")
     local = property(lambda self: self._get("local"),
-                     doc="The winner's local cost per subinterval (Psi is their sum).")
+                     doc="|<z_k, h(f_k, c_k)>|^2 along the track per subinterval (without "
+                         "the follow-up Psi is their sum).")
     dcost = property(lambda self: self._get("dcost"),
-                     doc="The winner's cost increment per subinterval.")
+                     doc="The track's cost increment per subinterval (||z_k||^2 - local).")
     if_curve = property(lambda self: self._get("if_curve"),
                         doc="The track's per-sample IF (None when process was asked for none).")
 
