@@ -12,6 +12,12 @@
  * the look-elsewhere cost of the noise-only maximum low. Candidates are
  * independent, so threads take whole candidates, each with its own buffers
  * and scratch; the statistic does not depend on the thread count.
+ *
+ * The best candidate's refined model (the whole block's cubic with
+ * followup.whole, else the first level's quadratic per span, each with its
+ * best grid offset) then replaces the block's track, local metrics and
+ * winner: it is the IF the statistic was scored along, and far closer to
+ * the signal's than the bank winner's random walk.
  */
 #include <float.h>
 #include <math.h>
@@ -25,30 +31,42 @@
 #include <omp.h>
 #endif
 
-/* The follow-up's segment (CRPFB_FOLLOWUP_BYTES): the candidates' indices
- * and costs (then scores), and per thread one trajectory, the refined span
- * centres and one dechirped span. */
+/* The follow-up's segment (CRPFB_FOLLOWUP_BYTES): the candidates' indices,
+ * costs (then scores) and refined models, and per thread one trajectory,
+ * the refined span centres and one dechirped span. */
 typedef struct followup_mem {
     uint32_t *idx;       /* R candidates, least cost first */
     crpfb_real *best;    /* their costs, then their scores */
+    crpfb_real *model;   /* their refined models, 4 S' reals each (model_spans) */
+    crpfb_real *slot;    /* the model of the candidate being scored */
     crpfb_real *f, *c;   /* one candidate's trajectory, K each */
     crpfb_real *fc, *cc; /* the first level's refined IF and chirp at its span centres, K each */
     crpfb_real *y;       /* one dechirped span, 2 Ls reals (the whole block with followup.whole) */
     crpfb_real *scratch; /* the thread's bank scratch (the grid's atoms) */
 } followup_mem;
 
+/* Spans S' of the refined model: the whole block (one cubic) with
+ * followup.whole, else the first level's spans (a quadratic each). A model
+ * is 4 S' reals: per span the IF's polynomial a0 + a1 x + a2 x^2 + a3 x^3,
+ * x the time from the span's centre sample. */
+static uint32_t model_spans(const crpfb_config *cfg)
+{
+    return cfg->followup.whole ? 1u : cfg->followup.spans;
+}
+
 /* Thread t's view of the segment (placed by crpfb_init). R reals hold the
  * R uint32 indices (a real has at least 4 bytes). */
 static followup_mem followup_carve(const crpfb_detector *det, unsigned t)
 {
     const crpfb_config *cfg = &det->cfg;
-    const size_t R = cfg->followup.candidates, K = cfg->subs_per_block;
-    const size_t span = (size_t)K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans);
+    const size_t R = cfg->followup.candidates, K = cfg->subs_per_block, S = model_spans(cfg);
+    const size_t span = (size_t)K * cfg->samples_per_sub / S;
     crpfb_real *const a = (crpfb_real *)det->seg[CRPFB_SEG_FOLLOWUP];
     followup_mem m;
     m.idx = (uint32_t *)(void *)a;
     m.best = a + R;
-    m.f = a + 2 * R + (size_t)t * (4 * K + 2 * span);
+    m.model = m.slot = a + 2 * R;
+    m.f = a + (2 + 4 * S) * R + (size_t)t * (4 * K + 2 * span);
     m.c = m.f + K;
     m.fc = m.c + K;
     m.cc = m.fc + K;
@@ -106,8 +124,7 @@ static void rotate(const crpfb_real *z, uint32_t n, double ts, const double a[4]
  * phi(t) = integral_0^t IF, t the time from the span's start.
  */
 static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_real *f,
-                    const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y, double *if_c,
-                    double *slope_c)
+                    const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y, double fit[4])
 {
     const uint32_t L = det->cfg.samples_per_sub, Ls = Ks * L;
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(Ls - 1) * ts;
@@ -133,12 +150,11 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
         b0 = T0 / S0;
         b2 = 0.0;
     }
-    *if_c = b0; /* the fit's IF and slope at the span's centre */
-    *slope_c = b1;
-    {
-        const double ifc[4] = {b0, b1, b2, 0.0};
-        rotate(z, Ls, ts, ifc, y);
-    }
+    fit[0] = b0; /* the fit's IF, slope and curvature at the span's centre */
+    fit[1] = b1;
+    fit[2] = b2;
+    fit[3] = 0.0;
+    rotate(z, Ls, ts, fit, y);
 }
 
 /* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid, in chunks of the
@@ -186,8 +202,10 @@ static crpfb_real grid_max(const crpfb_detector *det, crpfb_real *scratch, const
 }
 
 /* One candidate's score at one level: the sum over S spans of the span's
- * best power. With record, each span's refined IF and chirp at its centre
- * (the fit's plus the best cell's offsets) go to mem->fc, mem->cc. */
+ * best power. With record (the first level), each span's refined IF and
+ * chirp at its centre (the fit's plus the best cell's offsets) go to
+ * mem->fc, mem->cc, and its refined quadratic to mem->slot[4 s ..] unless
+ * the whole block's cubic is the model. */
 static crpfb_real level_score(const crpfb_detector *det, const crpfb_real *zb,
                               const followup_mem *mem, uint32_t S, int record)
 {
@@ -195,12 +213,19 @@ static crpfb_real level_score(const crpfb_detector *det, const crpfb_real *zb,
     crpfb_real sum = 0;
     uint32_t s;
     for (s = 0; s < S; s++) {
-        double f0, c0, df, dc;
-        dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y, &f0, &c0);
+        double fit[4], df, dc;
+        dechirp(det, zb + (size_t)2 * s * Ls, mem->f, mem->c, s * Ks, Ks, mem->y, fit);
         sum += grid_max(det, mem->scratch, mem->y, Ls, &df, &dc);
         if (record) {
-            mem->fc[s] = (crpfb_real)(f0 + df);
-            mem->cc[s] = (crpfb_real)(c0 + dc);
+            mem->fc[s] = (crpfb_real)(fit[0] + df);
+            mem->cc[s] = (crpfb_real)(fit[1] + dc);
+            if (!det->cfg.followup.whole) {
+                crpfb_real *const q = mem->slot + 4 * s;
+                q[0] = mem->fc[s];
+                q[1] = mem->cc[s];
+                q[2] = (crpfb_real)fit[2];
+                q[3] = 0;
+            }
         }
     }
     return sum;
@@ -250,7 +275,10 @@ static int solve(double a[4][4], double b[4], int n)
  * weighted by half a span, so both are in Hz; S = 2 is Hermite
  * interpolation, S = 1 a straight line), the block dechirped by its
  * integral, and the same grid searched coherently over the whole block.
+ * The cubic plus the best cell's offsets goes to mem->slot[0 .. 3] (a
+ * singular fit, which scores 0: the first span's IF).
  */
+CRPFB__NOINLINE /* its frame (the normal equations) apart from the levels' */
 static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
                               const followup_mem *mem, uint32_t S)
 {
@@ -276,15 +304,26 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
             vi *= x;
         }
     }
-    if (!solve(a, b, np))
+    if (!solve(a, b, np)) {
+        mem->slot[0] = mem->fc[0];
+        mem->slot[1] = mem->slot[2] = mem->slot[3] = 0;
         return 0;
+    }
     if (np == 2)
         b[2] = b[3] = 0.0;
     rotate(zb, N, ts, b, mem->y);
-    return grid_max(det, mem->scratch, mem->y, N, &df, &dc);
+    {
+        const crpfb_real score = grid_max(det, mem->scratch, mem->y, N, &df, &dc);
+        mem->slot[0] = (crpfb_real)(b[0] + df);
+        mem->slot[1] = (crpfb_real)(b[1] + dc);
+        mem->slot[2] = (crpfb_real)b[2];
+        mem->slot[3] = (crpfb_real)b[3];
+        return score;
+    }
 }
 
-/* One candidate's score: its levels, and the whole block with followup.whole. */
+/* One candidate's score: its levels, and the whole block with
+ * followup.whole; its refined model goes to mem->slot (4 S' reals). */
 static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
                                   uint32_t m, const followup_mem *mem)
 {
@@ -300,11 +339,71 @@ static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *z
     return sum;
 }
 
-/* Block p's statistic: the best candidate's score over the spans and levels. */
+/* Subinterval k's tangent (f_k, c_k) of a refined model (model_track). */
+static void model_tangent(const crpfb_config *cfg, const crpfb_real *model, uint32_t k,
+                          double *f, double *c)
+{
+    const uint32_t L = cfg->samples_per_sub, Ks = cfg->subs_per_block / model_spans(cfg);
+    const double ts = 1.0 / cfg->sample_rate, half = 0.5 * (double)(L - 1) * ts;
+    const crpfb_real *a = model + 4 * (k / Ks);
+    /* the subinterval's centre sample, from the span's */
+    const double x = (double)((k % Ks) * L) * ts + half - 0.5 * (double)(Ks * L - 1) * ts;
+    const double v = (double)a[0] + x * ((double)a[1] + x * ((double)a[2] + x * (double)a[3]));
+    *c = (double)a[1] + x * (2.0 * (double)a[2] + 3.0 * x * (double)a[3]);
+    *f = v - *c * half;
+}
+
+/*
+ * Block p's track from a refined model: in subinterval k, the tangent of
+ * the model's IF at the subinterval's centre sample (f_k its value at the
+ * first sample, c_k its slope; within max|IF''| ((L-1) ts / 2)^2 / 2 of the
+ * model), then the local metric and cost increment along it, as the bank's
+ * replay computes them. Returns 0, the bank's track left as it is, when the
+ * track would leave the state bounds the configuration's check holds in the
+ * real type (crpfb__state_bounds: hundreds of Hz beyond the prior for sim2;
+ * only absurd scales reach them).
+ */
+static int model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
+                       const crpfb_real *model, crpfb_real *scratch)
+{
+    const crpfb_config *cfg = &det->cfg;
+    const uint32_t K = cfg->subs_per_block, L = cfg->samples_per_sub;
+    crpfb_real *const freq = det->freq + (size_t)p * K, *const chirp = det->chirp + (size_t)p * K;
+    crpfb__scratch sc;
+    double C, F, f, c;
+    uint32_t k;
+    size_t j;
+    crpfb__state_bounds(cfg, &C, &F);
+    for (k = 0; k < K; k++) { /* (NaN fails the comparisons too) */
+        model_tangent(cfg, model, k, &f, &c);
+        if (!(fabs(f) <= F) || !(fabs(c) <= C))
+            return 0;
+    }
+    crpfb__scratch_at(scratch, det->lanes, &sc);
+    for (k = 0; k < K; k++) {
+        const crpfb_real E = det->energy[(size_t)p * K + k];
+        model_tangent(cfg, model, k, &f, &c);
+        freq[k] = (crpfb_real)f;
+        chirp[k] = (crpfb_real)c;
+        for (j = 0; j < CRPFB_LANES; j++) { /* one whole vector; lane 0 is the track's */
+            sc.f[j] = freq[k];
+            sc.c[j] = chirp[k];
+        }
+        det->kernels->lfm_correlate(zb + (size_t)2 * k * L, L, det->ts, sc.f, sc.c, sc.loc,
+                                    CRPFB_LANES, &sc.lfm);
+        det->local[(size_t)p * K + k] = sc.loc[0];
+        det->dcost[(size_t)p * K + k] = E - sc.loc[0];
+    }
+    return 1;
+}
+
+/* Block p's statistic: the best candidate's score over the spans and
+ * levels (the R scores and models stay for followup_track). */
 static double followup_block(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
-    const followup_mem shared = followup_carve(det, 0);
+    followup_mem shared = followup_carve(det, 0);
+    const size_t stride = 4u * model_spans(cfg);
     const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
                                            cfg->followup.candidates, shared.idx, shared.best);
     crpfb_real top = 0;
@@ -314,21 +413,47 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
     {
         /* every thread flushes subnormals, like the bank's (the mode is per thread) */
         const crpfb__fpenv env = crpfb__fpenv_enter();
-        const followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
+        followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
         long i;
 #pragma omp for schedule(dynamic, 1)
-        for (i = 0; i < n; i++) /* the candidate's cost is no longer needed: its score goes there */
+        for (i = 0; i < n; i++) { /* the candidate's cost is no longer needed: its score goes there */
+            own.slot = shared.model + (size_t)i * stride;
             shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own);
+        }
         crpfb__fpenv_leave(env);
     }
 #else
-    for (r = 0; r < n; r++) /* (crpfb_process set this thread's mode) */
+    for (r = 0; r < n; r++) { /* (crpfb_process set this thread's mode) */
+        shared.slot = shared.model + (size_t)r * stride;
         shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared);
+    }
 #endif
     for (r = 0; r < n; r++)
         if (shared.best[r] > top)
             top = shared.best[r];
     return top;
+}
+
+/* The best candidate of block p's followup_block (the first of the
+ * largest score) gives the block's track, from its refined model, and its
+ * filter is the winner; when every score is 0 (an all-zero block), or the
+ * model's track would leave the state bounds, the bank's track stays. (A
+ * stage function of its own, apart from the statistic: the two frames
+ * together would exceed the Cortex-M4 build's stack budget.) */
+static void followup_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p)
+{
+    const followup_mem shared = followup_carve(det, 0);
+    const uint32_t R = det->cfg.followup.candidates; /* all selected: R <= filters */
+    crpfb_real top = 0;
+    uint32_t r, arg = 0;
+    for (r = 0; r < R; r++)
+        if (shared.best[r] > top) {
+            top = shared.best[r];
+            arg = r;
+        }
+    if (top > 0 &&
+        model_track(det, zb, p, shared.model + (size_t)arg * 4u * model_spans(&det->cfg), shared.scratch))
+        det->winner[p] = shared.idx[arg];
 }
 
 static int followup_active(const crpfb_config *cfg)
@@ -371,16 +496,15 @@ static crpfb_status followup_check(const crpfb_config *cfg, const crpfb__algo *a
     return CRPFB_OK;
 }
 
-/* CRPFB_FOLLOWUP_BYTES: indices and costs of R candidates, and per thread a
- * trajectory, the refined span centres and the longest span (the block with
- * whole) */
+/* CRPFB_FOLLOWUP_BYTES: indices, costs and refined models of R candidates,
+ * and per thread a trajectory, the refined span centres and the longest
+ * span (the block with whole) */
 static void followup_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
 {
-    const uint64_t K = cfg->subs_per_block;
+    const uint64_t K = cfg->subs_per_block, S = model_spans(cfg);
     bytes[CRPFB_SEG_FOLLOWUP] =
-        (2u * (uint64_t)cfg->followup.candidates +
-         (uint64_t)CRPFB_MAX_THREADS *
-             (4u * K + 2u * K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans))) *
+        ((2u + 4u * S) * (uint64_t)cfg->followup.candidates +
+         (uint64_t)CRPFB_MAX_THREADS * (4u * K + 2u * K * cfg->samples_per_sub / S)) *
         sizeof(crpfb_real);
 }
 
@@ -392,5 +516,5 @@ static double followup_metric(const crpfb_config *cfg, double stage_sum, double 
 
 const crpfb__stage crpfb__stage_followup = {
     "followup", followup_active, followup_check, followup_segments,
-    NULL, followup_block, followup_metric,
+    NULL, followup_block, followup_metric, followup_track,
 };
