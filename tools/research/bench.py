@@ -13,6 +13,14 @@ median over the batches of (batch time / batch size), 1 thread.
     python3 tools/research/bench.py --families s1 --noises cgg0.5 --snrs=-12 --no-write \
         --detectors "crpfb,lib:followup_candidates=8/followup_spans=2/followup_freq_cells=4"
 
+The limit: "clairvoyant-coherent" and "clairvoyant-subinterval" know the
+true phase of each window's signal (class Clairvoyant); their run at SNRs
+-17..-10 is bench_limits.json, and --limits adds its rows (dashed) to any
+result, --replot redraws existing ones with them:
+
+    python3 tools/research/limits.py        # the limits run + limits.md
+    python3 tools/research/bench.py --replot main headline --limits docs/results/beyond/bench_limits.json
+
 Results: docs/results/beyond/bench_<tag>.{json,md,png}.
 """
 
@@ -172,6 +180,61 @@ class NoiseMatched:
         return det(np.stack([crpfb.reference.front_end(w, shape) for w in z]))
 
 
+class Clairvoyant:
+    """The physical limit of a detector that knows the signal's true phase phi
+    (its IF, integrated; a constant per span does not matter): the samples go
+    through the front end matched to the noise (the library's, modelled by
+    crpfb.reference.front_end: the phase for CGG(0.5), identity for the
+    Gaussian), are dechirped by exp(-j phi) and summed coherently.
+
+    coherent:    |sum_n y_n exp(-j phi_n)|^2 over the whole window
+                 (= N^2 A^2 on a noiseless tone of amplitude A, linear front end);
+    subinterval: sum_k |sum_{n in k} y_n exp(-j phi_n)|^2 / L over the K
+                 subintervals of L samples: the bank's Psi on the true track.
+
+    Called as det(z, phi) (needs_phase): on noise-only windows phi is the
+    phase of a random s1 signal. For circular i.i.d. noise the H0 law does not
+    depend on phi (each sample's rotation leaves its law unchanged and the
+    front end commutes with it), so one threshold per noise serves every family."""
+
+    needs_phase = True
+
+    def __init__(self, mode, sub=32):
+        if mode not in ("coherent", "subinterval"):
+            raise ValueError(mode)
+        self.mode, self.sub, self.shape = mode, sub, 1.0
+
+    def set_noise(self, shape):
+        self.shape = _matched_shape(shape)
+
+    def __call__(self, z, phi):
+        d = front_end_batch(z, self.shape) * np.exp(-1j * np.asarray(phi))
+        return clairvoyant_statistic(d, self.mode, self.sub)
+
+
+def clairvoyant_statistic(d, mode, sub=32):
+    """d: dechirped windows [B, n]. coherent: |sum d|^2; subinterval: the sum
+    over subintervals of sub samples of |sum d|^2 / sub."""
+    if mode == "coherent":
+        return np.abs(d.sum(axis=1)) ** 2
+    B, n = d.shape
+    return (np.abs(d.reshape(B, n // sub, sub).sum(axis=2)) ** 2).sum(axis=1) / sub
+
+
+def front_end_batch(z, shape):
+    """crpfb.reference.front_end (non-adaptive) on every row of z [B, n]:
+    z |z|^(2 shape - 2) (0 where z = 0), each row scaled to unit mean power;
+    z itself for shape 0 or 1."""
+    z = np.asarray(z, dtype=np.complex128)
+    if not 0.0 < shape < 1.0:
+        return z
+    a = np.abs(z)
+    safe = np.where(a > 0, a, 1.0)
+    g = np.where(a > 0, z * safe ** (2.0 * shape - 2.0), 0.0)
+    power = np.sum(np.abs(g) ** 2, axis=1, keepdims=True)
+    return g * np.sqrt(z.shape[1] / np.where(power > 0, power, z.shape[1]))
+
+
 def _matched_shape(shape):
     """The front end's shape for a noise: the CGG shape clamped to [0.5, 1]
     (below 0.5 the phase is as good at these SNRs: docs/robustness.md); the
@@ -233,6 +296,10 @@ def make_detector(name):
         return "front end + CRPFB", _matched_library()
     if name == "soap-fe":  # the peer behind the same front end
         return "front end + spectrogram-Viterbi", NoiseMatched(lambda _: SoapPeer())
+    if name == "clairvoyant-coherent":
+        return "clairvoyant, coherent over the window (limit)", Clairvoyant("coherent")
+    if name == "clairvoyant-subinterval":
+        return "clairvoyant, per subinterval (limit)", Clairvoyant("subinterval")
     if name == "soap":
         return "spectrogram-Viterbi", SoapPeer()
     if name.startswith("soap:"):  # soap:seg/nfft/jump
@@ -266,22 +333,32 @@ def tail_threshold(x, pfa, frac=0.05):
 # ---- the run ------------------------------------------------------------------------
 
 
-def windows(seed, count, shape, family=None, snr=None, batch=250):
-    """Batches of windows: noise (shape) plus, if family is given, a signal."""
+def windows(seed, count, shape, family=None, snr=None, batch=250, phases=False):
+    """Batches (z, phi) of windows: noise (shape) plus, if family is given, a
+    signal; phi (if phases) the true phase of each window's signal (its angle:
+    the received waveform's, fading included), or on noise-only windows the
+    phase of a random s1 signal from a generator of its own, so that the
+    windows are the same whether phases are asked for or not."""
     rng = np.random.default_rng(seed)
+    prng = np.random.default_rng(list(seed) + [zlib.crc32(b"h0-phase")]) if phases else None
     left = count
     while left > 0:
         b = min(batch, left)
         z = noise_samples(rng, b * N, shape).reshape(b, N)
+        phi = None
         if family is not None:
-            z = z + np.stack([FAMILIES[family](rng, snr) for _ in range(b)])
+            s = np.stack([FAMILIES[family](rng, snr) for _ in range(b)])
+            z = z + s
+            phi = np.angle(s) if phases else None
+        elif phases:
+            phi = np.stack([np.angle(signals.s1(prng, T, 0.0, b=0.6)[0]) for _ in range(b)])
         left -= b
-        yield z
+        yield z, phi
 
 
-def timed(det, z, times):
+def timed(det, z, phi, times):
     t0 = time.perf_counter()
-    v = det(z)
+    v = det(z, phi) if getattr(det, "needs_phase", False) else det(z)
     times.append((time.perf_counter() - t0) / z.shape[0])
     return v
 
@@ -296,6 +373,7 @@ def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):
                noises=noises, detectors={})
     for key, (label, det) in dets.items():
         out["detectors"][key] = dict(label=label, noise={})
+    phases = any(getattr(det, "needs_phase", False) for _, det in dets.values())
     for nz in noises:
         shape = NOISES[nz]
         stat = {k: dict(cal=[], chk=[], times=[]) for k in dets}
@@ -303,9 +381,9 @@ def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):
             if hasattr(det, "set_noise"):
                 det.set_noise(shape)
         for part, count, sd in (("cal", h0_cal, 1), ("chk", h0_check, 2)):
-            for z in windows(seed_of(nz, sd), count, shape):
+            for z, phi in windows(seed_of(nz, sd), count, shape, phases=phases):
                 for k, (_, det) in dets.items():
-                    stat[k][part].append(timed(det, z, stat[k]["times"]))
+                    stat[k][part].append(timed(det, z, phi, stat[k]["times"]))
         for k in dets:
             cal, chk = np.concatenate(stat[k]["cal"]), np.concatenate(stat[k]["chk"])
             thr = tail_threshold(cal, PFA)
@@ -321,9 +399,10 @@ def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):
         for fam in families:
             for snr in snrs:
                 vals = {k: [] for k in dets}
-                for z in windows(seed_of(nz, fam, 1000 + snr), h1, shape, fam, snr):
+                for z, phi in windows(seed_of(nz, fam, 1000 + snr), h1, shape, fam, snr,
+                                      phases=phases):
                     for k, (_, det) in dets.items():
-                        vals[k].append(timed(det, z, stat[k]["times"]))
+                        vals[k].append(timed(det, z, phi, stat[k]["times"]))
                 for k in dets:
                     rec = out["detectors"][k]["noise"][nz]
                     v = np.concatenate(vals[k])
@@ -337,20 +416,63 @@ def run(dets, families, noises, snrs, h0_cal, h0_check, h1, log=print):
     return out
 
 
-def write(out, tag):
+def is_limit(key):
+    return key.startswith("clairvoyant")
+
+
+def merge_limits(out, lim, source):
+    """A copy of the result `out` with the clairvoyant rows of the result
+    `lim` added (the noises and families both have, each row keeping lim's
+    own SNR grid in "snrs"). Both runs draw their windows from the same seeds
+    (seed_of), so at equal SNRs and signal counts they see the same windows."""
+    out = dict(out, detectors=dict(out["detectors"]), limits_from=dict(
+        source=source, h0_cal=lim["h0_cal"], h0_check=lim["h0_check"], h1=lim["h1"]))
+    for k, d in lim["detectors"].items():
+        if not is_limit(k) or k in out["detectors"]:
+            continue
+        noise = {nz: r for nz, r in d["noise"].items() if nz in out["noises"]}
+        if noise:
+            out["detectors"][k] = dict(label=d["label"], snrs=lim["snrs"], noise=noise)
+    return out
+
+
+def _row(d, nz, fam, snrs, key="pd"):
+    """A detector's values at the SNRs snrs (nan where it has none)."""
+    own = d.get("snrs", snrs)
+    vals = d["noise"].get(nz, {}).get(key, {}).get(fam)
+    if vals is None:
+        return None
+    return [vals[own.index(s)] if s in own else float("nan") for s in snrs]
+
+
+def _fmt(v):
+    return "–" if v != v else f"{v:.3f}"
+
+
+def write(out, tag, json_too=True):
     OUT.mkdir(parents=True, exist_ok=True)
-    with open(OUT / f"bench_{tag}.json", "w") as f:
-        json.dump(out, f, indent=1)
+    if json_too:
+        with open(OUT / f"bench_{tag}.json", "w") as f:
+            json.dump(out, f, indent=1)
     lines = [f"# Bench {tag}: Pd against SNR at realised P_fa <= {PFA:g}", "",
              f"- thresholds: tail estimator (crpfb_threshold_tail) on {out['h0_cal']} H0 windows "
              f"per detector and noise; realised P_fa counted on {out['h0_check']} other H0 windows",
              f"- {out['h1']} signals per point (standard error of Pd at most "
              f"{0.5 / math.sqrt(out['h1']):.3f}); T = 1 s, fs = 512 Hz; the same windows for every detector",
-             "- produced by `python3 tools/research/bench.py` (see its --help)", ""]
+             "- produced by `python3 tools/research/bench.py` (see its --help)"]
+    if "limits_from" in out:
+        lf = out["limits_from"]
+        lines.append(f"- clairvoyant rows (the limit: the true phase known) from `{lf['source']}` "
+                     f"({lf['h0_cal']} + {lf['h0_check']} H0 windows, {lf['h1']} signals per point, "
+                     "the same window seeds; docs/results/beyond/limits.md)")
+    lines.append("")
+    pooled = all("pd_pooled" in d["noise"].get(nz, {"pd_pooled": 1})
+                 for d in out["detectors"].values() for nz in out["noises"])
     for nz in out["noises"]:
+        dets = {k: d for k, d in out["detectors"].items() if nz in d["noise"]}
         lines += [f"## Noise {nz}", "", "| detector | threshold | realised P_fa | ms / window |",
                   "|---|---|---|---|"]
-        for k, d in out["detectors"].items():
+        for k, d in dets.items():
             r = d["noise"][nz]
             lines.append(f"| {d['label']} | {r['threshold']:.3f} | {r['realised_pfa']:.1e} "
                          f"({r['check_exceed']}) | {r['ms_per_window']:.2f} |")
@@ -358,19 +480,29 @@ def write(out, tag):
         head = "| family | detector | " + " | ".join(f"{s:+d} dB" for s in out["snrs"]) + " |"
         lines += [head, "|" + "---|" * (2 + len(out["snrs"]))]
         for fam in out["families"]:
-            for k, d in out["detectors"].items():
-                lines.append(f"| {fam} | {d['label']} | " +
-                             " | ".join(f"{v:.3f}" for v in d["noise"][nz]["pd"][fam]) + " |")
+            for k, d in dets.items():
+                row = _row(d, nz, fam, out["snrs"])
+                if row is not None:
+                    lines.append(f"| {fam} | {d['label']} | " + " | ".join(map(_fmt, row)) + " |")
         lines.append("")
+        if not pooled:
+            continue
         lines += [f"Equal-P_fa view: Pd at each detector's empirical {PFA:g} quantile of all its "
                   f"{out['h0_cal'] + out['h0_check']} H0 windows (realised rate {PFA:g} on them by "
                   "construction):", "", head, "|" + "---|" * (2 + len(out["snrs"]))]
         for fam in out["families"]:
-            for k, d in out["detectors"].items():
-                lines.append(f"| {fam} | {d['label']} | " +
-                             " | ".join(f"{v:.3f}" for v in d["noise"][nz]["pd_pooled"][fam]) + " |")
+            for k, d in dets.items():
+                row = _row(d, nz, fam, out["snrs"], "pd_pooled")
+                if row is not None:
+                    lines.append(f"| {fam} | {d['label']} | " + " | ".join(map(_fmt, row)) + " |")
         lines.append("")
     (OUT / f"bench_{tag}.md").write_text("\n".join(lines))
+    plot(out, OUT / f"bench_{tag}.png")
+
+
+def plot(out, path):
+    """Pd against SNR per (noise, family) panel; the clairvoyant limits dashed,
+    over their own SNR grid, so the horizontal gap to them reads in dB."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -380,17 +512,26 @@ def write(out, tag):
     for i, nz in enumerate(out["noises"]):
         for j, fam in enumerate(fams):
             ax = axes[i][j]
-            for k, d in out["detectors"].items():
-                ax.plot(out["snrs"], d["noise"][nz]["pd"][fam], marker="o", label=d["label"])
+            for c, (k, d) in enumerate(out["detectors"].items()):
+                pd = d["noise"].get(nz, {}).get("pd", {}).get(fam)
+                if pd is None:
+                    continue
+                style = dict(ls="--", lw=1.4, marker=None, color="k" if "coherent" in k else "0.45") \
+                    if is_limit(k) else dict(ls="-", marker="o", color=f"C{c % 10}")
+                ax.plot(d.get("snrs", out["snrs"]), pd, label=d["label"], **style)
             ax.set_title(f"{fam}, {nz}")
             ax.grid(alpha=0.3)
             ax.set_xlabel("SNR (dB)")
             if j == 0:
                 ax.set_ylabel(f"Pd at P_fa {PFA:g}")
     axes[0][0].legend(fontsize=7)
-    fig.suptitle(f"Pd vs SNR, {out['h1']} signals per point, thresholds from {out['h0_cal']} H0 windows")
+    title = f"Pd vs SNR, {out['h1']} signals per point, thresholds from {out['h0_cal']} H0 windows"
+    if "limits_from" in out:
+        title += "; dashed: clairvoyant limits (true phase known)"
+    fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(OUT / f"bench_{tag}.png", dpi=110)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def main():
@@ -404,12 +545,39 @@ def main():
     ap.add_argument("--h1", type=int, default=200)
     ap.add_argument("--tag", default="main")
     ap.add_argument("--no-write", action="store_true")
+    ap.add_argument("--limits", metavar="JSON",
+                    help="a bench result holding the clairvoyant detectors (bench_limits.json): "
+                         "its rows are added to the md and drawn dashed in the png")
+    ap.add_argument("--replot", metavar="TAG", nargs="+",
+                    help="rewrite the md and png of existing results bench_TAG.json (with --limits)"
+                         " without running anything; the json is left as it is")
+    ap.add_argument("--png-only", action="store_true",
+                    help="with --replot: redraw the png only (for md files edited by hand)")
     a = ap.parse_args()
+    lim = None
+    if a.limits:
+        lpath = Path(a.limits)
+        lim = json.loads(lpath.read_text())
+        try:
+            source = str(lpath.resolve().relative_to(REPO))
+        except ValueError:
+            source = str(lpath)
+    if a.replot:
+        for tag in a.replot:
+            out = json.loads((OUT / f"bench_{tag}.json").read_text())
+            out = merge_limits(out, lim, source) if lim else out
+            if a.png_only:
+                plot(out, OUT / f"bench_{tag}.png")
+            else:
+                write(out, tag, json_too=False)
+        return
     dets = {n: make_detector(n) for n in a.detectors.split(",")}
     out = run(dets, a.families.split(","), a.noises.split(","),
               [int(s) for s in a.snrs.split(",")], a.h0_cal, a.h0_check, a.h1)
     if not a.no_write:
         write(out, a.tag)
+        if lim:  # the json stays this run's own; md and png show the limit beside it
+            write(merge_limits(out, lim, source), a.tag, json_too=False)
 
 
 if __name__ == "__main__":
