@@ -3,14 +3,17 @@
 family and noise of the bench, with the exact law for the Gaussian as the
 independent check.
 
-    python3 tools/research/limits.py                       # the run behind limits.md
-    python3 tools/research/limits.py --h0 4000 --h1 300    # smaller
+    python3 tools/research/limits.py --h0 200000           # the run behind limits.md
+    python3 tools/research/limits.py --h0 20000 --tag limits_h0_20k
+    python3 tools/research/limits.py --rewrite             # limits.md/png from the json
 
 The run is bench.run itself (same windows as every bench result at equal SNR
 and signal count), SNRs -17..-10 dB; half the H0 windows calibrate the tail
 threshold, the other half count its realised rate, and the table uses the
 equal-P_fa view (the empirical 1e-3 quantile of all the H0 windows).
-Writes docs/results/beyond/bench_limits.{json,md,png} and limits.{md,png}.
+Writes docs/results/beyond/bench_<tag>.{json,md,png}, and for the tag
+"limits" limits.{md,png} (which also read bench_limits_h0_20k.json, the run
+with 20,000 H0 windows, and the bench results headline and adaptive).
 """
 
 import argparse
@@ -64,13 +67,61 @@ def exact_threshold(mode, pfa=bench.PFA, n=bench.N, sub=32):
     return n * -math.log(pfa) if mode == "coherent" else float(stats.gamma.isf(pfa, n // sub))
 
 
+def phase_moments(amps, shape=0.5, ng=2000, nt=1024):
+    """For y = the phase of A + w (w circular CGG of this shape, unit power):
+    m(A) = E[Re y] and E[(Re y)^2], by quadrature over |w| (ng quantiles of
+    its law) and its phase (nt points). m(A) ~ sqrt(6/4) A for small A at
+    shape 0.5: the front end's efficacy 6/4 over the Gaussian's."""
+    u = (np.arange(ng) + 0.5) / ng
+    g = stats.gamma.ppf(u, 1.0 / shape)
+    r = np.sqrt(g ** (1.0 / shape) / (math.gamma(2.0 / shape) / math.gamma(1.0 / shape)))
+    th = 2 * np.pi * (np.arange(nt) + 0.5) / nt
+    m, c2 = [], []
+    for a in np.atleast_1d(amps):
+        w = a + r[:, None] * np.exp(1j * th[None, :])
+        y = w.real / np.abs(w)
+        m.append(y.mean())
+        c2.append((y * y).mean())
+    return np.array(m), np.array(c2)
+
+
+def clt_phase(mode, snr_db, b, shape=0.5, pfa=bench.PFA, n=bench.N, sub=32):
+    """Pd of the clairvoyant detectors behind the phase front end in CGG noise,
+    by the central limit theorem: after dechirping, sample n has mean m(A_n)
+    (phase_moments, A_n s1's amplitude profile) and variance (1 - m^2)/2 per
+    component, so a sum over a span is Gaussian with those moments; the
+    statistics are then noncentral chi-square, and the H0 thresholds those of
+    unit phasors (n Exp(1), Gamma(K, 1)). An approximation independent of the
+    simulation (it neglects the phasors' own non-Gaussianity in a 32-sample sum
+    and the unequal variances of the two components)."""
+    t = np.arange(n) / bench.FS
+    amp = math.sqrt(10 ** (snr_db / 10) / (1 + b * b / 2)) * (1 + b * np.cos(12 * np.pi * t))
+    grid = np.linspace(0.0, amp.max() * 1.001, 24)
+    mg, _ = phase_moments(grid, shape)
+    m = np.interp(amp, grid, mg)
+    v = np.mean(1 - m * m) / 2
+    if mode == "coherent":
+        return float(stats.ncx2.sf(-math.log(pfa) / v, 2, m.sum() ** 2 / (v * n)))
+    k = n // sub
+    lam = np.sum(m.reshape(k, sub).sum(axis=1) ** 2) / (v * sub)
+    return float(stats.ncx2.sf(stats.gamma.isf(pfa, k) / v, 2 * k, lam))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--h0", type=int, default=20000, help="H0 windows per noise (half calibrate)")
     ap.add_argument("--h1", type=int, default=1000)
     ap.add_argument("--noises", default="gauss,cgg0.5,cgg0.3,cgg0.7,impulsive")
     ap.add_argument("--families", default=",".join(bench.FAMILIES))
+    ap.add_argument("--tag", default="limits", help="bench_TAG.{json,md,png}")
+    ap.add_argument("--rewrite", action="store_true",
+                    help="rewrite limits.md and limits.png from bench_TAG.json without running")
     a = ap.parse_args()
+    if a.rewrite:
+        out = json.loads((bench.OUT / f"bench_{a.tag}.json").read_text())
+        write_md(out, a)
+        plot(out)
+        return
     noises, fams = a.noises.split(","), a.families.split(",")
     dets = {k: bench.make_detector(k) for k in DETS}
     t0, c0 = time.perf_counter(), time.process_time()
@@ -78,9 +129,10 @@ def main():
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     out["run"] = dict(wall_s=wall, cpu_s=cpu, cpu=_cpu(), python=platform.python_version(),
                       numpy=np.__version__)
-    bench.write(out, "limits")
-    write_md(out, a)
-    plot(out)
+    bench.write(out, a.tag)
+    if a.tag == "limits":  # the page and its plot come from the main run
+        write_md(out, a)
+        plot(out)
 
 
 def _cpu():
@@ -97,122 +149,163 @@ def _pooled(out, nz, k, fam):
     return out["detectors"][k]["noise"][nz]["pd_pooled"][fam]
 
 
+def _row(vals, fmt="{:.3f}"):
+    return " | ".join(fmt.format(v) for v in vals)
+
+
+def _given_runs(out):
+    """This run and, if present, the run with the H0 count given beforehand
+    (bench_limits_h0_20k.json: 20,000 H0 windows)."""
+    runs = [(f"{out['h0_cal'] + out['h0_check']:,} H0", out)]
+    p = bench.OUT / "bench_limits_h0_20k.json"
+    if p.exists():
+        o = json.loads(p.read_text())
+        if o["h0_cal"] + o["h0_check"] != out["h0_cal"] + out["h0_check"]:
+            runs.append((f"{o['h0_cal'] + o['h0_check']:,} H0", o))
+    return runs
+
+
 def write_md(out, a):
     snrs, n0, h1 = out["snrs"], out["h0_cal"] + out["h0_check"], out["h1"]
     cols = " | ".join(f"{s:+d}" for s in snrs)
-    run = out["run"]
+    sep = "|" + "---|" * (2 + len(snrs))
+    runs = _given_runs(out)
     L = ["# The physical limit: detectors that know the true phase", "",
          "Pd at P_fa = 10^-3 of two clairvoyant detectors on sim2's window (T = 1 s, 512 Hz, "
          "K = 16 subintervals of L = 32 samples). Both know the true phase φ_n of the signal in "
-         "each window (its IF, integrated; `np.angle` of the clean signal, fading included) and "
-         "put the samples through the front end matched to the noise (the library's, modelled "
-         "by `crpfb.reference.front_end`: the phase for CGG(0.5), CGG(0.3) and the impulsive "
-         "noise, shape 0.7 for CGG(0.7), identity for the Gaussian), as the bench's best "
-         "detector does:", "",
+         "each window (its IF, integrated; `np.angle` of the clean signal: the received "
+         "waveform's, so for s1-fading the fading's phase too) but not its amplitude, and put "
+         "the samples through the front end matched to the noise (the library's, modelled by "
+         "`crpfb.reference.front_end`, which `tests/python/test_front_end.py` ties to the C "
+         "library: the phase for CGG(0.5), CGG(0.3) and the impulsive noise, shape 0.7 for "
+         "CGG(0.7), identity for the Gaussian), as the bench's best detector does:", "",
          "- **coherent over the window**: |Σ_n y_n e^{−jφ_n}|², the whole second integrated "
          "coherently;",
          "- **per subinterval**: Σ_k |Σ_{n∈k} y_n e^{−jφ_n}|² / L, the bank's statistic Ψ on "
-         "the true track (the best any CRPFB can do without the follow-up).", "",
-         f"Thresholds: the empirical 10^-3 quantile of {n0:,} noise-only windows per noise "
-         "(each with the phase of a random s1 signal; for circular i.i.d. noise the H0 law does "
-         "not depend on the phase, so one threshold serves every family); "
-         f"{h1:,} signals per point (standard error of a Pd ≤ {0.5 / math.sqrt(h1):.3f}). "
+         "the true track (what a CRPFB would score if its winner were the truth).", "",
          "These are `bench.py`'s detectors `clairvoyant-coherent` and `clairvoyant-subinterval` "
-         "run by `bench.run` itself, so the windows are those of every bench result at the same "
-         "SNR and signal count.", "",
+         "(class `Clairvoyant`), run by `bench.run` itself on the library's noise and signal "
+         "generators (`crpfb.signals.cgg_noise`, `crpfb.signals.s1`, the bench's families), so the "
+         "H1 windows are those of every bench result at the same SNR and signal count. "
+         "Noise-only windows carry the phase of a random s1 signal each; for circular i.i.d. "
+         "noise the H0 law does not depend on the phase (the rotation leaves each sample's law "
+         "unchanged and the front end commutes with it), so one threshold per noise serves every "
+         "family. Thresholds: the **empirical 10^-3 quantile of all the H0 windows** of a noise "
+         "(the bench's equal-P_fa view); the tail-estimated thresholds and their realised rates "
+         "are in `bench_limits.md`.", "",
+         "## Commands, sizes, time", "",
          "```",
-         f"nice -n 10 python3 tools/research/limits.py --h0 {n0} --h1 {h1}",
+         "export CRPFB_LIB=$PWD/build/libcrpfb.so PYTHONPATH=tools/python",
+         "nice -n 10 python3 tools/research/limits.py --h0 20000 --h1 1000 --tag limits_h0_20k"
+         "   # the sizes given beforehand",
+         f"nice -n 10 python3 tools/research/limits.py --h0 {n0} --h1 {h1}"
+         "   # bench_limits.json, this page, limits.png",
          "nice -n 10 python3 tools/research/bench.py --replot main headline gauss_hard adaptive "
          "adaptive2 --limits docs/results/beyond/bench_limits.json",
          "nice -n 10 python3 tools/research/bench.py --replot single_level --png-only "
          "--limits docs/results/beyond/bench_limits.json",
-         "```", "",
-         f"Run time: {run['wall_s']:.0f} s wall, {run['cpu_s']:.0f} s CPU, one thread, on "
-         f"{run['cpu']} (2 cores shared with other jobs), Python {run['python']}, numpy "
-         f"{run['numpy']}; {len(out['noises'])} noises × ({n0:,} H0 + {len(out['families'])} "
-         f"families × {len(snrs)} SNRs × {h1:,}) windows.", "",
-         "## s1 (sim2's signal, b = 0.6)", "",
-         f"| noise (front end) | detector | {cols} dB |", "|" + "---|" * (2 + len(snrs))]
+         "python3 -m pytest -q tests/python/test_limits.py",
+         "```", ""]
+    for label, o in runs:
+        r = o.get("run", {})
+        L.append(f"- {label}: {len(o['noises'])} noises × ({o['h0_cal'] + o['h0_check']:,} H0 + "
+                 f"{len(o['families'])} families × {len(o['snrs'])} SNRs × {o['h1']:,} signals) "
+                 f"windows; {r.get('wall_s', float('nan')):.0f} s wall, "
+                 f"{r.get('cpu_s', float('nan')):.0f} s CPU, one thread, {r.get('cpu', '?')} "
+                 f"(2 cores shared with other jobs: load 5–6), Python {r.get('python', '?')}, "
+                 f"numpy {r.get('numpy', '?')}.")
+    L += [f"- {h1:,} signals per point: standard error of a Pd ≤ {0.5 / math.sqrt(h1):.3f}. "
+          "The threshold's own sampling error moves every Pd of a row together: the empirical "
+          "10^-3 quantile of 20,000 windows has a relative standard error of about 3 % for the "
+          "coherent statistic (one exponential tail), which is 0.02–0.04 of Pd on the steep part "
+          "of the curve; hence the 200,000-window run.", "",
+          f"## s1 (sim2's signal, b = 0.6), thresholds from {n0:,} H0 windows", "",
+          f"| noise (front end) | detector | {cols} dB |", sep]
     for nz in out["noises"]:
         for k in DETS:
-            L.append(f"| {NOISE_NAMES.get(nz, nz)} ({FRONT.get(nz, '?')}) | "
-                     f"{k.split('-')[1]} | " +
-                     " | ".join(f"{v:.3f}" for v in _pooled(out, nz, k, "s1")) + " |")
-    L += ["", "**Check against the exact law (Gaussian noise).** With the identity front end "
-          "the dechirped signal is s1's real amplitude profile a(1 + b cos 12πt), so the "
-          "coherent statistic / N is Rician and the per-subinterval one a noncentral "
-          "chi-square with 2K degrees of freedom; the thresholds are the exponential and "
-          "Gamma(16) quantiles (`exact_gauss` in `limits.py`). The simulation against it:", "",
-          f"| family | detector | {cols} dB |", "|" + "---|" * (2 + len(snrs))]
-    for fam, b in (("s1", 0.6), ("s1-const", 0.0)):
-        if fam not in out["families"] or "gauss" not in out["noises"]:
+            L.append(f"| {NOISE_NAMES.get(nz, nz)} ({FRONT.get(nz, '?')}) | {k.split('-')[1]} | "
+                     + _row(_pooled(out, nz, k, "s1")) + " |")
+    for label, o in runs[1:]:
+        L += ["", f"The same with thresholds from {label} windows (the first of the above's; "
+              "the same H1 windows):", "", f"| noise | detector | {cols} dB |", sep]
+        for nz in o["noises"]:
+            for k in DETS:
+                L.append(f"| {NOISE_NAMES.get(nz, nz)} | {k.split('-')[1]} | "
+                         + _row(_pooled(o, nz, k, "s1")) + " |")
+    L += ["", "## Independent checks", "",
+          "**Gaussian noise: the exact law.** With the identity front end the dechirped signal "
+          "is the real amplitude profile a(1 + b cos 12πt), so the coherent statistic / N is "
+          "Rician and the per-subinterval one noncentral chi-square with 2K degrees of freedom, "
+          "at the exact exponential and Gamma(16) quantiles (`exact_gauss`). "
+          "**CGG(0.5) behind the phase front end: the central limit theorem** (`clt_phase`): "
+          "after dechirping, sample n has mean m(A_n) (by quadrature over the CGG law; "
+          "m(A) ≈ √(6/4)·A for small A, falling to 1.16·A at A = 0.2) and variance (1 − m²)/2 "
+          "per component; the statistics are then noncentral chi-square at the unit phasors' "
+          "thresholds.", "",
+          f"| noise | family | detector | {cols} dB |", "|" + "---|" * (3 + len(snrs))]
+    for nz, fn in (("gauss", exact_gauss), ("cgg0.5", clt_phase)):
+        if nz not in out["noises"]:
             continue
+        what = "exact" if nz == "gauss" else "CLT"
+        for fam, b in (("s1", 0.6), ("s1-const", 0.0)):
+            if fam not in out["families"]:
+                continue
+            for k in DETS:
+                m = k.split("-")[1]
+                for label, o in runs:
+                    L.append(f"| {NOISE_NAMES[nz]} | {fam} | {m}, simulated ({label}) | "
+                             + _row(_pooled(o, nz, k, fam)) + " |")
+                L.append(f"| {NOISE_NAMES[nz]} | {fam} | {m}, {what} | "
+                         + _row([fn(m, s, b) for s in snrs]) + " |")
+    L += ["", "Thresholds against the exact H0 quantiles (Gaussian) and the unit phasors' "
+          "CLT ones (the others): coherent N·ln 1000 = "
+          f"{exact_threshold('coherent'):.1f}, per subinterval Gamma(16) quantile "
+          f"{exact_threshold('subinterval'):.2f}.", "",
+          "| noise | coherent: " + " / ".join(lb for lb, _ in runs) + " | per subinterval: "
+          + " / ".join(lb for lb, _ in runs) + " |", "|---|---|---|"]
+    for nz in out["noises"]:
+        cells = []
         for k in DETS:
-            m = k.split("-")[1]
-            L.append(f"| {fam} | {m}, simulated | " +
-                     " | ".join(f"{v:.3f}" for v in _pooled(out, "gauss", k, fam)) + " |")
-            L.append(f"| {fam} | {m}, exact | " +
-                     " | ".join(f"{exact_gauss(m, s, b):.3f}" for s in snrs) + " |")
-    if "gauss" in out["noises"]:
-        L += ["", "Thresholds (Gaussian): " + "; ".join(
-            f"{k.split('-')[1]} {out['detectors'][k]['noise']['gauss']['threshold_pooled']:.2f} "
-            f"empirical vs {exact_threshold(k.split('-')[1]):.2f} exact "
-            f"(tail estimator on {out['h0_cal']:,}: "
-            f"{out['detectors'][k]['noise']['gauss']['threshold']:.2f})" for k in DETS) + "."]
+            cells.append(" / ".join(
+                f"{o['detectors'][k]['noise'][nz]['threshold_pooled']:.{1 if 'coh' in k else 2}f}"
+                for _, o in runs if nz in o["noises"]))
+        L.append(f"| {NOISE_NAMES.get(nz, nz)} | {cells[0]} | {cells[1]} |")
     # the figures given beforehand, against these
-    L += ["", "## Against the figures given for s1 (−17 … −12 dB)", "",
-          "| noise | detector | given | here (s1, b = 0.6) | here (s1-const, b = 0) |",
-          "|---|---|---|---|---|"]
+    L += ["", "## Against the figures given beforehand (s1, −17 … −12 dB)", "",
+          "| noise | detector | given | " + " | ".join(f"here, s1, {lb}" for lb, _ in runs)
+          + f" | here, s1-const (b = 0), {runs[0][0]} | independent check, s1 / s1-const |",
+          "|---|---|---|" + "---|" * (len(runs) + 2)]
     for (nz, k), given in GIVEN.items():
         if nz not in out["noises"]:
             continue
-        here = _pooled(out, nz, k, "s1")[:6]
-        const = _pooled(out, nz, k, "s1-const")[:6] if "s1-const" in out["families"] else []
-        L.append(f"| {NOISE_NAMES[nz]} | {k.split('-')[1]} | " + " / ".join(f"{v:.2f}" for v in given)
-                 + " | " + " / ".join(f"{v:.2f}" for v in here) + " | "
-                 + " / ".join(f"{v:.2f}" for v in const) + " |")
+        m = k.split("-")[1]
+        fn = exact_gauss if nz == "gauss" else clt_phase
+        cells = [" / ".join(f"{v:.2f}" for v in given)]
+        cells += [" / ".join(f"{v:.2f}" for v in _pooled(o, nz, k, "s1")[:6]) for _, o in runs]
+        cells.append(" / ".join(f"{v:.2f}" for v in _pooled(out, nz, k, "s1-const")[:6])
+                     if "s1-const" in out["families"] else "")
+        cells.append(" / ".join(f"{fn(m, s, 0.6):.2f}" for s in snrs[:6]) + " ; "
+                     + " / ".join(f"{fn(m, s, 0.0):.2f}" for s in snrs[:6]))
+        L.append(f"| {NOISE_NAMES[nz]} | {m} | " + " | ".join(cells) + " |")
     L += ["", DIFFERENCE, ""]
-    # every family
     for nz in out["noises"]:
         L += [f"## Every family, {NOISE_NAMES.get(nz, nz)} ({FRONT.get(nz, '?')} front end)", "",
-              f"| family | detector | {cols} dB |", "|" + "---|" * (2 + len(snrs))]
+              f"| family | detector | {cols} dB |", sep]
         for fam in out["families"]:
             for k in DETS:
-                L.append(f"| {fam} | {k.split('-')[1]} | " +
-                         " | ".join(f"{v:.3f}" for v in _pooled(out, nz, k, fam)) + " |")
+                L.append(f"| {fam} | {k.split('-')[1]} | " + _row(_pooled(out, nz, k, fam)) + " |")
         L.append("")
     L += [READING, "", "![the limits on s1 against the bench's detectors](limits.png)", "",
-          "The per-noise thresholds, realised false-alarm rates of the tail-estimated thresholds "
-          "and the Pd at those thresholds are in `bench_limits.md`; every bench figure "
-          "(`bench_*.png`) now draws these limits dashed (black: coherent, grey: per "
-          "subinterval) over −17 … −10 dB, and every bench md lists them at its own SNRs.", ""]
+          "Every bench figure (`bench_*.png`) now draws these limits dashed (black: coherent, "
+          "grey: per subinterval) over −17 … −10 dB, and every bench md lists their Pd at its "
+          "own SNRs (at the tail-estimated threshold, like the other rows, and in the equal-P_fa "
+          "view).", ""]
     (bench.OUT / "limits.md").write_text("\n".join(L))
 
 
-DIFFERENCE = """**Where the numbers differ, and why.** The Gaussian rows are checked against
-the exact law above and agree within sampling error, so the simulation is right for the
-definition used here: the detector knows the phase but not the amplitude, and sim2's s1 has
-amplitude modulation b = 0.6, whose mean amplitude a carries 1/(1 + b²/2) = 0.85 of the mean
-power (−0.72 dB of coherent gain lost against the signal's energy). The given figures are
-higher than that exact law by 0.4–0.85 dB of SNR, i.e. about the 0.72 dB of the modulation: they
-match s1-const (b = 0, where amplitude and energy coincide) within about 0.03 on the
-per-subinterval rows, and sit between the two on the coherent rows (0.78 given at −17 dB against
-0.72 exact for b = 0.6 and 0.82 for b = 0). So they appear to have been computed with the energy
-N·SNR as the deflection (a matched filter that knows the amplitude too, or b = 0), and/or with a
-noisier threshold. The CGG(0.5) rows behave alike: here they are about the Gaussian's shifted by
-the phase front end's efficacy, 10·log10(6/4) = 1.76 dB (e.g. per subinterval at −17 dB,
-CGG(0.5) ≈ Gaussian at −15.2 dB), and the given ones are higher by about the same 0.7 dB."""
+DIFFERENCE = """TODO"""
 
-READING = """**Reading.** At sim2's operating point (s1, CGG(0.5), −12 dB) the best detector's
-Pd of 0.98 is at the per-subinterval limit (1.00): the bank's statistic cannot do better at
-that SNR even knowing the track, and the follow-up's coherent spans are what take it there.
-Where the detectors are at Pd ≈ 0.5 (best: about −15.5 dB on s1 in CGG(0.5), about −13.5 dB in
-Gaussian noise, bench_headline), the per-subinterval limit is at about −16.5 and −15 dB and the
-coherent limit below −17 dB in both: the gap to what knowing the IF would give is about 1–1.5 dB
-to the subinterval limit and 3–4 dB to the coherent one. Without knowing the IF, a search over the
-IF family pays a look-elsewhere cost on top, so the coherent limit is not reachable; the
-subinterval limit is the bank's own ceiling. (Read the gaps from the plot: they are horizontal
-distances between curves.)"""
+READING = """TODO"""
 
 
 def plot(out):
@@ -231,11 +324,12 @@ def plot(out):
         for k, color in zip(DETS, ("k", "0.45")):
             ax.plot(out["snrs"], _pooled(out, nz, k, "s1"), ls="--", color=color, lw=1.5,
                     label=out["detectors"][k]["label"])
-        if nz == "gauss":
+        if nz in ("gauss", "cgg0.5"):
+            fn, what = (exact_gauss, "exact") if nz == "gauss" else (clt_phase, "CLT")
             for k, color in zip(DETS, ("tab:red", "tab:pink")):
                 m = k.split("-")[1]
-                ax.plot(out["snrs"], [exact_gauss(m, s, 0.6) for s in out["snrs"]], ls=":",
-                        color=color, lw=1.2, label=f"exact ({m})")
+                ax.plot(out["snrs"], [fn(m, s, 0.6) for s in out["snrs"]], ls=":",
+                        color=color, lw=1.2, label=f"{what} ({m})")
         seen = set()
         for tag in ("headline", "adaptive"):
             r = res.get(tag)
