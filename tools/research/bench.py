@@ -524,7 +524,7 @@ def plot(out, path):
             ax.set_xlabel("SNR (dB)")
             if j == 0:
                 ax.set_ylabel(f"Pd at P_fa {PFA:g}")
-    axes[0][0].legend(fontsize=7)
+    axes[0][0].legend(fontsize=7, loc="lower right" if "limits_from" in out else "best")
     title = f"Pd vs SNR, {out['h1']} signals per point, thresholds from {out['h0_cal']} H0 windows"
     if "limits_from" in out:
         title += "; dashed: clairvoyant limits (true phase known)"

@@ -295,6 +295,7 @@ def write_md(out, a):
             for k in DETS:
                 L.append(f"| {fam} | {k.split('-')[1]} | " + _row(_pooled(out, nz, k, fam)) + " |")
         L.append("")
+    L += gap_table(out)
     L += [READING, "", "![the limits on s1 against the bench's detectors](limits.png)", "",
           "Every bench figure (`bench_*.png`) now draws these limits dashed (black: coherent, "
           "grey: per subinterval) over −17 … −10 dB, and every bench md lists their Pd at its "
@@ -303,9 +304,107 @@ def write_md(out, a):
     (bench.OUT / "limits.md").write_text("\n".join(L))
 
 
-DIFFERENCE = """TODO"""
+def crossing(snrs, pd, level):
+    """The SNR where Pd first reaches level, by linear interpolation; None
+    outside the measured range (with the side in the second value)."""
+    for i, v in enumerate(pd):
+        if v >= level:
+            if i == 0:
+                return None, "<"
+            u = pd[i - 1]
+            return snrs[i - 1] + (level - u) / (v - u) * (snrs[i] - snrs[i - 1]), ""
+    return None, ">"
 
-READING = """TODO"""
+
+def gap_table(out, level=0.8):
+    """For each bench result's family and noise: the SNR at Pd = level of the
+    paper's CRPFB, of the best detector and of the two limits (equal-P_fa
+    view), and the best detector's distance to each limit in dB."""
+    L = [f"## How far the detectors are from the limit (SNR at Pd = {level})", "",
+         "Equal-P_fa view for every row (each detector's empirical 10^-3 quantile of its own H0 "
+         "windows); detectors from `bench_main.json` (300 signals per point), s1 from "
+         "`bench_headline.json` (1,000); linear interpolation between the measured SNRs "
+         "(\u201c<\u201d / \u201c>\u201d: outside them). Gap = best − limit in dB.", "",
+         "| noise | family | CRPFB (paper) | best | coherent limit | per-subinterval limit "
+         "| best − coherent limit | best − subinterval limit | CRPFB − subinterval limit |",
+         "|---|---|---|---|---|---|---|---|---|"]
+    res = {t: json.loads((bench.OUT / f"bench_{t}.json").read_text())
+           for t in ("main", "headline") if (bench.OUT / f"bench_{t}.json").exists()}
+    if not res:
+        return []
+
+    def cell(c, snrs):
+        x, side = c
+        return f"{x:.1f}" if x is not None else f"{side} {snrs[-1] if side == '>' else snrs[0]}"
+
+    for nz in ("cgg0.5", "gauss"):
+        for fam in bench.FAMILIES:
+            r = res.get("headline") if fam == "s1" and "headline" in res else res.get("main")
+            if r is None or fam not in r["families"] or nz not in r["noises"]:
+                continue
+            c = {k: crossing(r["snrs"], r["detectors"][k]["noise"][nz]["pd_pooled"][fam], level)
+                 for k in ("crpfb", "beyond") if k in r["detectors"]}
+            lim = {k: crossing(out["snrs"], _pooled(out, nz, k, fam), level) for k in DETS}
+            if "beyond" not in c:
+                continue
+            gaps = []
+            for det, k in (("beyond", DETS[0]), ("beyond", DETS[1]), ("crpfb", DETS[1])):
+                b, li = c.get(det, (None, ""))[0], lim[k][0]
+                gaps.append(f"{b - li:.1f}" if b is not None and li is not None else "–")
+            L.append(f"| {NOISE_NAMES[nz]} | {fam} | {cell(c.get('crpfb', (None, '?')), r['snrs'])} | "
+                     f"{cell(c['beyond'], r['snrs'])} | " + " | ".join(
+                         cell(lim[k], out["snrs"]) for k in DETS) + " | " + " | ".join(gaps) + " |")
+    from scipy.optimize import brentq
+    notes = []
+    for nz, fn, what in (("gauss", exact_gauss, "exact law"), ("cgg0.5", clt_phase, "CLT")):
+        x = {m: brentq(lambda v: fn(m, v, 0.6) - level, -30.0, -5.0, xtol=1e-3)
+             for m in ("coherent", "subinterval")}
+        notes.append(f"{NOISE_NAMES[nz]} {x['coherent']:.1f} (coherent) and "
+                     f"{x['subinterval']:.1f} dB (per subinterval) by the {what}")
+    return L + ["", f"The laws on s1 (where the coherent limit leaves the simulated range): Pd = {level} at " + "; ".join(notes)
+                + ".", ""]
+
+
+DIFFERENCE = """**Where these numbers differ from the figures given, and why.**
+
+1. *Amplitude modulation (the main difference).* These detectors know the phase, not the
+   amplitude. sim2's s1 has b = 0.6: after dechirping, the coherent sum collects the mean
+   amplitude, a·N, while the SNR counts the mean power a²(1 + b²/2), so a detector that knows only
+   the phase gets 1/(1 + b²/2) = 0.85 of the signal's energy as deflection: −0.72 dB. The
+   simulation is right for that definition: its Gaussian rows agree with the exact law within
+   sampling error (largest deviation 0.03, −16 dB, s1-const per subinterval, 2 standard errors),
+   and its CGG(0.5) rows with the independent CLT calculation within 0.035: coherent within 0.012
+   either way; per subinterval the CLT is low by 0.01–0.035 because a sum of 32 unit phasors has
+   a lighter tail than the Gaussian it assumes (the simulated per-subinterval thresholds behind
+   the phase front end are 30.86–30.91 against the Gamma(16) quantile 31.24). The figures given
+   lie 0.4–0.85 dB of SNR above the exact b = 0.6 law, about the modulation's 0.72 dB: they match
+   the s1-const rows (b = 0, where amplitude and power coincide, i.e. what a filter that also
+   knew the amplitude would give on s1) within 0.03 on the two CGG(0.5) rows, and the exact b = 0
+   law on the Gaussian per-subinterval row within 0.01 except at −15 dB (0.48 given, 0.53), and
+   the Gaussian coherent row (0.78 / 0.91 / 0.96) lies between the b = 0.6 law (0.72 / 0.86 /
+   0.95) and the b = 0 one (0.82 / 0.93 / 0.98). So the given figures look like b = 0 (or an
+   amplitude-aware matched filter); the rows here are for s1 as the bench draws it, b = 0.6, and
+   the s1-const rows give the other reading.
+2. *The threshold's sampling error.* With 20,000 H0 windows the empirical 10^-3 quantile of the
+   coherent statistic (an exponential tail, 20 exceedances) has a relative standard error of
+   about 3 %: the 20,000-window run drew a Gaussian threshold 4.5 % below the exact one (3378.7
+   against 3536.8) and its coherent Pd are up to 0.04 high (−16 dB: 0.895 against 0.858 exact);
+   with 200,000 windows the threshold is 0.5 % from the exact one and the row within 0.02 of the
+   law. The per-subinterval statistic (a Gamma(16)-like tail) is less sensitive: its thresholds
+   agree within 1.5 % between the two runs and its Pd within 0.02. The main table therefore uses
+   200,000 H0 windows; the 20,000-window rows are shown beside it."""
+
+READING = """**Reading.** The per-subinterval limit is the ceiling of the bank's own statistic: a CRPFB
+whose winner were the true track would score it. At Pd = 0.8 the best detector (front end +
+CRPFB + follow-up) is 0.7–1.3 dB from that ceiling on s1, s1-const, kink and s1-fading in both
+noises, 1.7–1.9 dB on sfm and 2.8 dB on s2 (whose chirp leaves sim2's chirp range); the paper's
+CRPFB is 2.9–4.7 dB from it in CGG(0.5) and 1.8–3.4 dB in Gaussian noise. At sim2's operating
+point (s1, CGG(0.5), −12 dB) the best detector's 0.98 is at the ceiling (0.999). The coherent
+limit, the whole second integrated with the true phase, is about 3–3.5 dB beyond the ceiling and
+4.1–4.6 dB from the best detector: Pd = 0.8 at −17.9 dB on s1 in CGG(0.5) (CLT) and −16.4 dB in
+Gaussian noise, against −13.6 and −12.4 dB for the best detector. That is the most that knowing
+the IF could add; a detector that has to search for the IF pays a look-elsewhere cost on top, so
+it is a bound, not a target. The gaps are horizontal distances between the curves in the plots."""
 
 
 def plot(out):
