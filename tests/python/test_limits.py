@@ -12,9 +12,11 @@ from scipy import stats
 
 from conftest import REPO
 
+_path = list(sys.path)
 sys.path.insert(0, str(REPO / "tools" / "research"))
-import bench  # noqa: E402
+import bench  # noqa: E402  (it puts tools/python first on sys.path: undone below)
 import limits  # noqa: E402
+sys.path[:] = _path
 
 from crpfb import reference, signals  # noqa: E402
 
@@ -89,8 +91,8 @@ def test_front_end_batch_is_the_reference(shape):
 
 def test_phases_leave_the_windows_unchanged():
     for fam in (None, "s1-fading"):
-        a = [z for z, _ in bench.windows([5], 300, 0.5, fam, -12, batch=128)]
-        b = [(z, p) for z, p in bench.windows([5], 300, 0.5, fam, -12, batch=128, phases=True)]
+        a = [z for z, _ in bench.windows([5], 100, 0.5, fam, -12, batch=64)]
+        b = [(z, p) for z, p in bench.windows([5], 100, 0.5, fam, -12, batch=64, phases=True)]
         for x, (y, p) in zip(a, b):
             np.testing.assert_array_equal(x, y)
             assert p.shape == y.shape

@@ -489,7 +489,10 @@ def write(out, tag, json_too=True):
             continue
         lines += [f"Equal-P_fa view: Pd at each detector's empirical {PFA:g} quantile of all its "
                   f"{out['h0_cal'] + out['h0_check']} H0 windows (realised rate {PFA:g} on them by "
-                  "construction):", "", head, "|" + "---|" * (2 + len(out["snrs"]))]
+                  "construction)" + (f"; the clairvoyant rows at theirs, of "
+                                     f"{out['limits_from']['h0_cal'] + out['limits_from']['h0_check']}"
+                                     if "limits_from" in out else "") + ":",
+                  "", head, "|" + "---|" * (2 + len(out["snrs"]))]
         for fam in out["families"]:
             for k, d in dets.items():
                 row = _row(d, nz, fam, out["snrs"], "pd_pooled")
@@ -524,14 +527,33 @@ def plot(out, path):
             ax.set_xlabel("SNR (dB)")
             if j == 0:
                 ax.set_ylabel(f"Pd at P_fa {PFA:g}")
-    axes[0][0].legend(fontsize=7, loc="lower right" if "limits_from" in out else "best")
     title = f"Pd vs SNR, {out['h1']} signals per point, thresholds from {out['h0_cal']} H0 windows"
-    if "limits_from" in out:
-        title += "; dashed: clairvoyant limits (true phase known)"
-    fig.suptitle(title)
-    fig.tight_layout()
+    if "limits_from" not in out:
+        axes[0][0].legend(fontsize=7)
+        fig.suptitle(title)
+        fig.tight_layout()
+    else:  # one legend below the panels, which it would cover
+        if len(fams) < 3:
+            fig.set_size_inches(max(fig.get_size_inches()[0], 7.0), fig.get_size_inches()[1])
+        fig.suptitle(title + "\ndashed: the clairvoyant limits (true phase known)", fontsize=9)
+        _legend_below(fig, axes)
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def _legend_below(fig, axes, ncol=3):
+    """One legend under the panels with every label of any panel, once."""
+    seen = {}
+    for ax in np.ravel(axes):
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    ncol = max(1, min(ncol, int(fig.get_size_inches()[0] / 3.4)))  # labels up to ~45 characters
+    rows = -(-len(seen) // ncol)
+    h_in = fig.get_size_inches()[1]
+    fig.set_size_inches(fig.get_size_inches()[0], h_in + 0.22 * rows)
+    fig.legend(list(seen.values()), list(seen), loc="lower center", ncol=ncol, fontsize=7,
+               frameon=False)
+    fig.tight_layout(rect=(0, 0.22 * rows / (h_in + 0.22 * rows), 1, 1))
 
 
 def main():

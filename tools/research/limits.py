@@ -444,11 +444,11 @@ def plot(out):
         ax.set_title(f"s1, {NOISE_NAMES.get(nz, nz)}")
         ax.set_xlabel("SNR (dB)")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=6)
     axes[0][0].set_ylabel("Pd at P_fa 1e-3 (equal-P_fa view)")
-    fig.suptitle(f"Limits (dashed): true phase known; {out['h0_cal'] + out['h0_check']:,} H0 "
-                 f"windows, {out['h1']:,} signals per point")
-    fig.tight_layout()
+    fig.suptitle(f"s1: the limits (dashed; true phase known, {out['h0_cal'] + out['h0_check']:,} "
+                 f"H0 windows, {out['h1']:,} signals per point) against the bench's detectors",
+                 fontsize=10)
+    bench._legend_below(fig, axes, ncol=4)
     fig.savefig(bench.OUT / "limits.png", dpi=110)
     plt.close(fig)
 
