@@ -212,7 +212,7 @@ def write_md(out, a):
                  f"{len(o['families'])} families × {len(o['snrs'])} SNRs × {o['h1']:,} signals) "
                  f"windows; {r.get('wall_s', float('nan')):.0f} s wall, "
                  f"{r.get('cpu_s', float('nan')):.0f} s CPU, one thread, {r.get('cpu', '?')} "
-                 f"(2 cores shared with other jobs: load 5–6), Python {r.get('python', '?')}, "
+                 f"(2 cores shared with other jobs: load 5–8), Python {r.get('python', '?')}, "
                  f"numpy {r.get('numpy', '?')}.")
     L += [f"- {h1:,} signals per point: standard error of a Pd ≤ {0.5 / math.sqrt(h1):.3f}. "
           "The threshold's own sampling error moves every Pd of a row together: the empirical "
@@ -226,7 +226,7 @@ def write_md(out, a):
             L.append(f"| {NOISE_NAMES.get(nz, nz)} ({FRONT.get(nz, '?')}) | {k.split('-')[1]} | "
                      + _row(_pooled(out, nz, k, "s1")) + " |")
     for label, o in runs[1:]:
-        L += ["", f"The same with thresholds from {label} windows (the first of the above's; "
+        L += ["", f"The same with thresholds from {label} windows (a subset of the above's; "
               "the same H1 windows):", "", f"| noise | detector | {cols} dB |", sep]
         for nz in o["noises"]:
             for k in DETS:
@@ -379,8 +379,8 @@ DIFFERENCE = """**Where these numbers differ from the figures given, and why.**
    the phase front end are 30.86–30.91 against the Gamma(16) quantile 31.24). The figures given
    lie 0.4–0.85 dB of SNR above the exact b = 0.6 law, about the modulation's 0.72 dB: they match
    the s1-const rows (b = 0, where amplitude and power coincide, i.e. what a filter that also
-   knew the amplitude would give on s1) within 0.03 on the two CGG(0.5) rows, and the exact b = 0
-   law on the Gaussian per-subinterval row within 0.01 except at −15 dB (0.48 given, 0.53), and
+   knew the amplitude would give on s1) within 0.035 on the two CGG(0.5) rows, and the exact b = 0
+   law on the Gaussian per-subinterval row within 0.015 except at −15 dB (0.48 given, 0.53), and
    the Gaussian coherent row (0.78 / 0.91 / 0.96) lies between the b = 0.6 law (0.72 / 0.86 /
    0.95) and the b = 0 one (0.82 / 0.93 / 0.98). So the given figures look like b = 0 (or an
    amplitude-aware matched filter); the rows here are for s1 as the bench draws it, b = 0.6, and
