@@ -9,7 +9,7 @@
 #                         SysTick under QEMU -icount shift=0 (not cycles)
 #   make m55-firmware-test, m55-firmware-test-cmsis
 #                         the golden vectors on the M55, without and with
-#                         CRPFB_WITH_CMSIS_FFT (not in make test)
+#                         CRPFB_WITH_CMSIS_FFT (both in make test)
 
 M55_PORT  := port/qemu-mps3-an547
 M55_BUILD := $(BUILD)/m55
@@ -107,3 +107,6 @@ m55-fft-sizes: $(M55_BUILD)/fft_size0.elf $(M55_BUILD)/fft_size1.elf $(M55_BUILD
 	@t() { $(M4_SIZE) -A $$1 | awk '$$1 == ".text" || $$1 == ".isr_vector" { s += $$2 } END { print s }'; }; \
 	e=$$(t $(M55_BUILD)/fft_size0.elf); o=$$(t $(M55_BUILD)/fft_size1.elf); c=$$(t $(M55_BUILD)/fft_size2.elf); \
 	echo "m55.fft.own.text_bytes=$$((o - e))"; echo "m55.fft.cmsis.text_bytes=$$((c - e))"
+
+# the golden vectors on the second board too
+TEST_EXTRA += m55-firmware-test m55-firmware-test-cmsis
