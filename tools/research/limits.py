@@ -204,7 +204,7 @@ def write_md(out, a):
          "adaptive2 --limits docs/results/beyond/bench_limits.json",
          "nice -n 10 python3 tools/research/bench.py --replot single_level --png-only "
          "--limits docs/results/beyond/bench_limits.json",
-         "python3 -m pytest -q tests/python/test_limits.py",
+         "python3 -m pytest -q tests/python/test_clairvoyant.py",
          "```", ""]
     for label, o in runs:
         r = o.get("run", {})
