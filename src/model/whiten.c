@@ -39,6 +39,10 @@ typedef struct whiten_mem {
     double *missed;  /* the learned windows in a row that have not */
     double *prev;    /* the lines the last learned window held */
     double *own;     /* one window's own lines */
+    double *rl;      /* one window's autocorrelation to lag SPEC_LAGS */
+    double *sq;      /* the quantile spectrum (SPEC_BINS) */
+    double *sel;     /* one bin's values over the slots, sorted */
+    double *ring;    /* the last SPEC_SLOTS learned windows' spectra, SPEC_BINS each */
     crpfb_real *res; /* a window without its lines */
     crpfb_real *out; /* the whitened window */
 } whiten_mem;
@@ -61,7 +65,12 @@ static void mem_of(const crpfb_detector *det, whiten_mem *m)
     m->missed = m->seen + (p / 2 + 1);
     m->prev = m->missed + (p / 2 + 1);
     m->own = m->prev + (p / 2 + 1);
-    m->res = (crpfb_real *)(void *)(m->own + (p / 2 + 1));
+    m->rl = m->own + (p / 2 + 1);
+    m->sq = m->rl + 2 * (CRPFB_WHITEN_LAGS + 1);
+    m->sel = m->sq + 2 * (CRPFB_WHITEN_LAGS + 1);
+    m->ring = m->sel + CRPFB_WHITEN_SLOTS;
+    m->res = (crpfb_real *)(void *)(m->ring + (size_t)CRPFB_WHITEN_SLOTS * 2u *
+                                                  (CRPFB_WHITEN_LAGS + 1u));
     m->out = m->res + 2 * n;
 }
 
@@ -307,6 +316,82 @@ static uint32_t active_lines(const whiten_mem *m, uint32_t tracked, double *out)
     return c;
 }
 
+/* The background's spectrum without its lines. Each learned window's
+ * spectrum, S(w) = sum_{|j| <= L} (1 - |j| / (L + 1)) r[j] e^{-jwj} from its
+ * biased autocorrelation to lag L (the triangular lag window keeps S >= 0:
+ * a Fejer-smoothed periodogram, about 2 W / L degrees of freedom per bin), at
+ * K = 2 (L + 1) frequencies, goes into a ring of the last slots learned
+ * windows; the background is the per-frequency QUANTILE of the ring. A
+ * mean would take in every signal too weak to be detected: where such
+ * signals are dense (calls in 40 % of a recording's windows), the filter
+ * learned their spectrum and notched them. A low quantile ignores what
+ * lies in fewer than 1 - QUANTILE of the windows at a frequency, and for a
+ * stationary background is the same multiple of the mean at every
+ * frequency (the same distribution in every bin), which the gain
+ * normalises away. r[0..p] is its inverse transform over the lag window
+ * (exact for K = 2 (L + 1): no aliasing), positive semi-definite up to the
+ * quantile's noise (Levinson stops where it is not). */
+#define QUANTILE 0.25
+
+static uint32_t spec_lags(size_t n)
+{
+    return n - 1u < (size_t)CRPFB_WHITEN_LAGS ? (uint32_t)(n - 1u) : CRPFB_WHITEN_LAGS;
+}
+
+static void spectrum_of(const whiten_mem *m, size_t n, uint32_t L, double *S)
+{
+    const uint32_t K = 2u * (L + 1u);
+    uint32_t k, j;
+    crpfb__autocorr(m->res, n, L, m->rl);
+    for (k = 0; k < K; k++) {
+        const double w = 6.283185307179586 * (double)k / (double)K;
+        double v = m->rl[0];
+        for (j = 1; j <= L; j++) {
+            const double kap = 1.0 - (double)j / (double)(L + 1u);
+            v += 2.0 * kap * (m->rl[2 * j] * cos(w * j) + m->rl[2 * j + 1] * sin(w * j));
+        }
+        S[k] = v > 0.0 ? v : 0.0; /* (>= 0 but for rounding) */
+    }
+}
+
+static double quantile_of(double *v, uint32_t count)
+{
+    uint32_t i, j;
+    for (i = 1; i < count; i++) { /* insertion sort: count <= CRPFB_WHITEN_SLOTS */
+        const double x = v[i];
+        for (j = i; j > 0 && v[j - 1] > x; j--)
+            v[j] = v[j - 1];
+        v[j] = x;
+    }
+    return v[(uint32_t)(QUANTILE * (double)(count - 1u) + 0.5)];
+}
+
+static void learn_spectrum(const whiten_mem *m, size_t n, uint32_t p, uint32_t learned,
+                           uint32_t mem)
+{
+    const uint32_t L = spec_lags(n), K = 2u * (L + 1u), stride = 2u * (CRPFB_WHITEN_LAGS + 1u);
+    const uint32_t slots = mem < CRPFB_WHITEN_SLOTS ? mem : CRPFB_WHITEN_SLOTS;
+    const uint32_t fill = learned < slots ? learned + 1u : slots;
+    uint32_t k, s, j;
+    spectrum_of(m, n, L, m->ring + (size_t)(learned % slots) * stride);
+    for (k = 0; k < K; k++) {
+        for (s = 0; s < fill; s++)
+            m->sel[s] = m->ring[(size_t)s * stride + k];
+        m->sq[k] = quantile_of(m->sel, fill);
+    }
+    for (j = 0; j <= p; j++) {
+        const double kap = 1.0 - (double)j / (double)(L + 1u);
+        double re = 0.0, im = 0.0;
+        for (k = 0; k < K; k++) {
+            const double w = 6.283185307179586 * (double)k / (double)K;
+            re += m->sq[k] * cos(w * j);
+            im += m->sq[k] * sin(w * j);
+        }
+        m->Rres[2 * j] = re / ((double)K * kap);
+        m->Rres[2 * j + 1] = im / ((double)K * kap);
+    }
+}
+
 void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n)
 {
     const uint32_t p = det->cfg.whiten.order, mem = memory_of(&det->cfg);
@@ -323,7 +408,7 @@ void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n)
     for (i = 0; i < found; i++)
         m.prev[i] = m.own[i];
     without_lines(&m, z, n, p, m.own, active_lines(&m, count, m.own));
-    accumulate(m.Rres, m.r, p, det->background, mem);
+    learn_spectrum(&m, n, p, det->background, mem);
     if (det->background < UINT32_MAX)
         det->background++;
     order = design(m.Rres, p, m.a, m.tmp, &gain);
@@ -376,7 +461,7 @@ static void whiten_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_CO
 {
     const uint64_t p = cfg->whiten.order;
     bytes[CRPFB_SEG_WHITEN] =
-        (5u + 12u * (p + 1u) + 5u * (p / 2u + 1u)) * sizeof(double) +
+        (5u + 12u * (p + 1u) + 5u * (p / 2u + 1u) + CRPFB__WHITEN_SPEC_DOUBLES) * sizeof(double) +
         4u * (uint64_t)cfg->blocks * cfg->subs_per_block * cfg->samples_per_sub * sizeof(crpfb_real);
 }
 

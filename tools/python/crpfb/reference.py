@@ -551,6 +551,9 @@ def front_end(z, shape, adaptive=False):
 # ---- the whitening stage (crpfb_config.whiten, docs/whiten.md) ---------------------
 WHITEN_LOADING = 1e-6        # CRPFB_WHITEN_LOADING: r[0] (1 + loading)
 WHITEN_MEMORY_DEFAULT = 64   # CRPFB_WHITEN_MEMORY_DEFAULT
+WHITEN_LAGS = 63             # CRPFB_WHITEN_LAGS: a learned window's spectrum, from lags 0..63
+WHITEN_SLOTS = 64            # CRPFB_WHITEN_SLOTS: the learned windows' spectra kept
+WHITEN_QUANTILE = 0.25       # the background: the per-frequency quantile of those spectra
 
 
 def autocorr(z, p):
@@ -725,6 +728,7 @@ class Background:
     def reset(self):
         self.R = self.Rres = None
         self.windows = 0
+        self.ring = []
         self.lines, self.seen, self.missed, self.prev = [], [], [], []
 
     def _round(self, x):
@@ -734,6 +738,28 @@ class Background:
         if self.windows == 0:
             return r
         return acc + (r - acc) / min(self.windows + 1, self.memory)
+
+    def _spectrum(self, res):
+        """The spectrum of a window without its lines at K = 2 (L + 1)
+        frequencies 2 pi k / K: the FFT of its autocorrelation to lag L under a
+        triangular lag window (1 - j / (L + 1))."""
+        L = min(WHITEN_LAGS, res.size - 1)
+        kap = 1.0 - np.arange(L + 1) / (L + 1)
+        c = np.zeros(2 * (L + 1), dtype=np.complex128)
+        c[:L + 1] = kap * autocorr(res, L)
+        c[L + 2:] = np.conj(c[1:L + 1][::-1])
+        return np.maximum(np.fft.fft(c).real, 0.0), kap
+
+    def _robust(self, res):
+        """r[0..p] of the background without its lines: the inverse transform
+        of the per-frequency quantile of the last min(memory, WHITEN_SLOTS)
+        learned windows' spectra, over the lag window."""
+        S, kap = self._spectrum(res)
+        slots = min(self.memory, WHITEN_SLOTS)
+        self.ring = (self.ring + [S])[-slots:]
+        ring = np.sort(np.array(self.ring), axis=0)
+        q = ring[int(np.floor(WHITEN_QUANTILE * (len(self.ring) - 1) + 0.5))]
+        return np.fft.ifft(q)[:self.order + 1] / kap[:self.order + 1]
 
     def learn(self, z):
         z = np.asarray(z, dtype=np.complex128).ravel()
@@ -763,7 +789,7 @@ class Background:
         self.missed = [self.missed[j] for j in keep]
         self.prev = list(found)
         res = self._round(lines_remove(z, self.active()))
-        self.Rres = self._acc(self.Rres, autocorr(res, p))
+        self.Rres = self._robust(res)
         self.windows += 1
 
     def active(self):
