@@ -333,6 +333,17 @@ static uint32_t active_lines(const whiten_mem *m, uint32_t tracked, double *out)
  * quantile's noise (Levinson stops where it is not). */
 #define QUANTILE 0.25
 
+/* the Parzen lag window at lag j of L: the transform of a triangle
+ * convolved with itself, so >= 0, with sidelobes of -53 dB (a triangle's,
+ * -26 dB, let a steep background's peak leak into its floor, where the
+ * leakage's own distribution moved the quantile: AR(1) pole 0.9 was
+ * under-whitened) */
+static double lag_window(uint32_t j, uint32_t L)
+{
+    const double u = (double)j / (double)(L + 1u);
+    return u <= 0.5 ? 1.0 - 6.0 * u * u + 6.0 * u * u * u : 2.0 * (1.0 - u) * (1.0 - u) * (1.0 - u);
+}
+
 static uint32_t spec_lags(size_t n)
 {
     return n - 1u < (size_t)CRPFB_WHITEN_LAGS ? (uint32_t)(n - 1u) : CRPFB_WHITEN_LAGS;
@@ -347,7 +358,7 @@ static void spectrum_of(const whiten_mem *m, size_t n, uint32_t L, double *S)
         const double w = 6.283185307179586 * (double)k / (double)K;
         double v = m->rl[0];
         for (j = 1; j <= L; j++) {
-            const double kap = 1.0 - (double)j / (double)(L + 1u);
+            const double kap = lag_window(j, L);
             v += 2.0 * kap * (m->rl[2 * j] * cos(w * j) + m->rl[2 * j + 1] * sin(w * j));
         }
         S[k] = v > 0.0 ? v : 0.0; /* (>= 0 but for rounding) */
@@ -380,7 +391,7 @@ static void learn_spectrum(const whiten_mem *m, size_t n, uint32_t p, uint32_t l
         m->sq[k] = quantile_of(m->sel, fill);
     }
     for (j = 0; j <= p; j++) {
-        const double kap = 1.0 - (double)j / (double)(L + 1u);
+        const double kap = lag_window(j, L);
         double re = 0.0, im = 0.0;
         for (k = 0; k < K; k++) {
             const double w = 6.283185307179586 * (double)k / (double)K;

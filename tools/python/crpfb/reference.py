@@ -742,9 +742,10 @@ class Background:
     def _spectrum(self, res):
         """The spectrum of a window without its lines at K = 2 (L + 1)
         frequencies 2 pi k / K: the FFT of its autocorrelation to lag L under a
-        triangular lag window (1 - j / (L + 1))."""
+        Parzen lag window."""
         L = min(WHITEN_LAGS, res.size - 1)
-        kap = 1.0 - np.arange(L + 1) / (L + 1)
+        u = np.arange(L + 1) / (L + 1)      # the Parzen lag window
+        kap = np.where(u <= 0.5, 1 - 6 * u ** 2 + 6 * u ** 3, 2 * (1 - u) ** 3)
         c = np.zeros(2 * (L + 1), dtype=np.complex128)
         c[:L + 1] = kap * autocorr(res, L)
         c[L + 2:] = np.conj(c[1:L + 1][::-1])
