@@ -712,8 +712,10 @@ def _design(R, Rres):
 class Background:
     """The whitening stage's background (crpfb_background_learn): the mean
     autocorrelation of the first windows learned, then exponential forgetting
-    with weight 1/memory, of the windows and of the windows without their
-    lines; and the lines, learned when two learned windows in a row (or the
+    with weight 1/memory (where the lines are looked for); the autocorrelation
+    of the windows without their lines from each frequency's WHITEN_QUANTILE
+    of the last min(memory, WHITEN_SLOTS) learned windows' spectra (the
+    filter's); and the lines, learned when two learned windows in a row (or the
     first) hold them within a quarter bin, their frequency the mean of the
     windows', forgotten after LINE_MISSES learned windows without them.
     real: the library's complex type, to round a window without its lines as
