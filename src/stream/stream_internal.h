@@ -21,10 +21,11 @@ struct crpfb_stream_channel {
     crpfb_result res;
     crpfb_window_result out; /* the last window's result */
     crpfb__floor floor;
-    /* the whitening's learning (channels.c): windows in a row with a detection,
-     * and the start of the last window learned (when learned is 1) */
-    uint64_t busy, learned_at;
-    int learned;
+    /* the whitening's learning (channels.c): the start of the current run of
+     * detections and of its last detection (when active is 1), and of the
+     * last window learned (when learned is 1) */
+    uint64_t busy, last_detection, learned_at;
+    int active, learned;
     crpfb_real *ring;        /* 2 x window complex samples: sample j at j mod W and W + j mod W */
     void *ws;                /* the detector's workspace */
 };
