@@ -85,7 +85,7 @@ typedef enum crpfb_segment_id {
 #define CRPFB_WHITEN_LAGS 63u
 #define CRPFB_WHITEN_SLOTS 64u
 #define CRPFB__WHITEN_SPEC_DOUBLES                                                  \
-    ((size_t)(4u + CRPFB_WHITEN_SLOTS * 2u) * (CRPFB_WHITEN_LAGS + 1u) + CRPFB_WHITEN_SLOTS)
+    ((size_t)(6u + CRPFB_WHITEN_SLOTS * 2u) * (CRPFB_WHITEN_LAGS + 1u) + CRPFB_WHITEN_SLOTS)
 /* Bytes of the whitening stage's segment, added to CRPFB_WORKSPACE_BYTES for
  * a configuration with whiten.order = p > 0: 5 + 12 (p + 1) + 5 (p/2 + 1)
  * doubles (the background's autocorrelation with and without its lines, the

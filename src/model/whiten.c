@@ -40,9 +40,10 @@ typedef struct whiten_mem {
     double *prev;    /* the lines the last learned window held */
     double *own;     /* one window's own lines */
     double *rl;      /* one window's autocorrelation to lag SPEC_LAGS */
-    double *sq;      /* the quantile spectrum (SPEC_BINS) */
+    double *sq;      /* the quantile spectrum (2 (CRPFB_WHITEN_LAGS + 1) bins) */
+    double *ph;      /* phasors e^{jwj}, j = 0..CRPFB_WHITEN_LAGS */
     double *sel;     /* one bin's values over the slots, sorted */
-    double *ring;    /* the last SPEC_SLOTS learned windows' spectra, SPEC_BINS each */
+    double *ring;    /* the last CRPFB_WHITEN_SLOTS learned windows' spectra */
     crpfb_real *res; /* a window without its lines */
     crpfb_real *out; /* the whitened window */
 } whiten_mem;
@@ -67,7 +68,8 @@ static void mem_of(const crpfb_detector *det, whiten_mem *m)
     m->own = m->prev + (p / 2 + 1);
     m->rl = m->own + (p / 2 + 1);
     m->sq = m->rl + 2 * (CRPFB_WHITEN_LAGS + 1);
-    m->sel = m->sq + 2 * (CRPFB_WHITEN_LAGS + 1);
+    m->ph = m->sq + 2 * (CRPFB_WHITEN_LAGS + 1);
+    m->sel = m->ph + 2 * (CRPFB_WHITEN_LAGS + 1);
     m->ring = m->sel + CRPFB_WHITEN_SLOTS;
     m->res = (crpfb_real *)(void *)(m->ring + (size_t)CRPFB_WHITEN_SLOTS * 2u *
                                                   (CRPFB_WHITEN_LAGS + 1u));
@@ -349,18 +351,33 @@ static uint32_t spec_lags(size_t n)
     return n - 1u < (size_t)CRPFB_WHITEN_LAGS ? (uint32_t)(n - 1u) : CRPFB_WHITEN_LAGS;
 }
 
+/* e^{j w j} for j = 0..L by rotation (rounding grows like L eps), into e */
+static void phasors(double w, uint32_t L, double *e)
+{
+    const double c = cos(w), sn = sin(w);
+    uint32_t j;
+    e[0] = 1.0;
+    e[1] = 0.0;
+    for (j = 1; j <= L; j++) {
+        e[2 * j] = e[2 * (j - 1)] * c - e[2 * (j - 1) + 1] * sn;
+        e[2 * j + 1] = e[2 * (j - 1)] * sn + e[2 * (j - 1) + 1] * c;
+    }
+}
+
 static void spectrum_of(const whiten_mem *m, size_t n, uint32_t L, double *S)
 {
     const uint32_t K = 2u * (L + 1u);
     uint32_t k, j;
     crpfb__autocorr(m->res, n, L, m->rl);
-    for (k = 0; k < K; k++) {
-        const double w = 6.283185307179586 * (double)k / (double)K;
+    for (j = 1; j <= L; j++) { /* the lag window, once */
+        m->rl[2 * j] *= 2.0 * lag_window(j, L);
+        m->rl[2 * j + 1] *= 2.0 * lag_window(j, L);
+    }
+    for (k = 0; k < K; k++) { /* Re r[j] e^{-jwj} = rr cos + ri sin */
         double v = m->rl[0];
-        for (j = 1; j <= L; j++) {
-            const double kap = lag_window(j, L);
-            v += 2.0 * kap * (m->rl[2 * j] * cos(w * j) + m->rl[2 * j + 1] * sin(w * j));
-        }
+        phasors(6.283185307179586 * (double)k / (double)K, L, m->ph);
+        for (j = 1; j <= L; j++)
+            v += m->rl[2 * j] * m->ph[2 * j] + m->rl[2 * j + 1] * m->ph[2 * j + 1];
         S[k] = v > 0.0 ? v : 0.0; /* (>= 0 but for rounding) */
     }
 }
@@ -391,15 +408,20 @@ static void learn_spectrum(const whiten_mem *m, size_t n, uint32_t p, uint32_t l
         m->sq[k] = quantile_of(m->sel, fill);
     }
     for (j = 0; j <= p; j++) {
-        const double kap = lag_window(j, L);
-        double re = 0.0, im = 0.0;
-        for (k = 0; k < K; k++) {
-            const double w = 6.283185307179586 * (double)k / (double)K;
-            re += m->sq[k] * cos(w * j);
-            im += m->sq[k] * sin(w * j);
+        m->Rres[2 * j] = 0.0;
+        m->Rres[2 * j + 1] = 0.0;
+    }
+    for (k = 0; k < K; k++) { /* sum_k S_q[k] e^{j w_k j} */
+        phasors(6.283185307179586 * (double)k / (double)K, p, m->ph);
+        for (j = 0; j <= p; j++) {
+            m->Rres[2 * j] += m->sq[k] * m->ph[2 * j];
+            m->Rres[2 * j + 1] += m->sq[k] * m->ph[2 * j + 1];
         }
-        m->Rres[2 * j] = re / ((double)K * kap);
-        m->Rres[2 * j + 1] = im / ((double)K * kap);
+    }
+    for (j = 0; j <= p; j++) {
+        const double d = (double)K * lag_window(j, L);
+        m->Rres[2 * j] /= d;
+        m->Rres[2 * j + 1] /= d;
     }
 }
 

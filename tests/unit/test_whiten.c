@@ -566,7 +566,7 @@ static void test_workspace(void **state)
     assert_int_equal(crpfb_workspace_layout(&cfg, seg), CRPFB_OK);
     assert_string_equal(seg[CRPFB_SEG_WHITEN].name, "whiten");
     assert_int_equal(seg[CRPFB_SEG_WHITEN].bytes,
-                     (5 + 12 * (P + 1) + 5 * (P / 2 + 1) + 4 * 64 + 2 * 64 * 64 + 64) * sizeof(double) +
+                     (5 + 12 * (P + 1) + 5 * (P / 2 + 1) + 6 * 64 + 2 * 64 * 64 + 64) * sizeof(double) +
                          4 * N * sizeof(crpfb_real));
 }
 
