@@ -333,7 +333,7 @@ static uint32_t active_lines(const whiten_mem *m, uint32_t tracked, double *out)
  * normalises away. r[0..p] is its inverse transform over the lag window
  * (exact for K = 2 (L + 1): no aliasing), positive semi-definite up to the
  * quantile's noise (Levinson stops where it is not). */
-#define QUANTILE 0.25
+#define QUANTILE 0.5
 
 /* the Parzen lag window at lag j of L: the transform of a triangle
  * convolved with itself, so >= 0, with sidelobes of -53 dB (a triangle's,

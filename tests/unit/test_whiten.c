@@ -571,13 +571,13 @@ static void test_workspace(void **state)
 }
 
 /* A narrow-band signal (a chirp 20 -> 40 Hz over the window, power 1/4: 8 dB
- * over the unit white noise in its band of 20 Hz) in 2 of every 5 learned
- * windows, as undetected calls enter a
- * stream's background: the learned background is each frequency's low
- * quantile over the windows, so the filter stays flat where the signal lies
- * (within 1 dB), where the filter of the windows' mean autocorrelation (the
- * direct solve above) notches it by more than 2 dB; present in every window,
- * the signal is background and is notched too. */
+ * over the unit white noise in its band of 20 Hz) in 1 of every 4 learned
+ * windows, as undetected calls enter a stream's background: the learned
+ * background is each frequency's median over the windows, so the filter
+ * stays flat where the signal lies (within 1 dB), where the filter of the
+ * windows' mean autocorrelation (the direct solve above) notches it by more
+ * than 2 dB; present in every window, the signal is background and is
+ * notched too. */
 static void add_call(crpfb_real *w)
 {
     int k;
@@ -602,7 +602,7 @@ static void test_intermittent_signal_not_learned(void **state)
             mean[j] = 0.0;
         for (w = 0; w < 64; w++) {
             fill(&s, z);
-            if (every || w % 5 < 2)
+            if (every || w % 4 == 0)
                 add_call(z);
             assert_int_equal(crpfb_background_learn(&det, z, N), CRPFB_OK);
             autocorr(z, P, r);

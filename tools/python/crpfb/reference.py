@@ -553,7 +553,7 @@ WHITEN_LOADING = 1e-6        # CRPFB_WHITEN_LOADING: r[0] (1 + loading)
 WHITEN_MEMORY_DEFAULT = 64   # CRPFB_WHITEN_MEMORY_DEFAULT
 WHITEN_LAGS = 63             # CRPFB_WHITEN_LAGS: a learned window's spectrum, from lags 0..63
 WHITEN_SLOTS = 64            # CRPFB_WHITEN_SLOTS: the learned windows' spectra kept
-WHITEN_QUANTILE = 0.25       # the background: the per-frequency quantile of those spectra
+WHITEN_QUANTILE = 0.5        # the background: the per-frequency median of those spectra
 
 
 def autocorr(z, p):
