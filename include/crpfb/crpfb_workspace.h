@@ -79,9 +79,9 @@ typedef enum crpfb_segment_id {
     CRPFB__RUP(2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real))
 /* The whitening stage's background (docs/whiten.md): each learned window's
  * spectrum without its lines, from its autocorrelation to lag
- * CRPFB_WHITEN_LAGS (a triangular lag window, 2 (lags + 1) bins), kept for the
+ * CRPFB_WHITEN_LAGS (a Parzen lag window, 2 (lags + 1) frequencies), kept for the
  * last CRPFB_WHITEN_SLOTS learned windows; the background is their
- * per-bin low quantile. */
+ * per-frequency median. */
 #define CRPFB_WHITEN_LAGS 63u
 #define CRPFB_WHITEN_SLOTS 64u
 #define CRPFB__WHITEN_SPEC_DOUBLES                                                  \

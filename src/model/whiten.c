@@ -319,20 +319,22 @@ static uint32_t active_lines(const whiten_mem *m, uint32_t tracked, double *out)
 }
 
 /* The background's spectrum without its lines. Each learned window's
- * spectrum, S(w) = sum_{|j| <= L} (1 - |j| / (L + 1)) r[j] e^{-jwj} from its
- * biased autocorrelation to lag L (the triangular lag window keeps S >= 0:
- * a Fejer-smoothed periodogram, about 2 W / L degrees of freedom per bin), at
- * K = 2 (L + 1) frequencies, goes into a ring of the last slots learned
- * windows; the background is the per-frequency QUANTILE of the ring. A
- * mean would take in every signal too weak to be detected: where such
- * signals are dense (calls in 40 % of a recording's windows), the filter
- * learned their spectrum and notched them. A low quantile ignores what
- * lies in fewer than 1 - QUANTILE of the windows at a frequency, and for a
- * stationary background is the same multiple of the mean at every
- * frequency (the same distribution in every bin), which the gain
- * normalises away. r[0..p] is its inverse transform over the lag window
- * (exact for K = 2 (L + 1): no aliasing), positive semi-definite up to the
- * quantile's noise (Levinson stops where it is not). */
+ * spectrum, S(w) = sum_{|j| <= L} k(j) r[j] e^{-jwj} from its biased
+ * autocorrelation to lag L under the Parzen lag window k (which keeps
+ * S >= 0: a smoothed periodogram, about 30 degrees of freedom per
+ * frequency in 512 samples), at K = 2 (L + 1) frequencies, goes into a ring
+ * of the last min(memory, CRPFB_WHITEN_SLOTS) learned windows; the
+ * background is each frequency's MEDIAN over the ring. A mean takes in
+ * every signal too weak to be detected: where such signals are dense
+ * (undetected calls), the filter learned their spectrum and notched them.
+ * The median ignores what lies in fewer than half of the windows at a
+ * frequency, and for a stationary background is the same multiple of the
+ * mean at every frequency (the same distribution in every bin), which the
+ * gain normalises away. (The lower quartile kept out more of a recording's
+ * calls but left pink noise's wandering low frequencies under-whitened:
+ * 0.22 false alarms at a nominal 0.01.) r[0..p] is the inverse transform
+ * over the lag window (exact for K = 2 (L + 1): no aliasing), positive
+ * semi-definite up to the median's noise (Levinson stops where it is not). */
 #define QUANTILE 0.5
 
 /* the Parzen lag window at lag j of L: the transform of a triangle
