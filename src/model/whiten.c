@@ -400,7 +400,7 @@ static void learn_spectrum(const whiten_mem *m, size_t n, uint32_t p, uint32_t l
                            uint32_t mem)
 {
     const uint32_t L = spec_lags(n), K = 2u * (L + 1u), stride = 2u * (CRPFB_WHITEN_LAGS + 1u);
-    const uint32_t slots = mem < CRPFB_WHITEN_SLOTS ? mem : CRPFB_WHITEN_SLOTS;
+    const uint32_t slots = mem >= CRPFB_WHITEN_SLOTS ? CRPFB_WHITEN_SLOTS : mem > 0 ? mem : 1u;
     const uint32_t fill = learned < slots ? learned + 1u : slots;
     uint32_t k, s, j;
     spectrum_of(m, n, L, m->ring + (size_t)(learned % slots) * stride);
