@@ -14,20 +14,23 @@
 #endif
 
 /* The whitening stage learns the windows without a detection, so a signal
- * does not teach the background its own spectrum, and only those GUARD
- * window lengths or more after the last detection: a long signal (calls
- * that fill 40 window lengths, of which the bank misses some) is detected in
- * some of its windows, and the windows it is missed in, between them, would
- * teach the background the signal (a fair sample of the noise still: in
- * noise alone a false alarm only skips the next GUARD window lengths). A run
- * of detections whose gaps stay under GUARD window lengths is a signal;
- * once it has lasted whiten.memory window lengths, its windows are learned
- * too, detected or not: a line present that long is background
- * (docs/whiten.md), even one too weak to be detected in every window.
- * Memory is counted in window lengths of data, whatever the hop: a window is
- * learned only when it does not overlap the last one learned. A refused
- * window is not learned (crpfb_background_learn refuses it too). */
+ * does not teach the background its own spectrum, and, once STARTUP windows
+ * are learned, only those more than GUARD window lengths after the last
+ * detection: a long signal (calls that fill 40 window lengths, of which the
+ * bank misses some) is detected in some of its windows, and the windows it
+ * is missed in, between them, would teach the background the signal (a fair
+ * sample of the noise still: in noise alone a false alarm only skips the
+ * next GUARD window lengths). Detections less than GUARD window lengths
+ * apart are one run; once a run has lasted whiten.memory window lengths, its
+ * windows are learned too, detected or not: a line present that long is
+ * background (docs/whiten.md), even one too weak to be detected in every
+ * window, and dense signals (one window in four) do not starve the
+ * background (the median keeps them out of it). Memory is counted in window
+ * lengths of data, whatever the hop: a window is learned only when it does
+ * not overlap the last one learned. A refused window is not learned
+ * (crpfb_background_learn refuses it too). */
 #define GUARD 4u
+#define STARTUP 16u
 
 static void learn(const crpfb_stream *s, crpfb_stream_channel *c, const crpfb_real *z,
                   uint64_t start, int detected)
@@ -37,7 +40,7 @@ static void learn(const crpfb_stream *s, crpfb_stream_channel *c, const crpfb_re
                                                           : CRPFB_WHITEN_MEMORY_DEFAULT;
     const uint64_t hold = (uint64_t)memory * W; /* (memory / 2 let 40-window calls in) */
     int quiet, lasting;
-    if (c->active && start >= c->last_detection + GUARD * W)
+    if (c->active && start > c->last_detection + GUARD * W)
         c->active = 0; /* the run ended GUARD window lengths after its last detection */
     if (detected) {
         if (!c->active)
@@ -45,7 +48,7 @@ static void learn(const crpfb_stream *s, crpfb_stream_channel *c, const crpfb_re
         c->active = 1;
         c->last_detection = start;
     }
-    quiet = !c->active;
+    quiet = !detected && (!c->active || c->det.background < STARTUP);
     lasting = c->active && start >= c->busy + hold;
     if ((quiet || lasting) && (!c->learned || start >= c->learned_at + W) &&
         crpfb_background_learn(&c->det, z, (size_t)W) == CRPFB_OK) {
