@@ -77,15 +77,6 @@ typedef enum crpfb_segment_id {
  * end, 2*P*K*L reals. */
 #define CRPFB_FRONT_END_BYTES(K, L, P)                                              \
     CRPFB__RUP(2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real))
-/* The whitening stage's background (docs/whiten.md): each learned window's
- * spectrum without its lines, from its autocorrelation to lag
- * CRPFB_WHITEN_LAGS (a Parzen lag window, 2 (lags + 1) frequencies), kept for the
- * last CRPFB_WHITEN_SLOTS learned windows; the background is their
- * per-frequency median. */
-#define CRPFB_WHITEN_LAGS 63u
-#define CRPFB_WHITEN_SLOTS 64u
-#define CRPFB__WHITEN_SPEC_DOUBLES                                                  \
-    ((size_t)(6u + CRPFB_WHITEN_SLOTS * 2u) * (CRPFB_WHITEN_LAGS + 1u) + CRPFB_WHITEN_SLOTS)
 /* Bytes of the whitening stage's segment, added to CRPFB_WORKSPACE_BYTES for
  * a configuration with whiten.order = p > 0: 5 + 12 (p + 1) + 5 (p/2 + 1)
  * doubles (the background's autocorrelation with and without its lines, the
@@ -94,8 +85,7 @@ typedef enum crpfb_segment_id {
  * 4*P*K*L reals (without the lines, and whitened). */
 #define CRPFB_WHITEN_BYTES(p, K, L, P)                                              \
     ((p) == 0 ? (size_t)0                                                           \
-              : CRPFB__RUP((5u + 12u * ((size_t)(p) + 1u) + 5u * ((size_t)(p) / 2u + 1u) + \
-                            CRPFB__WHITEN_SPEC_DOUBLES) *                           \
+              : CRPFB__RUP((5u + 12u * ((size_t)(p) + 1u) + 5u * ((size_t)(p) / 2u + 1u)) * \
                                sizeof(double) +                                     \
                            4u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real)))
 /*

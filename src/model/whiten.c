@@ -39,11 +39,6 @@ typedef struct whiten_mem {
     double *missed;  /* the learned windows in a row that have not */
     double *prev;    /* the lines the last learned window held */
     double *own;     /* one window's own lines */
-    double *rl;      /* one window's autocorrelation to lag SPEC_LAGS */
-    double *sq;      /* the quantile spectrum (2 (CRPFB_WHITEN_LAGS + 1) bins) */
-    double *ph;      /* phasors e^{jwj}, j = 0..CRPFB_WHITEN_LAGS */
-    double *sel;     /* one bin's values over the slots, sorted */
-    double *ring;    /* the last CRPFB_WHITEN_SLOTS learned windows' spectra */
     crpfb_real *res; /* a window without its lines */
     crpfb_real *out; /* the whitened window */
 } whiten_mem;
@@ -66,13 +61,7 @@ static void mem_of(const crpfb_detector *det, whiten_mem *m)
     m->missed = m->seen + (p / 2 + 1);
     m->prev = m->missed + (p / 2 + 1);
     m->own = m->prev + (p / 2 + 1);
-    m->rl = m->own + (p / 2 + 1);
-    m->sq = m->rl + 2 * (CRPFB_WHITEN_LAGS + 1);
-    m->ph = m->sq + 2 * (CRPFB_WHITEN_LAGS + 1);
-    m->sel = m->ph + 2 * (CRPFB_WHITEN_LAGS + 1);
-    m->ring = m->sel + CRPFB_WHITEN_SLOTS;
-    m->res = (crpfb_real *)(void *)(m->ring + (size_t)CRPFB_WHITEN_SLOTS * 2u *
-                                                  (CRPFB_WHITEN_LAGS + 1u));
+    m->res = (crpfb_real *)(void *)(m->own + (p / 2 + 1));
     m->out = m->res + 2 * n;
 }
 
@@ -318,115 +307,6 @@ static uint32_t active_lines(const whiten_mem *m, uint32_t tracked, double *out)
     return c;
 }
 
-/* The background's spectrum without its lines. Each learned window's
- * spectrum, S(w) = sum_{|j| <= L} k(j) r[j] e^{-jwj} from its biased
- * autocorrelation to lag L under the Parzen lag window k (which keeps
- * S >= 0: a smoothed periodogram, about 30 degrees of freedom per
- * frequency in 512 samples), at K = 2 (L + 1) frequencies, goes into a ring
- * of the last min(memory, CRPFB_WHITEN_SLOTS) learned windows; the
- * background is each frequency's MEDIAN over the ring. A mean takes in
- * every signal too weak to be detected: where such signals are dense
- * (undetected calls), the filter learned their spectrum and notched them.
- * The median ignores what lies in fewer than half of the windows at a
- * frequency, and for a stationary background is the same multiple of the
- * mean at every frequency (the same distribution in every bin), which the
- * gain normalises away. (The lower quartile kept out more of a recording's
- * calls but left pink noise's wandering low frequencies under-whitened:
- * 0.22 false alarms at a nominal 0.01.) r[0..p] is the inverse transform
- * over the lag window (exact for K = 2 (L + 1): no aliasing), positive
- * semi-definite up to the median's noise (Levinson stops where it is not). */
-#define QUANTILE 0.5
-
-/* the Parzen lag window at lag j of L: the transform of a triangle
- * convolved with itself, so >= 0, with sidelobes of -53 dB (a triangle's,
- * -26 dB, let a steep background's peak leak into its floor, where the
- * leakage's own distribution moved the quantile: AR(1) pole 0.9 was
- * under-whitened) */
-static double lag_window(uint32_t j, uint32_t L)
-{
-    const double u = (double)j / (double)(L + 1u);
-    return u <= 0.5 ? 1.0 - 6.0 * u * u + 6.0 * u * u * u : 2.0 * (1.0 - u) * (1.0 - u) * (1.0 - u);
-}
-
-static uint32_t spec_lags(size_t n)
-{
-    return n - 1u < (size_t)CRPFB_WHITEN_LAGS ? (uint32_t)(n - 1u) : CRPFB_WHITEN_LAGS;
-}
-
-/* e^{j w j} for j = 0..L by rotation (rounding grows like L eps), into e */
-static void phasors(double w, uint32_t L, double *e)
-{
-    const double c = cos(w), sn = sin(w);
-    uint32_t j;
-    e[0] = 1.0;
-    e[1] = 0.0;
-    for (j = 1; j <= L; j++) {
-        e[2 * j] = e[2 * (j - 1)] * c - e[2 * (j - 1) + 1] * sn;
-        e[2 * j + 1] = e[2 * (j - 1)] * sn + e[2 * (j - 1) + 1] * c;
-    }
-}
-
-static void spectrum_of(const whiten_mem *m, size_t n, uint32_t L, double *S)
-{
-    const uint32_t K = 2u * (L + 1u);
-    uint32_t k, j;
-    crpfb__autocorr(m->res, n, L, m->rl);
-    for (j = 1; j <= L; j++) { /* the lag window, once */
-        m->rl[2 * j] *= 2.0 * lag_window(j, L);
-        m->rl[2 * j + 1] *= 2.0 * lag_window(j, L);
-    }
-    for (k = 0; k < K; k++) { /* Re r[j] e^{-jwj} = rr cos + ri sin */
-        double v = m->rl[0];
-        phasors(6.283185307179586 * (double)k / (double)K, L, m->ph);
-        for (j = 1; j <= L; j++)
-            v += m->rl[2 * j] * m->ph[2 * j] + m->rl[2 * j + 1] * m->ph[2 * j + 1];
-        S[k] = v > 0.0 ? v : 0.0; /* (>= 0 but for rounding) */
-    }
-}
-
-static double quantile_of(double *v, uint32_t count)
-{
-    uint32_t i, j;
-    for (i = 1; i < count; i++) { /* insertion sort: count <= CRPFB_WHITEN_SLOTS */
-        const double x = v[i];
-        for (j = i; j > 0 && v[j - 1] > x; j--)
-            v[j] = v[j - 1];
-        v[j] = x;
-    }
-    return v[(uint32_t)(QUANTILE * (double)(count - 1u) + 0.5)];
-}
-
-static void learn_spectrum(const whiten_mem *m, size_t n, uint32_t p, uint32_t learned,
-                           uint32_t mem)
-{
-    const uint32_t L = spec_lags(n), K = 2u * (L + 1u), stride = 2u * (CRPFB_WHITEN_LAGS + 1u);
-    const uint32_t slots = mem >= CRPFB_WHITEN_SLOTS ? CRPFB_WHITEN_SLOTS : mem > 0 ? mem : 1u;
-    const uint32_t fill = learned < slots ? learned + 1u : slots;
-    uint32_t k, s, j;
-    spectrum_of(m, n, L, m->ring + (size_t)(learned % slots) * stride);
-    for (k = 0; k < K; k++) {
-        for (s = 0; s < fill; s++)
-            m->sel[s] = m->ring[(size_t)s * stride + k];
-        m->sq[k] = quantile_of(m->sel, fill);
-    }
-    for (j = 0; j <= p; j++) {
-        m->Rres[2 * j] = 0.0;
-        m->Rres[2 * j + 1] = 0.0;
-    }
-    for (k = 0; k < K; k++) { /* sum_k S_q[k] e^{j w_k j} */
-        phasors(6.283185307179586 * (double)k / (double)K, p, m->ph);
-        for (j = 0; j <= p; j++) {
-            m->Rres[2 * j] += m->sq[k] * m->ph[2 * j];
-            m->Rres[2 * j + 1] += m->sq[k] * m->ph[2 * j + 1];
-        }
-    }
-    for (j = 0; j <= p; j++) {
-        const double d = (double)K * lag_window(j, L);
-        m->Rres[2 * j] /= d;
-        m->Rres[2 * j + 1] /= d;
-    }
-}
-
 void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n)
 {
     const uint32_t p = det->cfg.whiten.order, mem = memory_of(&det->cfg);
@@ -443,7 +323,7 @@ void crpfb__whiten_learn(crpfb_detector *det, const crpfb_real *z, size_t n)
     for (i = 0; i < found; i++)
         m.prev[i] = m.own[i];
     without_lines(&m, z, n, p, m.own, active_lines(&m, count, m.own));
-    learn_spectrum(&m, n, p, det->background, mem);
+    accumulate(m.Rres, m.r, p, det->background, mem);
     if (det->background < UINT32_MAX)
         det->background++;
     order = design(m.Rres, p, m.a, m.tmp, &gain);
@@ -496,7 +376,7 @@ static void whiten_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_CO
 {
     const uint64_t p = cfg->whiten.order;
     bytes[CRPFB_SEG_WHITEN] =
-        (5u + 12u * (p + 1u) + 5u * (p / 2u + 1u) + CRPFB__WHITEN_SPEC_DOUBLES) * sizeof(double) +
+        (5u + 12u * (p + 1u) + 5u * (p / 2u + 1u)) * sizeof(double) +
         4u * (uint64_t)cfg->blocks * cfg->subs_per_block * cfg->samples_per_sub * sizeof(crpfb_real);
 }
 

@@ -25,7 +25,7 @@
  * windows are learned too, detected or not: a line present that long is
  * background (docs/whiten.md), even one too weak to be detected in every
  * window, and dense signals (one window in four) do not starve the
- * background (the median keeps them out of it). Memory is counted in window
+ * background. Memory is counted in window
  * lengths of data, whatever the hop: a window is learned only when it does
  * not overlap the last one learned. A refused window is not learned
  * (crpfb_background_learn refuses it too). */

@@ -106,50 +106,6 @@ def test_whitened_window_is_white(lib):
             assert spec.mean(0).max() < 3 * spec.mean()
 
 
-def test_intermittent_signal_not_learned(lib):
-    """Calls too weak to be detected in 1 of every 4 learned windows (a chirp
-    20 -> 40 Hz, 8 dB over the white noise in its band): the C library's
-    background is each frequency's median of the learned windows' spectra
-    under the Parzen lag window, checked here against scipy's cubic B-spline
-    (the Parzen window) and a sort (an independent computation of the same
-    rule), and its filter stays within 1 dB of flat at the calls' band; the
-    filter of the windows' mean autocorrelation (the former rule) notches it
-    by more than 2 dB."""
-    from scipy.interpolate import BSpline
-    rng = np.random.default_rng(11)
-    t = np.arange(W) / 512.0
-    call = 0.5 * np.exp(2j * np.pi * (20 * t + 10 * t * t))
-    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=16, whiten_order=8),
-                         threshold=float("inf"))
-    L = 63
-    spline = BSpline.basis_element([0, 1, 2, 3, 4], extrapolate=False)
-    kap = spline(2 + 2 * np.arange(L + 1) / (L + 1)) / spline(2.0)  # lags 0..L
-    spectra, rmean = [], np.zeros(9, complex)
-    for i in range(64):
-        w = (_white(rng, W) + (call if i % 4 == 0 else 0)).astype(lib.cdtype)
-        det.background_learn(w)
-        x = w.astype(np.complex128)
-        r = np.array([np.vdot(x[:W - j], x[j:]) / W for j in range(L + 1)])
-        rmean += r[:9] / 64
-        k = np.arange(2 * (L + 1))[:, None] * np.arange(1, L + 1)[None, :] * np.pi / (L + 1)
-        spectra.append(r[0].real + 2 * (kap[1:] * (r[1:].real * np.cos(k) + r[1:].imag * np.sin(k))).sum(1))
-    S = np.sort(np.array(spectra), axis=0)[32]  # the median: the 33rd smallest of 64
-    k = np.arange(2 * (L + 1))[:, None] * np.arange(9)[None, :] * np.pi / (L + 1)
-    rq = (S[:, None] * np.exp(1j * k)).sum(0) / (2 * (L + 1)) / kap[:9]
-    a, gain, _ = det.background_filter()
-    a_want, gain_want = ref.pef(rq)
-    np.testing.assert_allclose(a, a_want, rtol=0, atol=1e-6)
-    assert gain == pytest.approx(gain_want, rel=1e-6)
-
-    def response(a, g, f):
-        return g * g * abs(np.sum(a * np.exp(-2j * np.pi * f / 512.0 * np.arange(a.size)))) ** 2
-
-    am, gm = ref.pef(rmean)
-    assert response(am, gm, 30.0) < 10 ** -0.2
-    assert 10 ** -0.1 < response(a, gain, 30.0) < 10 ** 0.1
-    assert 10 ** -0.1 < response(a, gain, -150.0) < 10 ** 0.1
-
-
 def test_refusals(lib):
     cfg = crpfb.Config.sim2(lib=lib, filters=16, whiten_order=4)
     det = crpfb.Detector(cfg, threshold=float("inf"))

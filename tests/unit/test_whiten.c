@@ -198,10 +198,8 @@ static void direct_pef(const double *r, int p, double *a, double *gain)
 }
 
 /* Levinson-Durbin on known AR(2) and AR(3) backgrounds, through the
- * learned filter, equals the direct solve on the same autocorrelation: that
- * of the one window learned (the background's spectrum of one window is its
- * own, and its inverse transform over the lag window gives r[0..p] back);
- * after 16 windows the filter is the process's own. */
+ * learned filter, equals the direct solve on the same autocorrelation (the
+ * mean of the windows' own, as the detector accumulates them). */
 static void test_levinson_equals_direct_solve(void **state)
 {
     static const source procs[] = {
@@ -213,30 +211,27 @@ static void test_levinson_equals_direct_solve(void **state)
     for (i = 0; i < sizeof procs / sizeof procs[0]; i++) {
         crpfb_detector det;
         source s = procs[i];
-        double r[2 * (P + 1)], a[2 * (P + 1)], want[2 * (P + 1)];
+        double rsum[2 * (P + 1)] = {0}, r[2 * (P + 1)], a[2 * (P + 1)], want[2 * (P + 1)];
         double gain, want_gain;
         uint32_t order, windows;
         int w, j;
         init(&det, P);
-        fill(&s, z);
-        assert_int_equal(crpfb_background_learn(&det, z, N), CRPFB_OK);
-        autocorr(z, P, r);
-        assert_int_equal(crpfb_background_filter(&det, a, 2 * (P + 1), &order, &gain, &windows),
-                         CRPFB_OK);
-        assert_int_equal(order, P);
-        assert_int_equal(windows, 1);
-        direct_pef(r, P, want, &want_gain);
-        for (j = 0; j < 2 * (P + 1); j++)
-            if (fabs(a[j] - want[j]) > 1e-9)
-                fail_msg("process %zu: a[%d] = %.12g, direct solve %.12g", i, j, a[j], want[j]);
-        assert_true(crpfb_test_close(gain, want_gain, 1e-9, 0));
-        for (w = 1; w < 16; w++) {
+        for (w = 0; w < 16; w++) {
             fill(&s, z);
             assert_int_equal(crpfb_background_learn(&det, z, N), CRPFB_OK);
+            autocorr(z, P, r);
+            for (j = 0; j < 2 * (P + 1); j++)
+                rsum[j] += r[j] / 16.0;
         }
         assert_int_equal(crpfb_background_filter(&det, a, 2 * (P + 1), &order, &gain, &windows),
                          CRPFB_OK);
+        assert_int_equal(order, P);
         assert_int_equal(windows, 16);
+        direct_pef(rsum, P, want, &want_gain);
+        for (j = 0; j < 2 * (P + 1); j++)
+            if (fabs(a[j] - want[j]) > 1e-9)
+                fail_msg("process %zu: a[%d] = %.12g, direct solve %.12g", i, j, a[j], want[j]);
+        assert_true(crpfb_test_close(gain, want_gain, 1e-10, 0));
         /* and the process's own coefficients: a_j = -c_j for j <= q, ~0 beyond */
         for (j = 1; j <= P; j++) {
             const double cr = j <= s.q ? -s.c[2 * (j - 1)] : 0, ci = j <= s.q ? -s.c[2 * (j - 1) + 1] : 0;
@@ -566,62 +561,7 @@ static void test_workspace(void **state)
     assert_int_equal(crpfb_workspace_layout(&cfg, seg), CRPFB_OK);
     assert_string_equal(seg[CRPFB_SEG_WHITEN].name, "whiten");
     assert_int_equal(seg[CRPFB_SEG_WHITEN].bytes,
-                     (5 + 12 * (P + 1) + 5 * (P / 2 + 1) + 6 * 64 + 2 * 64 * 64 + 64) * sizeof(double) +
-                         4 * N * sizeof(crpfb_real));
-}
-
-/* A narrow-band signal (a chirp 20 -> 40 Hz over the window, power 1/4: 8 dB
- * over the unit white noise in its band of 20 Hz) in 1 of every 4 learned
- * windows, as undetected calls enter a stream's background: the learned
- * background is each frequency's median over the windows, so the filter
- * stays flat where the signal lies (within 1 dB), where the filter of the
- * windows' mean autocorrelation (the direct solve above) notches it by more
- * than 2 dB; present in every window, the signal is background and is
- * notched too. */
-static void add_call(crpfb_real *w)
-{
-    int k;
-    for (k = 0; k < N; k++) {
-        const double t = (double)k / 512.0, ph = 2.0 * M_PI * (20.0 * t + 10.0 * t * t);
-        w[2 * k] += (crpfb_real)(0.5 * cos(ph));
-        w[2 * k + 1] += (crpfb_real)(0.5 * sin(ph));
-    }
-}
-
-static void test_intermittent_signal_not_learned(void **state)
-{
-    crpfb_detector det;
-    source s = {0, {0}, {0}, 0, 0, 0, 0};
-    double a[2 * (P + 1)], gain, r[2 * (P + 1)], mean[2 * (P + 1)] = {0}, am[2 * (P + 1)], gm;
-    uint32_t order, windows;
-    int w, j, every;
-    (void)state;
-    for (every = 0; every < 2; every++) {
-        init(&det, P);
-        for (j = 0; j < 2 * (P + 1); j++)
-            mean[j] = 0.0;
-        for (w = 0; w < 64; w++) {
-            fill(&s, z);
-            if (every || w % 4 == 0)
-                add_call(z);
-            assert_int_equal(crpfb_background_learn(&det, z, N), CRPFB_OK);
-            autocorr(z, P, r);
-            for (j = 0; j < 2 * (P + 1); j++)
-                mean[j] += r[j] / 64.0;
-        }
-        assert_int_equal(
-            crpfb_background_filter(&det, a, sizeof a / sizeof a[0], &order, &gain, &windows),
-            CRPFB_OK);
-        direct_pef(mean, P, am, &gm);
-        if (!every) {
-            assert_true(response(am, P, 30.0) * gm * gm < 0.63);  /* the mean: notched */
-            assert_true(response(a, order, 30.0) * gain * gain > 0.79); /* within 1 dB */
-            assert_true(response(a, order, -150.0) * gain * gain > 0.79);
-            assert_true(response(a, order, -150.0) * gain * gain < 1.26);
-        } else {
-            assert_true(response(a, order, 30.0) * gain * gain < 0.63);
-        }
-    }
+                     (5 + 12 * (P + 1) + 5 * (P / 2 + 1)) * sizeof(double) + 4 * N * sizeof(crpfb_real));
 }
 
 int main(void)
@@ -633,7 +573,6 @@ int main(void)
         cmocka_unit_test(test_lines),
         cmocka_unit_test(test_white_passes),
         cmocka_unit_test(test_chirp_through_tone),
-        cmocka_unit_test(test_intermittent_signal_not_learned),
         cmocka_unit_test(test_own_window_and_reset),
         cmocka_unit_test(test_degenerate),
         cmocka_unit_test(test_refusals),

@@ -551,9 +551,6 @@ def front_end(z, shape, adaptive=False):
 # ---- the whitening stage (crpfb_config.whiten, docs/whiten.md) ---------------------
 WHITEN_LOADING = 1e-6        # CRPFB_WHITEN_LOADING: r[0] (1 + loading)
 WHITEN_MEMORY_DEFAULT = 64   # CRPFB_WHITEN_MEMORY_DEFAULT
-WHITEN_LAGS = 63             # CRPFB_WHITEN_LAGS: a learned window's spectrum, from lags 0..63
-WHITEN_SLOTS = 64            # CRPFB_WHITEN_SLOTS: the learned windows' spectra kept
-WHITEN_QUANTILE = 0.5        # the background: the per-frequency median of those spectra
 
 
 def autocorr(z, p):
@@ -712,10 +709,8 @@ def _design(R, Rres):
 class Background:
     """The whitening stage's background (crpfb_background_learn): the mean
     autocorrelation of the first windows learned, then exponential forgetting
-    with weight 1/memory (where the lines are looked for); the autocorrelation
-    of the windows without their lines from each frequency's WHITEN_QUANTILE
-    of the last min(memory, WHITEN_SLOTS) learned windows' spectra (the
-    filter's); and the lines, learned when two learned windows in a row (or the
+    with weight 1/memory, of the windows and of the windows without their
+    lines; and the lines, learned when two learned windows in a row (or the
     first) hold them within a quarter bin, their frequency the mean of the
     windows', forgotten after LINE_MISSES learned windows without them.
     real: the library's complex type, to round a window without its lines as
@@ -730,7 +725,6 @@ class Background:
     def reset(self):
         self.R = self.Rres = None
         self.windows = 0
-        self.ring = []
         self.lines, self.seen, self.missed, self.prev = [], [], [], []
 
     def _round(self, x):
@@ -740,29 +734,6 @@ class Background:
         if self.windows == 0:
             return r
         return acc + (r - acc) / min(self.windows + 1, self.memory)
-
-    def _spectrum(self, res):
-        """The spectrum of a window without its lines at K = 2 (L + 1)
-        frequencies 2 pi k / K: the FFT of its autocorrelation to lag L under a
-        Parzen lag window."""
-        L = min(WHITEN_LAGS, res.size - 1)
-        u = np.arange(L + 1) / (L + 1)      # the Parzen lag window
-        kap = np.where(u <= 0.5, 1 - 6 * u ** 2 + 6 * u ** 3, 2 * (1 - u) ** 3)
-        c = np.zeros(2 * (L + 1), dtype=np.complex128)
-        c[:L + 1] = kap * autocorr(res, L)
-        c[L + 2:] = np.conj(c[1:L + 1][::-1])
-        return np.maximum(np.fft.fft(c).real, 0.0), kap
-
-    def _robust(self, res):
-        """r[0..p] of the background without its lines: the inverse transform
-        of the per-frequency quantile of the last min(memory, WHITEN_SLOTS)
-        learned windows' spectra, over the lag window."""
-        S, kap = self._spectrum(res)
-        slots = min(self.memory, WHITEN_SLOTS)
-        self.ring = (self.ring + [S])[-slots:]
-        ring = np.sort(np.array(self.ring), axis=0)
-        q = ring[int(np.floor(WHITEN_QUANTILE * (len(self.ring) - 1) + 0.5))]
-        return np.fft.ifft(q)[:self.order + 1] / kap[:self.order + 1]
 
     def learn(self, z):
         z = np.asarray(z, dtype=np.complex128).ravel()
@@ -792,7 +763,7 @@ class Background:
         self.missed = [self.missed[j] for j in keep]
         self.prev = list(found)
         res = self._round(lines_remove(z, self.active()))
-        self.Rres = self._robust(res)
+        self.Rres = self._acc(self.Rres, autocorr(res, p))
         self.windows += 1
 
     def active(self):
