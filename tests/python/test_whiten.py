@@ -151,3 +151,30 @@ def test_stream_false_alarms(lib, kind):
     rate_off = np.mean([w.detected for w in off.push(z[:100 * W])])
     assert rate_on <= 1.5e-2, rate_on
     assert rate_off > 0.9, rate_off
+
+
+def test_stream_learns_between_dense_chirps(lib):
+    """s1 chirps at -10 dB in every 4th window of white noise, the table
+    threshold for P_fa 1e-2, disjoint windows: the stream learns the noise
+    windows more than 4 window lengths after a detection, or all of a run of
+    detections once it has lasted `memory` window lengths; with chirps this
+    dense only the run rule keeps the background learning (with the guard
+    alone it kept the three windows before the first chirp, and the noise
+    windows realised 0.087). The noise windows' rate stays at most 1.5e-2 and
+    the chirps' Pd within 0.03 of that without the stage."""
+    from crpfb import signals
+    thr = table_threshold(crpfb.Config.sim2(lib=lib), 1e-2)
+    if thr is None:
+        pytest.skip("no table entry for sim2 in this build's real type")
+    rng = np.random.default_rng(12)
+    n = 300
+    z = _white(rng, 4 * n * W)
+    for j in range(n):
+        s, _ = signals.s1(rng, T=W / 512.0, snr_db=-10)
+        z[(4 * j + 3) * W:(4 * j + 4) * W] += s
+    d = np.array([w.detected for w in crpfb.Stream(crpfb.Config.sim2(lib=lib, whiten_order=8),
+                                                   hop=W, threshold=thr).push(z)]).reshape(n, 4)
+    off = np.array([w.detected for w in crpfb.Stream(crpfb.Config.sim2(lib=lib), hop=W,
+                                                     threshold=thr).push(z)]).reshape(n, 4)
+    assert d[:, :3].mean() <= 1.5e-2, d[:, :3].mean()
+    assert d[:, 3].mean() >= off[:, 3].mean() - 0.03, (d[:, 3].mean(), off[:, 3].mean())
