@@ -158,15 +158,13 @@ typedef struct crpfb_chain_options {
  * the background without its lines keeps its power (the gain at most 1e3):
  * white noise passes as it was (with or without lines), and the threshold
  * table keeps its meaning for a background of unit power. The background is what
- * crpfb_background_learn accumulated: the filter's, each frequency's median
- * of the spectra of the last min(memory, CRPFB_WHITEN_SLOTS) windows
- * learned (a signal in fewer than half of them is not learned); the
- * lines' search, their mean autocorrelation (exponential forgetting after
- * `memory`); before anything is learned, each window's own. The stream
- * learns each channel's windows without a detection 4 window lengths or more
- * after the last one, and all of a run of detections once it has lasted
- * memory window lengths, each window only if it does not overlap the last
- * one learned (docs/whiten.md). order at most CRPFB_WHITEN_MAX and half the window
+ * crpfb_background_learn accumulated (an average over the last `memory`
+ * windows, exponential forgetting); before anything is learned, each
+ * window's own. The stream learns each channel's windows without a
+ * detection more than 4 window lengths after the last one (any, for the
+ * first 16), and all of a run of detections less than 4 window lengths apart
+ * once it has lasted memory window lengths, each window only if it does not
+ * overlap the last one learned (docs/whiten.md). order at most CRPFB_WHITEN_MAX and half the window
  * length; memory 0: CRPFB_WHITEN_MEMORY_DEFAULT. Costs CRPFB_WHITEN_BYTES
  * of workspace. */
 typedef struct crpfb_whiten_options {
