@@ -20,12 +20,13 @@
  * bank misses some) is detected in some of its windows, and the windows it
  * is missed in, between them, would teach the background the signal (a fair
  * sample of the noise still: in noise alone a false alarm only skips the
- * next GUARD window lengths). Detections less than GUARD window lengths
+ * next GUARD window lengths). Detections at most GUARD window lengths
  * apart are one run; once a run has lasted whiten.memory window lengths, its
- * windows are learned too, detected or not: a line present that long is
- * background (docs/whiten.md), even one too weak to be detected in every
- * window, and dense signals (one window in four) do not starve the
- * background. Memory is counted in window
+ * windows without a detection are learned too, and, after whiten.memory
+ * window lengths of detections only, those with one: a line present that
+ * long is background (docs/whiten.md), even one too weak to be detected in
+ * every window, and dense signals (one window in four) neither starve the
+ * background nor enter it. Memory is counted in window
  * lengths of data, whatever the hop: a window is learned only when it does
  * not overlap the last one learned. A refused window is not learned
  * (crpfb_background_learn refuses it too). */
@@ -48,8 +49,12 @@ static void learn(const crpfb_stream *s, crpfb_stream_channel *c, const crpfb_re
         c->active = 1;
         c->last_detection = start;
     }
+    if (!detected)
+        c->last_miss = start;
     quiet = !detected && (!c->active || c->det.background < STARTUP);
-    lasting = c->active && start >= c->busy + hold;
+    /* a run that has lasted: its windows without a detection, and those with
+     * one after `memory` window lengths of nothing else (a line) */
+    lasting = c->active && start >= c->busy + hold && (!detected || start >= c->last_miss + hold);
     if ((quiet || lasting) && (!c->learned || start >= c->learned_at + W) &&
         crpfb_background_learn(&c->det, z, (size_t)W) == CRPFB_OK) {
         c->learned = 1;

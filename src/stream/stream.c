@@ -150,6 +150,7 @@ static void restart(crpfb_stream *s)
         memset(&s->ch[c].floor, 0, sizeof s->ch[c].floor);
         s->ch[c].busy = 0; /* and a fresh whitening background */
         s->ch[c].active = 0;
+        s->ch[c].last_miss = 0;
         s->ch[c].learned = 0;
         (void)crpfb_background_reset(&s->ch[c].det);
     }

@@ -22,9 +22,9 @@ struct crpfb_stream_channel {
     crpfb_window_result out; /* the last window's result */
     crpfb__floor floor;
     /* the whitening's learning (channels.c): the start of the current run of
-     * detections and of its last detection (when active is 1), and of the
-     * last window learned (when learned is 1) */
-    uint64_t busy, last_detection, learned_at;
+     * detections and of its last detection (when active is 1), of the last
+     * window without one, and of the last window learned (when learned is 1) */
+    uint64_t busy, last_detection, last_miss, learned_at;
     int active, learned;
     crpfb_real *ring;        /* 2 x window complex samples: sample j at j mod W and W + j mod W */
     void *ws;                /* the detector's workspace */
