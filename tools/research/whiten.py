@@ -140,9 +140,10 @@ def main():
     t0 = time.time()
     print(f"sim2 (M = {cfg.filters}), table threshold {thr:.4g} at nominal P_fa {args.pfa:g}, "
           f"crpfb.Stream (noise floor, hop = window = {W}), whitening order "
-          f"{args.order}, memory 64 (the stream learns the windows without a detection 4 window "
-          f"lengths or more after the last one, and all of a run of detections once it has "
-          f"lasted 64 window lengths)\n")
+          f"{args.order}, memory 64 (the stream learns the windows without a detection more "
+          f"than 4 window lengths after the last one, any for the first 16; in a run of "
+          f"detections that has lasted 64 window lengths, those without one, and those with one "
+          f"after 64 window lengths of nothing else)\n")
 
     print(f"### Realised P_fa, {args.windows} H0 windows each\n")
     print("| background | whitening off | whitening on |")
