@@ -17,6 +17,7 @@
 #include <math.h>
 
 #include "algo/algo.h"
+#include "algo/followup_search.h"
 #include "core/limits.h"
 #include "kernels/fpenv.h"
 #include "math/mathx.h"
@@ -88,12 +89,17 @@ static void rotate(const crpfb_real *z, uint32_t n, double ts, const double a[4]
     const double tc = 0.5 * (double)(n - 1) * ts, x0 = -tc;
     const double phi0 = x0 * (a[0] + x0 * (a[1] / 2 + x0 * (a[2] / 3 + x0 * a[3] / 4)));
     uint32_t i;
+    /* two passes, so that the second (sin/cos and the product) vectorizes:
+     * the wrapped phases first go where their samples will */
     for (i = 0; i < n; i++) {
         const double x = (double)i * ts - tc;
         const double turns = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
+        y[2 * i] = (crpfb_real)(turns - floor(turns + 0.5));
+    }
+    for (i = 0; i < n; i++) {
         const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
         crpfb_real sn, co;
-        crpfb__sincos_turns((crpfb_real)(turns - floor(turns + 0.5)), &sn, &co);
+        crpfb__sincos_turns(y[2 * i], &sn, &co);
         y[2 * i] = zr * co + zi * sn;
         y[2 * i + 1] = zi * co - zr * sn;
     }
@@ -141,45 +147,21 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
     }
 }
 
-/* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid, in chunks of the
- * thread scratch's lanes; the best cell's IF offset at the span's centre
+/* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid (tabled:
+ * followup_search.c); the best cell's IF offset at the span's centre
  * sample, df - dc ts/2, and its dc go to *df_c, *dc_c. */
 static crpfb_real grid_max(const crpfb_detector *det, crpfb_real *scratch, const crpfb_real *y,
                            uint32_t Ls, double *df_c, double *dc_c)
 {
     const crpfb_config *cfg = &det->cfg;
-    const size_t lanes = det->lanes;
     const crpfb_real ts = det->ts;
     const double Ts = (double)Ls / cfg->sample_rate;
     const double step_f = 0.5 / Ts, step_c = 1.0 / (Ts * Ts);
     const int32_t nf = (int32_t)cfg->followup.freq_cells, nc = (int32_t)cfg->followup.chirp_cells;
-    const uint32_t cells = (uint32_t)(2 * nf + 1) * (uint32_t)(2 * nc + 1);
-    crpfb__scratch sc; /* the thread's: the follow-up runs after the bank */
-    crpfb_real *fa, *ca, *loc, best = 0;
-    uint32_t i0, arg = (uint32_t)(nc * (2 * nf + 1) + nf); /* the centre cell */
-    crpfb__scratch_at(scratch, lanes, &sc);
-    fa = sc.f;
-    ca = sc.c;
-    loc = sc.loc;
-    for (i0 = 0; i0 < cells; i0 += (uint32_t)lanes) {
-        /* the last chunk: only the lanes its cells need, in whole CRPFB_LANES */
-        const size_t n = cells - i0 < lanes ? (cells - i0 + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES
-                                            : lanes;
-        size_t j;
-        for (j = 0; j < n; j++) {
-            const uint32_t i = i0 + (uint32_t)j < cells ? i0 + (uint32_t)j : cells - 1;
-            const double dc = step_c * (double)((int32_t)(i / (uint32_t)(2 * nf + 1)) - nc);
-            const double df = step_f * (double)((int32_t)(i % (uint32_t)(2 * nf + 1)) - nf);
-            fa[j] = (crpfb_real)(df - 0.5 * dc * Ts);
-            ca[j] = (crpfb_real)dc;
-        }
-        det->kernels->lfm_correlate(y, Ls, ts, fa, ca, loc, n, &sc.lfm);
-        for (j = 0; j < n && i0 + (uint32_t)j < cells; j++)
-            if (loc[j] > best) {
-                best = loc[j];
-                arg = i0 + (uint32_t)j;
-            }
-    }
+    /* the thread: whose bank scratch this is */
+    const unsigned t = (unsigned)((size_t)(scratch - det->scratch) / (det->lanes * CRPFB__SCRATCH_ARRAYS));
+    uint32_t arg;
+    const crpfb_real best = crpfb__followup_search(det, t, y, Ls, &arg);
     *dc_c = step_c * (double)((int32_t)(arg / (uint32_t)(2 * nf + 1)) - nc);
     *df_c = step_f * (double)((int32_t)(arg % (uint32_t)(2 * nf + 1)) - nf) - 0.5 * *dc_c * (double)ts;
     return best;
@@ -382,6 +364,10 @@ static void followup_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_
          (uint64_t)CRPFB_MAX_THREADS *
              (4u * K + 2u * K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans))) *
         sizeof(crpfb_real);
+    if (bytes[CRPFB_SEG_FOLLOWUP] > 0) /* the search's tables after a whole vector (followup_search.c) */
+        bytes[CRPFB_SEG_FOLLOWUP] = (bytes[CRPFB_SEG_FOLLOWUP] + 8u * sizeof(crpfb_real) - 1u) /
+                                        (8u * sizeof(crpfb_real)) * (8u * sizeof(crpfb_real)) +
+                                    crpfb__followup_search_bytes(cfg);
 }
 
 /* The follow-up's statistic replaces Psi. */
@@ -392,5 +378,5 @@ static double followup_metric(const crpfb_config *cfg, double stage_sum, double 
 
 const crpfb__stage crpfb__stage_followup = {
     "followup", followup_active, followup_check, followup_segments,
-    NULL, followup_block, followup_metric,
+    NULL, followup_block, followup_metric, crpfb__followup_search_prepare,
 };

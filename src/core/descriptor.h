@@ -58,6 +58,8 @@ typedef struct crpfb__stage {
      * window's metric from their sum and the bank's Psi */
     double (*after_block)(const crpfb_detector *det, const crpfb_real *zb, uint32_t p);
     double (*metric)(const crpfb_config *cfg, double stage_sum, double psi);
+    /* once, after crpfb_init has placed the segments (may be NULL) */
+    void (*prepare)(crpfb_detector *det);
 } crpfb__stage;
 
 /* The descriptors (defined beside what they run; listed by the registry). */

@@ -80,6 +80,9 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     det->ws_used = (size_t)plan.total;
     if (det->algo->prepare != NULL)
         det->algo->prepare(det);
+    for (i = 0; i < CRPFB__STAGE_COUNT; i++)
+        if (plan.stage[i] != NULL && plan.stage[i]->prepare != NULL)
+            plan.stage[i]->prepare(det);
     return CRPFB_OK;
 }
 

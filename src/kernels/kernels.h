@@ -84,6 +84,11 @@ typedef struct crpfb__kernels {
     /* cost[j] += E - map[idx[j]], j < M: every filter's look-up in the map */
     void (*map_costs)(const uint32_t *idx, size_t M, const crpfb_real *map, crpfb_real E,
                       crpfb_real *cost);
+    /* The follow-up's offset sums of one chirp row pair of a span
+     * (kernels/offset_body.h; algo/followup_search.c). */
+    void (*offset_sums)(const crpfb_real *yr, const crpfb_real *yi, const crpfb_real *chirp,
+                        const crpfb_real *freq, uint32_t nf, uint32_t Lp, crpfb_real *rows,
+                        crpfb_real *out);
 } crpfb__kernels;
 
 extern const crpfb__kernels crpfb__kernels_scalar;

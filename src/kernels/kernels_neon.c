@@ -6,11 +6,12 @@
 #include "kernels/energy_body.h"
 #include "kernels/lfm_body.h"
 #include "kernels/normals_body.h"
+#include "kernels/offset_body.h"
 #if CRPFB_WITH_GRID
 #include "kernels/powermap_body.h"
 #endif
 
-const crpfb__kernels crpfb__kernels_neon = {CRPFB_KERNEL_NEON, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs)};
+const crpfb__kernels crpfb__kernels_neon = {CRPFB_KERNEL_NEON, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), offset_sums};
 #else
 typedef int crpfb__no_neon_kernel; /* (ISO C forbids an empty file) */
 #endif

@@ -5,8 +5,9 @@
 #include "kernels/energy_body.h"
 #include "kernels/lfm_body.h"
 #include "kernels/normals_body.h"
+#include "kernels/offset_body.h"
 #if CRPFB_WITH_GRID
 #include "kernels/powermap_body.h"
 #endif
 
-const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs)};
+const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), offset_sums};

@@ -240,5 +240,5 @@ static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real 
 
 const crpfb__stage crpfb__stage_front_end = {
     "front_end", crpfb__front_end_active, front_end_check, front_end_segments,
-    front_end_before, NULL, NULL,
+    front_end_before, NULL, NULL, NULL,
 };

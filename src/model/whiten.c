@@ -405,5 +405,5 @@ static const crpfb_real *whiten_before(crpfb_detector *det, const crpfb_real *z,
 }
 
 const crpfb__stage crpfb__stage_whiten = {
-    "whiten", whiten_active, whiten_check, whiten_segments, whiten_before, NULL, NULL,
+    "whiten", whiten_active, whiten_check, whiten_segments, whiten_before, NULL, NULL, NULL,
 };

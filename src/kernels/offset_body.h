@@ -1,0 +1,201 @@
+/*
+ * offset_body.h - the follow-up's offset sums over one chirp row pair
+ * (algo/followup_search.c). Included once by each kernels_<isa>.c.
+ *
+ * With chirp == NULL (row j = 0) the row is y itself: out[0..1] = the sums
+ * of yr, yi, and for i = 1..nf out[4 + 8 (i-1) + 0..3] = the sums of
+ * yr c_i, yi s_i, yi c_i, yr s_i (c_i, s_i = freq + 2 (i-1) Lp, + Lp).
+ * Otherwise the rows +j (y e^{-j theta}) and -j (y e^{+j theta}), theta's
+ * cos and sin at chirp and chirp + Lp, go to rows[0..4 Lp) (re+, im+, re-,
+ * im-), and out[0..3] = their plain sums, out[4 + 8 (i-1) + 0..3] the four
+ * sums of row +j and [4..7] of row -j. Lp is a multiple of 16.
+ */
+#ifndef CRPFB_OFFSET_BODY_H
+#define CRPFB_OFFSET_BODY_H
+
+#include <string.h>
+
+#include "kernels/kernels.h"
+
+#if CRPFB__ISA_VECTOR_BYTES > 0
+#define CRPFB__OW (CRPFB__ISA_VECTOR_BYTES / (int)sizeof(crpfb_real))
+typedef crpfb_real crpfb__ovec __attribute__((vector_size(CRPFB__ISA_VECTOR_BYTES)));
+#define CRPFB__OLD(v, p) memcpy(&(v), (p), sizeof(v))
+#define CRPFB__OHSUM(out, v)                                                             \
+    do {                                                                                 \
+        crpfb_real a_[CRPFB__OW];                                                        \
+        int l_;                                                                          \
+        memcpy(a_, &(v), sizeof a_);                                                     \
+        (out) = 0;                                                                       \
+        for (l_ = 0; l_ < CRPFB__OW; l_++)                                               \
+            (out) += a_[l_];                                                             \
+    } while (0)
+
+static void offset_sums2(const crpfb_real *ar, const crpfb_real *ai, const crpfb_real *br,
+                         const crpfb_real *bi, const crpfb_real *c, const crpfb_real *s,
+                         uint32_t Lp, int two, crpfb_real *out)
+{
+    crpfb__ovec a0 = {0}, a1 = {0}, a2 = {0}, a3 = {0}, b0 = {0}, b1 = {0}, b2 = {0}, b3 = {0};
+    uint32_t n;
+    if (two) {
+        for (n = 0; n < Lp; n += CRPFB__OW) {
+            crpfb__ovec cv, sv, xr, xi, yr, yi;
+            CRPFB__OLD(cv, c + n);
+            CRPFB__OLD(sv, s + n);
+            CRPFB__OLD(xr, ar + n);
+            CRPFB__OLD(xi, ai + n);
+            CRPFB__OLD(yr, br + n);
+            CRPFB__OLD(yi, bi + n);
+            a0 += xr * cv;
+            a1 += xi * sv;
+            a2 += xi * cv;
+            a3 += xr * sv;
+            b0 += yr * cv;
+            b1 += yi * sv;
+            b2 += yi * cv;
+            b3 += yr * sv;
+        }
+    } else {
+        for (n = 0; n < Lp; n += CRPFB__OW) {
+            crpfb__ovec cv, sv, xr, xi;
+            CRPFB__OLD(cv, c + n);
+            CRPFB__OLD(sv, s + n);
+            CRPFB__OLD(xr, ar + n);
+            CRPFB__OLD(xi, ai + n);
+            a0 += xr * cv;
+            a1 += xi * sv;
+            a2 += xi * cv;
+            a3 += xr * sv;
+        }
+    }
+    CRPFB__OHSUM(out[0], a0);
+    CRPFB__OHSUM(out[1], a1);
+    CRPFB__OHSUM(out[2], a2);
+    CRPFB__OHSUM(out[3], a3);
+    CRPFB__OHSUM(out[4], b0);
+    CRPFB__OHSUM(out[5], b1);
+    CRPFB__OHSUM(out[6], b2);
+    CRPFB__OHSUM(out[7], b3);
+}
+
+static void offset_sums0(const crpfb_real *ar, const crpfb_real *ai, const crpfb_real *br,
+                         const crpfb_real *bi, uint32_t Lp, crpfb_real *out)
+{
+    crpfb__ovec a0 = {0}, a1 = {0}, b0 = {0}, b1 = {0}, v;
+    uint32_t n;
+    for (n = 0; n < Lp; n += CRPFB__OW) {
+        CRPFB__OLD(v, ar + n);
+        a0 += v;
+        CRPFB__OLD(v, ai + n);
+        a1 += v;
+        CRPFB__OLD(v, br + n);
+        b0 += v;
+        CRPFB__OLD(v, bi + n);
+        b1 += v;
+    }
+    CRPFB__OHSUM(out[0], a0);
+    CRPFB__OHSUM(out[1], a1);
+    CRPFB__OHSUM(out[2], b0);
+    CRPFB__OHSUM(out[3], b1);
+}
+
+static void offset_rows(const crpfb_real *yr, const crpfb_real *yi, const crpfb_real *c,
+                        const crpfb_real *s, uint32_t Lp, crpfb_real *rows)
+{
+    crpfb_real *pr = rows, *pi = rows + Lp, *mr = rows + 2 * (size_t)Lp, *mi = rows + 3 * (size_t)Lp;
+    uint32_t n;
+    for (n = 0; n < Lp; n += CRPFB__OW) {
+        crpfb__ovec cv, sv, xr, xi, rc, is, ic, rs, v;
+        CRPFB__OLD(cv, c + n);
+        CRPFB__OLD(sv, s + n);
+        CRPFB__OLD(xr, yr + n);
+        CRPFB__OLD(xi, yi + n);
+        rc = xr * cv;
+        is = xi * sv;
+        ic = xi * cv;
+        rs = xr * sv;
+        v = rc + is;
+        memcpy(pr + n, &v, sizeof v);
+        v = ic - rs;
+        memcpy(pi + n, &v, sizeof v);
+        v = rc - is;
+        memcpy(mr + n, &v, sizeof v);
+        v = ic + rs;
+        memcpy(mi + n, &v, sizeof v);
+    }
+}
+
+#else /* one sample at a time */
+
+static void offset_sums2(const crpfb_real *ar, const crpfb_real *ai, const crpfb_real *br,
+                         const crpfb_real *bi, const crpfb_real *c, const crpfb_real *s,
+                         uint32_t Lp, int two, crpfb_real *out)
+{
+    uint32_t n;
+    int k;
+    for (k = 0; k < 8; k++)
+        out[k] = 0;
+    for (n = 0; n < Lp; n++) {
+        out[0] += ar[n] * c[n];
+        out[1] += ai[n] * s[n];
+        out[2] += ai[n] * c[n];
+        out[3] += ar[n] * s[n];
+        if (two) {
+            out[4] += br[n] * c[n];
+            out[5] += bi[n] * s[n];
+            out[6] += bi[n] * c[n];
+            out[7] += br[n] * s[n];
+        }
+    }
+}
+
+static void offset_sums0(const crpfb_real *ar, const crpfb_real *ai, const crpfb_real *br,
+                         const crpfb_real *bi, uint32_t Lp, crpfb_real *out)
+{
+    uint32_t n;
+    out[0] = out[1] = out[2] = out[3] = 0;
+    for (n = 0; n < Lp; n++) {
+        out[0] += ar[n];
+        out[1] += ai[n];
+        out[2] += br[n];
+        out[3] += bi[n];
+    }
+}
+
+static void offset_rows(const crpfb_real *yr, const crpfb_real *yi, const crpfb_real *c,
+                        const crpfb_real *s, uint32_t Lp, crpfb_real *rows)
+{
+    crpfb_real *pr = rows, *pi = rows + Lp, *mr = rows + 2 * (size_t)Lp, *mi = rows + 3 * (size_t)Lp;
+    uint32_t n;
+    for (n = 0; n < Lp; n++) {
+        const crpfb_real rc = yr[n] * c[n], is = yi[n] * s[n], ic = yi[n] * c[n], rs = yr[n] * s[n];
+        pr[n] = rc + is;
+        pi[n] = ic - rs;
+        mr[n] = rc - is;
+        mi[n] = ic + rs;
+    }
+}
+#endif
+
+static void offset_sums(const crpfb_real *yr, const crpfb_real *yi, const crpfb_real *chirp,
+                        const crpfb_real *freq, uint32_t nf, uint32_t Lp, crpfb_real *rows,
+                        crpfb_real *out)
+{
+    const crpfb_real *ar = yr, *ai = yi, *br = yr, *bi = yi;
+    const int two = chirp != NULL;
+    uint32_t i;
+    if (two) {
+        offset_rows(yr, yi, chirp, chirp + Lp, Lp, rows);
+        ar = rows;
+        ai = rows + Lp;
+        br = rows + 2 * (size_t)Lp;
+        bi = rows + 3 * (size_t)Lp;
+    }
+    offset_sums0(ar, ai, br, bi, Lp, out);
+    for (i = 0; i < nf; i++) {
+        const crpfb_real *c = freq + (size_t)2 * i * Lp;
+        offset_sums2(ar, ai, br, bi, c, c + Lp, Lp, two, out + 4 + 8 * (size_t)i);
+    }
+}
+
+#endif /* CRPFB_OFFSET_BODY_H */
