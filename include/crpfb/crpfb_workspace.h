@@ -72,6 +72,20 @@ typedef enum crpfb_segment_id {
                                 (4u * (size_t)(K) +                                 \
                                  2u * (size_t)(K) * (size_t)(L) / (size_t)(S))) *   \
                            sizeof(crpfb_real)))
+/* Bytes the follow-up's offset search adds to its segment (R > 0): T (6 B +
+ * pad(4 + 8 nf)) + 2 (nf + nc) B (levels + whole) reals, B = pad(K L), pad
+ * rounding up to 16, nf = followup.freq_cells, nc = followup.chirp_cells,
+ * levels = followup.levels (0 counts as 1), whole = followup.whole: the
+ * phasor tables of every span length and per thread the rows of a span. */
+#define CRPFB__PAD16(x) ((((size_t)(x)) + 15u) / 16u * 16u)
+#define CRPFB_FOLLOWUP_SEARCH_BYTES(R, K, L, levels, whole, nf, nc)                  \
+    ((R) == 0 ? (size_t)0                                                           \
+              : CRPFB__RUP(((size_t)CRPFB_MAX_THREADS *                              \
+                                (6u * CRPFB__PAD16((size_t)(K) * (L)) +             \
+                                 CRPFB__PAD16(4u + 8u * (size_t)(nf))) +            \
+                            2u * ((size_t)(nf) + (nc)) * CRPFB__PAD16((size_t)(K) * (L)) * \
+                                (((levels) == 0 ? 1u : (size_t)(levels)) + (whole))) * \
+                           sizeof(crpfb_real)))
 /* Bytes of the front end's segment, added to CRPFB_WORKSPACE_BYTES for a
  * configuration with front_end.shape in (0, 1): the window after the front
  * end, 2*P*K*L reals. */

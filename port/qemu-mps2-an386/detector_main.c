@@ -10,6 +10,7 @@
 #ifdef CRPFB_M4_IMAGE_BEST /* the best detector (tests/configs/m4_best.h) */
 #define PRESET crpfb_config_beyond_paper
 #define WS_BYTES (CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1) + CRPFB_FOLLOWUP_BYTES(8, 16, 32, 1) + \
+                  CRPFB_FOLLOWUP_SEARCH_BYTES(8, 16, 32, 3, 1, 4, 4) + \
                   CRPFB_FRONT_END_BYTES(16, 32, 1))
 #else
 #define PRESET crpfb_config_sim2

@@ -79,29 +79,61 @@ static uint32_t select_candidates(const crpfb_real *cost, uint32_t M, uint32_t R
     return n;
 }
 
+/* exp(-j 2 pi turns) in double, the phase reduced first */
+static void unit_phasor(double turns, double *re, double *im)
+{
+    const double w = 6.28318530717958647692 * (turns - floor(turns + 0.5));
+    *re = cos(w);
+    *im = -sin(w);
+}
+
 /*
  * y = z exp(-j 2 pi phi) over n samples: phi(t) = the integral from the first
  * sample of the IF a0 + a1 x + a2 x^2 + a3 x^3, x the time from the centre
- * sample (turns, in double, wrapped before the real type sees them).
+ * sample (turns). phi is a quartic in the sample index, so its phasor
+ * advances by products: e_i = e^{-j 2 pi phi(i)} times r_i (the first
+ * difference's phasor), r_i times d_i (the second's), d_i times g_i (the
+ * third's), g_i times h (the fourth, constant); the five start phasors come
+ * from double sin/cos, and the products stay in double (over a block of
+ * 10^3 samples they drift by ~1e-13 turns), one sin/cos per span instead
+ * of one per sample.
  */
 static void rotate(const crpfb_real *z, uint32_t n, double ts, const double a[4], crpfb_real *y)
 {
     const double tc = 0.5 * (double)(n - 1) * ts, x0 = -tc;
     const double phi0 = x0 * (a[0] + x0 * (a[1] / 2 + x0 * (a[2] / 3 + x0 * a[3] / 4)));
+    double p[5], er, ei, rr, ri, dr, di, gr, gi, hr, hi, t;
     uint32_t i;
-    /* two passes, so that the second (sin/cos and the product) vectorizes:
-     * the wrapped phases first go where their samples will */
-    for (i = 0; i < n; i++) {
-        const double x = (double)i * ts - tc;
-        const double turns = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
-        y[2 * i] = (crpfb_real)(turns - floor(turns + 0.5));
+    int k, m;
+    for (k = 0; k < 5; k++) { /* phi at samples 0..4, then its differences at 0 */
+        const double x = (double)k * ts - tc;
+        p[k] = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
     }
+    for (m = 1; m < 5; m++)
+        for (k = 4; k >= m; k--)
+            p[k] -= p[k - 1];
+    unit_phasor(p[0], &er, &ei);
+    unit_phasor(p[1], &rr, &ri);
+    unit_phasor(p[2], &dr, &di);
+    unit_phasor(p[3], &gr, &gi);
+    unit_phasor(p[4], &hr, &hi);
     for (i = 0; i < n; i++) {
         const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
-        crpfb_real sn, co;
-        crpfb__sincos_turns(y[2 * i], &sn, &co);
+        const crpfb_real co = (crpfb_real)er, sn = (crpfb_real)-ei;
         y[2 * i] = zr * co + zi * sn;
         y[2 * i + 1] = zi * co - zr * sn;
+        t = er * rr - ei * ri;
+        ei = er * ri + ei * rr;
+        er = t;
+        t = rr * dr - ri * di;
+        ri = rr * di + ri * dr;
+        rr = t;
+        t = dr * gr - di * gi;
+        di = dr * gi + di * gr;
+        dr = t;
+        t = gr * hr - gi * hi;
+        gi = gr * hi + gi * hr;
+        gr = t;
     }
 }
 
@@ -364,10 +396,8 @@ static void followup_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_
          (uint64_t)CRPFB_MAX_THREADS *
              (4u * K + 2u * K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans))) *
         sizeof(crpfb_real);
-    if (bytes[CRPFB_SEG_FOLLOWUP] > 0) /* the search's tables after a whole vector (followup_search.c) */
-        bytes[CRPFB_SEG_FOLLOWUP] = (bytes[CRPFB_SEG_FOLLOWUP] + 8u * sizeof(crpfb_real) - 1u) /
-                                        (8u * sizeof(crpfb_real)) * (8u * sizeof(crpfb_real)) +
-                                    crpfb__followup_search_bytes(cfg);
+    if (bytes[CRPFB_SEG_FOLLOWUP] > 0) /* then the search's tables and rows (followup_search.c) */
+        bytes[CRPFB_SEG_FOLLOWUP] = CRPFB__RUP(bytes[CRPFB_SEG_FOLLOWUP]) + crpfb__followup_search_bytes(cfg);
 }
 
 /* The follow-up's statistic replaces Psi. */

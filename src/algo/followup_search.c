@@ -33,14 +33,14 @@ static uint32_t pad_w(uint32_t n)
     return (n + FS_W - 1) / FS_W * FS_W;
 }
 
-/* The follow-up segment's own arrays (followup.c), in reals, rounded up to
- * a whole vector so the tables start aligned like the segment. */
+/* The follow-up segment's own arrays (followup.c, CRPFB_FOLLOWUP_BYTES), in
+ * reals: the tables start on the segment alignment after them. */
 static size_t own_reals(const crpfb_config *cfg)
 {
     const size_t K = cfg->subs_per_block;
     const size_t span = K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans);
     const size_t n = 2u * cfg->followup.candidates + (size_t)CRPFB_MAX_THREADS * (4u * K + 2u * span);
-    return (n + FS_W - 1) / FS_W * FS_W;
+    return CRPFB__RUP(n * sizeof(crpfb_real)) / sizeof(crpfb_real);
 }
 
 /* The span lengths searched: the levels' (block / (spans 2^l)), then the
@@ -57,15 +57,24 @@ static uint32_t span_lengths(const crpfb_config *cfg, uint32_t *Ls)
     return n;
 }
 
+/* Every table has the block's padded length (the shorter spans use its
+ * start), so the segment's bytes have a closed form (CRPFB_FOLLOWUP_SEARCH_BYTES). */
+static size_t block_pad(const crpfb_config *cfg)
+{
+    return pad_w(cfg->subs_per_block * cfg->samples_per_sub);
+}
+
 static size_t table_reals(const crpfb_config *cfg, uint32_t Ls)
 {
-    return (size_t)2 * (cfg->followup.freq_cells + cfg->followup.chirp_cells) * pad_w(Ls);
+    (void)Ls;
+    return (size_t)2 * (cfg->followup.freq_cells + cfg->followup.chirp_cells) * block_pad(cfg);
 }
 
 /* one thread's: the span (re, im), the rows +-j and the kernel's sums */
 static size_t thread_reals(const crpfb_config *cfg, uint32_t longest)
 {
-    return 6u * (size_t)pad_w(longest) + pad_w(4u + 8u * cfg->followup.freq_cells);
+    (void)longest;
+    return 6u * block_pad(cfg) + pad_w(4u + 8u * cfg->followup.freq_cells);
 }
 
 uint64_t crpfb__followup_search_bytes(const crpfb_config *cfg)
@@ -80,7 +89,7 @@ uint64_t crpfb__followup_search_bytes(const crpfb_config *cfg)
         longest = Ls[i] > longest ? Ls[i] : longest;
     }
     reals += (uint64_t)CRPFB_MAX_THREADS * thread_reals(cfg, longest);
-    return reals * sizeof(crpfb_real);
+    return CRPFB__RUP(reals * sizeof(crpfb_real));
 }
 
 /* span length Ls's tables: cos, sin of phi_i (i = 1..nf), then of theta_j

@@ -156,6 +156,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                                  CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, cfg.subs_per_block,
                                                       cfg.samples_per_sub,
                                                       cfg.followup.whole ? 1u : cfg.followup.spans) +
+                                 CRPFB_FOLLOWUP_SEARCH_BYTES(cfg.followup.candidates, cfg.subs_per_block,
+                                                             cfg.samples_per_sub, cfg.followup.levels,
+                                                             cfg.followup.whole, cfg.followup.freq_cells,
+                                                             cfg.followup.chirp_cells) +
                                  CRPFB_WHITEN_BYTES(cfg.whiten.order, cfg.subs_per_block,
                                                     cfg.samples_per_sub, cfg.blocks),
                  "crpfb_workspace_size %zu != the macros' sum", ws_bytes);

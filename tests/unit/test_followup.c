@@ -5,6 +5,7 @@
 
 #define BP_BYTES                                                                   \
     (CRPFB_WORKSPACE_BYTES(2000, 1, 16, 1) + CRPFB_FOLLOWUP_BYTES(8, 16, 32, 1) +   \
+     CRPFB_FOLLOWUP_SEARCH_BYTES(8, 16, 32, 3, 1, 4, 4) +                           \
      CRPFB_FRONT_END_BYTES(16, 32, 1))
 static unsigned char ws[BP_BYTES] __attribute__((aligned(64)));
 static crpfb_real z[2 * 512];
@@ -25,6 +26,9 @@ static void test_preset_and_workspace(void **state)
     assert_int_equal(crpfb_workspace_size(&cfg),
                      CRPFB_WORKSPACE_BYTES(cfg.filters, 1, 16, 1) +
                          CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, 16, 32, 1) + /* whole: S = 1 */
+                         CRPFB_FOLLOWUP_SEARCH_BYTES(cfg.followup.candidates, 16, 32, cfg.followup.levels,
+                                                     cfg.followup.whole, cfg.followup.freq_cells,
+                                                     cfg.followup.chirp_cells) +
                          CRPFB_FRONT_END_BYTES(16, 32, 1));
     assert_true(crpfb_workspace_size(&cfg) <= sizeof ws);
     assert_int_equal(crpfb_init(&det, &cfg, ws, crpfb_workspace_size(&cfg) - 1, NULL),
@@ -85,7 +89,10 @@ static void test_refusals(void **state)
     cfg.front_end.shape = 0.0;
     assert_int_equal(crpfb_workspace_size(&cfg),
                      CRPFB_WORKSPACE_BYTES(cfg.filters, 1, 16, 1) +
-                         CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, 16, 32, 1));
+                         CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, 16, 32, 1) +
+                         CRPFB_FOLLOWUP_SEARCH_BYTES(cfg.followup.candidates, 16, 32, cfg.followup.levels,
+                                                     cfg.followup.whole, cfg.followup.freq_cells,
+                                                     cfg.followup.chirp_cells));
     /* off: the other fields are not looked at */
     cfg.followup.candidates = 0;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
