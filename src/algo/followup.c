@@ -150,18 +150,18 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
     const uint32_t L = det->cfg.samples_per_sub, Ls = Ks * L;
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(Ls - 1) * ts;
     double S0 = 0, S2 = 0, S4 = 0, T0 = 0, T1 = 0, T2 = 0, b0, b1, b2, d;
-    uint32_t n;
-    for (n = 0; n < Ls; n++) {
-        const uint32_t k = k0 + n / L;
-        const double u = (double)n * ts - tc, u2 = u * u;
-        const double fi = (double)f[k] + (double)c[k] * (double)(n % L) * ts;
-        S0 += 1.0;
-        S2 += u2;
-        S4 += u2 * u2;
-        T0 += fi;
-        T1 += fi * u;
-        T2 += fi * u2;
-    }
+    uint32_t n = 0, k, m;
+    for (k = k0; k < k0 + Ks; k++) /* sample n = (k - k0) L + m, in order (no division) */
+        for (m = 0; m < L; m++, n++) {
+            const double u = (double)n * ts - tc, u2 = u * u;
+            const double fi = (double)f[k] + (double)c[k] * (double)m * ts;
+            S0 += 1.0;
+            S2 += u2;
+            S4 += u2 * u2;
+            T0 += fi;
+            T1 += fi * u;
+            T2 += fi * u2;
+        }
     d = S0 * S4 - S2 * S2;
     b1 = S2 > 0.0 ? T1 / S2 : 0.0; /* spans of 1 or 2 samples fit a line or a constant */
     if (d > 0.0) {

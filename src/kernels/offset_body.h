@@ -18,17 +18,37 @@
 #include "kernels/kernels.h"
 
 #if CRPFB__ISA_VECTOR_BYTES > 0
-#define CRPFB__OW (CRPFB__ISA_VECTOR_BYTES / (int)sizeof(crpfb_real))
-typedef crpfb_real crpfb__ovec __attribute__((vector_size(CRPFB__ISA_VECTOR_BYTES)));
+/* Eight lanes on every instruction set (the compiler splits them into its
+ * registers), so that the eight sums of a call reduce by a fixed tree of
+ * shuffles: three levels of pairwise adds instead of 8 x 7 scalar adds. */
+#define CRPFB__OW 8
+typedef crpfb_real crpfb__ovec __attribute__((vector_size(CRPFB__OW * sizeof(crpfb_real))));
+typedef int32_t crpfb__omask __attribute__((vector_size(CRPFB__OW * sizeof(int32_t))));
+#ifdef CRPFB_DOUBLE
+typedef int64_t crpfb__omask64 __attribute__((vector_size(CRPFB__OW * sizeof(int64_t))));
+#define CRPFB__OM(...) ((crpfb__omask64){__VA_ARGS__})
+#else
+#define CRPFB__OM(...) ((crpfb__omask){__VA_ARGS__})
+#endif
 #define CRPFB__OLD(v, p) memcpy(&(v), (p), sizeof(v))
-#define CRPFB__OHSUM(out, v)                                                             \
+/* lanes 2l and 2l+1 of (a, b) interleaved pairwise: [a0+a1, b0+b1, a2+a3, ...] */
+#define CRPFB__OPAIR(a, b)                                                               \
+    (__builtin_shuffle((a), (b), CRPFB__OM(0, 8, 2, 10, 4, 12, 6, 14)) +                   \
+     __builtin_shuffle((a), (b), CRPFB__OM(1, 9, 3, 11, 5, 13, 7, 15)))
+#define CRPFB__OQUAD(a, b)                                                               \
+    (__builtin_shuffle((a), (b), CRPFB__OM(0, 1, 8, 9, 4, 5, 12, 13)) +                    \
+     __builtin_shuffle((a), (b), CRPFB__OM(2, 3, 10, 11, 6, 7, 14, 15)))
+#define CRPFB__OHALF(a, b)                                                               \
+    (__builtin_shuffle((a), (b), CRPFB__OM(0, 1, 2, 3, 8, 9, 10, 11)) +                    \
+     __builtin_shuffle((a), (b), CRPFB__OM(4, 5, 6, 7, 12, 13, 14, 15)))
+/* out[0..7] = the lane sums of v0..v7 */
+#define CRPFB__OSUM8(out, v0, v1, v2, v3, v4, v5, v6, v7)                                \
     do {                                                                                 \
-        crpfb_real a_[CRPFB__OW];                                                        \
-        int l_;                                                                          \
-        memcpy(a_, &(v), sizeof a_);                                                     \
-        (out) = 0;                                                                       \
-        for (l_ = 0; l_ < CRPFB__OW; l_++)                                               \
-            (out) += a_[l_];                                                             \
+        const crpfb__ovec p01_ = CRPFB__OPAIR(v0, v1), p23_ = CRPFB__OPAIR(v2, v3);      \
+        const crpfb__ovec p45_ = CRPFB__OPAIR(v4, v5), p67_ = CRPFB__OPAIR(v6, v7);      \
+        const crpfb__ovec q_ = CRPFB__OQUAD(p01_, p23_), r_ = CRPFB__OQUAD(p45_, p67_);  \
+        const crpfb__ovec t_ = CRPFB__OHALF(q_, r_);                                     \
+        memcpy((out), &t_, sizeof t_);                                                   \
     } while (0)
 
 static void offset_sums2(const crpfb_real *ar, const crpfb_real *ai, const crpfb_real *br,
@@ -68,14 +88,7 @@ static void offset_sums2(const crpfb_real *ar, const crpfb_real *ai, const crpfb
             a3 += xr * sv;
         }
     }
-    CRPFB__OHSUM(out[0], a0);
-    CRPFB__OHSUM(out[1], a1);
-    CRPFB__OHSUM(out[2], a2);
-    CRPFB__OHSUM(out[3], a3);
-    CRPFB__OHSUM(out[4], b0);
-    CRPFB__OHSUM(out[5], b1);
-    CRPFB__OHSUM(out[6], b2);
-    CRPFB__OHSUM(out[7], b3);
+    CRPFB__OSUM8(out, a0, a1, a2, a3, b0, b1, b2, b3);
 }
 
 static void offset_sums0(const crpfb_real *ar, const crpfb_real *ai, const crpfb_real *br,
@@ -93,10 +106,12 @@ static void offset_sums0(const crpfb_real *ar, const crpfb_real *ai, const crpfb
         CRPFB__OLD(v, bi + n);
         b1 += v;
     }
-    CRPFB__OHSUM(out[0], a0);
-    CRPFB__OHSUM(out[1], a1);
-    CRPFB__OHSUM(out[2], b0);
-    CRPFB__OHSUM(out[3], b1);
+    {
+        const crpfb__ovec z0 = {0};
+        crpfb_real t[8];
+        CRPFB__OSUM8(t, a0, a1, b0, b1, z0, z0, z0, z0);
+        memcpy(out, t, 4 * sizeof(crpfb_real));
+    }
 }
 
 static void offset_rows(const crpfb_real *yr, const crpfb_real *yi, const crpfb_real *c,

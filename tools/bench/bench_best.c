@@ -2,7 +2,7 @@
  * bench_best.c - the best detector's cost against the paper's bank on the
  * grid evaluation, key=value lines.
  *
- *   bench_best [--speed-only] [--pd-signals N]
+ *   bench_best [--speed-only] [--pd-signals N] [--candidates R] [--evaluation exact|grid]
  *
  * Speed (sim2, one thread, Gaussian noise windows): the best detector
  * (crpfb_config_best_sim2) and the paper's bank on the grid evaluation
@@ -46,6 +46,18 @@ static double ws[DET_COUNT][(1u << 20) / sizeof(double)];
 static crpfb_real win[2 * MAX_LEN], sig[2 * MAX_LEN];
 static crpfb_real h0[H0_WINDOWS];
 
+/* overrides of the best preset (--candidates, --evaluation), for comparing variants */
+static int opt_candidates = -1, opt_evaluation = -1;
+
+static void best_config(crpfb_config *cfg)
+{
+    crpfb_config_best_sim2(cfg);
+    if (opt_candidates >= 0)
+        cfg->followup.candidates = (uint32_t)opt_candidates;
+    if (opt_evaluation >= 0)
+        cfg->evaluation = opt_evaluation;
+}
+
 static void check(crpfb_status st, const char *what)
 {
     if (st != CRPFB_OK) {
@@ -86,7 +98,7 @@ static void speed(void)
     double wall[DET_COUNT][REPS], cpu[DET_COUNT][REPS], ratio[REPS], wratio[REPS], unused;
     size_t n;
     int r, d;
-    crpfb_config_best_sim2(&cfg[DET_BEST]);
+    best_config(&cfg[DET_BEST]);
     crpfb_config_sim2(&cfg[DET_GRID]);
     cfg[DET_GRID].evaluation = CRPFB_EVAL_GRID;
     crpfb_config_sim2(&cfg[DET_EXACT]);
@@ -158,7 +170,7 @@ static void detection(int signals)
     int e, s;
     uint32_t w;
     double t0 = now();
-    crpfb_config_best_sim2(&cfg);
+    best_config(&cfg);
     setup(&det, &cfg, ws[DET_BEST], sizeof ws[DET_BEST]);
     n = crpfb_window_length(&cfg);
     for (e = 0; e < 2; e++) {
@@ -194,8 +206,14 @@ int main(int argc, char **argv)
             speed_only = 1;
         else if (!strcmp(argv[i], "--pd-signals") && i + 1 < argc && atoi(argv[i + 1]) > 0)
             signals = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--candidates") && i + 1 < argc)
+            opt_candidates = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--evaluation") && i + 1 < argc) {
+            i++;
+            opt_evaluation = !strcmp(argv[i], "grid") ? CRPFB_EVAL_GRID : CRPFB_EVAL_EXACT;
+        }
         else {
-            fprintf(stderr, "usage: bench_best [--speed-only] [--pd-signals N]\n");
+            fprintf(stderr, "usage: bench_best [--speed-only] [--pd-signals N] [--candidates R] [--evaluation exact|grid]\n");
             return 2;
         }
     }
