@@ -79,62 +79,68 @@ static uint32_t select_candidates(const crpfb_real *cost, uint32_t M, uint32_t R
     return n;
 }
 
-/* exp(-j 2 pi turns) in double, the phase reduced first */
-static void unit_phasor(double turns, double *re, double *im)
+/* c = a b for complex doubles (re, im) */
+static void cmul(double ar, double ai, double br, double bi, double *cr, double *ci)
 {
-    const double w = 6.28318530717958647692 * (turns - floor(turns + 0.5));
-    *re = cos(w);
-    *im = -sin(w);
+    *cr = ar * br - ai * bi;
+    *ci = ar * bi + ai * br;
 }
+
+#define ROTATE_CHAINS 4 /* independent products (the kernel's vector of four doubles) */
 
 /*
  * y = z exp(-j 2 pi phi) over n samples: phi(t) = the integral from the first
  * sample of the IF a0 + a1 x + a2 x^2 + a3 x^3, x the time from the centre
- * sample (turns). phi is a quartic in the sample index, so its phasor
- * advances by products: e_i = e^{-j 2 pi phi(i)} times r_i (the first
- * difference's phasor), r_i times d_i (the second's), d_i times g_i (the
- * third's), g_i times h (the fourth, constant); the five start phasors come
- * from double sin/cos, and the products stay in double (over a block of
- * 10^3 samples they drift by ~1e-13 turns), one sin/cos per span instead
- * of one per sample.
+ * sample (turns). phi is a quartic in the sample index i, so its phasor
+ * e(i) = e^{-j 2 pi phi(i)} advances by products: e(i+1) = e(i) r(i), r(i)
+ * (the first difference's phasor) times d(i) (the second's), and so on to
+ * the constant fourth difference, from five double sin/cos. The samples go
+ * in ROTATE_CHAINS interleaved chains (i = 4m + r), each advanced by its
+ * stride-4 differences, whose phasors are products of e(0 .. 19); the
+ * kernel's chain_rotate runs them. All in double: over a block of 10^3
+ * samples the products drift by ~1e-13 turns.
  */
-static void rotate(const crpfb_real *z, uint32_t n, double ts, const double a[4], crpfb_real *y)
+static void rotate(const crpfb_detector *det, const crpfb_real *z, uint32_t n, double ts,
+                   const double a[4], crpfb_real *y)
 {
     const double tc = 0.5 * (double)(n - 1) * ts, x0 = -tc;
     const double phi0 = x0 * (a[0] + x0 * (a[1] / 2 + x0 * (a[2] / 3 + x0 * a[3] / 4)));
-    double p[5], er, ei, rr, ri, dr, di, gr, gi, hr, hi, t;
+    double p[5], u[5][2], e[5 * ROTATE_CHAINS][2];
+    double st[5 * 2 * ROTATE_CHAINS]; /* per level: the chains' real parts, then imaginary */
     uint32_t i;
-    int k, m;
-    for (k = 0; k < 5; k++) { /* phi at samples 0..4, then its differences at 0 */
+    int k, l, r;
+    for (k = 0; k < 5; k++) { /* phi at samples 0..4, then its unit differences at 0 */
         const double x = (double)k * ts - tc;
         p[k] = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
     }
-    for (m = 1; m < 5; m++)
-        for (k = 4; k >= m; k--)
+    for (l = 1; l < 5; l++)
+        for (k = 4; k >= l; k--)
             p[k] -= p[k - 1];
-    unit_phasor(p[0], &er, &ei);
-    unit_phasor(p[1], &rr, &ri);
-    unit_phasor(p[2], &dr, &di);
-    unit_phasor(p[3], &gr, &gi);
-    unit_phasor(p[4], &hr, &hi);
-    for (i = 0; i < n; i++) {
-        const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
-        const crpfb_real co = (crpfb_real)er, sn = (crpfb_real)-ei;
-        y[2 * i] = zr * co + zi * sn;
-        y[2 * i + 1] = zi * co - zr * sn;
-        t = er * rr - ei * ri;
-        ei = er * ri + ei * rr;
-        er = t;
-        t = rr * dr - ri * di;
-        ri = rr * di + ri * dr;
-        rr = t;
-        t = dr * gr - di * gi;
-        di = dr * gi + di * gr;
-        dr = t;
-        t = gr * hr - gi * hi;
-        gi = gr * hi + gi * hr;
-        gr = t;
+    for (k = 0; k < 5; k++) {
+        const double w = 6.28318530717958647692 * (p[k] - floor(p[k] + 0.5));
+        u[k][0] = cos(w);
+        u[k][1] = -sin(w);
     }
+    for (i = 0; i < 5 * ROTATE_CHAINS; i++) { /* e(0 .. 19) by unit steps */
+        e[i][0] = u[0][0];
+        e[i][1] = u[0][1];
+        for (k = 0; k < 4; k++)
+            cmul(u[k][0], u[k][1], u[k + 1][0], u[k + 1][1], &u[k][0], &u[k][1]);
+    }
+    for (r = 0; r < ROTATE_CHAINS; r++) { /* chain r's stride-4 differences from e(r + 4k) */
+        double q[5][2];
+        for (k = 0; k < 5; k++) {
+            q[k][0] = e[r + ROTATE_CHAINS * k][0];
+            q[k][1] = e[r + ROTATE_CHAINS * k][1];
+        }
+        for (l = 0; l < 5; l++) {
+            st[2 * ROTATE_CHAINS * l + r] = q[0][0];
+            st[2 * ROTATE_CHAINS * l + ROTATE_CHAINS + r] = q[0][1];
+            for (k = 0; k < 4 - l; k++) /* q[k] <- q[k+1] conj(q[k]) */
+                cmul(q[k + 1][0], q[k + 1][1], q[k][0], -q[k][1], &q[k][0], &q[k][1]);
+        }
+    }
+    det->kernels->chain_rotate(z, n, st, y);
 }
 
 /*
@@ -175,7 +181,7 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
     *slope_c = b1;
     {
         const double ifc[4] = {b0, b1, b2, 0.0};
-        rotate(z, Ls, ts, ifc, y);
+        rotate(det, z, Ls, ts, ifc, y);
     }
 }
 
@@ -294,7 +300,7 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
         return 0;
     if (np == 2)
         b[2] = b[3] = 0.0;
-    rotate(zb, N, ts, b, mem->y);
+    rotate(det, zb, N, ts, b, mem->y);
     return grid_max(det, mem->scratch, mem->y, N, &df, &dc);
 }
 

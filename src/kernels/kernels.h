@@ -89,6 +89,9 @@ typedef struct crpfb__kernels {
     void (*offset_sums)(const crpfb_real *yr, const crpfb_real *yi, const crpfb_real *chirp,
                         const crpfb_real *freq, uint32_t nf, uint32_t Lp, crpfb_real *rows,
                         crpfb_real *out);
+    /* y = z times the phasor of four interleaved product chains (the
+     * follow-up's dechirp; kernels/offset_body.h) */
+    void (*chain_rotate)(const crpfb_real *z, uint32_t n, const double *st, crpfb_real *y);
 } crpfb__kernels;
 
 extern const crpfb__kernels crpfb__kernels_scalar;

@@ -11,7 +11,7 @@
 #include "kernels/powermap_body.h"
 #endif
 
-const crpfb__kernels crpfb__kernels_avx512 = {CRPFB_KERNEL_AVX512, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), offset_sums};
+const crpfb__kernels crpfb__kernels_avx512 = {CRPFB_KERNEL_AVX512, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), offset_sums, chain_rotate};
 #else
 typedef int crpfb__no_avx512_kernel; /* (ISO C forbids an empty file) */
 #endif

@@ -11,7 +11,7 @@
 #include "kernels/powermap_body.h"
 #endif
 
-const crpfb__kernels crpfb__kernels_neon = {CRPFB_KERNEL_NEON, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), offset_sums};
+const crpfb__kernels crpfb__kernels_neon = {CRPFB_KERNEL_NEON, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), offset_sums, chain_rotate};
 #else
 typedef int crpfb__no_neon_kernel; /* (ISO C forbids an empty file) */
 #endif

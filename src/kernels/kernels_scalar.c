@@ -10,4 +10,4 @@
 #include "kernels/powermap_body.h"
 #endif
 
-const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), offset_sums};
+const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), offset_sums, chain_rotate};

@@ -213,4 +213,69 @@ static void offset_sums(const crpfb_real *yr, const crpfb_real *yi, const crpfb_
     }
 }
 
+/*
+ * y = z e (i), i < n, the phasor e of four interleaved chains (sample
+ * 4m + r on chain r) advanced by products: st holds, for levels l = 0..4
+ * (e, then its stride-4 differences' phasors), the real parts of the four
+ * chains then their imaginary parts (st[8 l + r], st[8 l + 4 + r]).
+ */
+#if CRPFB__ISA_VECTOR_BYTES > 0
+typedef double crpfb__dvec4 __attribute__((vector_size(4 * sizeof(double))));
+
+static void chain_rotate(const crpfb_real *z, uint32_t n, const double *st, crpfb_real *y)
+{
+    crpfb__dvec4 r[5], q[5], t;
+    double co[4], sn[4];
+    uint32_t m;
+    int l, k;
+    for (l = 0; l < 5; l++) {
+        memcpy(&r[l], st + 8 * l, sizeof r[l]);
+        memcpy(&q[l], st + 8 * l + 4, sizeof q[l]);
+    }
+    for (m = 0; m < n; m += 4) {
+        memcpy(co, &r[0], sizeof co);
+        memcpy(sn, &q[0], sizeof sn);
+        for (k = 0; k < 4 && m + (uint32_t)k < n; k++) {
+            const uint32_t i = m + (uint32_t)k;
+            const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
+            const crpfb_real c = (crpfb_real)co[k], s = (crpfb_real)-sn[k];
+            y[2 * i] = zr * c + zi * s;
+            y[2 * i + 1] = zi * c - zr * s;
+        }
+        for (l = 0; l < 4; l++) {
+            t = r[l] * r[l + 1] - q[l] * q[l + 1];
+            q[l] = r[l] * q[l + 1] + q[l] * r[l + 1];
+            r[l] = t;
+        }
+    }
+}
+#else
+static void chain_rotate(const crpfb_real *z, uint32_t n, const double *st, crpfb_real *y)
+{
+    double r[5][4], q[5][4], t;
+    uint32_t m;
+    int l, k;
+    for (l = 0; l < 5; l++)
+        for (k = 0; k < 4; k++) {
+            r[l][k] = st[8 * l + k];
+            q[l][k] = st[8 * l + 4 + k];
+        }
+    for (m = 0; m < n; m += 4)
+        for (k = 0; k < 4; k++) {
+            const uint32_t i = m + (uint32_t)k;
+            if (i < n) {
+                const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
+                const crpfb_real c = (crpfb_real)r[0][k], s = (crpfb_real)-q[0][k];
+                y[2 * i] = zr * c + zi * s;
+                y[2 * i + 1] = zi * c - zr * s;
+            }
+            for (l = 0; l < 4; l++) {
+                t = r[l][k] * r[l + 1][k] - q[l][k] * q[l + 1][k];
+                q[l][k] = r[l][k] * q[l + 1][k] + q[l][k] * r[l + 1][k];
+                r[l][k] = t;
+            }
+        }
+}
+#endif
+
 #endif /* CRPFB_OFFSET_BODY_H */
