@@ -100,11 +100,17 @@ void crpfb__trajectory(const crpfb_detector *det, uint32_t p, uint32_t m, crpfb_
     ln.i0 = 0;
     ln.di = 0;
     ln.count = 1;
+    crpfb_real buf[4][CRPFB__KERNEL_GROUP_MAX];
+    crpfb_real *const v[4] = {buf[0], buf[1], buf[2], buf[3]};
     crpfb__prior_draw(det, p, &ln, &fk, &ck);
-    /* one lane: the per-step draw gives the same normals as the bank's batches */
+    /* one lane: the same normals as the bank's batches (crpfb__step_draw's),
+     * each group of four steps' drawn once */
     for (k = 0; k < det->cfg.subs_per_block; k++) {
-        if (k > 0)
-            crpfb__step_draw(det, p, k, &ln, &fk, &ck);
+        if (k > 0) {
+            if (((k - 1) & 3u) == 0)
+                crpfb__normals4(det, p, (k - 1) >> 2, &ln, v);
+            crpfb__step_with(det, 1, v[(k - 1) & 3u], &fk, &ck);
+        }
         f[k] = fk;
         c[k] = ck;
     }

@@ -89,22 +89,31 @@ static int before(const double *key, uint32_t a, uint32_t b)
     return a < b; /* (indices of the window, not bounds) */
 }
 
-static void sift(uint32_t *order, const double *key, size_t root, size_t end)
+/* order[0 .. used) ascending by before(): a bottom-up merge sort through tmp
+ * (used entries). The order is total (ties go by index), so any correct
+ * sort gives this permutation; merging costs ~n log2 n sequential compares. */
+static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
 {
-    while (2 * root + 1 <= end) {
-        size_t child = 2 * root + 1, top = root;
-        uint32_t t;
-        if (before(key, order[top], order[child]))
-            top = child;
-        if (child + 1 <= end && before(key, order[top], order[child + 1]))
-            top = child + 1;
-        if (top == root)
-            return;
-        t = order[root];
-        order[root] = order[top];
-        order[top] = t;
-        root = top;
+    uint32_t *src = order, *dst = tmp, *t;
+    size_t w, i;
+    for (w = 1; w < used; w *= 2) {
+        for (i = 0; i < used; i += 2 * w) {
+            const size_t am = i + w < used ? i + w : used, bm = i + 2 * w < used ? i + 2 * w : used;
+            size_t a = i, b = am, o = i;
+            while (a < am && b < bm)
+                dst[o++] = before(key, src[b], src[a]) ? src[b++] : src[a++];
+            while (a < am)
+                dst[o++] = src[a++];
+            while (b < bm)
+                dst[o++] = src[b++];
+        }
+        t = src;
+        src = dst;
+        dst = t;
     }
+    if (src != order)
+        for (i = 0; i < used; i++)
+            order[i] = src[i];
 }
 
 void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,
@@ -113,22 +122,15 @@ void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const 
     const double e = 2.0 * shape - 1.0;
     double power = 0.0, scale;
     size_t i, k, used = 0;
-    for (i = 0; i < n; i++) {
-        out[2 * i] = 0; /* zeros stay zero */
-        out[2 * i + 1] = 0;
+    for (i = 0; i < n; i++)
         if (key[i] > -HUGE_VAL)
             order[used++] = (uint32_t)i;
-    }
+    /* the output's 2n reals (at least n uint32) hold the sort's other half */
+    rank_sort(order, (uint32_t *)(void *)out, key, used);
+    for (i = 0; i < 2 * n; i++)
+        out[i] = 0; /* zeros stay zero */
     if (used == 0)
         return;
-    for (k = used / 2; k-- > 0;) /* heapsort: no recursion, no extra memory */
-        sift(order, key, k, used - 1);
-    for (k = used - 1; k > 0; k--) {
-        const uint32_t t = order[0];
-        order[0] = order[k];
-        order[k] = t;
-        sift(order, key, 0, k - 1);
-    }
     for (k = 0; k < used; k++) {
         const uint32_t j = order[k];
         const double re = (double)z[2 * j], im = (double)z[2 * j + 1];
