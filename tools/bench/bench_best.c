@@ -2,7 +2,7 @@
  * bench_best.c - the best detector's cost against the paper's bank on the
  * grid evaluation, key=value lines.
  *
- *   bench_best [--speed-only] [--pd-signals N] [--candidates R] [--evaluation exact|grid]
+ *   bench_best [--speed-only] [--pd-signals N] [--candidates R] [--cells C] [--levels N] [--evaluation exact|grid]
  *
  * Speed (sim2, one thread, Gaussian noise windows): the best detector
  * (crpfb_config_best_sim2) and the paper's bank on the grid evaluation
@@ -47,7 +47,7 @@ static crpfb_real win[2 * MAX_LEN], sig[2 * MAX_LEN];
 static crpfb_real h0[H0_WINDOWS];
 
 /* overrides of the best preset (--candidates, --evaluation), for comparing variants */
-static int opt_candidates = -1, opt_evaluation = -1;
+static int opt_candidates = -1, opt_evaluation = -1, opt_cells = -1, opt_levels = -1;
 
 static void best_config(crpfb_config *cfg)
 {
@@ -56,6 +56,10 @@ static void best_config(crpfb_config *cfg)
         cfg->followup.candidates = (uint32_t)opt_candidates;
     if (opt_evaluation >= 0)
         cfg->evaluation = opt_evaluation;
+    if (opt_cells >= 0)
+        cfg->followup.freq_cells = cfg->followup.chirp_cells = (uint32_t)opt_cells;
+    if (opt_levels >= 0)
+        cfg->followup.levels = (uint32_t)opt_levels;
 }
 
 static void check(crpfb_status st, const char *what)
@@ -206,6 +210,10 @@ int main(int argc, char **argv)
             speed_only = 1;
         else if (!strcmp(argv[i], "--pd-signals") && i + 1 < argc && atoi(argv[i + 1]) > 0)
             signals = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--cells") && i + 1 < argc)
+            opt_cells = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--levels") && i + 1 < argc)
+            opt_levels = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--candidates") && i + 1 < argc)
             opt_candidates = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--evaluation") && i + 1 < argc) {
@@ -213,7 +221,7 @@ int main(int argc, char **argv)
             opt_evaluation = !strcmp(argv[i], "grid") ? CRPFB_EVAL_GRID : CRPFB_EVAL_EXACT;
         }
         else {
-            fprintf(stderr, "usage: bench_best [--speed-only] [--pd-signals N] [--candidates R] [--evaluation exact|grid]\n");
+            fprintf(stderr, "usage: bench_best [--speed-only] [--pd-signals N] [--candidates R] [--cells C] [--levels N] [--evaluation exact|grid]\n");
             return 2;
         }
     }
