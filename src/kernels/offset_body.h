@@ -17,30 +17,29 @@
 
 #include "kernels/kernels.h"
 
-#if CRPFB__ISA_VECTOR_BYTES > 0
+#if CRPFB__ISA_VECTOR_BYTES > 0 && !defined(CRPFB_DOUBLE) /* (the double build: the plain loops) */
 /* Eight lanes on every instruction set (the compiler splits them into its
  * registers), so that the eight sums of a call reduce by a fixed tree of
  * shuffles: three levels of pairwise adds instead of 8 x 7 scalar adds. */
 #define CRPFB__OW 8
 typedef crpfb_real crpfb__ovec __attribute__((vector_size(CRPFB__OW * sizeof(crpfb_real))));
-typedef int32_t crpfb__omask __attribute__((vector_size(CRPFB__OW * sizeof(int32_t))));
-#ifdef CRPFB_DOUBLE
-typedef int64_t crpfb__omask64 __attribute__((vector_size(CRPFB__OW * sizeof(int64_t))));
-#define CRPFB__OM(...) ((crpfb__omask64){__VA_ARGS__})
+/* two vectors' lanes picked by index (0..7 from a, 8..15 from b) */
+#if defined(__clang__)
+#define CRPFB__OSHUF(a, b, i0, i1, i2, i3, i4, i5, i6, i7) \
+    __builtin_shufflevector((a), (b), i0, i1, i2, i3, i4, i5, i6, i7)
 #else
-#define CRPFB__OM(...) ((crpfb__omask){__VA_ARGS__})
+typedef int32_t crpfb__omask __attribute__((vector_size(CRPFB__OW * sizeof(int32_t))));
+#define CRPFB__OSHUF(a, b, i0, i1, i2, i3, i4, i5, i6, i7) \
+    __builtin_shuffle((a), (b), ((crpfb__omask){i0, i1, i2, i3, i4, i5, i6, i7}))
 #endif
 #define CRPFB__OLD(v, p) memcpy(&(v), (p), sizeof(v))
 /* lanes 2l and 2l+1 of (a, b) interleaved pairwise: [a0+a1, b0+b1, a2+a3, ...] */
 #define CRPFB__OPAIR(a, b)                                                               \
-    (__builtin_shuffle((a), (b), CRPFB__OM(0, 8, 2, 10, 4, 12, 6, 14)) +                   \
-     __builtin_shuffle((a), (b), CRPFB__OM(1, 9, 3, 11, 5, 13, 7, 15)))
+    (CRPFB__OSHUF(a, b, 0, 8, 2, 10, 4, 12, 6, 14) + CRPFB__OSHUF(a, b, 1, 9, 3, 11, 5, 13, 7, 15))
 #define CRPFB__OQUAD(a, b)                                                               \
-    (__builtin_shuffle((a), (b), CRPFB__OM(0, 1, 8, 9, 4, 5, 12, 13)) +                    \
-     __builtin_shuffle((a), (b), CRPFB__OM(2, 3, 10, 11, 6, 7, 14, 15)))
+    (CRPFB__OSHUF(a, b, 0, 1, 8, 9, 4, 5, 12, 13) + CRPFB__OSHUF(a, b, 2, 3, 10, 11, 6, 7, 14, 15))
 #define CRPFB__OHALF(a, b)                                                               \
-    (__builtin_shuffle((a), (b), CRPFB__OM(0, 1, 2, 3, 8, 9, 10, 11)) +                    \
-     __builtin_shuffle((a), (b), CRPFB__OM(4, 5, 6, 7, 12, 13, 14, 15)))
+    (CRPFB__OSHUF(a, b, 0, 1, 2, 3, 8, 9, 10, 11) + CRPFB__OSHUF(a, b, 4, 5, 6, 7, 12, 13, 14, 15))
 /* out[0..7] = the lane sums of v0..v7 */
 #define CRPFB__OSUM8(out, v0, v1, v2, v3, v4, v5, v6, v7)                                \
     do {                                                                                 \

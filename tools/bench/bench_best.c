@@ -2,7 +2,7 @@
  * bench_best.c - the best detector's cost against the paper's bank on the
  * grid evaluation, key=value lines.
  *
- *   bench_best [--speed-only] [--pd-signals N] [--candidates R] [--cells C] [--levels N] [--evaluation exact|grid]
+ *   bench_best [--speed-only] [--pd-signals N] [--h0 N] [--candidates R] [--cells C] [--levels N] [--evaluation exact|grid]
  *
  * Speed (sim2, one thread, Gaussian noise windows): the best detector
  * (crpfb_config_best_sim2) and the paper's bank on the grid evaluation
@@ -34,7 +34,8 @@
 
 #define REPS 15
 #define MAX_LEN 1024
-#define H0_WINDOWS 4000
+#define H0_WINDOWS 4000 /* default of --h0 */
+#define H0_MAX 50000
 #define PD_SIGNALS 400
 #define PFA 1e-3
 #define NOISE_SEED 0xbe57ull
@@ -44,7 +45,8 @@ enum { DET_BEST, DET_GRID, DET_EXACT, DET_COUNT };
 
 static double ws[DET_COUNT][(1u << 20) / sizeof(double)];
 static crpfb_real win[2 * MAX_LEN], sig[2 * MAX_LEN];
-static crpfb_real h0[H0_WINDOWS];
+static crpfb_real h0[H0_MAX];
+static int h0_windows = H0_WINDOWS;
 
 /* overrides of the best preset (--candidates, --evaluation), for comparing variants */
 static int opt_candidates = -1, opt_evaluation = -1, opt_cells = -1, opt_levels = -1;
@@ -178,12 +180,12 @@ static void detection(int signals)
     setup(&det, &cfg, ws[DET_BEST], sizeof ws[DET_BEST]);
     n = crpfb_window_length(&cfg);
     for (e = 0; e < 2; e++) {
-        for (w = 0; w < H0_WINDOWS; w++) {
+        for (w = 0; w < (uint32_t)h0_windows; w++) {
             noise(shapes[e], w, n);
             check(crpfb_process(&det, win, n, &res), "process");
             h0[w] = (crpfb_real)res.metric;
         }
-        check(crpfb_threshold_empirical(h0, H0_WINDOWS, PFA, &vt), "threshold");
+        check(crpfb_threshold_empirical(h0, (size_t)h0_windows, PFA, &vt), "threshold");
         check(crpfb_set_threshold(&det, vt), "set threshold");
         printf("best.sim2.%s.threshold_pfa1e-3=%.4f\n", noise_name[e], (double)vt);
         for (s = 0; s < 2; s++) {
@@ -198,7 +200,7 @@ static void detection(int signals)
             printf("best.sim2.%s.pd_%s=%.4f\n", noise_name[e], snr_name[s], (double)hits / signals);
         }
     }
-    printf("best.sim2.pd_signals=%d\nbest.sim2.pd_h0_windows=%d\n", signals, H0_WINDOWS);
+    printf("best.sim2.pd_signals=%d\nbest.sim2.pd_h0_windows=%d\n", signals, h0_windows);
     fprintf(stderr, "bench_best: detection in %.1f s\n", now() - t0);
 }
 
@@ -210,6 +212,9 @@ int main(int argc, char **argv)
             speed_only = 1;
         else if (!strcmp(argv[i], "--pd-signals") && i + 1 < argc && atoi(argv[i + 1]) > 0)
             signals = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--h0") && i + 1 < argc && atoi(argv[i + 1]) >= 1000 &&
+                 atoi(argv[i + 1]) <= H0_MAX)
+            h0_windows = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--cells") && i + 1 < argc)
             opt_cells = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--levels") && i + 1 < argc)
@@ -221,7 +226,7 @@ int main(int argc, char **argv)
             opt_evaluation = !strcmp(argv[i], "grid") ? CRPFB_EVAL_GRID : CRPFB_EVAL_EXACT;
         }
         else {
-            fprintf(stderr, "usage: bench_best [--speed-only] [--pd-signals N] [--candidates R] [--cells C] [--levels N] [--evaluation exact|grid]\n");
+            fprintf(stderr, "usage: bench_best [--speed-only] [--pd-signals N] [--h0 N] [--candidates R] [--cells C] [--levels N] [--evaluation exact|grid]\n");
             return 2;
         }
     }
