@@ -188,7 +188,7 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
 /* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid (tabled:
  * followup_search.c); the best cell's IF offset at the span's centre
  * sample, df - dc ts/2, and its dc go to *df_c, *dc_c. */
-static crpfb_real grid_max(const crpfb_detector *det, crpfb_real *scratch, const crpfb_real *y,
+static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *scratch, const crpfb_real *y,
                            uint32_t Ls, double *df_c, double *dc_c)
 {
     const crpfb_config *cfg = &det->cfg;

@@ -102,6 +102,10 @@ void crpfb_config_best_sim2(crpfb_config *cfg)
         return;
     crpfb_config_sim2(cfg);
     best(cfg, 2, 3); /* K = 16: spans of 0.5, 0.25 and 0.125 s */
+    /* the bank on the grid evaluation: a fifth of the exact bank's time at
+     * the same Pd (within 0.003 at -12 and -14 dB, s1, P_fa 1e-3, Gaussian
+     * and CGG(0.5) noise: tools/bench/bench_best.c) */
+    cfg->evaluation = CRPFB_EVAL_GRID;
 }
 
 void crpfb_config_best_sim3(crpfb_config *cfg)
