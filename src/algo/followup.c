@@ -89,9 +89,10 @@ static void cmul(double ar, double ai, double br, double bi, double *cr, double 
 #define ROTATE_CHAINS 4 /* independent products (the kernel's vector of four doubles) */
 
 /*
- * y = z exp(-j 2 pi phi) over n samples: phi(t) = the integral from the first
- * sample of the IF a0 + a1 x + a2 x^2 + a3 x^3, x the time from the centre
- * sample (turns). phi is a quartic in the sample index i, so its phasor
+ * y = z exp(-j 2 pi phi) over n samples (y planar: n real parts, then n
+ * imaginary parts): phi(t) = the integral from the first sample of the IF
+ * a0 + a1 x + a2 x^2 + a3 x^3, x the time from the centre sample (turns).
+ * phi is a quartic in the sample index i, so its phasor
  * e(i) = e^{-j 2 pi phi(i)} advances by products: e(i+1) = e(i) r(i), r(i)
  * (the first difference's phasor) times d(i) (the second's), and so on to
  * the constant fourth difference, from five double sin/cos. The samples go
@@ -155,19 +156,27 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
 {
     const uint32_t L = det->cfg.samples_per_sub, Ls = Ks * L;
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(Ls - 1) * ts;
+    /* the sums over a subinterval's samples v = m ts, m < L, of v^q
+     * (Faulhaber), so that each subinterval costs O(1): its samples are
+     * u = e + v from the span's centre, its IF f_k + c_k v */
+    const double Lm = (double)L - 1.0, Ld = (double)L;
+    const double V1 = ts * Lm * Ld / 2, V2 = ts * ts * Lm * Ld * (2 * Lm + 1) / 6;
+    const double V3 = ts * ts * ts * (Lm * Ld / 2) * (Lm * Ld / 2);
+    const double V4 = ts * ts * ts * ts * Lm * Ld * (2 * Lm + 1) * (3 * Lm * Lm + 3 * Lm - 1) / 30;
     double S0 = 0, S2 = 0, S4 = 0, T0 = 0, T1 = 0, T2 = 0, b0, b1, b2, d;
-    uint32_t n = 0, k, m;
-    for (k = k0; k < k0 + Ks; k++) /* sample n = (k - k0) L + m, in order (no division) */
-        for (m = 0; m < L; m++, n++) {
-            const double u = (double)n * ts - tc, u2 = u * u;
-            const double fi = (double)f[k] + (double)c[k] * (double)m * ts;
-            S0 += 1.0;
-            S2 += u2;
-            S4 += u2 * u2;
-            T0 += fi;
-            T1 += fi * u;
-            T2 += fi * u2;
-        }
+    uint32_t k;
+    for (k = k0; k < k0 + Ks; k++) {
+        const double e = (double)(k - k0) * Ld * ts - tc, fk = (double)f[k], ck = (double)c[k];
+        const double u1 = Ld * e + V1;                          /* sum of u */
+        const double u2 = Ld * e * e + 2 * e * V1 + V2;         /* of u^2 */
+        const double w1 = e * V1 + V2, w2 = e * e * V1 + 2 * e * V2 + V3; /* of v u, v u^2 */
+        S0 += Ld;
+        S2 += u2;
+        S4 += Ld * e * e * e * e + 4 * e * e * e * V1 + 6 * e * e * V2 + 4 * e * V3 + V4;
+        T0 += Ld * fk + ck * V1;
+        T1 += fk * u1 + ck * w1;
+        T2 += fk * u2 + ck * w2;
+    }
     d = S0 * S4 - S2 * S2;
     b1 = S2 > 0.0 ? T1 / S2 : 0.0; /* spans of 1 or 2 samples fit a line or a constant */
     if (d > 0.0) {

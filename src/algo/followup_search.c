@@ -213,17 +213,21 @@ crpfb_real crpfb__followup_search(const crpfb_detector *det, unsigned thread, co
     const uint32_t Lp = pad_w(Ls);
     const crpfb_real *tf = table_of(det, Ls), *tc = tf + (size_t)2 * nf * Lp;
     const crpfb_real inv = (crpfb_real)1 / (crpfb_real)Ls;
-    crpfb_real *yr = rows_of(det, thread), *yi = yr + Lp, *rows = yi + Lp, *o = rows + 4 * (size_t)Lp;
+    crpfb_real *const buf = rows_of(det, thread), *const rows = buf + 2 * (size_t)Lp;
+    crpfb_real *const o = rows + 4 * (size_t)Lp;
+    const crpfb_real *yr = y, *yi = y + Ls; /* no tail: the span is read where it is */
     fs_best b;
     uint32_t n, j;
     b.v = 0;
     b.idx = nc * (2 * nf + 1) + nf;
-    for (n = 0; n < Ls; n++) {
-        yr[n] = y[2 * n];
-        yi[n] = y[2 * n + 1];
+    if (Lp != Ls) { /* else a copy with the tail zeroed */
+        memcpy(buf, y, Ls * sizeof(crpfb_real));
+        memcpy(buf + Lp, y + Ls, Ls * sizeof(crpfb_real));
+        for (n = Ls; n < Lp; n++)
+            buf[n] = buf[Lp + n] = 0;
+        yr = buf;
+        yi = buf + Lp;
     }
-    for (; n < Lp; n++)
-        yr[n] = yi[n] = 0;
     det->kernels->offset_sums(yr, yi, NULL, tf, nf, Lp, rows, o); /* j = 0 */
     row_cells(&b, o, nf, inv, nc, nc, 0);
     for (j = 1; j <= nc; j++) {

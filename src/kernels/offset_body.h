@@ -214,7 +214,8 @@ static void offset_sums(const crpfb_real *yr, const crpfb_real *yi, const crpfb_
 
 /*
  * y = z e (i), i < n, the phasor e of four interleaved chains (sample
- * 4m + r on chain r) advanced by products: st holds, for levels l = 0..4
+ * 4m + r on chain r) advanced by products, y planar (the real parts, then
+ * from y + n the imaginary parts; z interleaved): st holds, for levels l = 0..4
  * (e, then its stride-4 differences' phasors), the real parts of the four
  * chains then their imaginary parts (st[8 l + r], st[8 l + 4 + r]).
  */
@@ -238,8 +239,8 @@ static void chain_rotate(const crpfb_real *z, uint32_t n, const double *st, crpf
             const uint32_t i = m + (uint32_t)k;
             const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
             const crpfb_real c = (crpfb_real)co[k], s = (crpfb_real)-sn[k];
-            y[2 * i] = zr * c + zi * s;
-            y[2 * i + 1] = zi * c - zr * s;
+            y[i] = zr * c + zi * s;
+            y[n + i] = zi * c - zr * s;
         }
         for (l = 0; l < 4; l++) {
             t = r[l] * r[l + 1] - q[l] * q[l + 1];
@@ -265,8 +266,8 @@ static void chain_rotate(const crpfb_real *z, uint32_t n, const double *st, crpf
             if (i < n) {
                 const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
                 const crpfb_real c = (crpfb_real)r[0][k], s = (crpfb_real)-q[0][k];
-                y[2 * i] = zr * c + zi * s;
-                y[2 * i + 1] = zi * c - zr * s;
+                y[i] = zr * c + zi * s;
+                y[n + i] = zi * c - zr * s;
             }
             for (l = 0; l < 4; l++) {
                 t = r[l][k] * r[l + 1][k] - q[l][k] * q[l + 1][k];
