@@ -106,9 +106,25 @@ static void rotate(const crpfb_detector *det, const crpfb_real *z, uint32_t n, d
 {
     const double tc = 0.5 * (double)(n - 1) * ts, x0 = -tc;
     const double phi0 = x0 * (a[0] + x0 * (a[1] / 2 + x0 * (a[2] / 3 + x0 * a[3] / 4)));
+    uint32_t i;
+#ifdef CRPFB_DOUBLE
+    /* the double build: each sample's phase from the polynomial (the chains'
+     * rounding grows as i^4 / 24 ulps, ~1e-8 turns over a block: the float
+     * build's own rounding, but not the double build's) */
+    (void)det;
+    (void)cmul;
+    for (i = 0; i < n; i++) {
+        const double x = (double)i * ts - tc;
+        const double turns = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
+        const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
+        crpfb_real sn, co;
+        crpfb__sincos_turns((crpfb_real)(turns - floor(turns + 0.5)), &sn, &co);
+        y[i] = zr * co + zi * sn;
+        y[n + i] = zi * co - zr * sn;
+    }
+#else
     double p[5], u[5][2], e[5 * ROTATE_CHAINS][2];
     double st[5 * 2 * ROTATE_CHAINS]; /* per level: the chains' real parts, then imaginary */
-    uint32_t i;
     int k, l, r;
     for (k = 0; k < 5; k++) { /* phi at samples 0..4, then its unit differences at 0 */
         const double x = (double)k * ts - tc;
@@ -142,6 +158,7 @@ static void rotate(const crpfb_detector *det, const crpfb_real *z, uint32_t n, d
         }
     }
     det->kernels->chain_rotate(z, n, st, y);
+#endif
 }
 
 /*
