@@ -79,6 +79,14 @@ static uint32_t select_candidates(const crpfb_real *cost, uint32_t M, uint32_t R
     return n;
 }
 
+/* The dechirp's fit and rotation keep many doubles live: kept out of their
+ * callers' frames (Cortex-M4 stacks are counted in 512 bytes). */
+#if defined(__GNUC__)
+#define FOLLOWUP_OWN_FRAME __attribute__((noinline))
+#else
+#define FOLLOWUP_OWN_FRAME
+#endif
+
 /* c = a b for complex doubles (re, im) */
 static void cmul(double ar, double ai, double br, double bi, double *cr, double *ci)
 {
@@ -101,7 +109,7 @@ static void cmul(double ar, double ai, double br, double bi, double *cr, double 
  * kernel's chain_rotate runs them. All in double: over a block of 10^3
  * samples the products drift by ~1e-13 turns.
  */
-static void rotate(const crpfb_detector *det, const crpfb_real *z, uint32_t n, double ts,
+FOLLOWUP_OWN_FRAME static void rotate(const crpfb_detector *det, const crpfb_real *z, uint32_t n, double ts,
                    const double a[4], crpfb_real *y)
 {
     const double tc = 0.5 * (double)(n - 1) * ts, x0 = -tc;
@@ -123,40 +131,34 @@ static void rotate(const crpfb_detector *det, const crpfb_real *z, uint32_t n, d
         y[n + i] = zi * co - zr * sn;
     }
 #else
-    double p[5], u[5][2], e[5 * ROTATE_CHAINS][2];
-    double st[5 * 2 * ROTATE_CHAINS]; /* per level: the chains' real parts, then imaginary */
+    /* per level l (e, then its differences) the chains' real parts, then
+     * imaginary: st[2 R l + r], st[2 R l + R + r] (R = ROTATE_CHAINS) */
+    double u[5][2], st[5 * 2 * ROTATE_CHAINS];
     int k, l, r;
-    for (k = 0; k < 5; k++) { /* phi at samples 0..4, then its unit differences at 0 */
+    for (k = 0; k < 5; k++) { /* phi at samples 0..4 */
         const double x = (double)k * ts - tc;
-        p[k] = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
+        u[k][0] = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
     }
-    for (l = 1; l < 5; l++)
+    for (l = 1; l < 5; l++) /* its unit differences at 0, in place */
         for (k = 4; k >= l; k--)
-            p[k] -= p[k - 1];
-    for (k = 0; k < 5; k++) {
-        const double w = 6.28318530717958647692 * (p[k] - floor(p[k] + 0.5));
+            u[k][0] -= u[k - 1][0];
+    for (k = 0; k < 5; k++) { /* their phasors */
+        const double w = 6.28318530717958647692 * (u[k][0] - floor(u[k][0] + 0.5));
         u[k][0] = cos(w);
         u[k][1] = -sin(w);
     }
-    for (i = 0; i < 5 * ROTATE_CHAINS; i++) { /* e(0 .. 19) by unit steps */
-        e[i][0] = u[0][0];
-        e[i][1] = u[0][1];
+    for (i = 0; i < 5 * ROTATE_CHAINS; i++) { /* e(i), i < 20, by unit steps, into st[i / 4] */
+        st[2 * ROTATE_CHAINS * (i / ROTATE_CHAINS) + i % ROTATE_CHAINS] = u[0][0];
+        st[2 * ROTATE_CHAINS * (i / ROTATE_CHAINS) + ROTATE_CHAINS + i % ROTATE_CHAINS] = u[0][1];
         for (k = 0; k < 4; k++)
             cmul(u[k][0], u[k][1], u[k + 1][0], u[k + 1][1], &u[k][0], &u[k][1]);
     }
-    for (r = 0; r < ROTATE_CHAINS; r++) { /* chain r's stride-4 differences from e(r + 4k) */
-        double q[5][2];
-        for (k = 0; k < 5; k++) {
-            q[k][0] = e[r + ROTATE_CHAINS * k][0];
-            q[k][1] = e[r + ROTATE_CHAINS * k][1];
-        }
-        for (l = 0; l < 5; l++) {
-            st[2 * ROTATE_CHAINS * l + r] = q[0][0];
-            st[2 * ROTATE_CHAINS * l + ROTATE_CHAINS + r] = q[0][1];
-            for (k = 0; k < 4 - l; k++) /* q[k] <- q[k+1] conj(q[k]) */
-                cmul(q[k + 1][0], q[k + 1][1], q[k][0], -q[k][1], &q[k][0], &q[k][1]);
-        }
-    }
+    for (r = 0; r < ROTATE_CHAINS; r++) /* chain r: e(r + 4k) to its stride-4 differences */
+        for (l = 1; l < 5; l++)
+            for (k = 4; k >= l; k--) { /* level k <- level k times conj(level k - 1) */
+                double *const hi = st + 2 * ROTATE_CHAINS * k + r, *const lo = hi - 2 * ROTATE_CHAINS;
+                cmul(hi[0], hi[ROTATE_CHAINS], lo[0], -lo[ROTATE_CHAINS], &hi[0], &hi[ROTATE_CHAINS]);
+            }
     det->kernels->chain_rotate(z, n, st, y);
 #endif
 }
@@ -167,7 +169,7 @@ static void rotate(const crpfb_detector *det, const crpfb_real *z, uint32_t n, d
  * centre (so the odd moments vanish), then y = z exp(-j 2 pi phi) with
  * phi(t) = integral_0^t IF, t the time from the span's start.
  */
-static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_real *f,
+FOLLOWUP_OWN_FRAME static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_real *f,
                     const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y, double *if_c,
                     double *slope_c)
 {
