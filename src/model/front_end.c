@@ -138,7 +138,8 @@ void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const 
         const double u = re / m, v = im / m, a = sqrt(u * u + v * v);
         /* the Rayleigh amplitude of the same rank: |g|^2 ~ Exp(1) quantiles */
         const double q = sqrt(-log1p(-((double)k + 0.5) / (double)used));
-        const double r = e == 0.0 ? 1.0 : pow(q, e);
+        /* (s = 1, most Gaussian windows: q^1 is q, exactly, without pow) */
+        const double r = e == 0.0 ? 1.0 : e == 1.0 ? q : pow(q, e);
         out[2 * j] = (crpfb_real)(r * u / a);
         out[2 * j + 1] = (crpfb_real)(r * v / a);
         power += r * r;
