@@ -37,9 +37,9 @@ static uint32_t pad_w(uint32_t n)
  * reals: the tables start on the segment alignment after them. */
 static size_t own_reals(const crpfb_config *cfg)
 {
-    const size_t K = cfg->subs_per_block;
-    const size_t span = K * cfg->samples_per_sub / (cfg->followup.whole ? 1u : cfg->followup.spans);
-    const size_t n = 2u * cfg->followup.candidates + (size_t)CRPFB_MAX_THREADS * (4u * K + 2u * span);
+    const size_t K = cfg->subs_per_block, S = cfg->followup.whole ? 1u : cfg->followup.spans;
+    const size_t span = K * cfg->samples_per_sub / S;
+    const size_t n = (2u + 4u * S) * cfg->followup.candidates + (size_t)CRPFB_MAX_THREADS * (4u * K + 2u * span);
     return CRPFB__RUP(n * sizeof(crpfb_real)) / sizeof(crpfb_real);
 }
 
