@@ -23,6 +23,7 @@
 #include <math.h>
 
 #include "algo/algo.h"
+#include "algo/followup_search.h"
 #include "core/limits.h"
 #include "kernels/fpenv.h"
 #include "math/mathx.h"
@@ -96,25 +97,88 @@ static uint32_t select_candidates(const crpfb_real *cost, uint32_t M, uint32_t R
     return n;
 }
 
+/* The dechirp's fit and rotation keep many doubles live: kept out of their
+ * callers' frames (Cortex-M4 stacks are counted in 512 bytes). */
+#if defined(__GNUC__)
+#define FOLLOWUP_OWN_FRAME __attribute__((noinline))
+#else
+#define FOLLOWUP_OWN_FRAME
+#endif
+
+/* c = a b for complex doubles (re, im) */
+static void cmul(double ar, double ai, double br, double bi, double *cr, double *ci)
+{
+    *cr = ar * br - ai * bi;
+    *ci = ar * bi + ai * br;
+}
+
+#define ROTATE_CHAINS 4 /* independent products (the kernel's vector of four doubles) */
+
 /*
- * y = z exp(-j 2 pi phi) over n samples: phi(t) = the integral from the first
- * sample of the IF a0 + a1 x + a2 x^2 + a3 x^3, x the time from the centre
- * sample (turns, in double, wrapped before the real type sees them).
+ * y = z exp(-j 2 pi phi) over n samples (y planar: n real parts, then n
+ * imaginary parts): phi(t) = the integral from the first sample of the IF
+ * a0 + a1 x + a2 x^2 + a3 x^3, x the time from the centre sample (turns).
+ * phi is a quartic in the sample index i, so its phasor
+ * e(i) = e^{-j 2 pi phi(i)} advances by products: e(i+1) = e(i) r(i), r(i)
+ * (the first difference's phasor) times d(i) (the second's), and so on to
+ * the constant fourth difference, from five double sin/cos. The samples go
+ * in ROTATE_CHAINS interleaved chains (i = 4m + r), each advanced by its
+ * stride-4 differences, whose phasors are products of e(0 .. 19); the
+ * kernel's chain_rotate runs them. All in double: over a block of 10^3
+ * samples the products drift by ~1e-13 turns.
  */
-static void rotate(const crpfb_real *z, uint32_t n, double ts, const double a[4], crpfb_real *y)
+FOLLOWUP_OWN_FRAME static void rotate(const crpfb_detector *det, const crpfb_real *z, uint32_t n, double ts,
+                   const double a[4], crpfb_real *y)
 {
     const double tc = 0.5 * (double)(n - 1) * ts, x0 = -tc;
     const double phi0 = x0 * (a[0] + x0 * (a[1] / 2 + x0 * (a[2] / 3 + x0 * a[3] / 4)));
     uint32_t i;
+#ifdef CRPFB_DOUBLE
+    /* the double build: each sample's phase from the polynomial (the chains'
+     * rounding grows as i^4 / 24 ulps, ~1e-8 turns over a block: the float
+     * build's own rounding, but not the double build's) */
+    (void)det;
+    (void)cmul;
     for (i = 0; i < n; i++) {
         const double x = (double)i * ts - tc;
         const double turns = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
         const crpfb_real zr = z[2 * i], zi = z[2 * i + 1];
         crpfb_real sn, co;
         crpfb__sincos_turns((crpfb_real)(turns - floor(turns + 0.5)), &sn, &co);
-        y[2 * i] = zr * co + zi * sn;
-        y[2 * i + 1] = zi * co - zr * sn;
+        y[i] = zr * co + zi * sn;
+        y[n + i] = zi * co - zr * sn;
     }
+#else
+    /* per level l (e, then its differences) the chains' real parts, then
+     * imaginary: st[2 R l + r], st[2 R l + R + r] (R = ROTATE_CHAINS) */
+    double u[5][2], st[5 * 2 * ROTATE_CHAINS];
+    int k, l, r;
+    for (k = 0; k < 5; k++) { /* phi at samples 0..4 */
+        const double x = (double)k * ts - tc;
+        u[k][0] = x * (a[0] + x * (a[1] / 2 + x * (a[2] / 3 + x * a[3] / 4))) - phi0;
+    }
+    for (l = 1; l < 5; l++) /* its unit differences at 0, in place */
+        for (k = 4; k >= l; k--)
+            u[k][0] -= u[k - 1][0];
+    for (k = 0; k < 5; k++) { /* their phasors */
+        const double w = 6.28318530717958647692 * (u[k][0] - floor(u[k][0] + 0.5));
+        u[k][0] = cos(w);
+        u[k][1] = -sin(w);
+    }
+    for (i = 0; i < 5 * ROTATE_CHAINS; i++) { /* e(i), i < 20, by unit steps, into st[i / 4] */
+        st[2 * ROTATE_CHAINS * (i / ROTATE_CHAINS) + i % ROTATE_CHAINS] = u[0][0];
+        st[2 * ROTATE_CHAINS * (i / ROTATE_CHAINS) + ROTATE_CHAINS + i % ROTATE_CHAINS] = u[0][1];
+        for (k = 0; k < 4; k++)
+            cmul(u[k][0], u[k][1], u[k + 1][0], u[k + 1][1], &u[k][0], &u[k][1]);
+    }
+    for (r = 0; r < ROTATE_CHAINS; r++) /* chain r: e(r + 4k) to its stride-4 differences */
+        for (l = 1; l < 5; l++)
+            for (k = 4; k >= l; k--) { /* level k <- level k times conj(level k - 1) */
+                double *const hi = st + 2 * ROTATE_CHAINS * k + r, *const lo = hi - 2 * ROTATE_CHAINS;
+                cmul(hi[0], hi[ROTATE_CHAINS], lo[0], -lo[ROTATE_CHAINS], &hi[0], &hi[ROTATE_CHAINS]);
+            }
+    det->kernels->chain_rotate(z, n, st, y);
+#endif
 }
 
 /*
@@ -123,23 +187,31 @@ static void rotate(const crpfb_real *z, uint32_t n, double ts, const double a[4]
  * centre (so the odd moments vanish), then y = z exp(-j 2 pi phi) with
  * phi(t) = integral_0^t IF, t the time from the span's start.
  */
-static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_real *f,
+FOLLOWUP_OWN_FRAME static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_real *f,
                     const crpfb_real *c, uint32_t k0, uint32_t Ks, crpfb_real *y, double fit[4])
 {
     const uint32_t L = det->cfg.samples_per_sub, Ls = Ks * L;
     const double ts = 1.0 / det->cfg.sample_rate, tc = 0.5 * (double)(Ls - 1) * ts;
+    /* the sums over a subinterval's samples v = m ts, m < L, of v^q
+     * (Faulhaber), so that each subinterval costs O(1): its samples are
+     * u = e + v from the span's centre, its IF f_k + c_k v */
+    const double Lm = (double)L - 1.0, Ld = (double)L;
+    const double V1 = ts * Lm * Ld / 2, V2 = ts * ts * Lm * Ld * (2 * Lm + 1) / 6;
+    const double V3 = ts * ts * ts * (Lm * Ld / 2) * (Lm * Ld / 2);
+    const double V4 = ts * ts * ts * ts * Lm * Ld * (2 * Lm + 1) * (3 * Lm * Lm + 3 * Lm - 1) / 30;
     double S0 = 0, S2 = 0, S4 = 0, T0 = 0, T1 = 0, T2 = 0, b0, b1, b2, d;
-    uint32_t n;
-    for (n = 0; n < Ls; n++) {
-        const uint32_t k = k0 + n / L;
-        const double u = (double)n * ts - tc, u2 = u * u;
-        const double fi = (double)f[k] + (double)c[k] * (double)(n % L) * ts;
-        S0 += 1.0;
+    uint32_t k;
+    for (k = k0; k < k0 + Ks; k++) {
+        const double e = (double)(k - k0) * Ld * ts - tc, fk = (double)f[k], ck = (double)c[k];
+        const double u1 = Ld * e + V1;                          /* sum of u */
+        const double u2 = Ld * e * e + 2 * e * V1 + V2;         /* of u^2 */
+        const double w1 = e * V1 + V2, w2 = e * e * V1 + 2 * e * V2 + V3; /* of v u, v u^2 */
+        S0 += Ld;
         S2 += u2;
-        S4 += u2 * u2;
-        T0 += fi;
-        T1 += fi * u;
-        T2 += fi * u2;
+        S4 += Ld * e * e * e * e + 4 * e * e * e * V1 + 6 * e * e * V2 + 4 * e * V3 + V4;
+        T0 += Ld * fk + ck * V1;
+        T1 += fk * u1 + ck * w1;
+        T2 += fk * u2 + ck * w2;
     }
     d = S0 * S4 - S2 * S2;
     b1 = S2 > 0.0 ? T1 / S2 : 0.0; /* spans of 1 or 2 samples fit a line or a constant */
@@ -154,48 +226,24 @@ static void dechirp(const crpfb_detector *det, const crpfb_real *z, const crpfb_
     fit[1] = b1;
     fit[2] = b2;
     fit[3] = 0.0;
-    rotate(z, Ls, ts, fit, y);
+    rotate(det, z, Ls, ts, fit, y);
 }
 
-/* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid, in chunks of the
- * thread scratch's lanes; the best cell's IF offset at the span's centre
+/* The largest |<y, h(df - dc T_s/2, dc)>|^2 over the grid (tabled:
+ * followup_search.c); the best cell's IF offset at the span's centre
  * sample, df - dc ts/2, and its dc go to *df_c, *dc_c. */
-static crpfb_real grid_max(const crpfb_detector *det, crpfb_real *scratch, const crpfb_real *y,
+static crpfb_real grid_max(const crpfb_detector *det, const crpfb_real *scratch, const crpfb_real *y,
                            uint32_t Ls, double *df_c, double *dc_c)
 {
     const crpfb_config *cfg = &det->cfg;
-    const size_t lanes = det->lanes;
     const crpfb_real ts = det->ts;
     const double Ts = (double)Ls / cfg->sample_rate;
     const double step_f = 0.5 / Ts, step_c = 1.0 / (Ts * Ts);
     const int32_t nf = (int32_t)cfg->followup.freq_cells, nc = (int32_t)cfg->followup.chirp_cells;
-    const uint32_t cells = (uint32_t)(2 * nf + 1) * (uint32_t)(2 * nc + 1);
-    crpfb__scratch sc; /* the thread's: the follow-up runs after the bank */
-    crpfb_real *fa, *ca, *loc, best = 0;
-    uint32_t i0, arg = (uint32_t)(nc * (2 * nf + 1) + nf); /* the centre cell */
-    crpfb__scratch_at(scratch, lanes, &sc);
-    fa = sc.f;
-    ca = sc.c;
-    loc = sc.loc;
-    for (i0 = 0; i0 < cells; i0 += (uint32_t)lanes) {
-        /* the last chunk: only the lanes its cells need, in whole CRPFB_LANES */
-        const size_t n = cells - i0 < lanes ? (cells - i0 + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES
-                                            : lanes;
-        size_t j;
-        for (j = 0; j < n; j++) {
-            const uint32_t i = i0 + (uint32_t)j < cells ? i0 + (uint32_t)j : cells - 1;
-            const double dc = step_c * (double)((int32_t)(i / (uint32_t)(2 * nf + 1)) - nc);
-            const double df = step_f * (double)((int32_t)(i % (uint32_t)(2 * nf + 1)) - nf);
-            fa[j] = (crpfb_real)(df - 0.5 * dc * Ts);
-            ca[j] = (crpfb_real)dc;
-        }
-        det->kernels->lfm_correlate(y, Ls, ts, fa, ca, loc, n, &sc.lfm);
-        for (j = 0; j < n && i0 + (uint32_t)j < cells; j++)
-            if (loc[j] > best) {
-                best = loc[j];
-                arg = i0 + (uint32_t)j;
-            }
-    }
+    /* the thread: whose bank scratch this is */
+    const unsigned t = (unsigned)((size_t)(scratch - det->scratch) / (det->lanes * CRPFB__SCRATCH_ARRAYS));
+    uint32_t arg;
+    const crpfb_real best = crpfb__followup_search(det, t, y, Ls, &arg);
     *dc_c = step_c * (double)((int32_t)(arg / (uint32_t)(2 * nf + 1)) - nc);
     *df_c = step_f * (double)((int32_t)(arg % (uint32_t)(2 * nf + 1)) - nf) - 0.5 * *dc_c * (double)ts;
     return best;
@@ -311,7 +359,7 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
     }
     if (np == 2)
         b[2] = b[3] = 0.0;
-    rotate(zb, N, ts, b, mem->y);
+    rotate(det, zb, N, ts, b, mem->y);
     {
         const crpfb_real score = grid_max(det, mem->scratch, mem->y, N, &df, &dc);
         mem->slot[0] = (crpfb_real)(b[0] + df);
@@ -506,6 +554,8 @@ static void followup_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_
         ((2u + 4u * S) * (uint64_t)cfg->followup.candidates +
          (uint64_t)CRPFB_MAX_THREADS * (4u * K + 2u * K * cfg->samples_per_sub / S)) *
         sizeof(crpfb_real);
+    if (bytes[CRPFB_SEG_FOLLOWUP] > 0) /* then the search's tables and rows (followup_search.c) */
+        bytes[CRPFB_SEG_FOLLOWUP] = CRPFB__RUP(bytes[CRPFB_SEG_FOLLOWUP]) + crpfb__followup_search_bytes(cfg);
 }
 
 /* The follow-up's statistic replaces Psi. */
@@ -516,5 +566,5 @@ static double followup_metric(const crpfb_config *cfg, double stage_sum, double 
 
 const crpfb__stage crpfb__stage_followup = {
     "followup", followup_active, followup_check, followup_segments,
-    NULL, followup_block, followup_metric, followup_track,
+    NULL, followup_block, followup_metric, followup_track, crpfb__followup_search_prepare,
 };

@@ -63,6 +63,8 @@ typedef struct crpfb__stage {
      * and cost increments replaced by the stage's own (the follow-up's:
      * its best candidate's refined model) */
     void (*track)(crpfb_detector *det, const crpfb_real *zb, uint32_t p);
+    /* once, after crpfb_init has placed the segments (may be NULL) */
+    void (*prepare)(crpfb_detector *det);
 } crpfb__stage;
 
 /* The descriptors (defined beside what they run; listed by the registry). */
