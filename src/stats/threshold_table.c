@@ -254,7 +254,7 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
      {0x1.777344p+5f, 0x1.9fa97ap+5f, NAN, NAN, NAN},
      8,
      {0x1.12b26ep+5f, 0x1.fe89b6p+4f, 0x1.170b18p+5f, 0x1.cfec64p+5f, 0x1.325a84p+5f, 0x1.4d5f62p+5f, 0x1.34e238p+5f, 0x1.140eccp+5f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/gauss --frag-dir DIR --log LOG */
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim1/gauss --frag-dir DIR --log LOG */
     {"best-sim1/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
@@ -263,18 +263,18 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 58.23047 sigma 7.756263 xi -0.1010101 nll 356373.409 */
-     0x1.d1d802p+5f, 0x1.f0669ep+2f, -0x1.9dbccap-4f, 0x1.5c055a2cd193bp+18,
-     {{0x1.7160524a88b47p-11, 0x1.c0643c488ad18p-14, -0x1.65ccbd4016034p-17}, {0x1.c0643c488ad18p-14, 0x1.6c8be065fdedfp-12, -0x1.35123a6857dcap-17}, {-0x1.65ccbd4016034p-17, -0x1.35123a6857dcap-17, 0x1.16e625e4fe548p-19}},
+     /* mu 58.23062 sigma 7.756277 xi -0.1010098 nll 356373.5978 */
+     0x1.d1d85p+5f, 0x1.f066d8p+2f, -0x1.9dbc76p-4f, 0x1.5c0566429d233p+18,
+     {{0x1.716044a30c104p-11, 0x1.c0634ef4f5443p-14, -0x1.65c7145f8851ep-17}, {0x1.c0634ef4f5443p-14, 0x1.6c8c0918d9ed2p-12, -0x1.350f3b77c6374p-17}, {-0x1.65c7145f8851ep-17, -0x1.350f3b77c6374p-17, 0x1.16e0bdd1e9359p-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 86.76854 96.79847 104.7309 111.016 115.9967 */
-     {0x1.5b12fcp+6f, 0x1.8331a2p+6f, 0x1.a2ec7cp+6f, 0x1.bc1068p+6f, 0x1.cffcaap+6f},
-     /* empirical: 86.73241 98.55659 nan nan nan */
-     {0x1.5aedfep+6f, 0x1.8a39f2p+6f, NAN, NAN, NAN},
+     /* GEV: 86.76875 96.79873 104.7312 111.0163 115.9971 */
+     {0x1.5b1334p+6f, 0x1.8331e6p+6f, 0x1.a2ecc8p+6f, 0x1.bc10bcp+6f, 0x1.cffd06p+6f},
+     /* empirical: 86.73267 98.55716 nan nan nan */
+     {0x1.5aee4p+6f, 0x1.8a3a88p+6f, NAN, NAN, NAN},
      8,
-     {0x1.b19c84p+5f, 0x1.539accp+5f, 0x1.bc65aep+5f, 0x1.177828p+6f, 0x1.a2c75p+5f, 0x1.10e81p+6f, 0x1.a98e86p+5f, 0x1.5b4e1p+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/cgg0.5 --frag-dir DIR --log LOG */
+     {0x1.b19c82p+5f, 0x1.539aeep+5f, 0x1.bc65a8p+5f, 0x1.17786ep+6f, 0x1.a2c7a4p+5f, 0x1.10e874p+6f, 0x1.a98fp+5f, 0x1.5b4e2ep+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim1/cgg0.5 --frag-dir DIR --log LOG */
     {"best-sim1/cgg0.5",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
@@ -283,58 +283,58 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 58.52864 sigma 7.874555 xi -0.1013455 nll 357924.0757 */
-     0x1.d43aa8p+5f, 0x1.f7f8b4p+2f, -0x1.9f1c7cp-4f, 0x1.5d8904d82d692p+18,
-     {{0x1.83a940ffa9d4dp-11, 0x1.eb39650b0447ep-14, -0x1.d34f126b7662ep-17}, {0x1.eb39650b0447ep-14, 0x1.7c10cff123d94p-12, -0x1.7305bd20fe30fp-17}, {-0x1.d34f126b7662ep-17, -0x1.7305bd20fe30fp-17, 0x1.7709e3e0b72c6p-19}},
+     /* mu 58.52881 sigma 7.874565 xi -0.1013458 nll 357924.1842 */
+     0x1.d43bp+5f, 0x1.f7f8dep+2f, -0x1.9f1cdp-4f, 0x1.5d890bc924c3cp+18,
+     {{0x1.83a9710ee785ep-11, 0x1.eb393048543a4p-14, -0x1.d34e5669afa87p-17}, {0x1.eb393048543a4p-14, 0x1.7c11001b5b8bfp-12, -0x1.73057314f10c6p-17}, {-0x1.d34e5669afa87p-17, -0x1.73057314f10c6p-17, 0x1.770909fbf1264p-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 87.48132 97.64474 105.6766 112.0355 117.0708 */
-     {0x1.5decep+6f, 0x1.869438p+6f, 0x1.a6b4d2p+6f, 0x1.c02454p+6f, 0x1.d4487ep+6f},
-     /* empirical: 87.62905 99.48541 nan nan nan */
-     {0x1.5e8426p+6f, 0x1.8df11p+6f, NAN, NAN, NAN},
+     /* GEV: 87.48151 97.64493 105.6768 112.0356 117.0709 */
+     {0x1.5ded1p+6f, 0x1.869468p+6f, 0x1.a6b4fep+6f, 0x1.c0247cp+6f, 0x1.d448a4p+6f},
+     /* empirical: 87.6291 99.48499 nan nan nan */
+     {0x1.5e8434p+6f, 0x1.8df0a2p+6f, NAN, NAN, NAN},
      8,
-     {0x1.e9b84ep+5f, 0x1.d1405p+5f, 0x1.123512p+6f, 0x1.1748b8p+6f, 0x1.1b902ap+6f, 0x1.0c092ep+6f, 0x1.bbd72cp+5f, 0x1.7be4eep+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/gauss --frag-dir DIR --log LOG */
+     {0x1.e9b826p+5f, 0x1.d14058p+5f, 0x1.1235b2p+6f, 0x1.1748e4p+6f, 0x1.1b903ap+6f, 0x1.0c0984p+6f, 0x1.bbd788p+5f, 0x1.7be53ep+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim2/gauss --frag-dir DIR --log LOG */
     {"best-sim2/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
       .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u,
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0,
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 100.1277 sigma 9.920956 xi -0.1278739 nll 379364.5655 */
-     0x1.9082cap+6f, 0x1.3d7878p+3f, -0x1.05e2cp-3f, 0x1.72792431c591ep+18,
-     {{0x1.2e09d4bdc18d2p-10, 0x1.2f4403f9004acp-13, -0x1.db549f257d085p-17}, {0x1.2f4403f9004acp-13, 0x1.2551c45929589p-11, -0x1.b627db41c5352p-17}, {-0x1.db549f257d085p-17, -0x1.b627db41c5352p-17, 0x1.16fa9a7b5d0ap-19}},
+     /* mu 99.78989 sigma 9.831262 xi -0.1261992 nll 378580.9449 */
+     0x1.8f28d8p+6f, 0x1.3a99b2p+3f, -0x1.0274bep-3f, 0x1.71b53c79546aep+18,
+     {{0x1.2b131c676276fp-10, 0x1.38c103cdb2d36p-13, -0x1.082c96e53d43ep-16}, {0x1.38c103cdb2d36p-13, 0x1.220c195905369p-11, -0x1.d027899b6c6d5p-17}, {-0x1.082c96e53d43ep-16, -0x1.d027899b6c6d5p-17, 0x1.41e76f622a37p-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 134.629 145.6358 153.8182 159.9123 164.4521 */
-     {0x1.0d4206p+7f, 0x1.234588p+7f, 0x1.33a2e8p+7f, 0x1.3fd31ep+7f, 0x1.48e778p+7f},
-     /* empirical: 134.607 147.2732 nan nan nan */
-     {0x1.0d36cap+7f, 0x1.268be2p+7f, NAN, NAN, NAN},
+     /* GEV: 134.0983 145.1103 153.328 159.4722 164.0669 */
+     {0x1.0c325ap+7f, 0x1.223874p+7f, 0x1.32a7f6p+7f, 0x1.3ef1cap+7f, 0x1.482246p+7f},
+     /* empirical: 134.2147 146.9406 nan nan nan */
+     {0x1.0c6de8p+7f, 0x1.25e198p+7f, NAN, NAN, NAN},
      8,
-     {0x1.8dec3p+6f, 0x1.7e805ap+6f, 0x1.8b73d2p+6f, 0x1.137bfcp+7f, 0x1.62ac5ap+6f, 0x1.bb5678p+6f, 0x1.ba11c4p+6f, 0x1.fe446p+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/cgg0.5 --frag-dir DIR --log LOG */
+     {0x1.89b324p+6f, 0x1.7c43a2p+6f, 0x1.76a4b2p+6f, 0x1.0eb382p+7f, 0x1.612fdcp+6f, 0x1.b4b06p+6f, 0x1.b2afe6p+6f, 0x1.f28768p+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim2/cgg0.5 --frag-dir DIR --log LOG */
     {"best-sim2/cgg0.5",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
       .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u,
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0,
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 100.623 sigma 10.04583 xi -0.1300291 nll 380449.5822 */
-     0x1.927dfep+6f, 0x1.417772p+3f, -0x1.0a4caep-3f, 0x1.738865432b672p+18,
-     {{0x1.345c51d02505p-10, 0x1.2bfc27ccc8c9bp-13, -0x1.c32e86d45d275p-17}, {0x1.2bfc27ccc8c9bp-13, 0x1.2b67ff9f2a305p-11, -0x1.ada5b2f6e318ep-17}, {-0x1.c32e86d45d275p-17, -0x1.ada5b2f6e318ep-17, 0x1.0013455194cc8p-19}},
+     /* mu 100.2957 sigma 9.964524 xi -0.1290298 nll 379718.5287 */
+     0x1.912ec8p+6f, 0x1.3edd62p+3f, -0x1.0840c2p-3f, 0x1.72d1a1d5ff25dp+18,
+     {{0x1.300b32d493837p-10, 0x1.2c670dfb752e2p-13, -0x1.cea295a0988e3p-17}, {0x1.2c670dfb752e2p-13, 0x1.27441647ffe11p-11, -0x1.b16954a63c57ep-17}, {-0x1.cea295a0988e3p-17, -0x1.b16954a63c57ep-17, 0x1.0ba16a1730db5p-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 135.4027 146.4121 154.5558 160.5912 165.0648 */
-     {0x1.0ece32p+7f, 0x1.24d302p+7f, 0x1.351c96p+7f, 0x1.412eaep+7f, 0x1.4a2132p+7f},
-     /* empirical: 135.0627 148.7751 nan nan nan */
-     {0x1.0e2016p+7f, 0x1.298cd4p+7f, NAN, NAN, NAN},
+     /* GEV: 134.8654 145.8481 153.9907 160.0392 164.5329 */
+     {0x1.0dbb18p+7f, 0x1.23b234p+7f, 0x1.33fb3cp+7f, 0x1.40140cp+7f, 0x1.4910d4p+7f},
+     /* empirical: 134.4667 148.4726 nan nan nan */
+     {0x1.0ceef6p+7f, 0x1.28f1fap+7f, NAN, NAN, NAN},
      8,
-     {0x1.65c1eep+6f, 0x1.836bd2p+6f, 0x1.9426d8p+6f, 0x1.08d426p+7f, 0x1.59874ep+6f, 0x1.ba3bcep+6f, 0x1.96b44ap+6f, 0x1.0fd382p+7f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim3/gauss --frag-dir DIR --log LOG */
+     {0x1.6596fap+6f, 0x1.825996p+6f, 0x1.9341bcp+6f, 0x1.fa26f4p+6f, 0x1.5d28c8p+6f, 0x1.ba3c6cp+6f, 0x1.950b54p+6f, 0x1.0922fep+7f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim3/gauss --frag-dir DIR --log LOG */
     {"best-sim3/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
@@ -343,18 +343,18 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 79.29401 sigma 9.669767 xi -0.164906 nll 374571.9343 */
-     0x1.3d2d12p+6f, 0x1.356ebcp+3f, -0x1.51ba38p-3f, 0x1.6dcafbcb05b82p+18,
-     {{0x1.17c19b87a5786p-10, 0x1.61abcefff23fdp-14, -0x1.3f49488bb62fep-17}, {0x1.61abcefff23fdp-14, 0x1.0e87509110db4p-11, -0x1.8bdbc89ef912ap-17}, {-0x1.3f49488bb62fep-17, -0x1.8bdbc89ef912ap-17, 0x1.393dbfd7b9dbdp-20}},
+     /* mu 79.294 sigma 9.669747 xi -0.1649061 nll 374571.7435 */
+     0x1.3d2d0ep+6f, 0x1.356e92p+3f, -0x1.51ba46p-3f, 0x1.6dcaef95a558ap+18,
+     {{0x1.17c1b232d3487p-10, 0x1.61aeb85e24fe6p-14, -0x1.3f52aec04816ep-17}, {0x1.61aeb85e24fe6p-14, 0x1.0e8748be4c80ep-11, -0x1.8be0dd6b65f26p-17}, {-0x1.3f52aec04816ep-17, -0x1.8be0dd6b65f26p-17, 0x1.394bfec17dac2p-20}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 110.4704 119.1606 125.0922 129.1489 131.9239 */
-     {0x1.b9e1aep+6f, 0x1.dca48p+6f, 0x1.f45e76p+6f, 0x1.024c42p+7f, 0x1.07d908p+7f},
-     /* empirical: 110.3193 119.9736 nan nan nan */
-     {0x1.b946f4p+6f, 0x1.dfe4f2p+6f, NAN, NAN, NAN},
+     /* GEV: 110.4703 119.1605 125.0921 129.1488 131.9237 */
+     {0x1.b9e198p+6f, 0x1.dca462p+6f, 0x1.f45e56p+6f, 0x1.024c2ep+7f, 0x1.07d8f4p+7f},
+     /* empirical: 110.3188 119.9738 nan nan nan */
+     {0x1.b9468p+6f, 0x1.dfe52p+6f, NAN, NAN, NAN},
      8,
-     {0x1.3c91dep+6f, 0x1.4f092p+6f, 0x1.54b9e4p+6f, 0x1.e665eap+6f, 0x1.45e488p+6f, 0x1.694d04p+6f, 0x1.a0af02p+6f, 0x1.6ecd3cp+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim3/cgg0.5 --frag-dir DIR --log LOG */
+     {0x1.3c921p+6f, 0x1.4f090cp+6f, 0x1.54ba02p+6f, 0x1.e6661cp+6f, 0x1.45e494p+6f, 0x1.694ccep+6f, 0x1.a0af4cp+6f, 0x1.6ecceep+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim3/cgg0.5 --frag-dir DIR --log LOG */
     {"best-sim3/cgg0.5",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
@@ -363,17 +363,17 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
       .front_end.adaptive = 1,
       .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 79.76394 sigma 9.775245 xi -0.1558211 nll 376062.2457 */
-     0x1.3f0e46p+6f, 0x1.38cecep+3f, -0x1.3f1f1ep-3f, 0x1.6f3f8fba1b4ep+18,
-     {{0x1.19ba1e3ea0721p-10, 0x1.6c7e77345b753p-14, -0x1.ae0c392a8c5ccp-18}, {0x1.6c7e77345b753p-14, 0x1.11cbf0fc25b9fp-11, -0x1.48c4547637b56p-17}, {-0x1.ae0c392a8c5ccp-18, -0x1.48c4547637b56p-17, 0x1.42f05b4e06237p-21}},
+     /* mu 79.76396 sigma 9.775261 xi -0.1558206 nll 376062.5422 */
+     0x1.3f0e4cp+6f, 0x1.38cefp+3f, -0x1.3f1edep-3f, 0x1.6f3fa2b32430ep+18,
+     {{0x1.19baa43c12002p-10, 0x1.6c81d7b1fd126p-14, -0x1.ae1ae0b6f03f3p-18}, {0x1.6c81d7b1fd126p-14, 0x1.11cc84f3d653fp-11, -0x1.48c871a6e6d92p-17}, {-0x1.ae1ae0b6f03f3p-18, -0x1.48c871a6e6d92p-17, 0x1.430604b3306b2p-21}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 111.864 121.1145 127.5622 132.065 135.2103 */
-     {0x1.bf74c8p+6f, 0x1.e4754cp+6f, 0x1.fe3fbp+6f, 0x1.08214cp+7f, 0x1.0e6baap+7f},
-     /* empirical: 111.3245 122.0341 nan nan nan */
-     {0x1.bd4c44p+6f, 0x1.e822ep+6f, NAN, NAN, NAN},
+     /* GEV: 111.8642 121.1147 127.5624 132.0652 135.2105 */
+     {0x1.bf74e4p+6f, 0x1.e47572p+6f, 0x1.fe3fep+6f, 0x1.082166p+7f, 0x1.0e6bc8p+7f},
+     /* empirical: 111.3242 122.0344 nan nan nan */
+     {0x1.bd4bfep+6f, 0x1.e8233ap+6f, NAN, NAN, NAN},
      8,
-     {0x1.1cf158p+6f, 0x1.7442bcp+6f, 0x1.47f3e6p+6f, 0x1.cbc3acp+6f, 0x1.3cb1eap+6f, 0x1.a88f74p+6f, 0x1.8a49dcp+6f, 0x1.8c431cp+6f}},
+     {0x1.1cf17p+6f, 0x1.744274p+6f, 0x1.47f3e2p+6f, 0x1.cbc356p+6f, 0x1.3cb1eep+6f, 0x1.a88f9p+6f, 0x1.8a4a08p+6f, 0x1.8c431p+6f}},
 };
 
 const size_t crpfb__threshold_table_n = 19;

@@ -79,8 +79,8 @@ static const spec specs[] = {
      * the adaptive front end's metric barely depends on the noise */
     {"best-sim1/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 1},
     {"best-sim1/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 1},
-    {"best-sim2/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 1},
-    {"best-sim2/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 1},
+    {"best-sim2/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_GRID, 1},
+    {"best-sim2/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_GRID, 1},
     {"best-sim3/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 1},
     {"best-sim3/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 1},
 };
