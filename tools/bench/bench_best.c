@@ -34,6 +34,8 @@
 
 #define REPS 15
 #define MAX_LEN 1024
+#define BENCH_PROGRAM "bench_best"
+#include "bench_detector.h"
 #define H0_WINDOWS 4000 /* default of --h0 */
 #define H0_MAX 50000
 #define PD_SIGNALS 400
@@ -62,22 +64,6 @@ static void best_config(crpfb_config *cfg)
         cfg->followup.freq_cells = cfg->followup.chirp_cells = (uint32_t)opt_cells;
     if (opt_levels >= 0)
         cfg->followup.levels = (uint32_t)opt_levels;
-}
-
-static void check(crpfb_status st, const char *what)
-{
-    if (st != CRPFB_OK) {
-        fprintf(stderr, "bench_best: %s: %s\n", what, crpfb_status_str(st));
-        exit(1);
-    }
-}
-
-static void setup(crpfb_detector *det, const crpfb_config *cfg, double *w, size_t bytes)
-{
-    if (crpfb_workspace_size(cfg) > bytes || crpfb_window_length(cfg) > MAX_LEN)
-        check(CRPFB_E_WORKSPACE_SMALL, "bench buffers");
-    check(crpfb_init(det, cfg, w, bytes, NULL), "init");
-    check(crpfb_set_threads(det, 1), "threads");
 }
 
 /* seconds per window of det on win (wall clock; thread CPU time into

@@ -32,6 +32,8 @@
 
 #define REPS 15
 #define MAX_LEN 1024
+#define BENCH_PROGRAM "bench_grid"
+#include "bench_detector.h"
 #define H0_WINDOWS 10000
 #define H1_WINDOWS 2000
 #define PFA 1e-3
@@ -44,21 +46,6 @@ static double ws_exact[(1u << 19) / sizeof(double)];
 static double ws_grid[(1u << 19) / sizeof(double)];
 static crpfb_real win[2 * MAX_LEN], sig[2 * MAX_LEN];
 static crpfb_real h0[2][H0_WINDOWS];
-
-static void check(crpfb_status st, const char *what)
-{
-    if (st != CRPFB_OK) {
-        fprintf(stderr, "bench_grid: %s: %s\n", what, crpfb_status_str(st));
-        exit(1);
-    }
-}
-
-static void setup(crpfb_detector *det, const crpfb_config *cfg, double *ws, size_t bytes)
-{
-    if (crpfb_workspace_size(cfg) > bytes || crpfb_window_length(cfg) > MAX_LEN)
-        check(CRPFB_E_WORKSPACE_SMALL, "bench buffers");
-    check(crpfb_init(det, cfg, ws, bytes, NULL), "init");
-}
 
 static double cpu_now(void)
 {
