@@ -99,7 +99,7 @@ set(CRPFB_SRC_CORE    src/core/status.c src/core/workspace.c)
 set(CRPFB_SRC_DETECTOR src/detector/check.c src/detector/detector.c src/detector/fields.c
                        src/detector/kernel_select.c src/detector/presets.c src/detector/registry.c
                        src/detector/background.c)
-set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c
+set(CRPFB_SRC_ALGO    src/algo/bank.c src/algo/bank_grid.c src/algo/crpf.c src/algo/followup.c src/algo/followup_search.c
                       src/algo/resample.c src/algo/crpf_fb.c src/algo/chirplet_chain.c src/algo/track_tv.c)
 set(CRPFB_SRC_MODEL   src/model/prior.c src/model/dynamics.c src/model/bounds.c src/model/front_end.c
                        src/model/whiten.c src/model/lines.c)

@@ -36,12 +36,12 @@
 #define MAX_LEN 1024
 #define BENCH_PROGRAM "bench_best"
 #include "bench_detector.h"
+#include "bench_signal.h"
 #define H0_WINDOWS 4000 /* default of --h0 */
 #define H0_MAX 50000
 #define PD_SIGNALS 400
 #define PFA 1e-3
 #define NOISE_SEED 0xbe57ull
-#define SIGNAL_SEED 0x5161ull
 
 enum { DET_BEST, DET_GRID, DET_EXACT, DET_COUNT };
 
@@ -114,33 +114,6 @@ static void speed(void)
     printf("best.sim2.vs_grid_bank.wall=%.3f\n", median(wratio, REPS));
 }
 
-/* uniform in [lo, hi) from the bench's own generator stream */
-static double uniform(uint32_t a, uint32_t b, double lo, double hi)
-{
-    uint32_t w[4];
-    crpfb_rng_draw(NULL, SIGNAL_SEED, a, b, 0, 0, 0, w);
-    return lo + (hi - lo) * ((double)w[0] + 0.5) * 2.3283064365386962890625e-10;
-}
-
-/* s1 with b = 0.6, a1..a4 ~ U[-20, 20] (docs/spec.md §7), signal i */
-static void make_s1(uint32_t i, size_t n, double fs, double snr_db)
-{
-    const double b = 0.6, two_pi = 6.28318530717958647692;
-    const double a = sqrt(pow(10.0, snr_db / 10.0) / (1.0 + b * b / 2.0));
-    double c[4];
-    size_t j;
-    for (j = 0; j < 4; j++)
-        c[j] = uniform(i, (uint32_t)j, -20.0, 20.0);
-    for (j = 0; j < n; j++) {
-        double t = (double)j / fs;
-        double ph = two_pi * (c[0] * t + c[1] * t * t / 2 + c[2] * t * t * t / 3 +
-                              c[3] * t * t * t * t / 4);
-        double amp = a * (1.0 + b * cos(6.0 * two_pi * t));
-        sig[2 * j] = (crpfb_real)(amp * cos(ph));
-        sig[2 * j + 1] = (crpfb_real)(amp * sin(ph));
-    }
-}
-
 /* noise window w of the given shape (1: Gaussian) */
 static void noise(double shape, uint32_t w, size_t n)
 {
@@ -177,7 +150,7 @@ static void detection(int signals)
         for (s = 0; s < 2; s++) {
             int hits = 0;
             for (w = 0; w < (uint32_t)signals; w++) {
-                make_s1(w, n, cfg.sample_rate, snrs[s]);
+                bench_s1(sig, w, n, cfg.sample_rate, snrs[s]);
                 noise(shapes[e], 1000000u + w, n);
                 check(crpfb_noise_add_signal(win, sig, 1.0, n), "signal");
                 check(crpfb_process(&det, win, n, &res), "process");

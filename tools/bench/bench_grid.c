@@ -34,13 +34,13 @@
 #define MAX_LEN 1024
 #define BENCH_PROGRAM "bench_grid"
 #include "bench_detector.h"
+#include "bench_signal.h"
 #define H0_WINDOWS 10000
 #define H1_WINDOWS 2000
 #define PFA 1e-3
 #define SNR_DB -12.0
 #define SHAPE 0.5
 #define NOISE_SEED 0xb3ac4ull
-#define SIGNAL_SEED 0x5161ull
 
 static double ws_exact[(1u << 19) / sizeof(double)];
 static double ws_grid[(1u << 19) / sizeof(double)];
@@ -100,33 +100,6 @@ static void speed(const char *name, void (*preset)(crpfb_config *), const char *
     printf("%s.grid_vs_exact.cpu.t1%s=%.3f\n", name, label, median(cratio, REPS));
 }
 
-/* uniform in [lo, hi) from the bench's own generator stream */
-static double uniform(uint32_t a, uint32_t b, double lo, double hi)
-{
-    uint32_t w[4];
-    crpfb_rng_draw(NULL, SIGNAL_SEED, a, b, 0, 0, 0, w);
-    return lo + (hi - lo) * ((double)w[0] + 0.5) * 2.3283064365386962890625e-10;
-}
-
-/* s1 with b = 0.6, a1..a4 ~ U[-20, 20] (docs/spec.md §7), signal i */
-static void make_s1(uint32_t i, size_t n, double fs)
-{
-    const double b = 0.6, two_pi = 6.28318530717958647692;
-    const double a = sqrt(pow(10.0, SNR_DB / 10.0) / (1.0 + b * b / 2.0));
-    double c[4];
-    size_t j;
-    for (j = 0; j < 4; j++)
-        c[j] = uniform(i, (uint32_t)j, -20.0, 20.0);
-    for (j = 0; j < n; j++) {
-        double t = (double)j / fs;
-        double ph = two_pi * (c[0] * t + c[1] * t * t / 2 + c[2] * t * t * t / 3 +
-                              c[3] * t * t * t * t / 4);
-        double amp = a * (1.0 + b * cos(6.0 * two_pi * t));
-        sig[2 * j] = (crpfb_real)(amp * cos(ph));
-        sig[2 * j + 1] = (crpfb_real)(amp * sin(ph));
-    }
-}
-
 static void detection(void)
 {
     static crpfb_detector det[2];
@@ -156,7 +129,7 @@ static void detection(void)
     }
     for (w = 0; w < H1_WINDOWS; w++) {
         int d[2];
-        make_s1(w, n, cfg[0].sample_rate);
+        bench_s1(sig, w, n, cfg[0].sample_rate, SNR_DB);
         check(crpfb_noise_cgg(NOISE_SEED, 1000000u + w, SHAPE, win, n), "noise");
         check(crpfb_noise_add_signal(win, sig, 1.0, n), "signal");
         for (e = 0; e < 2; e++) {
