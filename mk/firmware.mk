@@ -151,6 +151,7 @@ footprint: firmware $(M4_BUILD)/golden-O2plain.elf $(M4_BUILD)/empty.elf $(M4_BU
 	  grep -v '^m4.detector_image_text_bytes'
 	@$(MAKE) --no-print-directory footprint-images
 	@$(MAKE) --no-print-directory -s fft-compare-keys
+	@$(MAKE) --no-print-directory -s m55-fft-compare
 
 # The detector path's code in each feature set (CRPFB_WITH_*): the
 # paper-only firmware, the best detector's, and this build with every

@@ -114,6 +114,28 @@ static void cmul(double ar, double ai, double br, double bi, double *cr, double 
 
 #define ROTATE_CHAINS 4 /* independent products (the kernel's vector of four doubles) */
 
+#ifndef CRPFB_DOUBLE
+/* e^(-2 pi j x) for a chain's seed, out of line: rotate's frame stays
+ * within the firmware's 512 bytes. x is wrapped to [-0.5, 0.5] here without
+ * libm's floor, the only libm call the M4 best image had left in rotate. */
+CRPFB__NOINLINE static void phasor_seed(double x, double *re, double *im)
+{
+    double sn, co, r = x + 0.5, f = r;
+    if (fabs(r) < 4503599627370496.0) { /* below 2^52 r may have a fraction */
+        f = (double)(int64_t)r;
+        if (f > r)
+            f -= 1.0;
+    }
+    if (!(fabs(x - f) <= 1.0)) { /* x not finite: NaN out, as libm would */
+        *re = *im = (x - f) - (x - f);
+        return;
+    }
+    crpfb__sincos_turns_d(x - f, &sn, &co);
+    *re = co;
+    *im = -sn;
+}
+#endif
+
 /*
  * y = z exp(-j 2 pi phi) over n samples (y planar: n real parts, then n
  * imaginary parts): phi(t) = the integral from the first sample of the IF
@@ -161,9 +183,7 @@ FOLLOWUP_OWN_FRAME static void rotate(const crpfb_detector *det, const crpfb_rea
         for (k = 4; k >= l; k--)
             u[k][0] -= u[k - 1][0];
     for (k = 0; k < 5; k++) { /* their phasors */
-        const double w = 6.28318530717958647692 * (u[k][0] - floor(u[k][0] + 0.5));
-        u[k][0] = cos(w);
-        u[k][1] = -sin(w);
+        phasor_seed(u[k][0], &u[k][0], &u[k][1]);
     }
     for (i = 0; i < 5 * ROTATE_CHAINS; i++) { /* e(i), i < 20, by unit steps, into st[i / 4] */
         st[2 * ROTATE_CHAINS * (i / ROTATE_CHAINS) + i % ROTATE_CHAINS] = u[0][0];

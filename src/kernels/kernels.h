@@ -19,6 +19,12 @@
 #else
 #define CRPFB__GRID_KERNELS(powermap, map_costs) NULL, NULL
 #endif
+/* and the follow-up's only when it carries the follow-up (CRPFB_WITH_FOLLOWUP) */
+#if CRPFB_WITH_FOLLOWUP
+#define CRPFB__FOLLOWUP_KERNELS(offset_sums, chain_rotate) offset_sums, chain_rotate
+#else
+#define CRPFB__FOLLOWUP_KERNELS(offset_sums, chain_rotate) NULL, NULL
+#endif
 
 /* Which tables this target compiles. x86-64 builds list every x86 file
  * (each with its own -m flags: mk/sources.mk, CMakeLists.txt), AArch64 the

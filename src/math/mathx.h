@@ -82,6 +82,28 @@ static inline void crpfb__sincos_turns(crpfb_real x, crpfb_real *s, crpfb_real *
 }
 
 /*
+ * crpfb__sincos_turns in double whatever the real type: the follow-up's
+ * phasor chains grow a seed's error as i^4, so their seeds need double, and
+ * libm's sin/cos would bring 5 KB of argument reduction into a firmware
+ * image. Same domain, |x| <= 0.5; error below 1e-16.
+ */
+static inline void crpfb__sincos_turns_d(double x, double *s, double *c)
+{
+    int q = (int)(x * 4.0 + 2.5) - 2;
+    double t = (x - (double)q * 0.25) * CRPFB__TWO_PI;
+    double t2 = t * t;
+    double sp = t * (1.0 + t2 * (-1.0 / 6 + t2 * (1.0 / 120 + t2 * (-1.0 / 5040 + t2 * (1.0 / 362880
+                + t2 * (-1.0 / 39916800 + t2 * (1.0 / 6227020800.0 + t2 * (-1.0 / 1307674368000.0))))))));
+    double cp = 1.0 + t2 * (-0.5 + t2 * (1.0 / 24 + t2 * (-1.0 / 720 + t2 * (1.0 / 40320
+                + t2 * (-1.0 / 3628800 + t2 * (1.0 / 479001600.0 + t2 * (-1.0 / 87178291200.0
+                + t2 * (1.0 / 20922789888000.0))))))));
+    int r = q & 3;
+    double ss = (r & 1) ? cp : sp, cc = (r & 1) ? sp : cp;
+    *s = (r == 2 || r == 3) ? -ss : ss;
+    *c = (r == 1 || r == 2) ? -cc : cc;
+}
+
+/*
  * Natural log for x in (0, 1] (the uniforms of the generator). x = 2^e * m
  * with m in [sqrt(1/2), sqrt(2)); ln m = 2 atanh(s), s = (m - 1)/(m + 1).
  */
