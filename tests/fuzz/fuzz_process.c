@@ -222,9 +222,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (cfg.followup.candidates == 0)
                 FZ_CHECK(fabs(sum - res.metric) <= 1e-4 * (fabs(res.metric) + 1e-30) + 1e-30,
                          "metric %.9g != sum of local %.9g", res.metric, sum);
-            else /* the follow-up's score is a sum of powers, >= 0, plus the weighted Psi */
-                FZ_CHECK(res.metric >= cfg.followup.bank_weight * sum * (1.0 - 1e-4) - 1e-30,
-                         "metric %.9g below the weighted Psi %.9g", res.metric, sum);
+            else /* the follow-up's score is a sum of powers, >= 0, plus the weighted
+                  * Psi of the bank's winner; local now holds the refined track's
+                  * metrics, not the bank's, so only the sign can be checked here */
+                FZ_CHECK(res.metric >= 0.0, "metric %.9g below 0 with the follow-up", res.metric);
             for (k = 0; k < P * K; k++) {
                 double e = 0.0;
                 for (j = 0; j < L; j++) {
