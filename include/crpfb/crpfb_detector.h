@@ -79,10 +79,21 @@ typedef enum crpfb_evaluation {
  * and clamped to [0.5, 1]: linear, scaled to unit power, in Gaussian noise,
  * the phase alone in CGG(0.5) and heavier tails (where shapes below 0.5 gain
  * nothing at the SNRs the bank works at: docs/robustness.md). The shape used
- * is crpfb_result.front_end_shape. Needs CRPFB_FRONT_END_ANY_SHAPE. */
+ * is crpfb_result.front_end_shape. Needs CRPFB_FRONT_END_ANY_SHAPE.
+ *
+ * real_input 1 says the samples are a real signal times a phasor (audio
+ * shifted to baseband by a mix, as crpfb-detect does): each |z| is then
+ * that of a real variate, whose Gaussian has Var(log x^2) = pi^2 / 2, not
+ * the circular one's pi^2 / 6, and would read as tails far heavier than
+ * CGG(0.5). With adaptive 1 the shape is then read from the real family
+ * (psi'(1/(2s)) / s^2) and the amplitudes go by rank to half-normal
+ * quantiles; the fixed shapes apply the same g either way, so only the
+ * adaptive front end reads it. The table thresholds were made on circular
+ * noise (docs/noise.md says how they hold on real input). */
 typedef struct crpfb_front_end_options {
     double shape;
-    uint32_t adaptive; /* 0 or 1 */
+    uint32_t adaptive;   /* 0 or 1 */
+    uint32_t real_input; /* 0 or 1 */
 } crpfb_front_end_options;
 
 /* Grid evaluation (evaluation == CRPFB_EVAL_GRID; needs CRPFB_WITH_GRID). */

@@ -30,9 +30,18 @@ static const double var_log_of_shape[11] = {
     2.0363680983391528, 1.9477282229814996, 1.8708268039173603, 1.8035647167455799,
     1.7443102950517029, 1.6917763502941752, 1.644934066848226,
 };
+/* The same of a real variate of density ~ exp(-(alpha x^2)^s) (real_input:
+ * x^2 = (g / alpha)^(1/s), g ~ Gamma(1/(2s))): psi'(1/(2s)) / s^2. */
+static const double var_log_of_shape_real[11] = {
+    6.5797362673929065, 6.260594994370648, 5.999734755577151, 5.783295363457451,
+    5.601413956209848, 5.446889616637717, 5.314348707875638, 5.199704886599082,
+    5.099799266781238, 5.012154393303804, 4.934802200544679,
+};
 
-double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *key)
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, int real_input,
+                                       double *key)
 {
+    const double *tab = real_input ? var_log_of_shape_real : var_log_of_shape;
     double x0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, m, var, m4, v;
     size_t i, used = 0;
     int k;
@@ -69,15 +78,46 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *ke
      * tails (0.05 dB in CGG(0.7), 0.01 dB in CGG(0.5)). */
     v = var * (double)used / (double)(used - 1) -
         sqrt((m4 > var * var ? m4 - var * var : 0.0) / (double)used);
-    if (!(v < var_log_of_shape[0]))
+    if (!(v < tab[0]))
         return 0.5; /* tails as heavy as CGG(0.5) or heavier: the phase */
-    if (!(v > var_log_of_shape[10]))
+    if (!(v > tab[10]))
         return 1.0; /* as light as the Gaussian's or lighter: linear */
-    for (k = 1; v < var_log_of_shape[k]; k++)
+    for (k = 1; v < tab[k]; k++)
         ;
     /* v between the values at s = 0.45 + 0.05 k and 0.5 + 0.05 k: linear in s */
-    return 0.45 + 0.05 * (double)k +
-           0.05 * (var_log_of_shape[k - 1] - v) / (var_log_of_shape[k - 1] - var_log_of_shape[k]);
+    return 0.45 + 0.05 * (double)k + 0.05 * (tab[k - 1] - v) / (tab[k - 1] - tab[k]);
+}
+
+/* Phi^-1(t), t in (0, 0.5]: the half-normal amplitude a real Gaussian's
+ * |x| exceeds with probability 2t is -Phi^-1(t). Acklam's rational
+ * approximation (1.2e-9 relative), then one Halley step on erfc, which is
+ * accurate for x <= 0 (no cancellation in the tail). */
+static double normal_lower_quantile(double t)
+{
+    static const double a[6] = {-3.969683028665376e+01, 2.209460984245205e+02,
+                                -2.759285104469687e+02, 1.383577518672690e+02,
+                                -3.066479806614716e+01, 2.506628277459239e+00};
+    static const double b[5] = {-5.447609879822406e+01, 1.615858368580409e+02,
+                                -1.556989798598866e+02, 6.680131188771972e+01,
+                                -1.328068155288572e+01};
+    static const double c[6] = {-7.784894002430293e-03, -3.223964580411365e-01,
+                                -2.400758277161838e+00, -2.549732539343734e+00,
+                                4.374664141464968e+00,  2.938163982698783e+00};
+    static const double d[4] = {7.784695709041462e-03, 3.224671290700398e-01,
+                                2.445134137142996e+00, 3.754408661907416e+00};
+    double x, e, u;
+    if (t < 0.02425) {
+        const double q = sqrt(-2.0 * log(t));
+        x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+            ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+    } else {
+        const double q = t - 0.5, r = q * q;
+        x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+            (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
+    }
+    e = 0.5 * erfc(-x / 1.4142135623730951) - t; /* Phi(x) - t, x <= 0: no cancellation */
+    u = e * 2.5066282746310002 * exp(0.5 * x * x);
+    return x - u / (1.0 + 0.5 * x * u);
 }
 
 /* order: by key, then by index (so equal keys keep the window's order) */
@@ -116,8 +156,8 @@ static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t 
             order[i] = src[i];
 }
 
-void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,
-                             uint32_t *order, crpfb_real *out)
+void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, int real_input,
+                             const double *key, uint32_t *order, crpfb_real *out)
 {
     const double e = 2.0 * shape - 1.0;
     double power = 0.0, scale;
@@ -136,8 +176,10 @@ void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const 
         const double re = (double)z[2 * j], im = (double)z[2 * j + 1];
         const double m = fabs(re) > fabs(im) ? fabs(re) : fabs(im);
         const double u = re / m, v = im / m, a = sqrt(u * u + v * v);
-        /* the Rayleigh amplitude of the same rank: |g|^2 ~ Exp(1) quantiles */
-        const double q = sqrt(-log1p(-((double)k + 0.5) / (double)used));
+        /* the Rayleigh amplitude of the same rank (|g|^2 ~ Exp(1) quantiles),
+         * or of real input the half-normal's */
+        const double p = ((double)k + 0.5) / (double)used;
+        const double q = real_input ? -normal_lower_quantile(0.5 - 0.5 * p) : sqrt(-log1p(-p));
         /* (s = 1, most Gaussian windows: q^1 is q, exactly, without pow) */
         const double r = e == 0.0 ? 1.0 : e == 1.0 ? q : pow(q, e);
         out[2 * j] = (crpfb_real)(r * u / a);
@@ -204,6 +246,8 @@ static crpfb_status front_end_check(const crpfb_config *cfg, const crpfb__algo *
         return CRPFB_E_FRONT_END;
     if (cfg->front_end.adaptive > 1u || (cfg->front_end.adaptive && s != 0.0))
         return CRPFB_E_FRONT_END; /* one shape or the estimate, not both */
+    if (cfg->front_end.real_input > 1u)
+        return CRPFB_E_FRONT_END;
     if (!CRPFB_FRONT_END_ANY_SHAPE && cfg->front_end.adaptive)
         return CRPFB_E_NOT_BUILT;
     if (!CRPFB_FRONT_END_ANY_SHAPE && crpfb__front_end_active(cfg) && s != 0.5)
@@ -230,9 +274,10 @@ static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real 
         /* the window's shape, then its amplitudes by rank (after the output) */
         double *key = (double *)(void *)(out + 2 * n);
         uint32_t *order = (uint32_t *)(void *)(key + n);
-        shape = crpfb__front_end_shape_estimate(z, n, key);
+        const int real_input = det->cfg.front_end.real_input != 0;
+        shape = crpfb__front_end_shape_estimate(z, n, real_input, key);
         det->front_end_shape = shape;
-        crpfb__front_end_ranked(shape, z, n, key, order, out);
+        crpfb__front_end_ranked(shape, z, n, real_input, key, order, out);
         return out;
     }
 #endif

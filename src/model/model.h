@@ -36,13 +36,15 @@ crpfb_status crpfb__model_check(const crpfb_config *cfg);
 int crpfb__front_end_active(const crpfb_config *cfg);
 void crpfb__front_end(double shape, const crpfb_real *z, size_t n, crpfb_real *out);
 /* The adaptive front end (CRPFB_FRONT_END_ANY_SHAPE builds only): the shape
- * of circular CGG noise that best explains the window, in [0.5, 1], with
- * key[i] = log |z_i|^2 (-HUGE_VAL for a zero); then each sample's phase
- * times q^(2 shape - 1), q the Rayleigh quantile of its amplitude's rank
+ * of circular CGG noise (real_input: of a real variate times a phasor) that
+ * best explains the window, in [0.5, 1], with key[i] = log |z_i|^2
+ * (-HUGE_VAL for a zero); then each sample's phase times q^(2 shape - 1), q
+ * the Rayleigh (real_input: half-normal) quantile of its amplitude's rank
  * (order: n indices of scratch), scaled to unit mean power. */
-double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *key);
-void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,
-                             uint32_t *order, crpfb_real *out);
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, int real_input,
+                                       double *key);
+void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, int real_input,
+                             const double *key, uint32_t *order, crpfb_real *out);
 
 /* The whitening stage (whiten.c). The biased autocorrelation r[0..p]
  * (complex, 2(p+1) doubles) of n samples; the prediction-error filter of r

@@ -16,7 +16,7 @@ import pytest
 
 import crpfb
 from crpfb import archive, signals
-from crpfb.recordings import RecordingError, open_recording
+from crpfb.recordings import RecordingError, mix_down, open_recording
 
 FILTERS = 64            # small bank (the threshold table has sim2 at M = 64)
 WINDOW = 512            # sim2: K * L
@@ -384,6 +384,28 @@ def test_beyond_preset_equals_cli(cli, client, recordings):
     for bad in ("beyond_paper", "SIM2", "", None, 2, "best-sim4", "best-"):
         with pytest.raises(ValueError, match="preset must be one of sim1, sim2, sim3, best, "):
             archive.settings(bad)
+
+
+def test_best_preset_reads_audio_as_real(cli, client, recordings):
+    """best-sim2 (the adaptive front end): crpfb-detect and the archive both
+    tell it that the audio file's samples are real (front_end_real_input) and
+    the complex files' not, so their tables agree; and the audio's first
+    window is what a Detector told so computes, not what one read as circular
+    noise does (there the shape would be 0.5 in every window)."""
+    opts = dict(preset="best-sim2", hop=128, normalise="none", mix=300.0, threshold=1e6)
+    table, want = run_both(cli, client, recordings, **opts)
+    wav = [p for p in recordings if p.endswith(".wav")][0]
+    rec = open_recording(wav)
+    z = mix_down(rec.read(0, 512)[:, 0], 0, 300.0 / rec.sample_rate)
+    first = [w for w in want if w["channel"] == 0 and w["start"] == 0
+             and w["frame"]["scale"] == rec.sample_rate / 512][0]
+    told = crpfb.Detector(crpfb.Config.best("sim2", filters=FILTERS, front_end_real_input=1),
+                          threshold=np.inf).process(z, if_curve=False)
+    circ = crpfb.Detector(crpfb.Config.best("sim2", filters=FILTERS),
+                          threshold=np.inf).process(z, if_curve=False)
+    assert told.metric == pytest.approx(first["metric"], rel=1e-6)
+    assert circ.front_end_shape == 0.5 and told.front_end_shape > 0.5
+    assert circ.metric != pytest.approx(first["metric"], rel=1e-3)
 
 
 # -- the integer rule ------------------------------------------------------------------

@@ -239,3 +239,96 @@ def test_adaptive_amplitudes_are_rayleigh_scores():
         q *= np.sqrt(512 / np.sum(q ** 2))
         np.testing.assert_allclose(np.sort(np.abs(g)), q, rtol=1e-9)
         assert np.argmax(np.abs(g)) == np.argmax(np.abs(z)) or s == 0.5
+
+
+# ---- real input (front_end_real_input = 1: audio mixed to baseband) -------------------
+
+
+def _real_gg_mixed(rng, n, shape, turns=0.1416):
+    """A real variate of density ~ exp(-(alpha x^2)^s) (x^2 = g^(1/s), g ~
+    Gamma(1/(2s))), times the phasor exp(-2 pi i turns n): what crpfb-detect
+    makes of real samples with --mix."""
+    x = rng.gamma(0.5 / shape, 1.0, n) ** (0.5 / shape) * rng.choice([-1.0, 1.0], n)
+    return x * np.exp(-2j * np.pi * turns * np.arange(n))
+
+
+def _var_log_shape_real(v):
+    """The shape whose real variate has Var(log x^2) = trigamma(1/(2s)) / s^2 = v
+    (brentq on scipy's trigamma: independent of the library's table)."""
+    from scipy.optimize import brentq
+    from scipy.special import polygamma
+    f = lambda s: polygamma(1, 1 / (2 * s)) / s ** 2 - v  # noqa: E731
+    if f(0.5) <= 0:
+        return 0.5
+    if f(1.0) >= 0:
+        return 1.0
+    return brentq(f, 0.5, 1.0, xtol=1e-12)
+
+
+@pytest.mark.parametrize("shape", [1.0, 0.75, 0.5])
+def test_real_input_shape_is_the_moment_estimate(any_lib, shape):
+    lib = any_lib
+    rng = np.random.default_rng([int(shape * 100), 6])
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64, front_end_adaptive=1,
+                                           front_end_real_input=1), lib=lib, threshold=np.inf)
+    circ = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=64, front_end_adaptive=1), lib=lib,
+                          threshold=np.inf)
+    got = []
+    for _ in range(20):
+        z = _real_gg_mixed(rng, 512, shape) * 10 ** rng.uniform(-3, 3)
+        zz = z.astype(np.complex64 if lib.dtype == np.float32 else np.complex128)
+        a2 = np.abs(zz.astype(np.complex128)) ** 2
+        x = np.log(a2[a2 > 0])
+        se = np.sqrt((np.mean((x - x.mean()) ** 4) - np.var(x) ** 2) / x.size)
+        want = _var_log_shape_real(float(np.var(x, ddof=1) - se))
+        r = det.process(z, if_curve=False)
+        assert r.front_end_shape == pytest.approx(want, abs=2e-3)
+        got.append(r.front_end_shape)
+        # read as circular noise, any real input looks heavier than CGG(0.5)
+        assert circ.process(z, if_curve=False).front_end_shape == 0.5
+    # the standard error taken off is larger for a real variate (about 0.55
+    # on 512 samples, a third of the table's span): between the ends the
+    # estimate leans towards the Gaussian (0.97 at s = 0.75), so only the ends
+    # are held to the band
+    if shape in (1.0, 0.5):
+        assert shape - 0.03 <= np.median(got) <= shape + 0.15
+
+
+@pytest.mark.parametrize("index", range(4))
+def test_real_input_matches_reference(any_lib, index):
+    lib = any_lib
+    cfg, _ = random_case(index)
+    rng = np.random.default_rng([index, 61])
+    s, _ = signals.s1(rng, 1.0, -6.0)
+    z = _real_gg_mixed(rng, s.size, 0.8) + s
+    cfg = dict(cfg, front_end_shape=0.0, front_end_adaptive=1, front_end_real_input=1)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **cfg), lib=lib, threshold=np.inf)
+    got = det.process(z, if_curve=False)
+    want = ref.run(ref.RefConfig.sim2(**cfg), z)
+    tol = 2e-4 if lib.dtype == np.float32 else 1e-7
+    assert got.front_end_shape == pytest.approx(ref.shape_estimate(z, True), abs=2e-3)
+    assert 0.5 < got.front_end_shape
+    assert got.metric == pytest.approx(want.metric, rel=max(tol, 2e-3))
+    assert list(got.winner) == list(want.winner)
+
+
+def test_real_input_amplitudes_are_half_normal_scores():
+    """The reference's amplitudes for real input: the half-normal quantiles
+    of the ranks (scipy's halfnorm.ppf, another route than ndtri), raised
+    to 2s - 1, scaled to unit power; the phases kept."""
+    from scipy.stats import halfnorm
+    rng = np.random.default_rng(8)
+    for shape in (1.0, 0.6):
+        z = _real_gg_mixed(rng, 512, shape) * 1e-2
+        g = ref.front_end(z, 0.0, adaptive=True, real_input=True)
+        s = ref.shape_estimate(z, True)
+        np.testing.assert_allclose(np.angle(g * np.conj(z)), 0, atol=1e-9)
+        q = halfnorm.ppf((np.arange(512) + 0.5) / 512) ** (2 * s - 1)
+        q *= np.sqrt(512 / np.sum(q ** 2))
+        np.testing.assert_allclose(np.sort(np.abs(g)), q, rtol=1e-9)
+
+
+def test_real_input_bad_refused(lib):
+    with pytest.raises(crpfb.CrpfbError) as e:
+        crpfb.Config.sim2(lib=lib, front_end_adaptive=1, front_end_real_input=2).check()
+    assert e.value.name == "CRPFB_E_FRONT_END"

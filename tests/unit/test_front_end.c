@@ -45,6 +45,17 @@ static void test_refusals(void **state)
     cfg.front_end.adaptive = 1; /* the front end's segment, and each sample's key and rank */
     assert_int_equal(crpfb_workspace_size(&cfg),
                      FE_BYTES + 512 * (sizeof(double) + sizeof(uint32_t)));
+    /* real_input: 0 or 1, with or without a front end (only the adaptive one
+     * reads it), and it costs nothing */
+    cfg.front_end.real_input = 1;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    assert_int_equal(crpfb_workspace_size(&cfg),
+                     FE_BYTES + 512 * (sizeof(double) + sizeof(uint32_t)));
+    cfg.front_end.real_input = 2;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FRONT_END);
+    small_sim2(&cfg, 0.0);
+    cfg.front_end.real_input = 1;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
 }
 
 static void test_workspace(void **state)

@@ -251,6 +251,9 @@ int main(int argc, char **argv)
         input_close(&in);
         return 1;
     }
+    /* real samples (audio, SigMF r*): mixed, their amplitudes stay a real
+     * variate's, which the adaptive front end must know to read the noise */
+    cfg.front_end.real_input = in.type == SAMPLE_REAL;
     file_rate = in.rate > 0 ? in.rate : (o.rate > 0 ? o.rate : cfg.sample_rate);
     if (o.rate == 0 && file_rate != cfg.sample_rate) {
         fprintf(stderr,

@@ -93,7 +93,7 @@ CONFIG_SPEC = (
     ("filters", U32), ("particles", U32), ("f_min", F64), ("f_max", F64), ("c_min", F64),
     ("c_max", F64), ("prior", I32), ("sigma_v", F64), ("q", U32), ("seed", U64),
     ("algorithm", I32), ("evaluation", I32),
-    ("front_end", (("shape", F64), ("adaptive", U32))),
+    ("front_end", (("shape", F64), ("adaptive", U32), ("real_input", U32))),
     ("grid", (("df", F64), ("dc", F64))),
     ("followup", (("candidates", U32), ("spans", U32), ("freq_cells", U32),
                   ("chirp_cells", U32), ("levels", U32), ("whole", U32),

@@ -249,16 +249,19 @@ def file_rate(rec, spec):
 _local = threading.local()
 
 
-def _stream(spec, channels):
+def _stream(spec, channels, real_input=False):
+    """real_input: the file holds real samples (audio), whose amplitudes the
+    adaptive front end reads as a real variate's (as crpfb-detect does)."""
     from .binding import Config
     from .stream import Stream
 
     cache = _local.__dict__.setdefault("streams", {})
-    key = (tuple(sorted(spec["config"].items())), spec["hop"], spec["normalise"],
+    config = dict(spec["config"], front_end_real_input=int(real_input))
+    key = (tuple(sorted(config.items())), spec["hop"], spec["normalise"],
            spec["threshold"], spec["threads"], channels)
     s = cache.get(key)
     if s is None:
-        s = Stream(Config.default(**spec["config"]), channels=channels, hop=spec["hop"],
+        s = Stream(Config.default(**config), channels=channels, hop=spec["hop"],
                    normalise=spec["normalise"], threshold=spec["threshold"],
                    threads=spec["threads"])
         cache[key] = s
@@ -328,7 +331,7 @@ def run_task(task, spec):
     step = spec["mix"] / rate
     channels = list(range(rec.channels)) if spec["channel"] is None else [spec["channel"]]
     W, H = spec["window"], spec["hop"]
-    s = _stream(spec, len(channels))
+    s = _stream(spec, len(channels), rec.format == "audio")
     s0 = task.first * H
     end = rec.samples if task.tail else (task.stop - 1) * H + W
     windows = []

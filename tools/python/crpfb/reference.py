@@ -67,6 +67,7 @@ class RefConfig:
     chain_jump_c: int = 0
     front_end_shape: float = 0.0  # 0 or 1: linear; [0.5, 1): CGG(s) front end
     front_end_adaptive: int = 0   # 1 (with shape 0): the shape estimated per window
+    front_end_real_input: int = 0  # 1: samples a real signal times a phasor (audio, mixed)
     followup_whole: int = 0       # 1: the follow-up's whole-block level
     whiten_order: int = 0         # prediction order of the whitening stage (0: off)
     whiten_memory: int = 0        # windows its background remembers (0: 64)
@@ -498,13 +499,14 @@ def run_block(cfg, zb, p, record_all=False):
     return fwd if record_all else fwd[:6]
 
 
-def shape_estimate(z):
+def shape_estimate(z, real_input=False):
     """The adaptive front end's shape: the CGG shape s in [0.5, 1] whose
     Var(log |w|^2) = trigamma(1/s) / s^2 equals the window's sample variance
     of log |z|^2 (zeros left out) less one standard error of that variance,
     sqrt((m4 - var^2) / n) with m4 the fourth central moment, by bisection on
     scipy's trigamma (the library interpolates a table; they agree to about
-    1e-3). Fewer than 8 nonzero samples: 1."""
+    1e-3). real_input: the real family's trigamma(1/(2s)) / s^2 instead.
+    Fewer than 8 nonzero samples: 1."""
     from scipy.special import polygamma
     a2 = np.abs(np.asarray(z, dtype=np.complex128)) ** 2
     x = np.log(a2[a2 > 0])
@@ -513,7 +515,8 @@ def shape_estimate(z):
     d = x - x.mean()
     var, m4 = float(np.mean(d ** 2)), float(np.mean(d ** 4))
     v = float(np.var(x, ddof=1)) - math.sqrt(max(m4 - var * var, 0.0) / x.size)
-    var_of = lambda s: float(polygamma(1, 1.0 / s)) / s ** 2  # noqa: E731
+    k = 2.0 if real_input else 1.0
+    var_of = lambda s: float(polygamma(1, 1.0 / (k * s))) / s ** 2  # noqa: E731
     if v >= var_of(0.5):
         return 0.5
     if v <= var_of(1.0):
@@ -525,20 +528,27 @@ def shape_estimate(z):
     return 0.5 * (lo + hi)
 
 
-def front_end(z, shape, adaptive=False):
+def front_end(z, shape, adaptive=False, real_input=False):
     """The front end matched to circular CGG noise of this shape
     (crpfb_config.front_end_shape): z |z|^(2 shape - 2), 0 where z = 0,
     scaled to unit mean power over the window; z itself for shape 0 or 1.
     adaptive: shape_estimate(z)'s shape s, 1 included; each nonzero sample's
     phase times q^(2 s - 1), q = sqrt(-log(1 - (k + 0.5) / n_nonzero)) the
-    Rayleigh amplitude of its rank k (by |z|, ties by index)."""
+    Rayleigh amplitude of its rank k (by |z|, ties by index); real_input:
+    the half-normal amplitude -ndtri((1 - (k + 0.5) / n_nonzero) / 2) and
+    the real family's shape."""
     z = np.asarray(z, dtype=np.complex128)
     a = np.abs(z)
     if adaptive:
-        shape = shape_estimate(z)
+        shape = shape_estimate(z, real_input)
         nz = np.flatnonzero(a > 0)
         order = nz[np.lexsort((nz, np.log(a[nz] ** 2)))]
-        q = np.sqrt(-np.log1p(-(np.arange(nz.size) + 0.5) / max(nz.size, 1)))
+        p = (np.arange(nz.size) + 0.5) / max(nz.size, 1)
+        if real_input:
+            from scipy.special import ndtri
+            q = -ndtri(0.5 - 0.5 * p)
+        else:
+            q = np.sqrt(-np.log1p(-p))
         g = np.zeros_like(z)
         g[order] = z[order] / a[order] * q ** (2.0 * shape - 1.0)
     elif not 0.0 < shape < 1.0:
@@ -811,7 +821,7 @@ def run(cfg, z, background=None):
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
     real = background.real if background is not None else None
     z = front_end(whiten(cfg, z, background, real), cfg.front_end_shape,
-                  cfg.front_end_adaptive).reshape(P, K, L)
+                  cfg.front_end_adaptive, cfg.front_end_real_input).reshape(P, K, L)
     M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
     costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)
