@@ -392,11 +392,11 @@ def test_best_preset_reads_audio_as_real(cli, client, recordings):
     the complex files' not, so their tables agree; and the audio's first
     window is what a Detector told so computes, not what one read as circular
     noise does (there the shape would be 0.5 in every window)."""
-    opts = dict(preset="best-sim2", hop=128, normalise="none", mix=300.0, threshold=1e6)
+    opts = dict(preset="best-sim2", hop=128, normalise="none", mix=100.0, threshold=1e6)
     table, want = run_both(cli, client, recordings, **opts)
     wav = [p for p in recordings if p.endswith(".wav")][0]
     rec = open_recording(wav)
-    z = mix_down(rec.read(0, 512)[:, 0], 0, 300.0 / rec.sample_rate)
+    z = mix_down(rec.read(0, 512)[:, 0], 0, 100.0 / rec.sample_rate)
     first = [w for w in want if w["channel"] == 0 and w["start"] == 0
              and w["frame"]["scale"] == rec.sample_rate / 512][0]
     told = crpfb.Detector(crpfb.Config.best("sim2", filters=FILTERS, front_end_real_input=1),

@@ -189,11 +189,12 @@ def plot(fs, x, segs, snr, seed, path):
 
 def compare(presets, seeds):
     """The same noisy recordings through several presets: one markdown table."""
-    print(f"`python3 tools/paper/recording.py --presets {','.join(presets)} --seeds {seeds}`")
+    print(f"`python3 tools/paper/recording.py --presets '{','.join(presets)}' --seeds {seeds}`")
     print()
     print("| calls at | preset | Pd (call windows) | false alarms / call-free windows | rate |")
     print("|---|---|---|---|---|")
-    results = {name: evaluate(seeds, ("--preset", name))[3] for name in presets}
+    # an entry may carry options of its own after the preset ("best-sim2 --whiten 4")
+    results = {name: evaluate(seeds, ("--preset", *name.split()))[3] for name in presets}
     for i, snr in enumerate(SNRS):
         for name in presets:
             r = results[name][i]
@@ -205,7 +206,8 @@ def compare(presets, seeds):
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--seeds", type=int, default=10, help="noise realisations per SNR")
-    p.add_argument("--presets", help="comma-separated crpfb-detect presets: print their table "
+    p.add_argument("--presets", help="comma-separated crpfb-detect presets, each optionally "
+                   "with options of its own ('sim2,best-sim2 --whiten 4'): print their table "
                    "side by side on the same noisy files (nothing written)")
     a = p.parse_args()
     if a.presets:
