@@ -22,8 +22,14 @@ def tool():
 
 @pytest.fixture(scope="session")
 def run(tool):
+    """The tool with these arguments. Without a --preset of their own the
+    tests run the paper's sim2 (what their references compute): the tool's
+    own default, best-sim2, has tests of its own (test_default_preset_*)."""
     def run_(*args, stdin=None):
-        return subprocess.run([str(tool), *map(str, args)], input=stdin, capture_output=True,
+        args = [str(a) for a in args]
+        if "--preset" not in args and not {"--help", "--version"} & set(args):
+            args = ["--preset", "sim2", *args]
+        return subprocess.run([str(tool), *args], input=stdin, capture_output=True,
                               timeout=300)
     return run_
 

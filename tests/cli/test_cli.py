@@ -155,6 +155,36 @@ def test_beyond_preset_equals_library(tmp_path, run, lib):
     assert r.returncode == 2 and b"--threshold" in r.stderr
 
 
+def test_default_preset_is_best_sim2(tmp_path, tool, lib):
+    """Without --preset the tool runs best-sim2 (crpfb_config_best_sim2) with
+    its table threshold; a real (audio) input is read as real."""
+    import subprocess
+    z = _noise(7, 1200, amp=0.6)
+    (tmp_path / "d.cf32").write_bytes(z.tobytes())
+    r = subprocess.run([str(tool), "--no-normalise", "--filters", "64", "--threshold", "60",
+                        str(tmp_path / "d.cf32")], capture_output=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    head = json.loads(r.stdout.decode().splitlines()[0])
+    assert head["settings"]["preset"] == "best-sim2"
+    det = crpfb.Detector(crpfb.Config.best("sim2", lib=lib, filters=64))
+    got = _lines(r)
+    assert got and all(g["metric"] == pytest.approx(det.metric(z[g["start"]:g["start"] + W]),
+                                                    rel=1e-6) for g in got)
+    r = subprocess.run([str(tool), str(tmp_path / "d.cf32")], capture_output=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    want = crpfb.threshold_lookup(crpfb.Config.best("sim2", lib=lib), 1e-3, method="auto")
+    head = json.loads(r.stdout.decode().splitlines()[0])
+    assert head["settings"]["threshold"] == pytest.approx(want, rel=1e-7)
+    x = np.random.default_rng(3).standard_normal(W).astype(np.float32)
+    wavfile.write(tmp_path / "a.wav", 512, x)
+    r = subprocess.run([str(tool), "--no-normalise", "--filters", "64", "--threshold", "60",
+                        str(tmp_path / "a.wav")], capture_output=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    real = crpfb.Detector(crpfb.Config.best("sim2", lib=lib, filters=64, front_end_real_input=1))
+    assert _lines(r)[0]["metric"] == pytest.approx(real.metric(x.astype(np.complex64)),
+                                                   rel=1e-6)
+
+
 def test_equals_library_and_refused_windows(tmp_path, run, lib):
     z = _noise(2, 3000, amp=0.6)
     (tmp_path / "z.cf32").write_bytes(z.tobytes())

@@ -33,8 +33,9 @@ def test_file_and_labels():
         assert abs(a - ea) < 6 and abs(b - eb) < 6
 
 
-def test_detections_against_labels(tool):
-    fs, x, segs, rows = recording.evaluate(seeds=1)
+@pytest.mark.parametrize("preset", ["sim2", "best-sim2"])
+def test_detections_against_labels(tool, preset):
+    fs, x, segs, rows = recording.evaluate(1, ("--preset", preset))
     by = {r["snr_db"]: r for r in rows}
     for r in rows:
         assert r["call_windows"] > 300 and r["call_free_windows"] > 400

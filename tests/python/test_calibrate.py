@@ -67,7 +67,7 @@ def test_detector_or_config_give_the_same_bits(lib, cfg):
 
 def test_archive_calibrates_with_the_same_call(lib, cfg):
     assert archive.calibrate(cfg, 260, 1e-3, quiet=True) == crpfb.calibrate(cfg, 260, 1e-3)
-    s = archive.settings(filters=FILTERS, calibrate_windows=260, pfa=1e-3)
+    s = archive.settings("sim2", filters=FILTERS, calibrate_windows=260, pfa=1e-3)
     assert s["threshold"] == crpfb.calibrate(cfg, 260, 1e-3)
 
 

@@ -27,8 +27,8 @@ void options_usage(FILE *f)
         "       an audio file (.wav, .flac, ...: real samples, mixed to complex baseband),\n"
         "       raw interleaved complex float32 (.cf32, .raw), or - for raw cf32 on stdin\n"
         "\n"
-        "  --preset NAME        detector configuration (default sim2): sim1, sim2, sim3\n"
-        "                       (the paper's); best-sim1, best-sim2, best-sim3 (the\n"
+        "  --preset NAME        detector configuration (default best-sim2): sim1, sim2,\n"
+        "                       sim3 (the paper's); best-sim1, best-sim2, best-sim3 (the\n"
         "                       best detectors, needing no noise model: adaptive front\n"
         "                       end and follow-up; best = best-sim2); beyond\n"
         "                       (crpfb_config_beyond_paper, front end for CGG(0.5):\n"
@@ -216,7 +216,7 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
     size_t window;
     int c, w;
     memset(o, 0, sizeof *o);
-    o->preset = "sim2";
+    o->preset = "best-sim2";
     o->channel = -1;
     o->pfa = 1e-3;
     o->noise_shape = 1.0;

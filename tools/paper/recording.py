@@ -6,9 +6,9 @@ CC0, see BM003.wav.description.txt) is labelled from the clean recording
 the calls sit at -7, -10 and -13 dB per complex sample, and each noisy file
 goes through
 
-    crpfb-detect --mix 72500 --rate 512 NOISY.wav
+    crpfb-detect --preset sim2 --mix 72500 --rate 512 NOISY.wav
 
-(mixed from 72.5 kHz to complex baseband, the samples read as taken at
+(the paper's sim2; --presets compares others on the same files; mixed from 72.5 kHz to complex baseband, the samples read as taken at
 512 Hz: the calls land within +-25 Hz of sim2's band centre). A window is a
 call window when at least 90 % of it lies inside a labelled call, call-free
 when it is at least 2 ms from every call; Pd is the fraction of call windows
@@ -212,10 +212,10 @@ def main():
     a = p.parse_args()
     if a.presets:
         return compare(a.presets.split(","), a.seeds)
-    fs, x, segs, rows = evaluate(a.seeds)
+    fs, x, segs, rows = evaluate(a.seeds, ("--preset", "sim2"))  # the paper's (not the default)
     RESULTS.mkdir(parents=True, exist_ok=True)
     out = dict(recording="tests/data/BM003.wav", sample_rate=fs, segments=segs, seeds=a.seeds,
-               command=f"crpfb-detect --mix {MIX:g} --rate {RATE:g} NOISY.wav", rows=rows)
+               command=f"crpfb-detect --preset sim2 --mix {MIX:g} --rate {RATE:g} NOISY.wav", rows=rows)
     (RESULTS / "recording.json").write_text(json.dumps(out, indent=1) + "\n")
     lines = ["# BM003.wav through crpfb-detect", "",
              f"`python3 tools/paper/recording.py --seeds {a.seeds}` ({a.seeds} noise realisations "
@@ -225,7 +225,11 @@ def main():
     for r in rows:
         lines.append(f"| {r['snr_db']} dB | {r['pd']:.3f} ({r['call_windows']}) | "
                      f"{r['false_alarms']} / {r['call_free_windows']} | {r['pfa']:.2e} |")
-    (RESULTS / "recording.md").write_text("\n".join(lines) + "\n")
+    # the sections after the table (events, presets, stages) are kept as they are
+    md = RESULTS / "recording.md"
+    old = md.read_text() if md.exists() else ""
+    rest = old[old.find("\n## "):] if "\n## " in old else ""
+    md.write_text("\n".join(lines) + "\n" + rest)
     print("\n".join(lines))
     plot(fs, x, segs, -10, 1, RESULTS / "recording_bm003.png")
 

@@ -181,7 +181,7 @@ def calibrate(cfg, windows, pfa=1e-3, noise_shape=1.0, quiet=False):
     return _calibrate(cfg, windows, pfa, noise_shape, quiet=quiet)
 
 
-def settings(preset="sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1.0,
+def settings(preset="best-sim2", *, hop=None, threshold=None, pfa=1e-3, noise_shape=1.0,
              calibrate_windows=None, normalise="floor", channel=None, rate=None, mix=0.0,
              threads=1, filters=None, quiet=False, **fields):
     """The settings every task runs with, as crpfb-detect's options: a plain
@@ -498,13 +498,14 @@ def _failed(files, results):
     return out
 
 
-def detect(paths, preset="sim2", *, range_bytes=None, cuts=None, client=None, workers=2,
+def detect(paths, preset="best-sim2", *, range_bytes=None, cuts=None, client=None, workers=2,
            on_error="raise", quiet=False, **options):
     """Run the detector over every file; a pandas DataFrame of COLUMNS, rows in
     file order, then by start and channel (the order of crpfb-detect's lines).
 
-    preset and options are crpfb-detect's, by name: preset ("sim1", "sim2",
-    "sim3", "best", "best-sim1", "best-sim2", "best-sim3", "beyond"), hop,
+    preset and options are crpfb-detect's, by name and default: preset ("sim1",
+    "sim2", "sim3", "best", "best-sim1", "best-sim2" (the default), "best-sim3",
+    "beyond"), hop,
     threshold, pfa, noise_shape, calibrate_windows,
     normalise ("floor", "energy", "none"), channel, rate, mix, threads,
     filters (and other crpfb_config fields). range_bytes or cuts ({path:
@@ -566,7 +567,7 @@ def _part_to_parquet(job, spec):
     return str(path)
 
 
-def detect_to_parquet(paths, out_dir, preset="sim2", *, range_bytes=None, cuts=None,
+def detect_to_parquet(paths, out_dir, preset="best-sim2", *, range_bytes=None, cuts=None,
                       client=None, workers=2, on_error="raise", quiet=False, **options):
     """As detect, but each task writes its rows to out_dir/part-NNNNNN.parquet
     on the worker (out_dir on a file system every worker and the client see),
