@@ -109,6 +109,19 @@ def test_flowgraph_events_equal_cli(tmp_path, run, gr_python):
     _check(out, want)
 
 
+def test_flowgraph_default_preset_equals_cli_default(tmp_path, tool, gr_python):
+    """Neither told a preset: the block and crpfb-detect both run best-sim2."""
+    z = _calls(_noise(22, 7000) * np.float32(2.0), 512.0, [(1500, 3000), (5000, 7000)], f0=30.0)
+    src = tmp_path / "z.cf32"
+    src.write_bytes(z.tobytes())
+    r = subprocess.run([str(tool), "--filters", "64", "--threshold", "120", "--events-only",
+                        str(src)], capture_output=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    want = _of(_all(r), "event")
+    assert want and _all(r)[0]["settings"]["preset"] == "best-sim2"
+    _check(_flowgraph(gr_python, src, filters=64, threshold=120.0), want)
+
+
 def test_flowgraph_at_another_rate_and_centre(tmp_path, run, gr_python):
     """A SigMF recording at 1024 Hz around 1 MHz, read by crpfb-detect with
     --rate 512; the block told samp_rate 1024 and center_freq 1e6, the

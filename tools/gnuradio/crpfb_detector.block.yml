@@ -11,9 +11,9 @@ parameters:
 - id: preset
   label: Preset
   dtype: enum
-  default: "'sim2'"
-  options: ["'sim1'", "'sim2'", "'sim3'", "'beyond'"]
-  option_labels: [sim1, sim2, sim3, beyond]
+  default: "'best-sim2'"
+  options: ["'best-sim2'", "'best-sim1'", "'best-sim3'", "'sim1'", "'sim2'", "'sim3'", "'beyond'"]
+  option_labels: [best-sim2, best-sim1, best-sim3, sim1, sim2, sim3, beyond]
 - id: threshold
   label: Threshold (0 = the table's at Pfa)
   dtype: real

@@ -15,7 +15,8 @@ port and as a stream tag.
     tb.run()
 
 Parameters (crpfb-detect's options, the same names as archive.settings):
-preset ("sim1", "sim2", "sim3", "beyond"), filters (0: the preset's),
+preset ("best-sim2", the default as in crpfb-detect; "best-sim1", "best-sim3",
+"sim1", "sim2", "sim3", "beyond"), filters (0: the preset's),
 threshold (None: the table's for pfa; "beyond" needs one), pfa, hop (0: a
 quarter window), normalise ("floor", "energy", "none"), samp_rate (the
 flowgraph's rate, Hz: the samples are read as taken at the preset's rate,
@@ -104,7 +105,7 @@ if gr is not None:
         complex64 in and out unchanged, events on the "events" message port
         and as "crpfb_event" stream tags."""
 
-        def __init__(self, preset: str = "sim2", threshold: Optional[float] = None,
+        def __init__(self, preset: str = "best-sim2", threshold: Optional[float] = None,
                      pfa: float = 1e-3, hop: int = 0, samp_rate: float = 0.0,
                      center_freq: float = 0.0, filters: int = 0,
                      normalise: str = "floor") -> None:
