@@ -145,6 +145,17 @@ def _var_log_shape(v):
     return brentq(f, 0.5, 1.0, xtol=1e-12)
 
 
+def _log_variance_less_se(z, lib):
+    """The statistic the estimate reads: the sample variance of log |z|^2 of
+    the samples as the library holds them (zeros left out) less one standard
+    error of it, sqrt((m4 - var^2) / n)."""
+    zz = z.astype(np.complex64 if lib.dtype == np.float32 else np.complex128)
+    a2 = np.abs(zz.astype(np.complex128)) ** 2
+    x = np.log(a2[a2 > 0])
+    se = np.sqrt((np.mean((x - x.mean()) ** 4) - np.var(x) ** 2) / x.size)
+    return float(np.var(x, ddof=1) - se)
+
+
 @pytest.mark.parametrize("shape", [1.0, 0.85, 0.7, 0.5, 0.3])
 def test_adaptive_shape_is_the_moment_estimate(any_lib, shape):
     lib = any_lib
@@ -155,11 +166,7 @@ def test_adaptive_shape_is_the_moment_estimate(any_lib, shape):
     for _ in range(20):
         z = signals.cgg_noise(rng, 512, shape) * 10 ** rng.uniform(-3, 3)
         z[rng.integers(0, 512, 2)] = 0  # zeros are left out of the estimate
-        zz = z.astype(np.complex64 if lib.dtype == np.float32 else np.complex128)
-        a2 = np.abs(zz.astype(np.complex128)) ** 2
-        x = np.log(a2[a2 > 0])
-        se = np.sqrt((np.mean((x - x.mean()) ** 4) - np.var(x) ** 2) / x.size)
-        want = _var_log_shape(float(np.var(x, ddof=1) - se))
+        want = _var_log_shape(_log_variance_less_se(z, lib))
         r = det.process(z, if_curve=False)
         # the library interpolates an 11-point table of trigamma linearly
         assert r.front_end_shape == pytest.approx(want, abs=2e-3)
@@ -276,11 +283,7 @@ def test_real_input_shape_is_the_moment_estimate(any_lib, shape):
     got = []
     for _ in range(20):
         z = _real_gg_mixed(rng, 512, shape) * 10 ** rng.uniform(-3, 3)
-        zz = z.astype(np.complex64 if lib.dtype == np.float32 else np.complex128)
-        a2 = np.abs(zz.astype(np.complex128)) ** 2
-        x = np.log(a2[a2 > 0])
-        se = np.sqrt((np.mean((x - x.mean()) ** 4) - np.var(x) ** 2) / x.size)
-        want = _var_log_shape_real(float(np.var(x, ddof=1) - se))
+        want = _var_log_shape_real(_log_variance_less_se(z, lib))
         r = det.process(z, if_curve=False)
         assert r.front_end_shape == pytest.approx(want, abs=2e-3)
         got.append(r.front_end_shape)
