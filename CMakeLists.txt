@@ -94,7 +94,8 @@ endif()
 # same files for the Makefile build). The kernels are one file per
 # instruction set: x86-64 builds every x86 file with its own flags (the CPU
 # is probed at crpfb_init), AArch64 the NEON file, other targets (Cortex-M)
-# only the scalar one.
+# only the scalar one; a Cortex-M55 or M85 (Helium) the MVE file too (empty
+# unless the flags give MVE-F).
 set(CRPFB_SRC_CORE    src/core/status.c src/core/workspace.c)
 set(CRPFB_SRC_DETECTOR src/detector/check.c src/detector/detector.c src/detector/fields.c
                        src/detector/kernel_select.c src/detector/presets.c src/detector/registry.c
@@ -107,6 +108,7 @@ set(CRPFB_SRC_KERNELS src/kernels/dispatch.c src/kernels/kernels_scalar.c src/ke
 set(CRPFB_SRC_KERNELS_X86  src/kernels/cpu_x86.c src/kernels/kernels_sse2.c
                            src/kernels/kernels_avx2.c src/kernels/kernels_avx512.c)
 set(CRPFB_SRC_KERNELS_NEON src/kernels/kernels_neon.c)
+set(CRPFB_SRC_KERNELS_MVE  src/kernels/kernels_mve.c)
 set(CRPFB_SRC_RNG     src/rng/rng.c)
 set(CRPFB_SRC_STATS   src/stats/gev.c src/stats/threshold.c src/stats/threshold_table.c
                       src/stats/calibrate.c src/stats/hull.c)
@@ -124,6 +126,8 @@ if(_crpfb_cpu MATCHES "^(x86_64|amd64)$")
   set(CRPFB_WIDE_KERNELS src/kernels/kernels_avx2.c src/kernels/kernels_avx512.c)
 elseif(_crpfb_cpu MATCHES "^(aarch64|arm64)$")
   list(APPEND CRPFB_SOURCES ${CRPFB_SRC_KERNELS_NEON})
+elseif(_crpfb_cpu MATCHES "^cortex-m(55|85)$")
+  list(APPEND CRPFB_SOURCES ${CRPFB_SRC_KERNELS_MVE})
 endif()
 file(GLOB CRPFB_PUBLIC_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/include/crpfb/*.h")
 

@@ -28,8 +28,10 @@ M4_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 # M4_CONFIG=file.h: a CRPFB_CONFIG_FILE for the firmware library and images
 M4_CONFIG ?=
 M4_CONFIG_DEF := $(if $(M4_CONFIG),-DCRPFB_CONFIG_FILE='"$(abspath $(M4_CONFIG))"')
-# the M4 compiles only its own kernel (the scalar one)
-M4_LIB_SRC    := $(call crpfb_sources_for,other)
+# the M4 compiles only its own kernel (the scalar one); M4_SRC_ARCH=mve adds
+# the Helium one (the M55 build, mk/firmware_m55.mk)
+M4_SRC_ARCH   ?= other
+M4_LIB_SRC    := $(call crpfb_sources_for,$(M4_SRC_ARCH))
 M4_LIB_CFLAGS := $(M4_ARCH) $(WARN) -ffp-contract=fast -fno-math-errno \
                  -ffunction-sections -fdata-sections -fstack-usage -Wstack-usage=512 \
                  -Iinclude -Isrc -DCRPFB_MAX_THREADS=1 $(M4_CONFIG_DEF) $(M4_EXTRA_CFLAGS)
@@ -43,7 +45,7 @@ M4_LDLIBS     := -lm -lc -lgcc
 # The LFM correlation kernel is about 90 % of the instructions of a window;
 # unrolling its sample loop removes the register copies of the recurrence and
 # the loop overhead (-24 % instructions for +0.1 KiB of code at -O2).
-M4_KERNEL_SRC    ?= src/kernels/kernels_scalar.c
+M4_KERNEL_SRC    ?= src/kernels/kernels_scalar.c $(filter %/kernels_mve.c,$(M4_LIB_SRC))
 M4_KERNEL_CFLAGS ?= -funroll-loops
 
 # Library variants, $(M4_BUILD)/<name>/libcrpfb.a:

@@ -64,7 +64,7 @@ m55-fft-bench: $(M55_BUILD)/fft_bench.elf
 # The whole firmware on the M55 (firmware.mk's build with this core, board
 # and timer), the golden vectors under QEMU: the library's own FFT, and with
 # CRPFB_WITH_CMSIS_FFT on CMSIS-DSP's Helium one (tests/configs/m4_cmsis.h).
-M55_FW_ARGS = M4_ARCH="$(M55_ARCH)" QEMU_M4="$(QEMU_M55)" M4_APP_EXTRA=-DCRPFB_PORT_SYSTICK \
+M55_FW_ARGS = M4_ARCH="$(M55_ARCH)" QEMU_M4="$(QEMU_M55)" M4_APP_EXTRA=-DCRPFB_PORT_SYSTICK M4_SRC_ARCH=mve \
               M4_LDFLAGS="$(M55_ARCH) -nostartfiles -T$(M55_PORT)/mps3_an547.ld"
 .PHONY: m55-firmware-test m55-firmware-test-cmsis m55-grid-compare
 m55-firmware-test:

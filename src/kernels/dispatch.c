@@ -17,6 +17,8 @@ const crpfb__kernels *crpfb__kernels_get(crpfb_kernel k)
         return &crpfb__kernels_sse2;
 #elif defined(CRPFB__KERNELS_NEON)
         return &crpfb__kernels_neon;
+#elif defined(CRPFB__KERNELS_MVE)
+        return &crpfb__kernels_mve; /* M-profile: the build has it, no probe */
 #else
         return &crpfb__kernels_scalar;
 #endif
@@ -34,6 +36,10 @@ const crpfb__kernels *crpfb__kernels_get(crpfb_kernel k)
     case CRPFB_KERNEL_NEON:
         return &crpfb__kernels_neon;
 #endif
+#ifdef CRPFB__KERNELS_MVE
+    case CRPFB_KERNEL_MVE:
+        return &crpfb__kernels_mve;
+#endif
     default:
         return NULL;
     }
@@ -46,8 +52,8 @@ int crpfb_kernel_available(crpfb_kernel k)
 
 const char *crpfb_kernel_name(crpfb_kernel k)
 {
-    static const char *const names[CRPFB_KERNEL_COUNT] = {"auto", "scalar", "sse2",
-                                                          "avx2", "avx512", "neon"};
+    static const char *const names[CRPFB_KERNEL_COUNT] = {"auto", "scalar", "sse2", "avx2",
+                                                          "avx512", "neon",   "mve"};
     if ((unsigned)k >= CRPFB_KERNEL_COUNT)
         return "unknown";
     return names[k];

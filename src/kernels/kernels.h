@@ -28,11 +28,16 @@
 
 /* Which tables this target compiles. x86-64 builds list every x86 file
  * (each with its own -m flags: mk/sources.mk, CMakeLists.txt), AArch64 the
- * NEON one; every build has the scalar one. CRPFB_NO_SIMD keeps only it. */
+ * NEON one, an M-profile core with Helium floating point (MVE-F, e.g. the
+ * Cortex-M55) the MVE one, in float builds; every build has the scalar one.
+ * CRPFB_NO_SIMD keeps only it. */
 #if !defined(CRPFB_NO_SIMD) && (defined(__x86_64__) || defined(_M_X64)) && defined(__GNUC__)
 #define CRPFB__KERNELS_X86 1
 #elif !defined(CRPFB_NO_SIMD) && defined(__aarch64__) && defined(__ARM_NEON) && defined(__GNUC__)
 #define CRPFB__KERNELS_NEON 1
+#elif !defined(CRPFB_NO_SIMD) && !defined(CRPFB_DOUBLE) && defined(__ARM_FEATURE_MVE) &&         \
+    (__ARM_FEATURE_MVE & 2) && defined(__GNUC__)
+#define CRPFB__KERNELS_MVE 1
 #endif
 
 /* The widest kernel's lanes: two 64-byte vectors of float (AVX-512). The
@@ -43,6 +48,9 @@
 #endif
 #if defined(CRPFB__KERNELS_NEON) && (CRPFB_LANES % 8) != 0
 #error "CRPFB_LANES must be a multiple of 8 on AArch64 (two NEON vectors of float)"
+#endif
+#if defined(CRPFB__KERNELS_MVE) && (CRPFB_LANES % 4) != 0
+#error "CRPFB_LANES must be a multiple of 4 with Helium (one MVE vector of float)"
 #endif
 
 /* Most lanes a kernel's normals4 stores for a count of 1 (the AVX-512
@@ -108,6 +116,21 @@ extern const crpfb__kernels crpfb__kernels_avx512;
 #endif
 #ifdef CRPFB__KERNELS_NEON
 extern const crpfb__kernels crpfb__kernels_neon;
+#endif
+#ifdef CRPFB__KERNELS_MVE
+extern const crpfb__kernels crpfb__kernels_mve;
+/* The scalar table's entries that the MVE table shares (kernels_scalar.c
+ * exports them under these names only in MVE builds). */
+void crpfb__scalar_normals4(const crpfb__normals_args *a, crpfb_real *const v[4]);
+void crpfb__scalar_powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts,
+                            crpfb_real dc, int32_t j0, uint32_t rows, const crpfb_real *tab,
+                            crpfb_real *map, crpfb_real *work);
+void crpfb__scalar_map_costs(const uint32_t *idx, size_t M, const crpfb_real *map, crpfb_real E,
+                             crpfb_real *cost);
+void crpfb__scalar_offset_sums(const crpfb_real *yr, const crpfb_real *yi, const crpfb_real *chirp,
+                               const crpfb_real *freq, uint32_t nf, uint32_t Lp, crpfb_real *rows,
+                               crpfb_real *out);
+void crpfb__scalar_chain_rotate(const crpfb_real *z, uint32_t n, const double *st, crpfb_real *y);
 #endif
 
 /* The table of kernel k, or NULL when it is not compiled in or the CPU

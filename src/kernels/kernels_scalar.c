@@ -12,4 +12,19 @@
 #include "kernels/powermap_body.h"
 #endif
 
+#ifdef CRPFB__KERNELS_MVE
+/* The MVE table (kernels_mve.c) has Helium code for the LFM correlation and
+ * the energies only; it shares these entries, under external names. */
+#define CRPFB__SHARE(fn) extern __typeof__(fn) crpfb__scalar_##fn __attribute__((alias(#fn)))
+CRPFB__SHARE(normals4);
+#if CRPFB_WITH_GRID
+CRPFB__SHARE(powermap);
+CRPFB__SHARE(map_costs);
+#endif
+#if CRPFB_WITH_FOLLOWUP
+CRPFB__SHARE(offset_sums);
+CRPFB__SHARE(chain_rotate);
+#endif
+#endif
+
 const crpfb__kernels crpfb__kernels_scalar = {CRPFB_KERNEL_SCALAR, lfm_correlate, normals4, energies, CRPFB__GRID_KERNELS(powermap, map_costs), CRPFB__FOLLOWUP_KERNELS(offset_sums, chain_rotate)};

@@ -10,6 +10,9 @@
  *   output: one line per vector, then key=value lines (workspace bytes of
  *           the paper's configurations, timer ticks and instructions per
  *           window for the vectors marked `measure`, stack high-water mark).
+ *   kernels: every vector with crpfb_init's kernel (keys m4.<vector>.*),
+ *           then again with each other kernel the build has (keys
+ *           m4.<kernel>.<vector>.*: the scalar one beside MVE on the M55).
  *   exit:   0 when everything matched, 1 otherwise (semihosting exit code).
  *
  * Built with -DGOLDEN_ONLY_MEASURED it runs only the vectors marked
@@ -57,7 +60,11 @@ static int left_out(const crpfb_config *c)
 
 static int skipped;
 
-static int run_case(const golden_case *g, double ipt)
+/* "" for crpfb_init's kernel, else "<name>." (the keys' infix) */
+static const char *kernel_key;
+static char kernel_key_buf[16];
+
+static int run_case(const golden_case *g, double ipt, crpfb_kernel kernel)
 {
     crpfb_result res, res_before;
     crpfb_detector det_before;
@@ -87,6 +94,10 @@ static int run_case(const golden_case *g, double ipt)
     st = crpfb_init(&det, &g->cfg, ws, need, NULL);
     if (st != CRPFB_OK) {
         m4_printf("FAIL %s: init %s\n", g->name, crpfb_status_str(st));
+        return 1;
+    }
+    if (kernel != CRPFB_KERNEL_AUTO && (st = crpfb_set_kernel(&det, kernel)) != CRPFB_OK) {
+        m4_printf("FAIL %s: kernel %s: %s\n", g->name, crpfb_kernel_name(kernel), crpfb_status_str(st));
         return 1;
     }
     memset(&res, 0xA5, sizeof res);
@@ -155,9 +166,10 @@ static int run_case(const golden_case *g, double ipt)
     m4_printf("ok   %-28s metric %.9g (host %.9g) winner %u ticks %u\n", g->name, res.metric, g->metric,
               (unsigned)res.winner[0], (unsigned)ticks);
     if (g->measure) {
-        m4_printf("m4.%s.timer_ticks=%u\n", g->name, (unsigned)ticks);
-        m4_printf("m4.%s.instructions=%lu\n", g->name, (unsigned long)((double)ticks * ipt + 0.5));
-        m4_printf("m4.%s.stack_used_bytes=%zu\n", g->name, m4_stack_used());
+        m4_printf("m4.%s%s.timer_ticks=%u\n", kernel_key, g->name, (unsigned)ticks);
+        m4_printf("m4.%s%s.instructions=%lu\n", kernel_key, g->name,
+                  (unsigned long)((double)ticks * ipt + 0.5));
+        m4_printf("m4.%s%s.stack_used_bytes=%zu\n", kernel_key, g->name, m4_stack_used());
     }
     return 0;
 }
@@ -165,7 +177,8 @@ static int run_case(const golden_case *g, double ipt)
 int main(void)
 {
     size_t i;
-    int failures = 0;
+    int failures = 0, k, runs = 0;
+    crpfb_kernel first = CRPFB_KERNEL_AUTO;
     double ipt = m4_timer_calibrate();
     crpfb_config c;
 
@@ -187,14 +200,34 @@ int main(void)
     m4_printf("sim3.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
     m4_printf("m4.sizeof_detector=%zu\n", sizeof(crpfb_detector));
 
-    for (i = 0; i < golden_case_count; i++) {
+    crpfb_config_sim2(&c);
+    if (crpfb_init(&det, &c, ws, WS_CAP, NULL) == CRPFB_OK)
+        first = crpfb_get_kernel(&det); /* crpfb_init's choice */
+    /* k = 0: crpfb_init's kernel; then every other kernel of the build */
+    for (k = CRPFB_KERNEL_AUTO; k < CRPFB_KERNEL_COUNT; k++) {
+        if (k != CRPFB_KERNEL_AUTO && (k == (int)first || !crpfb_kernel_available((crpfb_kernel)k)))
+            continue;
+        kernel_key = "";
+        if (k != CRPFB_KERNEL_AUTO) {
+            size_t n = strlen(crpfb_kernel_name((crpfb_kernel)k));
+            memcpy(kernel_key_buf, crpfb_kernel_name((crpfb_kernel)k), n);
+            kernel_key_buf[n] = '.';
+            kernel_key_buf[n + 1] = 0;
+            kernel_key = kernel_key_buf;
+        }
+        m4_printf("== kernel %s%s\n", crpfb_kernel_name(k == CRPFB_KERNEL_AUTO ? first : (crpfb_kernel)k),
+                  k == CRPFB_KERNEL_AUTO ? " (crpfb_init's choice)" : "");
+        for (i = 0; i < golden_case_count; i++) {
 #ifdef GOLDEN_ONLY_MEASURED
-        if (golden_cases[i].measure != 1) continue; /* the exact sim2 windows */
+            if (golden_cases[i].measure != 1) continue; /* the exact sim2 windows */
 #endif
-        failures += run_case(&golden_cases[i], ipt);
+            failures += run_case(&golden_cases[i], ipt, (crpfb_kernel)k);
+        }
+        runs++;
     }
 
-    m4_printf("%s: %d of %u vectors failed (%d of them left out of this build and refused)\n",
-              failures ? "FAILED" : "PASSED", failures, (unsigned)golden_case_count, skipped);
+    m4_printf("%s: %d of %u vectors failed, %d kernel(s) (%d of the runs left out of this build and refused)\n",
+              failures ? "FAILED" : "PASSED", failures, (unsigned)golden_case_count * (unsigned)runs, runs,
+              skipped);
     return failures ? 1 : 0;
 }

@@ -16,7 +16,7 @@
 #include "crpfb/crpfb.h"
 
 /* The kernel every detector of a test binary runs: $CRPFB_KERNEL ("scalar",
- * "sse2", "avx2", "avx512", "neon") when set, else crpfb_init's choice.
+ * "sse2", "avx2", "avx512", "neon", "mve") when set, else crpfb_init's choice.
  * `make unit-kernels` runs the unit tests once per kernel the CPU has. */
 static inline crpfb_kernel crpfb_test_kernel(void)
 {

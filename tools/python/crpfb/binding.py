@@ -237,7 +237,7 @@ class Config:
         return self._s
 
 
-KERNELS = {"auto": 0, "scalar": 1, "sse2": 2, "avx2": 3, "avx512": 4, "neon": 5}
+KERNELS = {"auto": 0, "scalar": 1, "sse2": 2, "avx2": 3, "avx512": 4, "neon": 5, "mve": 6}
 
 
 def kernels_available(lib: Optional[Library] = None) -> List[str]:
@@ -434,7 +434,7 @@ class Detector:
 
     def set_kernel(self, name: str) -> None:
         """Force the compiled kernel ("scalar", "sse2", "avx2", "avx512",
-        "neon", or "auto"); CrpfbError CRPFB_E_KERNEL when it is absent."""
+        "neon", "mve", or "auto"); CrpfbError CRPFB_E_KERNEL when it is absent."""
         if name not in KERNELS:
             raise ValueError(f"unknown kernel {name!r}; one of {sorted(KERNELS)}")
         with self._lock:

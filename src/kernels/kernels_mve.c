@@ -1,0 +1,126 @@
+/*
+ * kernels_mve.c - the kernel table for Arm Helium (M-profile Vector
+ * Extension with floating point, MVE-F: the Cortex-M55), in float builds.
+ *
+ * The LFM correlation and the energies are written with arm_mve.h
+ * intrinsics. MVE has eight vector registers, so the correlation runs one
+ * vector of four atoms at a time, as a Horner sum that carries seven
+ * vectors (below), and takes the sample from a core register
+ * (vector-by-scalar multiply-adds). The anchors are lfm_body.h's. The normals, the grid's and the follow-up's
+ * entries are the scalar table's (kernels_scalar.c shares them): they are
+ * not the M55's hot loops, and the grid map's batch stays one row so that
+ * CRPFB_WITH_CMSIS_FFT (CMSIS-DSP's Helium FFT) still applies.
+ */
+#include "kernels/kernels.h"
+
+#ifdef CRPFB__KERNELS_MVE
+#include <arm_mve.h>
+
+#define CRPFB__ISA_VECTOR_BYTES 16
+#define CRPFB__LFM_OWN_LOOP 1
+#include "kernels/lfm_body.h"
+
+/* The same sums as energy_body.h, four partial sums per vector; 2 L is a
+ * multiple of 4 unless L is odd (the last sample then alone). */
+static void energies(const crpfb_real *z, uint32_t L, uint32_t K, crpfb_real *e)
+{
+    uint32_t k;
+    for (k = 0; k < K; k++) {
+        const crpfb_real *zk = z + (size_t)2 * k * L;
+        float32x4_t a = vdupq_n_f32(0), b = a, v, w;
+        crpfb_real s;
+        uint32_t i = 0;
+        for (; i + 8 <= 2 * L; i += 8) {
+            v = vld1q_f32(zk + i);
+            w = vld1q_f32(zk + i + 4);
+            a = vfmaq_f32(a, v, v);
+            b = vfmaq_f32(b, w, w);
+        }
+        if (i + 4 <= 2 * L) {
+            v = vld1q_f32(zk + i);
+            a = vfmaq_f32(a, v, v);
+            i += 4;
+        }
+        a = vaddq_f32(a, b);
+        s = (vgetq_lane_f32(a, 0) + vgetq_lane_f32(a, 1)) +
+            (vgetq_lane_f32(a, 2) + vgetq_lane_f32(a, 3));
+        for (; i < 2 * L; i++)
+            s += zk[i] * zk[i];
+        e[k] = s;
+    }
+}
+
+/*
+ * The correlation as a Horner sum. With h_{n+1} = h_n r_n and |h_n| = 1/sqrt(L),
+ * Sum_n z_n conj(h_n) = conj(h_last) a, a = (..(z_0 r_0 + z_1) r_1 + ..) + z_last,
+ * so one complex multiply-add per sample (a = a r + z: two vector-by-scalar
+ * multiply-adds and two multiply-adds) and the phase step's recurrence
+ * r *= d; lfm_body.h's loop also carries h. Seven vectors live: they fit in
+ * MVE's eight registers. A subinterval longer than CRPFB_ANCHOR is summed in
+ * blocks, each from its own anchor and rotated by conj(h) at its last sample
+ * (one more anchor per block); a single block needs only |a|^2 / L.
+ */
+static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const crpfb_real *f,
+                          const crpfb_real *c, crpfb_real *loc, size_t lanes,
+                          const crpfb__lfm_scratch *s)
+{
+    const crpfb_real scale = inv_sqrt(L);
+    size_t jb;
+    anchor(f, c, ts, 0, scale, lanes, s);
+    for (jb = 0; jb < lanes; jb += 4) {
+        float32x4_t sr = vdupq_n_f32(0), si = sr, ar, ai, rr, ri, dr, di, t;
+        uint32_t n0, n;
+        crpfb__lfm_scratch sb;
+        sb.hr = s->hr + jb;
+        sb.hi = s->hi + jb;
+        sb.rr = s->rr + jb;
+        sb.ri = s->ri + jb;
+        sb.dr = s->dr + jb;
+        sb.di = s->di + jb;
+        dr = vld1q_f32(sb.dr);
+        di = vld1q_f32(sb.di);
+        for (n0 = 0; n0 < L; n0 += CRPFB_ANCHOR) {
+            const uint32_t n1 = L - n0 < CRPFB_ANCHOR ? L : n0 + CRPFB_ANCHOR;
+            if (n0 > 0) /* re-anchor these four atoms from exact sin/cos */
+                anchor(f + jb, c + jb, ts, n0, scale, 4, &sb);
+            rr = vld1q_f32(sb.rr);
+            ri = vld1q_f32(sb.ri);
+            ar = vdupq_n_f32(z[2 * n0]);
+            ai = vdupq_n_f32(z[2 * n0 + 1]);
+            for (n = n0 + 1; n < n1; n++) { /* a = a r + z_n, r *= d */
+                t = vfmsq_f32(vfmasq_n_f32(ar, rr, z[2 * n]), ai, ri);
+                ai = vfmaq_f32(vfmasq_n_f32(ai, rr, z[2 * n + 1]), ar, ri);
+                ar = t;
+                t = vfmsq_f32(vmulq_f32(rr, dr), ri, di);
+                ri = vfmaq_f32(vmulq_f32(ri, dr), rr, di);
+                rr = t;
+            }
+            if (n0 == 0 && n1 == L) { /* one block: |conj(h) a|^2 = |a|^2 / L */
+                sr = ar;
+                si = ai;
+                break;
+            }
+            /* s += conj(h_{n1-1}) a (an anchor for h at the block's last sample) */
+            anchor(f + jb, c + jb, ts, n1 - 1, scale, 4, &sb);
+            {
+                const float32x4_t hr = vld1q_f32(sb.hr), hi = vld1q_f32(sb.hi);
+                sr = vfmaq_f32(vfmaq_f32(sr, hr, ar), hi, ai);
+                si = vfmsq_f32(vfmaq_f32(si, hr, ai), hi, ar);
+            }
+            dr = vld1q_f32(sb.dr); /* (the same d: it does not depend on n) */
+            di = vld1q_f32(sb.di);
+        }
+        t = vfmaq_f32(vmulq_f32(sr, sr), si, si);
+        if (L <= CRPFB_ANCHOR)
+            t = vmulq_n_f32(t, scale * scale);
+        vst1q_f32(loc + jb, t);
+    }
+}
+
+const crpfb__kernels crpfb__kernels_mve = {
+    CRPFB_KERNEL_MVE, lfm_correlate, crpfb__scalar_normals4, energies,
+    CRPFB__GRID_KERNELS(crpfb__scalar_powermap, crpfb__scalar_map_costs),
+    CRPFB__FOLLOWUP_KERNELS(crpfb__scalar_offset_sums, crpfb__scalar_chain_rotate)};
+#else
+typedef int crpfb__no_mve_kernel; /* (ISO C forbids an empty file) */
+#endif
