@@ -9,7 +9,15 @@
 #                         SysTick under QEMU -icount shift=0 (not cycles)
 #   make m55-firmware-test, m55-firmware-test-cmsis
 #                         the golden vectors on the M55, without and with
-#                         CRPFB_WITH_CMSIS_FFT (both in make test)
+#                         CRPFB_WITH_CMSIS_FFT (both in make test), each
+#                         with the MVE kernel (crpfb_init's choice) and the
+#                         scalar one
+#   make m55-firmware-test-anchor
+#                         the same with CRPFB_ANCHOR 12: the correlation in
+#                         blocks (in make test)
+#   make m55-kernel-compare
+#                         m55.sim2.{scalar,mve}.instructions_per_window and
+#                         their ratio (in make footprint, via m55-fft-compare)
 
 M55_PORT  := port/qemu-mps3-an547
 M55_BUILD := $(BUILD)/m55
@@ -66,9 +74,14 @@ m55-fft-bench: $(M55_BUILD)/fft_bench.elf
 # CRPFB_WITH_CMSIS_FFT on CMSIS-DSP's Helium one (tests/configs/m4_cmsis.h).
 M55_FW_ARGS = M4_ARCH="$(M55_ARCH)" QEMU_M4="$(QEMU_M55)" M4_APP_EXTRA=-DCRPFB_PORT_SYSTICK M4_SRC_ARCH=mve \
               M4_LDFLAGS="$(M55_ARCH) -nostartfiles -T$(M55_PORT)/mps3_an547.ld"
-.PHONY: m55-firmware-test m55-firmware-test-cmsis m55-grid-compare
+.PHONY: m55-firmware-test m55-firmware-test-cmsis m55-firmware-test-anchor m55-grid-compare m55-kernel-compare
 m55-firmware-test:
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/configs/m55 $(M55_FW_ARGS) firmware-test
+# sim2's subintervals (32 samples) in blocks of 12, 12 and 8: the kernels'
+# re-anchoring (the MVE kernel's Horner sum rotates each block by its own h)
+m55-firmware-test-anchor:
+	$(MAKE) --no-print-directory BUILD=$(BUILD)/configs/m55_anchor $(M55_FW_ARGS) \
+	  M4_EXTRA_CFLAGS=-DCRPFB_ANCHOR=12 firmware-test
 m55-firmware-test-cmsis: $(M55_BUILD)/libcmsisfft.a
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/configs/m55_cmsis $(M55_FW_ARGS) M4_CONFIG=tests/configs/m4_cmsis.h \
 	  M4_EXTRA_CFLAGS="-isystem $(abspath $(CMSIS_DSP_DIR))/Include -D__GNUC_PYTHON__" \
@@ -92,6 +105,26 @@ m55-grid-compare: $(M55_BUILD)/libcmsisfft.a
 	  d=$$($(M4_SIZE) $$b/m4/detector-O2.elf | awk 'NR == 2 { print $$1 }'); \
 	  echo "m55.fft.$$v.detector_image_text_bytes.O2=$$((d - e))"; \
 	done
+	@$(MAKE) --no-print-directory -s m55-kernel-keys
+
+# The exact bank's sim2 window (M = 2000) with each kernel, from the same
+# golden run (the runner repeats the vectors with the scalar kernel: keys
+# m4.scalar.*), and the grid's and the best detector's with MVE. Instructions,
+# not cycles: an MVE instruction is four floats in two beats on the M55.
+m55-kernel-compare:
+	@$(MAKE) --no-print-directory -s m55-grid-compare | grep '^m55\.sim2\.'
+.PHONY: m55-kernel-keys
+m55-kernel-keys:
+	@f=$(M55_BUILD)/golden-own.txt; \
+	w() { grep -E "^m4\.$$1sim2_M2000_N1_[^.]*\.instructions=" $$f | tr -d '\r' | cut -d= -f2 | sort -n | tail -1; }; \
+	s=$$(w ''); c=$$(w 'scalar\.'); g=$$(w 'grid_'); gs=$$(w 'scalar\.grid_'); \
+	test -n "$$s" && test -n "$$c" || { echo "m55-kernel-compare: no MVE or scalar figures in $$f"; exit 1; }; \
+	echo "m55.sim2.kernel=$$(grep '^== kernel' $$f | head -1 | awk '{ print $$3 }')"; \
+	echo "m55.sim2.scalar.instructions_per_window=$$c"; \
+	echo "m55.sim2.mve.instructions_per_window=$$s"; \
+	awk -v a=$$s -v b=$$c 'BEGIN { printf "m55.sim2.mve_vs_scalar.instructions=%.3f\n", a / b }'; \
+	echo "m55.sim2.grid.instructions_per_window=$$g"; \
+	echo "m55.sim2.grid.scalar.instructions_per_window=$$gs"
 
 # Code size on the M55: fft_size.c's three images (firmware_cmsis.mk), and
 # the detector image of each firmware build.
@@ -109,4 +142,4 @@ m55-fft-sizes: $(M55_BUILD)/fft_size0.elf $(M55_BUILD)/fft_size1.elf $(M55_BUILD
 	echo "m55.fft.own.text_bytes=$$((o - e))"; echo "m55.fft.cmsis.text_bytes=$$((c - e))"
 
 # the golden vectors on the second board too
-TEST_EXTRA += m55-firmware-test m55-firmware-test-cmsis
+TEST_EXTRA += m55-firmware-test m55-firmware-test-cmsis m55-firmware-test-anchor
