@@ -6,7 +6,8 @@
  * intrinsics. MVE has eight vector registers, so the correlation runs one
  * vector of four atoms at a time, as a Horner sum that carries seven
  * vectors (below), and takes the sample from a core register
- * (vector-by-scalar multiply-adds). The anchors are lfm_body.h's. The normals, the grid's and the follow-up's
+ * (vector-by-scalar multiply-adds). The anchors are lfm_body.h's arithmetic
+ * on four lanes (wrap4, sincos4: mathx.h's, vectorised). The normals, the grid's and the follow-up's
  * entries are the scalar table's (kernels_scalar.c shares them): they are
  * not the M55's hot loops, and the grid map's batch stays one row so that
  * CRPFB_WITH_CMSIS_FFT (CMSIS-DSP's Helium FFT) still applies.
@@ -16,9 +17,7 @@
 #ifdef CRPFB__KERNELS_MVE
 #include <arm_mve.h>
 
-#define CRPFB__ISA_VECTOR_BYTES 16
-#define CRPFB__LFM_OWN_LOOP 1
-#include "kernels/lfm_body.h"
+#include "math/mathx.h"
 
 /* The same sums as energy_body.h, four partial sums per vector; 2 L is a
  * multiple of 4 unless L is odd (the last sample then alone). */
@@ -50,6 +49,77 @@ static void energies(const crpfb_real *z, uint32_t L, uint32_t K, crpfb_real *e)
     }
 }
 
+/* crpfb__wrap_turns of four phases: x - round(x), the same arithmetic */
+static inline float32x4_t wrap4(float32x4_t x)
+{
+    return vsubq_f32(x, vsubq_n_f32(vaddq_n_f32(x, 12582912.0f), 12582912.0f));
+}
+
+/* crpfb__sincos_turns of four phases in [-1/2, 1/2]: the same quadrant split
+ * and polynomials, the quadrant's swap and signs by predicate and sign bit */
+static inline void sincos4(float32x4_t x, float32x4_t *s, float32x4_t *c)
+{
+    const int32x4_t q = vsubq_n_s32(vcvtq_s32_f32(vaddq_n_f32(vmulq_n_f32(x, 4.0f), 2.5f)), 2);
+    const float32x4_t t = vmulq_n_f32(vsubq_f32(x, vmulq_n_f32(vcvtq_f32_s32(q), 0.25f)),
+                                      (float)CRPFB__TWO_PI);
+    const float32x4_t t2 = vmulq_f32(t, t);
+    float32x4_t sp = vdupq_n_f32(1.0f / 362880), cp = vdupq_n_f32(-1.0f / 3628800);
+    uint32x4_t odd, sw;
+    sp = vfmasq_n_f32(sp, t2, -1.0f / 5040); /* p t2 + c, innermost first */
+    sp = vfmasq_n_f32(sp, t2, 1.0f / 120);
+    sp = vfmasq_n_f32(sp, t2, -1.0f / 6);
+    sp = vmulq_f32(vfmasq_n_f32(sp, t2, 1.0f), t);
+    cp = vfmasq_n_f32(cp, t2, 1.0f / 40320);
+    cp = vfmasq_n_f32(cp, t2, -1.0f / 720);
+    cp = vfmasq_n_f32(cp, t2, 1.0f / 24);
+    cp = vfmasq_n_f32(cp, t2, -0.5f);
+    cp = vfmasq_n_f32(cp, t2, 1.0f);
+    /* odd quarter: sin <-> cos, by bits (gcc 12 fails on a predicated select
+     * here); then q & 3 in {2, 3}: -sin, in {1, 2}: -cos, i.e. the sign bit
+     * from bit 1 of q and of q + 1 */
+    odd = vreinterpretq_u32_s32(vnegq_s32(vandq_s32(q, vdupq_n_s32(1)))); /* all ones if odd */
+    sw = vandq_u32(veorq_u32(vreinterpretq_u32_f32(sp), vreinterpretq_u32_f32(cp)), odd);
+    *s = vreinterpretq_f32_u32(veorq_u32(veorq_u32(vreinterpretq_u32_f32(sp), sw),
+        vreinterpretq_u32_s32(vshlq_n_s32(vandq_s32(q, vdupq_n_s32(2)), 30))));
+    *c = vreinterpretq_f32_u32(veorq_u32(veorq_u32(vreinterpretq_u32_f32(cp), sw),
+        vreinterpretq_u32_s32(vshlq_n_s32(vandq_s32(vaddq_n_s32(q, 1), vdupq_n_s32(2)), 30))));
+}
+
+/* lfm_body.h's anchor_arrays, four lanes at a time (count a multiple of 4) */
+static void anchor4(const crpfb_real *f, const crpfb_real *c, crpfb_real ts, uint32_t n0,
+                    crpfb_real scale, size_t count, const crpfb__lfm_scratch *a)
+{
+    const crpfb_real tau = (crpfb_real)n0 * ts;
+    const crpfb_real half_tau2 = tau * tau * (crpfb_real)0.5;
+    const crpfb_real ts2 = ts * ts;
+    const crpfb_real mid = (crpfb_real)n0 + (crpfb_real)0.5;
+    size_t j;
+    for (j = 0; j < count; j += 4) {
+        const float32x4_t fj = vld1q_f32(f + j), cj = vld1q_f32(c + j);
+        const float32x4_t cts2 = vmulq_n_f32(cj, ts2);
+        float32x4_t sr, cr, sd, cd;
+        sincos4(wrap4(cts2), &sd, &cd);
+        vst1q_f32(a->dr + j, cd);
+        vst1q_f32(a->di + j, sd);
+        if (n0 == 0) { /* the atom starts at phase 0: h = 1/sqrt(L) */
+            sincos4(wrap4(vaddq_f32(wrap4(vmulq_n_f32(fj, ts)), wrap4(vmulq_n_f32(cts2, 0.5f)))), &sr,
+                    &cr);
+            vst1q_f32(a->hr + j, vdupq_n_f32(scale));
+            vst1q_f32(a->hi + j, vdupq_n_f32(0));
+        } else {
+            float32x4_t sh, ch;
+            sincos4(wrap4(vaddq_f32(wrap4(vmulq_n_f32(fj, tau)), wrap4(vmulq_n_f32(cj, half_tau2)))),
+                    &sh, &ch);
+            sincos4(wrap4(vaddq_f32(wrap4(vmulq_n_f32(fj, ts)), wrap4(vmulq_n_f32(cts2, mid)))), &sr,
+                    &cr);
+            vst1q_f32(a->hr + j, vmulq_n_f32(ch, scale));
+            vst1q_f32(a->hi + j, vmulq_n_f32(sh, scale));
+        }
+        vst1q_f32(a->rr + j, cr);
+        vst1q_f32(a->ri + j, sr);
+    }
+}
+
 /*
  * The correlation as a Horner sum. With h_{n+1} = h_n r_n and |h_n| = 1/sqrt(L),
  * Sum_n z_n conj(h_n) = conj(h_last) a, a = (..(z_0 r_0 + z_1) r_1 + ..) + z_last,
@@ -64,9 +134,9 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
                           const crpfb_real *c, crpfb_real *loc, size_t lanes,
                           const crpfb__lfm_scratch *s)
 {
-    const crpfb_real scale = inv_sqrt(L);
+    const crpfb_real scale = 1.0f / crpfb__sqrt((crpfb_real)L);
     size_t jb;
-    anchor(f, c, ts, 0, scale, lanes, s);
+    anchor4(f, c, ts, 0, scale, lanes, s);
     for (jb = 0; jb < lanes; jb += 4) {
         float32x4_t sr = vdupq_n_f32(0), si = sr, ar, ai, rr, ri, dr, di, t;
         uint32_t n0, n;
@@ -82,7 +152,7 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
         for (n0 = 0; n0 < L; n0 += CRPFB_ANCHOR) {
             const uint32_t n1 = L - n0 < CRPFB_ANCHOR ? L : n0 + CRPFB_ANCHOR;
             if (n0 > 0) /* re-anchor these four atoms from exact sin/cos */
-                anchor(f + jb, c + jb, ts, n0, scale, 4, &sb);
+                anchor4(f + jb, c + jb, ts, n0, scale, 4, &sb);
             rr = vld1q_f32(sb.rr);
             ri = vld1q_f32(sb.ri);
             ar = vdupq_n_f32(z[2 * n0]);
@@ -101,7 +171,7 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
                 break;
             }
             /* s += conj(h_{n1-1}) a (an anchor for h at the block's last sample) */
-            anchor(f + jb, c + jb, ts, n1 - 1, scale, 4, &sb);
+            anchor4(f + jb, c + jb, ts, n1 - 1, scale, 4, &sb);
             {
                 const float32x4_t hr = vld1q_f32(sb.hr), hi = vld1q_f32(sb.hi);
                 sr = vfmaq_f32(vfmaq_f32(sr, hr, ar), hi, ai);

@@ -112,9 +112,7 @@ static crpfb_real inv_sqrt(uint32_t L)
 #define CRPFB__VW (CRPFB__ISA_VECTOR_BYTES / 4)
 #endif
 
-#if defined(CRPFB__LFM_OWN_LOOP) /* the including file has its own loop (kernels_mve.c) */
-
-#elif CRPFB__ISA_VECTOR_BYTES > 0
+#if CRPFB__ISA_VECTOR_BYTES > 0
 #if (CRPFB_LANES % (2 * CRPFB__VW)) != 0
 #error "CRPFB_LANES must be a multiple of two vectors of the kernel"
 #endif
