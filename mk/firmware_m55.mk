@@ -109,8 +109,9 @@ m55-grid-compare: $(M55_BUILD)/libcmsisfft.a
 
 # The exact bank's sim2 window (M = 2000) with each kernel, from the same
 # golden run (the runner repeats the vectors with the scalar kernel: keys
-# m4.scalar.*), and the grid's and the best detector's with MVE. Instructions,
-# not cycles: an MVE instruction is four floats in two beats on the M55.
+# m4.scalar.*), and the grid's and the best detector's (the full build's
+# golden vectors) with each. Instructions, not cycles: an MVE instruction is
+# four floats in four beats, two per cycle on the M55.
 m55-kernel-compare:
 	@$(MAKE) --no-print-directory -s m55-grid-compare | grep '^m55\.sim2\.'
 .PHONY: m55-kernel-keys
@@ -124,7 +125,9 @@ m55-kernel-keys:
 	echo "m55.sim2.mve.instructions_per_window=$$s"; \
 	awk -v a=$$s -v b=$$c 'BEGIN { printf "m55.sim2.mve_vs_scalar.instructions=%.3f\n", a / b }'; \
 	echo "m55.sim2.grid.instructions_per_window=$$g"; \
-	echo "m55.sim2.grid.scalar.instructions_per_window=$$gs"
+	echo "m55.sim2.grid.scalar.instructions_per_window=$$gs"; \
+	echo "m55.best.sim2.instructions_per_window=$$(w 'best_')"; \
+	echo "m55.best.sim2.scalar.instructions_per_window=$$(w 'scalar\.best_')"
 
 # Code size on the M55: fft_size.c's three images (firmware_cmsis.mk), and
 # the detector image of each firmware build.

@@ -29,6 +29,10 @@ static void test_names_and_refusals(void **state)
     (void)state;
     assert_string_equal(crpfb_kernel_name(CRPFB_KERNEL_AUTO), "auto");
     assert_string_equal(crpfb_kernel_name(CRPFB_KERNEL_AVX512), "avx512");
+    assert_string_equal(crpfb_kernel_name(CRPFB_KERNEL_MVE), "mve");
+#if !defined(__ARM_FEATURE_MVE)
+    assert_false(crpfb_kernel_available(CRPFB_KERNEL_MVE)); /* Helium only on M-profile */
+#endif
     assert_string_equal(crpfb_kernel_name((crpfb_kernel)CRPFB_KERNEL_COUNT), "unknown");
     assert_string_equal(crpfb_kernel_name((crpfb_kernel)-1), "unknown");
     assert_true(crpfb_kernel_available(CRPFB_KERNEL_AUTO));
