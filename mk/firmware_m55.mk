@@ -15,6 +15,9 @@
 #   make m55-firmware-test-anchor
 #                         the same with CRPFB_ANCHOR 12: the correlation in
 #                         blocks (in make test)
+#   make m55-footprint-profile
+#                         where the MVE kernel's sim2 window goes, per
+#                         function, its MVE instructions, a cycle estimate
 #   make m55-kernel-compare
 #                         m55.sim2.{scalar,mve}.instructions_per_window and
 #                         their ratio (in make footprint, via m55-fft-compare)
@@ -128,6 +131,20 @@ m55-kernel-keys:
 	echo "m55.sim2.grid.scalar.instructions_per_window=$$gs"; \
 	echo "m55.best.sim2.instructions_per_window=$$(w 'best_')"; \
 	echo "m55.best.sim2.scalar.instructions_per_window=$$(w 'scalar\.best_')"
+
+# The exact sim2 windows with crpfb_init's kernel (MVE) under the TCG plugin:
+# instructions per function, and how many are MVE instructions (mve_share.sh).
+.PHONY: m55-footprint-profile
+m55-footprint-profile:
+	@$(MAKE) --no-print-directory -s BUILD=$(BUILD)/configs/m55 $(M55_FW_ARGS) \
+	  $(BUILD)/configs/m55/m4/golden-measured.elf $(BUILD)/configs/m55/m4/insn_profile.so >/dev/null
+	@b=$(abspath $(BUILD)/configs/m55/m4); timeout $(QEMU_TIMEOUT) $(QEMU_M55) \
+	  -plugin $$b/insn_profile.so,out=$$b/insn_profile.txt -kernel $$b/golden-measured.elf > $$b/profile-run.txt || \
+	  { cat $$b/profile-run.txt; exit 1; }
+	@sh $(M4_PORT)/qemu-plugin/profile.sh $(M4_NM) $(BUILD)/configs/m55/m4/golden-measured.elf \
+	  $(BUILD)/configs/m55/m4/insn_profile.txt 2 | head -12
+	@sh $(M55_PORT)/mve_share.sh $(M4_PREFIX)objdump $(BUILD)/configs/m55/m4/golden-measured.elf \
+	  $(BUILD)/configs/m55/m4/insn_profile.txt 2
 
 # Code size on the M55: fft_size.c's three images (firmware_cmsis.mk), and
 # the detector image of each firmware build.

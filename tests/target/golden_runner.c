@@ -15,8 +15,9 @@
  *           m4.<kernel>.<vector>.*: the scalar one beside MVE on the M55).
  *   exit:   0 when everything matched, 1 otherwise (semihosting exit code).
  *
- * Built with -DGOLDEN_ONLY_MEASURED it runs only the vectors marked
- * `measure` (for instruction profiles of one configuration).
+ * Built with -DGOLDEN_ONLY_MEASURED it runs only the exact sim2 vectors
+ * marked `measure`, with crpfb_init's kernel only (for instruction profiles
+ * of one configuration).
  *
  * Instruction counts are exact only under QEMU -icount shift=0 (one
  * instruction per virtual ns; CMSDK timer 0 at 25 MHz, i.e. 40 instructions
@@ -207,6 +208,10 @@ int main(void)
     for (k = CRPFB_KERNEL_AUTO; k < CRPFB_KERNEL_COUNT; k++) {
         if (k != CRPFB_KERNEL_AUTO && (k == (int)first || !crpfb_kernel_available((crpfb_kernel)k)))
             continue;
+#ifdef GOLDEN_ONLY_MEASURED
+        if (k != CRPFB_KERNEL_AUTO)
+            break;
+#endif
         kernel_key = "";
         if (k != CRPFB_KERNEL_AUTO) {
             size_t n = strlen(crpfb_kernel_name((crpfb_kernel)k));
