@@ -54,7 +54,8 @@
  * CRPFB_MAX_THREADS, CRPFB_CHUNK and CRPFB_LANES are (ABI) too. On x86-64
  * CRPFB_LANES must be a multiple of 32 (two AVX-512 vectors of float: the
  * scratch is padded for the widest kernel, so its size does not depend on
- * the kernel chosen at run time).
+ * the kernel chosen at run time); with Helium (the MVE kernel) a multiple
+ * of 4.
  */
 #ifndef CRPFB_CONFIG_H
 #define CRPFB_CONFIG_H
