@@ -121,7 +121,6 @@ extern const crpfb__kernels crpfb__kernels_neon;
 extern const crpfb__kernels crpfb__kernels_mve;
 /* The scalar table's entries that the MVE table shares (kernels_scalar.c
  * exports them under these names only in MVE builds). */
-void crpfb__scalar_normals4(const crpfb__normals_args *a, crpfb_real *const v[4]);
 void crpfb__scalar_powermap(const crpfb_real *z, uint32_t L, uint32_t R, crpfb_real ts,
                             crpfb_real dc, int32_t j0, uint32_t rows, const crpfb_real *tab,
                             crpfb_real *map, crpfb_real *work);

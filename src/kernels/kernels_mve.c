@@ -2,15 +2,16 @@
  * kernels_mve.c - the kernel table for Arm Helium (M-profile Vector
  * Extension with floating point, MVE-F: the Cortex-M55), in float builds.
  *
- * The LFM correlation and the energies are written with arm_mve.h
- * intrinsics. MVE has eight vector registers, so the correlation runs one
- * vector of four atoms at a time, as a Horner sum that carries seven
- * vectors (below), and takes the sample from a core register
- * (vector-by-scalar multiply-adds). The anchors are lfm_body.h's arithmetic
- * on four lanes (wrap4, sincos4: mathx.h's, vectorised). The normals, the grid's and the follow-up's
+ * The LFM correlation, the normals and the energies are written with
+ * arm_mve.h intrinsics, four lanes per vector. MVE has eight vector
+ * registers, so the correlation runs one vector of atoms at a time, as a
+ * Horner sum that carries seven vectors (below), and takes the sample from a
+ * core register (vector-by-scalar multiply-adds). The anchors and the
+ * normals are lfm_body.h's and normals_body.h's arithmetic on four lanes
+ * (mathx.h's sin/cos and log, vectorised). The grid's and the follow-up's
  * entries are the scalar table's (kernels_scalar.c shares them): they are
- * not the M55's hot loops, and the grid map's batch stays one row so that
- * CRPFB_WITH_CMSIS_FFT (CMSIS-DSP's Helium FFT) still applies.
+ * not the exact bank's hot loops, and the grid map's batch stays one row so
+ * that CRPFB_WITH_CMSIS_FFT (CMSIS-DSP's Helium FFT) still applies.
  */
 #include "kernels/kernels.h"
 
@@ -18,6 +19,7 @@
 #include <arm_mve.h>
 
 #include "math/mathx.h"
+#include "rng/philox.h"
 
 /* The same sums as energy_body.h, four partial sums per vector; 2 L is a
  * multiple of 4 unless L is odd (the last sample then alone). */
@@ -83,6 +85,99 @@ static inline void sincos4(float32x4_t x, float32x4_t *s, float32x4_t *c)
         vreinterpretq_u32_s32(vshlq_n_s32(vandq_s32(q, vdupq_n_s32(2)), 30))));
     *c = vreinterpretq_f32_u32(veorq_u32(veorq_u32(vreinterpretq_u32_f32(cp), sw),
         vreinterpretq_u32_s32(vshlq_n_s32(vandq_s32(vaddq_n_s32(q, 1), vdupq_n_s32(2)), 30))));
+}
+
+/* Per-lane division and square root: MVE has neither for vectors (the
+ * scalar FPU's registers alias the vector's, s0..s3 = q0). */
+static inline float32x4_t div4(float32x4_t n, float32x4_t d)
+{
+    float a[4], b[4];
+    vst1q_f32(a, n);
+    vst1q_f32(b, d);
+    a[0] /= b[0];
+    a[1] /= b[1];
+    a[2] /= b[2];
+    a[3] /= b[3];
+    return vld1q_f32(a);
+}
+
+static inline float32x4_t sqrt4(float32x4_t x)
+{
+    float a[4];
+    vst1q_f32(a, x);
+    a[0] = crpfb__sqrt(a[0]);
+    a[1] = crpfb__sqrt(a[1]);
+    a[2] = crpfb__sqrt(a[2]);
+    a[3] = crpfb__sqrt(a[3]);
+    return vld1q_f32(a);
+}
+
+/* crpfb__log_unit of four x in (0, 1]: the same exponent split (m > sqrt 2
+ * by the integer order of positive floats, m / 2 by the exponent field) and
+ * the same series */
+static inline float32x4_t log4(float32x4_t x)
+{
+    const uint32x4_t bits = vreinterpretq_u32_f32(x);
+    const int32x4_t mb = vreinterpretq_s32_u32(
+        vorrq_u32(vandq_u32(bits, vdupq_n_u32(0x007fffffu)), vdupq_n_u32(0x3f800000u)));
+    const int32x4_t big = vshrq_n_s32(vsubq_s32(vdupq_n_s32(0x3fb504f3), mb), 31); /* -1: m > sqrt 2 */
+    const int32x4_t e = vsubq_s32(vsubq_n_s32(vreinterpretq_s32_u32(vshrq_n_u32(bits, 23)), 127), big);
+    const float32x4_t m =
+        vreinterpretq_f32_s32(vsubq_s32(mb, vandq_s32(big, vdupq_n_s32(0x00800000))));
+    const float32x4_t t = div4(vsubq_n_f32(m, 1.0f), vaddq_n_f32(m, 1.0f));
+    const float32x4_t t2 = vmulq_f32(t, t);
+    float32x4_t p = vdupq_n_f32(1.0f / 9);
+    p = vfmasq_n_f32(p, t2, 1.0f / 7);
+    p = vfmasq_n_f32(p, t2, 1.0f / 5);
+    p = vfmasq_n_f32(p, t2, 1.0f / 3);
+    p = vfmasq_n_f32(p, t2, 1.0f);
+    return vfmaq_n_f32(vmulq_f32(vmulq_n_f32(t, 2.0f), p), vcvtq_f32_s32(e),
+                       (crpfb_real)0.69314718055994530942);
+}
+
+/* crpfb__normal_pair of four pairs of words, sigma applied */
+static inline void normal_pair4(uint32x4_t w0, uint32x4_t w1, crpfb_real sigma, crpfb_real *vc,
+                                crpfb_real *vs)
+{
+    const float32x4_t u0 = vmulq_n_f32(
+        vaddq_n_f32(vcvtq_f32_s32(vreinterpretq_s32_u32(vshrq_n_u32(w0, 9))), 0.5f), 1.1920928955078125e-07f);
+    const float32x4_t u1 = vmulq_n_f32(
+        vaddq_n_f32(vcvtq_f32_s32(vreinterpretq_s32_u32(vshrq_n_u32(w1, 9))), 0.5f), 1.1920928955078125e-07f);
+    float32x4_t sn, cs, r;
+    sincos4(vsubq_n_f32(u1, 0.5f), &sn, &cs);
+    r = sqrt4(vmulq_n_f32(log4(u0), -2.0f));
+    vst1q_f32(vc, vmulq_n_f32(vmulq_f32(r, vnegq_f32(cs)), sigma));
+    vst1q_f32(vs, vmulq_n_f32(vmulq_f32(r, vnegq_f32(sn)), sigma));
+}
+
+/* normals_body.h's normals4: Philox4x32-10 on four lanes (vmulhq_u32 and
+ * vmulq_u32 give a product's two halves; the same integers as philox.h),
+ * then both Box-Muller branches. Whole vectors are stored (the arrays are
+ * padded to CRPFB_LANES, a multiple of 4). */
+static void normals4(const crpfb__normals_args *a, crpfb_real *const v[4])
+{
+    const uint32x4_t iota = vidupq_n_u32(0, 1);
+    const uint32x4_t M0 = vdupq_n_u32(CRPFB__PHILOX_M0), M1 = vdupq_n_u32(CRPFB__PHILOX_M1);
+    uint32_t j;
+    for (j = 0; j < a->count; j += 4) {
+        uint32x4_t x0 = vaddq_n_u32(vmulq_n_u32(iota, a->di), a->i0 + j * a->di);
+        uint32x4_t x1 = vaddq_n_u32(vmulq_n_u32(iota, a->dm), a->m0 + j * a->dm);
+        uint32x4_t x2 = vdupq_n_u32(a->g), x3 = vdupq_n_u32(a->c3);
+        uint32_t k0 = a->k0, k1 = a->k1;
+        int r;
+        for (r = 0; r < 10; r++) {
+            const uint32x4_t hi0 = vmulhq_u32(x0, M0), lo0 = vmulq_u32(x0, M0);
+            const uint32x4_t hi1 = vmulhq_u32(x2, M1), lo1 = vmulq_u32(x2, M1);
+            x0 = veorq_u32(veorq_u32(hi1, x1), vdupq_n_u32(k0));
+            x2 = veorq_u32(veorq_u32(hi0, x3), vdupq_n_u32(k1));
+            x1 = lo1;
+            x3 = lo0;
+            k0 += CRPFB__PHILOX_W0;
+            k1 += CRPFB__PHILOX_W1;
+        }
+        normal_pair4(x0, x1, a->sigma, v[0] + j, v[1] + j);
+        normal_pair4(x2, x3, a->sigma, v[2] + j, v[3] + j);
+    }
 }
 
 /* lfm_body.h's anchor_arrays, four lanes at a time (count a multiple of 4) */
@@ -188,7 +283,7 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
 }
 
 const crpfb__kernels crpfb__kernels_mve = {
-    CRPFB_KERNEL_MVE, lfm_correlate, crpfb__scalar_normals4, energies,
+    CRPFB_KERNEL_MVE, lfm_correlate, normals4, energies,
     CRPFB__GRID_KERNELS(crpfb__scalar_powermap, crpfb__scalar_map_costs),
     CRPFB__FOLLOWUP_KERNELS(crpfb__scalar_offset_sums, crpfb__scalar_chain_rotate)};
 #else

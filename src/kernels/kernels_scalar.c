@@ -13,10 +13,10 @@
 #endif
 
 #ifdef CRPFB__KERNELS_MVE
-/* The MVE table (kernels_mve.c) has Helium code for the LFM correlation and
- * the energies only; it shares these entries, under external names. */
+/* The MVE table (kernels_mve.c) has Helium code for the LFM correlation,
+ * the normals and the energies; it shares these entries, under external
+ * names. */
 #define CRPFB__SHARE(fn) extern __typeof__(fn) crpfb__scalar_##fn __attribute__((alias(#fn)))
-CRPFB__SHARE(normals4);
 #if CRPFB_WITH_GRID
 CRPFB__SHARE(powermap);
 CRPFB__SHARE(map_costs);
