@@ -116,7 +116,7 @@ m55-grid-compare: $(M55_BUILD)/libcmsisfft.a
 # golden vectors) with each. Instructions, not cycles: an MVE instruction is
 # four floats in four beats, two per cycle on the M55.
 m55-kernel-compare:
-	@$(MAKE) --no-print-directory -s m55-grid-compare | grep '^m55\.sim2\.'
+	@$(MAKE) --no-print-directory -s m55-grid-compare | grep -E '^m55\.(sim2|best)\.'
 .PHONY: m55-kernel-keys
 m55-kernel-keys:
 	@f=$(M55_BUILD)/golden-own.txt; \

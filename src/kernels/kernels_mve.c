@@ -225,6 +225,26 @@ static void anchor4(const crpfb_real *f, const crpfb_real *c, crpfb_real ts, uin
  * blocks, each from its own anchor and rotated by conj(h) at its last sample
  * (one more anchor per block); a single block needs only |a|^2 / L.
  */
+/* a = Sum over n0 <= n < n1 of z_n times the product of r_n0 .. r_{n-1}
+ * (Horner: a = a r + z_n, r *= d), for four atoms */
+static inline void horner4(const crpfb_real *z, uint32_t n0, uint32_t n1, float32x4_t rr,
+                           float32x4_t ri, const float32x4_t dr, const float32x4_t di,
+                           float32x4_t *par, float32x4_t *pai)
+{
+    float32x4_t ar = vdupq_n_f32(z[2 * n0]), ai = vdupq_n_f32(z[2 * n0 + 1]), t;
+    uint32_t n;
+    for (n = n0 + 1; n < n1; n++) {
+        t = vfmsq_f32(vfmasq_n_f32(ar, rr, z[2 * n]), ai, ri);
+        ai = vfmaq_f32(vfmasq_n_f32(ai, rr, z[2 * n + 1]), ar, ri);
+        ar = t;
+        t = vfmsq_f32(vmulq_f32(rr, dr), ri, di);
+        ri = vfmaq_f32(vmulq_f32(ri, dr), rr, di);
+        rr = t;
+    }
+    *par = ar;
+    *pai = ai;
+}
+
 static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const crpfb_real *f,
                           const crpfb_real *c, crpfb_real *loc, size_t lanes,
                           const crpfb__lfm_scratch *s)
@@ -232,9 +252,18 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
     const crpfb_real scale = 1.0f / crpfb__sqrt((crpfb_real)L);
     size_t jb;
     anchor4(f, c, ts, 0, scale, lanes, s);
+    if (L <= CRPFB_ANCHOR) { /* one block (sim2: L = 32), the loop alone */
+        for (jb = 0; jb < lanes; jb += 4) {
+            float32x4_t ar, ai;
+            horner4(z, 0, L, vld1q_f32(s->rr + jb), vld1q_f32(s->ri + jb), vld1q_f32(s->dr + jb),
+                    vld1q_f32(s->di + jb), &ar, &ai);
+            vst1q_f32(loc + jb, vmulq_n_f32(vfmaq_f32(vmulq_f32(ar, ar), ai, ai), scale * scale));
+        }
+        return;
+    }
     for (jb = 0; jb < lanes; jb += 4) {
-        float32x4_t sr = vdupq_n_f32(0), si = sr, ar, ai, rr, ri, dr, di, t;
-        uint32_t n0, n;
+        float32x4_t sr = vdupq_n_f32(0), si = sr, ar, ai, dr, di;
+        uint32_t n0;
         crpfb__lfm_scratch sb;
         sb.hr = s->hr + jb;
         sb.hi = s->hi + jb;
@@ -248,23 +277,7 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
             const uint32_t n1 = L - n0 < CRPFB_ANCHOR ? L : n0 + CRPFB_ANCHOR;
             if (n0 > 0) /* re-anchor these four atoms from exact sin/cos */
                 anchor4(f + jb, c + jb, ts, n0, scale, 4, &sb);
-            rr = vld1q_f32(sb.rr);
-            ri = vld1q_f32(sb.ri);
-            ar = vdupq_n_f32(z[2 * n0]);
-            ai = vdupq_n_f32(z[2 * n0 + 1]);
-            for (n = n0 + 1; n < n1; n++) { /* a = a r + z_n, r *= d */
-                t = vfmsq_f32(vfmasq_n_f32(ar, rr, z[2 * n]), ai, ri);
-                ai = vfmaq_f32(vfmasq_n_f32(ai, rr, z[2 * n + 1]), ar, ri);
-                ar = t;
-                t = vfmsq_f32(vmulq_f32(rr, dr), ri, di);
-                ri = vfmaq_f32(vmulq_f32(ri, dr), rr, di);
-                rr = t;
-            }
-            if (n0 == 0 && n1 == L) { /* one block: |conj(h) a|^2 = |a|^2 / L */
-                sr = ar;
-                si = ai;
-                break;
-            }
+            horner4(z, n0, n1, vld1q_f32(sb.rr), vld1q_f32(sb.ri), dr, di, &ar, &ai);
             /* s += conj(h_{n1-1}) a (an anchor for h at the block's last sample) */
             anchor4(f + jb, c + jb, ts, n1 - 1, scale, 4, &sb);
             {
@@ -275,10 +288,7 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
             dr = vld1q_f32(sb.dr); /* (the same d: it does not depend on n) */
             di = vld1q_f32(sb.di);
         }
-        t = vfmaq_f32(vmulq_f32(sr, sr), si, si);
-        if (L <= CRPFB_ANCHOR)
-            t = vmulq_n_f32(t, scale * scale);
-        vst1q_f32(loc + jb, t);
+        vst1q_f32(loc + jb, vfmaq_f32(vmulq_f32(sr, sr), si, si));
     }
 }
 
