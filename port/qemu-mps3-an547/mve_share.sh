@@ -1,12 +1,14 @@
 #!/bin/sh
 # mve_share.sh OBJDUMP ELF PROFILE [DIVISOR] - of the instructions an
 # insn_profile.so output counts, those that name a vector register (q0..q7:
-# MVE), divided by DIVISOR (the windows the image processed), and a cycle
-# estimate for a dual-beat Cortex-M55: two cycles per MVE instruction (four
-# beats; no overlap of neighbours), one per other instruction. QEMU models no
-# pipeline: the estimate is only a rough bound.
-#   m55.profile.instructions, m55.profile.mve_instructions,
-#   m55.profile.cycles_estimate
+# MVE), divided by DIVISOR (the windows the image processed).
+#   m55.profile.instructions      the whole image's, startup and timer
+#                                 calibration included
+#   m55.profile.mve_instructions  the MVE ones (all inside crpfb_process)
+# A dual-beat Cortex-M55 takes two cycles per MVE instruction (four beats)
+# unless it overlaps a neighbour of another kind: a window's cycles are
+# roughly its instructions plus its MVE instructions (QEMU models no
+# pipeline; a rough bound only).
 set -eu
 OBJDUMP=$1
 ELF=$2
@@ -30,5 +32,4 @@ awk -v div="$DIV" '
     END {
         printf "m55.profile.instructions=%.0f\n", all / div
         printf "m55.profile.mve_instructions=%.0f\n", mve / div
-        printf "m55.profile.cycles_estimate=%.0f\n", (all + mve) / div
     }' "$PROF.vec" "$PROF"
