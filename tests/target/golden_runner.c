@@ -13,6 +13,11 @@
  *   kernels: every vector with crpfb_init's kernel (keys m4.<vector>.*),
  *           then again with each other kernel the build has (keys
  *           m4.<kernel>.<vector>.*: the scalar one beside MVE on the M55).
+ *           On the exact sim2 windows (`measure` 1) every filter's cost
+ *           must also agree with the first kernel's within 1e-6 of the
+ *           window's energy, the tolerance of tests/unit/test_kernels.c
+ *           (key m4.<kernel>.<vector>.max_cost_diff: the largest
+ *           difference over the energy).
  *   exit:   0 when everything matched, 1 otherwise (semihosting exit code).
  *
  * Built with -DGOLDEN_ONLY_MEASURED it runs only the exact sim2 vectors
@@ -64,6 +69,43 @@ static int skipped;
 /* "" for crpfb_init's kernel, else "<name>." (the keys' infix) */
 static const char *kernel_key;
 static char kernel_key_buf[16];
+
+/* The first kernel's filter costs of the exact sim2 windows, slot by slot */
+#define COST_SLOTS 2
+#define COST_MAX 2000
+static crpfb_real ref_costs[COST_SLOTS][COST_MAX];
+static int cost_slot;
+
+/* Every filter's cost against the first kernel's (0: agree or nothing to
+ * compare; 1: a filter differs by more than 1e-6 of the energy). */
+static int compare_costs(const golden_case *g, crpfb_kernel kernel)
+{
+    const crpfb_real *cs;
+    const int slot = cost_slot++;
+    double energy = 0, worst = 0;
+    size_t i, M = g->cfg.filters;
+    if (slot >= COST_SLOTS || M > COST_MAX || crpfb_filter_costs(&det, 0, &cs) != CRPFB_OK) {
+        m4_printf("FAIL %s: no filter costs to compare (slot %d, M %zu)\n", g->name, slot, M);
+        return 1;
+    }
+    if (kernel == CRPFB_KERNEL_AUTO) {
+        memcpy(ref_costs[slot], cs, M * sizeof *cs);
+        return 0;
+    }
+    for (i = 0; i < 2 * g->n; i++)
+        energy += (double)g->z[i] * (double)g->z[i];
+    for (i = 0; i < M; i++) {
+        double d = dabs((double)cs[i] - (double)ref_costs[slot][i]);
+        worst = d > worst ? d : worst;
+    }
+    m4_printf("m4.%s%s.max_cost_diff=%.3e\n", kernel_key, g->name, worst / energy);
+    if (worst > 1e-6 * energy) {
+        m4_printf("FAIL %s: kernel %s: a filter's cost differs from the first kernel's by %.3g of the "
+                  "energy (> 1e-6)\n", g->name, crpfb_kernel_name(kernel), worst / energy);
+        return 1;
+    }
+    return 0;
+}
 
 static int run_case(const golden_case *g, double ipt, crpfb_kernel kernel)
 {
@@ -163,6 +205,8 @@ static int run_case(const golden_case *g, double ipt, crpfb_kernel kernel)
             }
         }
     }
+    if (!bad && g->measure == 1 && compare_costs(g, kernel))
+        bad = 1;
     if (bad) return 1;
     m4_printf("ok   %-28s metric %.9g (host %.9g) winner %u ticks %u\n", g->name, res.metric, g->metric,
               (unsigned)res.winner[0], (unsigned)ticks);
@@ -220,6 +264,7 @@ int main(void)
             kernel_key_buf[n + 1] = 0;
             kernel_key = kernel_key_buf;
         }
+        cost_slot = 0;
         m4_printf("== kernel %s%s\n", crpfb_kernel_name(k == CRPFB_KERNEL_AUTO ? first : (crpfb_kernel)k),
                   k == CRPFB_KERNEL_AUTO ? " (crpfb_init's choice)" : "");
         for (i = 0; i < golden_case_count; i++) {
