@@ -224,7 +224,21 @@ static void anchor4(const crpfb_real *f, const crpfb_real *c, crpfb_real ts, uin
  * MVE's eight registers. A subinterval longer than CRPFB_ANCHOR is summed in
  * blocks, each from its own anchor and rotated by conj(h) at its last sample
  * (one more anchor per block); a single block needs only |a|^2 / L.
+ * |d| is 1 only to the rounding of sin/cos, so |h| drifts: by |d|^(n(n-1)/2)
+ * at sample n of the direct loop (from 0 at the block's start, a third of
+ * the last sample's drift on average), by the mirror image here (from the
+ * last sample, two thirds on average). A third of the block's drift is
+ * divided out of a, so the mean drift is the direct loop's: against a
+ * double sum the two are then as accurate (without, Horner's error is
+ * twice the direct loop's), and they differ least.
  */
+/* |d|^2 - 1 of four chirp steps (|d| is 1 up to the rounding of sin/cos);
+ * d is near 1, so dr^2 - 1 is exact enough fused */
+static inline float32x4_t dnorm4(float32x4_t dr, float32x4_t di)
+{
+    return vfmaq_f32(vfmaq_f32(vdupq_n_f32(-1.0f), dr, dr), di, di);
+}
+
 /* a = Sum over n0 <= n < n1 of z_n times the product of r_n0 .. r_{n-1}
  * (Horner: a = a r + z_n, r *= d), for four atoms */
 static inline void horner4(const crpfb_real *z, uint32_t n0, uint32_t n1, float32x4_t rr,
@@ -254,10 +268,14 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
     anchor4(f, c, ts, 0, scale, lanes, s);
     if (L <= CRPFB_ANCHOR) { /* one block (sim2: L = 32), the loop alone */
         for (jb = 0; jb < lanes; jb += 4) {
-            float32x4_t ar, ai;
-            horner4(z, 0, L, vld1q_f32(s->rr + jb), vld1q_f32(s->ri + jb), vld1q_f32(s->dr + jb),
-                    vld1q_f32(s->di + jb), &ar, &ai);
-            vst1q_f32(loc + jb, vmulq_n_f32(vfmaq_f32(vmulq_f32(ar, ar), ai, ai), scale * scale));
+            const float32x4_t dr = vld1q_f32(s->dr + jb), di = vld1q_f32(s->di + jb);
+            float32x4_t ar, ai, p;
+            horner4(z, 0, L, vld1q_f32(s->rr + jb), vld1q_f32(s->ri + jb), dr, di, &ar, &ai);
+            p = vmulq_n_f32(vfmaq_f32(vmulq_f32(ar, ar), ai, ai), scale * scale);
+            /* |d|'s drift: a third of |d|^((L-1)(L-2)) out of |a|^2, to first
+             * order in |d|^2 - 1 (above) */
+            vst1q_f32(loc + jb, vfmaq_n_f32(p, vmulq_f32(p, dnorm4(dr, di)),
+                                            -(crpfb_real)((L - 1) * (L - 2) / 2) / 3));
         }
         return;
     }
@@ -278,6 +296,12 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
             if (n0 > 0) /* re-anchor these four atoms from exact sin/cos */
                 anchor4(f + jb, c + jb, ts, n0, scale, 4, &sb);
             horner4(z, n0, n1, vld1q_f32(sb.rr), vld1q_f32(sb.ri), dr, di, &ar, &ai);
+            { /* |d|'s drift: a third of |d|^((B-1)(B-2)/2) out of a, B = n1 - n0 */
+                const float32x4_t g = vmulq_n_f32(dnorm4(dr, di),
+                                                  -(crpfb_real)((n1 - n0 - 1) * (n1 - n0 - 2) / 2) / 6);
+                ar = vfmaq_f32(ar, ar, g);
+                ai = vfmaq_f32(ai, ai, g);
+            }
             /* s += conj(h_{n1-1}) a (an anchor for h at the block's last sample) */
             anchor4(f + jb, c + jb, ts, n1 - 1, scale, 4, &sb);
             {
