@@ -10,10 +10,19 @@
  *   output: one line per vector, then key=value lines (workspace bytes of
  *           the paper's configurations, timer ticks and instructions per
  *           window for the vectors marked `measure`, stack high-water mark).
+ *   kernels: every vector with crpfb_init's kernel (keys m4.<vector>.*),
+ *           then again with each other kernel the build has (keys
+ *           m4.<kernel>.<vector>.*: the scalar one beside MVE on the M55).
+ *           On the exact sim2 windows (`measure` 1) every filter's cost
+ *           must also agree with the first kernel's within 1e-6 of the
+ *           window's energy, the tolerance of tests/unit/test_kernels.c
+ *           (key m4.<kernel>.<vector>.max_cost_diff: the largest
+ *           difference over the energy).
  *   exit:   0 when everything matched, 1 otherwise (semihosting exit code).
  *
- * Built with -DGOLDEN_ONLY_MEASURED it runs only the vectors marked
- * `measure` (for instruction profiles of one configuration).
+ * Built with -DGOLDEN_ONLY_MEASURED it runs only the exact sim2 vectors
+ * marked `measure`, with crpfb_init's kernel only (for instruction profiles
+ * of one configuration).
  *
  * Instruction counts are exact only under QEMU -icount shift=0 (one
  * instruction per virtual ns; CMSDK timer 0 at 25 MHz, i.e. 40 instructions
@@ -57,7 +66,48 @@ static int left_out(const crpfb_config *c)
 
 static int skipped;
 
-static int run_case(const golden_case *g, double ipt)
+/* "" for crpfb_init's kernel, else "<name>." (the keys' infix) */
+static const char *kernel_key;
+static char kernel_key_buf[16];
+
+/* The first kernel's filter costs of the exact sim2 windows, slot by slot */
+#define COST_SLOTS 2
+#define COST_MAX 2000
+static crpfb_real ref_costs[COST_SLOTS][COST_MAX];
+static int cost_slot;
+
+/* Every filter's cost against the first kernel's (0: agree or nothing to
+ * compare; 1: a filter differs by more than 1e-6 of the energy). */
+static int compare_costs(const golden_case *g, crpfb_kernel kernel)
+{
+    const crpfb_real *cs;
+    const int slot = cost_slot++;
+    double energy = 0, worst = 0;
+    size_t i, M = g->cfg.filters;
+    if (slot >= COST_SLOTS || M > COST_MAX || crpfb_filter_costs(&det, 0, &cs) != CRPFB_OK) {
+        m4_printf("FAIL %s: no filter costs to compare (slot %d, M %zu)\n", g->name, slot, M);
+        return 1;
+    }
+    if (kernel == CRPFB_KERNEL_AUTO) {
+        memcpy(ref_costs[slot], cs, M * sizeof *cs);
+        return 0;
+    }
+    for (i = 0; i < 2 * g->n; i++)
+        energy += (double)g->z[i] * (double)g->z[i];
+    for (i = 0; i < M; i++) {
+        double d = dabs((double)cs[i] - (double)ref_costs[slot][i]);
+        worst = d > worst ? d : worst;
+    }
+    m4_printf("m4.%s%s.max_cost_diff=%.3e\n", kernel_key, g->name, worst / energy);
+    if (worst > 1e-6 * energy) {
+        m4_printf("FAIL %s: kernel %s: a filter's cost differs from the first kernel's by %.3g of the "
+                  "energy (> 1e-6)\n", g->name, crpfb_kernel_name(kernel), worst / energy);
+        return 1;
+    }
+    return 0;
+}
+
+static int run_case(const golden_case *g, double ipt, crpfb_kernel kernel)
 {
     crpfb_result res, res_before;
     crpfb_detector det_before;
@@ -87,6 +137,10 @@ static int run_case(const golden_case *g, double ipt)
     st = crpfb_init(&det, &g->cfg, ws, need, NULL);
     if (st != CRPFB_OK) {
         m4_printf("FAIL %s: init %s\n", g->name, crpfb_status_str(st));
+        return 1;
+    }
+    if (kernel != CRPFB_KERNEL_AUTO && (st = crpfb_set_kernel(&det, kernel)) != CRPFB_OK) {
+        m4_printf("FAIL %s: kernel %s: %s\n", g->name, crpfb_kernel_name(kernel), crpfb_status_str(st));
         return 1;
     }
     memset(&res, 0xA5, sizeof res);
@@ -151,13 +205,16 @@ static int run_case(const golden_case *g, double ipt)
             }
         }
     }
+    if (!bad && g->measure == 1 && compare_costs(g, kernel))
+        bad = 1;
     if (bad) return 1;
     m4_printf("ok   %-28s metric %.9g (host %.9g) winner %u ticks %u\n", g->name, res.metric, g->metric,
               (unsigned)res.winner[0], (unsigned)ticks);
     if (g->measure) {
-        m4_printf("m4.%s.timer_ticks=%u\n", g->name, (unsigned)ticks);
-        m4_printf("m4.%s.instructions=%lu\n", g->name, (unsigned long)((double)ticks * ipt + 0.5));
-        m4_printf("m4.%s.stack_used_bytes=%zu\n", g->name, m4_stack_used());
+        m4_printf("m4.%s%s.timer_ticks=%u\n", kernel_key, g->name, (unsigned)ticks);
+        m4_printf("m4.%s%s.instructions=%lu\n", kernel_key, g->name,
+                  (unsigned long)((double)ticks * ipt + 0.5));
+        m4_printf("m4.%s%s.stack_used_bytes=%zu\n", kernel_key, g->name, m4_stack_used());
     }
     return 0;
 }
@@ -165,7 +222,8 @@ static int run_case(const golden_case *g, double ipt)
 int main(void)
 {
     size_t i;
-    int failures = 0;
+    int failures = 0, k, runs = 0;
+    crpfb_kernel first = CRPFB_KERNEL_AUTO;
     double ipt = m4_timer_calibrate();
     crpfb_config c;
 
@@ -187,14 +245,39 @@ int main(void)
     m4_printf("sim3.workspace_bytes=%zu\n", crpfb_workspace_size(&c));
     m4_printf("m4.sizeof_detector=%zu\n", sizeof(crpfb_detector));
 
-    for (i = 0; i < golden_case_count; i++) {
+    crpfb_config_sim2(&c);
+    if (crpfb_init(&det, &c, ws, WS_CAP, NULL) == CRPFB_OK)
+        first = crpfb_get_kernel(&det); /* crpfb_init's choice */
+    /* k = 0: crpfb_init's kernel; then every other kernel of the build */
+    for (k = CRPFB_KERNEL_AUTO; k < CRPFB_KERNEL_COUNT; k++) {
+        if (k != CRPFB_KERNEL_AUTO && (k == (int)first || !crpfb_kernel_available((crpfb_kernel)k)))
+            continue;
 #ifdef GOLDEN_ONLY_MEASURED
-        if (golden_cases[i].measure != 1) continue; /* the exact sim2 windows */
+        if (k != CRPFB_KERNEL_AUTO)
+            break;
 #endif
-        failures += run_case(&golden_cases[i], ipt);
+        kernel_key = "";
+        if (k != CRPFB_KERNEL_AUTO) {
+            size_t n = strlen(crpfb_kernel_name((crpfb_kernel)k));
+            memcpy(kernel_key_buf, crpfb_kernel_name((crpfb_kernel)k), n);
+            kernel_key_buf[n] = '.';
+            kernel_key_buf[n + 1] = 0;
+            kernel_key = kernel_key_buf;
+        }
+        cost_slot = 0;
+        m4_printf("== kernel %s%s\n", crpfb_kernel_name(k == CRPFB_KERNEL_AUTO ? first : (crpfb_kernel)k),
+                  k == CRPFB_KERNEL_AUTO ? " (crpfb_init's choice)" : "");
+        for (i = 0; i < golden_case_count; i++) {
+#ifdef GOLDEN_ONLY_MEASURED
+            if (golden_cases[i].measure != 1) continue; /* the exact sim2 windows */
+#endif
+            failures += run_case(&golden_cases[i], ipt, (crpfb_kernel)k);
+        }
+        runs++;
     }
 
-    m4_printf("%s: %d of %u vectors failed (%d of them left out of this build and refused)\n",
-              failures ? "FAILED" : "PASSED", failures, (unsigned)golden_case_count, skipped);
+    m4_printf("%s: %d of %u vectors failed, %d kernel(s) (%d of the runs left out of this build and refused)\n",
+              failures ? "FAILED" : "PASSED", failures, (unsigned)golden_case_count * (unsigned)runs, runs,
+              skipped);
     return failures ? 1 : 0;
 }
