@@ -101,10 +101,13 @@ $(M4_BUILD)/golden-%.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner.o $(M4
 	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -o $@ $(M4_PORT_OBJ) \
 	  $(M4_BUILD)/golden/golden_runner.o $(M4_BUILD)/golden/golden_data.o $(M4_BUILD)/$*/libcrpfb.a $(M4_LDLIBS)
 
-# Profile image: only the vectors marked `measure` (the sim2 windows).
-$(M4_BUILD)/golden/golden_runner_measured.o: tests/target/golden_runner.c tests/target/golden.h $(M4_PORT)/semihost.h $(HEADERS)
+# Profile image: only the vectors marked `measure` $(PROFILE_MEASURE) (1: the
+# exact sim2 windows, 2: the grid's, 3: the best detector's).
+PROFILE_MEASURE ?= 1
+$(M4_BUILD)/golden/golden_runner_measured.o: tests/target/golden_runner.c tests/target/golden.h $(M4_PORT)/semihost.h $(HEADERS) FORCE_MEASURE
 	@mkdir -p $(@D)
-	$(M4_CC) $(M4_APP_CFLAGS) -DGOLDEN_ONLY_MEASURED -c $< -o $@
+	$(M4_CC) $(M4_APP_CFLAGS) -DGOLDEN_ONLY_MEASURED=$(PROFILE_MEASURE) -c $< -o $@
+.PHONY: FORCE_MEASURE
 $(M4_BUILD)/golden-measured.elf: $(M4_PORT_OBJ) $(M4_BUILD)/golden/golden_runner_measured.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_PORT)/mps2_an386.ld
 	$(M4_CC) $(M4_LDFLAGS) -Wl,--gc-sections -o $@ $(M4_PORT_OBJ) \
 	  $(M4_BUILD)/golden/golden_runner_measured.o $(M4_BUILD)/golden/golden_data.o $(M4_LIB) $(M4_LDLIBS)

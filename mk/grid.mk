@@ -37,3 +37,26 @@ grid-notable-test:
 	$(GRID_NT_BUILD)/test_grid
 
 TEST_EXTRA += grid-notable-test
+
+# The grid in little memory (CRPFB_GRID_SMALL: 16-bit states, trajectories
+# drawn per window, fewer map rows at once), through the grid's unit tests
+# with the one-row layout of the Cortex-M and the host's batched one; in
+# make test.
+GRID_SM_BUILD := $(BUILD)/grid-small
+GRID_SM_DEFS  := -DCRPFB_GRID_SMALL=1
+
+.PHONY: grid-small-test
+grid-small-test:
+	$(MAKE) --no-print-directory BUILD=$(GRID_SM_BUILD) OPENMP=0 EXTRA_CFLAGS='$(GRID_SM_DEFS)' $(GRID_SM_BUILD)/libcrpfb.a
+	$(MAKE) --no-print-directory BUILD=$(GRID_SM_BUILD)/scalar OPENMP=0 EXTRA_CFLAGS='$(GRID_SM_DEFS) -DCRPFB_NO_SIMD' \
+	  $(GRID_SM_BUILD)/scalar/libcrpfb.a
+	for v in . scalar; do \
+	  x=$$(test $$v = scalar && echo -DCRPFB_NO_SIMD); \
+	  $(CC) $(WARN_APP) -O2 -Iinclude -Itests/unit $(GRID_SM_DEFS) $$x tests/unit/test_grid.c \
+	    -o $(GRID_SM_BUILD)/$$v/test_grid $(GRID_SM_BUILD)/$$v/libcrpfb.a -lcmocka $(LDLIBS) && \
+	  $(CC) $(WARN_APP) -O2 -Iinclude -Itests/unit $(GRID_SM_DEFS) $$x tests/unit/test_grid_workspace.c \
+	    -o $(GRID_SM_BUILD)/$$v/test_grid_workspace $(GRID_SM_BUILD)/$$v/libcrpfb.a -lcmocka $(LDLIBS) && \
+	  $(GRID_SM_BUILD)/$$v/test_grid && $(GRID_SM_BUILD)/$$v/test_grid_workspace || exit 1; \
+	done
+
+TEST_EXTRA += grid-small-test

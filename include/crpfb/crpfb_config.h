@@ -28,6 +28,14 @@
  *                       every filter and step (P K M uint32 more workspace),
  *                       so a window costs only the power maps and look-ups;
  *                       0: the trajectories are drawn again every window
+ *                       (default 0 with CRPFB_GRID_SMALL, which needs it 0)
+ *   CRPFB_GRID_SMALL    0 (default); 1: the grid evaluation in little memory
+ *                       (docs/grid.md): the filters' states in 16 bits,
+ *                       normals drawn as they are needed, map indices
+ *                       computed in the look-up, fewer map rows held at once
+ *                       (wider spreads in tiles). Trajectories drawn every
+ *                       window. A configuration whose chirp range does not
+ *                       fit the 16-bit states is refused (CRPFB_E_GRID_STEP).
  *   CRPFB_WITH_CMSIS_FFT  0 (default): the grid map's own FFT; N, a power of
  *                       two from 16 to 4096: CMSIS-DSP's arm_cfft_f32 for the
  *                       maps of N samples per subinterval (the own FFT for
@@ -87,8 +95,14 @@
 #define CRPFB_ALIGN 8
 #endif
 
+#ifndef CRPFB_GRID_SMALL
+#define CRPFB_GRID_SMALL 0
+#endif
 #ifndef CRPFB_GRID_TABLE
-#define CRPFB_GRID_TABLE 1
+#define CRPFB_GRID_TABLE (!CRPFB_GRID_SMALL)
+#endif
+#if CRPFB_GRID_SMALL && CRPFB_GRID_TABLE
+#error "CRPFB_GRID_SMALL draws the trajectories every window: leave CRPFB_GRID_TABLE unset or 0"
 #endif
 
 #ifndef CRPFB_WITH_GRID

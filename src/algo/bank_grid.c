@@ -38,6 +38,8 @@ typedef struct grid_arrays {
     uint32_t *idx;   /* map index of every filter, one step */
     uint32_t *table; /* CRPFB_GRID_TABLE: [P*K][lanes] map indices */
     int32_t *span;   /* CRPFB_GRID_TABLE: [P*K][2] lowest and highest chirp row */
+    uint16_t *f16;   /* CRPFB_GRID_SMALL: the states, and the normal of the next */
+    int16_t *c16, *vn; /* step (c's units) where a pair was drawn for two steps */
 } grid_arrays;
 
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl)
@@ -82,8 +84,10 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
          !((2 * c_abs / pl->dc + 2 + CRPFB__PM_BATCH) * pl->nf < 2147483648.0)))
         return CRPFB_E_GRID_STEP;
     /* rows held at once: the prior's chirp range widened by 4 standard
-     * deviations of the random walk over the block, in whole batches */
-    spread = cfg->c_max - cfg->c_min + 8.0 * cfg->sigma_v * sqrt(K > 1 ? K - 1 : 0);
+     * deviations of the random walk over the block (CRPFB_GRID_SMALL: 2;
+     * the rare wider spread is done in tiles), in whole batches */
+    spread = cfg->c_max - cfg->c_min +
+             (CRPFB_GRID_SMALL ? 4.0 : 8.0) * cfg->sigma_v * sqrt(K > 1 ? K - 1 : 0);
     want = ceil(spread / pl->dc) + 2;
     reach = floor(2 * c_abs / pl->dc) + 2; /* never more than the states can reach */
     want = want < reach ? want : reach;
@@ -103,6 +107,35 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
 #if CRPFB_GRID_TABLE
     pl->bytes += rup64(pl->steps * pl->lanes * 4u) + rup64(pl->steps * 2u * 4u);
 #endif
+#if CRPFB_GRID_SMALL
+    {
+        /* 16-bit states: f wraps at fs (the map's period) with at least
+         * CRPFB__GRID_SMALL_RES units per bin, and its prior and increments,
+         * at most f_abs, stay exact integers in float; c in the finest unit
+         * dc / 2^s (s <= 15, at least CRPFB__GRID_SMALL_RES units per row)
+         * that holds |c| <= c_abs plus K roundings */
+        uint32_t s = 15;
+        const uint64_t lanes_s = crpfb__bank_lanes(cfg);
+        while (s > 0 && !((c_abs / pl->dc) * (double)(1u << s) + K + 1 <= 32767.0))
+            s--;
+        if (cfg->evaluation == CRPFB_EVAL_GRID &&
+            ((1u << s) < CRPFB__GRID_SMALL_RES ||
+             (uint64_t)pl->nf * CRPFB__GRID_SMALL_RES > 65536u || !(f_abs / fs * 65536.0 < 2097152.0)))
+            return CRPFB_E_GRID_STEP;
+        pl->cshift = s;
+        /* the FFT work in the bank's scratch, after the two arrays of one
+         * batch's prior or normals, when it fits */
+        pl->work_in_scratch =
+            CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) <= (CRPFB__SCRATCH_ARRAYS - 2) * lanes_s;
+        /* f, c and the pending normal in 16 bits, the map, the FFT work
+         * unless it is in the scratch, the tables */
+        pl->bytes = 3 * rup64((uint64_t)pl->lanes * 2u) + rup64(rows * pl->nf * r) +
+                    (pl->work_in_scratch
+                         ? 0
+                         : rup64((uint64_t)CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) * r)) +
+                    rup64((uint64_t)CRPFB__PM_TABLE_REALS(cfg->samples_per_sub, pl->R) * r);
+    }
+#endif
     return CRPFB_OK;
 }
 
@@ -113,6 +146,27 @@ static void grid_arrays_of(const crpfb_detector *det, grid_arrays *g)
     unsigned char *base = (unsigned char *)det->seg[CRPFB_SEG_GRID];
     size_t seg, i;
     (void)crpfb__grid_plan_make(&det->cfg, &g->pl); /* valid: crpfb_init checked it */
+#if CRPFB_GRID_SMALL
+    seg = CRPFB__RUP(g->pl.lanes * 2u);
+    g->f16 = (uint16_t *)(void *)base;
+    g->c16 = (int16_t *)(void *)(base + seg);
+    g->vn = (int16_t *)(void *)(base + 2 * seg);
+    base += 3 * seg;
+    g->map = (crpfb_real *)(void *)base;
+    base += CRPFB__RUP((size_t)g->pl.rows * g->pl.nf * sizeof(crpfb_real));
+    g->work = NULL; /* (in the scratch: run_small places it) */
+    if (!g->pl.work_in_scratch) {
+        g->work = (crpfb_real *)(void *)base;
+        base += CRPFB__RUP(CRPFB__PM_WORK_REALS(det->cfg.samples_per_sub, g->pl.R) * sizeof(crpfb_real));
+    }
+    g->tab = (crpfb_real *)(void *)base;
+    g->f = g->c = NULL;
+    g->v[0] = g->v[1] = g->v[2] = g->v[3] = NULL;
+    g->idx = g->table = NULL;
+    g->span = NULL;
+    (void)i;
+    return;
+#endif
     seg = CRPFB__RUP(g->pl.lanes * sizeof(crpfb_real));
     g->f = (crpfb_real *)(void *)base;
     g->c = (crpfb_real *)(void *)(base + seg);
@@ -225,6 +279,164 @@ static void grid_prepare(crpfb_detector *det)
 #endif
 }
 
+#if CRPFB_GRID_SMALL
+/* The 16-bit states (CRPFB_GRID_SMALL). f in units of fs / 2^16 wraps with
+ * the map's period, so its bin is a product and a shift; c in units of
+ * dc / 2^s, so its row is a shift. Every step adds the rounding of one
+ * increment (at most half a unit), far below the grid step. */
+typedef struct small_units {
+    crpfb_real uc, inv_uc, inv_uf, dT, half;
+    uint32_t s, nf;
+} small_units;
+
+/* round(c / dc) of a 16-bit chirp (ties up), an arithmetic shift without a
+ * signed one */
+static inline int32_t small_row(int32_t c, uint32_t s)
+{
+    return (int32_t)((uint32_t)(c + 32768 + (int32_t)(1u << (s - 1))) >> s) - (int32_t)(32768u >> s);
+}
+
+/* round(f / df) mod nf of a 16-bit frequency */
+static inline uint32_t small_bin(uint32_t f, uint32_t nf)
+{
+    const uint32_t b = (f * nf + 32768u) >> 16;
+    return b >= nf ? b - nf : b;
+}
+
+/* The states of lanes j0 .. j0+n-1 from the prior's f0, c0. */
+static void small_set(const small_units *u, const crpfb_real *restrict f0,
+                      const crpfb_real *restrict c0, uint32_t n, uint16_t *restrict f16,
+                      int16_t *restrict c16, int32_t *lo, int32_t *hi)
+{
+    int32_t a = *lo, b = *hi;
+    uint32_t j;
+    for (j = 0; j < n; j++) {
+        const int32_t c = (int32_t)crpfb__round(c0[j] * u->inv_uc);
+        const int32_t t = small_row(c, u->s);
+        f16[j] = (uint16_t)(uint32_t)(int32_t)crpfb__round(f0[j] * u->inv_uf);
+        c16[j] = (int16_t)c;
+        a = t < a ? t : a;
+        b = t > b ? t : b;
+    }
+    *lo = a;
+    *hi = b;
+}
+
+/* One step of the dynamics (dynamics.c) on the 16-bit states with normals v. */
+static void small_step(const small_units *u, const crpfb_real *restrict v, uint32_t n,
+                       uint16_t *restrict f16, int16_t *restrict c16, int32_t *lo, int32_t *hi)
+{
+    int32_t a = *lo, b = *hi;
+    uint32_t j;
+    for (j = 0; j < n; j++) {
+        const crpfb_real c = (crpfb_real)c16[j] * u->uc;
+        const int32_t df = (int32_t)crpfb__round((u->dT * c + u->half * v[j]) * u->inv_uf);
+        const int32_t cn = c16[j] + (int32_t)crpfb__round(v[j] * u->inv_uc);
+        const int32_t t = small_row(cn, u->s);
+        f16[j] = (uint16_t)((uint32_t)f16[j] + (uint32_t)df);
+        c16[j] = (int16_t)cn;
+        a = t < a ? t : a;
+        b = t > b ? t : b;
+    }
+    *lo = a;
+    *hi = b;
+}
+
+/* Step k of block p for every filter, batch by batch of the scratch's
+ * lanes (a0, a1: two of its arrays); the rows the states span. */
+static void small_advance(const crpfb_detector *det, const grid_arrays *g, const small_units *u,
+                          uint32_t p, uint32_t k, crpfb_real *a0, crpfb_real *a1, int32_t *lo,
+                          int32_t *hi)
+{
+    const uint32_t M = det->cfg.filters, B = (uint32_t)det->lanes;
+    uint32_t j0, j;
+    *lo = INT32_MAX;
+    *hi = INT32_MIN;
+    for (j0 = 0; j0 < M; j0 += B) {
+        crpfb__lanes ln;
+        ln.m0 = j0;
+        ln.dm = 1;
+        ln.i0 = 0;
+        ln.di = 0;
+        ln.count = M - j0 < B ? M - j0 : B;
+        if (k == 0) {
+            crpfb__prior_draw(det, p, &ln, a0, a1);
+            small_set(u, a0, a1, ln.count, g->f16 + j0, g->c16 + j0, lo, hi);
+            continue;
+        }
+        /* one Box-Muller pair serves steps 2i+1 and 2i+2: the second's
+         * normal waits in vn, in c's units (the rounding c gets anyway) */
+        if (((k - 1) & 1u) == 0) {
+            crpfb__normals2(det, p, (k - 1) >> 2, ((k - 1) >> 1) & 1u, &ln, a0, a1);
+            for (j = 0; j < ln.count; j++)
+                g->vn[j0 + j] = (int16_t)(int32_t)crpfb__round(a1[j] * u->inv_uc);
+        } else {
+            for (j = 0; j < ln.count; j++)
+                a0[j] = (crpfb_real)g->vn[j0 + j] * u->uc;
+        }
+        small_step(u, a0, ln.count, g->f16 + j0, g->c16 + j0, lo, hi);
+    }
+}
+
+/* cost += E - map at every state whose row lies in [j0, j0 + nrows). */
+static void small_look_up(const small_units *u, const uint16_t *restrict f16,
+                          const int16_t *restrict c16, size_t M, const crpfb_real *restrict map,
+                          int32_t j0, uint32_t nrows, uint32_t R, uint32_t L, crpfb_real E,
+                          crpfb_real *restrict cost)
+{
+    size_t j;
+    for (j = 0; j < M; j++) {
+        const uint32_t t = (uint32_t)(small_row(c16[j], u->s) - j0);
+        const uint32_t i = small_bin(f16[j], u->nf);
+        if (t < nrows) {
+#if CRPFB__PM_BATCH == 1
+            cost[j] += E - map[(size_t)t * u->nf + i];
+            (void)R;
+            (void)L;
+#else
+            cost[j] += E - map[crpfb__powermap_at(t, i, R, L)];
+#endif
+        }
+    }
+}
+
+static void run_small(const crpfb__run *r, crpfb_real *cost)
+{
+    const crpfb_detector *det = r->det;
+    const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block, M = det->cfg.filters;
+    const size_t B = det->lanes;
+    crpfb_real *a0 = r->scratch, *a1 = r->scratch + B;
+    grid_arrays g;
+    small_units u;
+    size_t j;
+    uint32_t k;
+
+    grid_arrays_of(det, &g);
+    if (g.pl.work_in_scratch)
+        g.work = r->scratch + 2 * B;
+    u.s = g.pl.cshift;
+    u.nf = g.pl.nf;
+    u.uc = (crpfb_real)(g.pl.dc / (double)(1u << u.s));
+    u.inv_uc = (crpfb_real)((double)(1u << u.s) / g.pl.dc);
+    u.inv_uf = (crpfb_real)(65536.0 / det->cfg.sample_rate);
+    u.dT = det->dT;
+    u.half = det->dT * (crpfb_real)0.5;
+    for (j = 0; j < M; j++)
+        cost[j] = 0;
+    for (k = 0; k < K; k++) {
+        int32_t lo, hi, j0;
+        small_advance(det, &g, &u, r->p, k, a0, a1, &lo, &hi);
+        for (j0 = lo; j0 <= hi; j0 += (int32_t)g.pl.rows) {
+            const uint32_t left = (uint32_t)(hi - j0 + 1);
+            const uint32_t nrows = left < g.pl.rows ? left : g.pl.rows;
+            det->kernels->powermap(r->z + (size_t)2 * k * L, L, g.pl.R, det->ts,
+                                   (crpfb_real)g.pl.dc, j0, nrows, g.tab, g.map, g.work);
+            small_look_up(&u, g.f16, g.c16, M, g.map, j0, nrows, g.pl.R, L, r->energy[k], cost);
+        }
+    }
+}
+#endif
+
 static void run_grid(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_real *cost)
 {
     const crpfb_detector *det = r->det;
@@ -233,6 +445,18 @@ static void run_grid(const crpfb__run *r, uint32_t m0, uint32_t count, crpfb_rea
     size_t j;
     uint32_t k;
 
+#if CRPFB_GRID_SMALL
+    (void)m0;
+    (void)count;
+    (void)j;
+    (void)k;
+    (void)g;
+    (void)L;
+    (void)K;
+    (void)M;
+    run_small(r, cost);
+    return;
+#endif
     grid_arrays_of(det, &g);
     (void)m0;
     (void)count; /* all M filters at once */

@@ -5,7 +5,8 @@
 #include "crpfb/crpfb_detector.h"
 
 /* CRPFB_GRID_TABLE (crpfb_config.h): the grid index of every filter and
- * step stored once at crpfb_init, or drawn again every window. */
+ * step stored once at crpfb_init, or drawn again every window.
+ * CRPFB_GRID_SMALL: drawn every window into 16-bit states. */
 
 /* What a configuration's grid evaluation needs. */
 typedef struct crpfb__grid_plan {
@@ -16,12 +17,17 @@ typedef struct crpfb__grid_plan {
     size_t lanes;   /* filters padded to CRPFB_LANES */
     uint64_t steps; /* P K */
     uint64_t bytes; /* workspace bytes of the grid's arrays */
+    /* CRPFB_GRID_SMALL: f in units of fs / 2^16 (it wraps with the map's
+     * period), c in units of dc / 2^cshift; the FFT work in the bank's
+     * scratch when it fits there (work_in_scratch) */
+    uint32_t cshift, work_in_scratch;
 } crpfb__grid_plan;
 
 /*
  * The plan of cfg (whose other fields are already valid): CRPFB_OK, or
  * CRPFB_E_GRID_STEP for a bad grid.df or grid.dc, or (CRPFB_EVAL_GRID) a grid so fine that the indices of the states (bounded by
- * crpfb__state_bounds) do not fit 2^21.
+ * crpfb__state_bounds) do not fit 2^21, or (CRPFB_GRID_SMALL) whose
+ * states do not fit 16 bits at a resolution of 1/64 of the grid step.
  */
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl);
 

@@ -31,6 +31,7 @@
 #define CRPFB__GRID_ROWS_MAX 1024u     /* chirp rows of the map held at once */
 #define CRPFB__GRID_INDEX_MAX 2097152.0 /* 2^21: state / step stays an exact integer in float */
 #define CRPFB__GRID_BINS_MAX (1u << 24) /* R L */
+#define CRPFB__GRID_SMALL_RES 64u       /* CRPFB_GRID_SMALL: 16-bit state units per grid step */
 
 /* The generator's normals are bounded: |normal| <= sqrt(-2 ln 2^-24) < 5.77. */
 #define CRPFB__NORMAL_MAX 5.77

@@ -7,6 +7,7 @@
  * generator's normals come from the detector's kernel table.
  */
 #include "model/model.h"
+#include "rng/philox.h"
 #include "rng/rng_map.h"
 
 /* The four normals of lane j for group g, through the pluggable generator. */
@@ -60,6 +61,27 @@ void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const cr
         v[1][j] = x[1];
         v[2][j] = x[2];
         v[3][j] = x[3];
+    }
+}
+
+void crpfb__normals2(const crpfb_detector *det, uint32_t p, uint32_t g, uint32_t half,
+                     const crpfb__lanes *ln, crpfb_real *restrict va, crpfb_real *restrict vb)
+{
+    const crpfb_real sigma = (crpfb_real)det->cfg.sigma_v;
+    const uint32_t k0 = (uint32_t)det->cfg.seed, k1 = (uint32_t)(det->cfg.seed >> 32);
+    const uint32_t c3 = (p << 2) | CRPFB_STREAM_PROPAGATE, h = 2 * (half & 1u);
+    uint32_t j;
+    for (j = 0; j < ln->count; j++) {
+        uint32_t w[4];
+        crpfb_real a, b;
+        if (det->rng.generate == NULL)
+            crpfb__philox(k0, k1, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, c3, w);
+        else
+            crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm,
+                           g, p, CRPFB_STREAM_PROPAGATE, w);
+        crpfb__normal_pair(w[h], w[h + 1], &a, &b);
+        va[j] = sigma * a;
+        vb[j] = sigma * b;
     }
 }
 

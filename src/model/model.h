@@ -16,6 +16,11 @@ void crpfb__prior_draw(const crpfb_detector *det, uint32_t p, const crpfb__lanes
  * for replaying one trajectory: the same numbers as the batched draw). */
 void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const crpfb__lanes *ln,
                      crpfb_real *const v[4]);
+/* Half of a group: the normals of steps 4g+1+2h and 4g+2+2h (h = half), the
+ * same numbers as crpfb__normals4's v[2h] and v[2h+1] (up to the kernel's
+ * rounding), for one Box-Muller pair instead of two. */
+void crpfb__normals2(const crpfb_detector *det, uint32_t p, uint32_t g, uint32_t half,
+                     const crpfb__lanes *ln, crpfb_real *va, crpfb_real *vb);
 void crpfb__step_with(const crpfb_detector *det, uint32_t count, const crpfb_real *v,
                       crpfb_real *f, crpfb_real *c);
 /* The K states (f_k, c_k) of one-particle filter m of block p (dynamics.c). */

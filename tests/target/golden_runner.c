@@ -12,8 +12,8 @@
  *           window for the vectors marked `measure`, stack high-water mark).
  *   exit:   0 when everything matched, 1 otherwise (semihosting exit code).
  *
- * Built with -DGOLDEN_ONLY_MEASURED it runs only the vectors marked
- * `measure` (for instruction profiles of one configuration).
+ * Built with -DGOLDEN_ONLY_MEASURED=n it runs only the vectors marked
+ * `measure` n (for instruction profiles of one configuration).
  *
  * Instruction counts are exact only under QEMU -icount shift=0 (one
  * instruction per virtual ns; CMSDK timer 0 at 25 MHz, i.e. 40 instructions
@@ -189,7 +189,9 @@ int main(void)
 
     for (i = 0; i < golden_case_count; i++) {
 #ifdef GOLDEN_ONLY_MEASURED
-        if (golden_cases[i].measure != 1) continue; /* the exact sim2 windows */
+        /* GOLDEN_ONLY_MEASURED=n: the windows marked n (1: the exact sim2
+         * windows, 2: the grid's, 3: the best detector's) */
+        if (golden_cases[i].measure != GOLDEN_ONLY_MEASURED) continue;
 #endif
         failures += run_case(&golden_cases[i], ipt);
     }

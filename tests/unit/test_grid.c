@@ -1,7 +1,8 @@
 /*
  * test_grid.c - the grid evaluation (CRPFB_EVAL_GRID) against independent
  * references: every filter's grid cost against a direct double-precision
- * correlation at its state rounded to the grid (power-of-two and other
+ * correlation at its state rounded to the grid, either way near a cell
+ * boundary (CRPFB_GRID_SMALL: within its 16-bit states' rounding; power-of-two and other
  * lengths, map tiles); the exact evaluation: the same winner on noiseless
  * chirps, and a metric within the bound of docs/algorithm.md; the refusal
  * of bad grid parameters.
@@ -70,11 +71,27 @@ static double from_boundary(double x)
 }
 
 /*
+ * How far (in grid steps) the grid's states may lie from the exact
+ * trajectory's: float against double rounding (1e-3); with CRPFB_GRID_SMALL
+ * the 16-bit states' roundings too (docs/grid.md): at most half a unit per
+ * step of K = 16, in f 7.5 units of fs / 2^16 (0.015 of sim2's 4 Hz bin)
+ * plus dT times the chirp's accumulated roundings (0.031), in c 8 units of
+ * dc / 2^10 (0.008 of a row).
+ */
+#if CRPFB_GRID_SMALL
+#define TOL_F 0.05
+#define TOL_C 0.01
+#else
+#define TOL_F 1e-3
+#define TOL_C 1e-3
+#endif
+
+/*
  * Every filter's grid cost (crpfb_filter_costs) equals the sum over k of
  * ||z_k||^2 - |<z_k, h(f^, c^)>|^2 with (f^, c^) its trajectory
- * (crpfb_filter_trajectory) rounded to the grid of steps (df, dc). Filters
- * whose state lies within 1e-3 of a cell boundary are skipped (float and
- * double may round them to different cells).
+ * (crpfb_filter_trajectory) rounded to the grid of steps (df, dc). A state
+ * within TOL_F (TOL_C) of a cell boundary may be rounded either way: the
+ * cost must lie between the least and the largest sum over those cells.
  */
 static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
 {
@@ -84,7 +101,7 @@ static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
     const uint32_t K = cfg->subs_per_block, L = cfg->samples_per_sub;
     const size_t n = crpfb_window_length(cfg);
     void *ws = workspace_for(cfg);
-    uint32_t p, m, k, checked = 0;
+    uint32_t p, m, k, either = 0;
     assert_true(n <= MAXW);
     noise(z, n, 1, 1.0);
     assert_int_equal(crpfb_init(&det, cfg, ws, crpfb_workspace_size(cfg), NULL), CRPFB_OK);
@@ -93,30 +110,44 @@ static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
         const crpfb_real *zb = z + 2 * (size_t)p * K * L;
         assert_int_equal(crpfb_filter_costs(&det, p, &costs), CRPFB_OK);
         for (m = 0; m < cfg->filters; m++) {
-            double ref = 0, scale = 0;
-            int skip = 0;
+            double lo = 0, hi = 0, scale = 0;
             assert_int_equal(crpfb_filter_trajectory(&det, p, m, freq, chirp), CRPFB_OK);
-            for (k = 0; k < K && !skip; k++) {
+            for (k = 0; k < K; k++) {
                 const crpfb_real *zk = zb + 2 * (size_t)k * L;
-                double e = 0, fq = freq[k] / df, cq = chirp[k] / dc;
-                uint32_t i;
-                if (from_boundary(fq) < 1e-3 || from_boundary(cq) < 1e-3)
-                    skip = 1;
+                const double fq = freq[k] / df, cq = chirp[k] / dc;
+                double e = 0, f2[2], c2[2], best = HUGE_VAL, worst = -HUGE_VAL;
+                uint32_t i, a, b, nf = 1, nc = 1;
+                f2[0] = floor(fq + 0.5);
+                c2[0] = floor(cq + 0.5);
+                if (from_boundary(fq) < TOL_F) { /* the other side of the boundary */
+                    f2[1] = f2[0] + (fq < f2[0] ? -1 : 1);
+                    nf = 2;
+                }
+                if (from_boundary(cq) < TOL_C) {
+                    c2[1] = c2[0] + (cq < c2[0] ? -1 : 1);
+                    nc = 2;
+                }
+                either += nf * nc > 1;
                 for (i = 0; i < 2 * L; i++)
                     e += (double)zk[i] * zk[i];
-                ref += e - correlate(zk, L, cfg->sample_rate, floor(fq + 0.5) * df,
-                                     floor(cq + 0.5) * dc);
+                for (a = 0; a < nf; a++)
+                    for (b = 0; b < nc; b++) {
+                        const double t =
+                            e - correlate(zk, L, cfg->sample_rate, f2[a] * df, c2[b] * dc);
+                        best = t < best ? t : best;
+                        worst = t > worst ? t : worst;
+                    }
+                lo += best;
+                hi += worst;
                 scale += e;
             }
-            if (skip)
-                continue;
-            checked++;
-            if (fabs(costs[m] - ref) > 1e-4 * scale)
-                fail_msg("block %u filter %u: grid cost %.7g, reference %.7g", p, m,
-                         (double)costs[m], ref);
+            if (costs[m] < lo - 1e-4 * scale || costs[m] > hi + 1e-4 * scale)
+                fail_msg("block %u filter %u: grid cost %.7g, reference %.7g .. %.7g", p, m,
+                         (double)costs[m], lo, hi);
         }
     }
-    assert_true(checked > cfg->filters * cfg->blocks * 9 / 10);
+    /* the boundaries' neighbourhoods are a small part of the cells */
+    assert_true(either < cfg->filters * cfg->blocks * K / 5);
     (void)ws;
     release();
 }
@@ -163,8 +194,13 @@ static void test_grid_costs_in_tiles(void **state)
     crpfb_config_sim2(&cfg);
     cfg.filters = 300;
     cfg.evaluation = CRPFB_EVAL_GRID;
+#if CRPFB_GRID_SMALL
+    cfg.grid.dc = 4.0; /* about 100 chirp rows (the finest the 16-bit states allow is near 2) */
+    check_grid_costs(&cfg, 4.0, 4.0);
+#else
     cfg.grid.dc = 0.25; /* about 1,600 chirp rows: more than the map holds at once */
     check_grid_costs(&cfg, 4.0, 0.25);
+#endif
 }
 
 /* 1 - |<h(f, c), h(f + a, c + b)>|^2, the worst over the cell |a| <= df/2,

@@ -3,13 +3,19 @@
  * nothing else (crpfb_workspace.h, docs/grid.md "Memory"): the filters'
  * states and four steps of normals, one step's map indices, the map of the
  * rows held at once, the FFT work and tables, and with CRPFB_GRID_TABLE the
- * map indices and chirp rows of every step. The reference adds them up
+ * map indices and chirp rows of every step; with CRPFB_GRID_SMALL the
+ * 16-bit f, c and pending normal, the map of the rows of the prior's chirp
+ * range plus 2 standard deviations of the walk, the FFT work unless the
+ * bank's scratch holds it (beside two of its arrays), and the tables. The reference adds them up
  * here from the grid's rules (docs/grid.md), independently of the library.
  */
 #include "test_common.h"
 
+#ifndef CRPFB_GRID_SMALL
+#define CRPFB_GRID_SMALL 0
+#endif
 #ifndef CRPFB_GRID_TABLE
-#define CRPFB_GRID_TABLE 1
+#define CRPFB_GRID_TABLE (!CRPFB_GRID_SMALL)
 #endif
 
 /* chirp rows transformed together (the map's batches): the vector kernels'
@@ -37,13 +43,20 @@ static size_t grid_bytes(const crpfb_config *cfg)
     const size_t lanes = CRPFB__PAD(cfg->filters), r = sizeof(crpfb_real);
     const double dc = cfg->sample_rate * cfg->sample_rate / (2.0 * R * L * L);
     const double cmax = fmax(fabs(cfg->c_min), fabs(cfg->c_max)) + K * 5.77 * cfg->sigma_v;
-    double want = ceil((cfg->c_max - cfg->c_min + 8.0 * cfg->sigma_v * sqrt((double)K - 1)) / dc) + 2;
+    const double sd = CRPFB_GRID_SMALL ? 4.0 : 8.0;
+    double want = ceil((cfg->c_max - cfg->c_min + sd * cfg->sigma_v * sqrt((double)K - 1)) / dc) + 2;
+    const size_t work = 2 * L * R * BATCH + 2 * R * BATCH + 2 * L;
+    size_t scratch_lanes = cfg->filters < CRPFB_CHUNK ? cfg->filters : CRPFB_CHUNK;
     const double reach = floor(2 * cmax / dc) + 2;
     size_t rows, bytes, steps = (size_t)cfg->blocks * K;
     want = want < reach ? want : reach;
     rows = want < 1024 ? (size_t)want : 1024;
     rows = (rows + BATCH - 1) / BATCH * BATCH;
     rows = rows > 1024 ? 1024 : rows;
+    scratch_lanes = (scratch_lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
+    if (CRPFB_GRID_SMALL)
+        return 3 * rup(lanes * 2) + rup(rows * nf * r) +
+               (work <= 12 * scratch_lanes ? 0 : rup(work * r)) + rup((2 * L * R * BATCH + 3 * L) * r);
     bytes = 7 * rup(lanes * r) + rup(rows * nf * r) +
             rup((2 * L * R * BATCH + 2 * R * BATCH + 2 * L) * r) /* FFT work */ +
             rup((2 * L * R * BATCH + 3 * L) * r) /* FFT tables */;
