@@ -378,21 +378,23 @@ static void small_advance(const crpfb_detector *det, const grid_arrays *g, const
     }
 }
 
-/* cost += E - map at every state whose row lies in [j0, j0 + nrows). */
-static void small_look_up(const small_units *u, const uint16_t *restrict f16,
-                          const int16_t *restrict c16, size_t M, const crpfb_real *restrict map,
-                          int32_t j0, uint32_t nrows, uint32_t R, uint32_t L, crpfb_real E,
-                          crpfb_real *restrict cost)
+/* cost += E - map at every state whose row lies in [j0, j0 + nrows), for
+ * rows t = (c + off) >> s - j0 (small_row). Out of line: the loop keeps its
+ * constants in registers. */
+static CRPFB__NOINLINE void small_look_up(const uint16_t *restrict f16, const int16_t *restrict c16,
+                                          size_t M, const crpfb_real *restrict map, uint32_t s,
+                                          int32_t j0, uint32_t nrows, uint32_t R, uint32_t L,
+                                          crpfb_real E, crpfb_real *restrict cost)
 {
+    const uint32_t nf = R * L, off = 32768u + (1u << (s - 1));
+    const uint32_t base = (32768u >> s) + (uint32_t)j0; /* (mod 2^32) */
     size_t j;
     for (j = 0; j < M; j++) {
-        const uint32_t t = (uint32_t)(small_row(c16[j], u->s) - j0);
-        const uint32_t i = small_bin(f16[j], u->nf);
+        const uint32_t t = (((uint32_t)((int32_t)c16[j] + (int32_t)off)) >> s) - base;
         if (t < nrows) {
+            const uint32_t i = small_bin(f16[j], nf);
 #if CRPFB__PM_BATCH == 1
-            cost[j] += E - map[(size_t)t * u->nf + i];
-            (void)R;
-            (void)L;
+            cost[j] += E - map[(size_t)t * nf + i];
 #else
             cost[j] += E - map[crpfb__powermap_at(t, i, R, L)];
 #endif
@@ -431,7 +433,7 @@ static void run_small(const crpfb__run *r, crpfb_real *cost)
             const uint32_t nrows = left < g.pl.rows ? left : g.pl.rows;
             det->kernels->powermap(r->z + (size_t)2 * k * L, L, g.pl.R, det->ts,
                                    (crpfb_real)g.pl.dc, j0, nrows, g.tab, g.map, g.work);
-            small_look_up(&u, g.f16, g.c16, M, g.map, j0, nrows, g.pl.R, L, r->energy[k], cost);
+            small_look_up(g.f16, g.c16, M, g.map, u.s, j0, nrows, g.pl.R, L, r->energy[k], cost);
         }
     }
 }

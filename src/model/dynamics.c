@@ -64,21 +64,49 @@ void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const cr
     }
 }
 
+/* The built-in generator's half group: Philox inline and the pair's words
+ * at fixed places (one loop per half), so the words stay in registers. */
+static void normals2_philox(uint32_t k0, uint32_t k1, const crpfb__lanes *ln, uint32_t g,
+                            uint32_t c3, uint32_t half, crpfb_real sigma, crpfb_real *restrict va,
+                            crpfb_real *restrict vb)
+{
+    uint32_t j;
+    if (half == 0)
+        for (j = 0; j < ln->count; j++) {
+            uint32_t w[4];
+            crpfb_real a, b;
+            crpfb__philox(k0, k1, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, c3, w);
+            crpfb__normal_pair(w[0], w[1], &a, &b);
+            va[j] = sigma * a;
+            vb[j] = sigma * b;
+        }
+    else
+        for (j = 0; j < ln->count; j++) {
+            uint32_t w[4];
+            crpfb_real a, b;
+            crpfb__philox(k0, k1, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, c3, w);
+            crpfb__normal_pair(w[2], w[3], &a, &b);
+            va[j] = sigma * a;
+            vb[j] = sigma * b;
+        }
+}
+
 void crpfb__normals2(const crpfb_detector *det, uint32_t p, uint32_t g, uint32_t half,
                      const crpfb__lanes *ln, crpfb_real *restrict va, crpfb_real *restrict vb)
 {
     const crpfb_real sigma = (crpfb_real)det->cfg.sigma_v;
-    const uint32_t k0 = (uint32_t)det->cfg.seed, k1 = (uint32_t)(det->cfg.seed >> 32);
-    const uint32_t c3 = (p << 2) | CRPFB_STREAM_PROPAGATE, h = 2 * (half & 1u);
+    const uint32_t h = 2 * (half & 1u);
     uint32_t j;
+    if (det->rng.generate == NULL) {
+        normals2_philox((uint32_t)det->cfg.seed, (uint32_t)(det->cfg.seed >> 32), ln, g,
+                        (p << 2) | CRPFB_STREAM_PROPAGATE, half & 1u, sigma, va, vb);
+        return;
+    }
     for (j = 0; j < ln->count; j++) {
         uint32_t w[4];
         crpfb_real a, b;
-        if (det->rng.generate == NULL)
-            crpfb__philox(k0, k1, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, c3, w);
-        else
-            crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm,
-                           g, p, CRPFB_STREAM_PROPAGATE, w);
+        crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, p,
+                       CRPFB_STREAM_PROPAGATE, w);
         crpfb__normal_pair(w[h], w[h + 1], &a, &b);
         va[j] = sigma * a;
         vb[j] = sigma * b;
