@@ -8,8 +8,9 @@
 
 CONFIG_NAMES := host_default host_double host_scalar host_no_openmp
 CONFIG_ARGS_host_no_openmp := OPENMP=0
-# firmware: all features, the paper's detector only, the best detector
-M4_CONFIG_NAMES := m4f m4_paper m4_best
+# firmware: all features, the paper's detector only, the best detector, the
+# grid in little memory (its golden vectors from a host build with it too)
+M4_CONFIG_NAMES := m4f m4_paper m4_best m4_grid_small
 
 .PHONY: configs
 
@@ -29,7 +30,8 @@ configs:
 	@if command -v $(M4_CC) >/dev/null 2>&1 && command -v $(QEMU_ARM) >/dev/null 2>&1; then \
 	  for c in $(M4_CONFIG_NAMES); do \
 	    echo "== configuration $$c"; \
-	    $(MAKE) --no-print-directory BUILD=$(BUILD)/configs/$$c M4_CONFIG=tests/configs/$$c.h firmware-test \
+	    host=$$(case $$c in m4_grid_small) echo CONFIG=tests/configs/$$c.h;; esac); \
+	    $(MAKE) --no-print-directory BUILD=$(BUILD)/configs/$$c M4_CONFIG=tests/configs/$$c.h $$host firmware-test \
 	      > $(BUILD)/configs-$$c.log 2>&1 || { tail -30 $(BUILD)/configs-$$c.log; echo "configs: $$c failed"; exit 1; }; \
 	    grep 'PASSED' $(BUILD)/configs-$$c.log; \
 	  done; \

@@ -8,7 +8,8 @@
 #   make footprint       key=value lines: code size, workspace, stack,
 #                        instructions per sim2 window (QEMU -icount shift=0),
 #                        and the grid map's FFT beside CMSIS-DSP's
-#                        (m4.fft.*, mk/firmware_cmsis.mk)
+#                        (m4.fft.*, mk/firmware_cmsis.mk), and the grid in
+#                        little memory (m4.sim2.grid.small.*, CRPFB_GRID_SMALL)
 #
 # Options: M4_PREFIX=arm-none-eabi-  QEMU_ARM=qemu-system-arm  QEMU_TIMEOUT=600
 
@@ -152,9 +153,29 @@ footprint: firmware $(M4_BUILD)/golden-O2plain.elf $(M4_BUILD)/empty.elf $(M4_BU
 	  { cat $(M4_BUILD)/footprint-run-O2plain.txt; echo "footprint: the golden run (plain -O2) failed"; exit 1; }
 	@sh $(M4_PORT)/footprint.sh $(M4_SIZE) $(M4_BUILD) $(M4_BUILD)/footprint-run.txt $(M4_BUILD)/footprint-run-O2plain.txt | \
 	  grep -v '^m4.detector_image_text_bytes'
+	@$(MAKE) --no-print-directory footprint-grid-small
 	@$(MAKE) --no-print-directory footprint-images
 	@$(MAKE) --no-print-directory -s fft-compare-keys
 	@$(MAKE) --no-print-directory -s m55-fft-compare
+
+# The grid in little memory (tests/configs/m4_grid_small.h: CRPFB_GRID_SMALL;
+# the host's golden generator built with it too) in its own build folder:
+# its sim2 workspace and the largest of its grid windows marked `measure`.
+M4_GRID_SMALL_BUILD := $(BUILD)/configs/m4_grid_small
+M4_GRID_SMALL_ARGS  := BUILD=$(M4_GRID_SMALL_BUILD) CONFIG=tests/configs/m4_grid_small.h \
+                       M4_CONFIG=tests/configs/m4_grid_small.h
+.PHONY: footprint-grid-small
+footprint-grid-small:
+	@$(MAKE) --no-print-directory -s $(M4_GRID_SMALL_ARGS) $(M4_GRID_SMALL_BUILD)/m4/golden.elf \
+	  > $(M4_GRID_SMALL_BUILD)-build.log 2>&1 || \
+	  { tail -20 $(M4_GRID_SMALL_BUILD)-build.log; echo "footprint: the small grid's build failed"; exit 1; }
+	@timeout $(QEMU_TIMEOUT) $(QEMU_M4) -icount shift=0,align=off,sleep=off \
+	  -kernel $(M4_GRID_SMALL_BUILD)/m4/golden.elf > $(M4_GRID_SMALL_BUILD)/footprint-run.txt || \
+	  { cat $(M4_GRID_SMALL_BUILD)/footprint-run.txt; echo "footprint: the small grid's golden run failed"; exit 1; }
+	@grep '^sim2.grid.workspace_bytes=' $(M4_GRID_SMALL_BUILD)/footprint-run.txt | tr -d '\r' | \
+	  sed 's/^sim2\.grid\./m4.sim2.grid.small./'
+	@grep -E '^m4\.grid_sim2_M2000_N1_[^.]*\.instructions=' $(M4_GRID_SMALL_BUILD)/footprint-run.txt | tr -d '\r' | \
+	  cut -d= -f2 | sort -n | tail -1 | awk '{ printf "m4.sim2.grid.small.instructions_per_window=%d\n", $$1 }'
 
 # The detector path's code in each feature set (CRPFB_WITH_*): the
 # paper-only firmware, the best detector's, and this build with every

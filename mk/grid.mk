@@ -5,6 +5,10 @@
 #                     (-O3 -march=native) and in the default build, then the
 #                     detection loss (sim2, -12 dB, 10^4 H0 + 2,000 signal
 #                     windows); key=value lines. Part of make bench.
+#   make bench-grid-small  the same bench on the grid in little memory
+#                     (CRPFB_GRID_SMALL, bench flags), keys labelled `small`
+#   make grid-small-test  the grid tests on CRPFB_GRID_SMALL builds (part of
+#                     make test)
 #   make grid-notable-test  the grid tests on a build without the index table
 #                     and without SIMD kernels (part of make test)
 
@@ -22,6 +26,17 @@ bench-grid: $(STATIC)
 	$(CC) $(GRID_BENCH_FLAGS) tools/bench/bench_grid.c -o $(BUILD)/bin/bench_grid_default $(STATIC) $(LDLIBS)
 	$(GRID_BENCH_BUILD)/bin/bench_grid
 	$(BUILD)/bin/bench_grid_default --label default --speed-only
+
+GRID_SMALL_BENCH_BUILD := $(BUILD)/bench-grid-small
+
+.PHONY: bench-grid-small
+bench-grid-small:
+	$(MAKE) --no-print-directory BUILD=$(GRID_SMALL_BENCH_BUILD) OPT='-O3 -march=native -mprefer-vector-width=512' \
+	  OPENMP=1 STACK_LIMIT=4096 EXTRA_CFLAGS='-DCRPFB_GRID_SMALL=1' $(GRID_SMALL_BENCH_BUILD)/libcrpfb.a
+	mkdir -p $(GRID_SMALL_BENCH_BUILD)/bin
+	$(CC) $(GRID_BENCH_FLAGS) -DCRPFB_GRID_SMALL=1 -march=native tools/bench/bench_grid.c \
+	  -o $(GRID_SMALL_BENCH_BUILD)/bin/bench_grid $(GRID_SMALL_BENCH_BUILD)/libcrpfb.a $(LDLIBS)
+	$(GRID_SMALL_BENCH_BUILD)/bin/bench_grid --label small
 
 # The grid without the index table (CRPFB_GRID_TABLE=0: trajectories drawn
 # per window) and with one chirp row per batch (no SIMD kernels, the

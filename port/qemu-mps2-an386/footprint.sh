@@ -10,6 +10,8 @@
 #                                      QEMU -icount shift=0 + CMSDK timer 0
 #   m4.sim2.grid.instructions_per_window  the same with evaluation = CRPFB_EVAL_GRID
 #   m4.best.sim2.instructions_per_window  the best detector's preset (crpfb_config_beyond_paper)
+#   m4.sim2.grid.small.{workspace_bytes,instructions_per_window}  (make footprint-grid-small,
+#                                      after this script: CRPFB_GRID_SMALL, tests/configs/m4_grid_small.h)
 #   m4.detector_image_text_bytes.{O2,Os}, m4.best..., m4.full...  (make footprint-images:
 #                                      the paper-only, best-detector and full builds)
 set -eu
