@@ -42,6 +42,7 @@ project(crpfb
 
 option(CRPFB_DOUBLE "Real type double instead of float" OFF)
 option(CRPFB_OPENMP "Split the filter bank across host threads (OpenMP)" ON)
+option(CRPFB_GRID_SMALL "Grid evaluation in little memory (16-bit states, docs/grid.md)" OFF)
 # gcc -Wstack-usage limit for src/ in bytes, as the Makefile's STACK_LIMIT
 # (1024 on the host; the firmware build holds frames to 512). 0: off, e.g.
 # for sanitizer builds, whose instrumented frames are larger.
@@ -135,6 +136,9 @@ if(CRPFB_DOUBLE)
 endif()
 if(CRPFB_OPENMP)
   list(APPEND CRPFB_PUBLIC_DEFS CRPFB_OPENMP)
+endif()
+if(CRPFB_GRID_SMALL)
+  list(APPEND CRPFB_PUBLIC_DEFS CRPFB_GRID_SMALL=1)
 endif()
 # Other options of crpfb_config.h (CRPFB_MAX_THREADS=8;CRPFB_CHUNK=128, ...)
 # change the workspace size too: given here, they travel the same way.

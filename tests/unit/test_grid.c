@@ -393,6 +393,24 @@ static void test_grid_refusals(void **state)
     assert_string_equal(crpfb_status_str(CRPFB_E_GRID_STEP), "CRPFB_E_GRID_STEP");
     assert_string_equal(crpfb_status_str(CRPFB_E_EVALUATION), "CRPFB_E_EVALUATION");
 
+#if CRPFB_GRID_SMALL
+    /* 16-bit chirps hold |c| <= c_abs in units of dc / 2^s with 2^s >= 64:
+     * and K + 1 roundings within 32767: sim2's c_abs = 120 + 16 * 5.77 * 5 =
+     * 581.6 Hz/s, so dc = 1.0 (2^s = 32) is refused and dc = 1.2 (64) taken;
+     * and f needs 64 units of fs / 2^16 per bin, so R L <= 1024 */
+    cfg = good;
+    cfg.grid.dc = 1.0;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_GRID_STEP);
+    assert_int_equal(crpfb_workspace_size(&cfg), 0);
+    cfg.grid.dc = 1.2;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    cfg = good;
+    cfg.grid.df = 512.0 / (32 * 32); /* R = 32: R L = 1024 bins */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    cfg.grid.df = 512.0 / (64 * 32); /* R = 64: 2048 */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_GRID_STEP);
+#endif
+
     /* a grid step that lets the map's chirp rows leave the phase range */
     cfg = good;
     cfg.grid.dc = 1e200; /* beyond the phase bound of float and double alike */
