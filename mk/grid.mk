@@ -55,13 +55,14 @@ TEST_EXTRA += grid-notable-test
 
 # The grid in little memory (CRPFB_GRID_SMALL: 16-bit states, trajectories
 # drawn per window, fewer map rows at once), through the grid's unit tests
-# with the one-row layout of the Cortex-M and the host's batched one; in
+# with the one-row layout of the Cortex-M and the host's batched one, then
+# its decisions against the default build's (tests/unit/grid_agree.c); in
 # make test.
 GRID_SM_BUILD := $(BUILD)/grid-small
 GRID_SM_DEFS  := -DCRPFB_GRID_SMALL=1
 
 .PHONY: grid-small-test
-grid-small-test:
+grid-small-test: $(STATIC)
 	$(MAKE) --no-print-directory BUILD=$(GRID_SM_BUILD) OPENMP=0 EXTRA_CFLAGS='$(GRID_SM_DEFS)' $(GRID_SM_BUILD)/libcrpfb.a
 	$(MAKE) --no-print-directory BUILD=$(GRID_SM_BUILD)/scalar OPENMP=0 EXTRA_CFLAGS='$(GRID_SM_DEFS) -DCRPFB_NO_SIMD' \
 	  $(GRID_SM_BUILD)/scalar/libcrpfb.a
@@ -73,5 +74,11 @@ grid-small-test:
 	    -o $(GRID_SM_BUILD)/$$v/test_grid_workspace $(GRID_SM_BUILD)/$$v/libcrpfb.a -lcmocka $(LDLIBS) && \
 	  $(GRID_SM_BUILD)/$$v/test_grid && $(GRID_SM_BUILD)/$$v/test_grid_workspace || exit 1; \
 	done
+	$(CC) $(WARN_APP) -O2 -Iinclude -Itests/unit $(DEFS) $(OMPFLAG) tests/unit/grid_agree.c -o $(GRID_SM_BUILD)/grid_agree_default \
+	  $(STATIC) -lcmocka $(LDLIBS)
+	$(CC) $(WARN_APP) -O2 -Iinclude -Itests/unit $(GRID_SM_DEFS) tests/unit/grid_agree.c -o $(GRID_SM_BUILD)/grid_agree \
+	  $(GRID_SM_BUILD)/libcrpfb.a -lcmocka $(LDLIBS)
+	$(GRID_SM_BUILD)/grid_agree_default write $(GRID_SM_BUILD)/grid_agree.bin
+	$(GRID_SM_BUILD)/grid_agree compare $(GRID_SM_BUILD)/grid_agree.bin
 
 TEST_EXTRA += grid-small-test
