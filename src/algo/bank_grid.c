@@ -38,8 +38,10 @@ typedef struct grid_arrays {
     uint32_t *idx;   /* map index of every filter, one step */
     uint32_t *table; /* CRPFB_GRID_TABLE: [P*K][lanes] map indices */
     int32_t *span;   /* CRPFB_GRID_TABLE: [P*K][2] lowest and highest chirp row */
-    uint16_t *f16;   /* CRPFB_GRID_SMALL: the states, and the normal of the next */
-    int16_t *c16, *vn; /* step (c's units) where a pair was drawn for two steps */
+#if CRPFB_GRID_SMALL
+    uint16_t *f16;   /* the states, and the normal of the next step (c's */
+    int16_t *c16, *vn; /* units) where a pair was drawn for two steps */
+#endif
 } grid_arrays;
 
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl)
