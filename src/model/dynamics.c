@@ -64,6 +64,7 @@ void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const cr
     }
 }
 
+#if CRPFB_GRID_SMALL /* (its only caller: the grid in little memory) */
 /* The built-in generator's half group: Philox inline and the pair's words
  * at fixed places (one loop per half), so the words stay in registers. */
 static void normals2_philox(uint32_t k0, uint32_t k1, const crpfb__lanes *ln, uint32_t g,
@@ -112,6 +113,7 @@ void crpfb__normals2(const crpfb_detector *det, uint32_t p, uint32_t g, uint32_t
         vb[j] = sigma * b;
     }
 }
+#endif
 
 void crpfb__step_with(const crpfb_detector *det, uint32_t count, const crpfb_real *restrict v,
                       crpfb_real *restrict f, crpfb_real *restrict c)

@@ -73,24 +73,42 @@ static double from_boundary(double x)
 /*
  * How far (in grid steps) the grid's states may lie from the exact
  * trajectory's: float against double rounding (1e-3); with CRPFB_GRID_SMALL
- * the 16-bit states' roundings too (docs/grid.md): at most half a unit per
- * step of K = 16, in f 7.5 units of fs / 2^16 (0.015 of sim2's 4 Hz bin)
- * plus dT times the chirp's accumulated roundings (0.031), in c 8 units of
- * dc / 2^10 (0.008 of a row).
+ * the 16-bit states' roundings too (docs/grid.md), at most half a unit each:
+ * c's unit dc / 2^s (s the largest <= 15 with (c_abs / dc) 2^s + K + 1 <=
+ * 32767, c_abs = max |c| + 5.77 K sigma_v), the prior's and K - 1 steps'
+ * roundings; f's unit fs / 2^16, the prior's and K - 1 steps', plus dT times c's
+ * accumulated ones and half of the pending normals'. For sim2 0.046 of a bin
+ * and 0.008 of a row.
  */
+static void state_tolerance(const crpfb_config *cfg, double df, double dc, double *tf,
+                            double *tc)
+{
+    *tf = *tc = 1e-3;
 #if CRPFB_GRID_SMALL
-#define TOL_F 0.05
-#define TOL_C 0.01
+    {
+        const double K = cfg->subs_per_block, dT = cfg->samples_per_sub / cfg->sample_rate;
+        const double ca = fmax(fabs(cfg->c_min), fabs(cfg->c_max)) + K * 5.77 * cfg->sigma_v;
+        double uc;
+        int sh = 15;
+        while (sh > 0 && ca / dc * ldexp(1.0, sh) + K + 1 > 32767.0)
+            sh--;
+        uc = dc / ldexp(1.0, sh);
+        *tc += 0.5 * K * uc / dc;
+        *tf += (0.5 * K * cfg->sample_rate / 65536.0 + dT * 0.5 * uc * K * (K - 1) / 2 +
+                0.25 * dT * 0.5 * uc * (K - 1)) / df;
+    }
 #else
-#define TOL_F 1e-3
-#define TOL_C 1e-3
+    (void)cfg;
+    (void)df;
+    (void)dc;
 #endif
+}
 
 /*
  * Every filter's grid cost (crpfb_filter_costs) equals the sum over k of
  * ||z_k||^2 - |<z_k, h(f^, c^)>|^2 with (f^, c^) its trajectory
  * (crpfb_filter_trajectory) rounded to the grid of steps (df, dc). A state
- * within TOL_F (TOL_C) of a cell boundary may be rounded either way: the
+ * within state_tolerance of a cell boundary may be rounded either way: the
  * cost must lie between the least and the largest sum over those cells.
  */
 static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
@@ -102,6 +120,8 @@ static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
     const size_t n = crpfb_window_length(cfg);
     void *ws = workspace_for(cfg);
     uint32_t p, m, k, either = 0;
+    double tol_f, tol_c;
+    state_tolerance(cfg, df, dc, &tol_f, &tol_c);
     assert_true(n <= MAXW);
     noise(z, n, 1, 1.0);
     assert_int_equal(crpfb_init(&det, cfg, ws, crpfb_workspace_size(cfg), NULL), CRPFB_OK);
@@ -119,11 +139,11 @@ static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
                 uint32_t i, a, b, nf = 1, nc = 1;
                 f2[0] = floor(fq + 0.5);
                 c2[0] = floor(cq + 0.5);
-                if (from_boundary(fq) < TOL_F) { /* the other side of the boundary */
+                if (from_boundary(fq) < tol_f) { /* the other side of the boundary */
                     f2[1] = f2[0] + (fq < f2[0] ? -1 : 1);
                     nf = 2;
                 }
-                if (from_boundary(cq) < TOL_C) {
+                if (from_boundary(cq) < tol_c) {
                     c2[1] = c2[0] + (cq < c2[0] ? -1 : 1);
                     nc = 2;
                 }
@@ -195,8 +215,14 @@ static void test_grid_costs_in_tiles(void **state)
     cfg.filters = 300;
     cfg.evaluation = CRPFB_EVAL_GRID;
 #if CRPFB_GRID_SMALL
-    cfg.grid.dc = 4.0; /* about 100 chirp rows (the finest the 16-bit states allow is near 2) */
-    check_grid_costs(&cfg, 4.0, 4.0);
+    /* the map holds the prior's range plus 2 sigma: a narrow prior's filters
+     * with a fast walk soon spread wider (30 rows against 24 at the last
+     * steps; the 16-bit states allow steps down to about 1.8 here) */
+    cfg.c_min = -10.0;
+    cfg.c_max = 10.0;
+    cfg.sigma_v = 10.0;
+    cfg.grid.dc = 8.0;
+    check_grid_costs(&cfg, 4.0, 8.0);
 #else
     cfg.grid.dc = 0.25; /* about 1,600 chirp rows: more than the map holds at once */
     check_grid_costs(&cfg, 4.0, 0.25);
