@@ -287,7 +287,7 @@ static void grid_prepare(crpfb_detector *det)
  * dc / 2^s, so its row is a shift. Every step adds the rounding of one
  * increment (at most half a unit), far below the grid step. */
 typedef struct small_units {
-    crpfb_real uc, inv_uc, inv_uf, dT, half;
+    crpfb_real inv_uc, inv_uf, hp;
     uint32_t s, nf;
 } small_units;
 
@@ -324,18 +324,36 @@ static void small_set(const small_units *u, const crpfb_real *restrict f0,
     *hi = b;
 }
 
-/* One step of the dynamics (dynamics.c) on the 16-bit states with normals v. */
-static void small_step(const small_units *u, const crpfb_real *restrict v, uint32_t n,
+/*
+ * One step of the dynamics (dynamics.c) on the 16-bit states, the normals
+ * in c's units: c <- c + v, f <- f + dT c + (dT/2) v, that is
+ * f + (dT uc / uf) (c + v/2) = f + hp (2c + v) in f's units (hp: half the
+ * step's f units per c unit). The normals come rounded to c's unit (the
+ * rounding c gets anyway; in f it adds at most dT uc / 4 a step). vq: this
+ * step's normals; when fresh (not NULL), the next step's (fresh[j] in
+ * reals) are rounded into vn too.
+ */
+static void small_step(const small_units *u, const crpfb_real *restrict v,
+                       const crpfb_real *restrict next, int16_t *restrict vn, uint32_t n,
                        uint16_t *restrict f16, int16_t *restrict c16, int32_t *lo, int32_t *hi)
 {
+    const crpfb_real hp = u->hp, inv_uc = u->inv_uc;
+    const uint32_t s = u->s;
     int32_t a = *lo, b = *hi;
     uint32_t j;
     for (j = 0; j < n; j++) {
-        const crpfb_real c = (crpfb_real)c16[j] * u->uc;
-        const int32_t df = (int32_t)crpfb__round((u->dT * c + u->half * v[j]) * u->inv_uf);
-        const int32_t cn = c16[j] + (int32_t)crpfb__round(v[j] * u->inv_uc);
-        const int32_t t = small_row(cn, u->s);
-        f16[j] = (uint16_t)((uint32_t)f16[j] + (uint32_t)df);
+        int32_t q, inc, cn, t;
+        const int32_t c = c16[j];
+        if (next != NULL) { /* a pair drawn: this step's normal, the next one's kept */
+            q = (int32_t)crpfb__round(v[j] * inv_uc);
+            vn[j] = (int16_t)(int32_t)crpfb__round(next[j] * inv_uc);
+        } else {
+            q = vn[j];
+        }
+        inc = (int32_t)crpfb__round(hp * (crpfb_real)(2 * c + q));
+        cn = c + q;
+        t = small_row(cn, s);
+        f16[j] = (uint16_t)((uint32_t)f16[j] + (uint32_t)inc);
         c16[j] = (int16_t)cn;
         a = t < a ? t : a;
         b = t > b ? t : b;
@@ -351,7 +369,7 @@ static void small_advance(const crpfb_detector *det, const grid_arrays *g, const
                           int32_t *hi)
 {
     const uint32_t M = det->cfg.filters, B = (uint32_t)det->lanes;
-    uint32_t j0, j;
+    uint32_t j0;
     *lo = INT32_MAX;
     *hi = INT32_MIN;
     for (j0 = 0; j0 < M; j0 += B) {
@@ -367,16 +385,13 @@ static void small_advance(const crpfb_detector *det, const grid_arrays *g, const
             continue;
         }
         /* one Box-Muller pair serves steps 2i+1 and 2i+2: the second's
-         * normal waits in vn, in c's units (the rounding c gets anyway) */
+         * normal waits in vn */
         if (((k - 1) & 1u) == 0) {
             crpfb__normals2(det, p, (k - 1) >> 2, ((k - 1) >> 1) & 1u, &ln, a0, a1);
-            for (j = 0; j < ln.count; j++)
-                g->vn[j0 + j] = (int16_t)(int32_t)crpfb__round(a1[j] * u->inv_uc);
+            small_step(u, a0, a1, g->vn + j0, ln.count, g->f16 + j0, g->c16 + j0, lo, hi);
         } else {
-            for (j = 0; j < ln.count; j++)
-                a0[j] = (crpfb_real)g->vn[j0 + j] * u->uc;
+            small_step(u, NULL, NULL, g->vn + j0, ln.count, g->f16 + j0, g->c16 + j0, lo, hi);
         }
-        small_step(u, a0, ln.count, g->f16 + j0, g->c16 + j0, lo, hi);
     }
 }
 
@@ -420,11 +435,10 @@ static void run_small(const crpfb__run *r, crpfb_real *cost)
         g.work = r->scratch + 2 * B;
     u.s = g.pl.cshift;
     u.nf = g.pl.nf;
-    u.uc = (crpfb_real)(g.pl.dc / (double)(1u << u.s));
     u.inv_uc = (crpfb_real)((double)(1u << u.s) / g.pl.dc);
     u.inv_uf = (crpfb_real)(65536.0 / det->cfg.sample_rate);
-    u.dT = det->dT;
-    u.half = det->dT * (crpfb_real)0.5;
+    u.hp = (crpfb_real)(0.5 * (double)det->dT * (g.pl.dc / (double)(1u << u.s)) *
+                        (65536.0 / det->cfg.sample_rate));
     for (j = 0; j < M; j++)
         cost[j] = 0;
     for (k = 0; k < K; k++) {

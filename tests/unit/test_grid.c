@@ -77,7 +77,7 @@ static double from_boundary(double x)
  * c's unit dc / 2^s (s the largest <= 15 with (c_abs / dc) 2^s + K + 1 <=
  * 32767, c_abs = max |c| + 5.77 K sigma_v), the prior's and K - 1 steps'
  * roundings; f's unit fs / 2^16, the prior's and K - 1 steps', plus dT times c's
- * accumulated ones and half of the pending normals'. For sim2 0.046 of a bin
+ * accumulated ones and dT/2 times the normals'. For sim2 0.048 of a bin
  * and 0.008 of a row.
  */
 static void state_tolerance(const crpfb_config *cfg, double df, double dc, double *tf,
@@ -95,7 +95,7 @@ static void state_tolerance(const crpfb_config *cfg, double df, double dc, doubl
         uc = dc / ldexp(1.0, sh);
         *tc += 0.5 * K * uc / dc;
         *tf += (0.5 * K * cfg->sample_rate / 65536.0 + dT * 0.5 * uc * K * (K - 1) / 2 +
-                0.25 * dT * 0.5 * uc * (K - 1)) / df;
+                0.25 * dT * uc * (K - 1)) / df;
     }
 #else
     (void)cfg;
