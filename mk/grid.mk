@@ -7,8 +7,10 @@
 #                     windows); key=value lines. Part of make bench.
 #   make bench-grid-small  the same bench on the grid in little memory
 #                     (CRPFB_GRID_SMALL, bench flags), keys labelled `small`
-#   make grid-small-test  the grid tests on CRPFB_GRID_SMALL builds (part of
-#                     make test)
+#   make grid-small-test  the grid tests on CRPFB_GRID_SMALL builds, and its
+#                     decisions against the default build's (part of make test)
+#   make grid-small-python  the Python reference's 16-bit states against a
+#                     CRPFB_GRID_SMALL shared library (part of make test)
 #   make grid-notable-test  the grid tests on a build without the index table
 #                     and without SIMD kernels (part of make test)
 
@@ -82,3 +84,14 @@ grid-small-test: $(STATIC)
 	$(GRID_SM_BUILD)/grid_agree compare $(GRID_SM_BUILD)/grid_agree.bin
 
 TEST_EXTRA += grid-small-test
+
+# The Python reference (tools/python/crpfb/reference.py, small_grid_states)
+# against a CRPFB_GRID_SMALL shared library: tests/python/test_grid_reference.py.
+.PHONY: grid-small-python
+grid-small-python:
+	$(MAKE) --no-print-directory BUILD=$(GRID_SM_BUILD)/shared OPENMP=0 EXTRA_CFLAGS='$(GRID_SM_DEFS)' \
+	  $(GRID_SM_BUILD)/shared/libcrpfb.so
+	CRPFB_GRID_SMALL=1 CRPFB_LIB=$(abspath $(GRID_SM_BUILD)/shared/libcrpfb.so) PYTHONPATH=tools/python \
+	  $(PYTHON) -m pytest -q tests/python/test_grid_reference.py
+
+TEST_EXTRA += grid-small-python

@@ -3,6 +3,8 @@ model: the reference rounds every state to the grid and correlates directly
 (no FFT), so the C power maps, look-ups and tiles are checked filter by filter;
 winner, track and metric must follow."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -24,16 +26,45 @@ def _near_boundary(cfg, p, M):
     return bad
 
 
+# CRPFB_GRID_SMALL=1: the library under test (CRPFB_LIB) is a CRPFB_GRID_SMALL
+# build (make grid-small-python); its costs follow the reference's 16-bit states
+SMALL = os.environ.get("CRPFB_GRID_SMALL") == "1"
+
 CASES = {
     "sim2": dict(preset="sim2", filters=300),
     "sim3-steps": dict(preset="sim3", filters=120, grid_df=8.0, grid_dc=20.0),
     "sim1-L24": dict(preset="sim1", filters=150, sample_rate=384.0, samples_per_sub=24),
-    "sim2-tiles": dict(preset="sim2", filters=120, grid_dc=0.25),
+    # (the 16-bit states hold chirp steps down to about 1.1 Hz/s for sim2: a
+    # narrow prior with a fast walk spreads beyond the map's rows instead)
+    "sim2-tiles": (dict(preset="sim2", filters=120, grid_dc=8.0, c_min=-10.0, c_max=10.0, sigma_v=10.0)
+                   if SMALL else dict(preset="sim2", filters=120, grid_dc=0.25)),
 }
+
+
+def _near_boundary_small(cfg, p):
+    """Filters whose 16-bit state comes within 1e-3 cell plus 2 units of a
+    rounding boundary (C rounds the normals in float, the reference in
+    double: now and then one unit apart)."""
+    _, df, dc = ref.grid_steps(cfg)
+    fk, ck = ref.small_grid_states(cfg, p)
+    K = cfg.subs_per_block
+    C, _ = ref.state_bounds(cfg)
+    s = 15
+    while s > 0 and not (C / dc * 2.0 ** s + K + 1 <= 32767.0):
+        s -= 1
+    tol_f = 1e-3 + 2 * (cfg.sample_rate / 65536.0) / df
+    tol_c = 1e-3 + 2 / 2.0 ** s
+    bad = np.zeros(cfg.filters, dtype=bool)
+    for x, tol in ((fk / df, tol_f), (ck / dc, tol_c)):
+        r = x - np.floor(x)
+        bad |= np.any(np.abs(r - 0.5) < tol, axis=0)
+    return bad
 
 
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_grid_matches_reference(any_lib, case):
+    if SMALL and any_lib.is_double:
+        pytest.skip("CRPFB_GRID_SMALL: the float library under test only")
     kw = dict(CASES[case])
     preset = kw.pop("preset")
     cfg = getattr(crpfb.Config, preset)(lib=any_lib, seed=11, evaluation=crpfb.EVAL_GRID, **kw)
@@ -51,8 +82,16 @@ def test_grid_matches_reference(any_lib, case):
     for p in range(P):
         got = det.filter_costs(p).astype(np.float64)
         scale = np.sum(want.energy[p * rc.subs_per_block:(p + 1) * rc.subs_per_block])
-        err = np.abs(got - want.costs[p]) / scale
-        ok = (err < tol) | _near_boundary(rc, p, M)
+        if SMALL:
+            zb = z.astype(np.complex128).reshape(P, rc.subs_per_block, rc.samples_per_sub)[p]
+            costs = ref.grid_costs(rc, zb, p, small=True)
+            err = np.abs(got - costs) / scale
+            near = _near_boundary_small(rc, p)
+            assert np.mean(near) < 0.5
+        else:
+            err = np.abs(got - want.costs[p]) / scale
+            near = _near_boundary(rc, p, M)
+        ok = (err < tol) | near
         assert ok.all(), f"block {p}: {np.sum(~ok)} filters differ, worst {err.max():.3g}"
         assert res.winner[p] == want.winner[p]
     assert res.metric == pytest.approx(want.metric, rel=1e-4)

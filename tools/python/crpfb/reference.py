@@ -217,16 +217,56 @@ def grid_steps(cfg):
     return R, fs / (R * L), dc
 
 
-def grid_costs(cfg, zb, p):
+def small_grid_states(cfg, p):
+    """States (f [K, M], c [K, M]) of the grid in little memory (CRPFB_GRID_SMALL,
+    docs/grid.md) for block p: f in units fs / 2^16 (wrapped at fs), c in units
+    dc / 2^s (s the largest <= 15 with (C / dc) 2^s + K + 1 <= 32767, C the
+    states' chirp bound); per step the normal rounded to c's unit, c += v and
+    f += round(hp (2c + v)), hp = dT (dc / 2^s) / (2 fs / 2^16); one Box-Muller
+    pair per two steps (the exact bank's normals). Returned in Hz and Hz/s."""
+    cfg = RefConfig.from_any(cfg)
+    _, df, dc = grid_steps(cfg)
+    M, K = cfg.filters, cfg.subs_per_block
+    fs = float(cfg.sample_rate)
+    dT = cfg.samples_per_sub / fs
+    C, _ = state_bounds(cfg)
+    s = 15
+    while s > 0 and not (C / dc * 2.0 ** s + K + 1 <= 32767.0):
+        s -= 1
+    uc, uf = dc / 2.0 ** s, fs / 65536.0
+    hp = 0.5 * dT * uc / uf
+    f0, c0 = initial_state(cfg, p)
+    f16 = np.mod(np.round(f0[:, 0] / uf), 65536).astype(np.int64)
+    c16 = np.round(c0[:, 0] / uc).astype(np.int64)
+    m_idx = np.arange(M, dtype=np.uint32)
+    fk, ck = np.empty((K, M)), np.empty((K, M))
+    for k in range(K):
+        if k >= 1:
+            v = cfg.sigma_v * propagation_normal(cfg.seed, np.uint32(0), m_idx, k, p)
+            q = np.round(v / uc).astype(np.int64)
+            f16 = np.mod(f16 + np.round(hp * (2 * c16 + q)).astype(np.int64), 65536)
+            c16 = c16 + q
+        fk[k], ck[k] = f16 * uf, c16 * uc
+    return fk, ck
+
+
+def grid_costs(cfg, zb, p, small=False):
     """Grid costs [M] of the one-particle filters of block p: the sum over k of
     ||z_k||^2 - |<z_k, h(f^, c^)>|^2, (f^, c^) the state rounded to the grid
-    (the nearest multiples of df and dc), correlated directly."""
+    (the nearest multiples of df and dc), correlated directly. small: the
+    states of the grid in little memory (small_grid_states)."""
     cfg = RefConfig.from_any(cfg)
     _, df, dc = grid_steps(cfg)
     M, K = cfg.filters, cfg.subs_per_block
     fs = float(cfg.sample_rate)
     dT = cfg.samples_per_sub / fs
     energy = np.sum(zb.real ** 2 + zb.imag ** 2, axis=1)
+    if small:
+        fk, ck = small_grid_states(cfg, p)
+        cost = np.zeros(M)
+        for k in range(K):
+            cost += energy[k] - correlate(zb[k], np.round(fk[k] / df) * df, np.round(ck[k] / dc) * dc, fs)
+        return cost
     f, c = initial_state(cfg, p)
     f, c = f[:, 0], c[:, 0]
     m_idx = np.arange(M, dtype=np.uint32)
