@@ -66,30 +66,20 @@ void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const cr
 
 #if CRPFB_GRID_SMALL /* (its only caller: the grid in little memory) */
 /* The built-in generator's half group: Philox inline and the pair's words
- * at fixed places (one loop per half), so the words stay in registers. */
+ * picked by value, so the words stay in registers. */
 static void normals2_philox(uint32_t k0, uint32_t k1, const crpfb__lanes *ln, uint32_t g,
                             uint32_t c3, uint32_t half, crpfb_real sigma, crpfb_real *restrict va,
                             crpfb_real *restrict vb)
 {
     uint32_t j;
-    if (half == 0)
-        for (j = 0; j < ln->count; j++) {
-            uint32_t w[4];
-            crpfb_real a, b;
-            crpfb__philox(k0, k1, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, c3, w);
-            crpfb__normal_pair(w[0], w[1], &a, &b);
-            va[j] = sigma * a;
-            vb[j] = sigma * b;
-        }
-    else
-        for (j = 0; j < ln->count; j++) {
-            uint32_t w[4];
-            crpfb_real a, b;
-            crpfb__philox(k0, k1, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, c3, w);
-            crpfb__normal_pair(w[2], w[3], &a, &b);
-            va[j] = sigma * a;
-            vb[j] = sigma * b;
-        }
+    for (j = 0; j < ln->count; j++) {
+        uint32_t w[4];
+        crpfb_real a, b;
+        crpfb__philox(k0, k1, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, c3, w);
+        crpfb__normal_pair(half ? w[2] : w[0], half ? w[3] : w[1], &a, &b);
+        va[j] = sigma * a;
+        vb[j] = sigma * b;
+    }
 }
 
 void crpfb__normals2(const crpfb_detector *det, uint32_t p, uint32_t g, uint32_t half,
