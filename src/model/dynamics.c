@@ -7,6 +7,7 @@
  * generator's normals come from the detector's kernel table.
  */
 #include "model/model.h"
+#include "rng/philox.h"
 #include "rng/rng_map.h"
 
 /* The four normals of lane j for group g, through the pluggable generator. */
@@ -62,6 +63,47 @@ void crpfb__normals4(const crpfb_detector *det, uint32_t p, uint32_t g, const cr
         v[3][j] = x[3];
     }
 }
+
+#if CRPFB_GRID_SMALL /* (its only caller: the grid in little memory) */
+/* The built-in generator's half group: Philox inline and the pair's words
+ * picked by value, so the words stay in registers. */
+static void normals2_philox(uint32_t k0, uint32_t k1, const crpfb__lanes *ln, uint32_t g,
+                            uint32_t c3, uint32_t half, crpfb_real sigma, crpfb_real *restrict va,
+                            crpfb_real *restrict vb)
+{
+    uint32_t j;
+    for (j = 0; j < ln->count; j++) {
+        uint32_t w[4];
+        crpfb_real a, b;
+        crpfb__philox(k0, k1, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, c3, w);
+        crpfb__normal_pair(half ? w[2] : w[0], half ? w[3] : w[1], &a, &b);
+        va[j] = sigma * a;
+        vb[j] = sigma * b;
+    }
+}
+
+void crpfb__normals2(const crpfb_detector *det, uint32_t p, uint32_t g, uint32_t half,
+                     const crpfb__lanes *ln, crpfb_real *restrict va, crpfb_real *restrict vb)
+{
+    const crpfb_real sigma = (crpfb_real)det->cfg.sigma_v;
+    const uint32_t h = 2 * (half & 1u);
+    uint32_t j;
+    if (det->rng.generate == NULL) {
+        normals2_philox((uint32_t)det->cfg.seed, (uint32_t)(det->cfg.seed >> 32), ln, g,
+                        (p << 2) | CRPFB_STREAM_PROPAGATE, half & 1u, sigma, va, vb);
+        return;
+    }
+    for (j = 0; j < ln->count; j++) {
+        uint32_t w[4];
+        crpfb_real a, b;
+        crpfb_rng_draw(&det->rng, det->cfg.seed, ln->i0 + j * ln->di, ln->m0 + j * ln->dm, g, p,
+                       CRPFB_STREAM_PROPAGATE, w);
+        crpfb__normal_pair(w[h], w[h + 1], &a, &b);
+        va[j] = sigma * a;
+        vb[j] = sigma * b;
+    }
+}
+#endif
 
 void crpfb__step_with(const crpfb_detector *det, uint32_t count, const crpfb_real *restrict v,
                       crpfb_real *restrict f, crpfb_real *restrict c)

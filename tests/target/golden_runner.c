@@ -20,9 +20,9 @@
  *           difference over the energy).
  *   exit:   0 when everything matched, 1 otherwise (semihosting exit code).
  *
- * Built with -DGOLDEN_ONLY_MEASURED it runs only the exact sim2 vectors
- * marked `measure`, with crpfb_init's kernel only (for instruction profiles
- * of one configuration).
+ * Built with -DGOLDEN_ONLY_MEASURED=n it runs only the vectors marked
+ * `measure` n, with crpfb_init's kernel only (for instruction profiles of
+ * one configuration).
  *
  * Instruction counts are exact only under QEMU -icount shift=0 (one
  * instruction per virtual ns; CMSDK timer 0 at 25 MHz, i.e. 40 instructions
@@ -269,7 +269,9 @@ int main(void)
                   k == CRPFB_KERNEL_AUTO ? " (crpfb_init's choice)" : "");
         for (i = 0; i < golden_case_count; i++) {
 #ifdef GOLDEN_ONLY_MEASURED
-            if (golden_cases[i].measure != 1) continue; /* the exact sim2 windows */
+            /* GOLDEN_ONLY_MEASURED=n: the windows marked n (1: the exact sim2
+             * windows, 2: the grid's, 3: the best detector's) */
+            if (golden_cases[i].measure != GOLDEN_ONLY_MEASURED) continue;
 #endif
             failures += run_case(&golden_cases[i], ipt, (crpfb_kernel)k);
         }

@@ -1,7 +1,8 @@
 /*
  * test_grid.c - the grid evaluation (CRPFB_EVAL_GRID) against independent
  * references: every filter's grid cost against a direct double-precision
- * correlation at its state rounded to the grid (power-of-two and other
+ * correlation at its state rounded to the grid, either way near a cell
+ * boundary (CRPFB_GRID_SMALL: within its 16-bit states' rounding; power-of-two and other
  * lengths, map tiles); the exact evaluation: the same winner on noiseless
  * chirps, and a metric within the bound of docs/algorithm.md; the refusal
  * of bad grid parameters.
@@ -70,11 +71,45 @@ static double from_boundary(double x)
 }
 
 /*
+ * How far (in grid steps) the grid's states may lie from the exact
+ * trajectory's: float against double rounding (1e-3); with CRPFB_GRID_SMALL
+ * the 16-bit states' roundings too (docs/grid.md), at most half a unit each:
+ * c's unit dc / 2^s (s the largest <= 15 with (c_abs / dc) 2^s + K + 1 <=
+ * 32767, c_abs = max |c| + 5.77 K sigma_v), the prior's and K - 1 steps'
+ * roundings; f's unit fs / 2^16, the prior's and K - 1 steps', plus dT times c's
+ * accumulated ones and dT/2 times the normals'. For sim2 0.048 of a bin
+ * and 0.008 of a row.
+ */
+static void state_tolerance(const crpfb_config *cfg, double df, double dc, double *tf,
+                            double *tc)
+{
+    *tf = *tc = 1e-3;
+#if CRPFB_GRID_SMALL
+    {
+        const double K = cfg->subs_per_block, dT = cfg->samples_per_sub / cfg->sample_rate;
+        const double ca = fmax(fabs(cfg->c_min), fabs(cfg->c_max)) + K * 5.77 * cfg->sigma_v;
+        double uc;
+        int sh = 15;
+        while (sh > 0 && ca / dc * ldexp(1.0, sh) + K + 1 > 32767.0)
+            sh--;
+        uc = dc / ldexp(1.0, sh);
+        *tc += 0.5 * K * uc / dc;
+        *tf += (0.5 * K * cfg->sample_rate / 65536.0 + dT * 0.5 * uc * K * (K - 1) / 2 +
+                0.25 * dT * uc * (K - 1)) / df;
+    }
+#else
+    (void)cfg;
+    (void)df;
+    (void)dc;
+#endif
+}
+
+/*
  * Every filter's grid cost (crpfb_filter_costs) equals the sum over k of
  * ||z_k||^2 - |<z_k, h(f^, c^)>|^2 with (f^, c^) its trajectory
- * (crpfb_filter_trajectory) rounded to the grid of steps (df, dc). Filters
- * whose state lies within 1e-3 of a cell boundary are skipped (float and
- * double may round them to different cells).
+ * (crpfb_filter_trajectory) rounded to the grid of steps (df, dc). A state
+ * within state_tolerance of a cell boundary may be rounded either way: the
+ * cost must lie between the least and the largest sum over those cells.
  */
 static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
 {
@@ -84,7 +119,9 @@ static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
     const uint32_t K = cfg->subs_per_block, L = cfg->samples_per_sub;
     const size_t n = crpfb_window_length(cfg);
     void *ws = workspace_for(cfg);
-    uint32_t p, m, k, checked = 0;
+    uint32_t p, m, k, either = 0;
+    double tol_f, tol_c;
+    state_tolerance(cfg, df, dc, &tol_f, &tol_c);
     assert_true(n <= MAXW);
     noise(z, n, 1, 1.0);
     assert_int_equal(crpfb_init(&det, cfg, ws, crpfb_workspace_size(cfg), NULL), CRPFB_OK);
@@ -93,30 +130,44 @@ static void check_grid_costs(const crpfb_config *cfg, double df, double dc)
         const crpfb_real *zb = z + 2 * (size_t)p * K * L;
         assert_int_equal(crpfb_filter_costs(&det, p, &costs), CRPFB_OK);
         for (m = 0; m < cfg->filters; m++) {
-            double ref = 0, scale = 0;
-            int skip = 0;
+            double lo = 0, hi = 0, scale = 0;
             assert_int_equal(crpfb_filter_trajectory(&det, p, m, freq, chirp), CRPFB_OK);
-            for (k = 0; k < K && !skip; k++) {
+            for (k = 0; k < K; k++) {
                 const crpfb_real *zk = zb + 2 * (size_t)k * L;
-                double e = 0, fq = freq[k] / df, cq = chirp[k] / dc;
-                uint32_t i;
-                if (from_boundary(fq) < 1e-3 || from_boundary(cq) < 1e-3)
-                    skip = 1;
+                const double fq = freq[k] / df, cq = chirp[k] / dc;
+                double e = 0, f2[2], c2[2], best = HUGE_VAL, worst = -HUGE_VAL;
+                uint32_t i, a, b, nf = 1, nc = 1;
+                f2[0] = floor(fq + 0.5);
+                c2[0] = floor(cq + 0.5);
+                if (from_boundary(fq) < tol_f) { /* the other side of the boundary */
+                    f2[1] = f2[0] + (fq < f2[0] ? -1 : 1);
+                    nf = 2;
+                }
+                if (from_boundary(cq) < tol_c) {
+                    c2[1] = c2[0] + (cq < c2[0] ? -1 : 1);
+                    nc = 2;
+                }
+                either += nf * nc > 1;
                 for (i = 0; i < 2 * L; i++)
                     e += (double)zk[i] * zk[i];
-                ref += e - correlate(zk, L, cfg->sample_rate, floor(fq + 0.5) * df,
-                                     floor(cq + 0.5) * dc);
+                for (a = 0; a < nf; a++)
+                    for (b = 0; b < nc; b++) {
+                        const double t =
+                            e - correlate(zk, L, cfg->sample_rate, f2[a] * df, c2[b] * dc);
+                        best = t < best ? t : best;
+                        worst = t > worst ? t : worst;
+                    }
+                lo += best;
+                hi += worst;
                 scale += e;
             }
-            if (skip)
-                continue;
-            checked++;
-            if (fabs(costs[m] - ref) > 1e-4 * scale)
-                fail_msg("block %u filter %u: grid cost %.7g, reference %.7g", p, m,
-                         (double)costs[m], ref);
+            if (costs[m] < lo - 1e-4 * scale || costs[m] > hi + 1e-4 * scale)
+                fail_msg("block %u filter %u: grid cost %.7g, reference %.7g .. %.7g", p, m,
+                         (double)costs[m], lo, hi);
         }
     }
-    assert_true(checked > cfg->filters * cfg->blocks * 9 / 10);
+    /* the boundaries' neighbourhoods are a small part of the cells */
+    assert_true(either < cfg->filters * cfg->blocks * K / 5);
     (void)ws;
     release();
 }
@@ -163,8 +214,19 @@ static void test_grid_costs_in_tiles(void **state)
     crpfb_config_sim2(&cfg);
     cfg.filters = 300;
     cfg.evaluation = CRPFB_EVAL_GRID;
+#if CRPFB_GRID_SMALL
+    /* the map holds the prior's range plus 2 sigma: a narrow prior's filters
+     * with a fast walk soon spread wider (30 rows against 24 at the last
+     * steps; the 16-bit states allow steps down to about 1.8 here) */
+    cfg.c_min = -10.0;
+    cfg.c_max = 10.0;
+    cfg.sigma_v = 10.0;
+    cfg.grid.dc = 8.0;
+    check_grid_costs(&cfg, 4.0, 8.0);
+#else
     cfg.grid.dc = 0.25; /* about 1,600 chirp rows: more than the map holds at once */
     check_grid_costs(&cfg, 4.0, 0.25);
+#endif
 }
 
 /* 1 - |<h(f, c), h(f + a, c + b)>|^2, the worst over the cell |a| <= df/2,
@@ -356,6 +418,24 @@ static void test_grid_refusals(void **state)
     }
     assert_string_equal(crpfb_status_str(CRPFB_E_GRID_STEP), "CRPFB_E_GRID_STEP");
     assert_string_equal(crpfb_status_str(CRPFB_E_EVALUATION), "CRPFB_E_EVALUATION");
+
+#if CRPFB_GRID_SMALL
+    /* 16-bit chirps hold |c| <= c_abs in units of dc / 2^s with 2^s >= 64:
+     * and K + 1 roundings within 32767: sim2's c_abs = 120 + 16 * 5.77 * 5 =
+     * 581.6 Hz/s, so dc = 1.0 (2^s = 32) is refused and dc = 1.2 (64) taken;
+     * and f needs 64 units of fs / 2^16 per bin, so R L <= 1024 */
+    cfg = good;
+    cfg.grid.dc = 1.0;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_GRID_STEP);
+    assert_int_equal(crpfb_workspace_size(&cfg), 0);
+    cfg.grid.dc = 1.2;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    cfg = good;
+    cfg.grid.df = 512.0 / (32 * 32); /* R = 32: R L = 1024 bins */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    cfg.grid.df = 512.0 / (64 * 32); /* R = 64: 2048 */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_GRID_STEP);
+#endif
 
     /* a grid step that lets the map's chirp rows leave the phase range */
     cfg = good;
