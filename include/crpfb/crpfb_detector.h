@@ -109,8 +109,12 @@ typedef struct crpfb_grid_options {
  * integral and the same grid (steps 1/(2T), 1/T^2, T the block) is searched.
  * Psi is the best candidate's score plus bank_weight times the bank's Psi
  * (summed over blocks); the best candidate's refined model becomes the
- * result's track (crpfb_result). Limits:
- * candidates <= CRPFB_FOLLOWUP_MAX and <= filters, cells <= 1024 each side,
+ * result's track (crpfb_result). keep = P (0 < P < candidates) prunes: every
+ * candidate is scored on the first level, and only the P best of them
+ * (ties: the lower cost) go on to the other levels and whole; the others
+ * score 0 (0 or P >= candidates: all are scored in full). Limits:
+ * candidates <= CRPFB_FOLLOWUP_MAX and <= filters, keep <= candidates,
+ * cells <= 1024 each side,
  * levels <= 8 (0 means 1), 2^(levels-1) spans divides subs_per_block,
  * bank_weight in [0, CRPFB_FOLLOWUP_WEIGHT_MAX]. docs/results/beyond/. */
 typedef struct crpfb_followup_options {
@@ -121,6 +125,7 @@ typedef struct crpfb_followup_options {
     uint32_t levels;
     uint32_t whole;
     double bank_weight;
+    uint32_t keep; /* candidates past the first level (0: all) */
 } crpfb_followup_options;
 
 /* CRPFs with resampling (particles N > 1; needs CRPFB_WITH_CRPF). */

@@ -465,8 +465,37 @@ static int model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
     return 1;
 }
 
+/* One candidate's first level alone (followup.keep's ranking). */
+static crpfb_real first_level_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
+                                    uint32_t m, const followup_mem *mem)
+{
+    crpfb__trajectory(det, p, m, mem->f, mem->c);
+    return level_score(det, zb, mem, det->cfg.followup.spans, 1);
+}
+
+/* The `keep` largest of best[0 .. n) as bits of the result (ties: the lower
+ * index), best[] of the others set to 0: they are scored no further. */
+static uint64_t keep_best(crpfb_real *best, uint32_t n, uint32_t keep)
+{
+    uint64_t kept = 0;
+    uint32_t k, i;
+    for (k = 0; k < keep && k < n; k++) {
+        uint32_t arg = n;
+        for (i = 0; i < n; i++)
+            if (!(kept >> i & 1u) && (arg == n || best[i] > best[arg]))
+                arg = i;
+        kept |= (uint64_t)1 << arg;
+    }
+    for (i = 0; i < n; i++)
+        if (!(kept >> i & 1u))
+            best[i] = 0;
+    return kept;
+}
+
 /* Block p's statistic: the best candidate's score over the spans and
- * levels (the R scores and models stay for followup_track). */
+ * levels (the R scores and models stay for followup_track). With
+ * followup.keep = P < R, all R are scored on the first level and only the P
+ * best of them on every level (their first level again: the same sum). */
 static double followup_block(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
@@ -474,9 +503,26 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
     const size_t stride = 4u * model_spans(cfg);
     const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
                                            cfg->followup.candidates, shared.idx, shared.best);
+    const int prune = cfg->followup.keep > 0 && cfg->followup.keep < (uint32_t)n;
+    uint64_t kept = ~(uint64_t)0;
     crpfb_real top = 0;
     long r;
 #ifdef CRPFB_OPENMP
+    if (prune) {
+#pragma omp parallel num_threads(det->threads)
+        {
+            const crpfb__fpenv env = crpfb__fpenv_enter();
+            followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
+            long i;
+#pragma omp for schedule(dynamic, 1)
+            for (i = 0; i < n; i++) {
+                own.slot = shared.model + (size_t)i * stride;
+                shared.best[i] = first_level_score(det, zb, p, shared.idx[i], &own);
+            }
+            crpfb__fpenv_leave(env);
+        }
+        kept = keep_best(shared.best, (uint32_t)n, cfg->followup.keep);
+    }
 #pragma omp parallel num_threads(det->threads)
     {
         /* every thread flushes subnormals, like the bank's (the mode is per thread) */
@@ -485,13 +531,24 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
         long i;
 #pragma omp for schedule(dynamic, 1)
         for (i = 0; i < n; i++) { /* the candidate's cost is no longer needed: its score goes there */
+            if (!(kept >> i & 1u))
+                continue;
             own.slot = shared.model + (size_t)i * stride;
             shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own);
         }
         crpfb__fpenv_leave(env);
     }
 #else
+    if (prune) {
+        for (r = 0; r < n; r++) {
+            shared.slot = shared.model + (size_t)r * stride;
+            shared.best[r] = first_level_score(det, zb, p, shared.idx[r], &shared);
+        }
+        kept = keep_best(shared.best, (uint32_t)n, cfg->followup.keep);
+    }
     for (r = 0; r < n; r++) { /* (crpfb_process set this thread's mode) */
+        if (!(kept >> r & 1u))
+            continue;
         shared.slot = shared.model + (size_t)r * stride;
         shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared);
     }
@@ -550,7 +607,7 @@ static crpfb_status followup_check(const crpfb_config *cfg, const crpfb__algo *a
         cfg->subs_per_block % finest != 0 || !crpfb__finite(o->bank_weight) ||
         o->bank_weight < 0.0 || o->bank_weight > CRPFB_FOLLOWUP_WEIGHT_MAX ||
         !(o->bank_weight * psi_max <= DBL_MAX / 16) || o->candidates > cfg->filters ||
-        o->candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
+        o->candidates > CRPFB_FOLLOWUP_MAX || o->keep > o->candidates || cfg->particles != 1 ||
         o->freq_cells > CRPFB__FOLLOWUP_CELLS_MAX || o->chirp_cells > CRPFB__FOLLOWUP_CELLS_MAX ||
         o->whole > 1u || algo == NULL || !(algo->flags & CRPFB__ALGO_TRAJECTORIES))
         return CRPFB_E_FOLLOWUP;

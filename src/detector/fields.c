@@ -38,6 +38,7 @@ static const crpfb_field table[] = {
     F(crpfb_config, followup.levels, CRPFB_FIELD_U32),
     F(crpfb_config, followup.whole, CRPFB_FIELD_U32),
     F(crpfb_config, followup.bank_weight, CRPFB_FIELD_F64),
+    F(crpfb_config, followup.keep, CRPFB_FIELD_U32),
     F(crpfb_config, crpf.resampler, CRPFB_FIELD_I32),
     F(crpfb_config, crpf.groups, CRPFB_FIELD_U32),
     F(crpfb_config, crpf.imh_steps, CRPFB_FIELD_U32),

@@ -227,6 +227,7 @@ static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
            a->followup.chirp_cells == b->followup.chirp_cells &&
            a->followup.levels == b->followup.levels &&
            a->followup.bank_weight == b->followup.bank_weight &&
+           a->followup.keep == b->followup.keep &&
            a->evaluation == b->evaluation && a->grid.df == b->grid.df && a->grid.dc == b->grid.dc &&
            a->front_end.shape == b->front_end.shape && a->followup.whole == b->followup.whole &&
            a->front_end.adaptive == b->front_end.adaptive && a->algorithm == b->algorithm;

@@ -35,6 +35,8 @@ def random_case(index):
     t = np.arange(n) / fs
     z = (rng.normal(size=n) + 1j * rng.normal(size=n)) / np.sqrt(2)
     z = z + 0.7 * np.exp(2j * np.pi * (rng.uniform(-30, 30) * t + 0.5 * rng.uniform(-60, 60) * t * t))
+    # (drawn last: the cases before the option are the same windows)
+    cfg["followup_keep"] = int(rng.integers(0, cfg["followup_candidates"] + 1))
     return cfg, z
 
 
@@ -146,6 +148,7 @@ def test_beyond_paper_preset(lib):
     dict(followup_bank_weight=-1.0),
     dict(followup_bank_weight=float("nan")),
     dict(followup_whole=2),
+    dict(followup_keep=9),                     # more kept than the 8 candidates
 ])
 def test_bad_followup_refused(lib, bad):
     cfg = crpfb.Config.sim2(lib=lib, **crpfb.BEYOND_PAPER)

@@ -75,6 +75,11 @@ static void test_refusals(void **state)
     cfg.filters = 3;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     crpfb_config_beyond_paper(&cfg);
+    cfg.followup.keep = cfg.followup.candidates + 1; /* more kept than scored */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
+    cfg.followup.keep = cfg.followup.candidates;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    crpfb_config_beyond_paper(&cfg);
     cfg.particles = 2;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FOLLOWUP);
     crpfb_config_beyond_paper(&cfg);
@@ -161,7 +166,7 @@ static void test_track_is_refined(void **state)
 }
 
 /* Threads take whole candidates: the statistic does not depend on their count. */
-static void test_threads_same_bits(void **state)
+static void threads_same_bits(uint32_t keep)
 {
     crpfb_config cfg;
     crpfb_detector det;
@@ -171,8 +176,8 @@ static void test_threads_same_bits(void **state)
     uint32_t x = 777u, first_winner = 0;
     unsigned t;
     size_t i;
-    (void)state;
     crpfb_config_beyond_paper(&cfg);
+    cfg.followup.keep = keep; /* 0: every candidate in full; 2: pruned after the first level */
     assert_int_equal(crpfb_test_init(&det, &cfg, ws, sizeof ws, NULL), CRPFB_OK);
     for (i = 0; i < 512; i++) { /* a weak chirp in uniform noise */
         double ph = 6.2831853 * (-20.0 * i / 512.0 + 30.0 * (i / 512.0) * (i / 512.0));
@@ -194,6 +199,13 @@ static void test_threads_same_bits(void **state)
         assert_memory_equal(res.freq, first_freq, sizeof first_freq);
     }
     assert_true(first > 0.0);
+}
+
+static void test_threads_same_bits(void **state)
+{
+    (void)state;
+    threads_same_bits(0);
+    threads_same_bits(2);
 }
 
 /* Spans of one or two samples (K7: the quadratic fit was singular, NaN

@@ -2,7 +2,7 @@
  * bench_best.c - the best detector's cost against the paper's bank on the
  * grid evaluation, key=value lines.
  *
- *   bench_best [--speed-only] [--pd-signals N] [--h0 N] [--candidates R] [--cells C] [--levels N] [--evaluation exact|grid]
+ *   bench_best [--speed-only] [--pd-signals N] [--h0 N] [--candidates R] [--keep P] [--cells C] [--levels N] [--evaluation exact|grid]
  *
  * Speed (sim2, one thread, Gaussian noise windows): the best detector
  * (crpfb_config_best_sim2) and the paper's bank on the grid evaluation
@@ -51,7 +51,7 @@ static crpfb_real h0[H0_MAX];
 static int h0_windows = H0_WINDOWS;
 
 /* overrides of the best preset (--candidates, --evaluation), for comparing variants */
-static int opt_candidates = -1, opt_evaluation = -1, opt_cells = -1, opt_levels = -1;
+static int opt_candidates = -1, opt_evaluation = -1, opt_cells = -1, opt_levels = -1, opt_keep = -1;
 
 static void best_config(crpfb_config *cfg)
 {
@@ -64,6 +64,8 @@ static void best_config(crpfb_config *cfg)
         cfg->followup.freq_cells = cfg->followup.chirp_cells = (uint32_t)opt_cells;
     if (opt_levels >= 0)
         cfg->followup.levels = (uint32_t)opt_levels;
+    if (opt_keep >= 0)
+        cfg->followup.keep = (uint32_t)opt_keep;
 }
 
 /* seconds per window of det on win (wall clock; thread CPU time into
@@ -178,6 +180,8 @@ int main(int argc, char **argv)
             opt_cells = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--levels") && i + 1 < argc)
             opt_levels = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--keep") && i + 1 < argc)
+            opt_keep = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--candidates") && i + 1 < argc)
             opt_candidates = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--evaluation") && i + 1 < argc) {
@@ -185,7 +189,7 @@ int main(int argc, char **argv)
             opt_evaluation = !strcmp(argv[i], "grid") ? CRPFB_EVAL_GRID : CRPFB_EVAL_EXACT;
         }
         else {
-            fprintf(stderr, "usage: bench_best [--speed-only] [--pd-signals N] [--h0 N] [--candidates R] [--cells C] [--levels N] [--evaluation exact|grid]\n");
+            fprintf(stderr, "usage: bench_best [--speed-only] [--pd-signals N] [--h0 N] [--candidates R] [--keep P] [--cells C] [--levels N] [--evaluation exact|grid]\n");
             return 2;
         }
     }

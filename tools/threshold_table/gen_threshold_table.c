@@ -310,12 +310,16 @@ static void write_entry(FILE *f, const crpfb_threshold_entry *e)
         fprintf(f, ", .front_end.shape = %a", c->front_end.shape);
     if (c->front_end.adaptive != 0)
         fprintf(f, ",\n      .front_end.adaptive = %u", c->front_end.adaptive);
-    if (c->followup.candidates != 0)
+    if (c->followup.candidates != 0) {
         fprintf(f, ",\n      .followup = {.candidates = %u, .spans = %u, .freq_cells = %u, "
-                   ".chirp_cells = %u, .levels = %u, .whole = %u, .bank_weight = %a}",
+                   ".chirp_cells = %u, .levels = %u, .whole = %u, .bank_weight = %a",
                 c->followup.candidates, c->followup.spans, c->followup.freq_cells,
                 c->followup.chirp_cells, c->followup.levels, c->followup.whole,
                 c->followup.bank_weight);
+        if (c->followup.keep != 0) /* (older entries: no pruning, no field) */
+            fprintf(f, ", .keep = %u", c->followup.keep);
+        fputc('}', f);
+    }
     fputs("},\n", f);
     fprintf(f, "     %a, 0x%llxu, %lluu, %uu, %uu, %uu,\n", e->noise_shape,
             (unsigned long long)e->noise_seed, (unsigned long long)e->first_window, e->windows,

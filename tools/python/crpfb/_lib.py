@@ -97,7 +97,7 @@ CONFIG_SPEC = (
     ("grid", (("df", F64), ("dc", F64))),
     ("followup", (("candidates", U32), ("spans", U32), ("freq_cells", U32),
                   ("chirp_cells", U32), ("levels", U32), ("whole", U32),
-                  ("bank_weight", F64))),
+                  ("bank_weight", F64), ("keep", U32))),
     ("crpf", (("resampler", I32), ("groups", U32), ("imh_steps", U32), ("rna_exchange", F64))),
     ("fb", (("backward", I32), ("tv_kind", I32))),
     ("chain", (("df", F64), ("dc", F64), ("jump_f", U32), ("jump_c", U32))),

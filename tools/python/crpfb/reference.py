@@ -68,6 +68,7 @@ class RefConfig:
     front_end_shape: float = 0.0  # 0 or 1: linear; [0.5, 1): CGG(s) front end
     front_end_adaptive: int = 0   # 1 (with shape 0): the shape estimated per window
     followup_whole: int = 0       # 1: the follow-up's whole-block level
+    followup_keep: int = 0        # candidates past the first level (0: all)
     whiten_order: int = 0         # prediction order of the whitening stage (0: off)
     whiten_memory: int = 0        # windows its background remembers (0: 64)
 
@@ -983,7 +984,9 @@ def followup(cfg, zb, costs, p, with_model=False):
     the grid df = i / (2 T_s), dc = j / T_s^2, |i| <= freq_cells,
     |j| <= chirp_cells. The span's largest power is kept; a candidate's
     score is the sum over spans and levels; the statistic is the best
-    candidate's score (the bank's weighted Psi is added by run()).
+    candidate's score (the bank's weighted Psi is added by run()). With
+    followup_keep = P (0 < P < R) only the P candidates of the largest
+    first-level sums (ties: the lower cost) compete; the others score 0.
 
     with_model: returns (statistic, the best candidate's filter index or None
     when no score is above 0, its refined model: model_spans x 4 IF
@@ -998,6 +1001,7 @@ def followup(cfg, zb, costs, p, with_model=False):
     i = np.arange(-cfg.followup_freq_cells, cfg.followup_freq_cells + 1)
     j = np.arange(-cfg.followup_chirp_cells, cfg.followup_chirp_cells + 1)
     best, best_m, best_model = 0.0, None, None
+    scored = []  # (first level's sum, score, filter, model) per candidate
     for m in order:
         fk, ck = trajectory(cfg, p, int(m))
         ifreq = (fk[:, None] + ck[:, None] * (np.arange(L) / fs)).ravel()
@@ -1028,13 +1032,22 @@ def followup(cfg, zb, costs, p, with_model=False):
                     fc.append(coef[0] + df.ravel()[b] - 0.5 * dc.ravel()[b] / fs)
                     cc.append(coef[1] + dc.ravel()[b])
                     spans_model.append(np.array([fc[-1], cc[-1], coef[2], 0.0]))
+            if level == 0:
+                first = total
         model = spans_model
         if cfg.followup_whole:
             score, cubic = _whole_level(cfg, z, fc, cc, i, j)
             total += score
             model = [cubic]
+        scored.append((first, total, int(m), model))
+    keep = cfg.followup_keep
+    if 0 < keep < len(scored):
+        firsts = np.array([s[0] for s in scored])
+        kept = set(np.argsort(-firsts, kind="stable")[:keep].tolist())
+        scored = [s for r, s in enumerate(scored) if r in kept]
+    for _, total, m, model in scored:
         if total > best:
-            best, best_m, best_model = total, int(m), model
+            best, best_m, best_model = total, m, model
     if with_model:  # best_m None: every score 0, the bank's winner stays unrefined
         return best, best_m, best_model
     return best
