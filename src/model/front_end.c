@@ -90,9 +90,8 @@ static int before(const double *key, uint32_t a, uint32_t b)
 }
 
 /* order[0 .. used) ascending by before(): a bottom-up merge sort through tmp
- * (used entries). The order is total (ties go by index), so any correct
- * sort gives this permutation; merging costs ~n log2 n sequential compares. */
-static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
+ * (used entries); merging costs ~n log2 n sequential compares. */
+static void rank_merge(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
 {
     uint32_t *src = order, *dst = tmp, *t;
     size_t w, i;
@@ -114,6 +113,71 @@ static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t 
     if (src != order)
         for (i = 0; i < used; i++)
             order[i] = src[i];
+}
+
+/* key rounded to float, as an unsigned integer in the same order (the
+ * rounding is monotone; + 0 makes -0 the same as +0, as the comparison has it) */
+static uint32_t radix_key(double key)
+{
+    union {
+        float f;
+        uint32_t u;
+    } v;
+    v.f = (float)key + 0.0f;
+    return v.u >> 31 ? ~v.u : v.u | 0x80000000u;
+}
+
+#define RANK_BINS 256u
+
+/* order[0 .. used) ascending by before(): ties go by index and the order is
+ * total, so any correct sort gives the same permutation. From 256 entries
+ * (tmp holds 2 used uint32: the second half has room for the counts) an LSD
+ * radix sort on the keys rounded to float, four stable passes of 8 bits
+ * without a compare, then runs of equal float keys (rare) in insertion
+ * order by the double keys; below, the merge sort. */
+static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
+{
+    uint32_t *src = order, *dst = tmp, *const count = tmp + used, *t;
+    size_t i, j, run;
+    unsigned shift;
+    if (used < RANK_BINS) {
+        rank_merge(order, tmp, key, used);
+        return;
+    }
+    for (shift = 0; shift < 32; shift += 8) {
+        uint32_t sum = 0, c;
+        for (i = 0; i < RANK_BINS; i++)
+            count[i] = 0;
+        for (i = 0; i < used; i++)
+            count[radix_key(key[src[i]]) >> shift & 0xffu]++;
+        if (count[radix_key(key[src[0]]) >> shift & 0xffu] == used)
+            continue; /* one bin: the pass would keep the order */
+        for (i = 0; i < RANK_BINS; i++) {
+            c = count[i];
+            count[i] = sum;
+            sum += c;
+        }
+        for (i = 0; i < used; i++)
+            dst[count[radix_key(key[src[i]]) >> shift & 0xffu]++] = src[i];
+        t = src;
+        src = dst;
+        dst = t;
+    }
+    if (src != order)
+        for (i = 0; i < used; i++)
+            order[i] = src[i];
+    for (i = 0; i < used; i = run) { /* each run of one float key: by the doubles */
+        const uint32_t k = radix_key(key[order[i]]);
+        for (run = i + 1; run < used && radix_key(key[order[run]]) == k; run++)
+            ;
+        for (j = i + 1; j < run; j++) {
+            const uint32_t x = order[j];
+            size_t m = j;
+            for (; m > i && before(key, x, order[m - 1]); m--)
+                order[m] = order[m - 1];
+            order[m] = x;
+        }
+    }
 }
 
 void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,

@@ -158,6 +158,81 @@ static void test_subnormal_sample(void **state)
     assert_true(fabs(res.metric - 1.0) < 1e-5);
 }
 
+/* The library's own functions (src/model/model.h): the rank order is
+ * checked on its own against a comparison sort here. */
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *key);
+void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,
+                             uint32_t *order, crpfb_real *out);
+
+static const double *rank_keys;
+
+static int by_key_then_index(const void *a, const void *b)
+{
+    const uint32_t i = *(const uint32_t *)a, j = *(const uint32_t *)b;
+    if (rank_keys[i] != rank_keys[j])
+        return rank_keys[i] < rank_keys[j] ? -1 : 1;
+    return i < j ? -1 : 1;
+}
+
+/* The ranked front end at s = 1 gives the sample of rank k (by log |z|^2,
+ * ties by index) the amplitude sqrt(-log(1 - (k + 1/2) / used)), increasing
+ * in k: so the amplitudes give the order back. Windows with many equal
+ * moduli (ties; equal keys whose floats are equal too), moduli 1e-30 .. 1e30
+ * apart, near-equal keys that only the double tells apart, and zeros (no
+ * rank), above and below the radix sort's 256 entries. */
+static void test_rank_order(void **state)
+{
+    static crpfb_real w[2 * 1024], out[2 * 1024];
+    static double key[1024];
+    static uint32_t order[1024], want[1024];
+    static const size_t sizes[] = {512, 1024, 300, 255, 100, 7};
+    size_t c, i, k;
+    (void)state;
+    for (c = 0; c < 3 * sizeof sizes / sizeof sizes[0]; c++) {
+        const size_t n = sizes[c / 3];
+        uint32_t x = 99u + (uint32_t)c, used = 0;
+        double power = 0, scale;
+        for (i = 0; i < n; i++) {
+            x = x * 1664525u + 1013904223u;
+            if (c % 3 == 0) { /* components from {-2, .., 2}: many equal moduli */
+                w[2 * i] = (crpfb_real)((int)(x >> 29) % 5 - 2);
+                w[2 * i + 1] = (crpfb_real)((int)(x >> 26 & 7u) % 5 - 2);
+            } else if (c % 3 == 1) { /* far apart in scale */
+                const double g = pow(10.0, (double)(x >> 20 & 63u) - 30.0);
+                w[2 * i] = (crpfb_real)(g * ((double)(x >> 8 & 0xfffu) / 4096.0 - 0.5));
+                w[2 * i + 1] = (crpfb_real)(g * 0.25);
+            } else { /* 2^15 (1 + a few ulps): keys near 20.8, nearer than a float's step there */
+                const double ulp = sizeof(crpfb_real) == 4 ? 0x1p-23 : 0x1p-52;
+                w[2 * i] = (crpfb_real)(32768.0 * (1.0 + (double)(x >> 29) * ulp));
+                w[2 * i + 1] = 0;
+            }
+        }
+        (void)crpfb__front_end_shape_estimate(w, n, key);
+        for (i = 0; i < n; i++)
+            if (key[i] > -HUGE_VAL)
+                want[used++] = (uint32_t)i;
+        rank_keys = key;
+        qsort(want, used, sizeof want[0], by_key_then_index);
+        crpfb__front_end_ranked(1.0, w, n, key, order, out);
+        for (k = 0; k < used; k++) {
+            const double q = sqrt(-log1p(-((double)k + 0.5) / (double)used));
+            power += q * q;
+        }
+        scale = sqrt((double)n / power);
+        for (i = 0; i < n; i++)
+            if (!(key[i] > -HUGE_VAL))
+                assert_true(out[2 * i] == 0 && out[2 * i + 1] == 0);
+        for (k = 0; k < used; k++) {
+            const uint32_t j = want[k];
+            const double q = scale * sqrt(-log1p(-((double)k + 0.5) / (double)used));
+            const double a = sqrt((double)out[2 * j] * out[2 * j] + (double)out[2 * j + 1] * out[2 * j + 1]);
+            if (fabs(a - q) > 1e-5 * q)
+                fail_msg("window %zu (n %zu): rank %zu is sample %u, amplitude %.9g, want %.9g", c, n, k,
+                         (unsigned)j, a, q);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -165,6 +240,7 @@ int main(void)
         cmocka_unit_test(test_workspace),
         cmocka_unit_test(test_known_answers),
         cmocka_unit_test(test_subnormal_sample),
+        cmocka_unit_test(test_rank_order),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
