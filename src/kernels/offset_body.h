@@ -221,6 +221,13 @@ static void offset_sums(const crpfb_real *yr, const crpfb_real *yi, const crpfb_
  */
 #if CRPFB__ISA_VECTOR_BYTES > 0
 typedef double crpfb__dvec4 __attribute__((vector_size(4 * sizeof(double))));
+/* four lanes of two float vectors picked by index (0..3 from a, 4..7 from b) */
+#if defined(__clang__)
+#define CRPFB__FSHUF4(a, b, i0, i1, i2, i3) __builtin_shufflevector((a), (b), i0, i1, i2, i3)
+#else
+typedef int32_t crpfb__fmask4 __attribute__((vector_size(4 * sizeof(int32_t))));
+#define CRPFB__FSHUF4(a, b, i0, i1, i2, i3) __builtin_shuffle((a), (b), ((crpfb__fmask4){i0, i1, i2, i3}))
+#endif
 
 static void chain_rotate(const crpfb_real *z, uint32_t n, const double *st, crpfb_real *y)
 {
@@ -232,7 +239,33 @@ static void chain_rotate(const crpfb_real *z, uint32_t n, const double *st, crpf
         memcpy(&r[l], st + 8 * l, sizeof r[l]);
         memcpy(&q[l], st + 8 * l + 4, sizeof q[l]);
     }
-    for (m = 0; m < n; m += 4) {
+#ifndef CRPFB_DOUBLE
+    /* whole steps of four samples in vectors: the four chains' phasors
+     * rounded to float, the samples' real and imaginary parts picked from
+     * two vectors of interleaved samples */
+    for (m = 0; m + 4 <= n; m += 4) {
+        typedef float crpfb__fvec4 __attribute__((vector_size(4 * sizeof(float))));
+        crpfb__fvec4 a, b, zr, zi, c, s, v;
+        memcpy(&a, z + 2 * m, sizeof a);
+        memcpy(&b, z + 2 * m + 4, sizeof b);
+        zr = CRPFB__FSHUF4(a, b, 0, 2, 4, 6);
+        zi = CRPFB__FSHUF4(a, b, 1, 3, 5, 7);
+        c = __builtin_convertvector(r[0], crpfb__fvec4);
+        s = -__builtin_convertvector(q[0], crpfb__fvec4);
+        v = zr * c + zi * s;
+        memcpy(y + m, &v, sizeof v);
+        v = zi * c - zr * s;
+        memcpy(y + n + m, &v, sizeof v);
+        for (l = 0; l < 4; l++) {
+            t = r[l] * r[l + 1] - q[l] * q[l + 1];
+            q[l] = r[l] * q[l + 1] + q[l] * r[l + 1];
+            r[l] = t;
+        }
+    }
+#else
+    m = 0;
+#endif
+    for (; m < n; m += 4) { /* the last samples (all of them in the double build) */
         memcpy(co, &r[0], sizeof co);
         memcpy(sn, &q[0], sizeof sn);
         for (k = 0; k < 4 && m + (uint32_t)k < n; k++) {
