@@ -390,20 +390,42 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
     }
 }
 
+/* With followup.whole the first level's refined span centres (fc, cc) are
+ * what the whole level needs of it; a pruned block keeps them in the
+ * candidate's model slot (4 reals) between its first level and the rest,
+ * when they fit (spans <= 2). Without whole the slot holds the first
+ * level's model already. */
+static int first_level_kept(const crpfb_config *cfg)
+{
+    return !cfg->followup.whole || cfg->followup.spans <= 2u;
+}
+
 /* One candidate's score: its levels, and the whole block with
- * followup.whole; its refined model goes to mem->slot (4 S' reals). */
+ * followup.whole; its refined model goes to mem->slot (4 S' reals). With
+ * known (a pruned block's kept candidate, first_level_kept), its first
+ * level's sum is first and its refined span centres are in the slot: the
+ * first level is not scored again (the sum is the same). */
 static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
-                                  uint32_t m, const followup_mem *mem)
+                                  uint32_t m, const followup_mem *mem, int known, crpfb_real first)
 {
     const crpfb_config *cfg = &det->cfg;
-    const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels;
+    const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels, S = cfg->followup.spans;
     crpfb_real sum = 0;
-    uint32_t l;
+    uint32_t l = 0, s;
     crpfb__trajectory(det, p, m, mem->f, mem->c);
-    for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
-        sum += level_score(det, zb, mem, cfg->followup.spans << l, l == 0);
+    if (known) {
+        sum += first;
+        if (cfg->followup.whole)
+            for (s = 0; s < S; s++) {
+                mem->fc[s] = mem->slot[s];
+                mem->cc[s] = mem->slot[S + s];
+            }
+        l = 1;
+    }
+    for (; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
+        sum += level_score(det, zb, mem, S << l, l == 0);
     if (cfg->followup.whole)
-        sum += whole_score(det, zb, mem, cfg->followup.spans);
+        sum += whole_score(det, zb, mem, S);
     return sum;
 }
 
@@ -465,12 +487,23 @@ static int model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
     return 1;
 }
 
-/* One candidate's first level alone (followup.keep's ranking). */
+/* One candidate's first level alone (followup.keep's ranking); its refined
+ * span centres to the slot when first_level_kept. */
 static crpfb_real first_level_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
                                     uint32_t m, const followup_mem *mem)
 {
+    const crpfb_config *cfg = &det->cfg;
+    const uint32_t S = cfg->followup.spans;
+    crpfb_real sum;
+    uint32_t s;
     crpfb__trajectory(det, p, m, mem->f, mem->c);
-    return level_score(det, zb, mem, det->cfg.followup.spans, 1);
+    sum = level_score(det, zb, mem, S, 1);
+    if (cfg->followup.whole && first_level_kept(cfg))
+        for (s = 0; s < S; s++) {
+            mem->slot[s] = mem->fc[s];
+            mem->slot[S + s] = mem->cc[s];
+        }
+    return sum;
 }
 
 /* The `keep` largest of best[0 .. n) as bits of the result (ties: the lower
@@ -495,7 +528,7 @@ static uint64_t keep_best(crpfb_real *best, uint32_t n, uint32_t keep)
 /* Block p's statistic: the best candidate's score over the spans and
  * levels (the R scores and models stay for followup_track). With
  * followup.keep = P < R, all R are scored on the first level and only the P
- * best of them on every level (their first level again: the same sum). */
+ * best of them on the other levels. */
 static double followup_block(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
@@ -504,6 +537,7 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
     const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
                                            cfg->followup.candidates, shared.idx, shared.best);
     const int prune = cfg->followup.keep > 0 && cfg->followup.keep < (uint32_t)n;
+    const int known = prune && first_level_kept(cfg); /* the kept candidates' first level is scored */
     uint64_t kept = ~(uint64_t)0;
     crpfb_real top = 0;
     long r;
@@ -534,7 +568,7 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
             if (!(kept >> i & 1u))
                 continue;
             own.slot = shared.model + (size_t)i * stride;
-            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own);
+            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own, known, shared.best[i]);
         }
         crpfb__fpenv_leave(env);
     }
@@ -550,7 +584,7 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
         if (!(kept >> r & 1u))
             continue;
         shared.slot = shared.model + (size_t)r * stride;
-        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared);
+        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared, known, shared.best[r]);
     }
 #endif
     for (r = 0; r < n; r++)

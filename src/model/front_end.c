@@ -115,8 +115,9 @@ static void rank_merge(uint32_t *order, uint32_t *tmp, const double *key, size_t
             order[i] = src[i];
 }
 
-/* key rounded to float, as an unsigned integer in the same order (the
- * rounding is monotone; + 0 makes -0 the same as +0, as the comparison has it) */
+/* key rounded to float, as an unsigned integer in the same order, less its
+ * 8 lowest bits (24 bits: 15 of the mantissa; the rounding and the cut are
+ * monotone; + 0 makes -0 the same as +0, as the comparison has it) */
 static uint32_t radix_key(double key)
 {
     union {
@@ -124,7 +125,7 @@ static uint32_t radix_key(double key)
         uint32_t u;
     } v;
     v.f = (float)key + 0.0f;
-    return v.u >> 31 ? ~v.u : v.u | 0x80000000u;
+    return (v.u >> 31 ? ~v.u : v.u | 0x80000000u) >> 8;
 }
 
 #define RANK_BINS 256u
@@ -132,9 +133,9 @@ static uint32_t radix_key(double key)
 /* order[0 .. used) ascending by before(): ties go by index and the order is
  * total, so any correct sort gives the same permutation. From 256 entries
  * (tmp holds 2 used uint32: the second half has room for the counts) an LSD
- * radix sort on the keys rounded to float, four stable passes of 8 bits
- * without a compare, then runs of equal float keys (rare) in insertion
- * order by the double keys; below, the merge sort. */
+ * radix sort on radix_key, three stable passes of 8 bits without a compare,
+ * then runs of one radix key (a few a window: keys within 2^-15 relative)
+ * in insertion order by the double keys; below, the merge sort. */
 static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
 {
     uint32_t *src = order, *dst = tmp, *const count = tmp + used, *t;
@@ -144,7 +145,7 @@ static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t 
         rank_merge(order, tmp, key, used);
         return;
     }
-    for (shift = 0; shift < 32; shift += 8) {
+    for (shift = 0; shift < 24; shift += 8) {
         uint32_t sum = 0, c;
         for (i = 0; i < RANK_BINS; i++)
             count[i] = 0;
