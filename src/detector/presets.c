@@ -106,6 +106,11 @@ void crpfb_config_best_sim2(crpfb_config *cfg)
      * the same Pd (within 0.003 at -12 and -14 dB, s1, P_fa 1e-3, Gaussian
      * and CGG(0.5) noise: tools/bench/bench_best.c) */
     cfg->evaluation = CRPFB_EVAL_GRID;
+    /* 6 candidates on the first level, the best of them on the others and
+     * the whole block: half the time of 8 in full, Pd within 0.003 of it
+     * (the same sample; docs/best.md) */
+    cfg->followup.candidates = 6;
+    cfg->followup.keep = 1;
 }
 
 void crpfb_config_best_sim3(crpfb_config *cfg)

@@ -294,46 +294,46 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
      {0x1.5e8434p+6f, 0x1.8df0a2p+6f, NAN, NAN, NAN},
      8,
      {0x1.e9b826p+5f, 0x1.d14058p+5f, 0x1.1235b2p+6f, 0x1.1748e4p+6f, 0x1.1b903ap+6f, 0x1.0c0984p+6f, 0x1.bbd788p+5f, 0x1.7be53ep+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim2/gauss --frag-dir DIR --log LOG */
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/gauss --frag-dir DIR --log LOG */
     {"best-sim2/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
       .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
       .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0,
       .front_end.adaptive = 1,
-      .followup = {.candidates = 8, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
+      .followup = {.candidates = 6, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0, .keep = 1}},
      0x1p+0, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 99.78989 sigma 9.831262 xi -0.1261992 nll 378580.9449 */
-     0x1.8f28d8p+6f, 0x1.3a99b2p+3f, -0x1.0274bep-3f, 0x1.71b53c79546aep+18,
-     {{0x1.2b131c676276fp-10, 0x1.38c103cdb2d36p-13, -0x1.082c96e53d43ep-16}, {0x1.38c103cdb2d36p-13, 0x1.220c195905369p-11, -0x1.d027899b6c6d5p-17}, {-0x1.082c96e53d43ep-16, -0x1.d027899b6c6d5p-17, 0x1.41e76f622a37p-19}},
+     /* mu 97.65243 sigma 10.15205 xi -0.1348519 nll 381273.8972 */
+     0x1.869c16p+6f, 0x1.44dd98p+3f, -0x1.142d3cp-3f, 0x1.7456796b89e5ep+18,
+     {{0x1.3eeccf1135ed8p-10, 0x1.386798f9190f6p-13, -0x1.1457c39e1671fp-16}, {0x1.386798f9190f6p-13, 0x1.33e4f3969ddb6p-11, -0x1.ee1225c696aaep-17}, {-0x1.1457c39e1671fp-16, -0x1.ee1225c696aaep-17, 0x1.42ff1e4ad7099p-19}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 134.0983 145.1103 153.328 159.4722 164.0669 */
-     {0x1.0c325ap+7f, 0x1.223874p+7f, 0x1.32a7f6p+7f, 0x1.3ef1cap+7f, 0x1.482246p+7f},
-     /* empirical: 134.2147 146.9406 nan nan nan */
-     {0x1.0c6de8p+7f, 0x1.25e198p+7f, NAN, NAN, NAN},
+     /* GEV: 132.4511 143.2755 151.1938 156.9973 161.2516 */
+     {0x1.08e6f2p+7f, 0x1.1e8d08p+7f, 0x1.2e6334p+7f, 0x1.39fe98p+7f, 0x1.4280ccp+7f},
+     /* empirical: 132.5694 145.7755 nan nan nan */
+     {0x1.092386p+7f, 0x1.238d0ep+7f, NAN, NAN, NAN},
      8,
-     {0x1.89b324p+6f, 0x1.7c43a2p+6f, 0x1.76a4b2p+6f, 0x1.0eb382p+7f, 0x1.612fdcp+6f, 0x1.b4b06p+6f, 0x1.b2afe6p+6f, 0x1.f28768p+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim2/cgg0.5 --frag-dir DIR --log LOG */
+     {0x1.7e1126p+6f, 0x1.75b22ep+6f, 0x1.74133cp+6f, 0x1.0eb382p+7f, 0x1.5dc1ecp+6f, 0x1.b08e44p+6f, 0x1.a09684p+6f, 0x1.f28768p+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/cgg0.5 --frag-dir DIR --log LOG */
     {"best-sim2/cgg0.5",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
       .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
       .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
       .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0,
       .front_end.adaptive = 1,
-      .followup = {.candidates = 8, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
+      .followup = {.candidates = 6, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0, .keep = 1}},
      0x1p-1, 0x5eedc0deu, 0u, 100000u, 100000u, 4u,
-     /* mu 100.2957 sigma 9.964524 xi -0.1290298 nll 379718.5287 */
-     0x1.912ec8p+6f, 0x1.3edd62p+3f, -0x1.0840c2p-3f, 0x1.72d1a1d5ff25dp+18,
-     {{0x1.300b32d493837p-10, 0x1.2c670dfb752e2p-13, -0x1.cea295a0988e3p-17}, {0x1.2c670dfb752e2p-13, 0x1.27441647ffe11p-11, -0x1.b16954a63c57ep-17}, {-0x1.cea295a0988e3p-17, -0x1.b16954a63c57ep-17, 0x1.0ba16a1730db5p-19}},
+     /* mu 98.10748 sigma 10.28342 xi -0.1348225 nll 382472.0661 */
+     0x1.886e1p+6f, 0x1.4911c2p+3f, -0x1.141dd8p-3f, 0x1.7582043b22d01p+18,
+     {{0x1.3fd82308cb509p-10, 0x1.1ffd1e56f437bp-13, -0x1.87c6ecb72234cp-17}, {0x1.1ffd1e56f437bp-13, 0x1.36c951d3e4cb9p-11, -0x1.9792ccbd5db72p-17}, {-0x1.87c6ecb72234cp-17, -0x1.9792ccbd5db72p-17, 0x1.99c797aa9c146p-20}},
      5,
      {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 134.8654 145.8481 153.9907 160.0392 164.5329 */
-     {0x1.0dbb18p+7f, 0x1.23b234p+7f, 0x1.33fb3cp+7f, 0x1.40140cp+7f, 0x1.4910d4p+7f},
-     /* empirical: 134.4667 148.4726 nan nan nan */
-     {0x1.0ceef6p+7f, 0x1.28f1fap+7f, NAN, NAN, NAN},
+     /* GEV: 133.3586 144.3248 152.3475 158.2279 162.5388 */
+     {0x1.0ab794p+7f, 0x1.20a65p+7f, 0x1.30b1eap+7f, 0x1.3c74aap+7f, 0x1.4513dep+7f},
+     /* empirical: 132.751 147.543 nan nan nan */
+     {0x1.098082p+7f, 0x1.27160ap+7f, NAN, NAN, NAN},
      8,
-     {0x1.6596fap+6f, 0x1.825996p+6f, 0x1.9341bcp+6f, 0x1.fa26f4p+6f, 0x1.5d28c8p+6f, 0x1.ba3c6cp+6f, 0x1.950b54p+6f, 0x1.0922fep+7f}},
+     {0x1.64b6d6p+6f, 0x1.7f17d4p+6f, 0x1.8f326ap+6f, 0x1.edcea4p+6f, 0x1.53f29ap+6f, 0x1.ba3c6cp+6f, 0x1.930106p+6f, 0x1.0922fep+7f}},
     /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim3/gauss --frag-dir DIR --log LOG */
     {"best-sim3/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
