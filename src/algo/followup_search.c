@@ -176,43 +176,12 @@ static void consider(fs_best *b, crpfb_real v, uint32_t idx)
     }
 }
 
-/* the largest power of rows row_p (and row_m with two) from the kernel's
- * sums, without the cells' indices */
-static crpfb_real row_max(const crpfb_real *o, uint32_t nf, int two)
-{
-    crpfb_real m = o[0] * o[0] + o[1] * o[1], v;
-    uint32_t i;
-    if (two) {
-        v = o[2] * o[2] + o[3] * o[3];
-        m = v > m ? v : m;
-    }
-    for (i = 1; i <= nf; i++) {
-        const crpfb_real *q = o + 4 + 8 * (size_t)(i - 1);
-        const int k = two ? 2 : 1;
-        int h;
-        for (h = 0; h < k; h++, q += 4) {
-            const crpfb_real a = q[0] + q[1], b = q[2] - q[3], c = q[0] - q[1], d = q[2] + q[3];
-            v = a * a + b * b;
-            m = v > m ? v : m;
-            v = c * c + d * d;
-            m = v > m ? v : m;
-        }
-    }
-    return m;
-}
-
 /* the cells of rows row_p (and row_m with two) from the kernel's sums */
 static void row_cells(fs_best *b, const crpfb_real *o, uint32_t nf, crpfb_real inv, uint32_t row_p,
                       uint32_t row_m, int two)
 {
     const uint32_t w = 2 * nf + 1;
     uint32_t i;
-    /* most rows hold no cell near the running maximum: their cells are not
-     * visited. (The powers here and in consider() may round apart by an ulp
-     * or two, as the compiler fuses them: rows within 1e-5 of the maximum
-     * are visited, and consider() decides.) */
-    if (row_max(o, nf, two) * inv < b->v * (crpfb_real)0.99999)
-        return;
     consider(b, (o[0] * o[0] + o[1] * o[1]) * inv, row_p * w + nf); /* i = 0 */
     if (two)
         consider(b, (o[2] * o[2] + o[3] * o[3]) * inv, row_m * w + nf);
