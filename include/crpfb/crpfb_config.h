@@ -45,6 +45,8 @@
  *   CRPFB_WITH_FB_CRPF     the FB-CRPF (algorithm CRPFB_ALGO_FB_CRPF)
  *   CRPFB_WITH_CHAIN       the chirplet chain (CRPFB_ALGO_CHIRPLET_CHAIN)
  *   CRPFB_WITH_FOLLOWUP    the coherent follow-up (followup.candidates > 0)
+ *   CRPFB_WITH_FOLLOWUP_KEEP  its pruning after the first level
+ *                       (followup.keep > 0; crpfb_config_best_sim2)
  *   CRPFB_WITH_FRONT_END   the front end (front_end.shape in (0, 1))
  *   CRPFB_FRONT_END_ANY_SHAPE  1: every shape in [0.5, 1) (libm's pow);
  *                       0: only 0.5, the phase (no pow in the image)
@@ -105,6 +107,9 @@
 #endif
 #ifndef CRPFB_WITH_FOLLOWUP
 #define CRPFB_WITH_FOLLOWUP 1
+#endif
+#ifndef CRPFB_WITH_FOLLOWUP_KEEP
+#define CRPFB_WITH_FOLLOWUP_KEEP 1
 #endif
 #ifndef CRPFB_WITH_FRONT_END
 #define CRPFB_WITH_FRONT_END 1

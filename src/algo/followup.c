@@ -400,31 +400,41 @@ static int first_level_kept(const crpfb_config *cfg)
     return !cfg->followup.whole || cfg->followup.spans <= 2u;
 }
 
+enum { SCORE_FULL, SCORE_FIRST, SCORE_REST };
+
 /* One candidate's score: its levels, and the whole block with
- * followup.whole; its refined model goes to mem->slot (4 S' reals). With
- * known (a pruned block's kept candidate, first_level_kept), its first
- * level's sum is first and its refined span centres are in the slot: the
- * first level is not scored again (the sum is the same). */
+ * followup.whole; its refined model goes to mem->slot (4 S' reals).
+ * SCORE_FIRST: the first level alone (followup.keep's ranking), its span
+ * centres to the slot when first_level_kept; SCORE_REST: the rest, after
+ * that first level whose sum is first (the same total as SCORE_FULL). */
 static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
-                                  uint32_t m, const followup_mem *mem, int known, crpfb_real first)
+                                  uint32_t m, const followup_mem *mem, int mode, crpfb_real first)
 {
     const crpfb_config *cfg = &det->cfg;
     const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels, S = cfg->followup.spans;
+    const int whole = cfg->followup.whole != 0;
     crpfb_real sum = 0;
     uint32_t l = 0, s;
     crpfb__trajectory(det, p, m, mem->f, mem->c);
-    if (known) {
+    if (mode == SCORE_REST) {
         sum += first;
-        if (cfg->followup.whole)
-            for (s = 0; s < S; s++) {
-                mem->fc[s] = mem->slot[s];
-                mem->cc[s] = mem->slot[S + s];
-            }
+        for (s = 0; whole && s < S; s++) {
+            mem->fc[s] = mem->slot[s];
+            mem->cc[s] = mem->slot[S + s];
+        }
         l = 1;
     }
-    for (; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
+    for (; l < levels; l++) { /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
         sum += level_score(det, zb, mem, S << l, l == 0);
-    if (cfg->followup.whole)
+        if (mode == SCORE_FIRST) {
+            for (s = 0; whole && first_level_kept(cfg) && s < S; s++) {
+                mem->slot[s] = mem->fc[s];
+                mem->slot[S + s] = mem->cc[s];
+            }
+            return sum;
+        }
+    }
+    if (whole)
         sum += whole_score(det, zb, mem, S);
     return sum;
 }
@@ -487,34 +497,14 @@ static int model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
     return 1;
 }
 
-/* One candidate's first level alone (followup.keep's ranking); its refined
- * span centres to the slot when first_level_kept. */
-static crpfb_real first_level_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
-                                    uint32_t m, const followup_mem *mem)
-{
-    const crpfb_config *cfg = &det->cfg;
-    const uint32_t S = cfg->followup.spans;
-    crpfb_real sum;
-    uint32_t s;
-    crpfb__trajectory(det, p, m, mem->f, mem->c);
-    sum = level_score(det, zb, mem, S, 1);
-    if (cfg->followup.whole && first_level_kept(cfg))
-        for (s = 0; s < S; s++) {
-            mem->slot[s] = mem->fc[s];
-            mem->slot[S + s] = mem->cc[s];
-        }
-    return sum;
-}
-
 /* The `keep` largest of best[0 .. n) as bits of the result (ties: the lower
  * index), best[] of the others set to 0: they are scored no further. */
 static uint64_t keep_best(crpfb_real *best, uint32_t n, uint32_t keep)
 {
     uint64_t kept = 0;
-    uint32_t k, i;
-    for (k = 0; k < keep && k < n; k++) {
-        uint32_t arg = n;
-        for (i = 0; i < n; i++)
+    uint32_t k, i, arg;
+    for (k = 0; k < keep; k++) { /* (keep < n) */
+        for (arg = n, i = 0; i < n; i++)
             if (!(kept >> i & 1u) && (arg == n || best[i] > best[arg]))
                 arg = i;
         kept |= (uint64_t)1 << arg;
@@ -525,6 +515,21 @@ static uint64_t keep_best(crpfb_real *best, uint32_t n, uint32_t keep)
     return kept;
 }
 
+/* Candidate i of the block, in pass 0 (its first level, followup.keep) or
+ * pass 1 (the rest when known, else all of it), when kept */
+static void score_one(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
+                      const followup_mem *shared, followup_mem *own, long i, int pass, int known,
+                      uint64_t kept)
+{
+    if (!(kept >> i & 1u))
+        return;
+    own->slot = shared->model + (size_t)i * 4u * model_spans(&det->cfg);
+    /* the candidate's cost is no longer needed: its score goes there */
+    shared->best[i] = candidate_score(det, zb, p, shared->idx[i], own,
+                                      pass == 0 ? SCORE_FIRST : known ? SCORE_REST : SCORE_FULL,
+                                      shared->best[i]);
+}
+
 /* Block p's statistic: the best candidate's score over the spans and
  * levels (the R scores and models stay for followup_track). With
  * followup.keep = P < R, all R are scored on the first level and only the P
@@ -533,60 +538,35 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
 {
     const crpfb_config *cfg = &det->cfg;
     followup_mem shared = followup_carve(det, 0);
-    const size_t stride = 4u * model_spans(cfg);
     const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
                                            cfg->followup.candidates, shared.idx, shared.best);
-    const int prune = cfg->followup.keep > 0 && cfg->followup.keep < (uint32_t)n;
+    const int prune = CRPFB_WITH_FOLLOWUP_KEEP && cfg->followup.keep > 0 &&
+                      cfg->followup.keep < (uint32_t)n;
     const int known = prune && first_level_kept(cfg); /* the kept candidates' first level is scored */
     uint64_t kept = ~(uint64_t)0;
     crpfb_real top = 0;
     long r;
+    int pass;
+    for (pass = !prune; pass < 2; pass++) {
 #ifdef CRPFB_OPENMP
-    if (prune) {
 #pragma omp parallel num_threads(det->threads)
         {
+            /* every thread flushes subnormals, like the bank's (the mode is per thread) */
             const crpfb__fpenv env = crpfb__fpenv_enter();
             followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
             long i;
 #pragma omp for schedule(dynamic, 1)
-            for (i = 0; i < n; i++) {
-                own.slot = shared.model + (size_t)i * stride;
-                shared.best[i] = first_level_score(det, zb, p, shared.idx[i], &own);
-            }
+            for (i = 0; i < n; i++)
+                score_one(det, zb, p, &shared, &own, i, pass, known, kept);
             crpfb__fpenv_leave(env);
         }
-        kept = keep_best(shared.best, (uint32_t)n, cfg->followup.keep);
-    }
-#pragma omp parallel num_threads(det->threads)
-    {
-        /* every thread flushes subnormals, like the bank's (the mode is per thread) */
-        const crpfb__fpenv env = crpfb__fpenv_enter();
-        followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
-        long i;
-#pragma omp for schedule(dynamic, 1)
-        for (i = 0; i < n; i++) { /* the candidate's cost is no longer needed: its score goes there */
-            if (!(kept >> i & 1u))
-                continue;
-            own.slot = shared.model + (size_t)i * stride;
-            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own, known, shared.best[i]);
-        }
-        crpfb__fpenv_leave(env);
-    }
 #else
-    if (prune) {
-        for (r = 0; r < n; r++) {
-            shared.slot = shared.model + (size_t)r * stride;
-            shared.best[r] = first_level_score(det, zb, p, shared.idx[r], &shared);
-        }
-        kept = keep_best(shared.best, (uint32_t)n, cfg->followup.keep);
-    }
-    for (r = 0; r < n; r++) { /* (crpfb_process set this thread's mode) */
-        if (!(kept >> r & 1u))
-            continue;
-        shared.slot = shared.model + (size_t)r * stride;
-        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared, known, shared.best[r]);
-    }
+        for (r = 0; r < n; r++) /* (crpfb_process set this thread's mode) */
+            score_one(det, zb, p, &shared, &shared, r, pass, known, kept);
 #endif
+        if (pass == 0)
+            kept = keep_best(shared.best, (uint32_t)n, cfg->followup.keep);
+    }
     for (r = 0; r < n; r++)
         if (shared.best[r] > top)
             top = shared.best[r];
@@ -645,6 +625,8 @@ static crpfb_status followup_check(const crpfb_config *cfg, const crpfb__algo *a
         o->freq_cells > CRPFB__FOLLOWUP_CELLS_MAX || o->chirp_cells > CRPFB__FOLLOWUP_CELLS_MAX ||
         o->whole > 1u || algo == NULL || !(algo->flags & CRPFB__ALGO_TRAJECTORIES))
         return CRPFB_E_FOLLOWUP;
+    if (!CRPFB_WITH_FOLLOWUP_KEEP && o->keep != 0)
+        return CRPFB_E_NOT_BUILT;
     rate = (double)o->spans * (double)(1u << (levels - 1u)) / T; /* 1 / T_s */
     nf = o->freq_cells + 1.0;
     nc = o->chirp_cells + 1.0;

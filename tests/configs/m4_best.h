@@ -11,6 +11,7 @@
 #define CRPFB_WITH_CHAIN 0
 #define CRPFB_WITH_GRID 0
 #define CRPFB_FRONT_END_ANY_SHAPE 0
+#define CRPFB_WITH_FOLLOWUP_KEEP 0 /* the image runs the beyond preset: all candidates in full */
 #define CRPFB_WITH_WHITEN 0 /* no preset whitens yet */
 #define CRPFB_M4_IMAGE_BEST 1 /* detector_main.c: the image runs the best detector's preset */
 #endif

@@ -52,6 +52,7 @@ static int left_out(const crpfb_config *c)
            (c->algorithm == CRPFB_ALGO_FB_CRPF && !CRPFB_WITH_FB_CRPF) ||
            (c->algorithm == CRPFB_ALGO_CHIRPLET_CHAIN && !CRPFB_WITH_CHAIN) ||
            (c->followup.candidates > 0 && !CRPFB_WITH_FOLLOWUP) || (fe && !CRPFB_WITH_FRONT_END) ||
+           (c->followup.candidates > 0 && c->followup.keep > 0 && !CRPFB_WITH_FOLLOWUP_KEEP) ||
            (fe && c->front_end.shape != 0.5 && !CRPFB_FRONT_END_ANY_SHAPE);
 }
 

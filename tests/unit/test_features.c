@@ -55,6 +55,8 @@ static void test_each_feature(void **state)
     cfg.followup.candidates = 4;
     cfg.followup.spans = 2;
     expect(&cfg, CRPFB_WITH_FOLLOWUP, "followup");
+    cfg.followup.keep = 1;
+    expect(&cfg, CRPFB_WITH_FOLLOWUP && CRPFB_WITH_FOLLOWUP_KEEP, "followup keep");
     small(&cfg);
     cfg.front_end.shape = 0.5;
     expect(&cfg, CRPFB_WITH_FRONT_END, "front end 0.5");
