@@ -11,6 +11,7 @@
  * window, so the metric does not depend on the noise power.
  */
 #include <math.h>
+#include <string.h>
 
 #include "core/descriptor.h"
 #include "model/model.h"
@@ -115,17 +116,16 @@ static void rank_merge(uint32_t *order, uint32_t *tmp, const double *key, size_t
             order[i] = src[i];
 }
 
-/* key rounded to float, as an unsigned integer in the same order, less its
- * 8 lowest bits (24 bits: 15 of the mantissa; the rounding and the cut are
- * monotone; + 0 makes -0 the same as +0, as the comparison has it) */
+/* the key's 24 highest bits as an unsigned integer in the same order (sign,
+ * exponent and 12 bits of the mantissa: the cut is monotone; + 0 makes -0
+ * the same as +0, as the comparison has it) */
 static uint32_t radix_key(double key)
 {
-    union {
-        float f;
-        uint32_t u;
-    } v;
-    v.f = (float)key + 0.0f;
-    return (v.u >> 31 ? ~v.u : v.u | 0x80000000u) >> 8;
+    const double k = key + 0.0;
+    uint64_t u;
+    memcpy(&u, &k, sizeof u);
+    u = u >> 63 ? ~u : u | (uint64_t)1 << 63;
+    return (uint32_t)(u >> 40);
 }
 
 #define RANK_BINS 256u
@@ -134,8 +134,9 @@ static uint32_t radix_key(double key)
  * total, so any correct sort gives the same permutation. From 256 entries
  * (tmp holds 2 used uint32: the second half has room for the counts) an LSD
  * radix sort on radix_key, three stable passes of 8 bits without a compare,
- * then runs of one radix key (a few a window: keys within 2^-15 relative)
- * in insertion order by the double keys; below, the merge sort. */
+ * then runs of one radix key (keys within 2^-12 relative: a few dozen
+ * pairs a window) in insertion order by the double keys; below, the merge
+ * sort. */
 static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
 {
     uint32_t *src = order, *dst = tmp, *const count = tmp + used, *t;
