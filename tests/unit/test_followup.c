@@ -205,6 +205,7 @@ static void test_threads_same_bits(void **state)
 {
     (void)state;
     threads_same_bits(0);
+    threads_same_bits(1); /* (its second pass on the calling thread) */
     threads_same_bits(2);
 }
 
