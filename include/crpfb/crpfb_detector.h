@@ -112,8 +112,8 @@ typedef struct crpfb_grid_options {
  * result's track (crpfb_result). keep = P (0 < P < candidates) prunes: every
  * candidate is scored on the first level, and only the P best of them
  * (ties: the lower cost) go on to the other levels and whole; the others
- * score 0 (0 or P >= candidates: all are scored in full; needs
- * CRPFB_WITH_FOLLOWUP_KEEP). Limits:
+ * score 0 (keep 0 or keep = candidates: all are scored in full; keep > 0
+ * needs CRPFB_WITH_FOLLOWUP_KEEP). Limits:
  * candidates <= CRPFB_FOLLOWUP_MAX and <= filters, keep <= candidates,
  * cells <= 1024 each side,
  * levels <= 8 (0 means 1), 2^(levels-1) spans divides subs_per_block,
