@@ -390,20 +390,52 @@ static crpfb_real whole_score(const crpfb_detector *det, const crpfb_real *zb,
     }
 }
 
+/* With followup.whole the first level's refined span centres (fc, cc) are
+ * what the whole level needs of it; a pruned block keeps them in the
+ * candidate's model slot (4 reals) between its first level and the rest,
+ * when they fit (spans <= 2). Without whole the slot holds the first
+ * level's model already. */
+static int first_level_kept(const crpfb_config *cfg)
+{
+    return !cfg->followup.whole || cfg->followup.spans <= 2u;
+}
+
+enum { SCORE_FULL, SCORE_FIRST, SCORE_REST };
+
 /* One candidate's score: its levels, and the whole block with
- * followup.whole; its refined model goes to mem->slot (4 S' reals). */
+ * followup.whole; its refined model goes to mem->slot (4 S' reals).
+ * SCORE_FIRST: the first level alone (followup.keep's ranking), its span
+ * centres to the slot when first_level_kept; SCORE_REST: the rest, after
+ * that first level whose sum is first (the same total as SCORE_FULL). */
 static crpfb_real candidate_score(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
-                                  uint32_t m, const followup_mem *mem)
+                                  uint32_t m, const followup_mem *mem, int mode, crpfb_real first)
 {
     const crpfb_config *cfg = &det->cfg;
-    const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels;
+    const uint32_t levels = cfg->followup.levels == 0 ? 1u : cfg->followup.levels, S = cfg->followup.spans;
+    const int whole = cfg->followup.whole != 0;
     crpfb_real sum = 0;
-    uint32_t l;
+    uint32_t l = 0, s;
     crpfb__trajectory(det, p, m, mem->f, mem->c);
-    for (l = 0; l < levels; l++) /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
-        sum += level_score(det, zb, mem, cfg->followup.spans << l, l == 0);
-    if (cfg->followup.whole)
-        sum += whole_score(det, zb, mem, cfg->followup.spans);
+    if (mode == SCORE_REST) {
+        sum += first;
+        for (s = 0; whole && s < S; s++) {
+            mem->fc[s] = mem->slot[s];
+            mem->cc[s] = mem->slot[S + s];
+        }
+        l = 1;
+    }
+    for (; l < levels; l++) { /* spans S, 2S, 4S, ...: coherent lengths T/S, T/2S, ... */
+        sum += level_score(det, zb, mem, S << l, l == 0);
+        if (mode == SCORE_FIRST) {
+            for (s = 0; whole && first_level_kept(cfg) && s < S; s++) {
+                mem->slot[s] = mem->fc[s];
+                mem->slot[S + s] = mem->cc[s];
+            }
+            return sum;
+        }
+    }
+    if (whole)
+        sum += whole_score(det, zb, mem, S);
     return sum;
 }
 
@@ -465,37 +497,76 @@ static int model_track(crpfb_detector *det, const crpfb_real *zb, uint32_t p,
     return 1;
 }
 
+/* The `keep` largest of best[0 .. n) as bits of the result (ties: the lower
+ * index), best[] of the others set to 0: they are scored no further. */
+static uint64_t keep_best(crpfb_real *best, uint32_t n, uint32_t keep)
+{
+    uint64_t kept = 0;
+    uint32_t k, i, arg;
+    for (k = 0; k < keep; k++) { /* (keep < n) */
+        for (arg = n, i = 0; i < n; i++)
+            if (!(kept >> i & 1u) && (arg == n || best[i] > best[arg]))
+                arg = i;
+        kept |= (uint64_t)1 << arg;
+    }
+    for (i = 0; i < n; i++)
+        if (!(kept >> i & 1u))
+            best[i] = 0;
+    return kept;
+}
+
+/* Candidate i of the block, in pass 0 (its first level, followup.keep) or
+ * pass 1 (the rest when known, else all of it), when kept */
+static void score_one(const crpfb_detector *det, const crpfb_real *zb, uint32_t p,
+                      const followup_mem *shared, followup_mem *own, long i, int pass, int known,
+                      uint64_t kept)
+{
+    if (!(kept >> i & 1u))
+        return;
+    own->slot = shared->model + (size_t)i * 4u * model_spans(&det->cfg);
+    /* the candidate's cost is no longer needed: its score goes there */
+    shared->best[i] = candidate_score(det, zb, p, shared->idx[i], own,
+                                      pass == 0 ? SCORE_FIRST : known ? SCORE_REST : SCORE_FULL,
+                                      shared->best[i]);
+}
+
 /* Block p's statistic: the best candidate's score over the spans and
- * levels (the R scores and models stay for followup_track). */
+ * levels (the R scores and models stay for followup_track). With
+ * followup.keep = P < R, all R are scored on the first level and only the P
+ * best of them on the other levels. */
 static double followup_block(const crpfb_detector *det, const crpfb_real *zb, uint32_t p)
 {
     const crpfb_config *cfg = &det->cfg;
     followup_mem shared = followup_carve(det, 0);
-    const size_t stride = 4u * model_spans(cfg);
     const long n = (long)select_candidates(det->cost + (size_t)p * cfg->filters, cfg->filters,
                                            cfg->followup.candidates, shared.idx, shared.best);
+    const int prune = CRPFB_WITH_FOLLOWUP_KEEP && cfg->followup.keep > 0 &&
+                      cfg->followup.keep < (uint32_t)n;
+    const int known = prune && first_level_kept(cfg); /* the kept candidates' first level is scored */
+    uint64_t kept = ~(uint64_t)0;
     crpfb_real top = 0;
     long r;
+    int pass;
+    for (pass = !prune; pass < 2; pass++) {
 #ifdef CRPFB_OPENMP
 #pragma omp parallel num_threads(det->threads)
-    {
-        /* every thread flushes subnormals, like the bank's (the mode is per thread) */
-        const crpfb__fpenv env = crpfb__fpenv_enter();
-        followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
-        long i;
+        {
+            /* every thread flushes subnormals, like the bank's (the mode is per thread) */
+            const crpfb__fpenv env = crpfb__fpenv_enter();
+            followup_mem own = followup_carve(det, (unsigned)omp_get_thread_num());
+            long i;
 #pragma omp for schedule(dynamic, 1)
-        for (i = 0; i < n; i++) { /* the candidate's cost is no longer needed: its score goes there */
-            own.slot = shared.model + (size_t)i * stride;
-            shared.best[i] = candidate_score(det, zb, p, shared.idx[i], &own);
+            for (i = 0; i < n; i++)
+                score_one(det, zb, p, &shared, &own, i, pass, known, kept);
+            crpfb__fpenv_leave(env);
         }
-        crpfb__fpenv_leave(env);
-    }
 #else
-    for (r = 0; r < n; r++) { /* (crpfb_process set this thread's mode) */
-        shared.slot = shared.model + (size_t)r * stride;
-        shared.best[r] = candidate_score(det, zb, p, shared.idx[r], &shared);
-    }
+        for (r = 0; r < n; r++) /* (crpfb_process set this thread's mode) */
+            score_one(det, zb, p, &shared, &shared, r, pass, known, kept);
 #endif
+        if (pass == 0)
+            kept = keep_best(shared.best, (uint32_t)n, cfg->followup.keep);
+    }
     for (r = 0; r < n; r++)
         if (shared.best[r] > top)
             top = shared.best[r];
@@ -550,10 +621,12 @@ static crpfb_status followup_check(const crpfb_config *cfg, const crpfb__algo *a
         cfg->subs_per_block % finest != 0 || !crpfb__finite(o->bank_weight) ||
         o->bank_weight < 0.0 || o->bank_weight > CRPFB_FOLLOWUP_WEIGHT_MAX ||
         !(o->bank_weight * psi_max <= DBL_MAX / 16) || o->candidates > cfg->filters ||
-        o->candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
+        o->candidates > CRPFB_FOLLOWUP_MAX || o->keep > o->candidates || cfg->particles != 1 ||
         o->freq_cells > CRPFB__FOLLOWUP_CELLS_MAX || o->chirp_cells > CRPFB__FOLLOWUP_CELLS_MAX ||
         o->whole > 1u || algo == NULL || !(algo->flags & CRPFB__ALGO_TRAJECTORIES))
         return CRPFB_E_FOLLOWUP;
+    if (!CRPFB_WITH_FOLLOWUP_KEEP && o->keep != 0)
+        return CRPFB_E_NOT_BUILT;
     rate = (double)o->spans * (double)(1u << (levels - 1u)) / T; /* 1 / T_s */
     nf = o->freq_cells + 1.0;
     nc = o->chirp_cells + 1.0;

@@ -11,6 +11,7 @@
  * window, so the metric does not depend on the noise power.
  */
 #include <math.h>
+#include <string.h>
 
 #include "core/descriptor.h"
 #include "model/model.h"
@@ -130,9 +131,8 @@ static int before(const double *key, uint32_t a, uint32_t b)
 }
 
 /* order[0 .. used) ascending by before(): a bottom-up merge sort through tmp
- * (used entries). The order is total (ties go by index), so any correct
- * sort gives this permutation; merging costs ~n log2 n sequential compares. */
-static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
+ * (used entries); merging costs ~n log2 n sequential compares. */
+static void rank_merge(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
 {
     uint32_t *src = order, *dst = tmp, *t;
     size_t w, i;
@@ -154,6 +154,72 @@ static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t 
     if (src != order)
         for (i = 0; i < used; i++)
             order[i] = src[i];
+}
+
+/* the key's 24 highest bits as an unsigned integer in the same order (sign,
+ * exponent and 12 bits of the mantissa: the cut is monotone; + 0 makes -0
+ * the same as +0, as the comparison has it) */
+static uint32_t radix_key(double key)
+{
+    const double k = key + 0.0;
+    uint64_t u;
+    memcpy(&u, &k, sizeof u);
+    u = u >> 63 ? ~u : u | (uint64_t)1 << 63;
+    return (uint32_t)(u >> 40);
+}
+
+#define RANK_BINS 256u
+
+/* order[0 .. used) ascending by before(): ties go by index and the order is
+ * total, so any correct sort gives the same permutation. From 256 entries
+ * (tmp holds 2 used uint32: the second half has room for the counts) an LSD
+ * radix sort on radix_key, three stable passes of 8 bits without a compare,
+ * then runs of one radix key (keys within 2^-12 relative: a few dozen
+ * pairs a window) in insertion order by the double keys; below, the merge
+ * sort. */
+static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
+{
+    uint32_t *src = order, *dst = tmp, *const count = tmp + used, *t;
+    size_t i, j, run;
+    unsigned shift;
+    if (used < RANK_BINS) {
+        rank_merge(order, tmp, key, used);
+        return;
+    }
+    for (shift = 0; shift < 24; shift += 8) {
+        uint32_t sum = 0, c;
+        for (i = 0; i < RANK_BINS; i++)
+            count[i] = 0;
+        for (i = 0; i < used; i++)
+            count[radix_key(key[src[i]]) >> shift & 0xffu]++;
+        if (count[radix_key(key[src[0]]) >> shift & 0xffu] == used)
+            continue; /* one bin: the pass would keep the order */
+        for (i = 0; i < RANK_BINS; i++) {
+            c = count[i];
+            count[i] = sum;
+            sum += c;
+        }
+        for (i = 0; i < used; i++)
+            dst[count[radix_key(key[src[i]]) >> shift & 0xffu]++] = src[i];
+        t = src;
+        src = dst;
+        dst = t;
+    }
+    if (src != order)
+        for (i = 0; i < used; i++)
+            order[i] = src[i];
+    for (i = 0; i < used; i = run) { /* each run of one float key: by the doubles */
+        const uint32_t k = radix_key(key[order[i]]);
+        for (run = i + 1; run < used && radix_key(key[order[run]]) == k; run++)
+            ;
+        for (j = i + 1; j < run; j++) {
+            const uint32_t x = order[j];
+            size_t m = j;
+            for (; m > i && before(key, x, order[m - 1]); m--)
+                order[m] = order[m - 1];
+            order[m] = x;
+        }
+    }
 }
 
 void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, int real_input,
