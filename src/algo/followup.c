@@ -521,12 +521,16 @@ static void score_one(const crpfb_detector *det, const crpfb_real *zb, uint32_t 
                       const followup_mem *shared, followup_mem *own, long i, int pass, int known,
                       uint64_t kept)
 {
-    if (!(kept >> i & 1u))
+    /* (a build without the pruning scores every candidate in full: no mask) */
+    if (CRPFB_WITH_FOLLOWUP_KEEP && !(kept >> i & 1u))
         return;
     own->slot = shared->model + (size_t)i * 4u * model_spans(&det->cfg);
     /* the candidate's cost is no longer needed: its score goes there */
     shared->best[i] = candidate_score(det, zb, p, shared->idx[i], own,
-                                      pass == 0 ? SCORE_FIRST : known ? SCORE_REST : SCORE_FULL,
+                                      !CRPFB_WITH_FOLLOWUP_KEEP ? SCORE_FULL
+                                      : pass == 0               ? SCORE_FIRST
+                                      : known                   ? SCORE_REST
+                                                                : SCORE_FULL,
                                       shared->best[i]);
 }
 
@@ -564,7 +568,7 @@ static double followup_block(const crpfb_detector *det, const crpfb_real *zb, ui
         for (r = 0; r < n; r++) /* (crpfb_process set this thread's mode) */
             score_one(det, zb, p, &shared, &shared, r, pass, known, kept);
 #endif
-        if (pass == 0)
+        if (CRPFB_WITH_FOLLOWUP_KEEP && pass == 0)
             kept = keep_best(shared.best, (uint32_t)n, cfg->followup.keep);
     }
     for (r = 0; r < n; r++)
@@ -621,7 +625,8 @@ static crpfb_status followup_check(const crpfb_config *cfg, const crpfb__algo *a
         cfg->subs_per_block % finest != 0 || !crpfb__finite(o->bank_weight) ||
         o->bank_weight < 0.0 || o->bank_weight > CRPFB_FOLLOWUP_WEIGHT_MAX ||
         !(o->bank_weight * psi_max <= DBL_MAX / 16) || o->candidates > cfg->filters ||
-        o->candidates > CRPFB_FOLLOWUP_MAX || o->keep > o->candidates || cfg->particles != 1 ||
+        o->candidates > CRPFB_FOLLOWUP_MAX || cfg->particles != 1 ||
+        (CRPFB_WITH_FOLLOWUP_KEEP && o->keep > o->candidates) ||
         o->freq_cells > CRPFB__FOLLOWUP_CELLS_MAX || o->chirp_cells > CRPFB__FOLLOWUP_CELLS_MAX ||
         o->whole > 1u || algo == NULL || !(algo->flags & CRPFB__ALGO_TRAJECTORIES))
         return CRPFB_E_FOLLOWUP;

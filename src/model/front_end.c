@@ -310,10 +310,9 @@ static crpfb_status front_end_check(const crpfb_config *cfg, const crpfb__algo *
     (void)algo;
     if (!(s == 0.0 || (s >= 0.5 && s <= 1.0))) /* (NaN fails) */
         return CRPFB_E_FRONT_END;
-    if (cfg->front_end.adaptive > 1u || (cfg->front_end.adaptive && s != 0.0))
-        return CRPFB_E_FRONT_END; /* one shape or the estimate, not both */
-    if (cfg->front_end.real_input > 1u)
-        return CRPFB_E_FRONT_END;
+    if ((cfg->front_end.adaptive | cfg->front_end.real_input) > 1u ||
+        (cfg->front_end.adaptive && s != 0.0))
+        return CRPFB_E_FRONT_END; /* flags 0 or 1; one shape or the estimate, not both */
     if (!CRPFB_FRONT_END_ANY_SHAPE && cfg->front_end.adaptive)
         return CRPFB_E_NOT_BUILT;
     if (!CRPFB_FRONT_END_ANY_SHAPE && crpfb__front_end_active(cfg) && s != 0.5)

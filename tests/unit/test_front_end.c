@@ -171,9 +171,10 @@ static void test_subnormal_sample(void **state)
 
 /* The library's own functions (src/model/model.h): the rank order is
  * checked on its own against a comparison sort here. */
-double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, double *key);
-void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, const double *key,
-                             uint32_t *order, crpfb_real *out);
+double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, int real_input,
+                                       double *key);
+void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, int real_input,
+                             const double *key, uint32_t *order, crpfb_real *out);
 
 static const double *rank_keys;
 
@@ -218,13 +219,13 @@ static void test_rank_order(void **state)
                 w[2 * i + 1] = 0;
             }
         }
-        (void)crpfb__front_end_shape_estimate(w, n, key);
+        (void)crpfb__front_end_shape_estimate(w, n, 0, key);
         for (i = 0; i < n; i++)
             if (key[i] > -HUGE_VAL)
                 want[used++] = (uint32_t)i;
         rank_keys = key;
         qsort(want, used, sizeof want[0], by_key_then_index);
-        crpfb__front_end_ranked(1.0, w, n, key, order, out);
+        crpfb__front_end_ranked(1.0, w, n, 0, key, order, out);
         for (k = 0; k < used; k++) {
             const double q = sqrt(-log1p(-((double)k + 0.5) / (double)used));
             power += q * q;
