@@ -91,8 +91,8 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, int real_i
 
 /* Phi^-1(t), t in (0, 0.5]: the half-normal amplitude a real Gaussian's
  * |x| exceeds with probability 2t is -Phi^-1(t). Acklam's rational
- * approximation (1.2e-9 relative), then one Halley step on erfc, which is
- * accurate for x <= 0 (no cancellation in the tail). */
+ * approximation, 1.2e-9 relative: far below what a rank's quantile needs
+ * (and no erfc refinement, which would bring 5 KB of libm to an image). */
 static double normal_lower_quantile(double t)
 {
     static const double a[6] = {-3.969683028665376e+01, 2.209460984245205e+02,
@@ -106,19 +106,15 @@ static double normal_lower_quantile(double t)
                                 4.374664141464968e+00,  2.938163982698783e+00};
     static const double d[4] = {7.784695709041462e-03, 3.224671290700398e-01,
                                 2.445134137142996e+00, 3.754408661907416e+00};
-    double x, e, u;
     if (t < 0.02425) {
         const double q = sqrt(-2.0 * log(t));
-        x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-            ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+        return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+               ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
     } else {
         const double q = t - 0.5, r = q * q;
-        x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-            (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
+        return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+               (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
     }
-    e = 0.5 * erfc(-x / 1.4142135623730951) - t; /* Phi(x) - t, x <= 0: no cancellation */
-    u = e * 2.5066282746310002 * exp(0.5 * x * x);
-    return x - u / (1.0 + 0.5 * x * u);
 }
 
 /* order: by key, then by index (so equal keys keep the window's order) */
