@@ -92,6 +92,12 @@ typedef enum crpfb_segment_id {
  * end, 2*P*K*L reals. */
 #define CRPFB_FRONT_END_BYTES(K, L, P)                                              \
     CRPFB__RUP(2u * (size_t)(P) * (size_t)(K) * (size_t)(L) * sizeof(crpfb_real))
+/* The same segment for the adaptive front end (front_end.adaptive = 1, in
+ * place of CRPFB_FRONT_END_BYTES): the window after the front end, and each
+ * sample's log |z|^2 (a double) and rank (a uint32). */
+#define CRPFB_FRONT_END_ADAPTIVE_BYTES(K, L, P)                                     \
+    CRPFB__RUP((size_t)(P) * (size_t)(K) * (size_t)(L) *                             \
+               (2u * sizeof(crpfb_real) + sizeof(double) + sizeof(uint32_t)))
 /* Bytes of the whitening stage's segment, added to CRPFB_WORKSPACE_BYTES for
  * a configuration with whiten.order = p > 0: 5 + 12 (p + 1) + 5 (p/2 + 1)
  * doubles (the background's autocorrelation with and without its lines, the

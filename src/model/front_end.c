@@ -317,7 +317,7 @@ static crpfb_status front_end_check(const crpfb_config *cfg, const crpfb__algo *
 }
 
 /* CRPFB_FRONT_END_BYTES: the window after the front end; adaptive, also
- * each sample's log |z|^2 and the rank order (CRPFB_FRONT_END_ADAPTIVE_BYTES) */
+ * each sample's log |z|^2 and the rank order: CRPFB_FRONT_END_ADAPTIVE_BYTES */
 static void front_end_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG_COUNT])
 {
     const uint64_t n = (uint64_t)cfg->blocks * cfg->subs_per_block * cfg->samples_per_sub;

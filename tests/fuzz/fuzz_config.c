@@ -97,6 +97,12 @@ static void make_config(fz_reader *r, crpfb_config *c)
             if (mask & (1u << 19)) c->followup.bank_weight = fz_double(r);
             if (mask & (1u << 20)) c->followup.whole = fz_u32(r);
         }
+        if (mask & (1u << 22)) { /* the adaptive front end's flags and the follow-up's pruning, 0..2 */
+            const uint8_t k = fz_u8(r);
+            c->front_end.adaptive = k % 3u;
+            c->front_end.real_input = (k / 3u) % 3u;
+            c->followup.keep = (uint32_t)(k / 9u) % 10u;
+        }
         if (mask & (1u << 21)) { /* the whitening stage: orders around the limits, any memory */
             c->whiten.order = fz_u8(r) % 40u;
             c->whiten.memory = fz_u32(r);
@@ -150,7 +156,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
      * the grid adds its segment */
     if (cfg.evaluation == CRPFB_EVAL_EXACT)
         FZ_CHECK(ws_bytes == CRPFB_WORKSPACE_BYTES(cfg.filters, cfg.particles, cfg.subs_per_block, cfg.blocks) +
-                                 (cfg.front_end.shape > 0 && cfg.front_end.shape < 1
+                                 (cfg.front_end.adaptive
+                                      ? CRPFB_FRONT_END_ADAPTIVE_BYTES(cfg.subs_per_block, cfg.samples_per_sub,
+                                                                       cfg.blocks)
+                                  : cfg.front_end.shape > 0 && cfg.front_end.shape < 1
                                       ? CRPFB_FRONT_END_BYTES(cfg.subs_per_block, cfg.samples_per_sub, cfg.blocks)
                                       : 0) +
                                  CRPFB_FOLLOWUP_BYTES(cfg.followup.candidates, cfg.subs_per_block,

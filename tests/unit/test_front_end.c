@@ -45,6 +45,13 @@ static void test_refusals(void **state)
     cfg.front_end.adaptive = 1; /* the front end's segment, and each sample's key and rank */
     assert_int_equal(crpfb_workspace_size(&cfg),
                      FE_BYTES + 512 * (sizeof(double) + sizeof(uint32_t)));
+    assert_int_equal(crpfb_workspace_size(&cfg),
+                     CRPFB_WORKSPACE_BYTES(64, 1, 16, 1) + CRPFB_FRONT_END_ADAPTIVE_BYTES(16, 32, 1));
+    cfg.samples_per_sub = 7; /* a segment that needs the rounding */
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    assert_int_equal(crpfb_workspace_size(&cfg),
+                     CRPFB_WORKSPACE_BYTES(64, 1, 16, 1) + CRPFB_FRONT_END_ADAPTIVE_BYTES(16, 7, 1));
+    cfg.samples_per_sub = 32;
     /* real_input: 0 or 1, with or without a front end (only the adaptive one
      * reads it), and it costs nothing */
     cfg.front_end.real_input = 1;
