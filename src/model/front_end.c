@@ -126,6 +126,15 @@ static int before(const double *key, uint32_t a, uint32_t b)
     return a < b; /* (indices of the window, not bounds) */
 }
 
+/* After passes that swap src and dst: the sorted indices back in order. */
+static void settle(uint32_t *order, const uint32_t *src, size_t used)
+{
+    size_t i;
+    if (src != order)
+        for (i = 0; i < used; i++)
+            order[i] = src[i];
+}
+
 /* order[0 .. used) ascending by before(): a bottom-up merge sort through tmp
  * (used entries); merging costs ~n log2 n sequential compares. */
 static void rank_merge(uint32_t *order, uint32_t *tmp, const double *key, size_t used)
@@ -147,9 +156,7 @@ static void rank_merge(uint32_t *order, uint32_t *tmp, const double *key, size_t
         src = dst;
         dst = t;
     }
-    if (src != order)
-        for (i = 0; i < used; i++)
-            order[i] = src[i];
+    settle(order, src, used);
 }
 
 /* the key's 24 highest bits as an unsigned integer in the same order (sign,
@@ -201,9 +208,7 @@ static void rank_sort(uint32_t *order, uint32_t *tmp, const double *key, size_t 
         src = dst;
         dst = t;
     }
-    if (src != order)
-        for (i = 0; i < used; i++)
-            order[i] = src[i];
+    settle(order, src, used);
     for (i = 0; i < used; i = run) { /* each run of one float key: by the doubles */
         const uint32_t k = radix_key(key[order[i]]);
         for (run = i + 1; run < used && radix_key(key[order[run]]) == k; run++)
