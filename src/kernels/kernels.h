@@ -67,6 +67,19 @@ typedef struct crpfb__lfm_scratch {
     crpfb_real *dr, *di; /* chirp step, constant per subinterval */
 } crpfb__lfm_scratch;
 
+/* The same scratch from lane j on: a block of lanes re-anchored on its own. */
+static inline crpfb__lfm_scratch crpfb__lfm_scratch_at(const crpfb__lfm_scratch *s, size_t j)
+{
+    crpfb__lfm_scratch b;
+    b.hr = s->hr + j;
+    b.hi = s->hi + j;
+    b.rr = s->rr + j;
+    b.ri = s->ri + j;
+    b.dr = s->dr + j;
+    b.di = s->di + j;
+    return b;
+}
+
 /* Arguments of the built-in generator's normals for a set of lanes: lane j
  * draws from counter {i0 + j di, m0 + j dm, g, c3} under key {k0, k1}. */
 typedef struct crpfb__normals_args {

@@ -282,13 +282,7 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
     for (jb = 0; jb < lanes; jb += 4) {
         float32x4_t sr = vdupq_n_f32(0), si = sr, ar, ai, dr, di;
         uint32_t n0;
-        crpfb__lfm_scratch sb;
-        sb.hr = s->hr + jb;
-        sb.hi = s->hi + jb;
-        sb.rr = s->rr + jb;
-        sb.ri = s->ri + jb;
-        sb.dr = s->dr + jb;
-        sb.di = s->di + jb;
+        const crpfb__lfm_scratch sb = crpfb__lfm_scratch_at(s, jb);
         dr = vld1q_f32(sb.dr);
         di = vld1q_f32(sb.di);
         for (n0 = 0; n0 < L; n0 += CRPFB_ANCHOR) {

@@ -140,13 +140,7 @@ static void lfm_correlate(const crpfb_real *z, uint32_t L, crpfb_real ts, const 
         for (n0 = 0; n0 < L; n0 += CRPFB_ANCHOR) {
             const uint32_t n1 = L - n0 < CRPFB_ANCHOR ? L : n0 + CRPFB_ANCHOR;
             if (n0 > 0) { /* re-anchor this block from exact sin/cos */
-                crpfb__lfm_scratch sb;
-                sb.hr = s->hr + jb;
-                sb.hi = s->hi + jb;
-                sb.rr = s->rr + jb;
-                sb.ri = s->ri + jb;
-                sb.dr = s->dr + jb;
-                sb.di = s->di + jb;
+                const crpfb__lfm_scratch sb = crpfb__lfm_scratch_at(s, jb);
                 anchor(f + jb, c + jb, ts, n0, scale, 2 * CRPFB__VW, &sb);
             }
             CRPFB__LOAD(hr, s->hr + jb);
