@@ -28,7 +28,8 @@ typedef crpfb_status (*crpfb_noise_fn)(void *ctx, uint64_t window, crpfb_real *z
 typedef int (*crpfb_progress_fn)(void *ctx, size_t done, size_t total);
 
 /* Built-in noise sources. ctx points to a crpfb_cgg_noise: window w is
- * crpfb_noise_cgg(seed, w, shape, z, n); shape 1 is the complex Gaussian. */
+ * crpfb_noise_cgg(seed, w, shape, z, n); shape 1 is the complex Gaussian,
+ * CRPFB_NOISE_MIX (0) the shape family of crpfb_noise_cgg_mix. */
 typedef struct crpfb_cgg_noise {
     uint64_t seed;
     double shape;

@@ -72,6 +72,19 @@ extern "C" {
 crpfb_status crpfb_noise_cgg(uint64_t seed, uint64_t window, double shape,
                              crpfb_real *z, size_t n);
 
+/*
+ * The shape family the adaptive front end's table entries are made on
+ * (crpfb_threshold.h: an entry of noise_shape CRPFB_NOISE_MIX): window w is
+ * crpfb_noise_cgg(seed, w, crpfb_noise_mix_shape(w)), the
+ * CRPFB_NOISE_MIX_SHAPES shapes 1, 0.85, 0.6, 0.45 and 0.35 in turn (from the
+ * Gaussian to tails heavier than the front end's 0.5). Errors as
+ * crpfb_noise_cgg's.
+ */
+#define CRPFB_NOISE_MIX 0.0
+#define CRPFB_NOISE_MIX_SHAPES 5u
+double crpfb_noise_mix_shape(uint64_t window);
+crpfb_status crpfb_noise_cgg_mix(uint64_t seed, uint64_t window, crpfb_real *z, size_t n);
+
 /* Complex Gaussian noise, E|w|^2 = 1: crpfb_noise_cgg with shape 1. */
 crpfb_status crpfb_noise_gaussian(uint64_t seed, uint64_t window,
                                   crpfb_real *z, size_t n);

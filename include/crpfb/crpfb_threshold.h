@@ -99,7 +99,7 @@ crpfb_status crpfb_threshold_tail(crpfb_real *x, size_t n, double pfa, double fr
 typedef struct crpfb_threshold_entry {
     const char *name;         /* "sim2/cgg0.5", ... */
     crpfb_config cfg;
-    double noise_shape;       /* 1: complex Gaussian */
+    double noise_shape;       /* 1: complex Gaussian; CRPFB_NOISE_MIX: crpfb_noise_cgg_mix */
     uint64_t noise_seed;
     uint64_t first_window;
     uint32_t windows;         /* noise-only windows run */
@@ -151,9 +151,9 @@ enum {
  * crpfb_gev_threshold of the entry's fit), CRPFB_THRESHOLD_EMPIRICAL, or
  * CRPFB_THRESHOLD_AUTO (what the tools use: see above).
  * For a configuration with the adaptive front end (front_end.adaptive, made
- * for noise nobody described) noise_shape is not used: the answer is the
- * largest threshold of the configuration's entries, one per noise the table
- * was made on (docs/noise.md).
+ * for noise nobody described) noise_shape is not used: the answer is its
+ * entry made on the shape family (noise_shape CRPFB_NOISE_MIX,
+ * crpfb_noise_cgg_mix; docs/noise.md).
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_PFA,
  * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg, shape and this build's real
  * type -- crpfb_threshold_find --, or no empirical value for this pfa),

@@ -93,6 +93,17 @@ crpfb_status crpfb_noise_cgg(uint64_t seed, uint64_t window, double shape,
     return CRPFB_OK;
 }
 
+double crpfb_noise_mix_shape(uint64_t window)
+{
+    static const double shapes[CRPFB_NOISE_MIX_SHAPES] = {1.0, 0.85, 0.6, 0.45, 0.35};
+    return shapes[window % CRPFB_NOISE_MIX_SHAPES];
+}
+
+crpfb_status crpfb_noise_cgg_mix(uint64_t seed, uint64_t window, crpfb_real *z, size_t n)
+{
+    return crpfb_noise_cgg(seed, window, crpfb_noise_mix_shape(window), z, n);
+}
+
 crpfb_status crpfb_noise_gaussian(uint64_t seed, uint64_t window, crpfb_real *z, size_t n)
 {
     return crpfb_noise_cgg(seed, window, 1.0, z, n);

@@ -9,7 +9,8 @@ crpfb_status crpfb_noise_cgg_source(void *ctx, uint64_t window, crpfb_real *z, s
 {
     const crpfb_cgg_noise *c = (const crpfb_cgg_noise *)ctx;
     if (c == NULL) return CRPFB_E_NULL;
-    return crpfb_noise_cgg(c->seed, window, c->shape, z, n);
+    return c->shape == CRPFB_NOISE_MIX ? crpfb_noise_cgg_mix(c->seed, window, z, n)
+                                       : crpfb_noise_cgg(c->seed, window, c->shape, z, n);
 }
 
 crpfb_status crpfb_noise_gaussian_source(void *ctx, uint64_t window, crpfb_real *z, size_t n)

@@ -3,6 +3,7 @@
 #include <float.h>
 #include <math.h>
 
+#include "crpfb/crpfb_noise.h"
 #include "crpfb/crpfb_threshold.h"
 #include "math/heap.h"
 #include "math/mathx.h"
@@ -305,9 +306,6 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
 {
     const crpfb_threshold_entry *e;
     crpfb_status st;
-    size_t i;
-    int found = 0;
-    crpfb_real best = 0, v;
     if (cfg == NULL || out == NULL) return CRPFB_E_NULL;
     if (method != CRPFB_THRESHOLD_GEV && method != CRPFB_THRESHOLD_EMPIRICAL &&
         method != CRPFB_THRESHOLD_AUTO)
@@ -322,18 +320,8 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
                                              out);
     }
     /* The adaptive front end is for noise nobody described: whatever
-     * noise_shape says, the largest threshold of the configuration's
-     * entries (every noise the table was made on). */
-    for (i = 0; i < crpfb__threshold_table_n; i++) {
-        e = &crpfb__threshold_table[i];
-        if (e->real_size != sizeof(crpfb_real) || !thr_same_config(&e->cfg, cfg))
-            continue;
-        st = entry_lookup(e, pfa, method, &v);
-        if (st != CRPFB_OK) return st;
-        best = found && best > v ? best : v;
-        found = 1;
-    }
-    if (!found) return CRPFB_E_NO_TABLE_ENTRY;
-    *out = best;
-    return CRPFB_OK;
+     * noise_shape says, its entry made on the shape family (whose rate lies
+     * between the Gaussian's and the heavy tails': docs/noise.md). */
+    st = crpfb_threshold_find(cfg, CRPFB_NOISE_MIX, &e);
+    return st != CRPFB_OK ? st : entry_lookup(e, pfa, method, out);
 }

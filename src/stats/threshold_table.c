@@ -8,7 +8,8 @@
  * the same bits). This file was written by: ./build/bin/gen_threshold_table --assemble DIR --out src/stats/threshold_table.c
  *
  * Each entry: the detector configuration, run on noise-only windows
- * 0 .. windows-1 of crpfb_noise_cgg(0x5eedc0de, window, shape) by crpfb_calibrate;
+ * 0 .. windows-1 of crpfb_noise_cgg(0x5eedc0de, window, shape) (shape 0:
+ * crpfb_noise_cgg_mix) by crpfb_calibrate;
  * GEV fitted to all metrics; GEV thresholds for pfa 1e-2 .. 1e-6; empirical
  * ones (crpfb_threshold_empirical) where windows * pfa >= 100, else NAN;
  * check = metrics of the first 8 windows. Values are hexadecimal floats of
@@ -19,7 +20,7 @@
 #include "crpfb/crpfb_threshold.h"
 #include "stats/threshold_table.h"
 
-const crpfb_threshold_entry crpfb__threshold_table[19] = {
+const crpfb_threshold_entry crpfb__threshold_table[22] = {
     /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
     {"sim1/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
@@ -374,6 +375,66 @@ const crpfb_threshold_entry crpfb__threshold_table[19] = {
      {0x1.bd4bfep+6f, 0x1.e8233ap+6f, NAN, NAN, NAN},
      8,
      {0x1.1cf17p+6f, 0x1.744274p+6f, 0x1.47f3e2p+6f, 0x1.cbc356p+6f, 0x1.3cb1eep+6f, 0x1.a88f9p+6f, 0x1.8a4a08p+6f, 0x1.8c431p+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim1/mix --frag-dir DIR --log LOG */
+    {"best-sim1/mix",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
+     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
+     /* mu 58.40634 sigma 7.825472 xi -0.1034041 nll 1428601.798 */
+     0x1.d3402ep+5f, 0x1.f4d48ap+2f, -0x1.a78b06p-4f, 0x1.5cc79cc436e2p+20,
+     {{0x1.7e7a48e59712p-13, 0x1.dd6ac2617bc3ap-16, -0x1.cb65592dfca4p-19}, {0x1.dd6ac2617bc3ap-16, 0x1.76716599b365p-14, -0x1.6fb8c11d795a8p-19}, {-0x1.cb65592dfca4p-19, -0x1.6fb8c11d795a8p-19, 0x1.7106cbc45c736p-21}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 87.05325 97.03534 104.8865 111.073 115.9486 */
+     {0x1.5c3688p+6f, 0x1.84243p+6f, 0x1.a38bccp+6f, 0x1.bc4abep+6f, 0x1.cfcb62p+6f},
+     /* empirical: 87.13783 98.93186 nan nan nan */
+     {0x1.5c8d24p+6f, 0x1.8bba3ap+6f, NAN, NAN, NAN},
+     8,
+     {0x1.b19c82p+5f, 0x1.d6eab8p+5f, 0x1.f7478p+5f, 0x1.162f3p+6f, 0x1.18ea7ap+6f, 0x1.10e874p+6f, 0x1.fa51fcp+5f, 0x1.5971ccp+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 1 --kernel avx2 --only best-sim2/mix --frag-dir DIR --log LOG */
+    {"best-sim2/mix",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 6, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0, .keep = 1}},
+     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
+     /* mu 97.84232 sigma 10.21531 xi -0.1258801 nll 1528341.812 */
+     0x1.875e8ap+6f, 0x1.46e3d8p+3f, -0x1.01cd6ap-3f, 0x1.75215cfc4fc67p+20,
+     {{0x1.3085ded48d9efp-12, 0x1.0193c6166aa76p-15, -0x1.fc77d3cab7683p-21}, {0x1.0193c6166aa76p-15, 0x1.2b789fab0e6fep-13, -0x1.f58a9511d41ep-20}, {-0x1.fc77d3cab7683p-21, -0x1.f58a9511d41ep-20, 0x1.83d29ffbd052ap-25}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 133.5147 144.9776 153.5382 159.9435 164.7369 */
+     {0x1.0b0782p+7f, 0x1.21f486p+7f, 0x1.331394p+7f, 0x1.3fe312p+7f, 0x1.49794ep+7f},
+     /* empirical: 132.7596 145.5197 nan nan nan */
+     {0x1.0984eap+7f, 0x1.230a18p+7f, NAN, NAN, NAN},
+     8,
+     {0x1.7e1126p+6f, 0x1.a6069p+6f, 0x1.98af1ep+6f, 0x1.ee5e58p+6f, 0x1.6bd84cp+6f, 0x1.b08e44p+6f, 0x1.83a66ap+6f, 0x1.e414fcp+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim3/mix --frag-dir DIR --log LOG */
+    {"best-sim3/mix",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
+      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1,
+      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
+     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
+     /* mu 79.50607 sigma 9.75256 xi -0.1502301 nll 1504057.359 */
+     0x1.3e0636p+6f, 0x1.3814f8p+3f, -0x1.33abd8p-3f, 0x1.6f3395bd8dd7p+20,
+     {{0x1.159eeb27d589ep-12, 0x1.6a74582e60231p-16, -0x1.1baa87edffc2dp-20}, {0x1.6a74582e60231p-16, 0x1.0e46e97380446p-13, -0x1.18f7442ce0dbep-19}, {-0x1.1baa87edffc2dp-20, -0x1.18f7442ce0dbep-19, 0x1.d832f9882a8e3p-25}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 111.8977 121.4248 128.1514 132.9099 136.2769 */
+     {0x1.bf9736p+6f, 0x1.e5b3p+6f, 0x1.004d86p+7f, 0x1.09d1e2p+7f, 0x1.108dcp+7f},
+     /* empirical: 111.1429 122.2882 nan nan nan */
+     {0x1.bc925cp+6f, 0x1.e9272p+6f, NAN, NAN, NAN},
+     8,
+     {0x1.3c921p+6f, 0x1.6caecp+6f, 0x1.470fcap+6f, 0x1.c14a8ap+6f, 0x1.37639ep+6f, 0x1.694ccep+6f, 0x1.6798f6p+6f, 0x1.a29716p+6f}},
 };
 
-const size_t crpfb__threshold_table_n = 19;
+const size_t crpfb__threshold_table_n = 22;

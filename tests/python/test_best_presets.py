@@ -43,7 +43,7 @@ def test_table_has_the_preset(lib, geometry):
     if lib.dtype != np.float32:
         pytest.skip("the table holds the float build's metrics")
     cfg = crpfb.Config.best(geometry, lib=lib)
-    # one threshold whatever the noise shape asked for (the largest of the entries)
+    # one threshold whatever the noise shape asked for (the shape family's entry)
     v = [crpfb.threshold_lookup(cfg, 1e-3, shape, method="auto") for shape in (1.0, 0.5, 0.3)]
     assert math.isfinite(v[0]) and v[0] == v[1] == v[2]
     assert crpfb.threshold_lookup(cfg, 1e-2, 1.0, method="auto") < v[0]

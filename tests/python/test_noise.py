@@ -47,3 +47,16 @@ def test_windows_independent_and_reproducible(lib):
     assert not np.array_equal(a, b)
     # a prefix is the same samples (pure function of the sample index)
     assert np.array_equal(noise.cgg(5, 0, 0.5, 10, lib=lib), a[:10])
+
+
+@pytest.mark.parametrize("window", [0, 1, 2, 3, 4, 5, 9, 2 ** 33 + 3])
+def test_shape_family_matches_model(any_lib, window):
+    """crpfb_noise_cgg_mix (the noise of the adaptive front end's table entries):
+    window w is the documented mapping of shape 1, 0.85, 0.6, 0.45, 0.35 for
+    w % 5 = 0 .. 4 (shapes written out here, as crpfb_noise.h gives them)."""
+    shape = (1.0, 0.85, 0.6, 0.45, 0.35)[window % 5]
+    assert noise.MIX_SHAPES[window % 5] == shape
+    c = noise.cgg_mix(99, window, 1000, lib=any_lib).astype(np.complex128)
+    m = noise.model(99, window, shape, 1000)
+    tol = 2e-7 if not any_lib.is_double else 1e-12
+    assert np.max(np.abs(c - m) / np.maximum(np.abs(m), 1e-30)) < tol

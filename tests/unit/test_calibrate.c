@@ -199,7 +199,7 @@ static void test_errors(void **state)
 {
     crpfb_detector det;
     crpfb_calibration cal;
-    crpfb_cgg_noise noise = {1, 1.0}, bad_noise = {1, 0.0};
+    crpfb_cgg_noise noise = {1, 1.0}, bad_noise = {1, -1.0}; /* (0 is CRPFB_NOISE_MIX) */
     crpfb_gev gev;
     crpfb_real t[3], e[3];
     static const double bad_pfa[2] = {1e-2, 1.0};

@@ -165,6 +165,46 @@ static void test_add_signal(void **state)
     assert_int_equal(crpfb_noise_add_signal(NULL, NULL, 1.0, 0), CRPFB_OK);
 }
 
+/* The shape family of the adaptive front end's table entries: the shapes
+ * crpfb_noise.h gives, in turn, each window crpfb_noise_cgg of its shape
+ * (also through the calibration's source with shape CRPFB_NOISE_MIX). */
+static void test_shape_family(void **state)
+{
+    static const double documented[5] = {1.0, 0.85, 0.6, 0.45, 0.35};
+    static crpfb_real a[2 * 512], b[2 * 512];
+    crpfb_cgg_noise src = {77, CRPFB_NOISE_MIX};
+    double m[2][2] = {{0, 0}, {0, 0}};
+    uint64_t w;
+    size_t i;
+    (void)state;
+    assert_int_equal(CRPFB_NOISE_MIX_SHAPES, 5);
+    for (w = 0; w < 10; w++) {
+        const uint64_t window = w == 9 ? 0x100000004ull : w; /* beyond 32 bits too */
+        assert_true(crpfb_noise_mix_shape(window) == documented[window % 5]);
+        assert_int_equal(crpfb_noise_cgg_mix(77, window, a, 512), CRPFB_OK);
+        assert_int_equal(crpfb_noise_cgg(77, window, documented[window % 5], b, 512), CRPFB_OK);
+        assert_memory_equal(a, b, sizeof a);
+        memset(b, 0, sizeof b);
+        assert_int_equal(crpfb_noise_cgg_source(&src, window, b, 512), CRPFB_OK);
+        assert_memory_equal(a, b, sizeof a);
+    }
+    /* Var(log |z|^2) = psi'(1/s) / s^2 over the windows of shape 1 (w = 0, 5, ...)
+     * and of shape 0.35 (w = 4, 9, ...): 1.6449 and 3.4142 (scipy.special.polygamma) */
+    for (w = 0; w < 80; w++) {
+        const int k = w % 5 == 4;
+        if (w % 5 != 0 && w % 5 != 4) continue;
+        assert_int_equal(crpfb_noise_cgg_mix(3, w, a, 512), CRPFB_OK);
+        for (i = 0; i < 512; i++) {
+            const double l = log((double)a[2 * i] * a[2 * i] + (double)a[2 * i + 1] * a[2 * i + 1]);
+            m[k][0] += l / (16 * 512);
+            m[k][1] += l * l / (16 * 512);
+        }
+    }
+    assert_close(m[0][1] - m[0][0] * m[0][0], 1.6449, 0.06);
+    assert_close(m[1][1] - m[1][0] * m[1][0], 3.4142, 0.06);
+    assert_int_equal(crpfb_noise_cgg_mix(1, 0, NULL, 4), CRPFB_E_NULL);
+}
+
 static void test_bad_arguments(void **state)
 {
     (void)state;
@@ -202,6 +242,7 @@ int main(void)
         cmocka_unit_test(test_determinism),
         cmocka_unit_test(test_documented_mapping),
         cmocka_unit_test(test_add_signal),
+        cmocka_unit_test(test_shape_family),
         cmocka_unit_test(test_bad_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -312,7 +312,9 @@ static void test_table_has_paper_entries(void **state)
 }
 
 /* A configuration with the adaptive front end is for unknown noise: every
- * lookup, whatever noise_shape, gives the largest of its entries' values. */
+ * lookup, whatever noise_shape, gives its shape family's entry (made on
+ * crpfb_noise_cgg_mix), whose threshold lies within the spread of the
+ * Gaussian and CGG(0.5) entries' (the family holds both and heavier tails). */
 static void test_adaptive_lookup(void **state)
 {
     static const char *geometries[] = {"best-sim1", "best-sim2", "best-sim3"};
@@ -322,26 +324,35 @@ static void test_adaptive_lookup(void **state)
         skip();
     for (g = 0; g < 3; g++) {
         char name[32];
-        const crpfb_threshold_entry *a, *b;
+        const crpfb_threshold_entry *a, *b, *mix, *found;
         snprintf(name, sizeof name, "%s/gauss", geometries[g]);
         a = entry_named(name);
         snprintf(name, sizeof name, "%s/cgg0.5", geometries[g]);
         b = entry_named(name);
-        if (a == NULL || b == NULL) fail_msg("no entries for %s", geometries[g]);
+        snprintf(name, sizeof name, "%s/mix", geometries[g]);
+        mix = entry_named(name);
+        if (a == NULL || b == NULL || mix == NULL) fail_msg("no entries for %s", geometries[g]);
         assert_true(a->cfg.front_end.adaptive == 1);
+        assert_true(mix->noise_shape == CRPFB_NOISE_MIX);
+        assert_int_equal(crpfb_threshold_find(&a->cfg, CRPFB_NOISE_MIX, &found), CRPFB_OK);
+        assert_ptr_equal(found, mix);
         for (j = 0; j < a->n_pfa; j++) {
             const double shapes[] = {1.0, 0.5, 0.3};
+            const double lo = a->gev[j] < b->gev[j] ? a->gev[j] : b->gev[j];
+            const double hi = a->gev[j] > b->gev[j] ? a->gev[j] : b->gev[j];
             size_t k;
+            assert_true(mix->pfa[j] == a->pfa[j]);
+            if (!(mix->gev[j] > lo - 0.02 * hi && mix->gev[j] < hi + 0.02 * hi))
+                fail_msg("%s pfa %g: mix %g outside %g .. %g", mix->name, mix->pfa[j],
+                         (double)mix->gev[j], lo, hi);
             for (k = 0; k < 3; k++) {
                 crpfb_real v;
                 assert_int_equal(crpfb_threshold_lookup(&a->cfg, shapes[k], a->pfa[j],
                                                         CRPFB_THRESHOLD_GEV, &v), CRPFB_OK);
-                assert_true(v == (a->gev[j] > b->gev[j] ? a->gev[j] : b->gev[j]));
-                if (!isnan(a->emp[j])) {
-                    assert_int_equal(crpfb_threshold_lookup(&a->cfg, shapes[k], a->pfa[j],
-                                                            CRPFB_THRESHOLD_AUTO, &v), CRPFB_OK);
-                    assert_true(v == (a->emp[j] > b->emp[j] ? a->emp[j] : b->emp[j]));
-                }
+                assert_true(v == mix->gev[j]);
+                assert_int_equal(crpfb_threshold_lookup(&a->cfg, shapes[k], a->pfa[j],
+                                                        CRPFB_THRESHOLD_AUTO, &v), CRPFB_OK);
+                assert_true(v == (isnan(mix->emp[j]) ? mix->gev[j] : mix->emp[j]));
             }
         }
     }
@@ -377,8 +388,10 @@ static void test_table_check_metrics(void **state)
                 strncmp(t->name, "best-", 5) != 0;
         for (k = 0; k < t->n_check; k++) {
             float f;
-            assert_int_equal(crpfb_noise_cgg(t->noise_seed, t->first_window + k, t->noise_shape, z, n),
-                             CRPFB_OK);
+            crpfb_cgg_noise src;
+            src.seed = t->noise_seed;
+            src.shape = t->noise_shape; /* (CRPFB_NOISE_MIX: the shape family) */
+            assert_int_equal(crpfb_noise_cgg_source(&src, t->first_window + k, z, n), CRPFB_OK);
             assert_int_equal(crpfb_process(&det, z, n, &res), CRPFB_OK);
             f = (float)res.metric;
             if (!exact) {

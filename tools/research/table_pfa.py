@@ -1,9 +1,12 @@
 """Realised false-alarm rates of the best presets at their table thresholds
 (crpfb_threshold_lookup with CRPFB_THRESHOLD_AUTO, nominal 1e-2 and 1e-3) on fresh
 noise-only windows of several noises at random powers: the thresholds are to
-hold without calibration whatever the noise.
+hold without calibration whatever the noise. The i.i.d. noises go window by
+window through a Detector; the coloured and tonal backgrounds (AR(1) pole 0.9,
+white noise plus a constant tone 10 dB above it) as one stream through
+crpfb.Stream with whitening (order 8), as crpfb-detect --whiten 8 runs them.
 
-    python3 tools/research/table_pfa.py --windows 20000
+    python3 tools/research/table_pfa.py --windows 100000 --jobs 2
     python3 tools/research/table_pfa.py --geometries sim2 --noises gauss --windows 2000 --no-write
 
 Results: docs/results/noise/table_pfa.{json,md}.
@@ -23,30 +26,55 @@ sys.path.insert(0, str(REPO / "tools" / "research"))
 
 import crpfb  # noqa: E402
 from bench import NOISES, noise_samples  # noqa: E402
+from whiten import TONE_F, ar1, tones, white  # noqa: E402
 
 OUT = REPO / "docs" / "results" / "noise"
 PFAS = (1e-2, 1e-3)
 
 
-def run(geoms, noises, count, log=print):
-    rows = []
-    for geom in geoms:
-        cfg = crpfb.Config.best(geom)
-        thr = {p: crpfb.threshold_lookup(cfg, p, 1.0, method="auto") for p in PFAS}
-        det = crpfb.Detector(cfg, threshold=thr[PFAS[0]])
-        det.set_threads(1)
-        for nz in noises:
-            rng = np.random.default_rng([2028, zlib.crc32(f"{geom}/{nz}".encode())])
-            m = np.empty(count)
-            for i in range(count):
-                z = noise_samples(rng, cfg.window_length, NOISES[nz]) * 10 ** rng.uniform(-3, 3)
-                m[i] = det.metric(z)
-            row = dict(geometry=geom, noise=nz, windows=count,
+STREAMS = {"ar1-0.9": lambda rng, n: ar1(rng, n, 0.9),
+           "tone10": lambda rng, n: white(rng, n) + tones(rng, n, (TONE_F,), 10.0)}
+WHITEN_ORDER = 8
+BAND = {1e-2: (0.8, 1.2), 1e-3: (0.7, 1.3)}
+
+
+def cell(geom, nz, count):
+    """Metrics of `count` noise-only windows of one geometry and noise."""
+    rng = np.random.default_rng([2028, zlib.crc32(f"{geom}/{nz}".encode())])
+    if nz in STREAMS:
+        cfg = crpfb.Config.best(geom, whiten_order=WHITEN_ORDER)
+        W = cfg.window_length
+        s = crpfb.Stream(cfg, hop=W, threshold=1e30)
+        scale, m = 10 ** rng.uniform(-3, 3), []
+        for k in range(0, count, 5000):   # in pieces (the stream keeps its state between them)
+            m += [w.metric for w in s.push(STREAMS[nz](rng, min(5000, count - k) * W) * scale)]
+        return np.array(m)
+    cfg = crpfb.Config.best(geom)
+    det = crpfb.Detector(cfg, threshold=1e30)
+    det.set_threads(1)
+    m = np.empty(count)
+    for i in range(count):
+        z = noise_samples(rng, cfg.window_length, NOISES[nz]) * 10 ** rng.uniform(-3, 3)
+        m[i] = det.metric(z)
+    return m
+
+
+def run(geoms, noises, count, jobs=1, log=print):
+    from concurrent.futures import ProcessPoolExecutor
+    cells = [(g, nz) for g in geoms for nz in noises]
+    with ProcessPoolExecutor(jobs) as ex:
+        futs = [ex.submit(cell, g, nz, count) for g, nz in cells]
+        rows = []
+        for (geom, nz), f in zip(cells, futs):
+            m = f.result()
+            cfg = crpfb.Config.best(geom)
+            thr = {p: crpfb.threshold_lookup(cfg, p, 1.0, method="auto") for p in PFAS}
+            row = dict(geometry=geom, noise=nz, windows=len(m),
                        threshold={str(p): thr[p] for p in PFAS},
                        realised={str(p): float(np.mean(m > thr[p])) for p in PFAS})
             rows.append(row)
             log(f"{geom} {nz}: " + ", ".join(
-                f"nominal {p:g}: {row['realised'][str(p)]:.2e}" for p in PFAS))
+                f"nominal {p:g}: {row['realised'][str(p)]:.2e}" for p in PFAS), flush=True)
     return rows
 
 
@@ -55,28 +83,39 @@ def write(rows):
     (OUT / "table_pfa.json").write_text(json.dumps(rows, indent=1))
     lines = ["# The best presets' table thresholds on fresh noise", "",
              "Realised false-alarm rate at the threshold the tools take from the table "
-             "(`crpfb_threshold_lookup(cfg, 1.0, pfa, CRPFB_THRESHOLD_AUTO)`: for the adaptive front end "
-             "the largest of the Gaussian and CGG(0.5) entries, empirical at 1e-2 and 1e-3), "
-             "on noise-only windows the table never saw, "
-             "each at a random power (10^±3). Standard error of a rate p on n windows: "
-             "sqrt(p (1 - p) / n). Produced by `python3 tools/research/table_pfa.py`.", "",
+             "(`crpfb_threshold_lookup(cfg, 1.0, pfa, CRPFB_THRESHOLD_AUTO)`: for the adaptive "
+             "front end the entry made on the shape family `crpfb_noise_cgg_mix`, empirical at "
+             "1e-2 and 1e-3), on noise-only windows the table never saw, each noise at a random "
+             "power (10^±3). The i.i.d. noises (`gauss`, `cgg0.7`, `cgg0.5`, `cgg0.3`, "
+             "`impulsive`: 1 % of the samples 20 dB up) go window by window through a Detector; "
+             f"`ar1-0.9` (AR(1) Gaussian, pole 0.9) and `tone10` (white noise plus a constant tone "
+             f"{TONE_F} Hz, 10 dB above it) as one stream each through `crpfb.Stream` with "
+             f"whitening of order {WHITEN_ORDER} (hop = window), as `crpfb-detect --whiten "
+             f"{WHITEN_ORDER}` runs them. Band: 0.8–1.2 × nominal at 1e-2, 0.7–1.3 at 1e-3 (a "
+             "star marks a cell outside). Standard error of a rate p on n windows: "
+             "sqrt(p (1 - p) / n), 10 % of 1e-3 on 10^5. Produced by "
+             "`python3 tools/research/table_pfa.py`.", "",
              "| geometry | noise | windows | nominal 1e-2 | ratio | nominal 1e-3 | ratio |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
-        a, b = r["realised"]["0.01"], r["realised"]["0.001"]
-        lines.append(f"| {r['geometry']} | {r['noise']} | {r['windows']} | {a:.2e} | {a / 1e-2:.2f} | "
-                     f"{b:.2e} | {b / 1e-3:.2f} |")
+        cells = []
+        for p in PFAS:
+            v = r["realised"][str(p)]
+            lo, hi = BAND[p]
+            cells += [f"{v:.2e}", f"{v / p:.2f}" + ("" if lo <= v / p <= hi else " *")]
+        lines.append(f"| {r['geometry']} | {r['noise']} | {r['windows']} | " + " | ".join(cells) + " |")
     (OUT / "table_pfa.md").write_text("\n".join(lines) + "\n")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--geometries", default="sim1,sim2,sim3")
-    ap.add_argument("--noises", default="gauss,cgg0.7,cgg0.5,cgg0.3,impulsive")
-    ap.add_argument("--windows", type=int, default=20000)
+    ap.add_argument("--noises", default="gauss,cgg0.7,cgg0.5,cgg0.3,impulsive,ar1-0.9,tone10")
+    ap.add_argument("--windows", type=int, default=100000)
+    ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--no-write", action="store_true")
     a = ap.parse_args()
-    rows = run(a.geometries.split(","), a.noises.split(","), a.windows)
+    rows = run(a.geometries.split(","), a.noises.split(","), a.windows, a.jobs)
     if not a.no_write:
         write(rows)
 

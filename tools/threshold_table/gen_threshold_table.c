@@ -7,7 +7,8 @@
  *
  * For each entry: run the detector of the configuration (crpfb_config_sim1/2/3,
  * M = 2000, N = 1, default sigma_v and seed) on `windows` noise-only windows
- * of crpfb_noise_cgg(TABLE_NOISE_SEED, w, shape) through crpfb_calibrate, fit
+ * of crpfb_noise_cgg(TABLE_NOISE_SEED, w, shape) (shape 0: crpfb_noise_cgg_mix)
+ * through crpfb_calibrate, fit
  * the GEV to all metrics, and keep the GEV thresholds for
  * pfa = 1e-2 .. 1e-6 and the empirical ones where windows * pfa >= 100.
  * The run is deterministic (the detector's result does not depend on its
@@ -76,13 +77,17 @@ static const spec specs[] = {
     {"sim3-grid/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_GRID, 0},
     {"sim3-grid/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_GRID, 0},
     /* the best detectors: made on Gaussian noise, and on CGG(0.5) to show
-     * the adaptive front end's metric barely depends on the noise */
+     * the adaptive front end's metric barely depends on the noise, and on
+     * the shape family (crpfb_noise_cgg_mix), the entry the lookup takes */
     {"best-sim1/gauss", 1, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 1},
     {"best-sim1/cgg0.5", 1, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 1},
     {"best-sim2/gauss", 2, 0, 1.0, 100000, CRPFB_EVAL_GRID, 1},
     {"best-sim2/cgg0.5", 2, 0, 0.5, 100000, CRPFB_EVAL_GRID, 1},
     {"best-sim3/gauss", 3, 0, 1.0, 100000, CRPFB_EVAL_EXACT, 1},
     {"best-sim3/cgg0.5", 3, 0, 0.5, 100000, CRPFB_EVAL_EXACT, 1},
+    {"best-sim1/mix", 1, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_EXACT, 1},
+    {"best-sim2/mix", 2, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_GRID, 1},
+    {"best-sim3/mix", 3, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_EXACT, 1},
 };
 #define N_SPECS (sizeof(specs) / sizeof(specs[0]))
 
@@ -550,7 +555,8 @@ int main(int argc, char **argv)
           " * the same bits). This file was written by: ", f);
     for (i = 0; i < argc; i++) fprintf(f, "%s%s", i ? " " : "", argv[i]);
     fprintf(f, "\n *\n * Each entry: the detector configuration, run on noise-only windows\n"
-               " * 0 .. windows-1 of crpfb_noise_cgg(0x%llx, window, shape) by crpfb_calibrate;\n"
+               " * 0 .. windows-1 of crpfb_noise_cgg(0x%llx, window, shape) (shape 0:\n"
+               " * crpfb_noise_cgg_mix) by crpfb_calibrate;\n"
                " * GEV fitted to all metrics; GEV thresholds for pfa 1e-2 .. 1e-6; empirical\n"
                " * ones (crpfb_threshold_empirical) where windows * pfa >= 100, else NAN;\n"
                " * check = metrics of the first %d windows. Values are hexadecimal floats of\n"

@@ -352,6 +352,7 @@ def signatures(R, S):
         # crpfb_noise.h
         "crpfb_noise_cgg": (NOISE, c_int, [c_uint64, c_uint64, c_double, c_void_p, c_size_t]),
         "crpfb_noise_gaussian": (NOISE, c_int, [c_uint64, c_uint64, c_void_p, c_size_t]),
+        "crpfb_noise_cgg_mix": (NOISE, c_int, [c_uint64, c_uint64, c_void_p, c_size_t]),
         "crpfb_noise_add_signal": (NOISE, c_int, [c_void_p, c_void_p, c_double, c_size_t]),
         # crpfb_calibrate.h
         "crpfb_calibrate_work_bytes": (CALIBRATE, c_size_t, [c_size_t]),

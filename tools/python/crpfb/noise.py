@@ -18,6 +18,9 @@ from ._lib import NOISE, Library, lib_or_default
 NOISE_STREAM = 3
 SHAPE_MIN = 0.1
 SHAPE_MAX = 10.0
+# crpfb_noise_cgg_mix: window w takes MIX_SHAPES[w % 5] (the shape family the
+# adaptive front end's table entries are made on)
+MIX_SHAPES = (1.0, 0.85, 0.6, 0.45, 0.35)
 
 
 def _u32(w):
@@ -93,6 +96,17 @@ def cgg(seed: int, window: int, shape: float, n: int, lib: Optional[Library] = N
     buf = np.empty(2 * n, dtype=lib.dtype)
     lib.check(lib.dll.crpfb_noise_cgg(seed, window, shape, buf.ctypes.data if n else None, n),
               "crpfb_noise_cgg")
+    return buf.view(lib.cdtype)
+
+
+def cgg_mix(seed: int, window: int, n: int, lib: Optional[Library] = None) -> np.ndarray:
+    """crpfb_noise_cgg_mix: window `window` of the shape family, CGG noise of
+    shape MIX_SHAPES[window % 5]."""
+    seed, window, n = _ints(seed, window, n)
+    lib = _noise_lib(lib)
+    buf = np.empty(2 * n, dtype=lib.dtype)
+    lib.check(lib.dll.crpfb_noise_cgg_mix(seed, window, buf.ctypes.data if n else None, n),
+              "crpfb_noise_cgg_mix")
     return buf.view(lib.cdtype)
 
 

@@ -27,7 +27,9 @@ def threshold_lookup(cfg, pfa: float, noise_shape: float = 1.0, method: str = "g
     """crpfb_threshold_lookup: the precomputed threshold for cfg (a Config) under
     noise of this shape (1 Gaussian, 0.5 CGG) at pfa, by method "gev",
     "empirical" or "auto" (the tools' choice: the paper's GEV, and for the
-    adaptive front end the empirical value where tabulated). CrpfbError CRPFB_E_NO_TABLE_ENTRY for a configuration the
+    adaptive front end the empirical value where tabulated). For the adaptive
+    front end noise_shape is not used: the answer is the configuration's entry
+    made on the shape family (crpfb.noise.cgg_mix, docs/noise.md). CrpfbError CRPFB_E_NO_TABLE_ENTRY for a configuration the
     table does not hold, CRPFB_E_PFA for pfa outside (0, 1)."""
     lib = cfg._lib
     lib.require(THRESHOLD)
