@@ -133,21 +133,27 @@ def test_refusals(lib):
         assert c.whiten_order == 0 and c.whiten_memory == 0
 
 
+PRESETS = {"sim2": crpfb.Config.sim2, "best-sim2": lambda **kw: crpfb.Config.best("sim2", **kw)}
+
+
+@pytest.mark.parametrize("preset", ["sim2", "best-sim2"])
 @pytest.mark.parametrize("kind", ["ar1 0.9", "tone 10 dB"])
-def test_stream_false_alarms(lib, kind):
+def test_stream_false_alarms(lib, kind, preset):
     """H0 streams of AR(1) pole 0.9 and of white noise plus a constant tone 10
-    dB above it, sim2 at the table threshold for P_fa 1e-2, the running noise
-    floor, disjoint windows: with whitening the realised false-alarm rate is
-    at most 1.5e-2 (1,200 windows); without it every window fires."""
+    dB above it, the paper's sim2 and the best detector at the table threshold
+    for P_fa 1e-2 (the best detector's: its shape family's entry), the running
+    noise floor, disjoint windows: with whitening the realised false-alarm rate
+    is at most 1.5e-2 (1,200 windows); without it every window fires."""
     rng = np.random.default_rng(7 if kind.startswith("ar") else 8)
     n = 1200
     z = _ar1(rng, n * W, 0.9) if kind.startswith("ar") else _tone(rng, n * W, 10.0)
-    thr = table_threshold(crpfb.Config.sim2(lib=lib), 1e-2)
+    make = PRESETS[preset]
+    thr = table_threshold(make(lib=lib), 1e-2)
     if thr is None:  # (the table holds the float build's entries)
-        pytest.skip("no table entry for sim2 in this build's real type")
-    on = crpfb.Stream(crpfb.Config.sim2(lib=lib, whiten_order=8), hop=W, threshold=thr)
+        pytest.skip(f"no table entry for {preset} in this build's real type")
+    on = crpfb.Stream(make(lib=lib, whiten_order=8), hop=W, threshold=thr)
     rate_on = np.mean([w.detected for w in on.push(z)])
-    off = crpfb.Stream(crpfb.Config.sim2(lib=lib), hop=W, threshold=thr)
+    off = crpfb.Stream(make(lib=lib), hop=W, threshold=thr)
     rate_off = np.mean([w.detected for w in off.push(z[:100 * W])])
     assert rate_on <= 1.5e-2, rate_on
     assert rate_off > 0.9, rate_off
