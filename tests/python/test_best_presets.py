@@ -85,3 +85,25 @@ def test_table_threshold_holds_on_fresh_noise(lib, geometry, kind, windows):
         paper = crpfb.Config.sim2(lib=lib)
         p = crpfb.Detector(paper, lib=lib, threshold=crpfb.threshold_lookup(paper, 1e-2, 1.0))
         assert sum(p.metric(w) > p.threshold for w in z[:300]) > 100
+
+
+@pytest.mark.parametrize("kind", [1.0, 0.5])
+def test_table_threshold_holds_at_1e3(lib, kind):
+    """The same at the table's nominal 1e-3 (the shape family's empirical
+    threshold), sim2, Gaussian and CGG(0.5) noise: 60,000 fresh windows, so the
+    band (about 1e-4 outside it) is 0.5-1.5 x nominal; docs/results/noise/table_pfa.md
+    has 10^5 windows per cell of 7 noises and 3 geometries."""
+    if lib.dtype != np.float32:
+        pytest.skip("the table holds the float build's metrics")
+    cfg = crpfb.Config.best("sim2", lib=lib)
+    thr = crpfb.threshold_lookup(cfg, 1e-3, 1.0, "auto")
+    det = crpfb.Detector(cfg, lib=lib, threshold=thr)
+    det.set_threads(2)
+    rng = np.random.default_rng([60000, 78, int(10 * kind)])
+    windows, n, hits = 60000, cfg.window_length, 0
+    for _ in range(windows // 2000):
+        z = signals.cgg_noise(rng, 2000 * n, kind).reshape(2000, n)
+        z *= 10 ** rng.uniform(-2, 2, size=(2000, 1))   # any power
+        hits += int(np.sum(det.process_many(z).metric > thr))
+    lo, hi = binomial_band(windows, 1e-3)
+    assert lo <= hits <= hi, f"{hits} false alarms in {windows} windows"
