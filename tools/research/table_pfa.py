@@ -9,7 +9,7 @@ crpfb.Stream with whitening (order 8), as crpfb-detect --whiten 8 runs them.
     python3 tools/research/table_pfa.py --windows 100000 --jobs 2
     python3 tools/research/table_pfa.py --geometries sim2 --noises gauss --windows 2000 --no-write
 
-Results: docs/results/noise/table_pfa.{json,md}.
+Results: docs/results/noise/table_pfa.{json,md,png} (--from-json rewrites them from the JSON).
 """
 
 import argparse
@@ -95,6 +95,7 @@ def write(rows):
              "star marks a cell outside). Standard error of a rate p on n windows: "
              "sqrt(p (1 - p) / n), 10 % of 1e-3 on 10^5. Produced by "
              "`python3 tools/research/table_pfa.py`.", "",
+             "![Realised over nominal rate per cell, with the bands](table_pfa.png)", "",
              "| geometry | noise | windows | nominal 1e-2 | ratio | nominal 1e-3 | ratio |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -107,6 +108,41 @@ def write(rows):
     (OUT / "table_pfa.md").write_text("\n".join(lines) + "\n")
 
 
+def plot(rows, path=OUT / "table_pfa.png"):
+    """Realised / nominal per cell, both nominal rates, with the bands."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    geoms = list(dict.fromkeys(r["geometry"] for r in rows))
+    noises = list(dict.fromkeys(r["noise"] for r in rows))
+    width = 0.8 / len(geoms)
+    for ax, p in zip(axes, PFAS):
+        for g, geom in enumerate(geoms):
+            x, y, e = [], [], []
+            for k, nz in enumerate(noises):
+                r = next((r for r in rows if r["geometry"] == geom and r["noise"] == nz), None)
+                if r is None:
+                    continue
+                v = r["realised"][str(p)]
+                x.append(k + (g - (len(geoms) - 1) / 2) * width)
+                y.append(v / p)
+                e.append((v * (1 - v) / r["windows"]) ** 0.5 / p)
+            ax.bar(x, y, width, yerr=e, capsize=2, label=geom)
+        lo, hi = BAND[p]
+        ax.axhspan(lo, hi, color="0.9", zorder=0)
+        ax.axhline(1.0, color="k", lw=0.8)
+        ax.set_xticks(range(len(noises)))
+        ax.set_xticklabels(noises, rotation=30)
+        ax.set_title(f"nominal {p:g}: band {lo}-{hi} x")
+    axes[0].set_ylabel("realised / nominal P_fa (± 1 s.e.)")
+    axes[1].legend(loc="lower right")
+    fig.suptitle("Best presets at their table thresholds (shape family's entry), fresh noise-only windows")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--geometries", default="sim1,sim2,sim3")
@@ -114,10 +150,17 @@ def main():
     ap.add_argument("--windows", type=int, default=100000)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--no-write", action="store_true")
+    ap.add_argument("--from-json", action="store_true",
+                    help="write table_pfa.md and .png from table_pfa.json (no runs)")
     a = ap.parse_args()
+    if a.from_json:
+        rows = json.loads((OUT / "table_pfa.json").read_text())
+        write(rows)
+        return plot(rows)
     rows = run(a.geometries.split(","), a.noises.split(","), a.windows, a.jobs)
     if not a.no_write:
         write(rows)
+        plot(rows)
 
 
 if __name__ == "__main__":
