@@ -106,7 +106,8 @@ def write(out):
     lines = ["# The best presets against the paper's CRPFB", "",
              f"P_fa = {PFA:g}. Threshold by the tail estimator on {out['h0_cal']} noise-only windows "
              f"of each noise; realised rates on {out['h0_check']} other ones (for the table's "
-             f"Gaussian entry too, where there is one); {out['h1']} signals per point (standard "
+             f"threshold too, as the tools take it: the paper's Gaussian GEV entry, the best "
+             f"presets' shape-family entry; the 10^5-window check is table_pfa.md); {out['h1']} signals per point (standard "
              f"error of Pd at most {se:.3f}). sim1: s1, T = 0.5 s; sim2: s1, T = 1 s; sim3: s2, "
              "T = 1 s. Produced by `python3 tools/research/best_presets.py`.", "",
              "| geometry | noise | detector | realised P_fa | table threshold: realised P_fa | Pd |",
