@@ -87,35 +87,31 @@ def noise_available(lib: Optional[Library] = None) -> bool:
     return lib_or_default(lib).has(NOISE)
 
 
+def _generate(lib, name, n, *args):
+    """n complex samples from the C generator `name` called with args, then
+    the buffer and n (complex64 for the float build)."""
+    lib = _noise_lib(lib)
+    buf = np.empty(2 * n, dtype=lib.dtype)
+    lib.check(getattr(lib.dll, name)(*args, buf.ctypes.data if n else None, n), name)
+    return buf.view(lib.cdtype)
+
+
 def cgg(seed: int, window: int, shape: float, n: int, lib: Optional[Library] = None) -> np.ndarray:
     """crpfb_noise_cgg: n samples of window `window` of CGG noise of this shape
     (complex64 for the float build)."""
     seed, window, n = _ints(seed, window, n)
-    shape = as_real(shape, "shape")
-    lib = _noise_lib(lib)
-    buf = np.empty(2 * n, dtype=lib.dtype)
-    lib.check(lib.dll.crpfb_noise_cgg(seed, window, shape, buf.ctypes.data if n else None, n),
-              "crpfb_noise_cgg")
-    return buf.view(lib.cdtype)
+    return _generate(lib, "crpfb_noise_cgg", n, seed, window, as_real(shape, "shape"))
 
 
 def cgg_mix(seed: int, window: int, n: int, lib: Optional[Library] = None) -> np.ndarray:
     """crpfb_noise_cgg_mix: window `window` of the shape family, CGG noise of
     shape MIX_SHAPES[window % 5]."""
     seed, window, n = _ints(seed, window, n)
-    lib = _noise_lib(lib)
-    buf = np.empty(2 * n, dtype=lib.dtype)
-    lib.check(lib.dll.crpfb_noise_cgg_mix(seed, window, buf.ctypes.data if n else None, n),
-              "crpfb_noise_cgg_mix")
-    return buf.view(lib.cdtype)
+    return _generate(lib, "crpfb_noise_cgg_mix", n, seed, window)
 
 
 def gaussian(seed: int, window: int, n: int, lib: Optional[Library] = None) -> np.ndarray:
     """crpfb_noise_gaussian: n samples of window `window` of unit-power complex
     Gaussian noise."""
     seed, window, n = _ints(seed, window, n)
-    lib = _noise_lib(lib)
-    buf = np.empty(2 * n, dtype=lib.dtype)
-    lib.check(lib.dll.crpfb_noise_gaussian(seed, window, buf.ctypes.data if n else None, n),
-              "crpfb_noise_gaussian")
-    return buf.view(lib.cdtype)
+    return _generate(lib, "crpfb_noise_gaussian", n, seed, window)
