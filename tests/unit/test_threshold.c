@@ -216,7 +216,7 @@ static void test_table_lookup(void **state)
         assert_int_equal(g.cov_ok, 1);
         assert_true(t->windows >= 10000 && t->gev_windows >= 10000);
         if (t->cfg.front_end.adaptive)
-            continue; /* the lookup takes the largest of its entries: test_adaptive_lookup */
+            continue; /* the lookup takes its shape family's entry: test_adaptive_lookup */
         for (j = 0; j < t->n_pfa; j++) {
             crpfb_real direct;
             double se;
