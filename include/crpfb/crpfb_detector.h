@@ -89,11 +89,22 @@ typedef enum crpfb_evaluation {
  * (psi'(1/(2s)) / s^2) and the amplitudes go by rank to half-normal
  * quantiles; the fixed shapes apply the same g either way, so only the
  * adaptive front end reads it. The table thresholds were made on circular
- * noise (docs/noise.md says how they hold on real input). */
+ * noise (docs/noise.md says how they hold on real input).
+ *
+ * known_power 1 (with adaptive 1) says the caller knows the noise power
+ * per sample, crpfb_set_noise_power (1 after crpfb_init): a stream's
+ * running floor, or samples the caller has scaled. A window read as
+ * Gaussian (shape 1) whose largest |z|^2 is one Gaussian noise of that
+ * power gives (below (ln n + 9) times the power; impulses do not) goes
+ * through the linear front end at that power instead of by rank: taking
+ * the power from the window itself lets the signal lower its own metric
+ * (0.03 of Pd at -12 dB on sim2). The other windows go by rank as
+ * before. Its table entries are their own (crpfb_threshold_lookup). */
 typedef struct crpfb_front_end_options {
     double shape;
-    uint32_t adaptive;   /* 0 or 1 */
-    uint32_t real_input; /* 0 or 1 */
+    uint32_t adaptive;    /* 0 or 1 */
+    uint32_t real_input;  /* 0 or 1 */
+    uint32_t known_power; /* 0 or 1; 1 needs adaptive 1 */
 } crpfb_front_end_options;
 
 /* Grid evaluation (evaluation == CRPFB_EVAL_GRID; needs CRPFB_WITH_GRID). */
@@ -313,6 +324,8 @@ typedef struct crpfb_detector {
     unsigned char *CRPFB_PRIVATE(ws);          /* the workspace */
     size_t CRPFB_PRIVATE(ws_used);             /* its bytes in use, crpfb_workspace_size */
     double CRPFB_PRIVATE(front_end_shape);     /* the last window's, crpfb_result.front_end_shape */
+    double CRPFB_PRIVATE(noise_power);         /* see crpfb_set_noise_power */
+    double CRPFB_PRIVATE(front_end_power);     /* the last window's power into the front end */
 } crpfb_detector;
 
 /* Output of one window. The arrays point into the detector's workspace and
@@ -381,6 +394,12 @@ crpfb_status crpfb_init_abi(crpfb_detector *det, const crpfb_config *cfg, void *
 
 /* Threshold V_T (not NaN; +inf disables detection). */
 crpfb_status crpfb_set_threshold(crpfb_detector *det, double threshold);
+
+/* The noise power per sample of the windows that follow, for
+ * front_end.known_power (ignored without it): finite and > 0, or 0 for
+ * "not known" (every window then goes by rank); 1 after crpfb_init.
+ * Anything else is CRPFB_E_ARGUMENT and changes nothing. */
+crpfb_status crpfb_set_noise_power(crpfb_detector *det, double power);
 
 /* Threads used by crpfb_process, 1..CRPFB_MAX_THREADS (always 1 without
  * CRPFB_OPENMP); 1 after crpfb_init. Results do not depend on it. */

@@ -89,7 +89,10 @@ typedef struct crpfb_window_result {
     double metric;             /* Psi / noise_power (0 when refused), scale-invariant */
     double psi;                /* Psi of the samples as given (see the rescale above) */
     double noise_power;        /* the normaliser used (1 with CRPFB_NORM_NONE, and with a
-                                  front end, which scales each window to unit power) */
+                                  front end, which scales each window to unit power;
+                                  with front_end.known_power, the power the front end
+                                  was told: the floor, 0 before it is set or with
+                                  CRPFB_NORM_ENERGY, 1 with CRPFB_NORM_NONE) */
     double threshold;
     int detected;              /* metric > threshold */
     const crpfb_result *res;   /* the track (freq, chirp, ...), NULL when refused; valid

@@ -55,6 +55,7 @@ crpfb_status (crpfb_init)(crpfb_detector *det, const crpfb_config *cfg, void *ws
     det->followup = plan.stage[CRPFB__STAGE_FOLLOWUP];
     det->whiten = plan.stage[CRPFB__STAGE_WHITEN];
     det->threshold = HUGE_VAL; /* +inf: never detect until a threshold is set */
+    det->noise_power = 1.0;
     det->threads = 1; /* more only when asked (crpfb_set_threads): the caller owns the cores */
     det->window_len = (size_t)cfg->samples_per_sub * cfg->subs_per_block * cfg->blocks;
     det->filters = plan.filters;
@@ -100,6 +101,18 @@ crpfb_status crpfb_set_threshold(crpfb_detector *det, double threshold)
     if (threshold != threshold)
         return CRPFB_E_ARGUMENT;
     det->threshold = threshold;
+    return CRPFB_OK;
+}
+
+crpfb_status crpfb_set_noise_power(crpfb_detector *det, double power)
+{
+    if (det == NULL)
+        return CRPFB_E_NULL;
+    if (!ready(det))
+        return CRPFB_E_NOT_INIT;
+    if (!(power >= 0.0 && power < HUGE_VAL))
+        return CRPFB_E_ARGUMENT; /* (NaN fails) */
+    det->noise_power = power;
     return CRPFB_OK;
 }
 

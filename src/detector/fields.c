@@ -30,6 +30,7 @@ static const crpfb_field table[] = {
     F(crpfb_config, front_end.shape, CRPFB_FIELD_F64),
     F(crpfb_config, front_end.adaptive, CRPFB_FIELD_U32),
     F(crpfb_config, front_end.real_input, CRPFB_FIELD_U32),
+    F(crpfb_config, front_end.known_power, CRPFB_FIELD_U32),
     F(crpfb_config, grid.df, CRPFB_FIELD_F64),
     F(crpfb_config, grid.dc, CRPFB_FIELD_F64),
     F(crpfb_config, followup.candidates, CRPFB_FIELD_U32),

@@ -311,8 +311,9 @@ static crpfb_status front_end_check(const crpfb_config *cfg, const crpfb__algo *
     (void)algo;
     if (!(s == 0.0 || (s >= 0.5 && s <= 1.0))) /* (NaN fails) */
         return CRPFB_E_FRONT_END;
-    if ((cfg->front_end.adaptive | cfg->front_end.real_input) > 1u ||
-        (cfg->front_end.adaptive && s != 0.0))
+    if ((cfg->front_end.adaptive | cfg->front_end.real_input | cfg->front_end.known_power) > 1u ||
+        (cfg->front_end.adaptive && s != 0.0) ||
+        (cfg->front_end.known_power && !cfg->front_end.adaptive))
         return CRPFB_E_FRONT_END; /* flags 0 or 1; one shape or the estimate, not both */
     if (!CRPFB_FRONT_END_ANY_SHAPE && cfg->front_end.adaptive)
         return CRPFB_E_NOT_BUILT;
@@ -331,6 +332,39 @@ static void front_end_segments(const crpfb_config *cfg, uint64_t bytes[CRPFB_SEG
         bytes[CRPFB_SEG_FRONT_END] += n * (sizeof(double) + sizeof(uint32_t));
 }
 
+#if CRPFB_FRONT_END_ANY_SHAPE
+int crpfb__front_end_gaussian_peak(const double *key, size_t n, int real_input, double power)
+{
+    /* |z|^2 / power beyond t: e^-t per sample of circular Gaussian noise
+     * (real input, a chi-square of one degree: below e^-(t/2)), so about
+     * 1e-4 per window for t = ln n + 9 */
+    const double t = (real_input ? 2.0 : 1.0) * (log((double)n) + 9.0);
+    const double limit = log(power) + log(t);
+    size_t i;
+    for (i = 0; i < n; i++)
+        if (key[i] >= limit)
+            return 0;
+    return 1;
+}
+
+static void linear_at_power(const crpfb_real *z, size_t n, double power, crpfb_real *out)
+{
+    const double scale = 1.0 / sqrt(power);
+    size_t i;
+    for (i = 0; i < 2 * n; i++)
+        out[i] = (crpfb_real)((double)z[i] * scale);
+}
+
+static double power_per_sample(const crpfb_real *z, size_t n)
+{
+    double e = 0.0;
+    size_t i;
+    for (i = 0; i < 2 * n; i++)
+        e += (double)z[i] * (double)z[i];
+    return e / (double)n;
+}
+#endif
+
 static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real *z, size_t n)
 {
     crpfb_real *out = (crpfb_real *)det->seg[CRPFB_SEG_FRONT_END];
@@ -341,8 +375,18 @@ static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real 
         double *key = (double *)(void *)(out + 2 * n);
         uint32_t *order = (uint32_t *)(void *)(key + n);
         const int real_input = det->cfg.front_end.real_input != 0;
+        const double power = det->noise_power;
         shape = crpfb__front_end_shape_estimate(z, n, real_input, key);
         det->front_end_shape = shape;
+        if (det->cfg.front_end.known_power) /* what a stream's floor learns */
+            det->front_end_power = power_per_sample(z, n);
+        /* read as Gaussian at a known power: the linear front end at that
+         * power, which the window's own signal does not move */
+        if (det->cfg.front_end.known_power && shape == 1.0 && power > 0.0 &&
+            crpfb__front_end_gaussian_peak(key, n, real_input, power)) {
+            linear_at_power(z, n, power, out);
+            return out;
+        }
         crpfb__front_end_ranked(shape, z, n, real_input, key, order, out);
         return out;
     }

@@ -50,6 +50,9 @@ double crpfb__front_end_shape_estimate(const crpfb_real *z, size_t n, int real_i
                                        double *key);
 void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, int real_input,
                              const double *key, uint32_t *order, crpfb_real *out);
+/* 1 when no |z|^2 of the window (key: log |z|^2, as the estimate leaves it)
+ * is beyond what Gaussian noise of that power gives (front_end.known_power) */
+int crpfb__front_end_gaussian_peak(const double *key, size_t n, int real_input, double power);
 
 /* The whitening stage (whiten.c). The biased autocorrelation r[0..p]
  * (complex, 2(p+1) doubles) of n samples; the prediction-error filter of r

@@ -231,7 +231,8 @@ static int thr_same_config(const crpfb_config *a, const crpfb_config *b)
            a->followup.keep == b->followup.keep &&
            a->evaluation == b->evaluation && a->grid.df == b->grid.df && a->grid.dc == b->grid.dc &&
            a->front_end.shape == b->front_end.shape && a->followup.whole == b->followup.whole &&
-           a->front_end.adaptive == b->front_end.adaptive && a->algorithm == b->algorithm;
+           a->front_end.adaptive == b->front_end.adaptive &&
+           a->front_end.known_power == b->front_end.known_power && a->algorithm == b->algorithm;
 }
 
 crpfb_status crpfb_threshold_find(const crpfb_config *cfg, double noise_shape,

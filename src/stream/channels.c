@@ -73,6 +73,19 @@ static double seen_energy(const crpfb_detector *det, size_t W)
     return e / (double)W;
 }
 
+/* The noise power a front end told it is given (front_end.known_power):
+ * the running floor, once a window has set it; 0, not known, before that
+ * and with CRPFB_NORM_ENERGY (the window's own power is what the ranks
+ * take anyway); 1, the samples' own scale, with CRPFB_NORM_NONE. */
+static double known_power(const crpfb_stream_config *sc, const crpfb__floor *fl)
+{
+    if (sc->normalise == CRPFB_NORM_NONE)
+        return 1.0;
+    if (sc->normalise != CRPFB_NORM_FLOOR || !fl->set)
+        return 0.0;
+    return ldexp(fl->power, fl->exp2);
+}
+
 static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index, uint64_t start)
 {
     const size_t W = s->window;
@@ -87,6 +100,8 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
      * the bank sees (a background whose power wanders, pink noise's below
      * 1 Hz, would otherwise scale the metric by the wandering) */
     const int wh = c->det.whiten != NULL && !fe;
+    /* a front end told the noise power (front_end.known_power) */
+    const int kp = fe && c->det.cfg.front_end.known_power;
     double e, np;
     crpfb_window_result *w = &c->out;
     crpfb_status st;
@@ -98,6 +113,10 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     w->start = start;
     w->channel = index;
     w->noise_power = ldexp(np, -2 * shift);
+    if (kp) { /* the floor of what the front end sees (after whitening) */
+        w->noise_power = known_power(&s->sc, &c->floor);
+        (void)crpfb_set_noise_power(&c->det, w->noise_power);
+    }
     w->threshold = s->sc.threshold;
     /* Psi / np > V_T as the detector's own decision: Psi > V_T np */
     (void)crpfb_set_threshold(&c->det, wh ? HUGE_VAL : s->sc.threshold * np);
@@ -126,7 +145,8 @@ static void run_channel(crpfb_stream *s, crpfb_stream_channel *c, uint32_t index
     w->detected = c->res.detected;
     w->res = &c->res;
     if (s->sc.normalise == CRPFB_NORM_FLOOR)
-        crpfb__floor_update(&s->sc, &c->floor, e, shift, w->detected);
+        crpfb__floor_update(&s->sc, &c->floor, kp ? c->det.front_end_power : e, shift,
+                            w->detected);
 }
 
 void crpfb__stream_run_window(crpfb_stream *s, uint64_t start)

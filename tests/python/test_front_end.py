@@ -335,3 +335,124 @@ def test_real_input_bad_refused(lib):
     with pytest.raises(crpfb.CrpfbError) as e:
         crpfb.Config.sim2(lib=lib, front_end_adaptive=1, front_end_real_input=2).check()
     assert e.value.name == "CRPFB_E_FRONT_END"
+
+
+# ---- a known noise power (front_end_known_power = 1) ----------------------------------
+def known_cfg(**kw):
+    return dict(dict(filters=48, seed=7, front_end_adaptive=1, front_end_known_power=1), **kw)
+
+
+def gaussian_window(rng, power, snr=-8.0):
+    z = np.sqrt(power) * signals.cgg_noise(rng, 512, 1.0)
+    s, _ = signals.s1(rng, 1.0, snr)
+    return z + np.sqrt(power) * s
+
+
+def read_as_gaussian(rng, power):
+    """A window the estimate reads as s = 1 (about half of Gaussian ones)."""
+    for _ in range(50):
+        z = gaussian_window(rng, power)
+        if ref.shape_estimate(z) == 1.0:
+            return z
+    raise AssertionError("no Gaussian window read as s = 1 in 50")
+
+
+def test_known_power_gaussian_window_is_linear_at_that_power(any_lib):
+    """Read as Gaussian, the window goes through the linear front end at the
+    power it is told: the paper's detector (no front end) on z / sqrt(power)."""
+    lib = any_lib
+    rng = np.random.default_rng(31)
+    power = 9.0
+    z = read_as_gaussian(rng, power)
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **known_cfg()), lib=lib, threshold=np.inf)
+    det.set_noise_power(power)
+    got = det.process(z, if_curve=False)
+    linear = crpfb.Detector(crpfb.Config.sim2(lib=lib, filters=48, seed=7), lib=lib,
+                            threshold=np.inf).process(z / 3.0, if_curve=False)
+    tol = 2e-4 if lib.dtype == np.float32 else 1e-7
+    assert got.front_end_shape == 1.0
+    assert got.metric == pytest.approx(linear.metric, rel=tol)
+    assert list(got.winner) == list(linear.winner)
+    want = ref.run(ref.RefConfig.sim2(**known_cfg()), z, noise_power=power)
+    assert got.metric == pytest.approx(want.metric, rel=max(tol, 2e-3))
+    # not scale-free any more: the same window told another power
+    det.set_noise_power(4 * power)
+    assert det.metric(z) == pytest.approx(got.metric / 4, rel=tol)
+
+
+@pytest.mark.parametrize("case", ["impulse", "unknown", "flag off"])
+def test_known_power_falls_back_to_ranks(any_lib, case):
+    """An impulse beyond what Gaussian noise of the power gives, a power of 0
+    (not known), or the flag off: the window goes by rank, as without a
+    known power (scale-free)."""
+    lib = any_lib
+    rng = np.random.default_rng(32)
+    z = read_as_gaussian(rng, 1.0)
+    power = 1.0
+    if case == "impulse":
+        z[100] = 6.0  # |z|^2 = 36 > (ln 512 + 9) = 15.2: not Gaussian at power 1
+        assert ref.shape_estimate(z) == 1.0
+    elif case == "unknown":
+        power = 0.0
+    kw = known_cfg(front_end_known_power=0) if case == "flag off" else known_cfg()
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **kw), lib=lib, threshold=np.inf)
+    det.set_noise_power(power)
+    got = det.process(z, if_curve=False)
+    ranks = ref.run(ref.RefConfig.sim2(**known_cfg(front_end_known_power=0)), z)
+    tol = 2e-4 if lib.dtype == np.float32 else 1e-7
+    assert got.metric == pytest.approx(ranks.metric, rel=max(tol, 2e-3))
+    assert list(got.winner) == list(ranks.winner)
+    det.set_noise_power(power)
+    assert det.metric(37.0 * z) == pytest.approx(got.metric, rel=1e-4)
+
+
+def test_known_power_peak_limit():
+    """The reference's limit: e^-t per sample of circular Gaussian noise,
+    about 1e-4 of windows of 512 samples with a sample beyond it."""
+    rng = np.random.default_rng(33)
+    z = signals.cgg_noise(rng, (20000, 512), 1.0)
+    t = np.log(512) + 9.0
+    assert math.exp(-t) * 512 == pytest.approx(1.2e-4, rel=0.05)
+    frac = np.mean(np.any(np.abs(z) ** 2 >= t, axis=1))
+    assert frac < 1e-3
+    assert ref.gaussian_peak(np.array([np.sqrt(t * 0.99)]) * np.ones(512), 1.0)
+    assert not ref.gaussian_peak(np.r_[np.zeros(511), np.sqrt(t * 1.01)], 1.0)
+
+
+@pytest.mark.parametrize("bad", [-1.0, float("nan"), float("inf")])
+def test_known_power_bad_power_refused(lib, bad):
+    det = crpfb.Detector(crpfb.Config.sim2(lib=lib, **known_cfg()), lib=lib, threshold=np.inf)
+    with pytest.raises(crpfb.CrpfbError) as e:
+        det.set_noise_power(bad)
+    assert e.value.name == "CRPFB_E_ARGUMENT"
+
+
+@pytest.mark.parametrize("bad", [dict(front_end_known_power=2),
+                                 dict(front_end_adaptive=0, front_end_known_power=1),
+                                 dict(front_end_adaptive=0, front_end_shape=0.5,
+                                      front_end_known_power=1)])
+def test_known_power_bad_config_refused(lib, bad):
+    with pytest.raises(crpfb.CrpfbError) as e:
+        crpfb.Config.sim2(lib=lib, **known_cfg(**bad)).check()
+    assert e.value.name == "CRPFB_E_FRONT_END"
+
+
+def test_stream_tells_the_front_end_its_floor(lib):
+    """A stream with the floor normaliser tells a known-power front end the
+    floor: not known for the first window, then the first window's energy
+    per sample (the floor's first value), and each window's metric is that
+    of a Detector told the same power."""
+    rng = np.random.default_rng(34)
+    cfg = crpfb.Config.sim2(lib=lib, **known_cfg())
+    n = cfg.window_length
+    x = 5.0 * signals.cgg_noise(rng, 4 * n, 1.0)
+    st = crpfb.Stream(cfg, hop=n)
+    wins = st.push(x) + st.flush()
+    assert len(wins) == 4
+    assert wins[0].noise_power == 0.0
+    assert wins[1].noise_power == pytest.approx(np.mean(np.abs(x[:n]) ** 2), rel=1e-6)
+    assert 20 < wins[3].noise_power < 30
+    det = crpfb.Detector(cfg, lib=lib, threshold=np.inf)
+    for k, w in enumerate(wins):
+        det.set_noise_power(w.noise_power)
+        assert w.metric == pytest.approx(det.metric(x[k * n:(k + 1) * n]), rel=1e-6)

@@ -63,6 +63,66 @@ static void test_refusals(void **state)
     small_sim2(&cfg, 0.0);
     cfg.front_end.real_input = 1;
     assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    /* known_power: 0 or 1, only with the adaptive front end, and free */
+    small_sim2(&cfg, 0.0);
+    cfg.front_end.adaptive = 1;
+    cfg.front_end.known_power = 1;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_OK);
+    assert_int_equal(crpfb_workspace_size(&cfg),
+                     FE_BYTES + 512 * (sizeof(double) + sizeof(uint32_t)));
+    cfg.front_end.known_power = 2;
+    assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FRONT_END);
+    for (i = 0; i < sizeof good / sizeof good[0]; i++) {
+        small_sim2(&cfg, good[i]);
+        cfg.front_end.known_power = 1;
+        assert_int_equal(crpfb_config_check(&cfg), CRPFB_E_FRONT_END);
+    }
+}
+
+/* One sample (fewer than 8: read as Gaussian, s = 1) of |z|^2 = 1. Told a
+ * power of 4 it goes through the linear front end at that power: 1/4 of
+ * metric. Told 0.1, the sample is beyond what Gaussian noise of that power
+ * gives ((ln 1 + 9) 0.1 = 0.9), and told 0 the power is not known: by rank,
+ * unit power, metric 1. Without known_power the power is ignored. */
+static void test_known_power(void **state)
+{
+    static unsigned char ws_one[1u << 14] __attribute__((aligned(64)));
+    const double power[] = {4.0, 0.1, 0.0, 1.0};
+    const double want[] = {0.25, 1.0, 1.0, 1.0};
+    const double bad[] = {-1.0, NAN, INFINITY, -INFINITY};
+    crpfb_config cfg;
+    crpfb_detector det;
+    crpfb_result res;
+    crpfb_real one[2] = {1, 0};
+    size_t i;
+    (void)state;
+    crpfb_config_sim2(&cfg);
+    cfg.samples_per_sub = 1;
+    cfg.subs_per_block = 1;
+    cfg.filters = 4;
+    cfg.front_end.adaptive = 1;
+    cfg.front_end.known_power = 1;
+    assert_true(crpfb_workspace_size(&cfg) <= sizeof ws_one);
+    assert_int_equal(crpfb_set_noise_power(NULL, 1.0), CRPFB_E_NULL);
+    memset(&det, 0, sizeof det);
+    assert_int_equal(crpfb_set_noise_power(&det, 1.0), CRPFB_E_NOT_INIT);
+    assert_int_equal(crpfb_test_init(&det, &cfg, ws_one, sizeof ws_one, NULL), CRPFB_OK);
+    for (i = 0; i < 4; i++) {
+        assert_int_equal(crpfb_set_noise_power(&det, power[i]), CRPFB_OK);
+        assert_int_equal(crpfb_process(&det, one, 1, &res), CRPFB_OK);
+        assert_true(fabs(res.metric - want[i]) < 1e-6);
+        assert_true(res.front_end_shape == 1.0);
+    }
+    assert_int_equal(crpfb_set_noise_power(&det, 4.0), CRPFB_OK);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) /* refused, the power kept */
+        assert_int_equal(crpfb_set_noise_power(&det, bad[i]), CRPFB_E_ARGUMENT);
+    assert_int_equal(crpfb_process(&det, one, 1, &res), CRPFB_OK);
+    assert_true(fabs(res.metric - 0.25) < 1e-6);
+    cfg.front_end.known_power = 0;
+    assert_int_equal(crpfb_test_init(&det, &cfg, ws_one, sizeof ws_one, NULL), CRPFB_OK);
+    assert_int_equal(crpfb_set_noise_power(&det, 4.0), CRPFB_OK);
+    assert_int_equal(crpfb_process(&det, one, 1, &res), CRPFB_OK);
+    assert_true(fabs(res.metric - 1.0) < 1e-6);
 }
 
 static void test_workspace(void **state)
@@ -259,6 +319,7 @@ int main(void)
         cmocka_unit_test(test_workspace),
         cmocka_unit_test(test_known_answers),
         cmocka_unit_test(test_subnormal_sample),
+        cmocka_unit_test(test_known_power),
         cmocka_unit_test(test_rank_order),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -419,6 +419,16 @@ class Detector:
             self.lib.check(self.lib.dll.crpfb_set_threshold(self._det, v), "crpfb_set_threshold")
             self._threshold = v
 
+    def set_noise_power(self, p: float) -> None:
+        """The noise power per sample of the windows that follow, for a
+        configuration with front_end_known_power=1 (ignored otherwise): > 0,
+        or 0 for not known (every window by rank); 1 after construction.
+        Negative, NaN or inf: CrpfbError (CRPFB_E_ARGUMENT)."""
+        p = as_real(p, "noise power")
+        with self._lock:
+            self.lib.check(self.lib.dll.crpfb_set_noise_power(self._det, p),
+                           "crpfb_set_noise_power")
+
     @property
     def threshold(self) -> Optional[float]:
         """The threshold V_T, or None when none is set (decisions refused)."""

@@ -68,6 +68,7 @@ class RefConfig:
     front_end_shape: float = 0.0  # 0 or 1: linear; [0.5, 1): CGG(s) front end
     front_end_adaptive: int = 0   # 1 (with shape 0): the shape estimated per window
     front_end_real_input: int = 0  # 1: samples a real signal times a phasor (audio, mixed)
+    front_end_known_power: int = 0  # 1: windows read as Gaussian at the set noise power
     followup_whole: int = 0       # 1: the follow-up's whole-block level
     followup_keep: int = 0        # candidates past the first level (0: all)
     whiten_order: int = 0         # prediction order of the whitening stage (0: off)
@@ -569,7 +570,15 @@ def shape_estimate(z, real_input=False):
     return 0.5 * (lo + hi)
 
 
-def front_end(z, shape, adaptive=False, real_input=False):
+def gaussian_peak(z, power, real_input=False):
+    """True when no |z|^2 reaches t power, t = ln n + 9 (real_input: twice
+    that), what Gaussian noise of that power gives about once in 1e4
+    windows (front_end_known_power)."""
+    t = (2.0 if real_input else 1.0) * (np.log(z.size) + 9.0)
+    return bool(np.all(np.abs(z) ** 2 < t * power))
+
+
+def front_end(z, shape, adaptive=False, real_input=False, known_power=None):
     """The front end matched to circular CGG noise of this shape
     (crpfb_config.front_end_shape): z |z|^(2 shape - 2), 0 where z = 0,
     scaled to unit mean power over the window; z itself for shape 0 or 1.
@@ -577,11 +586,15 @@ def front_end(z, shape, adaptive=False, real_input=False):
     phase times q^(2 s - 1), q = sqrt(-log(1 - (k + 0.5) / n_nonzero)) the
     Rayleigh amplitude of its rank k (by |z|, ties by index); real_input:
     the half-normal amplitude -ndtri((1 - (k + 0.5) / n_nonzero) / 2) and
-    the real family's shape."""
+    the real family's shape. known_power (adaptive only; None or 0: not
+    known): a window read as s = 1 that gaussian_peak passes is z /
+    sqrt(known_power), the linear front end at that power."""
     z = np.asarray(z, dtype=np.complex128)
     a = np.abs(z)
     if adaptive:
         shape = shape_estimate(z, real_input)
+        if known_power and shape == 1.0 and gaussian_peak(z, known_power, real_input):
+            return z / np.sqrt(known_power)
         nz = np.flatnonzero(a > 0)
         order = nz[np.lexsort((nz, np.log(a[nz] ** 2)))]
         p = (np.arange(nz.size) + 0.5) / max(nz.size, 1)
@@ -850,10 +863,11 @@ def whiten(cfg, z, background=None, real=None):
     return whiten_with(res, a, g)
 
 
-def run(cfg, z, background=None):
+def run(cfg, z, background=None, noise_power=1.0):
     """Process one window z (complex, P*K*L samples) like crpfb_process; with
     whiten_order > 0, whitened first (by background, a Background, when it
-    has learned a window).
+    has learned a window). noise_power: the power a front_end_known_power
+    configuration is told (crpfb_set_noise_power; 1 by default).
 
     With evaluation == EVAL_GRID (N = 1) the costs, and so the winners, are the
     grid costs (grid_costs); track, local metrics and metric are the exact ones
@@ -862,7 +876,8 @@ def run(cfg, z, background=None):
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
     real = background.real if background is not None else None
     z = front_end(whiten(cfg, z, background, real), cfg.front_end_shape,
-                  cfg.front_end_adaptive, cfg.front_end_real_input).reshape(P, K, L)
+                  cfg.front_end_adaptive, cfg.front_end_real_input,
+                  noise_power if cfg.front_end_known_power else None).reshape(P, K, L)
     M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
     costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)
