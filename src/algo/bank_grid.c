@@ -41,8 +41,55 @@ typedef struct grid_arrays {
 #if CRPFB_GRID_SMALL
     uint16_t *f16;   /* the states, and the normal of the next step (c's */
     int16_t *c16, *vn; /* units) where a pair was drawn for two steps */
+    uint32_t *flag;  /* stored: 0 the moves stored, 1 drawn every window */
+    int16_t *span16; /* stored: [P*K][2] lowest and highest chirp row */
+    uint16_t *cell;  /* stored: every filter's cell, one step */
+    uint32_t *code;  /* stored: [P*(K-1)][ceil(M/11)] the moves' digits */
 #endif
 } grid_arrays;
+
+#if CRPFB_GRID_SMALL
+/*
+ * Stored moves (CRPFB_GRID_SMALL). A step moves a filter's chirp row by
+ * dr in {-1, 0, 1} (|v| < dc but for a few in 10^9 draws) and its bin by
+ * dT (c_k + c_k+1) / (2 df), which with dT dc / df = 1/2 (the derived chirp
+ * step) is (r_k + r_k+1) / 4 within 1/4 + the roundings: one of
+ * floor((r_k + r_k+1 - 1) / 4) + {0, 1, 2}, and {0, 1} when the row moves.
+ * So a step is one of 7 moves, a base-7 digit, 11 filters to a uint32, in
+ * step-major order. crpfb_init checks every move against the 16-bit
+ * recurrences; a trajectory that leaves these moves (or the cells' rows)
+ * makes the grid draw every window instead (the header's flag).
+ * The cell of a filter: its bin above its row + 2^(rbits-1) in 16 bits,
+ * so a bin moves mod R L = 2^(16-rbits) by the cell's own wrap.
+ */
+#define SMALL_DIGITS 11u /* 7^11 < 2^31 */
+
+static uint32_t small_stored(const crpfb_config *cfg, const crpfb__grid_plan *pl, double c_abs,
+                             uint32_t *rbits)
+{
+    const double ratio = (double)cfg->samples_per_sub / cfg->sample_rate * pl->dc / pl->df;
+    uint32_t b = 0;
+    while ((1u << b) < pl->nf)
+        b++;
+    *rbits = 16 - b;
+    return (1u << b) == pl->nf && b >= 1 && b <= 13 && fabs(ratio - 0.5) <= 1e-9 &&
+           cfg->subs_per_block >= 2 && c_abs / pl->dc + 2 < (double)(1u << (*rbits - 1));
+}
+
+/* uint32 words of the digits: P (K - 1) steps of ceil(M / 11) */
+static uint64_t small_code_words(const crpfb_config *cfg)
+{
+    return (uint64_t)cfg->blocks * (cfg->subs_per_block - 1) *
+           ((cfg->filters + SMALL_DIGITS - 1) / SMALL_DIGITS);
+}
+
+/* the flag (0: stored, 1: drawn every window) and the lowest and highest
+ * row of every step (int16) */
+static uint64_t small_header_bytes(const crpfb_config *cfg)
+{
+    return 4u + (uint64_t)cfg->blocks * cfg->subs_per_block * 2u * 2u;
+}
+#endif
 
 crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl)
 {
@@ -85,11 +132,14 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
         (!(c_abs / pl->dc + 1 < CRPFB__GRID_INDEX_MAX) || !(f_abs / pl->df + 1 < CRPFB__GRID_INDEX_MAX) ||
          !((2 * c_abs / pl->dc + 2 + CRPFB__PM_BATCH) * pl->nf < 2147483648.0)))
         return CRPFB_E_GRID_STEP;
+#if CRPFB_GRID_SMALL
+    pl->stored = small_stored(cfg, pl, c_abs, &pl->rbits);
+#endif
     /* rows held at once: the prior's chirp range widened by 4 standard
-     * deviations of the random walk over the block (CRPFB_GRID_SMALL: 2;
-     * the rare wider spread is done in tiles), in whole batches */
-    spread = cfg->c_max - cfg->c_min +
-             (CRPFB_GRID_SMALL ? 4.0 : 8.0) * cfg->sigma_v * sqrt(K > 1 ? K - 1 : 0);
+     * deviations of the random walk over the block (CRPFB_GRID_SMALL: 2,
+     * stored: 1; the rare wider spread is done in tiles), in whole batches */
+    spread = cfg->c_max - cfg->c_min + (CRPFB_GRID_SMALL ? (pl->stored ? 2.0 : 4.0) : 8.0) *
+                                           cfg->sigma_v * sqrt(K > 1 ? K - 1 : 0);
     want = ceil(spread / pl->dc) + 2;
     reach = floor(2 * c_abs / pl->dc) + 2; /* never more than the states can reach */
     want = want < reach ? want : reach;
@@ -129,13 +179,28 @@ crpfb_status crpfb__grid_plan_make(const crpfb_config *cfg, crpfb__grid_plan *pl
          * batch's prior or normals, when it fits */
         pl->work_in_scratch =
             CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) <= (CRPFB__SCRATCH_ARRAYS - 2) * lanes_s;
-        /* f, c and the pending normal in 16 bits, the map, the FFT work
-         * unless it is in the scratch, the tables */
-        pl->bytes = 3 * rup64((uint64_t)pl->lanes * 2u) + rup64(rows * pl->nf * r) +
-                    (pl->work_in_scratch
-                         ? 0
-                         : rup64((uint64_t)CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) * r)) +
-                    rup64((uint64_t)CRPFB__PM_TABLE_REALS(cfg->samples_per_sub, pl->R) * r);
+        /* stored: the tables too, after the work, when both fit (made
+         * again every window, a small part of one map) */
+        pl->tab_in_scratch =
+            pl->stored && pl->work_in_scratch &&
+            CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) +
+                    CRPFB__PM_TABLE_REALS(cfg->samples_per_sub, pl->R) <=
+                (CRPFB__SCRATCH_ARRAYS - 2) * lanes_s;
+        /* f, c and the pending normal in 16 bits (stored: the header, and
+         * the cells and the moves, or those three arrays if larger), the
+         * map, the FFT work and the tables unless they are in the scratch */
+        pl->bytes = 3 * rup64((uint64_t)pl->lanes * 2u);
+        if (pl->stored) {
+            const uint64_t cells = rup64((uint64_t)pl->lanes * 2u) + rup64(small_code_words(cfg) * 4u);
+            pl->bytes = rup64(small_header_bytes(cfg)) + (cells > pl->bytes ? cells : pl->bytes);
+        }
+        pl->bytes += rup64(rows * pl->nf * r) +
+                     (pl->work_in_scratch
+                          ? 0
+                          : rup64((uint64_t)CRPFB__PM_WORK_REALS(cfg->samples_per_sub, pl->R) * r)) +
+                     (pl->tab_in_scratch
+                          ? 0
+                          : rup64((uint64_t)CRPFB__PM_TABLE_REALS(cfg->samples_per_sub, pl->R) * r));
     }
 #endif
     return CRPFB_OK;
@@ -150,18 +215,36 @@ static void grid_arrays_of(const crpfb_detector *det, grid_arrays *g)
     (void)crpfb__grid_plan_make(&det->cfg, &g->pl); /* valid: crpfb_init checked it */
 #if CRPFB_GRID_SMALL
     seg = CRPFB__RUP(g->pl.lanes * 2u);
-    g->f16 = (uint16_t *)(void *)base;
-    g->c16 = (int16_t *)(void *)(base + seg);
-    g->vn = (int16_t *)(void *)(base + 2 * seg);
-    base += 3 * seg;
+    g->flag = NULL;
+    g->span16 = NULL;
+    g->cell = NULL;
+    g->code = NULL;
+    if (g->pl.stored) {
+        const size_t cells = seg + CRPFB__RUP((size_t)small_code_words(&det->cfg) * 4u);
+        g->flag = (uint32_t *)(void *)base;
+        g->span16 = (int16_t *)(void *)(base + 4);
+        base += CRPFB__RUP((size_t)small_header_bytes(&det->cfg));
+        g->cell = (uint16_t *)(void *)base;
+        g->code = (uint32_t *)(void *)(base + seg);
+        /* drawn every window instead: the three arrays over the same bytes */
+        g->f16 = (uint16_t *)(void *)base;
+        g->c16 = (int16_t *)(void *)(base + seg);
+        g->vn = (int16_t *)(void *)(base + 2 * seg);
+        base += cells > 3 * seg ? cells : 3 * seg;
+    } else {
+        g->f16 = (uint16_t *)(void *)base;
+        g->c16 = (int16_t *)(void *)(base + seg);
+        g->vn = (int16_t *)(void *)(base + 2 * seg);
+        base += 3 * seg;
+    }
     g->map = (crpfb_real *)(void *)base;
     base += CRPFB__RUP((size_t)g->pl.rows * g->pl.nf * sizeof(crpfb_real));
-    g->work = NULL; /* (in the scratch: run_small places it) */
+    g->work = NULL; /* (in the scratch: small_scratch places it) */
     if (!g->pl.work_in_scratch) {
         g->work = (crpfb_real *)(void *)base;
         base += CRPFB__RUP(CRPFB__PM_WORK_REALS(det->cfg.samples_per_sub, g->pl.R) * sizeof(crpfb_real));
     }
-    g->tab = (crpfb_real *)(void *)base;
+    g->tab = g->pl.tab_in_scratch ? NULL : (crpfb_real *)(void *)base;
     g->f = g->c = NULL;
     g->v[0] = g->v[1] = g->v[2] = g->v[3] = NULL;
     g->idx = g->table = NULL;
@@ -262,6 +345,10 @@ static void look_up(const crpfb_detector *det, const uint32_t *restrict idx, siz
     }
 }
 
+#if CRPFB_GRID_SMALL
+static void small_store(const crpfb_detector *det, const grid_arrays *g);
+#endif
+
 static void grid_prepare(crpfb_detector *det)
 {
     const crpfb_config *cfg = &det->cfg;
@@ -270,6 +357,12 @@ static void grid_prepare(crpfb_detector *det)
     uint32_t p, k;
 #endif
     grid_arrays_of(det, &g);
+#if CRPFB_GRID_SMALL
+    if (g.pl.stored)
+        small_store(det, &g);
+    if (g.tab == NULL)
+        return; /* (the tables in the scratch: made every window) */
+#endif
     crpfb__powermap_tables(cfg->samples_per_sub, g.pl.R, det->ts, (crpfb_real)g.pl.dc, g.tab);
 #if CRPFB_GRID_TABLE
     for (p = 0; p < cfg->blocks; p++)
@@ -419,6 +512,260 @@ static CRPFB__NOINLINE void small_look_up(const uint16_t *restrict f16, const in
     }
 }
 
+static void small_units_of(const crpfb_detector *det, const crpfb__grid_plan *pl, small_units *u)
+{
+    u->s = pl->cshift;
+    u->nf = pl->nf;
+    u->inv_uc = (crpfb_real)((double)(1u << u->s) / pl->dc);
+    u->inv_uf = (crpfb_real)(65536.0 / det->cfg.sample_rate);
+    u->hp = (crpfb_real)(0.5 * (double)det->dT * (pl->dc / (double)(1u << u->s)) *
+                         (65536.0 / det->cfg.sample_rate));
+}
+
+/* The 16-bit cell of a state: its bin above its row + 2^(rbits-1). */
+static inline uint32_t small_cell(uint32_t f, int32_t c, uint32_t s, uint32_t nf, uint32_t rbits)
+{
+    return (small_bin(f, nf) << rbits) | (uint32_t)(small_row(c, s) + (int32_t)(1u << (rbits - 1)));
+}
+
+/* A move's digit from the cells before and after it, or 7 if it is none
+ * of the seven (small_stored). */
+static uint32_t small_digit(uint32_t a, uint32_t b, uint32_t rbits)
+{
+    const uint32_t rmask = (1u << rbits) - 1, nf = 1u << (16 - rbits), half = 1u << (rbits - 2);
+    const int32_t dr = (int32_t)(b & rmask) - (int32_t)(a & rmask);
+    uint32_t base, e;
+    if (dr < -1 || dr > 1)
+        return 7;
+    /* floor((r_a + r_b - 1) / 4) + half: as the decoder forms it */
+    base = ((2u * (a & rmask) + (uint32_t)(dr + 3)) >> 2) - 1u - half;
+    e = ((b >> rbits) - (a >> rbits) - base) & (nf - 1);
+    if (e > (dr == 0 ? 2u : 1u))
+        return 7;
+    return dr < 0 ? e : dr == 0 ? 2 + e : 5 + e;
+}
+
+/* The decoder's table: for the row's parity p and digit d, the cell's move
+ * less (r >> 1) bins (added by the decoder), mod 2^16. */
+static void small_moves(uint32_t rbits, uint32_t T[16])
+{
+    static const int8_t dr[7] = {-1, -1, 0, 0, 0, 1, 1}, e[7] = {0, 1, 0, 1, 2, 0, 1};
+    const int32_t half = (int32_t)(1u << (rbits - 2));
+    uint32_t p, d;
+    for (p = 0; p < 2; p++) {
+        for (d = 0; d < 8; d++) {
+            const int32_t i = d < 7 ? (int32_t)d : 2; /* (no digit 7) */
+            const int32_t db = (((int32_t)(2 * p) + dr[i] + 3) >> 2) - 1 - half + e[i];
+            T[8 * p + d] = ((uint32_t)db << rbits) + (uint32_t)dr[i];
+        }
+    }
+}
+
+/*
+ * The moves of every filter and step, at crpfb_init: block by block, the
+ * lanes of the scratch at a time through all K steps (the generator is
+ * counter-based: the same numbers as step by step), the 16-bit recurrences
+ * of small_advance, each move's digit against its cells. A move none of the
+ * seven sets the flag: the grid draws every window instead.
+ */
+static void small_store(const crpfb_detector *det, const grid_arrays *g)
+{
+    const uint32_t M = det->cfg.filters, K = det->cfg.subs_per_block, B = (uint32_t)det->lanes;
+    const uint32_t W = (M + SMALL_DIGITS - 1) / SMALL_DIGITS, rb = g->pl.rbits;
+    const int32_t rlim = (int32_t)(1u << (rb - 1)) - 2;
+    crpfb_real *a0 = det->scratch, *a1 = det->scratch + B;
+    uint16_t *f16 = (uint16_t *)(void *)(det->scratch + 2 * B), *prev = f16 + B;
+    int16_t *c16 = (int16_t *)(void *)(prev + B), *vn = c16 + B;
+    small_units u;
+    uint32_t p, j0, j, k, ok = 1;
+    small_units_of(det, &g->pl, &u);
+    memset(g->code, 0, (size_t)small_code_words(&det->cfg) * 4u);
+    for (p = 0; p < det->cfg.blocks; p++) {
+        int16_t *span = g->span16 + (size_t)2 * p * K;
+        for (k = 0; k < K; k++) {
+            span[2 * k] = INT16_MAX;
+            span[2 * k + 1] = INT16_MIN;
+        }
+        for (j0 = 0; j0 < M; j0 += B) {
+            crpfb__lanes ln;
+            int32_t lo, hi;
+            ln.m0 = j0;
+            ln.dm = 1;
+            ln.i0 = 0;
+            ln.di = 0;
+            ln.count = M - j0 < B ? M - j0 : B;
+            for (k = 0; k < K; k++) {
+                uint32_t *code = g->code + ((size_t)p * (K - 1) + (k > 0 ? k - 1 : 0)) * W;
+                lo = INT32_MAX;
+                hi = INT32_MIN;
+                if (k == 0) {
+                    crpfb__prior_draw(det, p, &ln, a0, a1);
+                    small_set(&u, a0, a1, ln.count, f16, c16, &lo, &hi);
+                } else if (((k - 1) & 1u) == 0) {
+                    crpfb__normals2(det, p, (k - 1) >> 2, ((k - 1) >> 1) & 1u, &ln, a0, a1);
+                    small_step(&u, a0, a1, vn, ln.count, f16, c16, &lo, &hi);
+                } else {
+                    small_step(&u, NULL, NULL, vn, ln.count, f16, c16, &lo, &hi);
+                }
+                ok &= lo >= -rlim && hi <= rlim;
+                span[2 * k] = (int16_t)(lo < span[2 * k] ? (lo < -rlim ? -rlim : lo) : span[2 * k]);
+                span[2 * k + 1] =
+                    (int16_t)(hi > span[2 * k + 1] ? (hi > rlim ? rlim : hi) : span[2 * k + 1]);
+                for (j = 0; j < ln.count; j++) {
+                    const uint32_t m = j0 + j;
+                    const uint32_t cell = small_cell(f16[j], c16[j], u.s, u.nf, rb) & 0xFFFFu;
+                    if (k > 0) {
+                        const uint32_t d = small_digit(prev[j], cell, rb);
+                        static const uint32_t pow7[SMALL_DIGITS] = {
+                            1u, 7u, 49u, 343u, 2401u, 16807u, 117649u, 823543u, 5764801u,
+                            40353607u, 282475249u};
+                        ok &= d < 7;
+                        code[m / SMALL_DIGITS] += (d < 7 ? d : 0) * pow7[m % SMALL_DIGITS];
+                    }
+                    prev[j] = (uint16_t)cell;
+                }
+            }
+        }
+    }
+    *g->flag = ok ? 0 : 1;
+}
+
+/* The scratch during a window (B lanes an array): two arrays of the
+ * prior, then the FFT work and the tables where the plan puts them. */
+static void small_scratch(const crpfb_detector *det, grid_arrays *g, crpfb_real *scratch)
+{
+    const size_t B = det->lanes;
+    if (g->pl.work_in_scratch)
+        g->work = scratch + 2 * B;
+    if (g->pl.tab_in_scratch) {
+        g->tab = scratch + 2 * B + CRPFB__PM_WORK_REALS(det->cfg.samples_per_sub, g->pl.R);
+        crpfb__powermap_tables(det->cfg.samples_per_sub, g->pl.R, det->ts, (crpfb_real)g->pl.dc, g->tab);
+    }
+}
+
+/* One step's moves (one digit a filter) and the look-up of the first tile:
+ * cost += E - map at every cell whose row field lies in [base, base +
+ * nrows). Out of line: the loop keeps its constants in registers. */
+static CRPFB__NOINLINE void small_move(const uint32_t *restrict code, uint32_t M,
+                                       const uint32_t *restrict T, uint32_t rb,
+                                       uint16_t *restrict cell, const crpfb_real *restrict map,
+                                       uint32_t base, uint32_t nrows, uint32_t R, uint32_t L,
+                                       crpfb_real E, crpfb_real *restrict cost)
+{
+    const uint32_t rmask = (1u << rb) - 1, meven = rmask & ~1u;
+    uint32_t j = 0;
+#if CRPFB__PM_BATCH == 1
+    (void)R;
+    (void)L;
+#endif
+    while (j < M) {
+        uint32_t w = *code++, n = M - j < SMALL_DIGITS ? M - j : SMALL_DIGITS;
+        for (; n > 0; n--, j++) {
+            const uint32_t q = (uint32_t)(((uint64_t)w * 2454267027u) >> 34); /* w / 7 (w < 2^31) */
+            const uint32_t d = w - 7u * q;
+            uint32_t s = cell[j], t;
+            w = q;
+            s = (s + ((s & meven) << (rb - 1)) + T[((s & 1u) << 3) | d]) & 0xFFFFu;
+            cell[j] = (uint16_t)s;
+            t = (s & rmask) - base;
+            if (t < nrows) {
+#if CRPFB__PM_BATCH == 1
+                cost[j] += E - map[(size_t)(t << (16 - rb)) + (s >> rb)];
+#else
+                cost[j] += E - map[crpfb__powermap_at(t, s >> rb, R, L)];
+#endif
+            }
+        }
+    }
+}
+
+/* The look-up of a further tile on the cells (small_move's, no move). */
+static CRPFB__NOINLINE void small_cell_look_up(const uint16_t *restrict cell, uint32_t M, uint32_t rb,
+                                               const crpfb_real *restrict map, uint32_t base,
+                                               uint32_t nrows, uint32_t R, uint32_t L, crpfb_real E,
+                                               crpfb_real *restrict cost)
+{
+    const uint32_t rmask = (1u << rb) - 1;
+    uint32_t j;
+#if CRPFB__PM_BATCH == 1
+    (void)R;
+    (void)L;
+#endif
+    for (j = 0; j < M; j++) {
+        const uint32_t s = cell[j], t = (s & rmask) - base;
+        if (t < nrows) {
+#if CRPFB__PM_BATCH == 1
+            cost[j] += E - map[(size_t)(t << (16 - rb)) + (s >> rb)];
+#else
+            cost[j] += E - map[crpfb__powermap_at(t, s >> rb, R, L)];
+#endif
+        }
+    }
+}
+
+/* The prior's cells of block p, batch by batch, and the look-up of the
+ * first tile (small_move's for step 0). */
+static void small_prior(const crpfb_detector *det, const grid_arrays *g, const small_units *u,
+                        uint32_t p, crpfb_real *a0, crpfb_real *a1, uint32_t base, uint32_t nrows,
+                        crpfb_real E, crpfb_real *cost)
+{
+    const uint32_t M = det->cfg.filters, B = (uint32_t)det->lanes, rb = g->pl.rbits;
+    const uint32_t rmask = (1u << rb) - 1;
+    uint32_t j0, j;
+    for (j0 = 0; j0 < M; j0 += B) {
+        crpfb__lanes ln;
+        ln.m0 = j0;
+        ln.dm = 1;
+        ln.i0 = 0;
+        ln.di = 0;
+        ln.count = M - j0 < B ? M - j0 : B;
+        crpfb__prior_draw(det, p, &ln, a0, a1);
+        for (j = 0; j < ln.count; j++) {
+            /* small_set's rounding */
+            const int32_t c = (int32_t)crpfb__round(a1[j] * u->inv_uc);
+            const uint32_t f = (uint32_t)(int32_t)crpfb__round(a0[j] * u->inv_uf) & 0xFFFFu;
+            const uint32_t s = small_cell(f, (int16_t)c, u->s, u->nf, rb) & 0xFFFFu;
+            const uint32_t t = (s & rmask) - base;
+            g->cell[j0 + j] = (uint16_t)s;
+            if (t < nrows)
+                cost[j0 + j] += E - g->map[crpfb__powermap_at(t, s >> rb, g->pl.R, det->cfg.samples_per_sub)];
+        }
+    }
+}
+
+/* A window on the stored moves: per step the map of its rows (the stored
+ * span) in tiles, the moves and first tile's look-up in one pass. */
+static void run_stored(const crpfb__run *r, const grid_arrays *g, const small_units *u,
+                       crpfb_real *cost)
+{
+    const crpfb_detector *det = r->det;
+    const uint32_t L = det->cfg.samples_per_sub, K = det->cfg.subs_per_block, M = det->cfg.filters;
+    const uint32_t W = (M + SMALL_DIGITS - 1) / SMALL_DIGITS, rb = g->pl.rbits;
+    const uint32_t roff = 1u << (rb - 1);
+    const int16_t *span = g->span16 + (size_t)2 * r->p * K;
+    crpfb_real *a0 = r->scratch, *a1 = r->scratch + det->lanes;
+    uint32_t T[16], k;
+    small_moves(rb, T);
+    for (k = 0; k < K; k++) {
+        const int32_t lo = span[2 * k], hi = span[2 * k + 1];
+        int32_t j0;
+        for (j0 = lo; j0 <= hi; j0 += (int32_t)g->pl.rows) {
+            const uint32_t left = (uint32_t)(hi - j0 + 1);
+            const uint32_t nrows = left < g->pl.rows ? left : g->pl.rows;
+            const uint32_t base = (uint32_t)(j0 + (int32_t)roff);
+            det->kernels->powermap(r->z + (size_t)2 * k * L, L, g->pl.R, det->ts,
+                                   (crpfb_real)g->pl.dc, j0, nrows, g->tab, g->map, g->work);
+            if (j0 != lo)
+                small_cell_look_up(g->cell, M, rb, g->map, base, nrows, g->pl.R, L, r->energy[k], cost);
+            else if (k == 0)
+                small_prior(det, g, u, r->p, a0, a1, base, nrows, r->energy[k], cost);
+            else
+                small_move(g->code + ((size_t)r->p * (K - 1) + k - 1) * W, M, T, rb, g->cell, g->map,
+                           base, nrows, g->pl.R, L, r->energy[k], cost);
+        }
+    }
+}
+
 static void run_small(const crpfb__run *r, crpfb_real *cost)
 {
     const crpfb_detector *det = r->det;
@@ -431,16 +778,14 @@ static void run_small(const crpfb__run *r, crpfb_real *cost)
     uint32_t k;
 
     grid_arrays_of(det, &g);
-    if (g.pl.work_in_scratch)
-        g.work = r->scratch + 2 * B;
-    u.s = g.pl.cshift;
-    u.nf = g.pl.nf;
-    u.inv_uc = (crpfb_real)((double)(1u << u.s) / g.pl.dc);
-    u.inv_uf = (crpfb_real)(65536.0 / det->cfg.sample_rate);
-    u.hp = (crpfb_real)(0.5 * (double)det->dT * (g.pl.dc / (double)(1u << u.s)) *
-                        (65536.0 / det->cfg.sample_rate));
+    small_scratch(det, &g, r->scratch);
+    small_units_of(det, &g.pl, &u);
     for (j = 0; j < M; j++)
         cost[j] = 0;
+    if (g.pl.stored && *g.flag == 0) {
+        run_stored(r, &g, &u, cost);
+        return;
+    }
     for (k = 0; k < K; k++) {
         int32_t lo, hi, j0;
         small_advance(det, &g, &u, r->p, k, a0, a1, &lo, &hi);

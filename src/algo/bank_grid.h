@@ -6,7 +6,8 @@
 
 /* CRPFB_GRID_TABLE (crpfb_config.h): the grid index of every filter and
  * step stored once at crpfb_init, or drawn again every window.
- * CRPFB_GRID_SMALL: drawn every window into 16-bit states. */
+ * CRPFB_GRID_SMALL: each step's move stored once at crpfb_init in a base-7
+ * digit per filter (stored), else drawn every window into 16-bit states. */
 
 /* What a configuration's grid evaluation needs. */
 typedef struct crpfb__grid_plan {
@@ -19,8 +20,10 @@ typedef struct crpfb__grid_plan {
     uint64_t bytes; /* workspace bytes of the grid's arrays */
     /* CRPFB_GRID_SMALL: f in units of fs / 2^16 (it wraps with the map's
      * period), c in units of dc / 2^cshift; the FFT work in the bank's
-     * scratch when it fits there (work_in_scratch) */
-    uint32_t cshift, work_in_scratch;
+     * scratch when it fits there (work_in_scratch); stored: the moves
+     * stored (rbits: the row's field in the 16-bit cell, the bin above it),
+     * the FFT tables in the scratch too when they fit (tab_in_scratch) */
+    uint32_t cshift, work_in_scratch, stored, rbits, tab_in_scratch;
 } crpfb__grid_plan;
 
 /*
