@@ -556,7 +556,7 @@ static void small_moves(uint32_t rbits, uint32_t T[16])
         for (d = 0; d < 8; d++) {
             const int32_t i = d < 7 ? (int32_t)d : 2; /* (no digit 7) */
             const int32_t db = (((int32_t)(2 * p) + dr[i] + 3) >> 2) - 1 - half + e[i];
-            T[8 * p + d] = ((uint32_t)db << rbits) + (uint32_t)dr[i];
+            T[2 * d + p] = ((uint32_t)db << rbits) + (uint32_t)dr[i];
         }
     }
 }
@@ -643,40 +643,102 @@ static void small_scratch(const crpfb_detector *det, grid_arrays *g, crpfb_real 
     }
 }
 
-/* One step's moves (one digit a filter) and the look-up of the first tile:
- * cost += E - map at every cell whose row field lies in [base, base +
- * nrows). Out of line: the loop keeps its constants in registers. */
-static CRPFB__NOINLINE void small_move(const uint32_t *restrict code, uint32_t M,
-                                       const uint32_t *restrict T, uint32_t rb,
-                                       uint16_t *restrict cell, const crpfb_real *restrict map,
-                                       uint32_t base, uint32_t nrows, uint32_t R, uint32_t L,
-                                       crpfb_real E, crpfb_real *restrict cost)
+/* One filter's move by digit d and the look-up of the first tile: cost +=
+ * E - map at the cell when its row field lies in [base, base + nrows). */
+#if defined(__GNUC__)
+#define SMALL_INLINE static inline __attribute__((always_inline))
+#else
+#define SMALL_INLINE static inline
+#endif
+SMALL_INLINE void small_move1(uint32_t d, const uint32_t *restrict T, uint32_t rb,
+                              uint16_t *restrict cell, const crpfb_real *restrict map, uint32_t base,
+                              uint32_t nrows, int all, uint32_t R, uint32_t L, crpfb_real E,
+                              crpfb_real *restrict cost)
 {
-    const uint32_t rmask = (1u << rb) - 1, meven = rmask & ~1u;
-    uint32_t j = 0;
+    const uint32_t rmask = (1u << rb) - 1;
+    uint32_t s = *cell, t;
+    s = (s + ((s & (rmask & ~1u)) << (rb - 1)) + T[(d << 1) | (s & 1u)]) & 0xFFFFu;
+    *cell = (uint16_t)s;
+    t = (s & rmask) - base;
 #if CRPFB__PM_BATCH == 1
     (void)R;
     (void)L;
-#endif
-    while (j < M) {
-        uint32_t w = *code++, n = M - j < SMALL_DIGITS ? M - j : SMALL_DIGITS;
-        for (; n > 0; n--, j++) {
-            const uint32_t q = (uint32_t)(((uint64_t)w * 2454267027u) >> 34); /* w / 7 (w < 2^31) */
-            const uint32_t d = w - 7u * q;
-            uint32_t s = cell[j], t;
-            w = q;
-            s = (s + ((s & meven) << (rb - 1)) + T[((s & 1u) << 3) | d]) & 0xFFFFu;
-            cell[j] = (uint16_t)s;
-            t = (s & rmask) - base;
-            if (t < nrows) {
-#if CRPFB__PM_BATCH == 1
-                cost[j] += E - map[(size_t)(t << (16 - rb)) + (s >> rb)];
+    if (all || t < nrows)
+        *cost += E - map[(size_t)(t << (16 - rb)) + (s >> rb)];
 #else
-                cost[j] += E - map[crpfb__powermap_at(t, s >> rb, R, L)];
+    if (all || t < nrows)
+        *cost += E - map[crpfb__powermap_at(t, s >> rb, R, L)];
 #endif
-            }
+}
+
+/* One step's moves, eleven digits a word (q = w / 7 exactly for w < 2^31). */
+SMALL_INLINE void small_move_body(const uint32_t *restrict code, uint32_t M,
+                                  const uint32_t *restrict T, uint32_t rb, uint16_t *restrict cell,
+                                  const crpfb_real *restrict map, uint32_t base, uint32_t nrows,
+                                  int all, uint32_t R, uint32_t L, crpfb_real E,
+                                  crpfb_real *restrict cost)
+{
+    const uint32_t full = M / SMALL_DIGITS;
+    uint32_t i, n, w;
+    for (i = 0; i < full; i++) {
+        w = code[i];
+        for (n = 0; n < SMALL_DIGITS; n++) {
+            const uint32_t q = (uint32_t)(((uint64_t)w * 2454267027u) >> 34);
+            small_move1(w - 7u * q, T, rb, cell + n, map, base, nrows, all, R, L, E, cost + n);
+            w = q;
         }
+        cell += SMALL_DIGITS;
+        cost += SMALL_DIGITS;
     }
+    w = code[full];
+    for (n = 0; n < M - full * SMALL_DIGITS; n++) {
+        const uint32_t q = (uint32_t)(((uint64_t)w * 2454267027u) >> 34);
+        small_move1(w - 7u * q, T, rb, cell + n, map, base, nrows, all, R, L, E, cost + n);
+        w = q;
+    }
+}
+
+/* Out of line: the loop keeps its constants in registers; R L = 128 (rb =
+ * 9, the paper's sim2) with constant shifts, and without the row test when
+ * the map holds the whole step (the common case). */
+static CRPFB__NOINLINE void small_move_128(const uint32_t *restrict code, uint32_t M,
+                                           const uint32_t *restrict T, uint16_t *restrict cell,
+                                           const crpfb_real *restrict map, uint32_t base,
+                                           uint32_t nrows, uint32_t R, uint32_t L, crpfb_real E,
+                                           crpfb_real *restrict cost)
+{
+    small_move_body(code, M, T, 9, cell, map, base, nrows, 0, R, L, E, cost);
+}
+
+static CRPFB__NOINLINE void small_move_128_all(const uint32_t *restrict code, uint32_t M,
+                                               const uint32_t *restrict T, uint16_t *restrict cell,
+                                               const crpfb_real *restrict map, uint32_t base,
+                                               uint32_t R, uint32_t L, crpfb_real E,
+                                               crpfb_real *restrict cost)
+{
+    small_move_body(code, M, T, 9, cell, map, base, 0, 1, R, L, E, cost);
+}
+
+static CRPFB__NOINLINE void small_move_any(const uint32_t *restrict code, uint32_t M,
+                                           const uint32_t *restrict T, uint32_t rb,
+                                           uint16_t *restrict cell, const crpfb_real *restrict map,
+                                           uint32_t base, uint32_t nrows, uint32_t R, uint32_t L,
+                                           crpfb_real E, crpfb_real *restrict cost)
+{
+    small_move_body(code, M, T, rb, cell, map, base, nrows, 0, R, L, E, cost);
+}
+
+static void small_move(const uint32_t *restrict code, uint32_t M, const uint32_t *restrict T,
+                       uint32_t rb, uint16_t *restrict cell, const crpfb_real *restrict map,
+                       uint32_t base, uint32_t nrows, int all, uint32_t R, uint32_t L, crpfb_real E,
+                       crpfb_real *restrict cost)
+{
+    if (rb == 9 && all)
+        small_move_128_all(code, M, T, cell, map, base, R, L, E, cost);
+    else if (rb == 9)
+        small_move_128(code, M, T, cell, map, base, nrows, R, L, E, cost);
+    else
+        small_move_any(code, M, T, rb, cell, map, base, nrows, R, L, E, cost);
 }
 
 /* The look-up of a further tile on the cells (small_move's, no move). */
@@ -761,7 +823,7 @@ static void run_stored(const crpfb__run *r, const grid_arrays *g, const small_un
                 small_prior(det, g, u, r->p, a0, a1, base, nrows, r->energy[k], cost);
             else
                 small_move(g->code + ((size_t)r->p * (K - 1) + k - 1) * W, M, T, rb, g->cell, g->map,
-                           base, nrows, g->pl.R, L, r->energy[k], cost);
+                           base, nrows, left <= g->pl.rows, g->pl.R, L, r->energy[k], cost);
         }
     }
 }
