@@ -223,6 +223,14 @@ static void test_grid_costs_in_tiles(void **state)
     cfg.sigma_v = 10.0;
     cfg.grid.dc = 8.0;
     check_grid_costs(&cfg, 4.0, 8.0);
+    /* the moves stored (the derived steps): the map holds the prior's range
+     * plus 1 sigma, 6 rows for c in +-40, and the steps from the tenth span 7
+     * (their second tile on the cells alone) */
+    crpfb_config_sim2(&cfg);
+    cfg.evaluation = CRPFB_EVAL_GRID;
+    cfg.c_min = -40.0;
+    cfg.c_max = 40.0;
+    check_grid_costs(&cfg, 4.0, 32.0);
 #else
     cfg.grid.dc = 0.25; /* about 1,600 chirp rows: more than the map holds at once */
     check_grid_costs(&cfg, 4.0, 0.25);

@@ -3,11 +3,15 @@
  * nothing else (crpfb_workspace.h, docs/grid.md "Memory"): the filters'
  * states and four steps of normals, one step's map indices, the map of the
  * rows held at once, the FFT work and tables, and with CRPFB_GRID_TABLE the
- * map indices and chirp rows of every step; with CRPFB_GRID_SMALL the
- * 16-bit f, c and pending normal, the map of the rows of the prior's chirp
- * range plus 2 standard deviations of the walk, the FFT work unless the
- * bank's scratch holds it (beside two of its arrays), and the tables. The reference adds them up
- * here from the grid's rules (docs/grid.md), independently of the library.
+ * map indices and chirp rows of every step; with CRPFB_GRID_SMALL and the
+ * moves stored (R L a power of two, the derived chirp step, K >= 2: every
+ * case here) a header (a flag, the rows of every step in int16), the 16-bit
+ * cells and the moves (11 base-7 digits to a uint32 a step, or the 16-bit
+ * f, c and pending normal if those are larger), the map of the rows of the
+ * prior's chirp range plus 1 standard deviation of the walk, the FFT work
+ * and tables unless the bank's scratch holds them (beside two of its
+ * arrays). The reference adds them up here from the grid's rules
+ * (docs/grid.md), independently of the library.
  */
 #include "test_common.h"
 
@@ -43,7 +47,7 @@ static size_t grid_bytes(const crpfb_config *cfg)
     const size_t lanes = CRPFB__PAD(cfg->filters), r = sizeof(crpfb_real);
     const double dc = cfg->sample_rate * cfg->sample_rate / (2.0 * R * L * L);
     const double cmax = fmax(fabs(cfg->c_min), fabs(cfg->c_max)) + K * 5.77 * cfg->sigma_v;
-    const double sd = CRPFB_GRID_SMALL ? 4.0 : 8.0;
+    const double sd = CRPFB_GRID_SMALL ? 2.0 : 8.0;
     double want = ceil((cfg->c_max - cfg->c_min + sd * cfg->sigma_v * sqrt((double)K - 1)) / dc) + 2;
     const size_t work = 2 * L * R * BATCH + 2 * R * BATCH + 2 * L;
     size_t scratch_lanes = cfg->filters < CRPFB_CHUNK ? cfg->filters : CRPFB_CHUNK;
@@ -54,9 +58,13 @@ static size_t grid_bytes(const crpfb_config *cfg)
     rows = (rows + BATCH - 1) / BATCH * BATCH;
     rows = rows > 1024 ? 1024 : rows;
     scratch_lanes = (scratch_lanes + CRPFB_LANES - 1) / CRPFB_LANES * CRPFB_LANES;
-    if (CRPFB_GRID_SMALL)
-        return 3 * rup(lanes * 2) + rup(rows * nf * r) +
-               (work <= 12 * scratch_lanes ? 0 : rup(work * r)) + rup((2 * L * R * BATCH + 3 * L) * r);
+    if (CRPFB_GRID_SMALL) {
+        const size_t tab = 2 * L * R * BATCH + 3 * L, P = cfg->blocks, M = cfg->filters;
+        const size_t cells = rup(lanes * 2) + rup(P * (K - 1) * ((M + 10) / 11) * 4);
+        return rup(4 + P * K * 4) + (cells > 3 * rup(lanes * 2) ? cells : 3 * rup(lanes * 2)) +
+               rup(rows * nf * r) + (work <= 12 * scratch_lanes ? 0 : rup(work * r)) +
+               (work <= 12 * scratch_lanes && work + tab <= 12 * scratch_lanes ? 0 : rup(tab * r));
+    }
     bytes = 7 * rup(lanes * r) + rup(rows * nf * r) +
             rup((2 * L * R * BATCH + 2 * R * BATCH + 2 * L) * r) /* FFT work */ +
             rup((2 * L * R * BATCH + 3 * L) * r) /* FFT tables */;
