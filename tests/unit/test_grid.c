@@ -231,6 +231,13 @@ static void test_grid_costs_in_tiles(void **state)
     cfg.c_min = -40.0;
     cfg.c_max = 40.0;
     check_grid_costs(&cfg, 4.0, 32.0);
+    /* a walk whose steps move the row by more than one (sigma_v = 20 Hz/s
+     * against dc = 32): the plan stores the moves, crpfb_init finds some the
+     * digits cannot hold, and the trajectories are drawn every window */
+    cfg.c_min = -120.0;
+    cfg.c_max = 120.0;
+    cfg.sigma_v = 20.0;
+    check_grid_costs(&cfg, 4.0, 32.0);
 #else
     cfg.grid.dc = 0.25; /* about 1,600 chirp rows: more than the map holds at once */
     check_grid_costs(&cfg, 4.0, 0.25);
