@@ -42,7 +42,7 @@ project(crpfb
 
 option(CRPFB_DOUBLE "Real type double instead of float" OFF)
 option(CRPFB_OPENMP "Split the filter bank across host threads (OpenMP)" ON)
-option(CRPFB_GRID_SMALL "Grid evaluation in little memory (16-bit states, docs/grid.md)" OFF)
+option(CRPFB_GRID_SMALL "Grid evaluation in little memory (16-bit states, moves stored at init, docs/grid.md)" OFF)
 # gcc -Wstack-usage limit for src/ in bytes, as the Makefile's STACK_LIMIT
 # (1024 on the host; the firmware build holds frames to 512). 0: off, e.g.
 # for sanitizer builds, whose instrumented frames are larger.
