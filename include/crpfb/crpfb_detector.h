@@ -248,9 +248,12 @@ void crpfb_config_default(crpfb_config *cfg);
 void crpfb_config_beyond_paper(crpfb_config *cfg);
 /* The library's best detector for each geometry, needing no noise model:
  * simN behind the adaptive front end (front_end.adaptive), with the
- * follow-up (three span levels, the whole block, the bank's Psi). Table
- * entries for Gaussian and CGG(0.5) noise (crpfb_threshold_lookup); the
- * Gaussian entry holds in the other noises too (docs/results/noise/). */
+ * follow-up (three span levels, the whole block, the bank's Psi).
+ * crpfb_threshold_lookup answers it from the entry made on the shape
+ * family, which holds across noises (docs/results/noise/). Scale-free: set
+ * front_end.known_power where the noise power is known (a stream's floor,
+ * as crpfb-detect does), which gains in Gaussian noise and has entries of
+ * its own. */
 void crpfb_config_best_sim1(crpfb_config *cfg);
 void crpfb_config_best_sim2(crpfb_config *cfg);
 void crpfb_config_best_sim3(crpfb_config *cfg);

@@ -153,7 +153,8 @@ enum {
  * For a configuration with the adaptive front end (front_end.adaptive, made
  * for noise nobody described) noise_shape is not used: the answer is its
  * entry made on the shape family (noise_shape CRPFB_NOISE_MIX,
- * crpfb_noise_cgg_mix; docs/noise.md).
+ * crpfb_noise_cgg_mix; docs/noise.md); with front_end.known_power, the
+ * family's entry made at unit power and told it (best-simN/mix-known).
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_PFA,
  * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg, shape and this build's real
  * type -- crpfb_threshold_find --, or no empirical value for this pfa),

@@ -20,7 +20,7 @@
 #include "crpfb/crpfb_threshold.h"
 #include "stats/threshold_table.h"
 
-const crpfb_threshold_entry crpfb__threshold_table[22] = {
+const crpfb_threshold_entry crpfb__threshold_table[25] = {
     /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
     {"sim1/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
@@ -435,6 +435,66 @@ const crpfb_threshold_entry crpfb__threshold_table[22] = {
      {0x1.bc925cp+6f, 0x1.e9272p+6f, NAN, NAN, NAN},
      8,
      {0x1.3c921p+6f, 0x1.6caecp+6f, 0x1.470fcap+6f, 0x1.c14a8ap+6f, 0x1.37639ep+6f, 0x1.694ccep+6f, 0x1.6798f6p+6f, 0x1.a29716p+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim1/mix-known --frag-dir DIR --log LOG */
+    {"best-sim1/mix-known",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1, .front_end.known_power = 1,
+      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
+     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
+     /* mu 58.25468 sigma 8.108985 xi -0.105931 nll 1441927.866 */
+     0x1.d20994p+5f, 0x1.037ccep+3f, -0x1.b1e4cp-4f, 0x1.60087ddaa3244p+20,
+     {{0x1.92d18f95cc819p-13, 0x1.d41df21c1cbc6p-16, -0x1.6c1b51b3795d4p-19}, {0x1.d41df21c1cbc6p-16, 0x1.8b33101dc372dp-14, -0x1.3fa1335586362p-19}, {-0x1.6c1b51b3795d4p-19, -0x1.3fa1335586362p-19, 0x1.0b8a4773431bp-21}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 87.78114 97.97676 105.9493 112.195 117.0887 */
+     {0x1.5f1fe2p+6f, 0x1.87e834p+6f, 0x1.a7cc18p+6f, 0x1.c0c7a8p+6f, 0x1.d45adp+6f},
+     /* empirical: 87.84479 100.1634 nan nan nan */
+     {0x1.5f611p+6f, 0x1.90a754p+6f, NAN, NAN, NAN},
+     8,
+     {0x1.c77746p+5f, 0x1.d6eab8p+5f, 0x1.f7478p+5f, 0x1.162f3p+6f, 0x1.18ea7ap+6f, 0x1.10ee34p+6f, 0x1.e141a6p+5f, 0x1.5971ccp+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim2/mix-known --frag-dir DIR --log LOG */
+    {"best-sim2/mix-known",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
+      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0,
+      .front_end.adaptive = 1, .front_end.known_power = 1,
+      .followup = {.candidates = 6, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0, .keep = 1}},
+     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
+     /* mu 97.71577 sigma 10.49043 xi -0.1290608 nll 1538223.918 */
+     0x1.86dcf4p+6f, 0x1.4fb194p+3f, -0x1.085106p-3f, 0x1.778afeafee3ccp+20,
+     {{0x1.41394d46d4606p-12, 0x1.0771b0c3b1d38p-15, -0x1.0ed141ad06a7ep-20}, {0x1.0771b0c3b1d38p-15, 0x1.3b295560d106p-13, -0x1.083c855e2945cp-19}, {-0x1.0ed141ad06a7ep-20, -0x1.083c855e2945cp-19, 0x1.a4a7b8eed2504p-25}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 134.1077 145.6679 154.2382 160.6038 165.3328 */
+     {0x1.0c372p+7f, 0x1.2355f8p+7f, 0x1.3479fp+7f, 0x1.413526p+7f, 0x1.4aaa6ap+7f},
+     /* empirical: 133.4584 146.4616 nan nan nan */
+     {0x1.0aeaaep+7f, 0x1.24ec5cp+7f, NAN, NAN, NAN},
+     8,
+     {0x1.85b942p+6f, 0x1.bc2f26p+6f, 0x1.98af1ep+6f, 0x1.ee5e58p+6f, 0x1.6bd84cp+6f, 0x1.ced2b4p+6f, 0x1.72adp+6f, 0x1.e414fcp+6f}},
+    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim3/mix-known --frag-dir DIR --log LOG */
+    {"best-sim3/mix-known",
+     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
+      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
+      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
+      .seed = 1u,
+      .front_end.adaptive = 1, .front_end.known_power = 1,
+      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
+     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
+     /* mu 79.41 sigma 9.923306 xi -0.1506418 nll 1511009.285 */
+     0x1.3da3d6p+6f, 0x1.3d8bbap+3f, -0x1.3483aep-3f, 0x1.70e6148fa3eb2p+20,
+     {{0x1.1f799b83aee12p-12, 0x1.75d4fb3375d05p-16, -0x1.24b951465f15cp-20}, {0x1.75d4fb3375d05p-16, 0x1.17fb57c2fde63p-13, -0x1.1fa97e459d188p-19}, {-0x1.24b951465f15cp-20, -0x1.1fa97e459d188p-19, 0x1.edd4c22fb0623p-25}},
+     5,
+     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
+     /* GEV: 112.3411 122.0124 128.8342 133.6556 137.0638 */
+     {0x1.c15d44p+6f, 0x1.e80ca6p+6f, 0x1.01ab22p+7f, 0x1.0b4faap+7f, 0x1.1220a4p+7f},
+     /* empirical: 111.6557 122.8182 nan nan nan */
+     {0x1.be9f66p+6f, 0x1.eb45dp+6f, NAN, NAN, NAN},
+     8,
+     {0x1.410c64p+6f, 0x1.7df08cp+6f, 0x1.470fcap+6f, 0x1.c14a8ap+6f, 0x1.37639ep+6f, 0x1.7d9ed8p+6f, 0x1.526b36p+6f, 0x1.a29716p+6f}},
 };
 
-const size_t crpfb__threshold_table_n = 22;
+const size_t crpfb__threshold_table_n = 25;

@@ -6,7 +6,9 @@ family's entry, as the tools take it). "Told" is crpfb.Config.best("sim2")
 with the adaptive front end replaced by the fixed shape of the noise (0, the
 linear front end, for the Gaussian; 0.5, the phase, for CGG(0.5), heavier
 tails and impulses), the rest of the preset unchanged. The same windows for
-both detectors.
+both detectors. "Known" is the adaptive preset told the noise power
+(front_end_known_power=1, power 1: what a stream's floor tells it), at its
+own thresholds and at its own table entry.
 
     python3 tools/research/adaptive_gap.py --h0 30000 --signals 1000
 
@@ -48,9 +50,12 @@ def metrics(det, rng, nz, count, snr=None, batch=500):
 
 def run(noises, h0, signals, snrs, log=print):
     rows = []
-    table = crpfb.threshold_lookup(crpfb.Config.best("sim2"), PFA, 1.0, method="auto")
+    table = {"adaptive": crpfb.threshold_lookup(crpfb.Config.best("sim2"), PFA, 1.0, method="auto"),
+             "known": crpfb.threshold_lookup(crpfb.Config.best("sim2", front_end_known_power=1),
+                                             PFA, 1.0, method="auto")}
     for nz in noises:
         cfgs = {"adaptive": crpfb.Config.best("sim2"),
+                "known": crpfb.Config.best("sim2", front_end_known_power=1),
                 "told": crpfb.Config.best("sim2", front_end_adaptive=0,
                                           front_end_shape=TOLD[nz])}
         res = {}
@@ -63,13 +68,13 @@ def run(noises, h0, signals, snrs, log=print):
             chk = metrics(det, np.random.default_rng([seed, 2]), nz, h0)
             thr = float(np.quantile(cal, 1 - PFA))
             r = dict(threshold=thr, pfa=float(np.mean(chk > thr)), pd={}, pd_table={})
-            if name == "adaptive":
-                r["pfa_table"] = float(np.mean(chk > table))
+            if name in table:
+                r["pfa_table"] = float(np.mean(chk > table[name]))
             for snr in snrs:
                 m = metrics(det, np.random.default_rng([seed, 3, int(-snr)]), nz, signals, snr)
                 r["pd"][snr] = float(np.mean(m > thr))
-                if name == "adaptive":
-                    r["pd_table"][snr] = float(np.mean(m > table))
+                if name in table:
+                    r["pd_table"][snr] = float(np.mean(m > table[name]))
             res[name] = r
             log(f"{nz} {name}: thr {thr:.2f} pfa {r['pfa']:.1e} " +
                 " ".join(f"{s:g} dB {r['pd'][s]:.3f}" for s in snrs) + f" ({time.time() - t0:.0f} s)",
@@ -84,20 +89,24 @@ def write(rows, table, h0, signals, snrs):
              f"{h0} noise-only windows for each threshold and {h0} others for the realised "
              f"P_fa; {signals} signals per point (standard error of a Pd near 0.85: 0.011; of "
              "the difference, smaller: the windows are the same). Noises of unit power (the "
-             f"told detector's linear front end is not scale-free). Table threshold (1e-3, auto): {table:.3f}. Produced by "
-             "`python3 tools/research/adaptive_gap.py`.", "",
+             "told detector's linear front end is not scale-free). Table thresholds (1e-3, "
+             f"auto): adaptive {table['adaptive']:.3f}, known {table['known']:.3f}. Gaps are "
+             "told minus the other. Produced by `python3 tools/research/adaptive_gap.py`.", "",
              "| noise | told shape | " + " | ".join(
-                 f"told {s:g} dB | adaptive {s:g} dB | gap {s:g} dB | adaptive, table thr. {s:g} dB"
-                 for s in snrs) + " | realised P_fa told / adaptive / adaptive at table |",
-             "|---|---|" + "---|---|---|---|" * len(snrs) + "---|"]
+                 f"told {s:g} dB | adaptive {s:g} dB | gap | adaptive, table thr. | "
+                 f"known {s:g} dB | gap | known, table thr."
+                 for s in snrs) + " | realised P_fa told / adaptive / known; at table: adaptive / known |",
+             "|---|---|" + "---|" * (7 * len(snrs)) + "---|"]
     for nz, r in rows:
         cells = []
         for s in snrs:
-            a, t = r["adaptive"]["pd"][s], r["told"]["pd"][s]
-            cells += [f"{t:.3f}", f"{a:.3f}", f"{t - a:+.3f}", f"{r['adaptive']['pd_table'][s]:.3f}"]
+            a, k, t = r["adaptive"]["pd"][s], r["known"]["pd"][s], r["told"]["pd"][s]
+            cells += [f"{t:.3f}", f"{a:.3f}", f"{t - a:+.3f}", f"{r['adaptive']['pd_table'][s]:.3f}",
+                      f"{k:.3f}", f"{t - k:+.3f}", f"{r['known']['pd_table'][s]:.3f}"]
         lines.append(f"| {nz} | {TOLD[nz]:g} | " + " | ".join(cells) +
                      f" | {r['told']['pfa']:.1e} / {r['adaptive']['pfa']:.1e} / "
-                     f"{r['adaptive']['pfa_table']:.1e} |")
+                     f"{r['known']['pfa']:.1e}; {r['adaptive']['pfa_table']:.1e} / "
+                     f"{r['known']['pfa_table']:.1e} |")
     OUT.write_text("\n".join(lines) + "\n")
 
 

@@ -9,7 +9,12 @@ crpfb.Stream with whitening (order 8), as crpfb-detect --whiten 8 runs them.
     python3 tools/research/table_pfa.py --windows 100000 --jobs 2
     python3 tools/research/table_pfa.py --geometries sim2 --noises gauss --windows 2000 --no-write
 
-Results: docs/results/noise/table_pfa.{json,md,png} (--from-json rewrites them from the JSON).
+--known: the presets told the noise power (front_end_known_power=1) and their
+own entries; every noise then runs as a stream with the floor normaliser (the
+power the front end is told is the floor), as crpfb-detect runs them.
+
+Results: docs/results/noise/table_pfa.{json,md,png}, with --known
+table_pfa_known.{json,md,png} (--from-json rewrites them from the JSON).
 """
 
 import argparse
@@ -38,16 +43,21 @@ WHITEN_ORDER = 8
 BAND = {1e-2: (0.8, 1.2), 1e-3: (0.7, 1.3)}
 
 
-def cell(geom, nz, count):
+def preset(geom, known=False, **kw):
+    return crpfb.Config.best(geom, **(dict(kw, front_end_known_power=1) if known else kw))
+
+
+def cell(geom, nz, count, known=False):
     """Metrics of `count` noise-only windows of one geometry and noise."""
     rng = np.random.default_rng([2028, zlib.crc32(f"{geom}/{nz}".encode())])
-    if nz in STREAMS:
-        cfg = crpfb.Config.best(geom, whiten_order=WHITEN_ORDER)
+    if nz in STREAMS or known:
+        cfg = preset(geom, known, **(dict(whiten_order=WHITEN_ORDER) if nz in STREAMS else {}))
         W = cfg.window_length
         s = crpfb.Stream(cfg, hop=W, threshold=1e30)
         scale, m = 10 ** rng.uniform(-3, 3), []
+        make = STREAMS.get(nz) or (lambda rng, n: noise_samples(rng, n, NOISES[nz]))
         for k in range(0, count, 5000):   # in pieces (the stream keeps its state between them)
-            m += [w.metric for w in s.push(STREAMS[nz](rng, min(5000, count - k) * W) * scale)]
+            m += [w.metric for w in s.push(make(rng, min(5000, count - k) * W) * scale)]
         return np.array(m)
     cfg = crpfb.Config.best(geom)
     det = crpfb.Detector(cfg, threshold=1e30)
@@ -59,15 +69,15 @@ def cell(geom, nz, count):
     return m
 
 
-def run(geoms, noises, count, jobs=1, log=print):
+def run(geoms, noises, count, jobs=1, log=print, known=False):
     from concurrent.futures import ProcessPoolExecutor
     cells = [(g, nz) for g in geoms for nz in noises]
     with ProcessPoolExecutor(jobs) as ex:
-        futs = [ex.submit(cell, g, nz, count) for g, nz in cells]
+        futs = [ex.submit(cell, g, nz, count, known) for g, nz in cells]
         rows = []
         for (geom, nz), f in zip(cells, futs):
             m = f.result()
-            cfg = crpfb.Config.best(geom)
+            cfg = preset(geom, known)
             thr = {p: crpfb.threshold_lookup(cfg, p, 1.0, method="auto") for p in PFAS}
             row = dict(geometry=geom, noise=nz, windows=len(m),
                        threshold={str(p): thr[p] for p in PFAS},
@@ -78,10 +88,23 @@ def run(geoms, noises, count, jobs=1, log=print):
     return rows
 
 
-def write(rows):
+KNOWN_TEXT = ("**Told the noise power** (`--known`): the presets with "
+              "`front_end_known_power=1` at their own entries (`best-simN/mix-known`), every "
+              "noise as one stream through `crpfb.Stream` with the floor normaliser (hop = "
+              "window), which tells the front end the floor; the coloured and tonal "
+              "backgrounds with whitening as below. ")
+
+
+def name(known):
+    return "table_pfa_known" if known else "table_pfa"
+
+
+def write(rows, known=False):
     OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / "table_pfa.json").write_text(json.dumps(rows, indent=1))
-    lines = ["# The best presets' table thresholds on fresh noise", "",
+    (OUT / f"{name(known)}.json").write_text(json.dumps(rows, indent=1))
+    lines = ["# The best presets' table thresholds on fresh noise"
+             + (", told the noise power" if known else ""), "",
+             KNOWN_TEXT if known else "",
              "Realised false-alarm rate at the threshold the tools take from the table "
              "(`crpfb_threshold_lookup(cfg, 1.0, pfa, CRPFB_THRESHOLD_AUTO)`: for the adaptive "
              "front end the entry made on the shape family `crpfb_noise_cgg_mix`, empirical at "
@@ -94,8 +117,8 @@ def write(rows):
              f"{WHITEN_ORDER}` runs them. Band: 0.8–1.2 × nominal at 1e-2, 0.7–1.3 at 1e-3 (a "
              "star marks a cell outside). Standard error of a rate p on n windows: "
              "sqrt(p (1 - p) / n), 10 % of 1e-3 on 10^5. Produced by "
-             "`python3 tools/research/table_pfa.py`.", "",
-             "![Realised over nominal rate per cell, with the bands](table_pfa.png)", "",
+             f"`python3 tools/research/table_pfa.py{' --known' if known else ''}`.", "",
+             f"![Realised over nominal rate per cell, with the bands]({name(known)}.png)", "",
              "| geometry | noise | windows | nominal 1e-2 | ratio | nominal 1e-3 | ratio |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -105,10 +128,10 @@ def write(rows):
             lo, hi = BAND[p]
             cells += [f"{v:.2e}", f"{v / p:.2f}" + ("" if lo <= v / p <= hi else " *")]
         lines.append(f"| {r['geometry']} | {r['noise']} | {r['windows']} | " + " | ".join(cells) + " |")
-    (OUT / "table_pfa.md").write_text("\n".join(lines) + "\n")
+    (OUT / f"{name(known)}.md").write_text("\n".join(lines) + "\n")
 
 
-def plot(rows, path=OUT / "table_pfa.png"):
+def plot(rows, known=False):
     """Realised / nominal per cell, both nominal rates, with the bands."""
     import matplotlib
     matplotlib.use("Agg")
@@ -137,9 +160,10 @@ def plot(rows, path=OUT / "table_pfa.png"):
         ax.set_title(f"nominal {p:g}: band {lo}-{hi} x")
     axes[0].set_ylabel("realised / nominal P_fa (± 1 s.e.)")
     axes[1].legend(loc="lower right")
-    fig.suptitle("Best presets at their table thresholds (shape family's entry), fresh noise-only windows")
+    fig.suptitle("Best presets at their table thresholds (shape family's entry"
+                 + (", told the floor" if known else "") + "), fresh noise-only windows")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(OUT / f"{name(known)}.png", dpi=110)
     plt.close(fig)
 
 
@@ -150,17 +174,19 @@ def main():
     ap.add_argument("--windows", type=int, default=100000)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--no-write", action="store_true")
+    ap.add_argument("--known", action="store_true",
+                    help="the presets told the noise power, every noise as a stream")
     ap.add_argument("--from-json", action="store_true",
                     help="write table_pfa.md and .png from table_pfa.json (no runs)")
     a = ap.parse_args()
     if a.from_json:
-        rows = json.loads((OUT / "table_pfa.json").read_text())
-        write(rows)
-        return plot(rows)
-    rows = run(a.geometries.split(","), a.noises.split(","), a.windows, a.jobs)
+        rows = json.loads((OUT / f"{name(a.known)}.json").read_text())
+        write(rows, a.known)
+        return plot(rows, a.known)
+    rows = run(a.geometries.split(","), a.noises.split(","), a.windows, a.jobs, known=a.known)
     if not a.no_write:
-        write(rows)
-        plot(rows)
+        write(rows, a.known)
+        plot(rows, a.known)
 
 
 if __name__ == "__main__":
