@@ -94,9 +94,11 @@ typedef enum crpfb_evaluation {
  * known_power 1 (with adaptive 1) says the caller knows the noise power
  * per sample, crpfb_set_noise_power (1 after crpfb_init): a stream's
  * running floor, or samples the caller has scaled. A window read as
- * Gaussian (shape 1) whose largest |z|^2 is one Gaussian noise of that
- * power gives (below (ln n + 9) times the power; impulses do not) goes
- * through the linear front end at that power instead of by rank: taking
+ * Gaussian (shape 1) that Gaussian noise of that power could give (its
+ * power per sample within 4 sqrt(1/n) of it, real input 4 sqrt(2/n), and
+ * its largest |z|^2 below (ln n + 9) times it; impulses and level steps
+ * fail) goes through the linear front end at that power instead of by
+ * rank: taking
  * the power from the window itself lets the signal lower its own metric
  * (0.03 of Pd at -12 dB on sim2). The other windows go by rank as
  * before. Its table entries are their own (crpfb_threshold_lookup). */

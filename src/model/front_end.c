@@ -347,6 +347,17 @@ int crpfb__front_end_gaussian_peak(const double *key, size_t n, int real_input, 
     return 1;
 }
 
+int crpfb__front_end_power_agrees(double window_power, size_t n, int real_input, double power)
+{
+    /* the window's power per sample within 4 standard deviations of the
+     * told one's (|z|^2 of Gaussian noise: sd 1 x the power, real input
+     * sqrt 2 x), about 6e-5 of Gaussian windows outside: a step in the
+     * noise's level, a wrong power, or a signal above about -7.5 dB, which
+     * goes by rank instead */
+    const double limit = 4.0 * sqrt((real_input ? 2.0 : 1.0) / (double)n);
+    return fabs(window_power / power - 1.0) < limit;
+}
+
 static void linear_at_power(const crpfb_real *z, size_t n, double power, crpfb_real *out)
 {
     const double scale = 1.0 / sqrt(power);
@@ -383,6 +394,7 @@ static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real 
         /* read as Gaussian at a known power: the linear front end at that
          * power, which the window's own signal does not move */
         if (det->cfg.front_end.known_power && shape == 1.0 && power > 0.0 &&
+            crpfb__front_end_power_agrees(det->front_end_power, n, real_input, power) &&
             crpfb__front_end_gaussian_peak(key, n, real_input, power)) {
             linear_at_power(z, n, power, out);
             return out;

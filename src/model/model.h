@@ -53,6 +53,9 @@ void crpfb__front_end_ranked(double shape, const crpfb_real *z, size_t n, int re
 /* 1 when no |z|^2 of the window (key: log |z|^2, as the estimate leaves it)
  * is beyond what Gaussian noise of that power gives (front_end.known_power) */
 int crpfb__front_end_gaussian_peak(const double *key, size_t n, int real_input, double power);
+/* 1 when the window's power per sample agrees with the told one within
+ * what Gaussian noise of n samples gives (front_end.known_power) */
+int crpfb__front_end_power_agrees(double window_power, size_t n, int real_input, double power);
 
 /* The whitening stage (whiten.c). The biased autocorrelation r[0..p]
  * (complex, 2(p+1) doubles) of n samples; the prediction-error filter of r

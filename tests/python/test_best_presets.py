@@ -107,3 +107,26 @@ def test_table_threshold_holds_at_1e3(lib, kind):
         hits += int(np.sum(det.process_many(z).metric > thr))
     lo, hi = binomial_band(windows, 1e-3)
     assert lo <= hits <= hi, f"{hits} false alarms in {windows} windows"
+
+
+@pytest.mark.parametrize("kind", [1.0, 0.5, "impulsive"])
+def test_known_power_table_threshold_holds_in_a_stream(lib, kind):
+    """Told the noise power (front_end_known_power) by a stream's running
+    floor, as crpfb-detect runs it: its own entry's nominal 1e-2 on 10,000
+    fresh sim2 windows of one stream at a random power, within the binomial
+    band; the scale-free entry's threshold is not the one taken."""
+    if lib.dtype != np.float32:
+        pytest.skip("the table holds the float build's metrics")
+    cfg = crpfb.Config.best("sim2", lib=lib, front_end_known_power=1)
+    thr = crpfb.threshold_lookup(cfg, 1e-2, 1.0, "auto")
+    assert thr != crpfb.threshold_lookup(crpfb.Config.best("sim2", lib=lib), 1e-2, 1.0, "auto")
+    n, windows = cfg.window_length, 10000
+    rng = np.random.default_rng([windows, 79, 0 if kind == "impulsive" else int(10 * kind)])
+    s = crpfb.Stream(cfg, hop=n, threshold=thr, threads=2)
+    scale, hits = 10 ** rng.uniform(-2, 2), 0
+    for _ in range(windows // 2000):   # one power for the whole stream
+        z = _noise(rng, 2000 * n, "impulsive") if kind == "impulsive" else \
+            signals.cgg_noise(rng, 2000 * n, kind)
+        hits += sum(w.detected for w in s.push(scale * z))
+    lo, hi = binomial_band(windows, 1e-2)
+    assert lo <= hits <= hi, f"{hits} false alarms in {windows} windows"

@@ -342,7 +342,7 @@ def known_cfg(**kw):
     return dict(dict(filters=48, seed=7, front_end_adaptive=1, front_end_known_power=1), **kw)
 
 
-def gaussian_window(rng, power, snr=-8.0):
+def gaussian_window(rng, power, snr=-12.0):
     z = np.sqrt(power) * signals.cgg_noise(rng, 512, 1.0)
     s, _ = signals.s1(rng, 1.0, snr)
     return z + np.sqrt(power) * s
@@ -352,7 +352,7 @@ def read_as_gaussian(rng, power):
     """A window the estimate reads as s = 1 (about half of Gaussian ones)."""
     for _ in range(50):
         z = gaussian_window(rng, power)
-        if ref.shape_estimate(z) == 1.0:
+        if ref.shape_estimate(z) == 1.0 and ref.power_agrees(z, power):
             return z
     raise AssertionError("no Gaussian window read as s = 1 in 50")
 
@@ -375,16 +375,18 @@ def test_known_power_gaussian_window_is_linear_at_that_power(any_lib):
     assert list(got.winner) == list(linear.winner)
     want = ref.run(ref.RefConfig.sim2(**known_cfg()), z, noise_power=power)
     assert got.metric == pytest.approx(want.metric, rel=max(tol, 2e-3))
-    # not scale-free any more: the same window told another power
-    det.set_noise_power(4 * power)
-    assert det.metric(z) == pytest.approx(got.metric / 4, rel=tol)
+    # not scale-free any more: the same window told a power 5 % higher
+    assert ref.power_agrees(z, 1.05 * power)
+    det.set_noise_power(1.05 * power)
+    assert det.metric(z) == pytest.approx(got.metric / 1.05, rel=tol)
 
 
-@pytest.mark.parametrize("case", ["impulse", "unknown", "flag off"])
+@pytest.mark.parametrize("case", ["impulse", "step up", "step down", "unknown", "flag off"])
 def test_known_power_falls_back_to_ranks(any_lib, case):
-    """An impulse beyond what Gaussian noise of the power gives, a power of 0
-    (not known), or the flag off: the window goes by rank, as without a
-    known power (scale-free)."""
+    """An impulse beyond what Gaussian noise of the power gives, a window's
+    power 25 % off the told one (a level step), a power of 0 (not known), or
+    the flag off: the window goes by rank, as without a known power
+    (scale-free)."""
     lib = any_lib
     rng = np.random.default_rng(32)
     z = read_as_gaussian(rng, 1.0)
@@ -392,6 +394,9 @@ def test_known_power_falls_back_to_ranks(any_lib, case):
     if case == "impulse":
         z[100] = 6.0  # |z|^2 = 36 > (ln 512 + 9) = 15.2: not Gaussian at power 1
         assert ref.shape_estimate(z) == 1.0
+    elif case in ("step up", "step down"):   # the noise 25 % above or below the told power
+        power = np.mean(np.abs(z) ** 2) / (1.25 if case == "step up" else 0.75)
+        assert ref.gaussian_peak(z, power)
     elif case == "unknown":
         power = 0.0
     kw = known_cfg(front_end_known_power=0) if case == "flag off" else known_cfg()
@@ -407,8 +412,9 @@ def test_known_power_falls_back_to_ranks(any_lib, case):
 
 
 def test_known_power_peak_limit():
-    """The reference's limit: e^-t per sample of circular Gaussian noise,
-    about 1e-4 of windows of 512 samples with a sample beyond it."""
+    """The reference's limits: e^-t per sample of circular Gaussian noise,
+    about 1e-4 of windows of 512 samples with a sample beyond it; the
+    window's power within 4 standard deviations (about 6e-5 outside)."""
     rng = np.random.default_rng(33)
     z = signals.cgg_noise(rng, (20000, 512), 1.0)
     t = np.log(512) + 9.0
@@ -417,6 +423,10 @@ def test_known_power_peak_limit():
     assert frac < 1e-3
     assert ref.gaussian_peak(np.array([np.sqrt(t * 0.99)]) * np.ones(512), 1.0)
     assert not ref.gaussian_peak(np.r_[np.zeros(511), np.sqrt(t * 1.01)], 1.0)
+    agree = np.array([ref.power_agrees(w, 1.0) for w in z])
+    assert np.mean(agree) > 0.999
+    assert ref.power_agrees(np.full(512, np.sqrt(1.17)), 1.0)
+    assert not ref.power_agrees(np.full(512, np.sqrt(1.18)), 1.0)
 
 
 @pytest.mark.parametrize("bad", [-1.0, float("nan"), float("inf")])

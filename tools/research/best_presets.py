@@ -7,7 +7,10 @@ Two thresholds per detector and noise: the tail estimate
 calibration on the data would give), and the table's (crpfb_threshold_lookup,
 CRPFB_THRESHOLD_AUTO, as the tools take it) where the table has one; the realised P_fa of both is counted
 on --h0-check other noise-only windows. Pd at the calibrated threshold on
---h1 signals per point; the same windows for both detectors.
+--h1 signals per point; the same windows for every detector. "best-known" is
+the best preset told the noise power (front_end_known_power=1; the windows
+are at unit power, the power it is told, as a stream's floor would tell it),
+at its own table entry.
 
     python3 tools/research/best_presets.py --h1 1000
     python3 tools/research/best_presets.py --geometries sim2 --noises gauss --snrs sim2=-12
@@ -69,7 +72,8 @@ def table(cfg):
 def run(geoms, noises, h0_cal, h0_check, h1, snrs, log=print):
     out = dict(pfa=PFA, h0_cal=h0_cal, h0_check=h0_check, h1=h1, rows=[])
     for geom in geoms:
-        cfgs = {"paper": getattr(crpfb.Config, geom)(), "best": crpfb.Config.best(geom)}
+        cfgs = {"paper": getattr(crpfb.Config, geom)(), "best": crpfb.Config.best(geom),
+                "best-known": crpfb.Config.best(geom, front_end_known_power=1)}
         dets = {k: crpfb.Detector(c) for k, c in cfgs.items()}
         for d in dets.values():
             d.set_threads(1)
@@ -107,7 +111,9 @@ def write(out):
              f"P_fa = {PFA:g}. Threshold by the tail estimator on {out['h0_cal']} noise-only windows "
              f"of each noise; realised rates on {out['h0_check']} other ones (for the table's "
              f"threshold too, as the tools take it: the paper's Gaussian GEV entry, the best "
-             f"presets' shape-family entry; the 10^5-window check is table_pfa.md); {out['h1']} signals per point (standard "
+             f"presets' shape-family entry, best-known its own; the 10^5-window checks are table_pfa.md and "
+             f"table_pfa_known.md); `best-known` is the best preset told the noise power "
+             f"(`front_end_known_power=1`, unit-power windows); {out['h1']} signals per point (standard "
              f"error of Pd at most {se:.3f}). sim1: s1, T = 0.5 s; sim2: s1, T = 1 s; sim3: s2, "
              "T = 1 s. Produced by `python3 tools/research/best_presets.py`.", "",
              "| geometry | noise | detector | realised P_fa | table threshold: realised P_fa | Pd |",

@@ -578,6 +578,14 @@ def gaussian_peak(z, power, real_input=False):
     return bool(np.all(np.abs(z) ** 2 < t * power))
 
 
+def power_agrees(z, power, real_input=False):
+    """True when the window's power per sample is within 4 sqrt(1/n) (real
+    input 4 sqrt(2/n)) of power, relative: what Gaussian noise of that power
+    gives but about once in 1e4 windows (front_end_known_power)."""
+    limit = 4.0 * np.sqrt((2.0 if real_input else 1.0) / z.size)
+    return bool(abs(np.mean(np.abs(z) ** 2) / power - 1.0) < limit)
+
+
 def front_end(z, shape, adaptive=False, real_input=False, known_power=None):
     """The front end matched to circular CGG noise of this shape
     (crpfb_config.front_end_shape): z |z|^(2 shape - 2), 0 where z = 0,
@@ -587,13 +595,14 @@ def front_end(z, shape, adaptive=False, real_input=False, known_power=None):
     Rayleigh amplitude of its rank k (by |z|, ties by index); real_input:
     the half-normal amplitude -ndtri((1 - (k + 0.5) / n_nonzero) / 2) and
     the real family's shape. known_power (adaptive only; None or 0: not
-    known): a window read as s = 1 that gaussian_peak passes is z /
-    sqrt(known_power), the linear front end at that power."""
+    known): a window read as s = 1 that power_agrees and gaussian_peak pass
+    is z / sqrt(known_power), the linear front end at that power."""
     z = np.asarray(z, dtype=np.complex128)
     a = np.abs(z)
     if adaptive:
         shape = shape_estimate(z, real_input)
-        if known_power and shape == 1.0 and gaussian_peak(z, known_power, real_input):
+        if (known_power and shape == 1.0 and power_agrees(z, known_power, real_input)
+                and gaussian_peak(z, known_power, real_input)):
             return z / np.sqrt(known_power)
         nz = np.flatnonzero(a > 0)
         order = nz[np.lexsort((nz, np.log(a[nz] ** 2)))]
