@@ -172,10 +172,7 @@ def test_default_preset_is_best_sim2(tmp_path, tool, lib):
                                                     rel=1e-6) for g in got)
     r = subprocess.run([str(tool), str(tmp_path / "d.cf32")], capture_output=True, timeout=300)
     assert r.returncode == 0, r.stderr
-    # the running floor (the default) is the power the front end is told: its own entry
-    want = crpfb.threshold_lookup(crpfb.Config.best("sim2", lib=lib, front_end_known_power=1),
-                                  1e-3, method="auto")
-    assert want != crpfb.threshold_lookup(crpfb.Config.best("sim2", lib=lib), 1e-3, method="auto")
+    want = crpfb.threshold_lookup(crpfb.Config.best("sim2", lib=lib), 1e-3, method="auto")
     head = json.loads(r.stdout.decode().splitlines()[0])
     assert head["settings"]["threshold"] == pytest.approx(want, rel=1e-7)
     x = np.random.default_rng(3).standard_normal(W).astype(np.float32)

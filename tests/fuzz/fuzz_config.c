@@ -102,6 +102,7 @@ static void make_config(fz_reader *r, crpfb_config *c)
             c->front_end.adaptive = k % 3u;
             c->front_end.real_input = (k / 3u) % 3u;
             c->followup.keep = (uint32_t)(k / 9u) % 10u;
+            c->front_end.known_power = (uint32_t)(k / 90u) % 3u;
         }
         if (mask & (1u << 21)) { /* the whitening stage: orders around the limits, any memory */
             c->whiten.order = fz_u8(r) % 40u;

@@ -654,20 +654,17 @@ def test_bad_sigmf_rate_refused(cli, tmp_path, text):
         assert r.returncode == 1 and str(meta) in r.stderr
 
 
-def test_floor_tells_the_adaptive_front_end_the_power():
-    """With the running floor (the default), as crpfb-detect, the adaptive
-    front end is told the noise power (front_end_known_power) and the
-    threshold is its own entry's; with the window's own energy, or for the
-    paper's detector, not."""
+def test_known_power_is_the_callers_choice():
+    """The tools keep the best preset scale-free (front_end_known_power 0, its
+    scale-free entry); a caller who asks for the known power gets that
+    setting's own table entry, and the stream tells it the floor."""
     def lookup(cfg):
         return crpfb.threshold_lookup(cfg, 1e-3, method="auto")
-    floor = archive.settings("best-sim2")
-    energy = archive.settings("best-sim2", normalise="energy")
-    assert floor["config"]["front_end_known_power"] == 1
-    assert energy["config"]["front_end_known_power"] == 0
-    assert archive.settings("sim2")["config"]["front_end_known_power"] == 0
-    assert floor["threshold"] == pytest.approx(
+    plain = archive.settings("best-sim2")
+    known = archive.settings("best-sim2", front_end_known_power=1)
+    assert plain["config"]["front_end_known_power"] == 0
+    assert known["config"]["front_end_known_power"] == 1
+    assert plain["threshold"] == pytest.approx(lookup(crpfb.Config.best("sim2")), rel=1e-7)
+    assert known["threshold"] == pytest.approx(
         lookup(crpfb.Config.best("sim2", front_end_known_power=1)), rel=1e-7)
-    assert energy["threshold"] == pytest.approx(lookup(crpfb.Config.best("sim2")), rel=1e-7)
-    told = archive.settings("best-sim2", front_end_known_power=0)
-    assert told["config"]["front_end_known_power"] == 0
+    assert known["threshold"] != plain["threshold"]

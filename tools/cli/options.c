@@ -178,9 +178,6 @@ void options_config(const options *o, crpfb_config *cfg)
     if (o->filters > 0)
         cfg->filters = o->filters;
     cfg->whiten.order = o->whiten;
-    /* the running floor is the noise power the adaptive front end is told:
-     * windows read as Gaussian then keep their signal's share of the power */
-    cfg->front_end.known_power = cfg->front_end.adaptive && o->normalise == CRPFB_NORM_FLOOR;
 }
 
 int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)

@@ -197,8 +197,6 @@ def settings(preset="best-sim2", *, hop=None, threshold=None, pfa=1e-3, noise_sh
     from .stream import threshold_lookup
 
     cfg = _config(preset, filters, **fields)
-    if normalise == "floor" and cfg.front_end_adaptive and "front_end_known_power" not in fields:
-        cfg = cfg.replace(front_end_known_power=1).check()   # the floor is the power (as crpfb-detect)
     window = cfg.window_length
     hop = window // 4 if hop is None else as_int(hop, "hop", 1, window)
     if normalise not in NORMALISE:
