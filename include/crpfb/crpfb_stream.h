@@ -29,6 +29,11 @@
  *   CRPFB_NORM_ENERGY  noise_power is the window's own energy per sample
  *                      (a scale-invariant statistic, no state).
  *   CRPFB_NORM_NONE    noise_power = 1.
+ * A front end scales each window itself, so Psi is not divided. With
+ * front_end.known_power the stream tells the front end the noise power
+ * instead (crpfb_set_noise_power): the floor of the windows the front end
+ * saw (after whitening) with CRPFB_NORM_FLOOR, 0 (not known) before the
+ * first window and with CRPFB_NORM_ENERGY, 1 with CRPFB_NORM_NONE.
  * Scale invariance holds down to the smallest normal sample of crpfb_real
  * (float: ~1.2e-38, double: ~2.2e-308): a window whose largest component is
  * below 2^-32 runs rescaled by an exact power of two 2^s (largest component
