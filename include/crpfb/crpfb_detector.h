@@ -101,7 +101,10 @@ typedef enum crpfb_evaluation {
  * rank: taking
  * the power from the window itself lets the signal lower its own metric
  * (0.03 of Pd at -12 dB on sim2). The other windows go by rank as
- * before. Its table entries are their own (crpfb_threshold_lookup). */
+ * before. Its table entries are their own (crpfb_threshold_lookup) and
+ * hold less well across noises than the scale-free ones: 1.4 x nominal at
+ * 1e-3 in Gaussian noise on sim2 (docs/noise.md), so the presets and the
+ * tools leave it off. */
 typedef struct crpfb_front_end_options {
     double shape;
     uint32_t adaptive;    /* 0 or 1 */

@@ -73,10 +73,11 @@ static double seen_energy(const crpfb_detector *det, size_t W)
     return e / (double)W;
 }
 
-/* The noise power a front end told it is given (front_end.known_power):
- * the running floor, once a window has set it; 0, not known, before that
- * and with CRPFB_NORM_ENERGY (the window's own power is what the ranks
- * take anyway); 1, the samples' own scale, with CRPFB_NORM_NONE. */
+/* The noise power the stream tells a front end that takes one
+ * (front_end.known_power): the running floor, once a window has set it;
+ * 0, not known, before that and with CRPFB_NORM_ENERGY (the window's own
+ * power is what the ranks take anyway); 1, the samples' own scale, with
+ * CRPFB_NORM_NONE. */
 static double known_power(const crpfb_stream_config *sc, const crpfb__floor *fl)
 {
     if (sc->normalise == CRPFB_NORM_NONE)

@@ -11,7 +11,7 @@ crpfb.Stream with whitening (order 8), as crpfb-detect --whiten 8 runs them.
 
 --known: the presets told the noise power (front_end_known_power=1) and their
 own entries; every noise then runs as a stream with the floor normaliser (the
-power the front end is told is the floor), as crpfb-detect runs them.
+power the front end is told is the floor).
 
 Results: docs/results/noise/table_pfa.{json,md,png}, with --known
 table_pfa_known.{json,md,png} (--from-json rewrites them from the JSON).
@@ -92,7 +92,8 @@ KNOWN_TEXT = ("**Told the noise power** (`--known`): the presets with "
               "`front_end_known_power=1` at their own entries (`best-simN/mix-known`), every "
               "noise as one stream through `crpfb.Stream` with the floor normaliser (hop = "
               "window), which tells the front end the floor; the coloured and tonal "
-              "backgrounds with whitening as below. ")
+              "backgrounds with whitening as below; the i.i.d. noises too run as streams, not "
+              "window by window as the next paragraph says of the scale-free run. ")
 
 
 def name(known):
