@@ -148,4 +148,16 @@ static inline crpfb_real crpfb__log_unit(crpfb_real x)
 #define crpfb__sqrt(x) sqrtf(x)
 #endif
 
+/* Energy per complex sample of n samples (2n reals), in double; not finite
+ * when a sample is not (the stream's normaliser, the front end told the
+ * noise power). */
+static inline double crpfb__energy_per_sample(const crpfb_real *z, size_t n)
+{
+    double e = 0;
+    size_t i;
+    for (i = 0; i < 2 * n; i++)
+        e += (double)z[i] * (double)z[i];
+    return e / (double)n;
+}
+
 #endif /* CRPFB_MATHX_H */

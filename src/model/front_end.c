@@ -15,6 +15,7 @@
 
 #include "core/descriptor.h"
 #include "model/model.h"
+#include "math/mathx.h"
 
 int crpfb__front_end_active(const crpfb_config *cfg)
 {
@@ -365,15 +366,6 @@ static void linear_at_power(const crpfb_real *z, size_t n, double power, crpfb_r
     for (i = 0; i < 2 * n; i++)
         out[i] = (crpfb_real)((double)z[i] * scale);
 }
-
-static double power_per_sample(const crpfb_real *z, size_t n)
-{
-    double e = 0.0;
-    size_t i;
-    for (i = 0; i < 2 * n; i++)
-        e += (double)z[i] * (double)z[i];
-    return e / (double)n;
-}
 #endif
 
 static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real *z, size_t n)
@@ -390,7 +382,7 @@ static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real 
         shape = crpfb__front_end_shape_estimate(z, n, real_input, key);
         det->front_end_shape = shape;
         if (det->cfg.front_end.known_power) /* what a stream's floor learns */
-            det->front_end_power = power_per_sample(z, n);
+            det->front_end_power = crpfb__energy_per_sample(z, n);
         /* read as Gaussian at a known power: the linear front end at that
          * power, which the window's own signal does not move */
         if (det->cfg.front_end.known_power && shape == 1.0 && power > 0.0 &&

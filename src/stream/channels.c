@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "stream/stream_internal.h"
+#include "math/mathx.h"
 #include "core/internal.h"
 
 #ifdef CRPFB_OPENMP

@@ -11,15 +11,6 @@
 #include "stream/stream_internal.h"
 #include "math/mathx.h"
 
-double crpfb__energy_per_sample(const crpfb_real *z, size_t n)
-{
-    double e = 0;
-    size_t i;
-    for (i = 0; i < 2 * n; i++)
-        e += (double)z[i] * (double)z[i];
-    return e / (double)n;
-}
-
 int crpfb__window_shift(const crpfb_real *z, size_t n)
 {
     double m = 0;

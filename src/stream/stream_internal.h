@@ -30,10 +30,6 @@ struct crpfb_stream_channel {
     void *ws;                /* the detector's workspace */
 };
 
-/* Energy per complex sample of n samples (2n reals), in double; not finite
- * when a sample is not. */
-double crpfb__energy_per_sample(const crpfb_real *z, size_t n);
-
 /* Samples below this magnitude are rescaled before the detector runs. */
 #define CRPFB__SHIFT_BELOW 0x1p-32
 
