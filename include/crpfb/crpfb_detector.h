@@ -101,15 +101,25 @@ typedef enum crpfb_evaluation {
  * rank: taking
  * the power from the window itself lets the signal lower its own metric
  * (0.03 of Pd at -12 dB on sim2). The other windows go by rank as
- * before. Its table entries are their own (crpfb_threshold_lookup) and
- * hold less well across noises than the scale-free ones: 1.4 x nominal at
- * 1e-3 in Gaussian noise on sim2 (docs/noise.md), so the presets and the
- * tools leave it off. */
+ * before; crpfb_result.front_end_linear says which way a window went.
+ *
+ * A window that goes linear keeps its own power's chi-square spread, so its
+ * noise-only metric spreads wider than the ranks' (sd^2 + mean^2 / n).
+ * h0_mean and h0_sd, the noise-only metric's mean and standard deviation of
+ * the same configuration without known_power, map it back onto the ranks'
+ * distribution, m' = h0_mean + a (m - h0_mean), a = h0_sd / sqrt(h0_sd^2
+ * (1 + v) + h0_mean^2 v), v = 1/n (real input 2/n): one threshold then holds
+ * for both paths, and the configuration takes its scale-free table entry
+ * (crpfb_threshold_lookup, which checks the two against that entry's GEV).
+ * The best presets carry them; 0 and 0: no map (calibrate such a detector).
+ * Both finite and >= 0, and both 0 or both > 0. */
 typedef struct crpfb_front_end_options {
     double shape;
     uint32_t adaptive;    /* 0 or 1 */
     uint32_t real_input;  /* 0 or 1 */
     uint32_t known_power; /* 0 or 1; 1 needs adaptive 1 */
+    double h0_mean;       /* the scale-free noise-only metric's mean, or 0 */
+    double h0_sd;         /* and its standard deviation, or 0 */
 } crpfb_front_end_options;
 
 /* Grid evaluation (evaluation == CRPFB_EVAL_GRID; needs CRPFB_WITH_GRID). */
@@ -334,6 +344,7 @@ typedef struct crpfb_detector {
     double CRPFB_PRIVATE(front_end_shape);     /* the last window's, crpfb_result.front_end_shape */
     double CRPFB_PRIVATE(noise_power);         /* see crpfb_set_noise_power */
     double CRPFB_PRIVATE(front_end_power);     /* the last window's power into the front end */
+    int CRPFB_PRIVATE(front_end_linear);       /* the last window went linear (known_power) */
 } crpfb_detector;
 
 /* Output of one window. The arrays point into the detector's workspace and
@@ -369,6 +380,9 @@ typedef struct crpfb_result {
                                    second feature beside metric; 0 for the other algorithms */
     double front_end_shape;     /* the front end's shape for this window (front_end.shape, or
                                    the estimate when adaptive); 0 without a front end */
+    int front_end_linear;       /* 1: the window went through the linear front end at the
+                                   told noise power (front_end.known_power), metric mapped by
+                                   h0_mean and h0_sd when set; else 0 */
 } crpfb_result;
 
 /*

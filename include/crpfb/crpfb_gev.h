@@ -91,6 +91,16 @@ crpfb_status crpfb_gev_nll(const crpfb_gev *g, const crpfb_real *x, size_t n, cr
 crpfb_status crpfb_gev_threshold(const crpfb_gev *g, double pfa, crpfb_real *out);
 
 /*
+ * Mean and standard deviation of the GEV, with g_k = Gamma(1 - k xi):
+ *
+ *     mean = mu + sigma (g_1 - 1) / xi,  sd = sigma sqrt(g_2 - g_1^2) / |xi|
+ *
+ * (the Gumbel's mu + 0.5772 sigma and sigma pi / sqrt 6 for |xi| < 1e-6).
+ * Errors: CRPFB_E_NULL, CRPFB_E_GEV_PARAM (also xi >= 1/2: no finite sd).
+ */
+crpfb_status crpfb_gev_moments(const crpfb_gev *g, double *mean, double *sd);
+
+/*
  * Delta-method standard error of crpfb_gev_threshold (Coles 2001, 3.3.3):
  * se^2 = grad(V)^T cov grad(V), grad(V) = (1, dV/dsigma, dV/dxi), evaluated
  * without cancellation near xi = 0. Needs g->cov_ok (a converged fit).

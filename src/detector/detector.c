@@ -228,10 +228,27 @@ static crpfb_real replay(const crpfb_detector *det, const crpfb_real *zb, uint32
     return det->algo->replay(&r, m);
 }
 
+#if CRPFB_FRONT_END_ANY_SHAPE
+/* A window that went linear at the told noise power keeps its own power's
+ * chi-square spread (relative variance v): its metric goes onto the ranks'
+ * noise-only distribution, whose spread lacks it (crpfb_front_end_options) */
+static double linear_metric(const crpfb_detector *det, double m)
+{
+    const double mu = det->cfg.front_end.h0_mean, sd = det->cfg.front_end.h0_sd;
+    const double v = (det->cfg.front_end.real_input ? 2.0 : 1.0) / (double)det->window_len;
+    if (!det->front_end_linear || !(mu > 0.0))
+        return m;
+    return mu + (m - mu) * sd / sqrt(sd * sd * (1.0 + v) + mu * mu * v);
+}
+#endif
+
 /* psi: the bank's, summed before the stages after the bank replaced any track */
 static void fill_result(const crpfb_detector *det, double stage_sum, double psi, crpfb_result *out)
 {
     out->metric = det->followup != NULL ? det->followup->metric(&det->cfg, stage_sum, psi) : psi;
+#if CRPFB_FRONT_END_ANY_SHAPE
+    out->metric = linear_metric(det, out->metric);
+#endif
     out->threshold = det->threshold;
     out->detected = out->metric > det->threshold;
     out->blocks = det->cfg.blocks;
@@ -243,6 +260,7 @@ static void fill_result(const crpfb_detector *det, double stage_sum, double psi,
     out->dcost = det->dcost;
     out->tv = det->algo->feature != NULL ? det->algo->feature(det) : 0.0;
     out->front_end_shape = det->front_end != NULL ? det->front_end_shape : 0.0;
+    out->front_end_linear = det->front_end_linear;
 }
 
 crpfb_status crpfb_process(crpfb_detector *det, const crpfb_real *z, size_t n,

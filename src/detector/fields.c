@@ -31,6 +31,8 @@ static const crpfb_field table[] = {
     F(crpfb_config, front_end.adaptive, CRPFB_FIELD_U32),
     F(crpfb_config, front_end.real_input, CRPFB_FIELD_U32),
     F(crpfb_config, front_end.known_power, CRPFB_FIELD_U32),
+    F(crpfb_config, front_end.h0_mean, CRPFB_FIELD_F64),
+    F(crpfb_config, front_end.h0_sd, CRPFB_FIELD_F64),
     F(crpfb_config, grid.df, CRPFB_FIELD_F64),
     F(crpfb_config, grid.dc, CRPFB_FIELD_F64),
     F(crpfb_config, followup.candidates, CRPFB_FIELD_U32),
@@ -66,6 +68,7 @@ static const crpfb_field table[] = {
     P(crpfb_result, dcost),
     F(crpfb_result, tv, CRPFB_FIELD_F64),
     F(crpfb_result, front_end_shape, CRPFB_FIELD_F64),
+    F(crpfb_result, front_end_linear, CRPFB_FIELD_INT),
 
     F(crpfb_stream_config, hop, CRPFB_FIELD_SIZE),
     F(crpfb_stream_config, channels, CRPFB_FIELD_U32),

@@ -94,6 +94,10 @@ void crpfb_config_best_sim1(crpfb_config *cfg)
         return;
     crpfb_config_sim1(cfg);
     best(cfg, 1, 3); /* K = 8: spans of 0.5, 0.25 and 0.125 s */
+    /* the mean and sd of best-sim1/mix's GEV (crpfb_gev_moments), for
+     * known_power (crpfb_front_end_options) */
+    cfg->front_end.h0_mean = 62.1912259;
+    cfg->front_end.h0_sd = 8.92707558;
 }
 
 void crpfb_config_best_sim2(crpfb_config *cfg)
@@ -111,6 +115,8 @@ void crpfb_config_best_sim2(crpfb_config *cfg)
      * (the same sample; docs/best.md) */
     cfg->followup.candidates = 6;
     cfg->followup.keep = 1;
+    cfg->front_end.h0_mean = 102.596054; /* best-sim2/mix's, as for sim1 */
+    cfg->front_end.h0_sd = 11.4095542;
 }
 
 void crpfb_config_best_sim3(crpfb_config *cfg)
@@ -122,6 +128,8 @@ void crpfb_config_best_sim3(crpfb_config *cfg)
      * cubic; shorter spans lose in s2's sinusoidal IF (tools/research/
      * best_presets.py: 0.33 against 0.40 at -13 dB in Gaussian noise) */
     best(cfg, 1, 1);
+    cfg->front_end.h0_mean = 83.8578154; /* best-sim3/mix's, as for sim1 */
+    cfg->front_end.h0_sd = 10.6625714;
 }
 
 void crpfb_config_default(crpfb_config *cfg)

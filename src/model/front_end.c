@@ -316,6 +316,14 @@ static crpfb_status front_end_check(const crpfb_config *cfg, const crpfb__algo *
         (cfg->front_end.adaptive && s != 0.0) ||
         (cfg->front_end.known_power && !cfg->front_end.adaptive))
         return CRPFB_E_FRONT_END; /* flags 0 or 1; one shape or the estimate, not both */
+#if CRPFB_FRONT_END_ANY_SHAPE
+    { /* the map of a linear window's metric: both set, or neither (NaN fails) */
+        const double m = cfg->front_end.h0_mean, d = cfg->front_end.h0_sd;
+        if (!(crpfb__finite(m) && crpfb__finite(d) && m >= 0.0 && d >= 0.0) ||
+            ((m > 0.0) != (d > 0.0)))
+            return CRPFB_E_FRONT_END;
+    }
+#endif
     if (!CRPFB_FRONT_END_ANY_SHAPE && cfg->front_end.adaptive)
         return CRPFB_E_NOT_BUILT;
     if (!CRPFB_FRONT_END_ANY_SHAPE && crpfb__front_end_active(cfg) && s != 0.5)
@@ -381,6 +389,7 @@ static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real 
         const double power = det->noise_power;
         shape = crpfb__front_end_shape_estimate(z, n, real_input, key);
         det->front_end_shape = shape;
+        det->front_end_linear = 0;
         if (det->cfg.front_end.known_power) /* what a stream's floor learns */
             det->front_end_power = crpfb__energy_per_sample(z, n);
         /* read as Gaussian at a known power: the linear front end at that
@@ -389,6 +398,7 @@ static const crpfb_real *front_end_before(crpfb_detector *det, const crpfb_real 
             crpfb__front_end_power_agrees(det->front_end_power, n, real_input, power) &&
             crpfb__front_end_gaussian_peak(key, n, real_input, power)) {
             linear_at_power(z, n, power, out);
+            det->front_end_linear = 1;
             return out;
         }
         crpfb__front_end_ranked(shape, z, n, real_input, key, order, out);

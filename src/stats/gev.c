@@ -152,6 +152,27 @@ crpfb_status crpfb_gev_threshold(const crpfb_gev *g, double pfa, crpfb_real *out
     return CRPFB_OK;
 }
 
+crpfb_status crpfb_gev_moments(const crpfb_gev *g, double *mean, double *sd)
+{
+    const double euler_gamma = 0.57721566490153286;
+    double mu, s, xi, g1, g2;
+    if (g == NULL || mean == NULL || sd == NULL) return CRPFB_E_NULL;
+    if (!gev_params_ok(g) || !((double)g->xi < 0.5)) return CRPFB_E_GEV_PARAM;
+    mu = (double)g->mu;
+    s = (double)g->sigma;
+    xi = (double)g->xi;
+    if (fabs(xi) < 1e-6) { /* (g_1 - 1) / xi would lose its digits */
+        *mean = mu + s * euler_gamma;
+        *sd = s * 3.14159265358979324 / sqrt(6.0);
+        return CRPFB_OK;
+    }
+    g1 = tgamma(1.0 - xi);
+    g2 = tgamma(1.0 - 2.0 * xi);
+    *mean = mu + s * (g1 - 1.0) / xi;
+    *sd = s * sqrt(g2 - g1 * g1) / fabs(xi);
+    return CRPFB_OK;
+}
+
 /* E'(w) for E(w) = expm1(w) / w: (w e^w - expm1(w)) / w^2 = sum k w^(k-1) / (k+1)! */
 static double gev_dE(double w)
 {

@@ -302,9 +302,24 @@ static crpfb_status entry_lookup(const crpfb_threshold_entry *e, double pfa, int
     }
 }
 
+/* Told the noise power, its windows that go linear are mapped onto the
+ * scale-free detector's noise-only distribution by the mean and sd it
+ * carries (crpfb_front_end_options): the scale-free entry holds iff those
+ * are that entry's. */
+static int known_power_maps_onto(const crpfb_config *cfg, const crpfb_threshold_entry *e)
+{
+    crpfb_gev g;
+    double mean, sd;
+    if (crpfb_threshold_entry_gev(e, &g) != CRPFB_OK || crpfb_gev_moments(&g, &mean, &sd) != CRPFB_OK)
+        return 0;
+    return fabs(cfg->front_end.h0_mean - mean) <= 1e-6 * mean &&
+           fabs(cfg->front_end.h0_sd - sd) <= 1e-6 * sd;
+}
+
 crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape, double pfa,
                                     int method, crpfb_real *out)
 {
+    crpfb_config scale_free;
     const crpfb_threshold_entry *e;
     crpfb_status st;
     if (cfg == NULL || out == NULL) return CRPFB_E_NULL;
@@ -323,6 +338,12 @@ crpfb_status crpfb_threshold_lookup(const crpfb_config *cfg, double noise_shape,
     /* The adaptive front end is for noise nobody described: whatever
      * noise_shape says, its entry made on the shape family (whose rate lies
      * between the Gaussian's and the heavy tails': docs/noise.md). */
-    st = crpfb_threshold_find(cfg, CRPFB_NOISE_MIX, &e);
-    return st != CRPFB_OK ? st : entry_lookup(e, pfa, method, out);
+    scale_free = *cfg;
+    scale_free.front_end.known_power = 0;
+    st = crpfb_threshold_find(&scale_free, CRPFB_NOISE_MIX, &e);
+    if (st != CRPFB_OK)
+        return st;
+    if (cfg->front_end.known_power && !known_power_maps_onto(cfg, e))
+        return CRPFB_E_NO_TABLE_ENTRY;
+    return entry_lookup(e, pfa, method, out);
 }

@@ -20,7 +20,7 @@
 #include "crpfb/crpfb_threshold.h"
 #include "stats/threshold_table.h"
 
-const crpfb_threshold_entry crpfb__threshold_table[25] = {
+const crpfb_threshold_entry crpfb__threshold_table[22] = {
     /* computed by: build/bin/gen_threshold_table --threads 1 --only sim1/gauss --fig14 --psi-dir DIR --frag-dir DIR --log LOG */
     {"sim1/gauss",
      {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
@@ -435,66 +435,6 @@ const crpfb_threshold_entry crpfb__threshold_table[25] = {
      {0x1.bc925cp+6f, 0x1.e9272p+6f, NAN, NAN, NAN},
      8,
      {0x1.3c921p+6f, 0x1.6caecp+6f, 0x1.470fcap+6f, 0x1.c14a8ap+6f, 0x1.37639ep+6f, 0x1.694ccep+6f, 0x1.6798f6p+6f, 0x1.a29716p+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim1/mix-known --frag-dir DIR --log LOG */
-    {"best-sim1/mix-known",
-     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 8, .blocks = 1,
-      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
-      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 1, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u,
-      .front_end.adaptive = 1, .front_end.known_power = 1,
-      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0}},
-     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
-     /* mu 58.25449 sigma 8.107651 xi -0.1058956 nll 1441874.677 */
-     0x1.d20934p+5f, 0x1.0371ep+3f, -0x1.b1bfa2p-4f, 0x1.60052ad34da6ep+20,
-     {{0x1.92c15e8a1c0cep-13, 0x1.d46c44d6a08b8p-16, -0x1.6d0407c08dbf8p-19}, {0x1.d46c44d6a08b8p-16, 0x1.8b2607567af6bp-14, -0x1.402006c49ff13p-19}, {-0x1.6d0407c08dbf8p-19, -0x1.402006c49ff13p-19, 0x1.0c6bec56362f8p-21}},
-     5,
-     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 87.77831 97.9743 105.9478 112.1947 117.0898 */
-     {0x1.5f1cfcp+6f, 0x1.87e5bp+6f, 0x1.a7ca9p+6f, 0x1.c0c766p+6f, 0x1.d45bfap+6f},
-     /* empirical: 87.84325 100.1599 nan nan nan */
-     {0x1.5f5f7ep+6f, 0x1.90a3bp+6f, NAN, NAN, NAN},
-     8,
-     {0x1.c77746p+5f, 0x1.d6eab8p+5f, 0x1.f7478p+5f, 0x1.162f3p+6f, 0x1.18ea7ap+6f, 0x1.10ee34p+6f, 0x1.e141a6p+5f, 0x1.5971ccp+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim2/mix-known --frag-dir DIR --log LOG */
-    {"best-sim2/mix-known",
-     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 16, .blocks = 1,
-      .filters = 2000, .particles = 1, .f_min = -0x1.4p+6, .f_max = 0x1.4p+6,
-      .c_min = -0x1.ep+6, .c_max = 0x1.ep+6, .prior = 2, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u, .evaluation = 1, .grid.df = 0x0p+0, .grid.dc = 0x0p+0,
-      .front_end.adaptive = 1, .front_end.known_power = 1,
-      .followup = {.candidates = 6, .spans = 2, .freq_cells = 4, .chirp_cells = 4, .levels = 3, .whole = 1, .bank_weight = 0x1p+0, .keep = 1}},
-     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
-     /* mu 97.71547 sigma 10.48999 xi -0.1290552 nll 1538207.114 */
-     0x1.86dca4p+6f, 0x1.4fae04p+3f, -0x1.084e1cp-3f, 0x1.7789f1d24de8p+20,
-     {{0x1.4132421907c0ap-12, 0x1.076ee813a16a8p-15, -0x1.0ebd31c55edb9p-20}, {0x1.076ee813a16a8p-15, 0x1.3b2225101d45ep-13, -0x1.0832cd2b23812p-19}, {-0x1.0ebd31c55edb9p-20, -0x1.0832cd2b23812p-19, 0x1.a451196226371p-25}},
-     5,
-     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 134.1063 145.6664 154.2367 160.6024 165.3316 */
-     {0x1.0c366ap+7f, 0x1.235532p+7f, 0x1.34792ep+7f, 0x1.413472p+7f, 0x1.4aa9c6p+7f},
-     /* empirical: 133.4559 146.4616 nan nan nan */
-     {0x1.0ae966p+7f, 0x1.24ec5cp+7f, NAN, NAN, NAN},
-     8,
-     {0x1.85b942p+6f, 0x1.bc2f26p+6f, 0x1.98af1ep+6f, 0x1.ee5e58p+6f, 0x1.6bd84cp+6f, 0x1.ced2b4p+6f, 0x1.72adp+6f, 0x1.e414fcp+6f}},
-    /* computed by: build/bin/gen_threshold_table --threads 2 --kernel avx2 --only best-sim3/mix-known --frag-dir DIR --log LOG */
-    {"best-sim3/mix-known",
-     {.sample_rate = 0x1p+9, .samples_per_sub = 32, .subs_per_block = 4, .blocks = 4,
-      .filters = 2000, .particles = 1, .f_min = -0x1.4p+5, .f_max = 0x1.4p+5,
-      .c_min = -0x1.04p+8, .c_max = 0x1.04p+8, .prior = 3, .sigma_v = 0x1.4p+2, .q = 5,
-      .seed = 1u,
-      .front_end.adaptive = 1, .front_end.known_power = 1,
-      .followup = {.candidates = 8, .spans = 1, .freq_cells = 4, .chirp_cells = 4, .levels = 1, .whole = 1, .bank_weight = 0x1p+0}},
-     0x0p+0, 0x5eedc0deu, 0u, 400000u, 400000u, 4u,
-     /* mu 79.40971 sigma 9.923031 xi -0.1506367 nll 1510999.702 */
-     0x1.3da38cp+6f, 0x1.3d8978p+3f, -0x1.348108p-3f, 0x1.70e57b3b4a4bcp+20,
-     {{0x1.1f75ae0994526p-12, 0x1.75d665b6b3481p-16, -0x1.24be5f017e515p-20}, {0x1.75d665b6b3481p-16, 0x1.17f7887d6f64p-13, -0x1.1fa7a1cc0a4bp-19}, {-0x1.24be5f017e515p-20, -0x1.1fa7a1cc0a4bp-19, 0x1.ee06f25a128d1p-25}},
-     5,
-     {0.01, 0.001, 0.0001, 1e-05, 1e-06},
-     /* GEV: 112.3402 122.0115 128.8335 133.655 137.0632 */
-     {0x1.c15c64p+6f, 0x1.e80bc8p+6f, 0x1.01aabep+7f, 0x1.0b4f56p+7f, 0x1.12205ep+7f},
-     /* empirical: 111.6557 122.8182 nan nan nan */
-     {0x1.be9f66p+6f, 0x1.eb45dp+6f, NAN, NAN, NAN},
-     8,
-     {0x1.410c64p+6f, 0x1.7df08cp+6f, 0x1.470fcap+6f, 0x1.c14a8ap+6f, 0x1.37639ep+6f, 0x1.7d9ed8p+6f, 0x1.526b36p+6f, 0x1.a29716p+6f}},
 };
 
-const size_t crpfb__threshold_table_n = 25;
+const size_t crpfb__threshold_table_n = 22;

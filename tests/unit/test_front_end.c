@@ -89,6 +89,7 @@ static void test_known_power(void **state)
     static unsigned char ws_one[1u << 14] __attribute__((aligned(64)));
     const double power[] = {4.0, 0.1, 0.0, 1.0};
     const double want[] = {0.25, 1.0, 1.0, 1.0};
+    const int linear[] = {1, 0, 0, 1}; /* 0.1: the window's power disagrees; 0: not known */
     const double bad[] = {-1.0, NAN, INFINITY, -INFINITY};
     crpfb_config cfg;
     crpfb_detector det;
@@ -112,12 +113,37 @@ static void test_known_power(void **state)
         assert_int_equal(crpfb_process(&det, one, 1, &res), CRPFB_OK);
         assert_true(fabs(res.metric - want[i]) < 1e-6);
         assert_true(res.front_end_shape == 1.0);
+        assert_int_equal(res.front_end_linear, linear[i]);
     }
     assert_int_equal(crpfb_set_noise_power(&det, 4.0), CRPFB_OK);
     for (i = 0; i < sizeof bad / sizeof bad[0]; i++) /* refused, the power kept */
         assert_int_equal(crpfb_set_noise_power(&det, bad[i]), CRPFB_E_ARGUMENT);
     assert_int_equal(crpfb_process(&det, one, 1, &res), CRPFB_OK);
     assert_true(fabs(res.metric - 0.25) < 1e-6);
+    /* the map onto the scale-free moments: n = 1, v = 1, a = sd / sqrt(2 sd^2 + mean^2) */
+    cfg.front_end.h0_mean = 2.0;
+    cfg.front_end.h0_sd = 1.0;
+    assert_int_equal(crpfb_test_init(&det, &cfg, ws_one, sizeof ws_one, NULL), CRPFB_OK);
+    assert_int_equal(crpfb_set_noise_power(&det, 4.0), CRPFB_OK);
+    assert_int_equal(crpfb_process(&det, one, 1, &res), CRPFB_OK);
+    assert_int_equal(res.front_end_linear, 1);
+    assert_true(fabs(res.metric - (2.0 + (0.25 - 2.0) / sqrt(6.0))) < 1e-6);
+    assert_int_equal(crpfb_set_noise_power(&det, 0.0), CRPFB_OK); /* by rank: not mapped */
+    assert_int_equal(crpfb_process(&det, one, 1, &res), CRPFB_OK);
+    assert_int_equal(res.front_end_linear, 0);
+    assert_true(fabs(res.metric - 1.0) < 1e-6);
+    {
+        const double moments[][2] = {{1.0, 0.0}, {0.0, 1.0}, {-1.0, 1.0}, {1.0, -1.0},
+                                     {NAN, 1.0}, {1.0, INFINITY}};
+        for (i = 0; i < sizeof moments / sizeof moments[0]; i++) {
+            crpfb_config b = cfg;
+            b.front_end.h0_mean = moments[i][0];
+            b.front_end.h0_sd = moments[i][1];
+            assert_int_equal(crpfb_config_check(&b), CRPFB_E_FRONT_END);
+        }
+    }
+    cfg.front_end.h0_mean = 0.0;
+    cfg.front_end.h0_sd = 0.0;
     cfg.front_end.known_power = 0;
     assert_int_equal(crpfb_test_init(&det, &cfg, ws_one, sizeof ws_one, NULL), CRPFB_OK);
     assert_int_equal(crpfb_set_noise_power(&det, 4.0), CRPFB_OK);

@@ -122,6 +122,36 @@ static void test_threshold_vectors(void **state)
     }
 }
 
+/* Mean and sd against scipy.stats.genextreme(-xi, mu, sigma).stats('mv'),
+ * and the Gumbel's own for xi = 0; no finite sd from xi = 1/2 on */
+static void test_moments(void **state)
+{
+    static const struct { double mu, sigma, xi, mean, sd; } v[] = {
+        {97.84232, 10.21531, -0.1258801, 102.59604925313408, 11.409550708487714},
+        {1.0, 2.0, 0.3, 2.987035550983718, 4.868090646206748},
+        {0.0, 1.0, -0.6, 0.17747441785384943, 0.9180789294726753},
+        {0.0, 1.0, 0.0, 0.57721566490153286, 1.2825498301618641},
+    };
+    size_t k;
+    double mean, sd;
+    crpfb_gev g;
+    (void)state;
+    for (k = 0; k < NV(v); k++) {
+        g = make_gev(v[k].mu, v[k].sigma, v[k].xi);
+        assert_int_equal(crpfb_gev_moments(&g, &mean, &sd), CRPFB_OK);
+        if (!crpfb_test_close(mean, v[k].mean, 1e-5, 1e-6) || !crpfb_test_close(sd, v[k].sd, 1e-5, 1e-6))
+            fail_msg("xi %g: mean %.10g sd %.10g vs %.10g %.10g", v[k].xi, mean, sd, v[k].mean, v[k].sd);
+    }
+    g = make_gev(0.0, 1.0, 0.5);
+    assert_int_equal(crpfb_gev_moments(&g, &mean, &sd), CRPFB_E_GEV_PARAM);
+    g = make_gev(0.0, -1.0, 0.1);
+    assert_int_equal(crpfb_gev_moments(&g, &mean, &sd), CRPFB_E_GEV_PARAM);
+    g = make_gev(0.0, 1.0, 0.1);
+    assert_int_equal(crpfb_gev_moments(NULL, &mean, &sd), CRPFB_E_NULL);
+    assert_int_equal(crpfb_gev_moments(&g, NULL, &sd), CRPFB_E_NULL);
+    assert_int_equal(crpfb_gev_moments(&g, &mean, NULL), CRPFB_E_NULL);
+}
+
 static void test_threshold_near_gumbel(void **state)
 {
     /* continuous through xi = 0: +-1e-12 and 0 agree to double rounding */
@@ -291,6 +321,7 @@ int main(void)
         cmocka_unit_test(test_fit_vectors),
         cmocka_unit_test(test_threshold_vectors),
         cmocka_unit_test(test_threshold_near_gumbel),
+        cmocka_unit_test(test_moments),
         cmocka_unit_test(test_dist_vectors),
         cmocka_unit_test(test_support),
         cmocka_unit_test(test_bad_input),

@@ -324,7 +324,7 @@ static void test_adaptive_lookup(void **state)
         skip();
     for (g = 0; g < 3; g++) {
         char name[32];
-        const crpfb_threshold_entry *a, *b, *mix, *known, *found;
+        const crpfb_threshold_entry *a, *b, *mix, *found;
         crpfb_config cfg;
         snprintf(name, sizeof name, "%s/gauss", geometries[g]);
         a = entry_named(name);
@@ -356,25 +356,32 @@ static void test_adaptive_lookup(void **state)
                 assert_true(v == (isnan(mix->emp[j]) ? mix->gev[j] : mix->emp[j]));
             }
         }
-        /* told the noise power: the family's entry of its own, made at unit
-         * power, near the scale-free one's (the windows read as Gaussian
-         * keep their power's spread: a little higher) */
-        snprintf(name, sizeof name, "%s/mix-known", geometries[g]);
-        known = entry_named(name);
-        if (known == NULL) fail_msg("no entry %s", name);
-        cfg = a->cfg;
-        cfg.front_end.known_power = 1;
-        assert_true(known->cfg.front_end.known_power == 1);
+        /* told the noise power: the same entry, its linear windows mapped
+         * onto it by the preset's moments, which must be the entry's */
+        if (g == 0) crpfb_config_best_sim1(&cfg);
+        else if (g == 1) crpfb_config_best_sim2(&cfg);
+        else crpfb_config_best_sim3(&cfg);
         assert_int_equal(crpfb_threshold_find(&cfg, CRPFB_NOISE_MIX, &found), CRPFB_OK);
-        assert_ptr_equal(found, known);
-        for (j = 0; j < known->n_pfa; j++) {
+        assert_ptr_equal(found, mix);
+        cfg.front_end.known_power = 1;
+        assert_int_equal(crpfb_threshold_find(&cfg, CRPFB_NOISE_MIX, &found), CRPFB_E_NO_TABLE_ENTRY);
+        for (j = 0; j < mix->n_pfa; j++) {
             crpfb_real v;
-            if (!(known->gev[j] > 0.98 * mix->gev[j] && known->gev[j] < 1.05 * mix->gev[j]))
-                fail_msg("%s pfa %g: %g against the scale-free %g", known->name, known->pfa[j],
-                         (double)known->gev[j], (double)mix->gev[j]);
-            assert_int_equal(crpfb_threshold_lookup(&cfg, 1.0, known->pfa[j], CRPFB_THRESHOLD_GEV,
-                                                    &v), CRPFB_OK);
-            assert_true(v == known->gev[j]);
+            assert_int_equal(crpfb_threshold_lookup(&cfg, 1.0, mix->pfa[j], CRPFB_THRESHOLD_GEV, &v),
+                             CRPFB_OK);
+            assert_true(v == mix->gev[j]);
+        }
+        {
+            crpfb_config off = cfg;
+            crpfb_real v;
+            off.front_end.h0_sd *= 1.0001; /* not the entry's: no threshold */
+            assert_int_equal(crpfb_threshold_lookup(&off, 1.0, 1e-3, CRPFB_THRESHOLD_GEV, &v),
+                             CRPFB_E_NO_TABLE_ENTRY);
+            off = cfg;
+            off.front_end.h0_mean = 0.0; /* no map: calibrate it */
+            off.front_end.h0_sd = 0.0;
+            assert_int_equal(crpfb_threshold_lookup(&off, 1.0, 1e-3, CRPFB_THRESHOLD_GEV, &v),
+                             CRPFB_E_NO_TABLE_ENTRY);
         }
     }
 }

@@ -57,9 +57,9 @@ typedef struct spec {
     double shape;
     uint32_t windows;
     int evaluation;   /* crpfb_evaluation */
-    int best;         /* 1: crpfb_config_best_simN (adaptive front end, follow-up);
-                       * 2: the same told the noise's power (front_end.known_power,
-                       * unit-power noise as the stream's floor gives it) */
+    int best;         /* 1: crpfb_config_best_simN (adaptive front end, follow-up;
+                       * told the noise power it takes the same entries, its
+                       * linear windows mapped onto them: crpfb_front_end_options) */
 } spec;
 
 static const spec specs[] = {
@@ -90,9 +90,6 @@ static const spec specs[] = {
     {"best-sim1/mix", 1, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_EXACT, 1},
     {"best-sim2/mix", 2, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_GRID, 1},
     {"best-sim3/mix", 3, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_EXACT, 1},
-    {"best-sim1/mix-known", 1, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_EXACT, 2},
-    {"best-sim2/mix-known", 2, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_GRID, 2},
-    {"best-sim3/mix-known", 3, 0, CRPFB_NOISE_MIX, 400000, CRPFB_EVAL_EXACT, 2},
 };
 #define N_SPECS (sizeof(specs) / sizeof(specs[0]))
 
@@ -155,7 +152,6 @@ static void config_of(const spec *s, crpfb_config *cfg)
         crpfb_config_sim2(cfg);
     else
         crpfb_config_sim3(cfg);
-    if (s->best == 2) cfg->front_end.known_power = 1;
     if (s->filters != 0) cfg->filters = s->filters;
     cfg->evaluation = s->evaluation;
 }
@@ -321,8 +317,6 @@ static void write_entry(FILE *f, const crpfb_threshold_entry *e)
         fprintf(f, ", .front_end.shape = %a", c->front_end.shape);
     if (c->front_end.adaptive != 0)
         fprintf(f, ",\n      .front_end.adaptive = %u", c->front_end.adaptive);
-    if (c->front_end.known_power != 0)
-        fprintf(f, ", .front_end.known_power = %u", c->front_end.known_power);
     if (c->followup.candidates != 0) {
         fprintf(f, ",\n      .followup = {.candidates = %u, .spans = %u, .freq_cells = %u, "
                    ".chirp_cells = %u, .levels = %u, .whole = %u, .bank_weight = %a",

@@ -94,7 +94,7 @@ CONFIG_SPEC = (
     ("c_max", F64), ("prior", I32), ("sigma_v", F64), ("q", U32), ("seed", U64),
     ("algorithm", I32), ("evaluation", I32),
     ("front_end", (("shape", F64), ("adaptive", U32), ("real_input", U32),
-                   ("known_power", U32))),
+                   ("known_power", U32), ("h0_mean", F64), ("h0_sd", F64))),
     ("grid", (("df", F64), ("dc", F64))),
     ("followup", (("candidates", U32), ("spans", U32), ("freq_cells", U32),
                   ("chirp_cells", U32), ("levels", U32), ("whole", U32),
@@ -109,7 +109,7 @@ RESULT_SPEC = (
     ("metric", F64), ("threshold", F64), ("detected", INT), ("blocks", U32),
     ("subs_per_block", U32), ("winner", PTR, c_uint32), ("freq", PTR, _REAL),
     ("chirp", PTR, _REAL), ("local", PTR, _REAL), ("dcost", PTR, _REAL), ("tv", F64),
-    ("front_end_shape", F64),
+    ("front_end_shape", F64), ("front_end_linear", INT),
 )
 
 STREAM_CONFIG_SPEC = (

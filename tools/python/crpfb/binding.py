@@ -252,7 +252,8 @@ _RESULT_ARRAYS = ("winner", "freq", "chirp", "local", "dcost", "if_curve")
 class Result:
     """Output of one window: metric, tv, threshold, detected, front_end_shape
     (the front end's shape for the window, estimated when adaptive; 0 without
-    a front end); the arrays winner,
+    a front end), front_end_linear (True: the window went through the linear
+    front end at the told noise power, front_end_known_power); the arrays winner,
     freq, chirp, local, dcost and if_curve (the per-sample IF of the track,
     None when process was asked for none).
 
@@ -262,13 +263,15 @@ class Result:
     its Detector alive.
     """
 
-    __slots__ = ("metric", "tv", "threshold", "detected", "front_end_shape", "_det",
-                 "_want_curve", "_arrays", "__weakref__")
+    __slots__ = ("metric", "tv", "threshold", "detected", "front_end_shape",
+                 "front_end_linear", "_det", "_want_curve", "_arrays", "__weakref__")
 
-    def __init__(self, det, metric, threshold, detected, want_curve, tv=0.0, front_end_shape=0.0):
+    def __init__(self, det, metric, threshold, detected, want_curve, tv=0.0, front_end_shape=0.0,
+                 front_end_linear=False):
         self.metric = metric
         self.tv = tv
         self.front_end_shape = front_end_shape
+        self.front_end_linear = front_end_linear
         self.threshold = threshold
         self.detected = detected
         self._det = det
@@ -316,14 +319,17 @@ class Result:
 
 class BatchResult:
     """Output of Detector.process_many: per window the metric (float64), the
-    decision (bool) and the winner of every block (int64, windows x blocks)."""
+    decision (bool), the winner of every block (int64, windows x blocks) and
+    front_end_linear (bool: Result.front_end_linear)."""
 
-    __slots__ = ("metric", "detected", "winner")
+    __slots__ = ("metric", "detected", "winner", "front_end_linear")
 
-    def __init__(self, metric, detected, winner):
+    def __init__(self, metric, detected, winner, front_end_linear=None):
         self.metric = metric
         self.detected = detected
         self.winner = winner
+        self.front_end_linear = (np.zeros(metric.shape[0], dtype=bool)
+                                 if front_end_linear is None else front_end_linear)
 
     def __len__(self):
         return self.metric.shape[0]
@@ -539,7 +545,7 @@ class Detector:
             self._run()
             r = self._res
             out = Result(self, r.metric, r.threshold, bool(r.detected), if_curve, r.tv,
-                         r.front_end_shape)
+                         r.front_end_shape, bool(r.front_end_linear))
             self._live = weakref.ref(out)
         return out
 
@@ -622,6 +628,7 @@ class Detector:
         metric = np.empty(W, dtype=np.float64)
         detected = np.empty(W, dtype=bool)
         winner = np.empty((W, self.P), dtype=np.int64)
+        linear = np.empty(W, dtype=bool)
         with self._lock:
             if W:
                 self._load(Z[0])  # checks the length before anything runs
@@ -634,8 +641,9 @@ class Detector:
                     views = self._result_views()["winner"]
                 metric[i] = self._res.metric
                 detected[i] = self._res.detected
+                linear[i] = bool(self._res.front_end_linear)
                 winner[i] = views
-        return BatchResult(metric, detected, winner)
+        return BatchResult(metric, detected, winner, linear)
 
     def process_raw(self, z):
         """Run crpfb_process; return the C result struct (no copies): its

@@ -69,6 +69,8 @@ class RefConfig:
     front_end_adaptive: int = 0   # 1 (with shape 0): the shape estimated per window
     front_end_real_input: int = 0  # 1: samples a real signal times a phasor (audio, mixed)
     front_end_known_power: int = 0  # 1: windows read as Gaussian at the set noise power
+    front_end_h0_mean: float = 0.0  # with known power: a linear window's metric mapped
+    front_end_h0_sd: float = 0.0    # onto these noise-only moments (linear_metric)
     followup_whole: int = 0       # 1: the follow-up's whole-block level
     followup_keep: int = 0        # candidates past the first level (0: all)
     whiten_order: int = 0         # prediction order of the whitening stage (0: off)
@@ -126,6 +128,7 @@ class RefResult:
     energy: np.ndarray   # [P*K]
     if_curve: np.ndarray = field(default=None)  # [P*K*L]
     tv: float = 0.0
+    front_end_linear: bool = False  # went linear at the told power (goes_linear)
     model: list = field(default=None)  # per block: the follow-up winner's refined model
                                        # (S' x 4 IF coefficients), or None without it
 
@@ -586,6 +589,26 @@ def power_agrees(z, power, real_input=False):
     return bool(abs(np.mean(np.abs(z) ** 2) / power - 1.0) < limit)
 
 
+def goes_linear(z, adaptive, real_input, known_power):
+    """Whether the adaptive front end told known_power takes window z
+    through the linear front end (front_end)."""
+    return bool(adaptive and known_power and shape_estimate(z, real_input) == 1.0
+                and power_agrees(z, known_power, real_input)
+                and gaussian_peak(z, known_power, real_input))
+
+
+def linear_metric(cfg, m):
+    """A linear window's metric m onto the scale-free noise-only moments
+    (h0_mean, h0_sd): the window's own power, chi-square with relative
+    variance v = 1/n (real input 2/n), adds mean^2 v to the variance, and the
+    map takes it out (m itself when the moments are 0)."""
+    mu, sd = cfg.front_end_h0_mean, cfg.front_end_h0_sd
+    if not mu > 0:
+        return m
+    v = (2.0 if cfg.front_end_real_input else 1.0) / cfg.window_length
+    return mu + (m - mu) * sd / np.sqrt(sd * sd * (1.0 + v) + mu * mu * v)
+
+
 def front_end(z, shape, adaptive=False, real_input=False, known_power=None):
     """The front end matched to circular CGG noise of this shape
     (crpfb_config.front_end_shape): z |z|^(2 shape - 2), 0 where z = 0,
@@ -601,8 +624,7 @@ def front_end(z, shape, adaptive=False, real_input=False, known_power=None):
     a = np.abs(z)
     if adaptive:
         shape = shape_estimate(z, real_input)
-        if (known_power and shape == 1.0 and power_agrees(z, known_power, real_input)
-                and gaussian_peak(z, known_power, real_input)):
+        if goes_linear(z, adaptive, real_input, known_power):
             return z / np.sqrt(known_power)
         nz = np.flatnonzero(a > 0)
         order = nz[np.lexsort((nz, np.log(a[nz] ** 2)))]
@@ -884,9 +906,11 @@ def run(cfg, z, background=None, noise_power=1.0):
     cfg = RefConfig.from_any(cfg)
     P, K, L = cfg.blocks, cfg.subs_per_block, cfg.samples_per_sub
     real = background.real if background is not None else None
-    z = front_end(whiten(cfg, z, background, real), cfg.front_end_shape,
-                  cfg.front_end_adaptive, cfg.front_end_real_input,
-                  noise_power if cfg.front_end_known_power else None).reshape(P, K, L)
+    told = noise_power if cfg.front_end_known_power else None
+    z = whiten(cfg, z, background, real)
+    linear = goes_linear(z, cfg.front_end_adaptive, cfg.front_end_real_input, told)
+    z = front_end(z, cfg.front_end_shape, cfg.front_end_adaptive, cfg.front_end_real_input,
+                  told).reshape(P, K, L)
     M = 1 if cfg.algorithm == ALGO_CHIRPLET_CHAIN else cfg.filters
     costs = np.empty((P, M))
     winner = np.empty(P, dtype=np.int64)
@@ -921,11 +945,13 @@ def run(cfg, z, background=None, noise_power=1.0):
                              for k in range(K)]
                 dcost[sl] = energy[sl] - local[sl]
         metric = float(stat + cfg.followup_bank_weight * metric)
+    if linear:
+        metric = float(linear_metric(cfg, metric))
     tau = np.arange(L) / cfg.sample_rate
     if_curve = (freq[:, None] + chirp[:, None] * tau).ravel()
     return RefResult(metric=metric, winner=winner, freq=freq, chirp=chirp,
                      local=local, dcost=dcost, costs=costs, energy=energy,
-                     if_curve=if_curve,
+                     if_curve=if_curve, front_end_linear=linear,
                      tv=(track_tv(cfg.tv_kind, freq, chirp, L, 1.0 / cfg.sample_rate)
                          if cfg.algorithm == ALGO_FB_CRPF else 0.0),
                      model=models)
