@@ -656,8 +656,9 @@ def test_bad_sigmf_rate_refused(cli, tmp_path, text):
 
 def test_known_power_is_the_callers_choice():
     """The tools keep the best preset scale-free (front_end_known_power 0, its
-    scale-free entry); a caller who asks for the known power gets that
-    setting's own table entry, and the stream tells it the floor."""
+    scale-free entry); a caller who asks for the known power gets the same
+    entry (its linear windows mapped onto it), and the stream tells it the
+    floor."""
     def lookup(cfg):
         return crpfb.threshold_lookup(cfg, 1e-3, method="auto")
     plain = archive.settings("best-sim2")
@@ -667,4 +668,4 @@ def test_known_power_is_the_callers_choice():
     assert plain["threshold"] == pytest.approx(lookup(crpfb.Config.best("sim2")), rel=1e-7)
     assert known["threshold"] == pytest.approx(
         lookup(crpfb.Config.best("sim2", front_end_known_power=1)), rel=1e-7)
-    assert known["threshold"] != plain["threshold"]
+    assert known["threshold"] == plain["threshold"]

@@ -112,14 +112,15 @@ def test_table_threshold_holds_at_1e3(lib, kind):
 @pytest.mark.parametrize("kind", [1.0, 0.5, "impulsive"])
 def test_known_power_table_threshold_holds_in_a_stream(lib, kind):
     """Told the noise power (front_end_known_power) by a stream's running
-    floor, as crpfb-detect runs it: its own entry's nominal 1e-2 on 10,000
-    fresh sim2 windows of one stream at a random power, within the binomial
-    band; the scale-free entry's threshold is not the one taken."""
+    floor: the scale-free entry's nominal 1e-2 (its linear windows mapped
+    onto that entry by the preset's h0_mean and h0_sd) on 10,000 fresh sim2
+    windows of one stream at a random power, within the binomial band."""
     if lib.dtype != np.float32:
         pytest.skip("the table holds the float build's metrics")
     cfg = crpfb.Config.best("sim2", lib=lib, front_end_known_power=1)
     thr = crpfb.threshold_lookup(cfg, 1e-2, 1.0, "auto")
-    assert thr != crpfb.threshold_lookup(crpfb.Config.best("sim2", lib=lib), 1e-2, 1.0, "auto")
+    assert thr == crpfb.threshold_lookup(crpfb.Config.best("sim2", lib=lib), 1e-2, 1.0, "auto")
+    assert cfg.front_end_h0_mean > 0 and cfg.front_end_h0_sd > 0
     n, windows = cfg.window_length, 10000
     rng = np.random.default_rng([windows, 79, 0 if kind == "impulsive" else int(10 * kind)])
     s = crpfb.Stream(cfg, hop=n, threshold=thr, threads=2)

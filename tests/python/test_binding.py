@@ -33,7 +33,7 @@ def test_struct_mismatch_refused(lib, monkeypatch):
     monkeypatch.setitem(_lib.MIRRORS, "crpfb_result", _lib.RESULT_SPEC[:-1])
     monkeypatch.setattr(_lib, "RESULT_SPEC", _lib.RESULT_SPEC[:-1])
     with pytest.raises(crpfb.CrpfbAbiError,
-                       match=r"struct layout.*crpfb_result\.front_end_shape"):
+                       match=r"struct layout.*crpfb_result\.front_end_linear"):
         binding.Library(lib.path)
 
 

@@ -381,6 +381,31 @@ def test_known_power_gaussian_window_is_linear_at_that_power(any_lib):
     assert det.metric(z) == pytest.approx(got.metric / 1.05, rel=tol)
 
 
+def test_known_power_linear_metric_mapped_onto_the_scale_free_moments(any_lib):
+    """With h0_mean and h0_sd a linear window's metric m becomes mu + a (m -
+    mu), a = sd / sqrt(sd^2 (1 + 1/n) + mu^2 / n), as in the reference model;
+    a window that goes by rank keeps its metric."""
+    lib = any_lib
+    rng = np.random.default_rng(35)
+    mu, sd, n = 30.0, 4.0, 512
+    z = read_as_gaussian(rng, 1.0)
+    plain = crpfb.Detector(crpfb.Config.sim2(lib=lib, **known_cfg()), lib=lib, threshold=np.inf)
+    mapped = crpfb.Detector(crpfb.Config.sim2(lib=lib, **known_cfg(front_end_h0_mean=mu,
+                                                                  front_end_h0_sd=sd)),
+                            lib=lib, threshold=np.inf)
+    m, got = plain.process(z, if_curve=False), mapped.process(z, if_curve=False)
+    assert m.front_end_linear and got.front_end_linear
+    a = sd / np.sqrt(sd * sd * (1 + 1 / n) + mu * mu / n)
+    tol = 2e-4 if lib.dtype == np.float32 else 1e-7
+    assert got.metric == pytest.approx(mu + a * (m.metric - mu), rel=tol)
+    want = ref.run(ref.RefConfig.sim2(**known_cfg(front_end_h0_mean=mu, front_end_h0_sd=sd)), z)
+    assert want.front_end_linear
+    assert got.metric == pytest.approx(want.metric, rel=max(tol, 2e-3))
+    batch = mapped.process_many(np.stack([z, 37.0 * z]))
+    assert list(batch.front_end_linear) == [True, False]  # 37 z: its power disagrees, by rank
+    assert batch.metric[1] == pytest.approx(plain.metric(37.0 * z), rel=tol)
+
+
 @pytest.mark.parametrize("case", ["impulse", "step up", "step down", "unknown", "flag off"])
 def test_known_power_falls_back_to_ranks(any_lib, case):
     """An impulse beyond what Gaussian noise of the power gives, a window's
@@ -440,7 +465,9 @@ def test_known_power_bad_power_refused(lib, bad):
 @pytest.mark.parametrize("bad", [dict(front_end_known_power=2),
                                  dict(front_end_adaptive=0, front_end_known_power=1),
                                  dict(front_end_adaptive=0, front_end_shape=0.5,
-                                      front_end_known_power=1)])
+                                      front_end_known_power=1),
+                                 dict(front_end_h0_mean=5.0),  # both moments or neither
+                                 dict(front_end_h0_mean=5.0, front_end_h0_sd=-1.0)])
 def test_known_power_bad_config_refused(lib, bad):
     with pytest.raises(crpfb.CrpfbError) as e:
         crpfb.Config.sim2(lib=lib, **known_cfg(**bad)).check()

@@ -89,7 +89,9 @@ def run(geoms, noises, count, jobs=1, log=print, known=False):
 
 
 KNOWN_TEXT = ("**Told the noise power** (`--known`): the presets with "
-              "`front_end_known_power=1` at their own entries (`best-simN/mix-known`), every "
+              "`front_end_known_power=1` at the scale-free entries (`best-simN/mix`: the windows "
+              "that go linear have their metric mapped onto those entries' noise-only mean "
+              "and sd, `front_end.h0_mean` and `h0_sd`), every "
               "noise as one stream through `crpfb.Stream` with the floor normaliser (hop = "
               "window), which tells the front end the floor; the coloured and tonal "
               "backgrounds with whitening as below; the i.i.d. noises too run as streams, not "
