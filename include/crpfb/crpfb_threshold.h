@@ -153,8 +153,11 @@ enum {
  * For a configuration with the adaptive front end (front_end.adaptive, made
  * for noise nobody described) noise_shape is not used: the answer is its
  * entry made on the shape family (noise_shape CRPFB_NOISE_MIX,
- * crpfb_noise_cgg_mix; docs/noise.md); with front_end.known_power, the
- * family's entry made at unit power and told it (best-simN/mix-known).
+ * crpfb_noise_cgg_mix; docs/noise.md). With front_end.known_power the
+ * same entry, when front_end.h0_mean and h0_sd are that entry's GEV mean
+ * and sd (crpfb_gev_moments, within 1e-6; the best presets carry them):
+ * the windows that go linear are mapped onto it (crpfb_front_end_options);
+ * other moments, or none, CRPFB_E_NO_TABLE_ENTRY.
  * Errors: CRPFB_E_NULL, CRPFB_E_ARGUMENT (method), CRPFB_E_PFA,
  * CRPFB_E_NO_TABLE_ENTRY (no entry for cfg, shape and this build's real
  * type -- crpfb_threshold_find --, or no empirical value for this pfa),

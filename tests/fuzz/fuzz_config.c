@@ -104,6 +104,10 @@ static void make_config(fz_reader *r, crpfb_config *c)
             c->followup.keep = (uint32_t)(k / 9u) % 10u;
             c->front_end.known_power = (uint32_t)(k / 90u) % 3u;
         }
+        if (mask & (1u << 23)) { /* the linear path's moments: any doubles (both or neither) */
+            c->front_end.h0_mean = fz_double(r);
+            c->front_end.h0_sd = (fz_u8(r) & 1u) ? c->front_end.h0_mean : fz_double(r);
+        }
         if (mask & (1u << 21)) { /* the whitening stage: orders around the limits, any memory */
             c->whiten.order = fz_u8(r) % 40u;
             c->whiten.memory = fz_u32(r);
