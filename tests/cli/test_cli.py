@@ -342,6 +342,39 @@ def test_whiten_equals_stream_and_holds_a_tone(tmp_path, run, lib):
         assert g["metric"] == pytest.approx(w.metric, rel=1e-6)
 
 
+def test_known_power_equals_the_stream_told_the_floor(tmp_path, run, lib):
+    """--known-power runs the best preset told the running floor: the metrics
+    equal crpfb.Stream's with front_end_known_power=1 (and differ from the
+    scale-free preset's once windows go linear), the header says so."""
+    z = (np.sqrt(3.0) * _noise(12, 12 * W)).astype(np.complex64)  # Gaussian at power 3
+    (tmp_path / "g.cf32").write_bytes(z.tobytes())
+    on = run("--preset", "best-sim2", "--pfa", "1e-2", "--hop", W, "--known-power",
+             tmp_path / "g.cf32")
+    assert on.returncode == 0, on.stderr
+    assert _all(on)[0]["settings"]["known_power"] == 1
+    cfg = crpfb.Config.best("sim2", lib=lib, front_end_known_power=1)
+    s = crpfb.Stream(cfg, hop=W, threshold=crpfb.threshold_lookup(cfg, 1e-2, method="auto"))
+    ref = s.push(z) + s.flush()
+    got = _lines(on)
+    assert [g["start"] for g in got] == [w.start for w in ref]
+    for g, w in zip(got, ref):
+        assert g["metric"] == pytest.approx(w.metric, rel=1e-6)
+    plain = crpfb.Stream(crpfb.Config.best("sim2", lib=lib), hop=W, threshold=np.inf)
+    other = plain.push(z) + plain.flush()
+    assert sum(abs(a.metric - b.metric) > 1e-3 * b.metric for a, b in zip(ref, other)) >= 5
+
+
+@pytest.mark.parametrize("args,message", [
+    (("--preset", "sim2"), "no adaptive front end"),
+    (("--preset", "best-sim2", "--normalise", "energy"), "needs --normalise floor"),
+    (("--preset", "best-sim2", "--no-normalise"), "needs --normalise floor")])
+def test_known_power_refusals(tmp_path, run, args, message):
+    (tmp_path / "g.cf32").write_bytes(_noise(13, 2 * W).tobytes())
+    r = run(*args, "--known-power", tmp_path / "g.cf32")
+    assert r.returncode != 0 and message in r.stderr.decode()
+    assert r.stdout == b""
+
+
 @pytest.mark.parametrize("value", ["-1", "33", "x", "1.5"])
 def test_whiten_refused(tmp_path, run, value):
     (tmp_path / "z.cf32").write_bytes(_noise(1, 600).tobytes())

@@ -104,7 +104,8 @@ def test_header_windows_and_events(tmp_path, run, lib):
         ["crpfb-detect", head["version"]]
     assert head["tool"] == "crpfb-detect" and head["input"] == str(path)
     assert head["sample_rate"] == 1024 and head["center_frequency"] == 1e6
-    assert head["settings"] == {"preset": "sim2", "filters": 64, "whiten": 0, "hop": 100,
+    assert head["settings"] == {"preset": "sim2", "filters": 64, "whiten": 0, "known_power": 0,
+                                "hop": 100,
                                 "threshold": 30,
                                 "pfa": 1e-3, "normalise": "floor", "mix": 60, "rate": 512,
                                 "channel": None, "calibrate": None, "noise_shape": 1}

@@ -57,6 +57,9 @@ void options_usage(FILE *f)
         "  --filters M          filters of the bank, 1..4294967295 (default the preset's)\n"
         "  --whiten ORDER       whiten each channel by a prediction-error filter of ORDER\n"
         "                       0..%u learned from its own windows (default 0: off)\n"
+        "  --known-power        tell the adaptive front end (best presets) the running\n"
+        "                       noise floor: windows read as Gaussian go linear at it\n"
+        "                       (needs --normalise floor)\n"
         "  --threads T          threads across channels, 1..%d (default 1)\n"
         "  --format FMT         sigmf, audio or cf32 when the name does not tell\n"
         "  --events-only        the header and the event lines only\n"
@@ -178,13 +181,15 @@ void options_config(const options *o, crpfb_config *cfg)
     if (o->filters > 0)
         cfg->filters = o->filters;
     cfg->whiten.order = o->whiten;
+    if (o->known_power)
+        cfg->front_end.known_power = 1;
 }
 
 int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
 {
     enum { O_PRESET = 256, O_RATE, O_MIX, O_HOP, O_CHANNEL, O_PFA, O_SHAPE, O_THRESHOLD,
            O_CALIBRATE, O_NORMALISE, O_NO_NORMALISE, O_FILTERS, O_THREADS, O_FORMAT, O_ANNOTATE,
-           O_AUDACITY, O_RAVEN, O_EVENTS_ONLY, O_QUIET, O_VERSION, O_WHITEN };
+           O_AUDACITY, O_RAVEN, O_EVENTS_ONLY, O_QUIET, O_VERSION, O_WHITEN, O_KNOWN_POWER };
     static const struct option longopts[] = {
         {"preset", required_argument, 0, O_PRESET},
         {"rate", required_argument, 0, O_RATE},
@@ -199,6 +204,7 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
         {"no-normalise", no_argument, 0, O_NO_NORMALISE},
         {"filters", required_argument, 0, O_FILTERS},
         {"whiten", required_argument, 0, O_WHITEN},
+        {"known-power", no_argument, 0, O_KNOWN_POWER},
         {"threads", required_argument, 0, O_THREADS},
         {"format", required_argument, 0, O_FORMAT},
         {"annotate", required_argument, 0, O_ANNOTATE},
@@ -311,6 +317,9 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
                 return bad_whole(err, errlen, "--whiten", optarg, w, 0, CRPFB_WHITEN_MAX);
             o->whiten = (uint32_t)v;
             break;
+        case O_KNOWN_POWER:
+            o->known_power = 1;
+            break;
         case O_THREADS:
             w = whole(optarg, 1, CRPFB_MAX_THREADS, &v);
             if (w)
@@ -355,6 +364,12 @@ int options_parse(options *o, int argc, char **argv, char *err, size_t errlen)
     o->input = argv[optind];
     options_config(o, &cfg);
     st = crpfb_config_check(&cfg);
+    if (st == CRPFB_E_FRONT_END && o->known_power)
+        return bad(err, errlen, "--known-power: the %s detector has no adaptive front end to "
+                   "tell (a best preset has)", o->preset);
+    if (o->known_power && o->normalise != CRPFB_NORM_FLOOR)
+        return bad(err, errlen, "--known-power needs --normalise floor: only the running floor "
+                   "is a noise power to tell");
     if (st == CRPFB_E_WHITEN) /* --filters and --whiten are the fields the options change */
         return bad(err, errlen, "--whiten %lu: the %s detector refuses it (%s)",
                    (unsigned long)o->whiten, o->preset, crpfb_status_str(st));

@@ -31,6 +31,7 @@ typedef struct options {
     int normalise;      /* a crpfb_normalise */
     uint32_t filters;   /* 0: the preset's */
     uint32_t whiten;    /* whitening order, 0: off (crpfb_config.whiten) */
+    int known_power;    /* 1: the adaptive front end told the floor (front_end.known_power) */
     unsigned threads;
     const char *annotate; /* SigMF metadata of the events */
     const char *audacity; /* Audacity label track of the events */

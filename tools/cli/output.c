@@ -109,6 +109,7 @@ int output_header(output *o, const options *opt, const crpfb_config *cfg, size_t
     fprintf(f, "\"preset\":\"%s\"", opt->preset);
     fprintf(f, ",\"filters\":%lu", (unsigned long)cfg->filters);
     fprintf(f, ",\"whiten\":%lu", (unsigned long)cfg->whiten.order);
+    fprintf(f, ",\"known_power\":%u", (unsigned)cfg->front_end.known_power);
     fprintf(f, ",\"hop\":%zu", hop);
     number(f, "threshold", "%.17g", threshold);
     number(f, "pfa", "%.17g", opt->pfa);
