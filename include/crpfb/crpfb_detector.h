@@ -266,9 +266,10 @@ void crpfb_config_beyond_paper(crpfb_config *cfg);
  * follow-up (three span levels, the whole block, the bank's Psi).
  * crpfb_threshold_lookup answers it from the entry made on the shape
  * family, which holds across noises (docs/results/noise/). Scale-free: set
- * front_end.known_power where the noise power is known (a stream's floor,
- * as crpfb-detect does), which gains in Gaussian noise and has entries of
- * its own. */
+ * front_end.known_power where the noise power is known and steady (a
+ * stream's floor: crpfb-detect --known-power), which gains in Gaussian
+ * noise and takes the same entry (the presets' front_end.h0_mean and h0_sd
+ * map its linear windows onto it). */
 void crpfb_config_best_sim1(crpfb_config *cfg);
 void crpfb_config_best_sim2(crpfb_config *cfg);
 void crpfb_config_best_sim3(crpfb_config *cfg);
