@@ -46,11 +46,12 @@ class Window:
     """One window of one channel, copied out of the stream: start (its first
     sample's index), channel, status and error (None, or the status name of a
     window the detector refused), metric (Psi / noise_power), psi,
-    noise_power, threshold, detected, and the track's winner, freq, chirp
-    (None when refused)."""
+    noise_power, threshold, detected, front_end_linear (the window went
+    through the linear front end at the told floor: front_end_known_power),
+    and the track's winner, freq, chirp (None when refused)."""
 
     __slots__ = ("start", "channel", "status", "error", "metric", "psi", "noise_power",
-                 "threshold", "detected", "winner", "freq", "chirp")
+                 "threshold", "detected", "front_end_linear", "winner", "freq", "chirp")
 
     def __repr__(self):
         if self.error:
@@ -184,8 +185,10 @@ def _copy(wr, lib):
     w.threshold = float(wr.threshold)
     w.detected = bool(wr.detected)
     w.winner = w.freq = w.chirp = None
+    w.front_end_linear = False
     if wr.status == 0:
         r = wr.res.contents
+        w.front_end_linear = bool(r.front_end_linear)
         pk = r.blocks * r.subs_per_block
         w.winner = np.ctypeslib.as_array(r.winner, shape=(r.blocks,)).astype(np.int64)
         w.freq = np.ctypeslib.as_array(r.freq, shape=(pk,)).copy()
