@@ -493,3 +493,9 @@ def test_stream_tells_the_front_end_its_floor(lib):
     for k, w in enumerate(wins):
         det.set_noise_power(w.noise_power)
         assert w.metric == pytest.approx(det.metric(x[k * n:(k + 1) * n]), rel=1e-6)
+        assert w.front_end_linear == det.process(x[k * n:(k + 1) * n]).front_end_linear
+        want = (w.noise_power > 0 and ref.goes_linear(x[k * n:(k + 1) * n], True, False,
+                                                      w.noise_power))
+        assert w.front_end_linear == want
+    assert not wins[0].front_end_linear   # the floor not known yet: by rank
+    assert any(w.front_end_linear for w in wins[1:])
