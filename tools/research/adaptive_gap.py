@@ -8,7 +8,7 @@ linear front end, for the Gaussian; 0.5, the phase, for CGG(0.5), heavier
 tails and impulses), the rest of the preset unchanged. The same windows for
 both detectors. "Known" is the adaptive preset told the noise power
 (front_end_known_power=1, power 1: what a stream's floor tells it), at its
-own thresholds and at its own table entry.
+own thresholds and at its table entry (the scale-free one, its linear windows mapped onto it).
 
     python3 tools/research/adaptive_gap.py --h0 30000 --signals 1000
 

@@ -10,7 +10,8 @@ on --h0-check other noise-only windows. Pd at the calibrated threshold on
 --h1 signals per point; the same windows for every detector. "best-known" is
 the best preset told the noise power (front_end_known_power=1; the windows
 are at unit power, the power it is told, as a stream's floor would tell it),
-at its own table entry.
+at the scale-free entry (its linear windows mapped onto it). Pd at both
+thresholds.
 
     python3 tools/research/best_presets.py --h1 1000
     python3 tools/research/best_presets.py --geometries sim2 --noises gauss --snrs sim2=-12
@@ -91,11 +92,13 @@ def run(geoms, noises, h0_cal, h0_check, h1, snrs, log=print):
                 row = dict(geometry=geom, noise=nz, detector=k, threshold=thr,
                            realised_pfa=float(np.mean(chk > thr)), table_threshold=tab,
                            table_realised_pfa=None if tab is None else float(np.mean(chk > tab)),
-                           pd={})
+                           pd={}, pd_table={})
                 for snr in snrs[geom]:
                     v = [d.metric(z) for z in windows(geom, n, h1, seed_of(geom, nz, 100 + snr),
                                                       shape, snr)]
                     row["pd"][str(snr)] = float(np.mean(np.array(v) > thr))
+                    if tab is not None:
+                        row["pd_table"][str(snr)] = float(np.mean(np.array(v) > tab))
                 out["rows"].append(row)
                 log(f"{geom} {nz} {k}: threshold {thr:.2f} (P_fa {row['realised_pfa']:.1e}), "
                     f"table {tab if tab is None else round(tab, 2)} "
@@ -111,18 +114,20 @@ def write(out):
              f"P_fa = {PFA:g}. Threshold by the tail estimator on {out['h0_cal']} noise-only windows "
              f"of each noise; realised rates on {out['h0_check']} other ones (for the table's "
              f"threshold too, as the tools take it: the paper's Gaussian GEV entry, the best "
-             f"presets' shape-family entry, best-known its own; the 10^5-window checks are table_pfa.md and "
+             f"presets' shape-family entry, best-known the same; the 10^5-window checks are table_pfa.md and "
              f"table_pfa_known.md); `best-known` is the best preset told the noise power "
-             f"(`front_end_known_power=1`, unit-power windows); {out['h1']} signals per point (standard "
+             f"(`front_end_known_power=1`, unit-power windows, at the scale-free entry with its linear windows mapped onto it); Pd at the calibrated threshold and at the table's; {out['h1']} signals per point (standard "
              f"error of Pd at most {se:.3f}). sim1: s1, T = 0.5 s; sim2: s1, T = 1 s; sim3: s2, "
              "T = 1 s. Produced by `python3 tools/research/best_presets.py`.", "",
-             "| geometry | noise | detector | realised P_fa | table threshold: realised P_fa | Pd |",
-             "|---|---|---|---|---|---|"]
+             "| geometry | noise | detector | realised P_fa | Pd | table threshold: realised P_fa "
+             "| Pd at the table threshold |",
+             "|---|---|---|---|---|---|---|"]
     for r in out["rows"]:
         tab = "no entry" if r["table_threshold"] is None else f"{r['table_realised_pfa']:.1e}"
         pd = ", ".join(f"{s} dB: {p:.3f}" for s, p in r["pd"].items())
+        pdt = ", ".join(f"{s} dB: {p:.3f}" for s, p in r.get("pd_table", {}).items()) or "—"
         lines.append(f"| {r['geometry']} | {r['noise']} | {r['detector']} | "
-                     f"{r['realised_pfa']:.1e} | {tab} | {pd} |")
+                     f"{r['realised_pfa']:.1e} | {pd} | {tab} | {pdt} |")
     (OUT / "best_presets.md").write_text("\n".join(lines) + "\n")
 
 
